@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.25)
+project(adsx VERSION 0.1.0 LANGUAGES CXX)
+
+# adsx: cross-validation harness for the ambient/diffuse/specular lighting model.
+# One target per module; the dependency arrows of DESIGN.md ("Layout") are the
+# target_link_libraries below, so a forbidden include fails to link.
+
+option(ADSX_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+option(ADSX_BUILD_TESTS "Build the GoogleTest unit tests" ON)
+option(ADSX_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(ADSX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ADSX_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(glm CONFIG REQUIRED)
+find_package(nlohmann_json 3.11 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+# Debian's OpenImageIO 2.4 config lists /usr/include/opencv4 as an include directory
+# without depending on OpenCV's headers; drop that one entry instead of pulling OpenCV in.
+get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER _oiio_includes EXCLUDE REGEX "opencv")
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_includes}")
+find_package(Threads REQUIRED)
+
+# Flags every adsx translation unit shares. GLM macros live here, never in a header,
+# so that every translation unit agrees on them.
+add_library(adsx_config INTERFACE)
+target_compile_features(adsx_config INTERFACE cxx_std_17)
+target_compile_definitions(adsx_config INTERFACE
+  GLM_FORCE_EXPLICIT_CTOR GLM_FORCE_XYZW_ONLY GLM_FORCE_CTOR_INIT
+  ADSX_VERSION="${PROJECT_VERSION}")
+target_compile_options(adsx_config INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow
+  # Bit-identical outputs: no contraction of a*b+c into FMA, no fast-math.
+  -ffp-contract=off -fno-fast-math
+  $<$<BOOL:${ADSX_WERROR}>:-Werror>)
+if(ADSX_SANITIZE)
+  target_compile_options(adsx_config INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(adsx_config INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(ADSX_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# adsx_add_unit_test(NAME module SOURCES ... LIBS ...): one GoogleTest binary per module,
+# registered test by test, labelled "unit" and with the module's name.
+function(adsx_add_unit_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  if(NOT ADSX_BUILD_TESTS)
+    return()
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main adsx_config)
+  target_compile_definitions(${name} PRIVATE ADSX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS "unit;${ARG_LABEL}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(src/core)
+add_subdirectory(src/geometry)
+add_subdirectory(src/shading)
+add_subdirectory(src/scene)
+add_subdirectory(src/image)
+add_subdirectory(src/render)
+add_subdirectory(src/compare)
+add_subdirectory(exporters)
+add_subdirectory(src/suite)
+add_subdirectory(src/cli)
+if(ADSX_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(ADSX_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,2 @@
+add_library(adsx_blender STATIC blender.cpp)
+target_link_libraries(adsx_blender PUBLIC adsx_exporters_common adsx_geometry adsx_image)

@@ -1,0 +1,3 @@
+add_library(adsx_exporters_common STATIC common.cpp)
+target_include_directories(adsx_exporters_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(adsx_exporters_common PUBLIC adsx_core adsx_scene)

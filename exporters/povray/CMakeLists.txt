@@ -1,0 +1,2 @@
+add_library(adsx_povray STATIC povray.cpp)
+target_link_libraries(adsx_povray PUBLIC adsx_exporters_common adsx_geometry adsx_image)

@@ -1,0 +1,79 @@
+// adsx: plumbing only. Each verb lives in its own file (verbs.h); this file parses the
+// command line and turns exceptions into the documented exit codes.
+
+#include "cli/verbs.h"
+#include "core/error.h"
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+
+namespace {
+
+void print_error(const std::string& what) {
+  std::string line = what;
+  for (char& c : line)
+    if (c == '\n') c = ' ';
+  std::cerr << "adsx: error: " << line << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace adsx::cli;
+  CLI::App app{"adsx: cross-validation harness for the ambient/diffuse/specular lighting model"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Print help for every verb");
+  int result = exit_ok;
+#ifdef ADSX_VERB_RENDER
+  setup_render(app, result);
+#endif
+#ifdef ADSX_VERB_VALIDATE
+  setup_validate(app, result);
+#endif
+#ifdef ADSX_VERB_VERSION
+  setup_version(app, result);
+#endif
+#ifdef ADSX_VERB_COMPARE
+  setup_compare(app, result);
+#endif
+#ifdef ADSX_VERB_EXPORT
+  setup_export(app, result);
+#endif
+#ifdef ADSX_VERB_RUN
+  setup_run(app, result);
+#endif
+#ifdef ADSX_VERB_TRACE
+  setup_trace(app, result);
+#endif
+#ifdef ADSX_VERB_SUITE
+  setup_suite(app, result);
+#endif
+#ifdef ADSX_VERB_GOLDEN
+  setup_golden(app, result);
+#endif
+#ifdef ADSX_VERB_BENCH
+  setup_bench(app, result);
+#endif
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints CLI11's message
+    return exit_usage;
+  } catch (const adsx::InputError& e) {
+    print_error(e.what());
+    return exit_invalid_input;
+  } catch (const adsx::ExternalError& e) {
+    print_error(e.what());
+    return exit_external_failure;
+  } catch (const std::exception& e) {
+    print_error(std::string("internal error: ") + e.what());
+    return exit_internal_error;
+  }
+  return result;
+}

@@ -1,0 +1,50 @@
+#pragma once
+// The analytic torus, in object space: centred at the origin, symmetry axis +y, ring in
+// the xz-plane, major radius R, minor radius r (r >= R, horn and spindle, is legal).
+// Implicit form f(p) = (|p|² + R² − r²)² − 4R²(x² + z²); f < 0 inside the tube.
+// Conventions: rays are in object space; dir need not be unit length and t is in units
+// of |dir| (so world-space t survives an affine object_from_world). Everything is
+// double; no function allocates or throws. A miss is std::nullopt or a count of 0.
+
+#include "core/ray.h"
+#include "core/vec.h"
+
+#include <optional>
+
+namespace adsx {
+
+struct Torus {
+  double major_radius = 1.0;   // R
+  double minor_radius = 0.25;  // r
+};
+
+// Solver variants, for the accuracy/time study (docs/numerics.md). robust is the
+// default everywhere and the only one the reference renderer uses.
+enum class TorusSolver {
+  closed_form,         // Ferrari-style closed form on the shifted quartic, no polish
+  closed_form_newton,  // the same, each root polished by Newton steps
+  robust,              // closed form + polish, with a root-isolating fallback that
+                       // cannot lose a root (see torus.cpp)
+};
+
+// Cheap hit test: the first root t with t_min < t < t_max, or nullopt.
+std::optional<double> intersect_torus(const Torus& torus, const Ray& ray, double t_min,
+                                      double t_max, TorusSolver solver = TorusSolver::robust);
+
+// Every root with t_min < t < t_max, ascending, at most 4 (a double root once).
+// Returns the count.
+int torus_roots(const Torus& torus, const Ray& ray, double t_min, double t_max,
+                double roots[4], TorusSolver solver = TorusSolver::robust);
+
+// True if any root lies in (t_min, t_max): the shadow-ray query.
+bool torus_occludes(const Torus& torus, const Ray& ray, double t_min, double t_max);
+
+// Outward unit normal at a point on (or within rounding of) the surface. On the
+// symmetry axis (the cusps of horn and spindle tori) the normal is undefined; there it
+// returns ±y, the direction away from the ring plane (docs/model.md, "cusps").
+Vec3 torus_normal(const Torus& torus, const Vec3& p);
+
+// Radius of the bounding sphere, R + r.
+inline double torus_bounding_radius(const Torus& t) { return t.major_radius + t.minor_radius; }
+
+}  // namespace adsx

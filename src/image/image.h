@@ -1,0 +1,72 @@
+#pragma once
+// The canonical image (DESIGN.md): one single-part OpenEXR file, 32-bit float, linear,
+// row 0 at the top, channels looked up by name, never by position.
+//   R G B                 combined = ambient + diffuse + specular
+//   A                     coverage: fraction of the pixel's samples that hit an object
+//   ambient.R/G/B, diffuse.R/G/B, specular.R/G/B   the three terms
+//   N.X/Y/Z, Z, id        optional: world normal, camera-space depth, object index
+// An Image owns its pixels (interleaved float32, channel-major within a pixel). I/O
+// failures throw InputError with the path and the reason in one line. OpenImageIO is
+// used only in image_io.cpp; this header does not expose it.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace adsx {
+
+// Channel names of the canonical image, in the order adsx writes them.
+const std::vector<std::string>& canonical_channels();        // R G B A + the terms
+const std::vector<std::string>& canonical_optional_channels();  // N.X N.Y N.Z Z id
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::string> channels;
+  std::vector<float> pixels;  // (y * width + x) * channels.size() + c
+  // Per channel: true when the file it was read from stored the channel as half.
+  std::vector<bool> from_half;
+
+  Image() = default;
+  Image(int w, int h, std::vector<std::string> names);
+
+  int channel_count() const { return static_cast<int>(channels.size()); }
+  int channel_index(const std::string& name) const;  // -1 when absent
+  bool has_channel(const std::string& name) const { return channel_index(name) >= 0; }
+  float& at(int x, int y, int c) {
+    return pixels[(static_cast<std::size_t>(y) * width + x) * channels.size() + c];
+  }
+  float at(int x, int y, int c) const {
+    return pixels[(static_cast<std::size_t>(y) * width + x) * channels.size() + c];
+  }
+  bool any_half() const;
+};
+
+// Reads any image OpenImageIO can read (first subimage), as float. Throws InputError.
+Image read_image(const std::string& path);
+
+enum class ExrCompression { none, zip, piz };
+
+// Writes a single-part float32 EXR. The file is written to a temporary name in the same
+// directory and renamed into place, so a reader never sees half a file and a killed
+// writer leaves the old file intact. Throws InputError when the path is unwritable.
+void write_exr(const Image& image, const std::string& path,
+               ExrCompression compression = ExrCompression::zip);
+
+// An 8-bit sRGB PNG of three channels (default R,G,B), multiplied by `exposure`,
+// clamped to [0,1], encoded with the exact sRGB transfer function. Pixels with zero
+// coverage (A) are written transparent when the image has an A channel.
+void write_png_preview(const Image& image, const std::string& path, double exposure = 1.0,
+                       const std::string& red = "R", const std::string& green = "G",
+                       const std::string& blue = "B");
+
+// The linear→sRGB transfer function (IEC 61966-2-1), for one value in [0,1].
+double srgb_encode(double linear);
+
+// Writes bytes to `path` through a temporary file and a rename (used for every golden).
+void write_file_atomic(const std::string& path, const std::string& bytes);
+
+// OpenImageIO's version string, e.g. "2.4.7".
+std::string oiio_version();
+
+}  // namespace adsx
