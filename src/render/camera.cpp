@@ -1,1 +1,47 @@
-// placeholder: implementation lands with its issue
+#include "render/camera.h"
+
+#include <cmath>
+
+namespace adsx {
+
+PinholeCamera::PinholeCamera(const Camera& camera, int image_width, int image_height)
+    : eye(camera.eye), target(camera.target), up(camera.up), fov_y_deg(camera.fov_y_deg),
+      width(image_width), height(image_height) {
+  initialize();
+}
+
+void PinholeCamera::initialize() {
+  // View basis: forward points at the target, right = forward × up, and true_up
+  // completes a right-handed orthonormal frame (up is only a hint).
+  forward = glm::normalize(target - eye);
+  right = glm::normalize(glm::cross(forward, up));
+  true_up = glm::cross(right, forward);
+  // Extent of the image plane at unit distance.
+  half_height = std::tan(radians(fov_y_deg) / 2.0);
+  half_width = half_height * static_cast<double>(width) / static_cast<double>(height);
+}
+
+Ray PinholeCamera::ray_through(double px, double py) const {
+  const double ndc_x = px / width * 2.0 - 1.0;
+  const double ndc_y = 1.0 - py / height * 2.0;
+  const Vec3 dir = forward + (ndc_x * half_width) * right + (ndc_y * half_height) * true_up;
+  return Ray{eye, glm::normalize(dir)};
+}
+
+std::vector<SampleOffset> sample_offsets(int samples_per_pixel, SamplePattern pattern) {
+  std::vector<SampleOffset> offsets;
+  int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(samples_per_pixel))));
+  if (n < 1) n = 1;
+  if (pattern == SamplePattern::grid_centre) offsets.push_back({0.0, 0.0});
+  if (pattern == SamplePattern::grid && n == 1) {
+    offsets.push_back({0.0, 0.0});
+    return offsets;
+  }
+  for (int ky = 0; ky < n; ++ky)
+    for (int kx = 0; kx < n; ++kx)
+      offsets.push_back({-(0.5 - 0.5 / n) + static_cast<double>(kx) / n,
+                         -(0.5 - 0.5 / n) + static_cast<double>(ky) / n});
+  return offsets;
+}
+
+}  // namespace adsx

@@ -1,1 +1,432 @@
-// placeholder: implementation lands with its issue
+#include "render/renderer.h"
+
+#include "core/error.h"
+#include "geometry/mesh_accel.h"
+#include "geometry/torus.h"
+#include "render/camera.h"
+#include "shading/ads.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cfloat>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace adsx {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// ---------------------------------------------------------------------------------
+// The scene, prepared once: transforms inverted, lights normalised, and every
+// light × material colour product the kernel needs multiplied out.
+
+struct PreparedObject {
+  Transform world_from_object;
+  Transform object_from_world;
+  Torus torus;
+  std::shared_ptr<const MeshAccel> mesh;  // null: the analytic torus
+  int material = 0;
+  double world_size = 0.0;  // bounding radius in world units, for offsets
+};
+
+struct PreparedLight {
+  LightType type = LightType::directional;
+  Vec3 to_light{0.0};    // directional: unit vector towards the light
+  Vec3 position{0.0};    // positional and spot
+  Vec3 spot_axis{0.0};   // unit, the direction the spot points
+  double cos_cutoff = 0.0;
+  double exponent = 0.0;
+  Attenuation attenuation;
+};
+
+struct PreparedMaterial {
+  Rgb ambient{0.0};                  // (global_ambient + Σ La) ⊙ Ka
+  std::vector<Rgb> diffuse_by_light;   // Ld ⊙ Kd per light
+  std::vector<Rgb> specular_by_light;  // Ls ⊙ Ks per light
+  double shininess = 0.0;
+};
+
+struct Prepared {
+  PinholeCamera camera;
+  std::vector<PreparedObject> objects;
+  std::vector<PreparedLight> lights;
+  std::vector<PreparedMaterial> materials;
+  std::vector<SampleOffset> offsets;
+  HighlightModel highlight = HighlightModel::phong;
+  bool extra_channels = false;
+};
+
+Prepared prepare(const Scene& scene, const RenderOptions& options) {
+  Prepared prep;
+  prep.camera = PinholeCamera(scene.camera, scene.image.width, scene.image.height);
+  const int spp = options.samples_per_pixel > 0 ? options.samples_per_pixel
+                                                : scene.image.samples_per_pixel;
+  prep.offsets = sample_offsets(spp, scene.image.sample_pattern);
+  prep.highlight = scene.specular_model == SpecularModel::phong ? HighlightModel::phong
+                                                                : HighlightModel::blinn_phong;
+  prep.extra_channels = options.extra_channels;
+
+  for (const TorusObject& obj : scene.objects) {
+    PreparedObject p;
+    p.world_from_object = obj.world_from_object;
+    p.object_from_world = obj.world_from_object.inverse();
+    p.torus = Torus{obj.major_radius, obj.minor_radius};
+    if (obj.tessellation)
+      p.mesh = std::make_shared<const MeshAccel>(make_torus_mesh(
+          obj.major_radius, obj.minor_radius, obj.tessellation->rings, obj.tessellation->sides));
+    p.material = obj.material;
+    const Vec3 s = glm::abs(obj.transform.scale);
+    p.world_size = torus_bounding_radius(p.torus) * std::max({s.x, s.y, s.z});
+    prep.objects.push_back(std::move(p));
+  }
+
+  Rgb ambient_light = scene.global_ambient;
+  for (const Light& light : scene.lights) {
+    ambient_light += light.ambient;
+    PreparedLight p;
+    p.type = light.type;
+    if (light.type == LightType::directional) p.to_light = -glm::normalize(light.direction);
+    p.position = light.position;
+    if (light.type == LightType::spot) {
+      p.spot_axis = glm::normalize(light.direction);
+      p.cos_cutoff = spot_cos_cutoff(light.cutoff_deg);
+      p.exponent = light.exponent;
+    }
+    p.attenuation = light.attenuation;
+    prep.lights.push_back(p);
+  }
+  for (const Material& m : scene.materials) {
+    PreparedMaterial p;
+    p.ambient = mul(ambient_light, m.ambient);
+    for (const Light& light : scene.lights) {
+      p.diffuse_by_light.push_back(mul(light.diffuse, m.diffuse));
+      p.specular_by_light.push_back(mul(light.specular, m.specular));
+    }
+    p.shininess = m.shininess;
+    prep.materials.push_back(std::move(p));
+  }
+  return prep;
+}
+
+// ---------------------------------------------------------------------------------
+// Intersection: the cheap hit test, nearest object per camera sample.
+
+struct SampleHit {
+  int object = -1;  // -1: the sample missed everything
+  double t = 0.0;   // world distance along the unit camera ray
+  Vec3 p_object{0.0};
+  MeshHit mesh_hit;
+};
+
+void intersect_sample(const Prepared& prep, const Ray& ray, SampleHit& hit) {
+  hit.object = -1;
+  double nearest = infinity;
+  for (std::size_t k = 0; k < prep.objects.size(); ++k) {
+    const PreparedObject& obj = prep.objects[k];
+    // The object-space ray keeps t: dir is transformed without renormalising.
+    const Ray local = obj.object_from_world.apply(ray);
+    if (obj.mesh) {
+      if (auto h = obj.mesh->intersect(local, 0.0, nearest)) {
+        nearest = h->t;
+        hit.object = static_cast<int>(k);
+        hit.mesh_hit = *h;
+        hit.p_object = local.at(h->t);
+      }
+    } else if (auto t = intersect_torus(obj.torus, local, 0.0, nearest)) {
+      nearest = *t;
+      hit.object = static_cast<int>(k);
+      hit.p_object = local.at(*t);
+    }
+  }
+  hit.t = nearest;
+}
+
+// ---------------------------------------------------------------------------------
+// Shading: the full interaction and the ADS terms, specialised on the effect set.
+
+enum KernelFlag : unsigned {
+  k_ambient = 1u << 0,
+  k_diffuse = 1u << 1,
+  k_specular = 1u << 2,
+  k_attenuation = 1u << 3,
+  k_spot = 1u << 4,
+  k_shadows = 1u << 5,
+  k_blinn = 1u << 6,
+  k_flag_count = 7,
+};
+
+unsigned kernel_flags(const Effects& e, HighlightModel highlight) {
+  return (e.ambient ? k_ambient : 0u) | (e.diffuse ? k_diffuse : 0u) |
+         (e.specular ? k_specular : 0u) | (e.attenuation ? k_attenuation : 0u) |
+         (e.spot ? k_spot : 0u) | (e.shadows ? k_shadows : 0u) |
+         (highlight == HighlightModel::blinn_phong ? k_blinn : 0u);
+}
+
+struct ShadedSample {
+  AdsTerms terms;
+  Vec3 normal{0.0};  // world, facing the viewer
+  double depth = 0.0;
+};
+
+// Is the segment from p (on object `self`) towards the light blocked? The origin is
+// pushed off the surface along the facing normal by more than the error of p, so the
+// surface the point lies on is never found again at t ≈ 0 (no acne); anything farther
+// than that offset blocks (no leaks).
+bool occluded(const Prepared& prep, const Vec3& p, const Vec3& n, const Vec3& l,
+              double t_max, double offset, std::int64_t& shadow_rays) {
+  ++shadow_rays;
+  const Ray ray{p + offset * n, l};
+  for (const PreparedObject& obj : prep.objects) {
+    const Ray local = obj.object_from_world.apply(ray);
+    if (obj.mesh ? obj.mesh->occluded(local, 0.0, t_max)
+                 : torus_occludes(obj.torus, local, 0.0, t_max))
+      return true;
+  }
+  return false;
+}
+
+template <unsigned F>
+void shade_sample(const Prepared& prep, const Ray& ray, const SampleHit& hit, ShadedSample& out,
+                  std::int64_t& shadow_rays) {
+  constexpr bool needs_lights = (F & (k_diffuse | k_specular)) != 0;
+  const PreparedObject& obj = prep.objects[hit.object];
+  const PreparedMaterial& mat = prep.materials[obj.material];
+  out.terms = AdsTerms{};
+  if constexpr ((F & k_ambient) != 0) out.terms.ambient = mat.ambient;
+  out.depth = prep.camera.depth_of(ray.at(hit.t));
+  if (!needs_lights && !prep.extra_channels) return;
+
+  // The full interaction: object-space normal, to world, then facing the viewer.
+  const Vec3 n_object = obj.mesh ? obj.mesh->shading_normal(hit.mesh_hit)
+                                 : torus_normal(obj.torus, hit.p_object);
+  Vec3 n = glm::normalize(obj.world_from_object.apply_normal(n_object));
+  const Vec3 v = -ray.dir;
+  if (glm::dot(n, v) < 0.0) n = -n;
+  out.normal = n;
+  if constexpr (!needs_lights) return;
+
+  const Vec3 p = ray.at(hit.t);
+  // Shadow-ray offset: 1e-9 of the object's size covers the solver's depth error with
+  // a wide margin; the second part covers rounding in p for far cameras, whose
+  // coordinates are large compared with the object.
+  const double offset = 1e-9 * obj.world_size +
+                        64.0 * DBL_EPSILON * (glm::length(ray.origin) + hit.t);
+  for (std::size_t i = 0; i < prep.lights.size(); ++i) {
+    const PreparedLight& light = prep.lights[i];
+    Vec3 l = light.to_light;
+    double distance = infinity;
+    double factor = 1.0;  // f = attenuation · spot · visibility
+    if (light.type != LightType::directional) {
+      const Vec3 to_light = light.position - p;
+      distance = glm::length(to_light);
+      if (!(distance > 0.0)) continue;  // light at the point: no direction, no light
+      l = to_light / distance;
+    }
+    const double n_dot_l = glm::dot(n, l);
+    if (!(n_dot_l > 0.0)) continue;
+    if constexpr ((F & k_attenuation) != 0) {
+      if (light.type != LightType::directional)
+        factor = distance_attenuation(light.attenuation.constant, light.attenuation.linear,
+                                      light.attenuation.quadratic, distance);
+    }
+    if constexpr ((F & k_spot) != 0) {
+      if (light.type == LightType::spot) {
+        factor *= spot_factor(-glm::dot(l, light.spot_axis), light.cos_cutoff, light.exponent);
+        if (factor == 0.0) continue;
+      }
+    }
+    if constexpr ((F & k_shadows) != 0) {
+      if (occluded(prep, p, n, l, distance, offset, shadow_rays)) continue;
+    }
+    if constexpr ((F & k_diffuse) != 0)
+      out.terms.diffuse += (factor * n_dot_l) * mat.diffuse_by_light[i];
+    if constexpr ((F & k_specular) != 0) {
+      constexpr HighlightModel model =
+          (F & k_blinn) != 0 ? HighlightModel::blinn_phong : HighlightModel::phong;
+      const double c = highlight_cosine(model, n, l, v);
+      out.terms.specular += (factor * highlight_power(c, mat.shininess)) * mat.specular_by_light[i];
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------
+// Tiles: intersect every sample of the tile, shade the hits, then average into the
+// image. Each phase is timed per tile.
+
+constexpr int tile_size = 16;
+
+struct ThreadTotals {
+  std::int64_t primary_rays = 0, hits = 0, shadow_rays = 0;
+  double intersect = 0.0, shade = 0.0, output = 0.0;
+};
+
+struct ChannelIndex {
+  int r, g, b, a, ambient, diffuse, specular;  // ambient etc. index the .R channel
+  int nx = -1, depth = -1, id = -1;
+};
+
+template <unsigned F>
+void render_tile(const Prepared& prep, int x0, int y0, Image& image, const ChannelIndex& ch,
+                 std::vector<SampleHit>& hits, std::vector<ShadedSample>& shaded,
+                 std::vector<Ray>& rays, ThreadTotals& totals) {
+  const int x1 = std::min(x0 + tile_size, image.width);
+  const int y1 = std::min(y0 + tile_size, image.height);
+  const std::size_t spp = prep.offsets.size();
+  const std::size_t count = static_cast<std::size_t>(x1 - x0) * (y1 - y0) * spp;
+  hits.resize(count);
+  shaded.resize(count);
+  rays.resize(count);
+
+  auto start = Clock::now();
+  std::size_t s = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x)
+      for (const SampleOffset& o : prep.offsets) {
+        rays[s] = prep.camera.ray_through(x + 0.5 + o.dx, y + 0.5 + o.dy);
+        intersect_sample(prep, rays[s], hits[s]);
+        totals.hits += hits[s].object >= 0;
+        ++s;
+      }
+  totals.primary_rays += static_cast<std::int64_t>(count);
+  totals.intersect += seconds_since(start);
+
+  start = Clock::now();
+  for (std::size_t k = 0; k < count; ++k)
+    if (hits[k].object >= 0) shade_sample<F>(prep, rays[k], hits[k], shaded[k], totals.shadow_rays);
+  totals.shade += seconds_since(start);
+
+  start = Clock::now();
+  const double inv_spp = 1.0 / static_cast<double>(spp);
+  s = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      AdsTerms sum;
+      int covered = 0;
+      const SampleHit* first_hit = nullptr;
+      const ShadedSample* first_shade = nullptr;
+      for (std::size_t k = 0; k < spp; ++k, ++s) {
+        if (hits[s].object < 0) continue;
+        ++covered;
+        sum.ambient += shaded[s].terms.ambient;
+        sum.diffuse += shaded[s].terms.diffuse;
+        sum.specular += shaded[s].terms.specular;
+        if (!first_hit) {
+          first_hit = &hits[s];
+          first_shade = &shaded[s];
+        }
+      }
+      if (covered == 0) continue;  // the image starts all zero
+      const Rgb ambient = sum.ambient * inv_spp, diffuse = sum.diffuse * inv_spp,
+                specular = sum.specular * inv_spp;
+      const Rgb combined = ambient + diffuse + specular;
+      for (int c = 0; c < 3; ++c) {
+        image.at(x, y, ch.r + c) = static_cast<float>(combined[c]);
+        image.at(x, y, ch.ambient + c) = static_cast<float>(ambient[c]);
+        image.at(x, y, ch.diffuse + c) = static_cast<float>(diffuse[c]);
+        image.at(x, y, ch.specular + c) = static_cast<float>(specular[c]);
+      }
+      image.at(x, y, ch.a) = static_cast<float>(covered * inv_spp);
+      if (ch.nx >= 0) {
+        for (int c = 0; c < 3; ++c) image.at(x, y, ch.nx + c) = static_cast<float>(first_shade->normal[c]);
+        image.at(x, y, ch.depth) = static_cast<float>(first_shade->depth);
+        image.at(x, y, ch.id) = static_cast<float>(first_hit->object + 1);
+      }
+    }
+  totals.output += seconds_since(start);
+}
+
+using TileFunction = void (*)(const Prepared&, int, int, Image&, const ChannelIndex&,
+                              std::vector<SampleHit>&, std::vector<ShadedSample>&,
+                              std::vector<Ray>&, ThreadTotals&);
+
+template <std::size_t... I>
+constexpr auto make_kernel_table(std::index_sequence<I...>) {
+  return std::array<TileFunction, sizeof...(I)>{&render_tile<static_cast<unsigned>(I)>...};
+}
+
+TileFunction select_kernel(unsigned flags) {
+  static constexpr auto table = make_kernel_table(std::make_index_sequence<1u << k_flag_count>{});
+  return table[flags];
+}
+
+std::vector<std::string> output_channels(bool extra) {
+  std::vector<std::string> names = canonical_channels();
+  if (extra)
+    for (const std::string& n : canonical_optional_channels()) names.push_back(n);
+  return names;
+}
+
+}  // namespace
+
+Image render(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
+  const auto start = Clock::now();
+  if (scene.objects.empty() || scene.image.width <= 0 || scene.image.height <= 0)
+    throw InputError(scene.name + ": nothing to render");
+  const Prepared prep = prepare(scene, options);
+  const Effects effects = options.force_effects.value_or(scene.effects);
+  const TileFunction kernel = select_kernel(kernel_flags(effects, prep.highlight));
+  const double setup_seconds = seconds_since(start);
+
+  Image image(scene.image.width, scene.image.height, output_channels(options.extra_channels));
+  ChannelIndex ch{image.channel_index("R"),         image.channel_index("G"),
+                  image.channel_index("B"),         image.channel_index("A"),
+                  image.channel_index("ambient.R"), image.channel_index("diffuse.R"),
+                  image.channel_index("specular.R")};
+  if (options.extra_channels) {
+    ch.nx = image.channel_index("N.X");
+    ch.depth = image.channel_index("Z");
+    ch.id = image.channel_index("id");
+  }
+
+  const int tiles_x = (image.width + tile_size - 1) / tile_size;
+  const int tiles_y = (image.height + tile_size - 1) / tile_size;
+  const int tile_count = tiles_x * tiles_y;
+  int threads = options.threads > 0 ? options.threads
+                                    : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::clamp(threads, 1, std::max(1, tile_count));
+
+  std::atomic<int> next_tile{0};
+  std::vector<ThreadTotals> totals(threads);
+  auto worker = [&](int index) {
+    std::vector<SampleHit> hits;
+    std::vector<ShadedSample> shaded;
+    std::vector<Ray> rays;
+    for (int tile = next_tile++; tile < tile_count; tile = next_tile++)
+      kernel(prep, (tile % tiles_x) * tile_size, (tile / tiles_x) * tile_size, image, ch, hits,
+             shaded, rays, totals[index]);
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(worker, i);
+  worker(0);
+  for (std::thread& t : pool) t.join();
+
+  if (stats) {
+    *stats = RenderStats{};
+    stats->effects = effects;
+    stats->threads = threads;
+    for (const ThreadTotals& t : totals) {
+      stats->primary_rays += t.primary_rays;
+      stats->hits += t.hits;
+      stats->shadow_rays += t.shadow_rays;
+      stats->seconds_intersect += t.intersect / threads;
+      stats->seconds_shade += t.shade / threads;
+      stats->seconds_output += t.output / threads;
+    }
+    stats->seconds_setup = setup_seconds;
+    stats->seconds_total = seconds_since(start);
+  }
+  return image;
+}
+
+}  // namespace adsx

@@ -1,1 +1,42 @@
-// placeholder: implementation lands with its issue
+#include "shading/ads.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+
+namespace adsx {
+
+double phong_cosine(const Vec3& n, const Vec3& l, const Vec3& v) {
+  const Vec3 r = (2.0 * glm::dot(n, l)) * n - l;
+  // R is unit only to rounding; clamp so that c^n never sees 1 + ε.
+  return std::clamp(glm::dot(r, v), 0.0, 1.0);
+}
+
+double blinn_cosine(const Vec3& n, const Vec3& l, const Vec3& v) {
+  const Vec3 h = l + v;
+  const double length = glm::length(h);
+  if (!(length > 0.0)) return 0.0;  // L = −V: no halfway vector, no highlight
+  return std::clamp(glm::dot(n, h) / length, 0.0, 1.0);
+}
+
+double highlight_power(double c, double shininess) {
+  const double p = std::pow(c, shininess);  // pow(0, 0) = 1 by IEEE 754
+  return p < 1e-300 ? 0.0 : p;
+}
+
+double distance_attenuation(double kc, double kl, double kq, double d) {
+  const double denominator = kc + kl * d + kq * d * d;
+  return 1.0 / std::max(denominator, DBL_MIN);
+}
+
+double spot_factor(double cos_theta, double cos_cutoff, double exponent) {
+  if (!(cos_theta >= cos_cutoff)) return 0.0;
+  return highlight_power(std::max(cos_theta, 0.0), exponent);
+}
+
+double spot_cos_cutoff(double cutoff_deg) {
+  if (cutoff_deg == 90.0) return 0.0;
+  return std::cos(radians(cutoff_deg));
+}
+
+}  // namespace adsx

@@ -1,0 +1,51 @@
+#pragma once
+// The reference renderer: the normative ADS model (DESIGN.md) on analytic or mesh tori,
+// written to the canonical image (image/image.h). Conventions: world space right-handed,
+// +y up; camera and sampling as in render/camera.h; normals face the viewer; colours
+// linear and unclamped, computed in double and rounded to float32 once per pixel.
+// Output is bit-identical for every thread count and every run: each pixel is computed
+// by one thread from the scene alone, and samples are summed in a fixed order.
+// The kernel is specialised for the scene's effect set, so a term, attenuation, spot
+// cone or shadow ray the scene does not use costs nothing (docs/model.md, "Effects").
+// render() throws InputError only for scenes that bypassed validation.
+
+#include "image/image.h"
+#include "scene/scene.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace adsx {
+
+struct RenderOptions {
+  int threads = 0;                // 0: one per hardware thread
+  int samples_per_pixel = 0;      // 0: the scene's; else 1 or n*n, overriding it
+  bool extra_channels = false;    // also write N.X/Y/Z, Z and id
+  // Tests and benchmarks only: run the kernel of this effect set instead of the
+  // scene's own. Specialisation must never change values (tests/unit/render).
+  std::optional<Effects> force_effects;
+};
+
+struct RenderStats {
+  Effects effects;                 // the kernel that ran
+  int threads = 0;
+  std::int64_t primary_rays = 0;   // camera samples traced
+  std::int64_t hits = 0;           // samples that hit an object
+  std::int64_t shadow_rays = 0;
+  // Wall-clock phases of the whole render: setup (preparing the scene, building mesh
+  // BVHs), and, summed over threads then divided by the thread count, intersection,
+  // shading and output.
+  double seconds_setup = 0.0;
+  double seconds_intersect = 0.0;
+  double seconds_shade = 0.0;
+  double seconds_output = 0.0;
+  double seconds_total = 0.0;      // wall clock of render()
+  double rays_per_second() const {
+    return seconds_total > 0.0 ? static_cast<double>(primary_rays) / seconds_total : 0.0;
+  }
+};
+
+Image render(const Scene& scene, const RenderOptions& options = {}, RenderStats* stats = nullptr);
+
+}  // namespace adsx
