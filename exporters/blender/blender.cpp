@@ -1,1 +1,324 @@
-// placeholder: implementation lands with its issue
+// Scene → driver job data (blender.h). Everything geometric is done here in double and
+// converted to Blender axes; the driver only builds nodes from the numbers.
+
+#include "exporters/blender/blender.h"
+
+#include "core/error.h"
+#include "exporters/common/frames.h"
+#include "geometry/torus_mesh.h"
+#include "shading/ads.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace adsx {
+
+namespace {
+
+ScriptValue vec_value(const Vec3& v) { return ScriptValue::numbers({v.x, v.y, v.z}); }
+
+// The camera basis of render/camera.h, recomputed here because exporters do not depend
+// on the renderer: forward to the target, right = forward × up, true_up = right × forward.
+struct CameraBasis {
+  Vec3 forward, right, true_up;
+};
+
+CameraBasis camera_basis(const Camera& camera) {
+  CameraBasis b;
+  b.forward = glm::normalize(camera.target - camera.eye);
+  b.right = glm::normalize(glm::cross(b.forward, camera.up));
+  b.true_up = glm::cross(b.right, b.forward);
+  return b;
+}
+
+int supersampling_factor(const Scene& scene) {
+  return static_cast<int>(std::lround(std::sqrt(static_cast<double>(scene.image.samples_per_pixel))));
+}
+
+struct WorldMesh {
+  std::vector<double> vertices;  // Blender axes, flat xyz
+  std::vector<double> normals;   // Blender axes, unit
+  std::vector<std::int64_t> triangles;
+};
+
+// The reference's mesh torus in world space. An identity transform keeps the float32
+// positions bit-exact; otherwise the transform is applied in double and Blender rounds
+// the result once.
+WorldMesh world_mesh(const TorusObject& object) {
+  const Tessellation& t = *object.tessellation;
+  const TriangleMesh mesh = make_torus_mesh(object.major_radius, object.minor_radius, t.rings, t.sides);
+  const Transform& m = object.world_from_object;
+  const bool identity = m.is_identity();
+  WorldMesh out;
+  out.vertices.reserve(mesh.positions.size() * 3);
+  out.normals.reserve(mesh.normals.size() * 3);
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const Vec3 p = blender_from_world(identity ? mesh.positions[i] : m.apply_point(mesh.positions[i]));
+    Vec3 n = identity ? mesh.normals[i] : glm::normalize(m.apply_normal(mesh.normals[i]));
+    n = blender_from_world(n);
+    out.vertices.insert(out.vertices.end(), {p.x, p.y, p.z});
+    out.normals.insert(out.normals.end(), {n.x, n.y, n.z});
+  }
+  out.triangles.reserve(mesh.triangles.size() * 3);
+  for (const auto& tri : mesh.triangles) out.triangles.insert(out.triangles.end(), {tri[0], tri[1], tri[2]});
+  return out;
+}
+
+// Clip planes at camera-space depth (Blender clips by depth, like GL). A triangle's
+// nearest and farthest points are vertices, so planes outside the vertex depth range
+// never cut the mesh.
+void clip_range(const Scene& scene, const std::vector<WorldMesh>& meshes, double& start, double& end) {
+  const CameraBasis b = camera_basis(scene.camera);
+  const Vec3 eye = blender_from_world(scene.camera.eye);
+  const Vec3 forward = blender_from_world(b.forward);
+  double nearest = infinity, farthest = 0.0;
+  for (const WorldMesh& mesh : meshes)
+    for (std::size_t i = 0; i < mesh.vertices.size(); i += 3) {
+      const Vec3 p(mesh.vertices[i], mesh.vertices[i + 1], mesh.vertices[i + 2]);
+      const double depth = glm::dot(p - eye, forward);
+      nearest = std::min(nearest, depth);
+      farthest = std::max(farthest, depth);
+    }
+  // Blender's clip_start has a hard minimum of 1e-6; half the nearest depth keeps a
+  // margin of many float ulps; a camera inside the torus gets the minimum.
+  start = nearest > 2e-6 ? nearest * 0.5 : 1e-6;
+  end = std::max(farthest, 1.0) * 2.0;
+}
+
+ScriptValue camera_value(const Scene& scene, const BlenderOptions& options,
+                         const std::vector<WorldMesh>& meshes) {
+  double start = 0.0, end = 0.0;
+  clip_range(scene, meshes, start, end);
+  const auto m = blender_camera_matrix(scene.camera, options.fault);
+  ScriptValue camera = ScriptValue::dict();
+  camera.set("matrix_world", ScriptValue::numbers(std::vector<double>(m.begin(), m.end())));
+  camera.set("fov", ScriptValue::number(radians(scene.camera.fov_y_deg)));
+  camera.set("sensor_fit", ScriptValue::string(options.fault == BlenderFault::horizontal_fov ? "HORIZONTAL" : "VERTICAL"));
+  camera.set("clip_start", ScriptValue::number(start));
+  camera.set("clip_end", ScriptValue::number(end));
+  return camera;
+}
+
+ScriptValue render_value(const BlenderOptions& options) {
+  const bool defaults = options.fault == BlenderFault::default_sampling;
+  ScriptValue render = ScriptValue::dict();
+  // One sample is sample 0, which Cycles puts at the pixel centre; GAUSSIAN at the
+  // minimum width 0.01 keeps it there to 2.4e-5 px (BOX would shift it by 4.9e-4 px).
+  render.set("samples", ScriptValue::integer(defaults ? 16 : 1));
+  render.set("adaptive_sampling", ScriptValue::boolean(defaults));
+  render.set("denoising", ScriptValue::boolean(options.fault == BlenderFault::denoise));
+  render.set("filter", ScriptValue::string(defaults ? "BLACKMAN_HARRIS" : "GAUSSIAN"));
+  render.set("filter_width", ScriptValue::number(defaults ? 1.5 : 0.01));
+  render.set("threads", ScriptValue::integer(std::max(0, options.threads)));
+  return render;
+}
+
+// Light data in Blender axes. to_light for directional lights; position, attenuation
+// (null when it is 1) and spot data otherwise.
+ScriptValue light_value(const Light& light) {
+  ScriptValue v = ScriptValue::dict();
+  if (light.type == LightType::directional) {
+    v.set("type", ScriptValue::string("directional"));
+    v.set("to_light", vec_value(blender_from_world(-glm::normalize(light.direction))));
+    return v;
+  }
+  v.set("type", ScriptValue::string(light.type == LightType::spot ? "spot" : "positional"));
+  v.set("position", vec_value(blender_from_world(light.position)));
+  const Attenuation& a = light.attenuation;
+  v.set("attenuation", a.is_identity() ? ScriptValue()
+                                       : ScriptValue::numbers({a.constant, a.linear, a.quadratic}));
+  if (light.type == LightType::spot) {
+    const Vec3 axis = blender_from_world(glm::normalize(light.direction));
+    ScriptValue spot = ScriptValue::dict();
+    spot.set("axis", vec_value(axis));
+    spot.set("minus_axis", vec_value(-axis));  // cosθ = −L·axis = L·(−axis)
+    spot.set("cos_cutoff", ScriptValue::number(spot_cos_cutoff(light.cutoff_deg)));
+    spot.set("exponent", ScriptValue::number(light.exponent));
+    v.set("spot", spot);
+  } else {
+    v.set("spot", ScriptValue());
+  }
+  return v;
+}
+
+Rgb ambient_term(const Scene& scene, const Material& material) {
+  Rgb sum = scene.global_ambient;
+  for (const Light& light : scene.lights) sum += light.ambient;
+  return mul(sum, material.ambient);
+}
+
+ScriptValue shader_material_value(const Scene& scene, std::size_t index) {
+  const Material& m = scene.materials[index];
+  ScriptValue v = ScriptValue::dict();
+  v.set("blender_name", ScriptValue::string("adsx_material_" + std::to_string(index)));
+  v.set("scene_name", ScriptValue::string(m.name));
+  v.set("ambient_term", vec_value(ambient_term(scene, m)));
+  v.set("shininess", ScriptValue::number(m.shininess));
+  ScriptValue products = ScriptValue::list();
+  for (const Light& light : scene.lights) {
+    ScriptValue p = ScriptValue::dict();
+    p.set("diffuse", vec_value(mul(light.diffuse, m.diffuse)));
+    p.set("specular", vec_value(mul(light.specular, m.specular)));
+    products.push(p);
+  }
+  v.set("light_products", products);
+  return v;
+}
+
+// Physical mode, one light: the lamp is white and the BSDF colours carry Ld ⊙ Kd and
+// Ls ⊙ Ks, because Cycles 3.4 ignores a lamp's separate diffuse/specular factors.
+ScriptValue physical_material_value(const Scene& scene, std::size_t index, const Light& light) {
+  const Material& m = scene.materials[index];
+  ScriptValue v = ScriptValue::dict();
+  v.set("blender_name", ScriptValue::string("adsx_material_" + std::to_string(index)));
+  v.set("scene_name", ScriptValue::string(m.name));
+  v.set("kd", vec_value(scene.effects.diffuse ? mul(light.diffuse, m.diffuse) : Rgb(0.0)));
+  v.set("ks", vec_value(mul(light.specular, m.specular)));
+  // Ashikhmin–Shirley exponent 2/α² − 2 with α = r²: r = (2/(n+2))^¼ gives (N·H)^n.
+  v.set("glossy_roughness", scene.effects.specular
+                                ? ScriptValue::number(std::pow(2.0 / (m.shininess + 2.0), 0.25))
+                                : ScriptValue());
+  return v;
+}
+
+// Lamp matrix: translation at the light; local −z along the light's travel (suns).
+std::array<double, 16> lamp_matrix(const Light& light) {
+  const Vec3 z = light.type == LightType::directional ? blender_from_world(-glm::normalize(light.direction))
+                                                      : Vec3(0.0, 0.0, 1.0);
+  const Vec3 helper = std::abs(z.x) < 0.9 ? Vec3(1.0, 0.0, 0.0) : Vec3(0.0, 1.0, 0.0);
+  const Vec3 x = glm::normalize(glm::cross(helper, z));
+  const Vec3 y = glm::cross(z, x);
+  const Vec3 t = light.type == LightType::directional ? Vec3(0.0) : blender_from_world(light.position);
+  return {x.x, y.x, z.x, t.x, x.y, y.y, z.y, t.y, x.z, y.z, z.z, t.z, 0.0, 0.0, 0.0, 1.0};
+}
+
+ScriptValue lamp_value(const Scene& scene, const Light& light) {
+  ScriptValue v = light_value(light);
+  v.set("colour", ScriptValue::numbers({1.0, 1.0, 1.0}));
+  v.set("cast_shadow", ScriptValue::boolean(scene.effects.shadows));
+  const auto m = lamp_matrix(light);
+  v.set("matrix_world", ScriptValue::numbers(std::vector<double>(m.begin(), m.end())));
+  return v;
+}
+
+const char* fault_name(BlenderFault fault) {
+  switch (fault) {
+    case BlenderFault::python_error: return "python_error";
+    case BlenderFault::crash_process: return "crash_process";
+    default: return "";  // the other faults change data, not the driver
+  }
+}
+
+}  // namespace
+
+Expressibility blender_expressibility(const Scene& scene, const BlenderOptions& options) {
+  const int n = supersampling_factor(scene);
+  // With one sample both patterns are the pixel centre.
+  const bool grid = scene.image.sample_pattern == SamplePattern::grid || n == 1;
+  if (n * n != scene.image.samples_per_pixel || !grid)
+    return Expressibility::not_expressible(
+            "only the n×n grid pattern can be rendered (as 1 spp at n× resolution, averaged)");
+  if (options.mode == BlenderMode::shader_nodes) {
+    if (scene.effects.shadows)
+      return Expressibility::not_expressible(
+          "shadows need visibility rays, which Cycles shader nodes cannot trace; "
+          "use the physical mode");
+    return Expressibility::exactly();
+  }
+  std::string reason = "physical mode: ambient is not rendered (world light is 0/1 noise at 1 spp)";
+  if (scene.effects.specular)
+    reason += "; specular is Ashikhmin–Shirley with roughness (2/(n+2))^(1/4), an approximation";
+  reason += "; silhouette pixels (small N·V) are off by design (ensure_valid_reflection)";
+  return {Fidelity::approximate, reason};
+}
+
+Scene tessellated_scene(const Scene& scene, const BlenderOptions& options) {
+  Scene out = scene;
+  for (TorusObject& object : out.objects)
+    if (!object.tessellation) object.tessellation = options.default_tessellation;
+  return out;
+}
+
+std::array<double, 16> blender_camera_matrix(const Camera& camera, BlenderFault fault) {
+  const CameraBasis b = camera_basis(camera);
+  // The wrong_axes fault keeps GL coordinates for the camera only, a classic bug.
+  const auto convert = [fault](const Vec3& v) {
+    return fault == BlenderFault::wrong_axes ? v : blender_from_world(v);
+  };
+  const Vec3 cols[4] = {convert(b.right), convert(b.true_up), convert(-b.forward), convert(camera.eye)};
+  std::array<double, 16> m{};
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 4; ++col) m[row * 4 + col] = cols[col][row];
+  m[15] = 1.0;
+  return m;
+}
+
+ScriptValue blender_job(const Scene& scene, const BlenderOptions& options,
+                        const BlenderJobPaths& paths, int light_index) {
+  for (const TorusObject& object : scene.objects)
+    if (!object.tessellation) throw InputError("blender_job: scene " + scene.name + " has an analytic torus; use tessellated_scene first");
+  std::vector<WorldMesh> meshes;
+  for (const TorusObject& object : scene.objects) meshes.push_back(world_mesh(object));
+  const int n = supersampling_factor(scene);
+  ScriptValue job = ScriptValue::dict();
+  job.set("scene_name", ScriptValue::string(scene.name));
+  job.set("output", ScriptValue::string(paths.output_exr));
+  job.set("status", ScriptValue::string(paths.status));
+  job.set("mode", ScriptValue::string(options.mode == BlenderMode::shader_nodes ? "shader" : "physical"));
+  job.set("fault", ScriptValue::string(fault_name(options.fault)));
+  job.set("width", ScriptValue::integer(scene.image.width * n));
+  job.set("height", ScriptValue::integer(scene.image.height * n));
+  job.set("render", render_value(options));
+  job.set("camera", camera_value(scene, options, meshes));
+  job.set("specular_model", ScriptValue::string(scene.specular_model == SpecularModel::phong ? "phong" : "blinn"));
+  ScriptValue terms = ScriptValue::dict();
+  terms.set("ambient", ScriptValue::boolean(scene.effects.ambient));
+  terms.set("diffuse", ScriptValue::boolean(scene.effects.diffuse));
+  terms.set("specular", ScriptValue::boolean(scene.effects.specular));
+  job.set("terms", terms);
+  ScriptValue materials = ScriptValue::list(), lights = ScriptValue::list(), lamps = ScriptValue::list();
+  if (options.mode == BlenderMode::shader_nodes) {
+    for (const Light& light : scene.lights) lights.push(light_value(light));
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) materials.push(shader_material_value(scene, i));
+  } else {
+    if (light_index < 0 || light_index >= static_cast<int>(scene.lights.size()))
+      throw InputError("blender_job: physical mode needs one light index, got " + std::to_string(light_index));
+    const Light& light = scene.lights[static_cast<std::size_t>(light_index)];
+    lamps.push(lamp_value(scene, light));
+    for (std::size_t i = 0; i < scene.materials.size(); ++i)
+      materials.push(physical_material_value(scene, i, light));
+  }
+  job.set("lights", lights);
+  job.set("lamps", lamps);
+  job.set("materials", materials);
+  ScriptValue objects = ScriptValue::list();
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    ScriptValue o = ScriptValue::dict();
+    o.set("blender_name", ScriptValue::string("adsx_torus_" + std::to_string(i)));
+    o.set("material", ScriptValue::integer(scene.objects[i].material));
+    o.set("vertices", ScriptValue::numbers(meshes[i].vertices));
+    o.set("normals", ScriptValue::numbers(meshes[i].normals));
+    o.set("triangles", ScriptValue::integers(meshes[i].triangles));
+    objects.push(o);
+  }
+  job.set("objects", objects);
+  return job;
+}
+
+std::string blender_script(const std::vector<ScriptValue>& jobs) {
+  std::string script = blender_driver_source();
+  script += "\n\n# Data written by adsx (exporters/blender): a Python literal, never code.\n";
+  script += "JOBS = ";
+  script += ScriptValue::list(jobs).to_python();
+  script += "\n\nif __name__ == \"__main__\":\n    main(JOBS)\n";
+  return script;
+}
+
+std::string blender_manifest(const std::vector<ScriptValue>& jobs) {
+  ScriptValue manifest = ScriptValue::dict();
+  manifest.set("adsx_blender_manifest", ScriptValue::integer(1));
+  manifest.set("jobs", ScriptValue::list(jobs));
+  return manifest.to_json() + "\n";
+}
+
+}  // namespace adsx

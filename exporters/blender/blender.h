@@ -1,0 +1,84 @@
+#pragma once
+// The Blender backend (docs/exporters.md, "Blender"): turns a Scene into data for the
+// driver script (driver.py, embedded here), which builds the scene in Blender 3.4+ and
+// renders it with Cycles. Two modes:
+//   shader_nodes  the model evaluated in Cycles shader math, terms in shader AOVs,
+//                 emitted through an Emission shader: exact to ~1e-5 (no shadows);
+//   physical      Blender lamps and a Diffuse BSDF (+ Ashikhmin–Shirley glossy), one
+//                 lamp per render: diffuse exact away from silhouettes, specular only
+//                 an approximation, ambient not rendered.
+// Conventions: Blender world axes are (x, −z, y) of adsx's +y-up world
+// (blender_from_world, exporters/common/frames.h);
+// the camera's matrix_world is set directly from our camera basis. Analytic tori are
+// replaced by the mesh torus of a stated tessellation (tessellated_scene), and that
+// Scene is what the comparison must render with the reference. Scene text reaches
+// Python only as escaped data (script_value.h). Errors: InputError for scenes that
+// cannot be written (non-finite numbers, invalid UTF-8 paths).
+
+#include "core/vec.h"
+#include "exporters/blender/script_value.h"
+#include "exporters/common/expressibility.h"
+#include "scene/scene.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace adsx {
+
+enum class BlenderMode { shader_nodes, physical };
+
+// Deliberate mistakes, for negative-control tests only: each must make a conformance
+// check fail (or the run fail), proving the check can see it.
+enum class BlenderFault {
+  none,
+  wrong_axes,        // camera matrix from the GL basis without the (x,−z,y) conversion
+  horizontal_fov,    // fov_y used as the horizontal angle
+  default_sampling,  // Blender's defaults: 16 jittered samples, Blackman–Harris 1.5
+  denoise,           // use_denoising left on (this build has no OIDN: render fails)
+  python_error,      // the job raises a Python exception before building anything
+  crash_process,     // the job kills Blender with SIGKILL
+};
+
+struct BlenderOptions {
+  BlenderMode mode = BlenderMode::shader_nodes;
+  // Used for objects without their own tessellation. 96×48 keeps the faceting error of
+  // the silhouette below a pixel at 512² while building in ~0.1 s (9216 triangles).
+  Tessellation default_tessellation{96, 48};
+  int threads = 1;  // Cycles threads; at 1 spp the image does not depend on it
+  BlenderFault fault = BlenderFault::none;
+};
+
+// Shader-node mode: exact, or not expressible (shadows; a sample pattern other than the
+// n×n grid). Physical mode: approximate, with what is approximate in the reason.
+Expressibility blender_expressibility(const Scene& scene, const BlenderOptions& options);
+
+// The scene Blender actually renders: every object without a tessellation gets
+// options.default_tessellation. Render this one with the reference to compare.
+Scene tessellated_scene(const Scene& scene, const BlenderOptions& options);
+
+// Camera-to-world in Blender axes, row-major (m[row*4 + col]): columns right, up,
+// −forward and the eye, each converted by blender_from_world. Camera looks down local −z.
+std::array<double, 16> blender_camera_matrix(const Camera& camera, BlenderFault fault);
+
+// One render job for the driver. `scene` should come from tessellated_scene.
+// `light_index` >= 0 restricts a physical-mode job to that one light (one lamp per
+// render); shader-node jobs use every light and must pass -1.
+struct BlenderJobPaths {
+  std::string output_exr;  // Blender's multilayer EXR (absolute path)
+  std::string status;      // status file the driver writes after the job
+};
+ScriptValue blender_job(const Scene& scene, const BlenderOptions& options,
+                        const BlenderJobPaths& paths, int light_index = -1);
+
+// The driver script (driver.py) verbatim.
+const std::string& blender_driver_source();
+
+// A self-contained script: the driver, the jobs as a Python literal, and a call to
+// main. Run it with `blender -b --factory-startup -noaudio --python-exit-code 1 -P it`.
+std::string blender_script(const std::vector<ScriptValue>& jobs);
+
+// A JSON manifest {"jobs": [...]} for `-P driver.py -- --manifest file`.
+std::string blender_manifest(const std::vector<ScriptValue>& jobs);
+
+}  // namespace adsx

@@ -1,0 +1,52 @@
+#pragma once
+// Running Blender on scenes (docs/exporters.md, "Blender"). One Blender process renders
+// a whole batch: the driver reads a JSON manifest of jobs and writes a status file per
+// job. A Python exception fails only its job; a hard crash (signal, abort) ends the
+// process, and the jobs after the one that crashed are rerun in a new process. Every
+// scene ends with one RunOutcome (exporters/common/process.h), never an exception.
+// Conventions: work_dir holds everything a run writes (driver, manifests, Blender's
+// EXRs, status files, logs), one subdirectory per scene index; paths are made absolute
+// before they reach Blender. The timeout is per job: a batch of k jobs may run for
+// k·timeout_seconds plus one start-up.
+
+#include "exporters/blender/blender.h"
+#include "exporters/common/process.h"
+#include "image/image.h"
+#include "scene/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace adsx {
+
+struct BlenderRunOptions {
+  std::string executable = "blender";  // a name looked up on PATH, or a path
+  double timeout_seconds = 120.0;      // per job
+  std::string work_dir;                // required; created if absent
+};
+
+struct BlenderResult {
+  RunOutcome outcome = RunOutcome::ok;
+  std::string message;          // why, for anything but ok (one line)
+  Expressibility expressibility;
+  Scene rendered_scene;         // the tessellated scene Blender rendered
+  Image image;                  // canonical image, when ok
+  std::string blender_version;  // first line of `blender --version`
+  int process_index = -1;       // which Blender process of the batch rendered it
+};
+
+// Renders every scene; results are in the order of `scenes`.
+std::vector<BlenderResult> render_with_blender(const std::vector<Scene>& scenes,
+                                               const BlenderOptions& options,
+                                               const BlenderRunOptions& run);
+
+// First line of `<executable> --version` (e.g. "Blender 3.4.1"); "" when it cannot run.
+std::string blender_version(const std::string& executable);
+
+// Writes the canonical EXR and, next to it, <path>.json with the metadata a comparison
+// needs: backend, mode, outcome, message, Blender version, the tessellation of every
+// object and the effect set. The EXR is written only when the outcome is ok.
+void write_blender_result(const BlenderResult& result, const BlenderOptions& options,
+                          const std::string& exr_path);
+
+}  // namespace adsx
