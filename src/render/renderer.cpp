@@ -266,6 +266,13 @@ void shade_sample(const Prepared& prep, const Ray& ray, const SampleHit& hit, Sh
 
 constexpr int tile_size = 16;
 
+// Doubles become float32 once per channel; values beyond the float range saturate at
+// the largest float so that the canonical image never holds inf (docs/model.md).
+float to_float(double value) {
+  return static_cast<float>(std::clamp(value, -static_cast<double>(FLT_MAX),
+                                       static_cast<double>(FLT_MAX)));
+}
+
 struct ThreadTotals {
   std::int64_t primary_rays = 0, hits = 0, shadow_rays = 0;
   double intersect = 0.0, shade = 0.0, output = 0.0;
@@ -331,10 +338,10 @@ void render_tile(const Prepared& prep, int x0, int y0, Image& image, const Chann
                 specular = sum.specular * inv_spp;
       const Rgb combined = ambient + diffuse + specular;
       for (int c = 0; c < 3; ++c) {
-        image.at(x, y, ch.r + c) = static_cast<float>(combined[c]);
-        image.at(x, y, ch.ambient + c) = static_cast<float>(ambient[c]);
-        image.at(x, y, ch.diffuse + c) = static_cast<float>(diffuse[c]);
-        image.at(x, y, ch.specular + c) = static_cast<float>(specular[c]);
+        image.at(x, y, ch.r + c) = to_float(combined[c]);
+        image.at(x, y, ch.ambient + c) = to_float(ambient[c]);
+        image.at(x, y, ch.diffuse + c) = to_float(diffuse[c]);
+        image.at(x, y, ch.specular + c) = to_float(specular[c]);
       }
       image.at(x, y, ch.a) = static_cast<float>(covered * inv_spp);
       if (ch.nx >= 0) {
@@ -367,7 +374,39 @@ std::vector<std::string> output_channels(bool extra) {
   return names;
 }
 
+using ShadeFunction = void (*)(const Prepared&, const Ray&, const SampleHit&, ShadedSample&,
+                              std::int64_t&);
+
+template <std::size_t... I>
+constexpr auto make_shade_table(std::index_sequence<I...>) {
+  return std::array<ShadeFunction, sizeof...(I)>{&shade_sample<static_cast<unsigned>(I)>...};
+}
+
 }  // namespace
+
+SampleProbe probe_sample(const Scene& scene, double px, double py) {
+  static constexpr auto table = make_shade_table(std::make_index_sequence<1u << k_flag_count>{});
+  RenderOptions options;
+  options.extra_channels = true;
+  const Prepared prep = prepare(scene, options);
+  const Ray ray = prep.camera.ray_through(px, py);
+  SampleHit hit;
+  intersect_sample(prep, ray, hit);
+  SampleProbe probe;
+  if (hit.object < 0) return probe;
+  ShadedSample shaded;
+  std::int64_t shadow_rays = 0;
+  table[kernel_flags(scene.effects, prep.highlight)](prep, ray, hit, shaded, shadow_rays);
+  probe.hit = true;
+  probe.object = hit.object;
+  probe.t = hit.t;
+  probe.point = ray.at(hit.t);
+  probe.normal = shaded.normal;
+  probe.ambient = shaded.terms.ambient;
+  probe.diffuse = shaded.terms.diffuse;
+  probe.specular = shaded.terms.specular;
+  return probe;
+}
 
 Image render(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
   const auto start = Clock::now();

@@ -48,4 +48,16 @@ struct RenderStats {
 
 Image render(const Scene& scene, const RenderOptions& options = {}, RenderStats* stats = nullptr);
 
+// One camera sample traced exactly as render() traces it, with the double-precision
+// terms before they are averaged and rounded to float: for tests and `adsx trace`.
+struct SampleProbe {
+  bool hit = false;
+  int object = -1;       // index into Scene::objects
+  double t = 0.0;        // world distance along the unit camera ray
+  Vec3 point{0.0};       // world hit point
+  Vec3 normal{0.0};      // world normal, facing the viewer
+  Rgb ambient{0.0}, diffuse{0.0}, specular{0.0};
+};
+SampleProbe probe_sample(const Scene& scene, double px, double py);
+
 }  // namespace adsx

@@ -1,0 +1,59 @@
+// Render throughput of the reference renderer per effect set on the 1024² default
+// scene (docs/performance.md). Run: build/adsx_render_bench --benchmark_repetitions=5
+// --benchmark_report_aggregates_only=true
+
+#include "render/renderer.h"
+#include "scene/load.h"
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+namespace {
+
+adsx::Scene default_scene() {
+  adsx::Scene scene = adsx::load_scene(ADSX_SOURCE_DIR "/golden/scenes/phong-positional.json");
+  scene.image.width = 1024;
+  scene.image.height = 1024;
+  return scene;
+}
+
+void run(benchmark::State& state, const adsx::Effects& effects) {
+  const adsx::Scene scene = default_scene();
+  adsx::RenderOptions options;
+  options.threads = static_cast<int>(state.range(0));
+  options.force_effects = effects;
+  std::int64_t rays = 0;
+  for (auto _ : state) {
+    adsx::RenderStats stats;
+    benchmark::DoNotOptimize(adsx::render(scene, options, &stats));
+    rays += stats.primary_rays;
+  }
+  state.counters["rays/s"] = benchmark::Counter(static_cast<double>(rays), benchmark::Counter::kIsRate);
+}
+
+adsx::Effects effects(bool ambient, bool diffuse, bool specular, bool attenuation, bool shadows) {
+  adsx::Effects e;
+  e.ambient = ambient;
+  e.diffuse = diffuse;
+  e.specular = specular;
+  e.attenuation = attenuation;
+  e.shadows = shadows;
+  return e;
+}
+
+void BM_AmbientOnly(benchmark::State& s) { run(s, effects(true, false, false, false, false)); }
+void BM_AmbientDiffuse(benchmark::State& s) { run(s, effects(true, true, false, false, false)); }
+void BM_FullAds(benchmark::State& s) { run(s, effects(true, true, true, false, false)); }
+void BM_FullAdsAttenuation(benchmark::State& s) { run(s, effects(true, true, true, true, false)); }
+void BM_FullAdsShadows(benchmark::State& s) { run(s, effects(true, true, true, false, true)); }
+
+}  // namespace
+
+BENCHMARK(BM_AmbientOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_AmbientDiffuse)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FullAds)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FullAdsAttenuation)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FullAdsShadows)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+BENCHMARK_MAIN();

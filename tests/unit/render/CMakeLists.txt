@@ -1,0 +1,1 @@
+adsx_add_unit_test(adsx_render_tests SOURCES render_test.cpp LIBS adsx_render adsx_scene LABEL render)

@@ -1,0 +1,464 @@
+// The reference renderer against independent computations: the camera ray, the hit
+// and the normal found another way (bracketing the implicit torus in long double, the
+// silhouette from the ray's distance to the ring circle), and the ADS formula evaluated
+// by hand. Also determinism across thread counts and kernel specialisation.
+
+#include "render/camera.h"
+#include "render/renderer.h"
+#include "scene/load.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace adsx {
+namespace {
+
+using LD = long double;
+
+struct V3 {
+  LD x = 0, y = 0, z = 0;
+};
+V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+V3 operator*(LD s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
+LD dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+V3 normalized(V3 a) { return (1.0L / std::sqrt(dot(a, a))) * a; }
+V3 from(const Vec3& v) { return {v.x, v.y, v.z}; }
+
+std::vector<std::string> golden_scene_paths() {
+  std::vector<std::string> paths;
+  for (const auto& e : std::filesystem::directory_iterator(ADSX_SOURCE_DIR "/golden/scenes"))
+    if (e.path().extension() == ".json") paths.push_back(e.path().string());
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
+// --- the independent camera: RTOW-style, written out again ------------------------
+
+struct IndependentRay {
+  V3 origin, dir;
+};
+
+IndependentRay camera_ray(const Scene& s, LD px, LD py) {
+  const V3 eye = from(s.camera.eye);
+  const V3 w = normalized(from(s.camera.target) - eye);  // forward
+  const V3 u = normalized(cross(w, from(s.camera.up)));  // right
+  const V3 v = cross(u, w);                               // up
+  const LD h = std::tan(static_cast<LD>(s.camera.fov_y_deg) * 3.14159265358979323846L / 360.0L);
+  const LD aspect = static_cast<LD>(s.image.width) / s.image.height;
+  const LD x = (2.0L * px / s.image.width - 1.0L) * h * aspect;
+  const LD y = (1.0L - 2.0L * py / s.image.height) * h;
+  return {eye, normalized(w + x * u + y * v)};
+}
+
+// --- the independent object transform: undo translate, Rz, Ry, Rx, scale in turn ----
+
+V3 rotate_about(V3 p, int axis, LD deg) {
+  const LD a = deg * 3.14159265358979323846L / 180.0L, c = std::cos(a), s = std::sin(a);
+  if (axis == 0) return {p.x, c * p.y - s * p.z, s * p.y + c * p.z};
+  if (axis == 1) return {c * p.x + s * p.z, p.y, -s * p.x + c * p.z};
+  return {c * p.x - s * p.y, s * p.x + c * p.y, p.z};
+}
+
+V3 object_from_world_point(const TorusObject& o, V3 p) {
+  p = p - from(o.transform.translate);
+  p = rotate_about(p, 2, -o.transform.rotate_deg.z);
+  p = rotate_about(p, 1, -o.transform.rotate_deg.y);
+  p = rotate_about(p, 0, -o.transform.rotate_deg.x);
+  return {p.x / o.transform.scale.x, p.y / o.transform.scale.y, p.z / o.transform.scale.z};
+}
+
+V3 object_from_world_vector(const TorusObject& o, V3 d) {
+  return object_from_world_point(o, d + from(o.transform.translate)) -
+         object_from_world_point(o, V3{});
+}
+
+V3 world_from_object_normal(const TorusObject& o, V3 n) {
+  // Inverse transpose of R·S is R·S⁻¹: scale by 1/s, then rotate x, y, z.
+  n = {n.x / o.transform.scale.x, n.y / o.transform.scale.y, n.z / o.transform.scale.z};
+  n = rotate_about(n, 0, o.transform.rotate_deg.x);
+  n = rotate_about(n, 1, o.transform.rotate_deg.y);
+  return rotate_about(n, 2, o.transform.rotate_deg.z);
+}
+
+// --- the independent hit: bracket the implicit function along the ray -----------
+
+LD implicit_torus(const TorusObject& o, V3 p) {
+  const LD R = o.major_radius, r = o.minor_radius;
+  const LD k = dot(p, p) + R * R - r * r;
+  return k * k - 4.0L * R * R * (p.x * p.x + p.z * p.z);
+}
+
+// First t in (t_min, t_max) where the ray enters or leaves the torus, by a fine scan
+// for a sign change and bisection in long double; -1 when there is none.
+LD first_crossing(const TorusObject& o, V3 origin, V3 dir, LD t_min, LD t_max) {
+  const V3 po = object_from_world_point(o, origin), pd = object_from_world_vector(o, dir);
+  auto f = [&](LD t) { return implicit_torus(o, po + t * pd); };
+  constexpr int steps = 20000;
+  LD a = t_min, fa = f(a);
+  for (int i = 1; i <= steps; ++i) {
+    const LD b = t_min + (t_max - t_min) * i / steps, fb = f(b);
+    if ((fa < 0) != (fb < 0)) {
+      LD lo = a, hi = b;
+      for (int k = 0; k < 200; ++k) {
+        const LD mid = 0.5L * (lo + hi);
+        if ((f(mid) < 0) == (fa < 0)) lo = mid; else hi = mid;
+      }
+      return 0.5L * (lo + hi);
+    }
+    a = b;
+    fa = fb;
+  }
+  return -1;
+}
+
+// The ray's distance along which the objects could be hit at all.
+LD scene_extent(const Scene& s) {
+  LD extent = glm::length(s.camera.eye);
+  for (const TorusObject& o : s.objects)
+    extent = std::max<LD>(extent, glm::length(o.transform.translate) +
+                                      (o.major_radius + o.minor_radius) *
+                                          glm::compMax(glm::abs(o.transform.scale)));
+  return 3.0L * extent;
+}
+
+struct IndependentShade {
+  bool hit = false;
+  bool well_conditioned = false;  // far from grazing views, terminators and cone edges
+  V3 ambient, diffuse, specular;
+};
+
+IndependentShade shade_by_hand(const Scene& s, LD px, LD py) {
+  IndependentShade out;
+  const IndependentRay ray = camera_ray(s, px, py);
+  const LD far = scene_extent(s);
+  int hit_object = -1;
+  LD t_hit = far;
+  for (std::size_t k = 0; k < s.objects.size(); ++k) {
+    const LD t = first_crossing(s.objects[k], ray.origin, ray.dir, 0.0L, t_hit);
+    if (t > 0) {
+      t_hit = t;
+      hit_object = static_cast<int>(k);
+    }
+  }
+  if (hit_object < 0) return out;
+  out.hit = true;
+  const TorusObject& o = s.objects[hit_object];
+  const Material& m = s.materials[o.material];
+  const V3 p = ray.origin + t_hit * ray.dir;
+  // Normal: the gradient of the implicit function, in object space, then to world.
+  const V3 q = object_from_world_point(o, p);
+  const LD R = o.major_radius, r = o.minor_radius;
+  const LD k = dot(q, q) + R * R - r * r;
+  const V3 grad = {4 * k * q.x - 8 * R * R * q.x, 4 * k * q.y, 4 * k * q.z - 8 * R * R * q.z};
+  V3 n = normalized(world_from_object_normal(o, grad));
+  const V3 v = (-1.0L) * ray.dir;
+  if (dot(n, v) < 0) n = (-1.0L) * n;
+  bool conditioned = dot(n, v) > 0.05L;
+
+  V3 ambient_light = from(s.global_ambient);
+  for (const Light& light : s.lights) ambient_light = ambient_light + from(light.ambient);
+  if (s.effects.ambient)
+    out.ambient = {ambient_light.x * m.ambient.x, ambient_light.y * m.ambient.y,
+                   ambient_light.z * m.ambient.z};
+  for (const Light& light : s.lights) {
+    V3 l;
+    LD d = far;
+    if (light.type == LightType::directional) {
+      l = normalized((-1.0L) * from(light.direction));
+    } else {
+      const V3 to_light = from(light.position) - p;
+      d = std::sqrt(dot(to_light, to_light));
+      l = (1.0L / d) * to_light;
+    }
+    const LD n_dot_l = dot(n, l);
+    if (std::fabs(n_dot_l) < 0.05L) conditioned = false;
+    if (n_dot_l <= 0) continue;
+    LD f = 1;
+    if (light.type != LightType::directional)
+      f = 1.0L / (light.attenuation.constant + light.attenuation.linear * d +
+                  light.attenuation.quadratic * d * d);
+    if (light.type == LightType::spot) {
+      const LD cos_theta = -dot(l, normalized(from(light.direction)));
+      const LD cos_cut = std::cos(static_cast<LD>(light.cutoff_deg) * 3.14159265358979323846L / 180);
+      if (std::fabs(cos_theta - cos_cut) < 1e-3L) conditioned = false;
+      f *= cos_theta >= cos_cut ? std::pow(cos_theta, static_cast<LD>(light.exponent)) : 0.0L;
+    }
+    if (s.effects.shadows) {
+      for (const TorusObject& blocker : s.objects)
+        if (first_crossing(blocker, p + 1e-7L * n, l, 0.0L, d) > 0) f = 0;
+    }
+    if (s.effects.diffuse) {
+      const V3 ld = from(light.diffuse), kd = from(m.diffuse);
+      out.diffuse = out.diffuse + (f * n_dot_l) * V3{ld.x * kd.x, ld.y * kd.y, ld.z * kd.z};
+    }
+    if (s.effects.specular) {
+      LD c;
+      if (s.specular_model == SpecularModel::phong) {
+        c = dot((2.0L * n_dot_l) * n - l, v);
+      } else {
+        c = dot(n, normalized(l + v));
+      }
+      c = std::clamp(c, 0.0L, 1.0L);
+      const V3 ls = from(light.specular), ks = from(m.specular);
+      out.specular = out.specular + (f * std::pow(c, static_cast<LD>(m.shininess))) *
+                                        V3{ls.x * ks.x, ls.y * ks.y, ls.z * ks.z};
+    }
+  }
+  out.well_conditioned = conditioned;
+  return out;
+}
+
+bool close_relative(double value, LD expected, double rel) {
+  return std::fabs(value - expected) <= rel * std::fabs(expected) + 1e-15L;
+}
+
+// Distance in float ULPs between a stored float and a long double rounded to float.
+int float_ulps(float stored, LD expected) {
+  const float e = static_cast<float>(expected);
+  if (stored == e) return 0;
+  std::int32_t a, b;
+  std::memcpy(&a, &stored, 4);
+  std::memcpy(&b, &e, 4);
+  if ((a < 0) != (b < 0)) return stored == -e && stored == 0.0f ? 0 : 1 << 30;
+  return std::abs(a - b);
+}
+
+class GoldenScene : public ::testing::TestWithParam<std::string> {};
+
+// At 16 well-conditioned covered pixels of every golden scene, each term equals the
+// independent computation within 1e-9 relative in double and 1 float ULP in the image.
+TEST_P(GoldenScene, TermsEqualIndependentComputation) {
+  const Scene scene = load_scene(GetParam());
+  RenderOptions options;
+  options.samples_per_pixel = 1;
+  const Image image = render(scene, options);
+  const int a = image.channel_index("A");
+  const char* terms[3] = {"ambient", "diffuse", "specular"};
+  int checked = 0;
+  for (int k = 0; checked < 16 && k < 4000; ++k) {
+    // A fixed low-discrepancy walk over the image (golden-ratio steps).
+    const int x = static_cast<int>(std::fmod(k * 0.6180339887498949, 1.0) * image.width);
+    const int y = static_cast<int>(std::fmod(k * 0.7548776662466927, 1.0) * image.height);
+    if (image.at(x, y, a) != 1.0f) continue;
+    const IndependentShade expected = shade_by_hand(scene, x + 0.5L, y + 0.5L);
+    ASSERT_TRUE(expected.hit) << "pixel (" << x << "," << y << ") covered but no independent hit";
+    if (!expected.well_conditioned) continue;
+    const SampleProbe probe = probe_sample(scene, x + 0.5, y + 0.5);
+    ASSERT_TRUE(probe.hit);
+    const Rgb got[3] = {probe.ambient, probe.diffuse, probe.specular};
+    const V3 want[3] = {expected.ambient, expected.diffuse, expected.specular};
+    for (int t = 0; t < 3; ++t) {
+      const LD w[3] = {want[t].x, want[t].y, want[t].z};
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_TRUE(close_relative(got[t][c], w[c], 1e-9))
+            << terms[t] << " channel " << c << " at (" << x << "," << y << "): " << got[t][c]
+            << " vs " << static_cast<double>(w[c]);
+        const int channel = image.channel_index(std::string(terms[t]) + "." + "RGB"[c]);
+        EXPECT_LE(float_ulps(image.at(x, y, channel), w[c]), 1)
+            << terms[t] << " channel " << c << " at (" << x << "," << y << ")";
+      }
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 16) << "not enough well-conditioned covered pixels";
+}
+
+// R, G, B are the sum of the terms to float rounding; every channel is finite.
+TEST_P(GoldenScene, CombinedIsTheSumAndEverythingIsFinite) {
+  const Scene scene = load_scene(GetParam());
+  const Image image = render(scene);
+  for (float v : image.pixels) ASSERT_TRUE(std::isfinite(v));
+  const int comb = image.channel_index("R"), amb = image.channel_index("ambient.R"),
+            dif = image.channel_index("diffuse.R"), spe = image.channel_index("specular.R");
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const double sum = static_cast<double>(image.at(x, y, amb + c)) + image.at(x, y, dif + c) +
+                           image.at(x, y, spe + c);
+        // Each term was rounded to float on its own: the sum differs from the rounded
+        // double sum by at most three half-ULPs of the largest term.
+        EXPECT_NEAR(image.at(x, y, comb + c), sum, 4.0 * FLT_EPSILON * std::max(1e-30, sum));
+      }
+}
+
+// Coverage equals the analytic silhouette: the centre ray hits iff it passes within r
+// of the ring circle (away from ambiguous, near-tangent rays).
+LD ray_ring_distance(const TorusObject& o, V3 origin, V3 dir, LD far) {
+  const V3 po = object_from_world_point(o, origin), pd = object_from_world_vector(o, dir);
+  auto dist = [&](LD t) {
+    const V3 p = po + t * pd;
+    const LD rho = std::sqrt(p.x * p.x + p.z * p.z);
+    return std::sqrt((rho - o.major_radius) * (rho - o.major_radius) + p.y * p.y);
+  };
+  constexpr int steps = 400;
+  LD best = dist(0), best_t = 0;
+  for (int i = 1; i <= steps; ++i) {
+    const LD t = far * i / steps, d = dist(t);
+    if (d < best) { best = d; best_t = t; }
+  }
+  // Golden-section refinement around the best sample.
+  LD lo = std::max<LD>(0, best_t - far / steps), hi = best_t + far / steps;
+  for (int k = 0; k < 100; ++k) {
+    const LD m1 = lo + (hi - lo) * 0.381966L, m2 = lo + (hi - lo) * 0.618034L;
+    if (dist(m1) < dist(m2)) hi = m2; else lo = m1;
+  }
+  return std::min(best, dist(0.5L * (lo + hi)));
+}
+
+TEST_P(GoldenScene, CoverageMatchesAnalyticSilhouette) {
+  Scene scene = load_scene(GetParam());
+  for (const TorusObject& o : scene.objects)
+    if (o.tessellation || o.minor_radius >= o.major_radius) GTEST_SKIP() << "not a ring torus";
+  scene.image.samples_per_pixel = 1;
+  const Image image = render(scene);
+  const int a = image.channel_index("A");
+  const LD far = scene_extent(scene);
+  int ambiguous = 0, checked = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const IndependentRay ray = camera_ray(scene, x + 0.5L, y + 0.5L);
+      bool hit = false, unsure = false;
+      for (const TorusObject& o : scene.objects) {
+        const LD d = ray_ring_distance(o, ray.origin, ray.dir, far);
+        if (std::fabs(d - o.minor_radius) < 1e-6L * o.minor_radius) unsure = true;
+        if (d < o.minor_radius) hit = true;
+      }
+      if (unsure) { ++ambiguous; continue; }
+      ++checked;
+      ASSERT_EQ(image.at(x, y, a), hit ? 1.0f : 0.0f) << "pixel (" << x << "," << y << ")";
+    }
+  EXPECT_LT(ambiguous, checked / 1000 + 1);
+}
+
+// The ambient-only kernel: one constant colour on every covered pixel, 0 elsewhere.
+TEST(Render, AmbientOnlySceneIsOneFlatColour) {
+  const Scene scene = load_scene(ADSX_SOURCE_DIR "/golden/scenes/seed-flat-torus.json");
+  ASSERT_TRUE(scene.effects.ambient);
+  ASSERT_FALSE(scene.effects.diffuse || scene.effects.specular);
+  const Image image = render(scene);
+  const Material& m = scene.materials[0];
+  const float expected[3] = {static_cast<float>(m.ambient.x * scene.global_ambient.x),
+                             static_cast<float>(m.ambient.y * scene.global_ambient.y),
+                             static_cast<float>(m.ambient.z * scene.global_ambient.z)};
+  int covered = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const bool hit = image.at(x, y, image.channel_index("A")) == 1.0f;
+      covered += hit;
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(image.at(x, y, c), hit ? expected[c] : 0.0f);
+        EXPECT_EQ(image.at(x, y, image.channel_index(std::string("diffuse.") + "RGB"[c])), 0.0f);
+      }
+    }
+  EXPECT_GT(covered, image.width * image.height / 10);
+}
+
+// The same bits for every thread count and every run.
+TEST(Render, BitIdenticalAcrossThreadCounts) {
+  Scene scene = load_scene(ADSX_SOURCE_DIR "/golden/scenes/interlocked-shadows.json");
+  scene.image.width = 97;  // not a multiple of the tile size
+  scene.image.height = 61;
+  RenderOptions one;
+  one.threads = 1;
+  const Image reference = render(scene, one);
+  for (int threads : {2, 3, 7}) {
+    RenderOptions o;
+    o.threads = threads;
+    const Image image = render(scene, o);
+    ASSERT_EQ(image.pixels.size(), reference.pixels.size());
+    EXPECT_EQ(std::memcmp(image.pixels.data(), reference.pixels.data(), image.pixels.size() * 4), 0)
+        << threads << " threads";
+  }
+  const Image again = render(scene, one);
+  EXPECT_EQ(std::memcmp(again.pixels.data(), reference.pixels.data(), again.pixels.size() * 4), 0);
+}
+
+// Specialisation changes speed, never values: the kernel with every effect the content
+// could use gives the same bits as the scene's specialised kernel.
+TEST_P(GoldenScene, SpecialisedKernelEqualsGeneralKernel) {
+  const Scene scene = load_scene(GetParam());
+  // A narrowing "effects" list removes terms on purpose; then only attenuation and
+  // spot are forced on.
+  Effects general = scene.effects;
+  general.attenuation = true;
+  general.spot = true;
+  if (!scene.effects_requested) general.ambient = general.diffuse = general.specular = true;
+  RenderOptions o;
+  o.force_effects = general;
+  const Image forced = render(scene, o);
+  const Image specialised = render(scene);
+  EXPECT_EQ(std::memcmp(forced.pixels.data(), specialised.pixels.data(), forced.pixels.size() * 4), 0);
+}
+
+// Supersampling: a pixel is the mean of its samples at the documented offsets.
+TEST(Render, GridSamplesAverageAtTheDocumentedOffsets) {
+  Scene scene = load_scene(ADSX_SOURCE_DIR "/golden/scenes/phong-positional.json");
+  scene.image.width = 48;
+  scene.image.height = 48;
+  for (SamplePattern pattern : {SamplePattern::grid, SamplePattern::grid_centre}) {
+    scene.image.samples_per_pixel = 9;
+    scene.image.sample_pattern = pattern;
+    const Image image = render(scene);
+    const std::vector<SampleOffset> offsets = sample_offsets(9, pattern);
+    ASSERT_EQ(offsets.size(), pattern == SamplePattern::grid ? 9u : 10u);
+    for (int y = 20; y < 28; ++y)
+      for (int x = 4; x < 44; x += 3) {
+        double diffuse = 0, coverage = 0;
+        for (const SampleOffset& o : offsets) {
+          const SampleProbe p = probe_sample(scene, x + 0.5 + o.dx, y + 0.5 + o.dy);
+          diffuse += p.diffuse.x;
+          coverage += p.hit;
+        }
+        EXPECT_EQ(image.at(x, y, image.channel_index("diffuse.R")),
+                  static_cast<float>(diffuse / offsets.size()));
+        EXPECT_EQ(image.at(x, y, image.channel_index("A")), static_cast<float>(coverage / offsets.size()));
+      }
+  }
+}
+
+TEST(Camera, PixelCentresMatchTheIndependentCamera) {
+  const Scene scene = load_scene(ADSX_SOURCE_DIR "/golden/scenes/classic-materials.json");
+  const PinholeCamera camera(scene.camera, scene.image.width, scene.image.height);
+  for (double py : {0.5, 10.5, 127.5})
+    for (double px : {0.5, 100.25, 255.5}) {
+      const Ray r = camera.ray_through(px, py);
+      const IndependentRay e = camera_ray(scene, px, py);
+      EXPECT_NEAR(r.dir.x, static_cast<double>(e.dir.x), 1e-15);
+      EXPECT_NEAR(r.dir.y, static_cast<double>(e.dir.y), 1e-15);
+      EXPECT_NEAR(r.dir.z, static_cast<double>(e.dir.z), 1e-15);
+    }
+}
+
+TEST(Camera, SampleOffsetsFollowTheFormula) {
+  const std::vector<SampleOffset> g = sample_offsets(9, SamplePattern::grid);
+  ASSERT_EQ(g.size(), 9u);
+  EXPECT_DOUBLE_EQ(g[0].dx, -1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(g[0].dy, -1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(g[1].dx, 0.0);
+  EXPECT_DOUBLE_EQ(g[5].dx, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(g[5].dy, 0.0);
+  const std::vector<SampleOffset> c = sample_offsets(4, SamplePattern::grid_centre);
+  ASSERT_EQ(c.size(), 5u);
+  EXPECT_EQ(c[0].dx, 0.0);
+  EXPECT_DOUBLE_EQ(c[1].dx, -0.25);
+  EXPECT_DOUBLE_EQ(c[4].dy, 0.25);
+}
+
+INSTANTIATE_TEST_SUITE_P(Golden, GoldenScene, ::testing::ValuesIn(golden_scene_paths()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = std::filesystem::path(info.param).stem().string();
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace adsx
