@@ -1,3 +1,5 @@
-add_library(adsx_exporters_common STATIC common.cpp)
+# Shared by the POV-Ray and Blender exporters: exact number text, frame conversions,
+# running an external renderer with a timeout.
+add_library(adsx_exporters_common STATIC format.cpp frames.cpp process.cpp)
 target_include_directories(adsx_exporters_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(adsx_exporters_common PUBLIC adsx_core adsx_scene)
+target_link_libraries(adsx_exporters_common PUBLIC adsx_core adsx_scene adsx_config)

@@ -1,0 +1,143 @@
+#include "exporters/common/process.h"
+
+#include "core/error.h"
+
+#include <cerrno>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <thread>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace adsx {
+
+const char* to_string(RunOutcome outcome) {
+  switch (outcome) {
+    case RunOutcome::ok: return "ok";
+    case RunOutcome::not_expressible: return "not expressible";
+    case RunOutcome::renderer_missing: return "renderer missing";
+    case RunOutcome::timeout: return "timeout";
+    case RunOutcome::crash: return "crash";
+    case RunOutcome::no_output: return "no output";
+    case RunOutcome::bad_output: return "bad output";
+  }
+  return "?";
+}
+
+std::string find_executable(const std::string& name, const std::string& path_list) {
+  if (name.find('/') != std::string::npos) return access(name.c_str(), X_OK) == 0 ? name : "";
+  std::string paths = path_list;
+  if (paths.empty()) {
+    const char* env = std::getenv("PATH");
+    paths = env ? env : "";
+  }
+  std::size_t start = 0;
+  while (start <= paths.size()) {
+    const std::size_t end = std::min(paths.find(':', start), paths.size());
+    const std::string dir = paths.substr(start, end - start);
+    start = end + 1;
+    if (dir.empty()) continue;
+    const std::string candidate = dir + "/" + name;
+    struct stat info {};
+    if (stat(candidate.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
+        access(candidate.c_str(), X_OK) == 0)
+      return candidate;
+  }
+  return "";
+}
+
+namespace {
+
+// In the child, between fork and exec: only async-signal-safe calls, then _exit.
+[[noreturn]] void exec_child(char* const* args, const ProcessOptions& options, int log_fd) {
+  setpgid(0, 0);
+  if (!options.working_directory.empty() && chdir(options.working_directory.c_str()) != 0)
+    _exit(126);
+  const int null_fd = open("/dev/null", O_RDONLY);
+  if (null_fd >= 0) dup2(null_fd, 0);
+  const int out_fd = log_fd >= 0 ? log_fd : open("/dev/null", O_WRONLY);
+  if (out_fd >= 0) {
+    dup2(out_fd, 1);
+    dup2(out_fd, 2);
+  }
+  execv(args[0], args);
+  _exit(127);
+}
+
+}  // namespace
+
+ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOptions& options) {
+  if (argv.empty()) throw ExternalError("run_process: empty command");
+  int log_fd = -1;
+  if (!options.log_path.empty()) {
+    log_fd = open(options.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (log_fd < 0)
+      throw ExternalError("cannot create log file " + options.log_path + ": " + std::strerror(errno));
+  }
+  // The environment is changed in the parent copy that the child inherits; the
+  // strings are prepared before fork so the child allocates nothing.
+  std::vector<std::string> env_strings;
+  for (char** e = environ; *e; ++e) {
+    std::string entry = *e;
+    const std::string key = entry.substr(0, entry.find('='));
+    bool drop = false;
+    for (const std::string& u : options.unset_env) drop = drop || key == u;
+    for (const auto& kv : options.set_env) drop = drop || key == kv.first;
+    if (!drop) env_strings.push_back(entry);
+  }
+  for (const auto& kv : options.set_env) env_strings.push_back(kv.first + "=" + kv.second);
+  std::vector<char*> env_pointers;
+  for (std::string& s : env_strings) env_pointers.push_back(s.data());
+  env_pointers.push_back(nullptr);
+
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if (pid < 0) {
+    if (log_fd >= 0) close(log_fd);
+    throw ExternalError(std::string("cannot start ") + argv[0] + ": " + std::strerror(errno));
+  }
+  if (pid == 0) {
+    environ = env_pointers.data();
+    exec_child(args.data(), options, log_fd >= 0 ? dup(log_fd) : -1);  // dup drops O_CLOEXEC
+  }
+  setpgid(pid, pid);  // also in the parent, so the group exists before any kill
+  if (log_fd >= 0) close(log_fd);
+
+  ProcessResult result;
+  int status = 0;
+  for (;;) {
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (done == pid) {
+      result.seconds = elapsed;
+      break;
+    }
+    if (done < 0 && errno != EINTR) throw ExternalError("waitpid failed for " + argv[0]);
+    if (options.timeout_seconds > 0.0 && elapsed >= options.timeout_seconds) {
+      kill(-pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      result.timed_out = true;
+      result.seconds = elapsed;
+      return result;
+    }
+    // Polling interval: short against any useful timeout (>= 0.01 s), long enough
+    // not to burn a core.
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  if (WIFEXITED(status)) result.exit_status = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
+  return result;
+}
+
+}  // namespace adsx
