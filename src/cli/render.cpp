@@ -40,8 +40,20 @@ void print_stats(const Scene& scene, const RenderStats& s) {
       s.seconds_shade, s.seconds_output, s.seconds_total, s.rays_per_second() / 1e6);
 }
 
+// Refuses an output path that cannot be written before any rendering is done.
+void check_output_path(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a file");
+  const fs::path dir = fs::path(path).parent_path();
+  if (!dir.empty() && !fs::is_directory(dir, ec))
+    throw InputError(path + ": directory " + dir.string() + " does not exist");
+}
+
 void render_one(const RenderVerbOptions& opt, const std::string& scene_path,
                 const std::string& exr_path, const std::string& png_path) {
+  check_output_path(exr_path);
+  if (!png_path.empty()) check_output_path(png_path);
   const Scene scene = load_scene(scene_path);
   RenderOptions ro;
   ro.threads = opt.threads;
