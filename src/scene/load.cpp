@@ -121,12 +121,15 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }
 
 // " (did you mean "x"?)" for the closest candidate, when it is close enough to be a
-// typo: at most 2 edits, or a third of the word for long words.
+// typo (at most 2 edits, or a third of the word for long words) or the word is the
+// start of it ("blinn" for "blinn-phong").
 std::string suggestion(const std::string& word, const std::vector<std::string>& candidates) {
   const std::string* best = nullptr;
   std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
   for (const std::string& c : candidates) {
-    const std::size_t d = edit_distance(word, c);
+    std::size_t d = edit_distance(word, c);
+    if (word.size() >= 3 && c.size() > word.size() && edit_distance(word, c.substr(0, word.size())) == 0)
+      d = std::min<std::size_t>(d, 1);
     if (d < best_distance) best = &c, best_distance = d;
   }
   return best ? " (did you mean " + quoted(*best) + "?)" : "";
@@ -386,12 +389,6 @@ void read_image(ObjectReader& obj, ImageSettings& image, Problems& p) {
 // (a cross product of the two) keeps fewer than ~7 significant digits of 16.
 constexpr double parallel_sine = 1e-9;
 
-// Scaled by the largest component first, so that huge but finite vectors normalise.
-Vec3 unit(const Vec3& v) {
-  const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-  return glm::normalize(v / m);
-}
-
 void read_camera(ObjectReader& obj, Camera& camera, Problems& p) {
   std::optional<Vec3> eye, target, up;
   if (const json* v = obj.required("eye")) eye = read_vec3(*v, obj.at("eye"), p);
@@ -402,17 +399,16 @@ void read_camera(ObjectReader& obj, Camera& camera, Problems& p) {
   if (target) camera.target = *target;
   if (up) camera.up = *up;
   if (!eye || !target) return;
+  // The renderer normalises target - eye, so its length must be a positive finite double.
   const Vec3 view = *target - *eye;
+  const double view_length = glm::length(view);
   if (is_zero(view)) {
     p.add(obj.at("target"), "must differ from the eye");
-    return;
-  }
-  if (!is_finite(view)) {
-    p.add(obj.at("target"), "target - eye overflows a double");
-    return;
-  }
-  if (up && glm::length(glm::cross(unit(*up), unit(view))) < parallel_sine)
+  } else if (!(view_length > 0.0 && std::isfinite(view_length))) {
+    p.add(obj.at("target"), "the length of target - eye under- or overflows a double");
+  } else if (up && glm::length(glm::cross(glm::normalize(*up), view / view_length)) < parallel_sine) {
     p.add(obj.at("up"), "must not be parallel to target - eye");
+  }
 }
 
 void read_attenuation(const json& v, const std::string& pointer, Attenuation& a, Problems& p) {
