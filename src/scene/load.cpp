@@ -821,11 +821,14 @@ Scene load_scene(const std::string& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, std::string("cannot read: ") + std::strerror(errno));
-  // Read at most one byte more than the limit: a pipe or device has no size to check.
-  std::string text(max_scene_bytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  // In chunks, stopping one chunk past the limit: a pipe or device has no size to check.
+  std::string text;
+  char chunk[1 << 16];
+  while (in && text.size() <= max_scene_bytes) {
+    in.read(chunk, sizeof chunk);
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) fail(path, "cannot read: input error");
-  text.resize(static_cast<std::size_t>(in.gcount()));
   return parse_scene(text, path);
 }
 
