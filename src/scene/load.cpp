@@ -18,6 +18,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -773,6 +775,18 @@ class SyntaxPass : public nlohmann::json_sax<json> {
   throw SceneError(file, {SceneProblem{"", message}});
 }
 
+// FNV-1a, 64 bit: tiny, and stable across platforms and library versions.
+std::string fnv1a_hex(const std::string& bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
 std::string size_text(std::uintmax_t bytes) {
   std::ostringstream s;
   s.precision(1);
@@ -800,6 +814,8 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   scene.source_path = file;
   read_scene(root, scene, problems);
   if (!problems.empty()) throw SceneError(file, problems.take());
+  // Only now: dump() recurses, and only a valid scene is known to be shallow.
+  scene.content_hash = fnv1a_hex(root.dump());  // std::map keeps the keys sorted
   for (TorusObject& object : scene.objects) {
     const ObjectTransform& t = object.transform;
     object.world_from_object = make_world_from_object(t.scale, t.rotate_deg, t.translate);

@@ -107,6 +107,9 @@ struct Scene {
   std::string name;
   std::string description;
   std::string source_path;  // the file it was loaded from ("" for a string)
+  // FNV-1a 64 of the file's canonical JSON (keys sorted, no whitespace), 16 hex digits:
+  // the same for a reformatted file, different when any key or value changes.
+  std::string content_hash;
   ImageSettings image;
   Camera camera;
   Rgb global_ambient{0.0};

@@ -217,3 +217,24 @@ TEST_F(SceneLoadTemp, UnreadableFile) {
 
 }  // namespace
 }  // namespace adsx
+
+namespace adsx {
+namespace {
+
+TEST(SceneHash, IgnoresLayoutAndKeyOrderButNotValues) {
+  const std::string a = R"({"adsx": 1, "name": "h", "image": {"width": 4, "height": 4},
+    "camera": {"eye": [0, 0, 5], "target": [0, 0, 0], "up": [0, 1, 0], "fov_y_deg": 45},
+    "objects": [{"type": "torus", "major_radius": 1, "minor_radius": 0.3, "material": "gold"}]})";
+  const std::string reordered = R"({"name":"h","adsx":1,"objects":[{"material":"gold","type":"torus",
+    "minor_radius":0.3,"major_radius":1}],"camera":{"up":[0,1,0],"eye":[0,0,5],"target":[0,0,0],
+    "fov_y_deg":45},"image":{"height":4,"width":4}})";
+  const std::string changed = test::replaced(a, "0.3", "0.30000000000000004");
+  const std::string hash = parse_scene(a, "a.json").content_hash;
+  EXPECT_EQ(hash.size(), 16u);
+  EXPECT_EQ(parse_scene(reordered, "b.json").content_hash, hash);
+  EXPECT_NE(parse_scene(changed, "c.json").content_hash, hash);
+  EXPECT_EQ(parse_scene(a, "a.json").content_hash.find_first_not_of("0123456789abcdef"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace adsx
