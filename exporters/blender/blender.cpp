@@ -281,10 +281,15 @@ ScriptValue blender_job(const Scene& scene, const BlenderOptions& options,
     for (const Light& light : scene.lights) lights.push(light_value(light));
     for (std::size_t i = 0; i < scene.materials.size(); ++i) materials.push(shader_material_value(scene, i));
   } else {
-    if (light_index < 0 || light_index >= static_cast<int>(scene.lights.size()))
+    // One lamp per render; a scene without lights is one render without a lamp.
+    const bool valid = scene.lights.empty() ? light_index == -1
+                                            : light_index >= 0 && light_index < static_cast<int>(scene.lights.size());
+    if (!valid)
       throw InputError("blender_job: physical mode needs one light index, got " + std::to_string(light_index));
-    const Light& light = scene.lights[static_cast<std::size_t>(light_index)];
-    lamps.push(lamp_value(scene, light));
+    Light dark;
+    dark.diffuse = dark.specular = Rgb(0.0);
+    const Light& light = light_index < 0 ? dark : scene.lights[static_cast<std::size_t>(light_index)];
+    if (light_index >= 0) lamps.push(lamp_value(scene, light));
     for (std::size_t i = 0; i < scene.materials.size(); ++i)
       materials.push(physical_material_value(scene, i, light));
   }

@@ -165,6 +165,13 @@ std::string blender_version(const std::string& executable) {
 
 std::vector<BlenderResult> render_with_blender(const std::vector<Scene>& scenes,
                                                const BlenderOptions& options,
+                                               const BlenderRunOptions& run) {
+  std::vector<BlenderRequest> requests;
+  for (const Scene& scene : scenes) requests.push_back({scene, options});
+  return render_with_blender(requests, run);
+}
+
+std::vector<BlenderResult> render_with_blender(const std::vector<BlenderRequest>& requests,
                                                const BlenderRunOptions& run_in) {
   if (run_in.work_dir.empty()) throw InputError("blender run: work_dir is required");
   BlenderRunOptions run = run_in;
@@ -173,12 +180,14 @@ std::vector<BlenderResult> render_with_blender(const std::vector<Scene>& scenes,
   fs::create_directories(run.work_dir, ec);
   if (!fs::is_directory(run.work_dir, ec)) throw InputError(run.work_dir + ": cannot create the Blender work directory");
 
-  std::vector<BlenderResult> results(scenes.size());
+  std::vector<BlenderResult> results(requests.size());
   std::vector<Job> jobs;
-  for (std::size_t i = 0; i < scenes.size(); ++i) {
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    const Scene& scene = requests[i].scene;
+    const BlenderOptions& options = requests[i].options;
     BlenderResult& result = results[i];
-    result.expressibility = blender_expressibility(scenes[i], options);
-    result.rendered_scene = tessellated_scene(scenes[i], options);
+    result.expressibility = blender_expressibility(scene, options);
+    result.rendered_scene = tessellated_scene(scene, options);
     if (result.expressibility.fidelity == Fidelity::not_expressible) {
       result.outcome = RunOutcome::not_expressible;
       result.message = result.expressibility.reason;
@@ -187,11 +196,11 @@ std::vector<BlenderResult> render_with_blender(const std::vector<Scene>& scenes,
     const fs::path dir = fs::path(run.work_dir) / ("scene" + std::to_string(i));
     fs::create_directories(dir, ec);
     const int renders = options.mode == BlenderMode::physical
-                            ? std::max<int>(1, static_cast<int>(scenes[i].lights.size())) : 1;
+                            ? std::max<int>(1, static_cast<int>(scene.lights.size())) : 1;
     for (int k = 0; k < renders; ++k) {
       Job job;
       job.scene = i;
-      job.light = options.mode == BlenderMode::physical && !scenes[i].lights.empty() ? k : -1;
+      job.light = options.mode == BlenderMode::physical && !scene.lights.empty() ? k : -1;
       job.paths.output_exr = (dir / ("render" + std::to_string(k) + ".exr")).string();
       job.paths.status = (dir / ("render" + std::to_string(k) + ".status")).string();
       fs::remove(job.paths.output_exr, ec);  // stale files would pass as this run's
@@ -218,13 +227,13 @@ std::vector<BlenderResult> render_with_blender(const std::vector<Scene>& scenes,
     run_batches(jobs, exe, driver, run);
   }
 
-  for (std::size_t i = 0; i < scenes.size(); ++i) {
+  for (std::size_t i = 0; i < requests.size(); ++i) {
     if (results[i].outcome == RunOutcome::not_expressible) continue;
     results[i].blender_version = version;
     std::vector<Job*> mine;
     for (Job& job : jobs)
       if (job.scene == i) mine.push_back(&job);
-    finish_scene(results[i], mine, options);
+    finish_scene(results[i], mine, requests[i].options);
   }
   return results;
 }

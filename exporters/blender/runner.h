@@ -35,7 +35,16 @@ struct BlenderResult {
   int process_index = -1;       // which Blender process of the batch rendered it
 };
 
-// Renders every scene; results are in the order of `scenes`.
+// One scene and how to render it; a batch may mix modes and faults.
+struct BlenderRequest {
+  Scene scene;
+  BlenderOptions options;
+};
+
+// Renders every request in as few Blender processes as crashes allow; results are in
+// the order of the requests.
+std::vector<BlenderResult> render_with_blender(const std::vector<BlenderRequest>& requests,
+                                               const BlenderRunOptions& run);
 std::vector<BlenderResult> render_with_blender(const std::vector<Scene>& scenes,
                                                const BlenderOptions& options,
                                                const BlenderRunOptions& run);

@@ -1,0 +1,10 @@
+# Two binaries because CTest labels are per binary: the pure writer tests (label
+# exporters) run everywhere; the tests that start Blender carry the label blender.
+adsx_add_unit_test(adsx_blender_tests
+  SOURCES blender_test_util.cpp blender_script_test.cpp blender_camera_test.cpp
+  LIBS adsx_blender adsx_render adsx_scene adsx_geometry
+  LABEL exporters)
+adsx_add_unit_test(adsx_blender_render_tests
+  SOURCES blender_test_util.cpp blender_render_test.cpp
+  LIBS adsx_blender adsx_render adsx_scene adsx_geometry
+  LABEL blender)

@@ -1,0 +1,107 @@
+// Blender's camera ray, reproduced from the emitted job data (matrix_world, angle,
+// sensor fit) the way Cycles builds it, against our camera's rays (render/camera.h).
+
+#include "blender_test_util.h"
+
+#include "exporters/blender/blender.h"
+#include "exporters/common/frames.h"
+#include "render/camera.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace adsx {
+namespace {
+
+using testing::make_torus_scene;
+
+// Cycles' perspective camera for pixel (i, j) of a W×H image, in adsx world axes:
+// NDC of the pixel centre scaled by tan(angle/2) on the fitted axis (VERTICAL: y, the
+// other scaled by the aspect), direction (x, y, −1) in camera space, then matrix_world.
+Ray blender_ray(const ScriptValue& job, int i, int j) {
+  const ScriptValue& cam = job.at("camera");
+  const double w = static_cast<double>(job.at("width").as_integer());
+  const double h = static_cast<double>(job.at("height").as_integer());
+  const double t = std::tan(cam.at("fov").as_number() / 2.0);
+  const bool vertical = cam.at("sensor_fit").as_string() == "VERTICAL";
+  const double sx = vertical ? t * w / h : t;
+  const double sy = vertical ? t : t * h / w;
+  const double ndc_x = (i + 0.5) / w * 2.0 - 1.0;
+  const double ndc_y = 1.0 - (j + 0.5) / h * 2.0;
+  const Vec3 d_cam(ndc_x * sx, ndc_y * sy, -1.0);
+  const auto& m = cam.at("matrix_world").items();
+  Vec3 d, o;
+  for (int r = 0; r < 3; ++r) {
+    d[r] = m[r * 4 + 0].as_number() * d_cam.x + m[r * 4 + 1].as_number() * d_cam.y +
+           m[r * 4 + 2].as_number() * d_cam.z;
+    o[r] = m[r * 4 + 3].as_number();
+  }
+  return Ray{world_from_blender(o), glm::normalize(world_from_blender(d))};
+}
+
+// Largest difference between Blender's and our ray directions/origins over a pixel sample.
+double max_ray_difference(const Scene& scene, const BlenderOptions& options) {
+  const ScriptValue job = blender_job(scene, options, {"/o.exr", "/o.status"});
+  const PinholeCamera ours(scene.camera, scene.image.width, scene.image.height);
+  double worst = 0.0;
+  const int w = scene.image.width, h = scene.image.height;
+  for (int j : {0, 1, h / 3, h / 2, h - 1})
+    for (int i : {0, w / 4, w / 2, w - 2, w - 1}) {
+      const Ray a = blender_ray(job, i, j);
+      const Ray b = ours.ray_through(i + 0.5, j + 0.5);
+      worst = std::max({worst, glm::length(a.dir - b.dir), glm::length(a.origin - b.origin)});
+    }
+  return worst;
+}
+
+TEST(BlenderCamera, RaysMatchOurCameraForRandomCameras) {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> u(-5.0, 5.0), fov(5.0, 150.0);
+  std::uniform_int_distribution<int> size(1, 400);
+  for (int k = 0; k < 200; ++k) {
+    Scene scene = make_torus_scene(size(rng), size(rng), 8, 4);
+    scene.camera.eye = Vec3(u(rng), u(rng), u(rng));
+    scene.camera.target = Vec3(u(rng), u(rng), u(rng)) * 0.2;
+    scene.camera.up = glm::normalize(Vec3(u(rng), u(rng), u(rng)));
+    scene.camera.fov_y_deg = fov(rng);
+    if (glm::length(glm::cross(glm::normalize(scene.camera.target - scene.camera.eye), scene.camera.up)) < 0.1)
+      continue;  // nearly parallel up: valid, but a poorly conditioned basis for both
+    // 1e-12: both sides are the same double formulas in a different order; only
+    // rounding (~1e-15 per operation, amplified by tan near 150°) separates them.
+    EXPECT_LT(max_ray_difference(scene, BlenderOptions{}), 1e-12) << "camera " << k;
+  }
+}
+
+TEST(BlenderCamera, NegativeControlsChangeTheRays) {
+  Scene scene = make_torus_scene(64, 48, 8, 4);
+  BlenderOptions wrong_axes, horizontal;
+  wrong_axes.fault = BlenderFault::wrong_axes;
+  horizontal.fault = BlenderFault::horizontal_fov;
+  EXPECT_GT(max_ray_difference(scene, wrong_axes), 0.1);
+  EXPECT_GT(max_ray_difference(scene, horizontal), 1e-3);
+}
+
+TEST(BlenderCamera, ClipPlanesNeverCutTheTorus) {
+  Scene scene = make_torus_scene(16, 16, 24, 12);
+  const ScriptValue job = blender_job(scene, BlenderOptions{}, {"/o.exr", "/o.status"});
+  const PinholeCamera cam(scene.camera, 16, 16);
+  double nearest = 1e300, farthest = 0.0;
+  const auto& v = job.at("objects").items()[0].at("vertices").items();
+  for (std::size_t i = 0; i < v.size(); i += 3) {
+    const Vec3 p = world_from_blender(Vec3(v[i].as_number(), v[i + 1].as_number(), v[i + 2].as_number()));
+    nearest = std::min(nearest, cam.depth_of(p));
+    farthest = std::max(farthest, cam.depth_of(p));
+  }
+  EXPECT_LT(job.at("camera").at("clip_start").as_number(), nearest);
+  EXPECT_GT(job.at("camera").at("clip_end").as_number(), farthest);
+  // A camera inside the tube sees vertices behind it: the smallest clip Blender allows.
+  scene.camera.eye = Vec3(1.0, 0.0, 0.0);
+  scene.camera.target = Vec3(1.0, 0.0, -1.0);
+  const ScriptValue inside = blender_job(scene, BlenderOptions{}, {"/o.exr", "/o.status"});
+  EXPECT_EQ(inside.at("camera").at("clip_start").as_number(), 1e-6);
+}
+
+}  // namespace
+}  // namespace adsx

@@ -1,0 +1,235 @@
+// Tests that start Blender. Without blender on PATH they skip, unless
+// ADSX_REQUIRE_RENDERERS=1 makes a missing renderer a failure. All scenes of a test go
+// through one render_with_blender call, so the batch and crash-recovery machinery is
+// exercised by every run and Blender starts as few times as possible.
+
+#include "blender_test_util.h"
+
+#include "exporters/blender/runner.h"
+#include "exporters/common/process.h"
+#include "render/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+
+namespace adsx {
+namespace {
+
+using testing::fresh_dir;
+using testing::make_torus_scene;
+
+bool require_blender() {
+  if (!find_executable("blender").empty()) return true;
+  const char* require = std::getenv("ADSX_REQUIRE_RENDERERS");
+  if (require && std::string(require) == "1") {
+    ADD_FAILURE() << "blender not found on PATH and ADSX_REQUIRE_RENDERERS=1";
+    return false;
+  }
+  return false;
+}
+
+#define ADSX_NEED_BLENDER()                                                        \
+  do {                                                                             \
+    if (!require_blender()) {                                                      \
+      if (!::testing::Test::HasFailure()) GTEST_SKIP() << "blender not found on PATH"; \
+      return;                                                                      \
+    }                                                                              \
+  } while (0)
+
+// Max |a − b| per canonical term over interior pixels: covered in both images, and so
+// are all 8 neighbours (silhouette pixels may hit a different triangle on grazing rays).
+struct Conformance {
+  std::map<std::string, double> max_error;  // "ambient", "diffuse", "specular", "combined"
+  int interior = 0;
+  int coverage_mismatches = 0;
+  double worst() const {
+    double w = 0.0;
+    for (const auto& [term, e] : max_error) w = std::max(w, e);
+    return w;
+  }
+  // The check: enough interior pixels, each term within tolerance, and coverage that
+  // differs only at a few grazing silhouette pixels.
+  bool passes(double tolerance) const {
+    return interior > 100 && worst() <= tolerance && coverage_mismatches <= 3;
+  }
+};
+
+Conformance compare_interior(const Image& reference, const Image& blender) {
+  Conformance c;
+  const int a_ref = reference.channel_index("A"), a_bl = blender.channel_index("A");
+  const auto covered = [&](int x, int y) {
+    return reference.at(x, y, a_ref) == 1.0f && blender.at(x, y, a_bl) == 1.0f;
+  };
+  const std::map<std::string, std::vector<std::string>> terms = {
+      {"combined", {"R", "G", "B"}},
+      {"ambient", {"ambient.R", "ambient.G", "ambient.B"}},
+      {"diffuse", {"diffuse.R", "diffuse.G", "diffuse.B"}},
+      {"specular", {"specular.R", "specular.G", "specular.B"}}};
+  for (const auto& [term, channels] : terms) c.max_error[term] = 0.0;
+  for (int y = 0; y < reference.height; ++y)
+    for (int x = 0; x < reference.width; ++x) {
+      if ((reference.at(x, y, a_ref) > 0.0f) != (blender.at(x, y, a_bl) > 0.0f)) ++c.coverage_mismatches;
+      bool interior = true;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= reference.width || ny >= reference.height || !covered(nx, ny))
+            interior = false;
+        }
+      if (!interior) continue;
+      ++c.interior;
+      for (const auto& [term, channels] : terms)
+        for (const std::string& ch : channels) {
+          const double e = std::abs(static_cast<double>(reference.at(x, y, reference.channel_index(ch))) -
+                                    blender.at(x, y, blender.channel_index(ch)));
+          c.max_error[term] = std::max(c.max_error[term], e);
+        }
+    }
+  return c;
+}
+
+// Per channel and term, the normative tolerance of the Blender shader-node mode: Cycles
+// evaluates the node math in float32 at float32 hit points; the research measured
+// ≤ 3e-5 at 64², so 5e-5 leaves margin for other scenes without hiding a real error
+// (a wrong axis, fov or sample position is 1e-2 or more).
+constexpr double kShaderTolerance = 5e-5;
+
+BlenderRequest request(Scene scene, BlenderFault fault = BlenderFault::none) {
+  BlenderRequest r{std::move(scene), BlenderOptions{}};
+  r.options.fault = fault;
+  return r;
+}
+
+Scene blinn_scene() {
+  Scene s = make_torus_scene(64, 48, 40, 20);
+  s.name = "blinn";
+  s.specular_model = SpecularModel::blinn_phong;
+  s.materials[0].shininess = 60.0;
+  s.lights[1].exponent = 0.0;  // spot with exponent 0: a hard cone, 0^0 never evaluated
+  s.objects[0].world_from_object = make_world_from_object(Vec3(1.0, 0.8, 1.2), Vec3(25.0, 10.0, 0.0), Vec3(0.1, 0.0, 0.0));
+  s.effects = derive_effects(s);
+  return s;
+}
+
+class BlenderBatch : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    if (find_executable("blender").empty()) return;
+    Scene phong = make_torus_scene(64, 64);
+    Scene shininess_zero = make_torus_scene(48, 48, 24, 12);
+    shininess_zero.materials[0].shininess = 0.0;
+    shininess_zero.name = "shininess-zero";
+    Scene supersampled = make_torus_scene(32, 32, 24, 12);
+    supersampled.image.samples_per_pixel = 4;
+    Scene shadows = make_torus_scene(16, 16, 8, 4);
+    shadows.effects.shadows = true;
+    requests_ = {request(phong),                                         // 0
+                 request(blinn_scene()),                                 // 1
+                 request(blinn_scene(), BlenderFault::wrong_axes),       // 2
+                 request(blinn_scene(), BlenderFault::horizontal_fov),   // 3
+                 request(phong, BlenderFault::default_sampling),         // 4
+                 request(phong, BlenderFault::denoise),                  // 5
+                 request(phong, BlenderFault::python_error),             // 6
+                 request(phong, BlenderFault::crash_process),            // 7
+                 request(shininess_zero),                                // 8: after the crash
+                 request(shadows),                                       // 9
+                 request(supersampled)};                                 // 10
+    BlenderRunOptions run;
+    // 1 job = ~0.2 s; 60 s only catches a hang, and is far below CTest's limit.
+    run.timeout_seconds = 60.0;
+    run.work_dir = fresh_dir("batch \"quoted\" dir");  // a hostile path end to end
+    results_ = render_with_blender(requests_, run);
+  }
+
+  const Image& reference(int k) {
+    if (!references_.count(k)) references_[k] = render(results_[k].rendered_scene);
+    return references_[k];
+  }
+
+  static std::vector<BlenderRequest> requests_;
+  static std::vector<BlenderResult> results_;
+  static std::map<int, Image> references_;
+};
+
+std::vector<BlenderRequest> BlenderBatch::requests_;
+std::vector<BlenderResult> BlenderBatch::results_;
+std::map<int, Image> BlenderBatch::references_;
+
+TEST_F(BlenderBatch, CanonicalImageHasTheChannelsAndCoverage) {
+  ADSX_NEED_BLENDER();
+  const BlenderResult& r = results_[0];
+  ASSERT_EQ(r.outcome, RunOutcome::ok) << r.message;
+  EXPECT_EQ(r.blender_version.rfind("Blender ", 0), 0u) << r.blender_version;
+  EXPECT_EQ(r.image.width, 64);
+  EXPECT_EQ(r.image.height, 64);
+  for (const std::string& c : canonical_channels()) EXPECT_TRUE(r.image.has_channel(c)) << c;
+  const int a = r.image.channel_index("A");
+  int covered = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const float alpha = r.image.at(x, y, a);
+      EXPECT_TRUE(alpha == 0.0f || alpha == 1.0f);  // 1 spp: coverage is 0 or 1
+      covered += alpha == 1.0f;
+    }
+  EXPECT_GT(covered, 64 * 64 / 8);
+  EXPECT_LT(covered, 64 * 64 * 7 / 8);
+}
+
+TEST_F(BlenderBatch, ShaderNodeModeMatchesTheReferenceMesh) {
+  ADSX_NEED_BLENDER();
+  for (int k : {0, 1, 8, 10}) {
+    ASSERT_EQ(results_[k].outcome, RunOutcome::ok) << k << ": " << results_[k].message;
+    const Conformance c = compare_interior(reference(k), results_[k].image);
+    EXPECT_GT(c.interior, 100) << k;
+    for (const auto& [term, error] : c.max_error)
+      EXPECT_LE(error, kShaderTolerance) << "request " << k << " term " << term;
+    EXPECT_LE(c.coverage_mismatches, 3) << k;  // grazing silhouette rays only
+  }
+}
+
+TEST_F(BlenderBatch, NegativeControlsFailTheCheck) {
+  ADSX_NEED_BLENDER();
+  for (int k : {2, 3, 4}) {
+    ASSERT_EQ(results_[k].outcome, RunOutcome::ok) << k << ": " << results_[k].message;
+    const Conformance c = compare_interior(reference(k), results_[k].image);
+    EXPECT_FALSE(c.passes(kShaderTolerance)) << "fault request " << k << " passed the check";
+  }
+  // Denoising on this build raises in render(): the job fails, the check cannot pass.
+  EXPECT_EQ(results_[5].outcome, RunOutcome::crash);
+  EXPECT_NE(results_[5].message.find("Python exception"), std::string::npos) << results_[5].message;
+}
+
+TEST_F(BlenderBatch, FailuresStayWithTheirScene) {
+  ADSX_NEED_BLENDER();
+  EXPECT_EQ(results_[6].outcome, RunOutcome::crash);
+  EXPECT_NE(results_[6].message.find("fault injected: python_error"), std::string::npos) << results_[6].message;
+  EXPECT_EQ(results_[7].outcome, RunOutcome::crash);
+  EXPECT_NE(results_[7].message.find("signal 9"), std::string::npos) << results_[7].message;
+  // Jobs after the hard crash ran in a second Blender process.
+  EXPECT_EQ(results_[6].process_index, 0);
+  EXPECT_EQ(results_[8].outcome, RunOutcome::ok) << results_[8].message;
+  EXPECT_EQ(results_[8].process_index, 1);
+  EXPECT_EQ(results_[9].outcome, RunOutcome::not_expressible);
+  EXPECT_NE(results_[9].message.find("shadow"), std::string::npos);
+}
+
+TEST(BlenderRunner, MissingExecutableAndTimeout) {
+  BlenderRunOptions run;
+  run.executable = "adsx-no-such-blender";
+  run.work_dir = fresh_dir("missing");
+  const auto missing = render_with_blender({make_torus_scene(8, 8, 8, 4)}, BlenderOptions{}, run);
+  ASSERT_EQ(missing.size(), 1u);
+  EXPECT_EQ(missing[0].outcome, RunOutcome::renderer_missing);
+  ADSX_NEED_BLENDER();
+  run.executable = "blender";
+  run.timeout_seconds = 0.05;  // far below Blender's ~1.3 s start-up
+  run.work_dir = fresh_dir("timeout");
+  const auto late = render_with_blender({make_torus_scene(8, 8, 8, 4)}, BlenderOptions{}, run);
+  EXPECT_EQ(late[0].outcome, RunOutcome::timeout) << late[0].message;
+}
+
+}  // namespace
+}  // namespace adsx
