@@ -16,6 +16,7 @@
 #pragma GCC diagnostic pop
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -67,15 +68,36 @@ constexpr double infinity = HUGE_VAL;
 
 // --- small text helpers -------------------------------------------------------------
 
-// RFC 6901: '~' becomes "~0" and '/' becomes "~1" inside one reference token.
+// RFC 6901: '~' becomes "~0" and '/' becomes "~1" inside one reference token. Control
+// characters are shown as \u00XX so that every problem stays on one line.
 std::string pointer_token(const std::string& key) {
   std::string out;
   for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+    if (c == '~') {
+      out += "~0";
+    } else if (c == '/') {
+      out += "~1";
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
+      out += escaped;
+    } else {
+      out += c;
+    }
   }
   return out;
+}
+
+// A user's string as a JSON literal: quoted, with control characters escaped.
+std::string quoted(const std::string& s) {
+  return json(s).dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+// At most `n` bytes of `s`, not cutting a UTF-8 sequence.
+std::string clipped(const std::string& s, std::size_t n) {
+  if (s.size() <= n) return s;
+  while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;
+  return s.substr(0, n) + "...";
 }
 
 std::string child(const std::string& pointer, const std::string& key) {
@@ -94,16 +116,10 @@ std::string describe(const json& v) {
     case json::value_t::array: return "an array";
     case json::value_t::null: return "null";
     case json::value_t::boolean: return std::string("a boolean (") + (v.get<bool>() ? "true" : "false") + ")";
-    case json::value_t::string: {
-      std::string text = v.dump();
-      if (text.size() > 40) text = text.substr(0, 36) + "...\"";
-      return "a string (" + text + ")";
-    }
+    case json::value_t::string: return "a string (" + quoted(clipped(v.get<std::string>(), 40)) + ")";
     default: return v.dump();  // numbers: nlohmann prints the shortest round-trip form
   }
 }
-
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -351,7 +367,6 @@ const auto vec3_reader = [](const json& v, const std::string& pointer, Problems&
   return read_vec3(v, pointer, p);
 };
 const auto colour_reader = read_colour;
-const auto direction_reader = read_direction;
 const auto string_reader = read_string;
 
 
@@ -548,7 +563,6 @@ TorusObject read_object(ObjectReader& obj, std::optional<MaterialReference>& mat
   read_required(obj, "type", type, p, choice_of({"torus"}));
   read_required(obj, "major_radius", torus.major_radius, p, number_in(positive));
   read_required(obj, "minor_radius", torus.minor_radius, p, number_in(positive));
-  std::string name;
   if (const json* v = obj.required("material"))
     if (auto s = read_string(*v, obj.at("material"), p)) material = MaterialReference{*s, obj.at("material")};
   if (const json* v = obj.optional("transform"))

@@ -266,3 +266,31 @@ TEST(SceneRules, ByteMutationsNeverEscapeAsOtherErrors) {
 
 }  // namespace
 }  // namespace adsx
+
+namespace adsx {
+namespace {
+
+TEST(SceneMessages, EveryProblemStaysOnOneLine) {
+  // A key and a value holding newlines (JSON escapes) must not break a line.
+  std::string text = replaced(base_scene, R"("adsx": 1,)", R"("adsx": 1, "bad\nkey": 0,)");
+  text = replaced(text, R"("sample_pattern": "grid")", R"("sample_pattern": "grid\nx")");
+  try {
+    parse_scene(text, "t.json");
+    FAIL() << "loaded";
+  } catch (const SceneError& e) {
+    ASSERT_EQ(e.lines().size(), 2u) << listing(e.problems());
+    for (const std::string& line : e.lines()) EXPECT_EQ(line.find('\n'), std::string::npos) << line;
+    EXPECT_TRUE(names_pointer(e.problems(), "/bad\\u000akey")) << listing(e.problems());
+  }
+}
+
+TEST(SceneMessages, LongStringsAreClipped) {
+  const std::string long_name(500, 'x');
+  const auto problems = problems_of(replaced(base_scene, R"("rules-base")", "\"" + long_name + " \""));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_LT(problems[0].message.size(), 150u) << problems[0].message;
+  EXPECT_NE(problems[0].message.find("xxx...\""), std::string::npos) << problems[0].message;
+}
+
+}  // namespace
+}  // namespace adsx
