@@ -1,2 +1,4 @@
-add_library(adsx_povray STATIC povray.cpp)
+# The POV-Ray backend: writer (scene → .pov/.ini), expressibility, runner and the
+# normaliser that turns its half EXRs into one canonical image.
+add_library(adsx_povray STATIC writer.cpp mapping.cpp runner.cpp)
 target_link_libraries(adsx_povray PUBLIC adsx_exporters_common adsx_geometry adsx_image)

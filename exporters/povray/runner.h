@@ -1,0 +1,56 @@
+#pragma once
+// Running POV-Ray on a scene and normalising its output into one canonical image
+// (DESIGN.md, "Canonical image"). Conventions:
+// - Everything happens in a scratch directory the caller names (created if missing):
+//   scene.pov, scene.ini, one half EXR and one log per term, version.txt.
+// - POV-Ray runs isolated from user configuration: HOME is the scratch directory,
+//   POVINI names an empty file there (so neither ~/.povray nor the system povray.ini
+//   changes an option), the working directory is the scratch directory (POV-Ray's
+//   I/O restrictions allow writing there), input and output are absolute paths, -D.
+// - The whole process group is killed on timeout. The run never throws for a failed
+//   render: the result carries the outcome and a one-line message.
+// - The canonical image holds the half values as float32: R, G, B from the combined
+//   render, A from its +UA alpha (coverage), the terms from the term renders. POV-Ray's
+//   EXR colours are premultiplied: with one sample per pixel coverage is 0 or 1, so
+//   that changes nothing; with anti-aliasing they are averages over all samples
+//   (background samples count as 0), which is what the canonical terms are too.
+
+#include "exporters/common/process.h"
+#include "exporters/povray/writer.h"
+#include "image/image.h"
+#include "scene/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace adsx {
+
+struct PovrayRunOptions {
+  std::string scratch_directory;       // required
+  double timeout_seconds = 600.0;      // for the whole run, all renders together
+  std::string executable = "povray";   // a name looked up on PATH, or a path
+  std::string path_list;               // PATH to search; "" = this process's PATH
+  PovrayWriterOptions writer;          // faults, for negative-control tests only
+};
+
+struct PovrayRunResult {
+  RunOutcome outcome = RunOutcome::ok;
+  std::string message;           // one line: what happened, with the log to read
+  std::string renderer_version;  // first line of `povray --version`, e.g. "POV-Ray 3.7.0.10"
+  std::vector<std::string> command_lines;  // one per render, as run
+  std::vector<std::string> log_paths;      // one per render
+  double seconds = 0.0;          // wall clock of the renders
+  Image image;                   // the canonical image when outcome is ok
+};
+
+// Runs every render the scene needs. When output_exr is not empty and the outcome is
+// ok, also writes the canonical image there.
+PovrayRunResult run_povray(const Scene& scene, const std::string& output_exr,
+                           const PovrayRunOptions& options);
+
+// Combines term renders (half EXRs already read) into the canonical image; exposed for
+// tests. `renders` is indexed by PovrayTerm; a term whose image is empty (width 0) is
+// zero. Throws ExternalError for wrong sizes or channels.
+Image povray_canonical_image(const Image renders[4], int width, int height);
+
+}  // namespace adsx

@@ -1,0 +1,170 @@
+// Running POV-Ray: the outcome classes of the runner and the canonical image it makes.
+// Skipped when povray is not on PATH, unless ADSX_REQUIRE_RENDERERS=1 (then they fail).
+
+#include "exporters/common/process.h"
+#include "exporters/povray/runner.h"
+#include "image/image.h"
+#include "povray_test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace adsx {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool require_renderers() {
+  const char* v = std::getenv("ADSX_REQUIRE_RENDERERS");
+  return v && std::string(v) == "1";
+}
+
+#define ADSX_NEED_POVRAY()                                                       \
+  do {                                                                           \
+    if (find_executable("povray").empty()) {                                     \
+      if (require_renderers()) FAIL() << "povray not found on PATH";             \
+      GTEST_SKIP() << "povray not found on PATH";                                \
+    }                                                                            \
+  } while (0)
+
+std::string scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() /
+                     ("adsx_povray_test_" + std::to_string(getpid()) + "_" + name);
+  fs::remove_all(p);
+  return p.string();
+}
+
+PovrayRunOptions options_in(const std::string& name) {
+  PovrayRunOptions o;
+  o.scratch_directory = scratch(name);
+  o.timeout_seconds = 60.0;
+  return o;
+}
+
+// A fake renderer: a shell script in its own directory, to reach the failure classes
+// POV-Ray itself does not produce on demand.
+std::string fake_renderer(const std::string& name, const std::string& body) {
+  const std::string dir = scratch("bin_" + name);
+  fs::create_directories(dir);
+  const std::string path = dir + "/povray";
+  std::ofstream(path) << "#!/bin/sh\n" << body << "\n";
+  fs::permissions(path, fs::perms::owner_all);
+  return path;
+}
+
+TEST(PovrayRun, SmallSceneIsOkAndCanonical) {
+  ADSX_NEED_POVRAY();
+  const Scene scene = test::scene_from_json(test::basic_scene_json(48, 32));
+  const PovrayRunResult r = run_povray(scene, "", options_in("ok"));
+  ASSERT_EQ(r.outcome, RunOutcome::ok) << r.message;
+  EXPECT_EQ(r.renderer_version.rfind("POV-Ray 3.7", 0), 0u) << r.renderer_version;
+  EXPECT_EQ(r.command_lines.size(), 4u);  // combined + three terms
+  ASSERT_EQ(r.image.width, 48);
+  ASSERT_EQ(r.image.height, 32);
+  for (const std::string& c : canonical_channels()) EXPECT_TRUE(r.image.has_channel(c)) << c;
+  const int a = r.image.channel_index("A");
+  int covered = 0;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 48; ++x) {
+      const float cov = r.image.at(x, y, a);
+      EXPECT_TRUE(cov == 0.0f || cov == 1.0f);  // one sample per pixel
+      covered += cov == 1.0f;
+      if (cov == 0.0f) {
+        EXPECT_EQ(r.image.at(x, y, r.image.channel_index("R")), 0.0f);
+      }
+    }
+  EXPECT_GT(covered, 100);
+  EXPECT_LT(covered, 48 * 32);
+}
+
+TEST(PovrayRun, TinyTimeoutIsTimeout) {
+  ADSX_NEED_POVRAY();
+  const Scene scene = test::scene_from_json(test::basic_scene_json(256, 256));
+  PovrayRunOptions o = options_in("timeout");
+  o.timeout_seconds = 0.01;
+  const PovrayRunResult r = run_povray(scene, "", o);
+  EXPECT_EQ(r.outcome, RunOutcome::timeout) << r.message;
+  EXPECT_LT(r.seconds, 5.0);  // killed, not waited for
+}
+
+TEST(PovrayRun, MissingBinaryIsRendererMissing) {
+  const Scene scene = test::scene_from_json(test::basic_scene_json(8, 8));
+  PovrayRunOptions o = options_in("missing");
+  o.path_list = "/nonexistent-adsx-dir";
+  const PovrayRunResult r = run_povray(scene, "", o);
+  EXPECT_EQ(r.outcome, RunOutcome::renderer_missing);
+  EXPECT_NE(r.message.find("not found"), std::string::npos);
+}
+
+TEST(PovrayRun, NotExpressibleRunsNothing) {
+  std::string json = test::basic_scene_json(8, 8);
+  json.replace(json.find("\"height\": 8"), 11, R"("height": 8, "samples_per_pixel": 4)");
+  const PovrayRunResult r = run_povray(test::scene_from_json(json), "", options_in("nx"));
+  EXPECT_EQ(r.outcome, RunOutcome::not_expressible);
+  EXPECT_TRUE(r.command_lines.empty());
+}
+
+TEST(PovrayRun, SceneErrorIsCrash) {
+  ADSX_NEED_POVRAY();
+  // A term the .pov does not define hits its #error: POV-Ray exits non-zero.
+  const Scene scene = test::scene_from_json(test::basic_scene_json(8, 8));
+  const std::string dir = scratch("sdl_error");
+  fs::create_directories(dir);
+  write_povray_files(write_povray(scene), dir, "scene");
+  ProcessOptions p;
+  p.working_directory = dir;
+  p.log_path = dir + "/log.txt";
+  p.set_env = {{"HOME", dir}};
+  const ProcessResult pr = run_process({find_executable("povray"), dir + "/scene.ini",
+                                        "Declare=ADSX_TERM=7", "+O" + dir + "/x.exr", "-D"}, p);
+  EXPECT_FALSE(pr.succeeded());
+  EXPECT_FALSE(fs::exists(dir + "/x.exr"));
+}
+
+TEST(PovrayRun, FailureClassesFromFakeRenderers) {
+  const Scene scene = test::scene_from_json(test::basic_scene_json(8, 8));
+  struct Case {
+    const char* name;
+    std::string body;
+    RunOutcome want;
+  };
+  const Case cases[] = {
+      {"exit1", "echo POV-Ray 3.7 fake; exit 1", RunOutcome::crash},
+      {"signal", "[ \"$1\" = --version ] && exit 0; kill -SEGV $$", RunOutcome::crash},
+      {"silent", "exit 0", RunOutcome::no_output},
+      {"garbage", "for a in \"$@\"; do case $a in +O*) echo junk > \"${a#+O}\";; esac; done",
+       RunOutcome::bad_output},
+  };
+  for (const Case& c : cases) {
+    PovrayRunOptions o = options_in(std::string("fake_") + c.name);
+    o.executable = fake_renderer(c.name, c.body);
+    const PovrayRunResult r = run_povray(scene, "", o);
+    EXPECT_EQ(r.outcome, c.want) << c.name << ": " << r.message;
+  }
+}
+
+TEST(PovrayCanonical, WrongSizeOrChannelsIsRejected) {
+  Image renders[4];
+  renders[0] = Image(4, 4, {"R", "G", "B", "A"});
+  EXPECT_THROW(povray_canonical_image(renders, 4, 5), ExternalError);
+  renders[0] = Image(4, 4, {"R", "G", "B"});
+  EXPECT_THROW(povray_canonical_image(renders, 4, 4), ExternalError);
+  renders[0] = Image(4, 4, {"R", "G", "B", "A"});
+  renders[0].at(1, 2, 0) = 0.5f;
+  renders[0].at(1, 2, 3) = 1.0f;
+  renders[2] = Image(4, 4, {"R", "G", "B", "A"});
+  renders[2].at(1, 2, 3) = 1.0f;
+  renders[2].at(1, 2, 1) = 0.25f;
+  const Image out = povray_canonical_image(renders, 4, 4);
+  EXPECT_EQ(out.at(1, 2, out.channel_index("R")), 0.5f);
+  EXPECT_EQ(out.at(1, 2, out.channel_index("diffuse.G")), 0.25f);
+  EXPECT_EQ(out.at(1, 2, out.channel_index("ambient.G")), 0.0f);  // not rendered: 0
+  renders[2].at(0, 0, 3) = 1.0f;  // coverage disagrees with the combined render
+  EXPECT_THROW(povray_canonical_image(renders, 4, 4), ExternalError);
+}
+
+}  // namespace
+}  // namespace adsx
