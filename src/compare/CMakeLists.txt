@@ -1,2 +1,10 @@
-add_library(adsx_compare STATIC compare.cpp)
-target_link_libraries(adsx_compare PUBLIC adsx_core adsx_image PRIVATE OpenImageIO::OpenImageIO)
+add_library(adsx_compare STATIC
+  compare.cpp
+  half_ulp.cpp
+  report.cpp
+  report_html.cpp
+  report_images.cpp
+  tolerances.cpp
+  verdict.cpp)
+target_link_libraries(adsx_compare PUBLIC adsx_core adsx_image
+                      PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
