@@ -37,7 +37,7 @@ int supersampling_factor(const Scene& scene) {
 
 struct WorldMesh {
   std::vector<double> vertices;  // Blender axes, flat xyz
-  std::vector<double> normals;   // Blender axes, unit
+  std::vector<double> normals;   // Blender axes, M^-T n: unit only for rigid transforms
   std::vector<std::int64_t> triangles;
 };
 
@@ -54,8 +54,10 @@ WorldMesh world_mesh(const TorusObject& object) {
   out.normals.reserve(mesh.normals.size() * 3);
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     const Vec3 p = blender_from_world(identity ? mesh.positions[i] : m.apply_point(mesh.positions[i]));
-    Vec3 n = identity ? mesh.normals[i] : glm::normalize(m.apply_normal(mesh.normals[i]));
-    n = blender_from_world(n);
+    // Not normalised per vertex: the driver normalises after interpolation, and the
+    // reference interpolates in object space, then transforms. A linear map commutes
+    // with the barycentric mix, so both give normalize(M^-T · mix(n)).
+    const Vec3 n = blender_from_world(identity ? mesh.normals[i] : m.apply_normal(mesh.normals[i]));
     out.vertices.insert(out.vertices.end(), {p.x, p.y, p.z});
     out.normals.insert(out.normals.end(), {n.x, n.y, n.z});
   }

@@ -38,6 +38,8 @@ class NodeGraph:
             if len(socket.default_value) == 4:  # colour sockets are RGBA
                 value = value + (1.0,)
             socket.default_value = value
+        elif value is None:
+            raise ValueError("adsx driver: no value for input " + socket.name)
         else:
             self.links.new(value, socket)
 
@@ -65,9 +67,13 @@ class NodeGraph:
         return node.outputs[0]
 
     def product(self, factors):
-        """Product of scalar sockets/constants; None for an empty product (= 1)."""
+        """Product of scalar sockets/constants; None factors stand for 1 and are
+        skipped (an unlinked input would silently read its default 0.5); None for an
+        empty product."""
         result = None
         for f in factors:
+            if f is None:
+                continue
             result = f if result is None else self.math("MULTIPLY", result, f)
         return result
 

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <map>
 
 namespace adsx {
@@ -184,6 +185,10 @@ TEST_F(BlenderBatch, ShaderNodeModeMatchesTheReferenceMesh) {
     ASSERT_EQ(results_[k].outcome, RunOutcome::ok) << k << ": " << results_[k].message;
     const Conformance c = compare_interior(reference(k), results_[k].image);
     EXPECT_GT(c.interior, 100) << k;
+    std::cout << "request " << k << ": " << c.interior << " interior px, coverage mismatches "
+              << c.coverage_mismatches;
+    for (const auto& [term, error] : c.max_error) std::cout << ", " << term << " " << error;
+    std::cout << "\n";
     for (const auto& [term, error] : c.max_error)
       EXPECT_LE(error, kShaderTolerance) << "request " << k << " term " << term;
     EXPECT_LE(c.coverage_mismatches, 3) << k;  // grazing silhouette rays only
@@ -195,6 +200,8 @@ TEST_F(BlenderBatch, NegativeControlsFailTheCheck) {
   for (int k : {2, 3, 4}) {
     ASSERT_EQ(results_[k].outcome, RunOutcome::ok) << k << ": " << results_[k].message;
     const Conformance c = compare_interior(reference(k), results_[k].image);
+    std::cout << "fault request " << k << ": worst " << c.worst() << ", coverage mismatches "
+              << c.coverage_mismatches << "\n";
     EXPECT_FALSE(c.passes(kShaderTolerance)) << "fault request " << k << " passed the check";
   }
   // Denoising on this build raises in render(): the job fails, the check cannot pass.
