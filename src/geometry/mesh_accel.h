@@ -2,7 +2,10 @@
 // Ray queries against a triangle mesh: a BVH over watertight ray/triangle tests
 // (Woop, Benthin, Wald 2013), so that a ray through a shared edge or vertex hits
 // exactly one of the triangles and never slips between them. Object space, double.
-// The accelerator keeps its own copy of the mesh.
+// The accelerator keeps its own copy of the mesh. The BVH is built deterministically
+// (median split on centroids, ties by triangle index), and equal-t hits resolve to the
+// lower triangle index, so results never depend on build or traversal order.
+// Triangles are two-sided; t is in units of |dir|.
 
 #include "core/ray.h"
 #include "geometry/torus_mesh.h"
@@ -36,7 +39,19 @@ class MeshAccel {
   const TriangleMesh& mesh() const { return mesh_; }
 
  private:
+  struct Node {
+    Vec3 lo{0.0}, hi{0.0};  // bounds
+    int first = 0;          // leaf: first index into order_; inner: right child
+    int count = 0;          // leaf: triangle count; inner: 0 (left child is this + 1)
+    int axis = 0;           // inner: split axis, for front-to-back traversal
+  };
+  template <bool any_hit>
+  bool traverse(const Ray& ray, double t_min, double t_max, MeshHit* hit) const;
+  int build(int begin, int end, std::vector<Vec3>& centroids);
+
   TriangleMesh mesh_;
+  std::vector<Node> nodes_;
+  std::vector<int> order_;  // triangle indices, grouped by leaf
 };
 
 }  // namespace adsx

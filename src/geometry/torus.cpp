@@ -1,1 +1,436 @@
-// placeholder: implementation lands with its issue
+// Ray/torus intersection. Design (docs/numerics.md has the measurements):
+//  1. Local frame: unit direction u, origin moved to pc, the point of the ray closest to
+//     the torus centre (computed with error-free products so pc stays on the double
+//     ray even for far cameras), lengths divided by S = R + r. In that frame the
+//     quartic is already depressed: f(s) = s^4 + p s^2 + q s + c0, |s| <= 1 inside the
+//     bounding sphere, every coefficient O(1) at any scale.
+//  2. Bounds: sphere, |y| <= r slab and the hole cylinder reject most misses cheaply.
+//  3. Fast path: Descartes factorisation into two quadratics, trusted only when the
+//     factorisation reproduces the quartic and no root pair is nearly double (a pair
+//     that could flip between real and complex under rounding).
+//  4. Certifying fallback: the critical points (roots of the cubic f') cut the ray into
+//     monotone pieces, f is evaluated in the factored geometric form at the piece ends,
+//     and every sign change is solved by safeguarded Newton/bisection. Roots are never
+//     lost except inside a sign ambiguity of f itself (~1e-16·S from the surface).
+//  Every root is polished against the geometric form of f, which near the surface is
+//  far more accurate than the expanded polynomial (thin tori need it).
+
+#include "geometry/torus.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace adsx {
+namespace {
+
+// Slack added to the sphere/slab search interval (scaled units). The torus lies inside
+// both bounds exactly; rounding of the bound itself is ~1e-16, so 1e-12 never cuts a
+// root and only lengthens the interval negligibly.
+constexpr double bound_pad = 1e-12;
+// A quadratic factor whose discriminant is below this (scaled units, i.e. its two roots
+// closer than ~3e-5·S or nearly real) is too close to a double root for the closed form
+// to decide real vs complex reliably; coefficient errors of ~1e-15 cannot flip a pair
+// whose discriminant is 1e-9, so above it the fast path is trusted.
+constexpr double trusted_discriminant = 1e-9;
+// The Descartes factors must reproduce p, q, c0 to this absolute accuracy (the
+// coefficients are O(1)); a worse factorisation means the resolvent root was poor.
+constexpr double trusted_factor_residual = 1e-10;
+// Newton stops when a step is below this (scaled units): ~4 ulp of values near 1, i.e.
+// depth accurate to ~1e-15·S, far below the 1e-9·S acceptance bar.
+constexpr double newton_tolerance = 1e-15;
+// A polished fast-path root whose last Newton step was larger than this did not
+// converge from the closed-form start; the fallback decides instead.
+constexpr double trusted_last_step = 1e-10;
+// Fast-path roots closer than this (the square root of trusted_discriminant, in scaled
+// units) are treated as a possible double root and sent to the fallback.
+constexpr double trusted_separation = 3.2e-5;
+
+// Exact product and sum (Dekker/Knuth) so that pc = o + t·d has only a final rounding.
+inline void two_prod(double a, double b, double& hi, double& lo) {
+  hi = a * b;
+  lo = std::fma(a, b, -hi);
+}
+inline void two_sum(double a, double b, double& s, double& e) {
+  s = a + b;
+  const double bb = s - a;
+  e = (a - (s - bb)) + (b - bb);
+}
+
+// Insertion sort for at most 4 values (std::sort trips -Warray-bounds on tiny arrays).
+inline void sort_small(double* v, int n) {
+  for (int i = 1; i < n; ++i)
+    for (int j = i; j > 0 && v[j] < v[j - 1]; --j) std::swap(v[j], v[j - 1]);
+}
+
+struct Frame {
+  Vec3 pc;                  // closest point to the centre, divided by S
+  Vec3 u;                   // unit direction
+  double R = 0, r = 0;      // radii divided by S
+  double t_c = 0;           // ray parameter of pc
+  double t_per_s = 0;       // ray-parameter units per scaled unit, S / |dir|
+  double lo = 0, hi = 0;    // search interval in s
+  double p = 0, q = 0, c0 = 0;  // depressed quartic s^4 + p s^2 + q s + c0
+};
+
+// f from the point p(s) in the factored form F1·F2, F1 = (ρ−R)² + y² − r² (the tube),
+// F2 = (ρ+R)² + y² − r² (positive unless the torus is a spindle). Near the surface F1
+// has absolute error ~1e-16·r·S instead of the polynomial's ~1e-16·S⁴.
+inline double geometric_f(const Frame& fr, double s) {
+  const Vec3 p = fr.pc + s * fr.u;
+  const double rho = std::sqrt(p.x * p.x + p.z * p.z);
+  const double y2 = p.y * p.y, r2 = fr.r * fr.r;
+  const double a = rho - fr.R, b = rho + fr.R;
+  return (a * a + y2 - r2) * (b * b + y2 - r2);
+}
+
+inline double poly_f(const Frame& fr, double s) {
+  const double s2 = s * s;
+  return (s2 + fr.p) * s2 + fr.q * s + fr.c0;
+}
+inline double poly_df(const Frame& fr, double s) { return (4.0 * s * s + 2.0 * fr.p) * s + fr.q; }
+
+// Builds the local frame; false when no root can lie in (t_min, t_max).
+bool make_frame(const Torus& torus, const Ray& ray, double t_min, double t_max, Frame& fr) {
+  const double R = torus.major_radius, r = torus.minor_radius;
+  const double S = R + r;
+  const Vec3& o = ray.origin;
+  const Vec3& d = ray.dir;
+  const double d2 = glm::dot(d, d);
+  if (!(d2 > 0.0) || !(S > 0.0) || !(r >= 0.0) || !(R >= 0.0)) return false;
+
+  fr.t_c = -glm::dot(o, d) / d2;
+  Vec3 pc;
+  for (int i = 0; i < 3; ++i) {
+    double hi, lo, sum, err;
+    two_prod(fr.t_c, d[i], hi, lo);
+    two_sum(o[i], hi, sum, err);
+    pc[i] = sum + (err + lo);
+  }
+  const double len = std::sqrt(d2);
+  const double inv_S = 1.0 / S;
+  fr.u = d / len;
+  fr.pc = pc * inv_S;
+  fr.R = R * inv_S;
+  fr.r = r * inv_S;
+  fr.t_per_s = S / len;
+
+  // Bounding sphere of radius R + r (= 1 up to rounding).
+  const double B = fr.R + fr.r;
+  const double m = glm::dot(fr.pc, fr.pc);
+  const double h2 = B * B - m;
+  if (!(h2 > -bound_pad)) return false;  // also rejects NaN
+  const double h = std::sqrt(std::max(h2, 0.0));
+  double lo = -h - bound_pad, hi = h + bound_pad;
+  // Slab |y| <= r.
+  const double uy = fr.u.y, py = fr.pc.y;
+  if (uy != 0.0) {
+    double a = (-fr.r - py) / uy, b = (fr.r - py) / uy;
+    if (a > b) std::swap(a, b);
+    lo = std::max(lo, a - bound_pad);
+    hi = std::min(hi, b + bound_pad);
+  } else if (std::abs(py) > fr.r + bound_pad) {
+    return false;
+  }
+  // The caller's range; (t − t_c) is exact enough: its rounding is ~1e-16·t.
+  lo = std::max(lo, (t_min - fr.t_c) / fr.t_per_s);
+  hi = std::min(hi, (t_max - fr.t_c) / fr.t_per_s);
+  if (!(lo < hi)) return false;
+  // Hole: ρ² is convex along the ray, so both ends inside ρ < R − r means the whole
+  // segment is. The margin 1e-12 is far above the ~1e-16 rounding of ρ².
+  if (fr.R > fr.r) {
+    const double hole2 = (fr.R - fr.r) * (fr.R - fr.r) - bound_pad;
+    const Vec3 a = fr.pc + lo * fr.u, b = fr.pc + hi * fr.u;
+    if (a.x * a.x + a.z * a.z < hole2 && b.x * b.x + b.z * b.z < hole2) return false;
+  }
+  fr.lo = lo;
+  fr.hi = hi;
+
+  // Depressed quartic (pc·u = 0): p = 2(m − R² − r²) + 4R²u_y², q = 8R² y_c u_y,
+  // c0 = f(pc) in the factored form.
+  const double R2 = fr.R * fr.R, r2 = fr.r * fr.r;
+  fr.p = 2.0 * (m - R2 - r2) + 4.0 * R2 * uy * uy;
+  fr.q = 8.0 * R2 * py * uy;
+  fr.c0 = geometric_f(fr, 0.0);
+  return true;
+}
+
+// Real roots of x³ + a x² + b x + c (1 or 3), Newton-polished once each.
+int solve_cubic(double a, double b, double c, double x[3]) {
+  const double Q = (a * a - 3.0 * b) / 9.0;
+  const double Rc = (2.0 * a * a * a - 9.0 * a * b + 27.0 * c) / 54.0;
+  const double Q3 = Q * Q * Q;
+  const double shift = a / 3.0;
+  int n;
+  if (Rc * Rc < Q3) {
+    const double sq = std::sqrt(Q);
+    const double theta = std::acos(std::clamp(Rc / (sq * Q), -1.0, 1.0));
+    const double ct = std::cos(theta / 3.0), st = std::sin(theta / 3.0);
+    const double half_sqrt3 = 0.86602540378443864676;
+    // cos((θ ± 2π)/3) from cos(θ/3), sin(θ/3).
+    x[0] = -2.0 * sq * ct - shift;
+    x[1] = -2.0 * sq * (-0.5 * ct - half_sqrt3 * st) - shift;
+    x[2] = -2.0 * sq * (-0.5 * ct + half_sqrt3 * st) - shift;
+    n = 3;
+  } else {
+    const double A = -std::copysign(std::cbrt(std::abs(Rc) + std::sqrt(Rc * Rc - Q3)), Rc);
+    const double B = A != 0.0 ? Q / A : 0.0;
+    x[0] = A + B - shift;
+    n = 1;
+  }
+  for (int i = 0; i < n; ++i) {
+    const double v = ((x[i] + a) * x[i] + b) * x[i] + c;
+    const double dv = (3.0 * x[i] + 2.0 * a) * x[i] + b;
+    if (dv != 0.0) {
+      const double xn = x[i] - v / dv;
+      const double vn = ((xn + a) * xn + b) * xn + c;
+      if (std::abs(vn) < std::abs(v)) x[i] = xn;
+    }
+  }
+  return n;
+}
+
+// Largest real root of x³ + a x² + b x + c, polished by up to 3 Newton steps.
+double largest_cubic_root(double a, double b, double c) {
+  double x[3];
+  const int n = solve_cubic(a, b, c, x);
+  double z = x[0];
+  for (int i = 1; i < n; ++i) z = std::max(z, x[i]);
+  for (int it = 0; it < 2; ++it) {
+    const double v = ((z + a) * z + b) * z + c;
+    const double dv = (3.0 * z + 2.0 * a) * z + b;
+    if (dv == 0.0) break;
+    const double zn = z - v / dv;
+    const double vn = ((zn + a) * zn + b) * zn + c;
+    if (!(std::abs(vn) < std::abs(v))) break;
+    z = zn;
+  }
+  return z;
+}
+
+// Roots of x² + b x + c appended to out; returns the discriminant b² − 4c.
+double solve_monic_quadratic(double b, double c, double* out, int& n) {
+  const double disc = b * b - 4.0 * c;
+  if (disc >= 0.0) {
+    const double qq = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+    if (qq != 0.0) {
+      out[n++] = qq;
+      out[n++] = c / qq;
+    } else {
+      out[n++] = 0.0;
+      out[n++] = 0.0;
+    }
+  }
+  return disc;
+}
+
+struct ClosedForm {
+  double roots[4];
+  int count = 0;
+  bool trusted = false;  // no nearly double pair and an accurate factorisation
+};
+
+// Descartes: s⁴ + p s² + q s + c0 = (s² + k s + u1)(s² − k s + u2), k² = z the largest
+// root of the resolvent z³ + 2p z² + (p² − 4c0) z − q².
+ClosedForm closed_form_quartic(double p, double q, double c0) {
+  ClosedForm cf;
+  double z = largest_cubic_root(2.0 * p, p * p - 4.0 * c0, -q * q);
+  if (z <= 0.0 && q != 0.0 && p * p - 4.0 * c0 > 0.0) {
+    // The resolvent is negative at 0, so its largest root is positive; restart from
+    // the first-order estimate when the closed form rounded it away.
+    z = q * q / (p * p - 4.0 * c0);
+    for (int it = 0; it < 3; ++it) {
+      const double v = ((z + 2.0 * p) * z + p * p - 4.0 * c0) * z - q * q;
+      const double dv = (3.0 * z + 4.0 * p) * z + p * p - 4.0 * c0;
+      if (dv == 0.0) break;
+      z -= v / dv;
+    }
+  }
+  z = std::max(z, 0.0);
+  double k = std::sqrt(z), u1, u2;
+  if (k > 0.0) {
+    const double w = q / k;
+    u1 = 0.5 * (p + z - w);
+    u2 = 0.5 * (p + z + w);
+  } else {
+    const double disc = std::max(p * p - 4.0 * c0, 0.0);
+    u1 = 0.5 * (p + std::copysign(std::sqrt(disc), p));
+    u2 = 0.0;
+  }
+  // The smaller constant term from the product u1·u2 = c0 avoids its cancellation.
+  if (std::abs(u1) >= std::abs(u2)) {
+    if (u1 != 0.0) u2 = c0 / u1;
+  } else {
+    u1 = c0 / u2;
+  }
+  const double disc1 = solve_monic_quadratic(k, u1, cf.roots, cf.count);
+  const double disc2 = solve_monic_quadratic(-k, u2, cf.roots, cf.count);
+  const double residual = std::max({std::abs(u1 + u2 - z - p), std::abs(k * (u2 - u1) - q),
+                                    std::abs(u1 * u2 - c0)});
+  cf.trusted = std::abs(disc1) >= trusted_discriminant &&
+               std::abs(disc2) >= trusted_discriminant && residual <= trusted_factor_residual;
+  return cf;
+}
+
+// Newton steps on the geometric f (derivative from the polynomial, whose relative error
+// only slows convergence). True when the iteration converged: a step below
+// trusted_last_step was taken (or f hit 0) without |f| growing.
+bool polish_root(const Frame& fr, double& s, int max_steps) {
+  double fs = geometric_f(fr, s);
+  bool converged = false;
+  for (int it = 0; it < max_steps; ++it) {
+    if (fs == 0.0) return true;
+    const double df = poly_df(fr, s);
+    if (df == 0.0) return converged;
+    const double sn = s - fs / df;
+    const double fn = geometric_f(fr, sn);
+    const double step = std::abs(sn - s);
+    if (!(std::abs(fn) <= std::abs(fs))) return converged || step <= trusted_last_step;
+    s = sn;
+    fs = fn;
+    if (step <= newton_tolerance) return true;
+    converged = step <= trusted_last_step;
+  }
+  return converged;
+}
+
+// The unique root of f in (a, b), where f(a) and f(b) differ in sign and f is monotone:
+// Newton from `start`, replaced by bisection whenever it would leave the bracket.
+double bracketed_root(const Frame& fr, double a, double b, double fa, double start) {
+  double x = (start > a && start < b) ? start : 0.5 * (a + b);
+  const bool a_positive = fa > 0.0;
+  for (int it = 0; it < 200; ++it) {
+    const double fx = geometric_f(fr, x);
+    if (fx == 0.0) return x;
+    if ((fx > 0.0) == a_positive) a = x; else b = x;
+    const double df = poly_df(fr, x);
+    double xn = df != 0.0 ? x - fx / df : 0.5 * (a + b);
+    if (!(xn > a && xn < b)) xn = 0.5 * (a + b);
+    if (std::abs(xn - x) <= newton_tolerance || b - a <= newton_tolerance) return xn;
+    x = xn;
+  }
+  return x;
+}
+
+// Certifying search over [fr.lo, fr.hi]; `hints` are closed-form roots used as starts.
+int certified_roots(const Frame& fr, const ClosedForm& hints, double out[4]) {
+  double pts[5];
+  int np = 0;
+  pts[np++] = fr.lo;
+  double crit[3];
+  const int nc = solve_cubic(0.0, 0.5 * fr.p, 0.25 * fr.q, crit);  // f'/4
+  sort_small(crit, nc);
+  for (int i = 0; i < nc; ++i)
+    if (crit[i] > fr.lo && crit[i] < fr.hi) pts[np++] = crit[i];
+  pts[np++] = fr.hi;
+
+  int n = 0;
+  double fa = geometric_f(fr, pts[0]);
+  for (int i = 0; i + 1 < np; ++i) {
+    const double fb = geometric_f(fr, pts[i + 1]);
+    if ((fa > 0.0) != (fb > 0.0)) {
+      double start = 0.5 * (pts[i] + pts[i + 1]);
+      for (int k = 0; k < hints.count; ++k)
+        if (hints.roots[k] > pts[i] && hints.roots[k] < pts[i + 1]) start = hints.roots[k];
+      out[n++] = bracketed_root(fr, pts[i], pts[i + 1], fa, start);
+    }
+    fa = fb;
+  }
+  return n;
+}
+
+// Converts scaled roots to ray parameters, keeps those in (t_min, t_max), sorts, and
+// merges a double root (two equal values) into one.
+int finish_roots(const Frame& fr, const double* s, int n, double t_min, double t_max,
+                 double roots[4]) {
+  double t[4];
+  int m = 0;
+  for (int i = 0; i < n && m < 4; ++i) {
+    const double ti = fr.t_c + s[i] * fr.t_per_s;
+    if (ti > t_min && ti < t_max) t[m++] = ti;
+  }
+  sort_small(t, m);
+  int k = 0;
+  for (int i = 0; i < m; ++i)
+    if (k == 0 || t[i] != roots[k - 1]) roots[k++] = t[i];
+  return k;
+}
+
+}  // namespace
+
+int torus_roots(const Torus& torus, const Ray& ray, double t_min, double t_max,
+                double roots[4], TorusSolver solver, TorusSolveInfo* info) {
+  if (info) info->used_fallback = false;
+  Frame fr;
+  if (!make_frame(torus, ray, t_min, t_max, fr)) return 0;
+  ClosedForm cf = closed_form_quartic(fr.p, fr.q, fr.c0);
+
+  if (solver == TorusSolver::closed_form_newton) {
+    // Two polynomial Newton steps per root, each kept only if |f| decreases.
+    for (int i = 0; i < cf.count; ++i) {
+      double& s = cf.roots[i];
+      for (int it = 0; it < 2; ++it) {
+        const double df = poly_df(fr, s);
+        if (df == 0.0) break;
+        const double sn = s - poly_f(fr, s) / df;
+        if (!(std::abs(poly_f(fr, sn)) < std::abs(poly_f(fr, s)))) break;
+        s = sn;
+      }
+    }
+  }
+  if (solver != TorusSolver::robust) return finish_roots(fr, cf.roots, cf.count, t_min, t_max, roots);
+
+  if (cf.trusted) {
+    double s[4];
+    int n = 0;
+    for (int i = 0; i < cf.count && cf.trusted; ++i) {
+      s[n] = cf.roots[i];
+      cf.trusted = polish_root(fr, s[n], 4);
+      ++n;
+    }
+    // Roots of different factors can also be nearly double; such a pair may be a
+    // rounding artefact of a complex pair, so the fallback decides.
+    sort_small(s, n);
+    for (int i = 0; i + 1 < n && cf.trusted; ++i) cf.trusted = s[i + 1] - s[i] >= trusted_separation;
+    if (cf.trusted) return finish_roots(fr, s, n, t_min, t_max, roots);
+  }
+  if (info) info->used_fallback = true;
+  double s[4];
+  const int n = certified_roots(fr, cf, s);
+  return finish_roots(fr, s, n, t_min, t_max, roots);
+}
+
+std::optional<double> intersect_torus(const Torus& torus, const Ray& ray, double t_min,
+                                      double t_max, TorusSolver solver) {
+  double roots[4];
+  if (torus_roots(torus, ray, t_min, t_max, roots, solver) == 0) return std::nullopt;
+  return roots[0];
+}
+
+bool torus_occludes(const Torus& torus, const Ray& ray, double t_min, double t_max) {
+  double roots[4];
+  return torus_roots(torus, ray, t_min, t_max, roots) > 0;
+}
+
+Vec3 torus_normal(const Torus& torus, const Vec3& p) {
+  const double R = torus.major_radius, r = torus.minor_radius;
+  const double rho = std::sqrt(p.x * p.x + p.z * p.z);
+  // On the axis (ρ below 1e-300·S is indistinguishable from 0) the ring direction is
+  // undefined: the cusp normal of docs/model.md.
+  if (!(rho > 1e-300 * (R + r))) return Vec3(0.0, p.y < 0.0 ? -1.0 : 1.0, 0.0);
+  const Vec3 ring_dir(p.x / rho, 0.0, p.z / rho);
+  // From the nearest ring point rather than the expanded gradient: stays accurate on
+  // thin tori, where the gradient's terms cancel.
+  const Vec3 from_near = p - R * ring_dir;   // tube around the ring point on p's side
+  const Vec3 from_far = p + R * ring_dir;    // the spindle's inner "lemon" (F2 = 0)
+  const double g1 = std::abs(glm::length(from_near) - r);
+  const double g2 = std::abs(glm::length(from_far) - r);
+  if (r > R && g2 < g1) {
+    // On the lemon f = F1·F2 with F1 < 0, so grad f points into the lemon.
+    return -glm::normalize(from_far);
+  }
+  const double len = glm::length(from_near);
+  if (!(len > 0.0)) return Vec3(0.0, p.y < 0.0 ? -1.0 : 1.0, 0.0);
+  return from_near / len;
+}
+
+}  // namespace adsx

@@ -5,6 +5,12 @@
 // Conventions: rays are in object space; dir need not be unit length and t is in units
 // of |dir| (so world-space t survives an affine object_from_world). Everything is
 // double; no function allocates or throws. A miss is std::nullopt or a count of 0.
+// Accuracy (docs/numerics.md, tests/stability): against a __float128 oracle on the
+// stability families, no lost or invented roots and depth error <= 1e-9·(R+r).
+// Rays leaving the surface (shadow rays) see their own start point as a root within
+// ~1e-12·(R+r)/(N·d) of t = 0; callers pass t_min >= 1e-9·(R+r)/|dir| to skip it.
+// The whole quartic surface is rendered: for a spindle (r > R) that includes the
+// inner "lemon", as POV-Ray 3.7.0's torus does.
 
 #include "core/ray.h"
 #include "core/vec.h"
@@ -27,6 +33,11 @@ enum class TorusSolver {
                        // cannot lose a root (see torus.cpp)
 };
 
+// Optional report of how a query was solved, for the fallback-rate statistics.
+struct TorusSolveInfo {
+  bool used_fallback = false;  // the certifying critical-point search ran
+};
+
 // Cheap hit test: the first root t with t_min < t < t_max, or nullopt.
 std::optional<double> intersect_torus(const Torus& torus, const Ray& ray, double t_min,
                                       double t_max, TorusSolver solver = TorusSolver::robust);
@@ -34,7 +45,8 @@ std::optional<double> intersect_torus(const Torus& torus, const Ray& ray, double
 // Every root with t_min < t < t_max, ascending, at most 4 (a double root once).
 // Returns the count.
 int torus_roots(const Torus& torus, const Ray& ray, double t_min, double t_max,
-                double roots[4], TorusSolver solver = TorusSolver::robust);
+                double roots[4], TorusSolver solver = TorusSolver::robust,
+                TorusSolveInfo* info = nullptr);
 
 // True if any root lies in (t_min, t_max): the shadow-ray query.
 bool torus_occludes(const Torus& torus, const Ray& ray, double t_min, double t_max);

@@ -1,0 +1,305 @@
+// The ray/torus solver against the __float128 oracle, one test per family of hard rays
+// (docs/numerics.md, "Stability families"). Each test prints
+//   family <name>: rays N, misses a, false b, wrong c, max |dt|/S e, fallback f%
+// and requires 0 misses, 0 false hits, 0 wrong and every depth within 1e-9·S.
+// A ray is compared on its whole root list in (t_min, t_max): a lost, invented or
+// moved root anywhere counts. Rays are seeded (mt19937_64) and built with our own
+// uniform mapping, so the corpus is the same on every platform.
+
+#include "geometry/torus.h"
+#include "oracle.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+
+namespace adsx {
+namespace {
+
+constexpr int rays_per_family = 100000;
+// The acceptance bar of the solver: depth error at most 1e-9·(R + r).
+constexpr double depth_tolerance = 1e-9;
+
+class Rng {
+ public:
+  explicit Rng(uint64_t seed) : gen_(seed) {}
+  double uniform() { return double(gen_() >> 11) * 0x1.0p-53; }  // [0, 1)
+  double uniform(double a, double b) { return a + (b - a) * uniform(); }
+  double log_uniform(double lo_exp10, double hi_exp10) {
+    return std::pow(10.0, uniform(lo_exp10, hi_exp10));
+  }
+  double sign() { return (gen_() & 1) ? 1.0 : -1.0; }
+  Vec3 unit_vector() {
+    const double z = uniform(-1.0, 1.0), a = uniform(0.0, 2.0 * pi);
+    const double s = std::sqrt(std::max(0.0, 1.0 - z * z));
+    return Vec3(s * std::cos(a), z, s * std::sin(a));
+  }
+
+ private:
+  std::mt19937_64 gen_;
+};
+
+struct Stats {
+  long rays = 0, misses = 0, false_hits = 0, wrong = 0, fallbacks = 0;
+  double max_error = 0.0;  // max |dt|·|dir| / S over matched roots
+};
+
+// Compares the solver with the oracle on one ray.
+void check_ray(const Torus& torus, const Ray& ray, double t_min, double t_max, Stats& st) {
+  const double S = torus_bounding_radius(torus);
+  const double o[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
+  const double d[3] = {ray.dir.x, ray.dir.y, ray.dir.z};
+  oracle::quad all[4], expected[4];
+  const int n_all = oracle::torus_roots_quad(torus.major_radius, torus.minor_radius, o, d, all);
+  int n_exp = 0;
+  for (int i = 0; i < n_all; ++i)
+    if (all[i] > t_min && all[i] < t_max) expected[n_exp++] = all[i];
+
+  double got[4];
+  TorusSolveInfo info;
+  const int n_got = torus_roots(torus, ray, t_min, t_max, got, TorusSolver::robust, &info);
+  ++st.rays;
+  if (info.used_fallback) ++st.fallbacks;
+  if (n_exp > 0 && n_got == 0) {
+    ++st.misses;
+    return;
+  }
+  if (n_exp == 0 && n_got > 0) {
+    ++st.false_hits;
+    return;
+  }
+  if (n_exp == 0) return;
+  const double scale = std::sqrt(glm::dot(ray.dir, ray.dir)) / S;
+  bool ok = n_got == n_exp;
+  const int n = std::min(n_got, n_exp);
+  for (int i = 0; i < n; ++i) {
+    const double err = double(oracle::qabs(oracle::quad(got[i]) - expected[i])) * scale;
+    if (i == 0 || n_got == n_exp) st.max_error = std::max(st.max_error, err);
+    if (!(err <= depth_tolerance)) ok = false;
+  }
+  if (!ok) {
+    ++st.wrong;
+    if (std::getenv("ADSX_STABILITY_VERBOSE")) {
+      std::printf("  wrong: o=(%a,%a,%a) d=(%a,%a,%a) got %d exp %d\n", o[0], o[1], o[2], d[0], d[1], d[2], n_got, n_exp);
+      for (int i = 0; i < 4; ++i)
+        std::printf("    %d: got %.17g exp %.17g\n", i, i < n_got ? got[i] : 0.0, i < n_exp ? double(expected[i]) : 0.0);
+    }
+  }
+}
+
+void report(const std::string& name, const Stats& st) {
+  std::printf("family %s: rays %ld, misses %ld, false %ld, wrong %ld, max |dt|/S %.2e, fallback %.3f%%\n",
+              name.c_str(), st.rays, st.misses, st.false_hits, st.wrong, st.max_error,
+              100.0 * double(st.fallbacks) / double(std::max(st.rays, 1L)));
+  EXPECT_EQ(st.misses, 0);
+  EXPECT_EQ(st.false_hits, 0);
+  EXPECT_EQ(st.wrong, 0);
+  EXPECT_LE(st.max_error, depth_tolerance);
+  EXPECT_GE(st.rays, rays_per_family);
+}
+
+// Point and outward normal of the parametric torus (θ around +y, φ around the tube).
+void surface_point(const Torus& t, double theta, double phi, Vec3& p, Vec3& n) {
+  const double R = t.major_radius, r = t.minor_radius;
+  const double w = R + r * std::cos(phi);
+  p = Vec3(w * std::cos(theta), r * std::sin(phi), -w * std::sin(theta));
+  n = Vec3(std::cos(phi) * std::cos(theta), std::sin(phi), -std::cos(phi) * std::sin(theta));
+}
+
+void tangent_basis(const Vec3& n, Vec3& a, Vec3& b) {
+  const Vec3 helper = std::abs(n.x) < 0.6 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+  a = glm::normalize(glm::cross(n, helper));
+  b = glm::cross(n, a);
+}
+
+// A camera at distance `distance` in a random direction, looking at the centre, rays
+// through a square of half-size 1.1·S at the centre; dir has a random length.
+Ray camera_ray(const Torus& t, Rng& rng, const Vec3& eye) {
+  const double S = torus_bounding_radius(t);
+  Vec3 a, b;
+  tangent_basis(glm::normalize(eye), a, b);
+  const Vec3 target = rng.uniform(-1.1, 1.1) * S * a + rng.uniform(-1.1, 1.1) * S * b;
+  return Ray{eye, (target - eye) * rng.log_uniform(-1.0, 1.0)};
+}
+
+// A ray aimed at a random surface point, jittered by up to `jitter`·r.
+Ray aimed_ray(const Torus& t, Rng& rng, const Vec3& eye, double jitter) {
+  Vec3 p, n;
+  surface_point(t, rng.uniform(0, 2 * pi), rng.uniform(0, 2 * pi), p, n);
+  const Vec3 target = p + jitter * t.minor_radius * rng.uniform() * rng.unit_vector();
+  return Ray{eye, target - eye};
+}
+
+// A ray tangent to the surface at a random point, moved along the normal by
+// ±10^[-9,-3]·r (inward rays graze through the tube, outward ones pass just outside).
+Ray grazing_ray(const Torus& t, Rng& rng) {
+  const double S = torus_bounding_radius(t);
+  Vec3 p, n, a, b;
+  surface_point(t, rng.uniform(0, 2 * pi), rng.uniform(0, 2 * pi), p, n);
+  tangent_basis(n, a, b);
+  const double angle = rng.uniform(0, 2 * pi);
+  const Vec3 dir = std::cos(angle) * a + std::sin(angle) * b;
+  const double offset = rng.sign() * rng.log_uniform(-9.0, -3.0) * t.minor_radius;
+  const double len = rng.log_uniform(-1.0, 1.0);
+  return Ray{p + offset * n - 3.0 * S * dir, dir * len};
+}
+
+Vec3 random_eye(const Torus& t, Rng& rng, double distance_in_S) {
+  return distance_in_S * torus_bounding_radius(t) * rng.unit_vector();
+}
+
+void run_camera_mix(const std::string& name, const Torus& torus, uint64_t seed,
+                    double grazing_fraction) {
+  Rng rng(seed);
+  Stats st;
+  Vec3 eye = random_eye(torus, rng, 5.0);
+  for (int i = 0; i < rays_per_family; ++i) {
+    if (i % 1000 == 0) eye = random_eye(torus, rng, 5.0);
+    const double pick = rng.uniform();
+    Ray ray;
+    if (pick < grazing_fraction) ray = grazing_ray(torus, rng);
+    else if (pick < 0.5 * (1.0 + grazing_fraction)) ray = camera_ray(torus, rng, eye);
+    else ray = aimed_ray(torus, rng, eye, 2.0);
+    check_ray(torus, ray, 0.0, infinity, st);
+  }
+  report(name, st);
+}
+
+TEST(TorusStability, CameraRays) { run_camera_mix("camera", Torus{1.0, 0.25}, 1, 0.0); }
+
+TEST(TorusStability, Grazing) {
+  Rng rng(2);
+  Stats st;
+  const Torus torus{1.0, 0.25};
+  for (int i = 0; i < rays_per_family; ++i) check_ray(torus, grazing_ray(torus, rng), 0.0, infinity, st);
+  report("grazing", st);
+}
+
+// Rays parallel to the axis: uniform over the disc, and grazing the inner and outer
+// equators (tangent there) with offsets ±10^[-9,-3]·r.
+TEST(TorusStability, AxisParallel) {
+  Rng rng(3);
+  Stats st;
+  const Torus torus{1.0, 0.25};
+  const double R = torus.major_radius, r = torus.minor_radius, S = R + r;
+  for (int i = 0; i < rays_per_family; ++i) {
+    const int kind = i % 4;
+    double rho;
+    if (kind == 0) rho = 1.05 * S * std::sqrt(rng.uniform());
+    else if (kind == 1) rho = R - r + rng.sign() * rng.log_uniform(-9, -3) * r;
+    else if (kind == 2) rho = R + r + rng.sign() * rng.log_uniform(-9, -3) * r;
+    else rho = rng.uniform(0.0, R - r);  // through the hole
+    const double a = rng.uniform(0, 2 * pi), side = rng.sign();
+    const Ray ray{Vec3(rho * std::cos(a), 2.0 * side * S, rho * std::sin(a)),
+                  Vec3(0.0, -side * rng.log_uniform(-1, 1), 0.0)};
+    check_ray(torus, ray, 0.0, infinity, st);
+  }
+  report("axis-parallel", st);
+}
+
+TEST(TorusStability, ThinTorus1em2) { run_camera_mix("thin r/R=1e-2", Torus{1.0, 1e-2}, 41, 0.5); }
+TEST(TorusStability, ThinTorus1em3) { run_camera_mix("thin r/R=1e-3", Torus{1.0, 1e-3}, 42, 0.5); }
+TEST(TorusStability, ThinTorus1em4) { run_camera_mix("thin r/R=1e-4", Torus{1.0, 1e-4}, 43, 0.5); }
+
+// Horn and spindle: camera views plus rays passing 10^[-9,-1]·S from a cusp, half of
+// them parallel to the axis and half tilted by up to 45°.
+void run_cusp_family(const std::string& name, const Torus& torus, uint64_t seed) {
+  Rng rng(seed);
+  Stats st;
+  const double R = torus.major_radius, r = torus.minor_radius, S = R + r;
+  const double cusp_y = std::sqrt(std::max(0.0, r * r - R * R));
+  Vec3 eye = random_eye(torus, rng, 5.0);
+  for (int i = 0; i < rays_per_family; ++i) {
+    if (i % 1000 == 0) eye = random_eye(torus, rng, 5.0);
+    Ray ray;
+    const int kind = i % 4;
+    if (kind == 0) {
+      ray = camera_ray(torus, rng, eye);
+    } else if (kind == 1) {
+      ray = aimed_ray(torus, rng, eye, 2.0);
+    } else {
+      const Vec3 cusp(0.0, rng.sign() * cusp_y, 0.0);
+      Vec3 dir(0.0, rng.sign(), 0.0);
+      if (kind == 3) {
+        const double tilt = rng.uniform(0.0, pi / 4), az = rng.uniform(0, 2 * pi);
+        dir = Vec3(std::sin(tilt) * std::cos(az), std::cos(tilt) * dir.y, std::sin(tilt) * std::sin(az));
+      }
+      Vec3 a, b;
+      tangent_basis(dir, a, b);
+      const double az = rng.uniform(0, 2 * pi);
+      const Vec3 through = cusp + rng.log_uniform(-9, -1) * S * (std::cos(az) * a + std::sin(az) * b);
+      ray = Ray{through - 3.0 * S * dir, dir};
+    }
+    check_ray(torus, ray, 0.0, infinity, st);
+  }
+  report(name, st);
+}
+
+TEST(TorusStability, Horn) { run_cusp_family("horn r=R", Torus{1.0, 1.0}, 51); }
+TEST(TorusStability, Spindle) { run_cusp_family("spindle r=1.5R", Torus{1.0, 1.5}, 52); }
+
+// Cameras at 1e2..1e5·S aimed at random points of a ball of radius 1.1·S.
+TEST(TorusStability, FarCamera) {
+  Rng rng(6);
+  Stats st;
+  const Torus torus{1.0, 0.25};
+  const double S = torus_bounding_radius(torus);
+  Vec3 eye(0.0);
+  for (int i = 0; i < rays_per_family; ++i) {
+    const double distance = std::pow(10.0, 2 + (i % 4));
+    if (i % 4000 < 4) eye = random_eye(torus, rng, distance);
+    const Vec3 e = glm::normalize(eye) * distance * S;
+    const Vec3 target = 1.1 * S * std::cbrt(rng.uniform()) * rng.unit_vector();
+    check_ray(torus, Ray{e, target - e}, 0.0, infinity, st);
+  }
+  report("far camera 1e2..1e5 S", st);
+}
+
+TEST(TorusStability, TinyScale) { run_camera_mix("tiny R=1e-3", Torus{1e-3, 2.5e-4}, 71, 0.3); }
+TEST(TorusStability, HugeScale) { run_camera_mix("huge R=1e4", Torus{1e4, 2.5e3}, 72, 0.3); }
+
+// Rays in the ring plane tangent to a circle of radius R − r ± 10^[-9,-3]·r: the pair of
+// roots at the inner wall is nearly double.
+TEST(TorusStability, InnerEquatorTangent) {
+  Rng rng(8);
+  Stats st;
+  const Torus torus{1.0, 0.25};
+  const double R = torus.major_radius, r = torus.minor_radius, S = R + r;
+  for (int i = 0; i < rays_per_family; ++i) {
+    const double rho = R - r + rng.sign() * rng.log_uniform(-9, -3) * r;
+    const double a = rng.uniform(0, 2 * pi);
+    const Vec3 p(rho * std::cos(a), 0.0, rho * std::sin(a));
+    const Vec3 dir = Vec3(-std::sin(a), 0.0, std::cos(a)) * rng.sign();
+    check_ray(torus, Ray{p - 3.0 * S * dir, dir * rng.log_uniform(-1, 1)}, 0.0, infinity, st);
+  }
+  report("inner equator tangent", st);
+}
+
+// Shadow rays: origin = a surface point (rounded to double), N·d in [1e-6, 1]; the first
+// root after t_min = 1e-9·S/|d| must be the real occluder, never the start point.
+TEST(TorusStability, ShadowRays) {
+  Rng rng(9);
+  Stats st;
+  const Torus tori[3] = {{1.0, 0.25}, {100.0, 25.0}, {1.0, 0.01}};
+  for (int i = 0; i < rays_per_family; ++i) {
+    const Torus& torus = tori[i % 3];
+    Vec3 p, n, a, b;
+    surface_point(torus, rng.uniform(0, 2 * pi), rng.uniform(0, 2 * pi), p, n);
+    tangent_basis(n, a, b);
+    const double cos_n = (i % 2) ? rng.uniform(1e-6, 1.0) : rng.log_uniform(-6, 0);
+    const double az = rng.uniform(0, 2 * pi);
+    const double sin_n = std::sqrt(std::max(0.0, 1.0 - cos_n * cos_n));
+    const Vec3 dir = cos_n * n + sin_n * (std::cos(az) * a + std::sin(az) * b);
+    const double len = rng.log_uniform(-1, 1);
+    const double t_min = 1e-9 * torus_bounding_radius(torus) / len;
+    check_ray(torus, Ray{p, dir * len}, t_min, infinity, st);
+  }
+  report("shadow rays", st);
+}
+
+}  // namespace
+}  // namespace adsx
