@@ -7,6 +7,7 @@
 
 #include "exporters/blender/runner.h"
 #include "exporters/common/process.h"
+#include "render/camera.h"
 #include "render/renderer.h"
 
 #include <gtest/gtest.h>
@@ -115,6 +116,57 @@ Scene blinn_scene() {
   return s;
 }
 
+BlenderRequest physical_request(Scene scene) {
+  BlenderRequest r{std::move(scene), BlenderOptions{}};
+  r.options.mode = BlenderMode::physical;
+  return r;
+}
+
+// Physical-mode numbers over covered pixels away from silhouettes, split by N·V: Cycles
+// replaces the shading normal where the view grazes (ensure_valid_reflection, seen up
+// to N·V ≈ 0.15), so those pixels are their own class.
+struct PhysicalComparison {
+  double diffuse_max = 0.0, diffuse_silhouette_max = 0.0;
+  double specular_max = 0.0, specular_peak = 0.0;
+  int interior = 0, silhouette = 0;
+};
+
+constexpr double kGrazingNdotV = 0.2;  // above the 0.15 where the normal swap was seen
+
+PhysicalComparison compare_physical(const Scene& scene, const Image& blender) {
+  RenderOptions ro;
+  ro.extra_channels = true;  // the reference's world normal gives N·V per pixel
+  const Image ref = render(scene, ro);
+  const PinholeCamera camera(scene.camera, scene.image.width, scene.image.height);
+  PhysicalComparison c;
+  const int nx = ref.channel_index("N.X"), a_ref = ref.channel_index("A"), a_bl = blender.channel_index("A");
+  for (int y = 1; y + 1 < ref.height; ++y)
+    for (int x = 1; x + 1 < ref.width; ++x) {
+      bool interior = true;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          interior = interior && ref.at(x + dx, y + dy, a_ref) == 1.0f && blender.at(x + dx, y + dy, a_bl) == 1.0f;
+      if (!interior) continue;
+      const Vec3 n(ref.at(x, y, nx), ref.at(x, y, nx + 1), ref.at(x, y, nx + 2));
+      const double n_dot_v = -glm::dot(n, camera.ray_through(x + 0.5, y + 0.5).dir);
+      const bool grazing = n_dot_v < kGrazingNdotV;
+      (grazing ? c.silhouette : c.interior) += 1;
+      for (int k = 0; k < 3; ++k) {
+        const auto value = [&](const Image& img, const char* term) {
+          return static_cast<double>(img.at(x, y, img.channel_index(std::string(term) + "." + "RGB"[k])));
+        };
+        const double d = std::abs(value(ref, "diffuse") - value(blender, "diffuse"));
+        double& slot = grazing ? c.diffuse_silhouette_max : c.diffuse_max;
+        slot = std::max(slot, d);
+        if (!grazing) {
+          c.specular_max = std::max(c.specular_max, std::abs(value(ref, "specular") - value(blender, "specular")));
+          c.specular_peak = std::max(c.specular_peak, value(ref, "specular"));
+        }
+      }
+    }
+  return c;
+}
+
 class BlenderBatch : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -137,7 +189,8 @@ class BlenderBatch : public ::testing::Test {
                  request(phong, BlenderFault::crash_process),            // 7
                  request(shininess_zero),                                // 8: after the crash
                  request(shadows),                                       // 9
-                 request(supersampled)};                                 // 10
+                 request(supersampled),                                  // 10
+                 physical_request(make_torus_scene(64, 64))};            // 11
     BlenderRunOptions run;
     // 1 job = ~0.2 s; 60 s only catches a hang, and is far below CTest's limit.
     run.timeout_seconds = 60.0;
@@ -221,6 +274,21 @@ TEST_F(BlenderBatch, FailuresStayWithTheirScene) {
   EXPECT_EQ(results_[8].process_index, 1);
   EXPECT_EQ(results_[9].outcome, RunOutcome::not_expressible);
   EXPECT_NE(results_[9].message.find("shadow"), std::string::npos);
+}
+
+TEST_F(BlenderBatch, PhysicalModeDiffuseMatchesAwayFromSilhouettes) {
+  ADSX_NEED_BLENDER();
+  const BlenderResult& r = results_[11];
+  ASSERT_EQ(r.outcome, RunOutcome::ok) << r.message;
+  EXPECT_EQ(r.expressibility.fidelity, Fidelity::approximate);
+  const PhysicalComparison c = compare_physical(r.rendered_scene, r.image);
+  std::cout << "physical: " << c.interior << " interior px (N.V >= " << kGrazingNdotV << "), "
+            << c.silhouette << " grazing px; diffuse max " << c.diffuse_max << ", grazing diffuse max "
+            << c.diffuse_silhouette_max << "; specular (approximation) max " << c.specular_max
+            << " of peak " << c.specular_peak << "\n";
+  EXPECT_GT(c.interior, 100);
+  // Same tolerance reason as the shader mode: float32 shading at float32 hit points.
+  EXPECT_LE(c.diffuse_max, kShaderTolerance);
 }
 
 TEST(BlenderRunner, MissingExecutableAndTimeout) {
