@@ -53,7 +53,7 @@ std::string relative_to(const std::string& path, const fs::path& dir) {
 
 constexpr const char* style = R"(
 body{font-family:system-ui,sans-serif;margin:1em;background:#fafafa;color:#222}
-table{border-collapse:collapse;width:100%;font-size:13px}
+table{border-collapse:collapse;width:100%;font-size:12px}
 th,td{border:1px solid #ccc;padding:3px 6px;text-align:right;vertical-align:top}
 th{background:#eee;cursor:pointer;user-select:none}
 th.sorted-asc::after{content:" \25B2"} th.sorted-desc::after{content:" \25BC"}
@@ -63,7 +63,7 @@ tr.main.pass td.status{background:#bfe5bf}
 tr.detail td{text-align:left;background:#fff}
 .imgs{white-space:nowrap}
 figure{display:inline-block;margin:0 4px;text-align:center}
-figure img{width:128px;height:auto;image-rendering:pixelated;background:#444;display:block}
+figure img{width:96px;height:auto;image-rendering:pixelated;background:#444;display:block}
 figcaption{font-size:11px}
 code{background:#eee;padding:1px 3px}
 table.classes{width:auto;margin-top:4px}
@@ -244,8 +244,11 @@ std::string report_html(const std::vector<ComparisonRecord>& records, const std:
       h << "<th>" << col.title << "</th>";
   }
   h << "</tr></thead>\n";
-  for (const ComparisonRecord& r : records)
-    for (const ComponentResult& c : r.result.components) h << row_group(r, c, dir);
+  // Failures first, then warnings, then passes (input order within each), as Blender does.
+  for (Verdict v : {Verdict::fail, Verdict::warn, Verdict::pass})
+    for (const ComparisonRecord& r : records)
+      for (const ComponentResult& c : r.result.components)
+        if (c.verdict == v) h << row_group(r, c, dir);
   h << "</table>\n<script>" << script << "</script>\n</body></html>\n";
   return h.str();
 }
