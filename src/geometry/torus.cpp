@@ -272,25 +272,20 @@ ClosedForm closed_form_quartic(double p, double q, double c0) {
 }
 
 // Newton steps on the geometric f (derivative from the polynomial, whose relative error
-// only slows convergence). True when the iteration converged: a step below
-// trusted_last_step was taken (or f hit 0) without |f| growing.
+// only slows convergence). True when the iteration converged within max_steps.
 bool polish_root(const Frame& fr, double& s, int max_steps) {
-  double fs = geometric_f(fr, s);
-  bool converged = false;
   for (int it = 0; it < max_steps; ++it) {
+    const double fs = geometric_f(fr, s);
     if (fs == 0.0) return true;
     const double df = poly_df(fr, s);
-    if (df == 0.0) return converged;
-    const double sn = s - fs / df;
-    const double fn = geometric_f(fr, sn);
-    const double step = std::abs(sn - s);
-    if (!(std::abs(fn) <= std::abs(fs))) return converged || step <= trusted_last_step;
-    s = sn;
-    fs = fn;
-    if (step <= newton_tolerance) return true;
-    converged = step <= trusted_last_step;
+    if (df == 0.0) return false;
+    const double step = fs / df;
+    s -= step;
+    // Newton converges quadratically at a simple root: after a step this small the
+    // remaining error is ~step², far below newton_tolerance.
+    if (std::abs(step) <= trusted_last_step) return true;
   }
-  return converged;
+  return false;
 }
 
 // The unique root of f in (a, b), where f(a) and f(b) differ in sign and f is monotone:
@@ -312,7 +307,7 @@ double bracketed_root(const Frame& fr, double a, double b, double fa, double sta
 }
 
 // Certifying search over [fr.lo, fr.hi]; `hints` are closed-form roots used as starts.
-int certified_roots(const Frame& fr, const ClosedForm& hints, double out[4]) {
+int certified_roots(const Frame& fr, const ClosedForm& hints, int wanted, double out[4]) {
   double pts[5];
   int np = 0;
   pts[np++] = fr.lo;
@@ -332,6 +327,7 @@ int certified_roots(const Frame& fr, const ClosedForm& hints, double out[4]) {
       for (int k = 0; k < hints.count; ++k)
         if (hints.roots[k] > pts[i] && hints.roots[k] < pts[i + 1]) start = hints.roots[k];
       out[n++] = bracketed_root(fr, pts[i], pts[i + 1], fa, start);
+      if (n == wanted) break;
     }
     fa = fb;
   }
@@ -355,15 +351,45 @@ int finish_roots(const Frame& fr, const double* s, int n, double t_min, double t
   return k;
 }
 
-}  // namespace
+// Margin (scaled units) around the search interval within which an unpolished
+// closed-form root is still polished before it is judged in or out of range.
+constexpr double range_margin = 1e-9;
 
-int torus_roots(const Torus& torus, const Ray& ray, double t_min, double t_max,
-                double roots[4], TorusSolver solver, TorusSolveInfo* info) {
+// The robust solver: the fast path when the closed form is trusted, otherwise the
+// certifying search. Stops after `wanted` roots in (t_min, t_max), ascending.
+int solve_robust(const Frame& fr, ClosedForm& cf, double t_min, double t_max, int wanted,
+                 double roots[4], TorusSolveInfo* info) {
+  if (cf.trusted) {
+    double s[4];
+    const int n = cf.count;
+    std::copy(cf.roots, cf.roots + n, s);
+    sort_small(s, n);
+    // Roots of different factors can also be nearly double; such a pair may be a
+    // rounding artefact of a complex pair, so the fallback decides.
+    for (int i = 0; i + 1 < n && cf.trusted; ++i) cf.trusted = s[i + 1] - s[i] >= trusted_separation;
+    int m = 0;
+    for (int i = 0; i < n && cf.trusted && m < wanted; ++i) {
+      if (s[i] < fr.lo - range_margin || s[i] > fr.hi + range_margin) continue;
+      double si = s[i];
+      cf.trusted = polish_root(fr, si, 4);
+      const double t = fr.t_c + si * fr.t_per_s;
+      if (t > t_min && t < t_max && (m == 0 || t > roots[m - 1])) roots[m++] = t;
+    }
+    if (cf.trusted) return m;
+  }
+  if (info) info->used_fallback = true;
+  double s[4];
+  const int n = certified_roots(fr, cf, wanted, s);
+  return finish_roots(fr, s, n, t_min, t_max, roots);
+}
+
+int solve(const Torus& torus, const Ray& ray, double t_min, double t_max, double roots[4],
+          TorusSolver solver, int wanted, TorusSolveInfo* info) {
   if (info) info->used_fallback = false;
   Frame fr;
   if (!make_frame(torus, ray, t_min, t_max, fr)) return 0;
   ClosedForm cf = closed_form_quartic(fr.p, fr.q, fr.c0);
-
+  if (solver == TorusSolver::robust) return solve_robust(fr, cf, t_min, t_max, wanted, roots, info);
   if (solver == TorusSolver::closed_form_newton) {
     // Two polynomial Newton steps per root, each kept only if |f| decreases.
     for (int i = 0; i < cf.count; ++i) {
@@ -377,38 +403,26 @@ int torus_roots(const Torus& torus, const Ray& ray, double t_min, double t_max,
       }
     }
   }
-  if (solver != TorusSolver::robust) return finish_roots(fr, cf.roots, cf.count, t_min, t_max, roots);
+  return finish_roots(fr, cf.roots, cf.count, t_min, t_max, roots);
+}
 
-  if (cf.trusted) {
-    double s[4];
-    int n = 0;
-    for (int i = 0; i < cf.count && cf.trusted; ++i) {
-      s[n] = cf.roots[i];
-      cf.trusted = polish_root(fr, s[n], 4);
-      ++n;
-    }
-    // Roots of different factors can also be nearly double; such a pair may be a
-    // rounding artefact of a complex pair, so the fallback decides.
-    sort_small(s, n);
-    for (int i = 0; i + 1 < n && cf.trusted; ++i) cf.trusted = s[i + 1] - s[i] >= trusted_separation;
-    if (cf.trusted) return finish_roots(fr, s, n, t_min, t_max, roots);
-  }
-  if (info) info->used_fallback = true;
-  double s[4];
-  const int n = certified_roots(fr, cf, s);
-  return finish_roots(fr, s, n, t_min, t_max, roots);
+}  // namespace
+
+int torus_roots(const Torus& torus, const Ray& ray, double t_min, double t_max,
+                double roots[4], TorusSolver solver, TorusSolveInfo* info) {
+  return solve(torus, ray, t_min, t_max, roots, solver, 4, info);
 }
 
 std::optional<double> intersect_torus(const Torus& torus, const Ray& ray, double t_min,
                                       double t_max, TorusSolver solver) {
   double roots[4];
-  if (torus_roots(torus, ray, t_min, t_max, roots, solver) == 0) return std::nullopt;
+  if (solve(torus, ray, t_min, t_max, roots, solver, 1, nullptr) == 0) return std::nullopt;
   return roots[0];
 }
 
 bool torus_occludes(const Torus& torus, const Ray& ray, double t_min, double t_max) {
   double roots[4];
-  return torus_roots(torus, ray, t_min, t_max, roots) > 0;
+  return solve(torus, ray, t_min, t_max, roots, TorusSolver::robust, 1, nullptr) > 0;
 }
 
 Vec3 torus_normal(const Torus& torus, const Vec3& p) {

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -64,6 +65,13 @@ void check_ray(const Torus& torus, const Ray& ray, double t_min, double t_max, S
   const int n_got = torus_roots(torus, ray, t_min, t_max, got, TorusSolver::robust, &info);
   ++st.rays;
   if (info.used_fallback) ++st.fallbacks;
+  // The first-hit and any-hit queries take shorter paths; they must agree exactly.
+  const std::optional<double> first = intersect_torus(torus, ray, t_min, t_max);
+  const bool occluded = torus_occludes(torus, ray, t_min, t_max);
+  if (first.has_value() != (n_got > 0) || (first && *first != got[0]) || occluded != (n_got > 0)) {
+    ++st.wrong;
+    return;
+  }
   if (n_exp > 0 && n_got == 0) {
     ++st.misses;
     return;
@@ -167,6 +175,33 @@ void run_camera_mix(const std::string& name, const Torus& torus, uint64_t seed,
     check_ray(torus, ray, 0.0, infinity, st);
   }
   report(name, st);
+}
+
+// The oracle itself on rays with known answers.
+TEST(TorusOracle, RingPlaneAxisRays) {
+  const double R = 1.0, r = 0.25;
+  const double o[3] = {-3.0, 0.0, 0.0}, d[3] = {1.0, 0.0, 0.0};
+  oracle::quad roots[4];
+  ASSERT_EQ(oracle::torus_roots_quad(R, r, o, d, roots), 4);
+  const double expected[4] = {3.0 - (R + r), 3.0 - (R - r), 3.0 + (R - r), 3.0 + (R + r)};
+  for (int i = 0; i < 4; ++i) EXPECT_LT(double(oracle::qabs(roots[i] - expected[i])), 1e-28) << i;
+  // Negative control: a ray above the tube misses.
+  const double above[3] = {-3.0, 0.3, 0.0};
+  EXPECT_EQ(oracle::torus_roots_quad(R, r, above, d, roots), 0);
+}
+
+TEST(TorusOracle, SpindleNearAxisRay) {
+  // Spindle R = 1, r = 1.5: a vertical ray at distance 1e-6 from the axis crosses the
+  // outer surface and the lemon near each cusp y = ±sqrt(r² − R²): the
+  // surface; the exact crossings solve (ρ ∓ R)² + y² = r² at ρ = 1e-6.
+  const double R = 1.0, r = 1.5, rho = 1e-6;
+  const double o[3] = {rho, 5.0, 0.0}, d[3] = {0.0, -1.0, 0.0};
+  oracle::quad roots[4];
+  ASSERT_EQ(oracle::torus_roots_quad(R, r, o, d, roots), 4);
+  const oracle::quad y_outer = sqrtq(oracle::quad(r) * r - (oracle::quad(rho) - R) * (oracle::quad(rho) - R));
+  const oracle::quad y_lemon = sqrtq(oracle::quad(r) * r - (oracle::quad(rho) + R) * (oracle::quad(rho) + R));
+  const oracle::quad expected[4] = {5 - y_outer, 5 - y_lemon, 5 + y_lemon, 5 + y_outer};
+  for (int i = 0; i < 4; ++i) EXPECT_LT(double(oracle::qabs(roots[i] - expected[i])), 1e-28) << i;
 }
 
 TEST(TorusStability, CameraRays) { run_camera_mix("camera", Torus{1.0, 0.25}, 1, 0.0); }
