@@ -39,8 +39,10 @@ std::vector<SampleOffset> sample_offsets(int samples_per_pixel, SamplePattern pa
   }
   for (int ky = 0; ky < n; ++ky)
     for (int kx = 0; kx < n; ++kx)
-      offsets.push_back({-(0.5 - 0.5 / n) + static_cast<double>(kx) / n,
-                         -(0.5 - 0.5 / n) + static_cast<double>(ky) / n});
+      // o_k = −(1/2 − 1/(2n)) + k/n, written as (2k + 1 − n)/(2n) so that the
+      // middle sample of an odd grid is exactly 0.
+      offsets.push_back({static_cast<double>(2 * kx + 1 - n) / (2 * n),
+                         static_cast<double>(2 * ky + 1 - n) / (2 * n)});
   return offsets;
 }
 

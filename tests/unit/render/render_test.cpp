@@ -77,8 +77,8 @@ V3 object_from_world_point(const TorusObject& o, V3 p) {
 }
 
 V3 object_from_world_vector(const TorusObject& o, V3 d) {
-  return object_from_world_point(o, d + from(o.transform.translate)) -
-         object_from_world_point(o, V3{});
+  const V3 t = from(o.transform.translate);
+  return object_from_world_point(o, d + t) - object_from_world_point(o, t);
 }
 
 V3 world_from_object_normal(const TorusObject& o, V3 n) {
@@ -126,7 +126,9 @@ LD scene_extent(const Scene& s) {
   for (const TorusObject& o : s.objects)
     extent = std::max<LD>(extent, glm::length(o.transform.translate) +
                                       (o.major_radius + o.minor_radius) *
-                                          glm::compMax(glm::abs(o.transform.scale)));
+                                          std::max({std::fabs(o.transform.scale.x),
+                                                    std::fabs(o.transform.scale.y),
+                                                    std::fabs(o.transform.scale.z)}));
   return 3.0L * extent;
 }
 
