@@ -321,6 +321,23 @@ std::string blender_script(const std::vector<ScriptValue>& jobs) {
   return script;
 }
 
+std::string blender_script_for_scene(const Scene& scene, const BlenderOptions& options,
+                                     const std::string& output_exr) {
+  const Scene tessellated = tessellated_scene(scene, options);
+  std::vector<ScriptValue> jobs;
+  if (options.mode == BlenderMode::shader_nodes) {
+    jobs.push_back(blender_job(tessellated, options, {output_exr, output_exr + ".status"}));
+  } else if (scene.lights.empty()) {
+    jobs.push_back(blender_job(tessellated, options, {output_exr, output_exr + ".status"}, -1));
+  } else {
+    for (std::size_t k = 0; k < scene.lights.size(); ++k) {
+      const std::string out = output_exr + ".light" + std::to_string(k) + ".exr";
+      jobs.push_back(blender_job(tessellated, options, {out, out + ".status"}, static_cast<int>(k)));
+    }
+  }
+  return blender_script(jobs);
+}
+
 std::string blender_manifest(const std::vector<ScriptValue>& jobs) {
   ScriptValue manifest = ScriptValue::dict();
   manifest.set("adsx_blender_manifest", ScriptValue::integer(1));

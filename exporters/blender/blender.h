@@ -78,6 +78,12 @@ const std::string& blender_driver_source();
 // main. Run it with `blender -b --factory-startup -noaudio --python-exit-code 1 -P it`.
 std::string blender_script(const std::vector<ScriptValue>& jobs);
 
+// For `adsx export --to blender`: the self-contained script of one scene, tessellated
+// with options.default_tessellation; Blender writes output_exr (physical mode: one
+// file per light, output_exr + ".light<k>.exr") and a status file next to each.
+std::string blender_script_for_scene(const Scene& scene, const BlenderOptions& options,
+                                     const std::string& output_exr);
+
 // A JSON manifest {"jobs": [...]} for `-P driver.py -- --manifest file`.
 std::string blender_manifest(const std::vector<ScriptValue>& jobs);
 

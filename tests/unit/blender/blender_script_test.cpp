@@ -147,6 +147,26 @@ TEST(BlenderScript, IsValidPythonAndHostileTextStaysData) {
   EXPECT_FALSE(fs::exists(dir + "/PWNED"));
 }
 
+TEST(BlenderScript, ScriptForSceneHasOneJobPerRender) {
+  const Scene scene = make_torus_scene(8, 8, 0, 0);  // analytic: tessellated on the way
+  const std::string dir = fresh_dir("for_scene");
+  BlenderOptions physical;
+  physical.mode = BlenderMode::physical;
+  for (const BlenderOptions& options : {BlenderOptions{}, physical}) {
+    const std::string path = dir + "/s.py";
+    write_text(path, blender_script_for_scene(scene, options, dir + "/out.exr"));
+    int status = 0;
+    const std::string out = run_python(
+        "import runpy,sys; j=runpy.run_path(sys.argv[1],run_name='t')['JOBS']; "
+        "print(len(j), len(j[0]['objects'][0]['triangles'])//3, j[-1]['output'].endswith('.exr'))",
+        path, &status);
+    if (status == -1) GTEST_SKIP() << "python3 not found on PATH";
+    ASSERT_EQ(status, 0) << out;
+    const int renders = options.mode == BlenderMode::physical ? 3 : 1;  // one per light
+    EXPECT_EQ(out, std::to_string(renders) + " " + std::to_string(2 * 96 * 48) + " True\n");
+  }
+}
+
 TEST(BlenderScript, DriverSourceParsesAndNeverEvaluatesData) {
   const std::string& driver = blender_driver_source();
   EXPECT_EQ(driver.find("eval("), std::string::npos);
