@@ -63,8 +63,10 @@ function(adsx_add_unit_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main adsx_config)
   target_compile_definitions(${name} PRIVATE ADSX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # The escaped ';' keeps both labels through gtest_discover_tests' own list handling.
-  gtest_discover_tests(${name} PROPERTIES LABELS "unit\\;${ARG_LABEL}" DISCOVERY_TIMEOUT 60)
+  # One label "unit.<module>": gtest_discover_tests (CMake 3.25) splits a label list
+  # into separate properties, and ctest -L takes a regex, so both "-L unit" and
+  # "-L <module>" select these tests.
+  gtest_discover_tests(${name} PROPERTIES LABELS "unit.${ARG_LABEL}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(src/core)
