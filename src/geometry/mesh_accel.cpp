@@ -84,6 +84,15 @@ bool hit_box(const Ray& ray, const ShearedRay& s, const Vec3& lo, const Vec3& hi
 
 }  // namespace
 
+std::optional<MeshHit> intersect_triangle(const Ray& ray, const Vec3& v0, const Vec3& v1,
+                                          const Vec3& v2, double t_min, double t_max) {
+  const ShearedRay s = shear(ray);
+  if (!(std::isfinite(s.sx) && std::isfinite(s.sy) && std::isfinite(s.sz))) return std::nullopt;
+  MeshHit h;
+  if (!hit_triangle(ray, s, v0, v1, v2, t_min, t_max, h)) return std::nullopt;
+  return h;
+}
+
 MeshAccel::MeshAccel(TriangleMesh mesh) : mesh_(std::move(mesh)) {
   const int n = int(mesh_.triangles.size());
   std::vector<Vec3> centroids(n);

@@ -22,6 +22,12 @@ struct MeshHit {
   int triangle = -1;
 };
 
+// The watertight test on one triangle (v0, v1, v2), two-sided: the hit with
+// t_min < t < t_max, barycentrics of v0, v1, v2 (triangle left at -1). MeshAccel uses
+// exactly this function, so a brute-force loop over it gives bit-identical hits.
+std::optional<MeshHit> intersect_triangle(const Ray& ray, const Vec3& v0, const Vec3& v1,
+                                          const Vec3& v2, double t_min, double t_max);
+
 class MeshAccel {
  public:
   explicit MeshAccel(TriangleMesh mesh);

@@ -66,6 +66,7 @@ struct Frame {
   Vec3 pc;                  // closest point to the centre, divided by S
   Vec3 u;                   // unit direction
   double R = 0, r = 0;      // radii divided by S
+  double R2_minus_r2 = 0;   // (R − r)(R + r), exact for a horn torus
   double t_c = 0;           // ray parameter of pc
   double t_per_s = 0;       // ray-parameter units per scaled unit, S / |dir|
   double lo = 0, hi = 0;    // search interval in s
@@ -73,12 +74,19 @@ struct Frame {
 };
 
 // f from the point p(s) in the factored form F1·F2, F1 = (ρ−R)² + y² − r² (the tube),
-// F2 = (ρ+R)² + y² − r² (positive unless the torus is a spindle). Near the surface F1
-// has absolute error ~1e-16·r·S instead of the polynomial's ~1e-16·S⁴.
+// F2 = (ρ+R)² + y² − r² (positive unless the torus is a spindle). Near the tube F1 has
+// absolute error ~1e-16·r·S instead of the polynomial's ~1e-16·S⁴. Near the axis
+// (horn and spindle cusps) (ρ∓R)² − r² would cancel; there the equivalent
+// ρ(ρ ∓ 2R) + y² + (R−r)(R+r) keeps every term small.
 inline double geometric_f(const Frame& fr, double s) {
   const Vec3 p = fr.pc + s * fr.u;
   const double rho = std::sqrt(p.x * p.x + p.z * p.z);
-  const double y2 = p.y * p.y, r2 = fr.r * fr.r;
+  const double y2 = p.y * p.y;
+  if (rho < 0.5 * fr.R) {
+    const double c = y2 + fr.R2_minus_r2;
+    return (rho * (rho - 2.0 * fr.R) + c) * (rho * (rho + 2.0 * fr.R) + c);
+  }
+  const double r2 = fr.r * fr.r;
   const double a = rho - fr.R, b = rho + fr.R;
   return (a * a + y2 - r2) * (b * b + y2 - r2);
 }
@@ -113,6 +121,7 @@ bool make_frame(const Torus& torus, const Ray& ray, double t_min, double t_max, 
   fr.R = R * inv_S;
   fr.r = r * inv_S;
   fr.t_per_s = S / len;
+  fr.R2_minus_r2 = (fr.R - fr.r) * (fr.R + fr.r);
 
   // Bounding sphere of radius R + r (= 1 up to rounding).
   const double B = fr.R + fr.r;

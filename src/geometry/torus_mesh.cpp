@@ -11,7 +11,13 @@ namespace adsx {
 namespace {
 
 // Rounds to the nearest float32 value, as a float consumer (Blender) will store it.
-inline double to_float(double x) { return double(float(x)); }
+// Not inline: g++ 12 -O3 (SLP vectorisation) dropped the float round trip of the x and
+// y components when this was inlined into the Vec3 overload (checked in the
+// TorusMesh.ValuesAreFloat32 test).
+__attribute__((noinline)) double to_float(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f);
+}
 inline Vec3 to_float(const Vec3& v) { return Vec3(to_float(v.x), to_float(v.y), to_float(v.z)); }
 
 }  // namespace

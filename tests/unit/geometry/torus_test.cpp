@@ -1,0 +1,184 @@
+// The analytic torus: known roots, re-intersection from the surface, normals. The hard
+// ray families against a quad-precision oracle live in tests/stability/.
+
+#include "geometry/torus.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace adsx {
+namespace {
+
+double uniform(std::mt19937_64& gen) { return double(gen() >> 11) * 0x1.0p-53; }
+
+Vec3 surface_point(const Torus& t, double theta, double phi) {
+  const double w = t.major_radius + t.minor_radius * std::cos(phi);
+  return Vec3(w * std::cos(theta), t.minor_radius * std::sin(phi), -w * std::sin(theta));
+}
+
+// Gradient of the expanded implicit form f = (|p|² + R² − r²)² − 4R²(x² + z²).
+Vec3 gradient(const Torus& t, const Vec3& p) {
+  const double R = t.major_radius, r = t.minor_radius;
+  const double k = glm::dot(p, p) + R * R - r * r;
+  return 4.0 * k * p - 8.0 * R * R * Vec3(p.x, 0.0, p.z);
+}
+
+TEST(Torus, RingPlaneRayHasFourKnownRoots) {
+  const Torus torus{1.0, 0.25};
+  const Ray ray{Vec3(-3.0, 0.0, 0.0), Vec3(2.0, 0.0, 0.0)};  // |dir| = 2: t halves
+  double roots[4];
+  ASSERT_EQ(torus_roots(torus, ray, 0.0, infinity, roots), 4);
+  const double expected[4] = {1.75, 2.25, 3.75, 4.25};  // x = ∓(R ± r) from x = −3
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(roots[i], expected[i] / 2.0, 1e-15) << i;
+  // t_min and t_max cut the list.
+  ASSERT_EQ(torus_roots(torus, ray, 1.0, 2.0, roots), 2);
+  EXPECT_NEAR(roots[0], 1.125, 1e-15);
+  EXPECT_NEAR(roots[1], 1.875, 1e-15);
+  EXPECT_NEAR(*intersect_torus(torus, ray, 1.0, 2.0), 1.125, 1e-15);
+}
+
+TEST(Torus, VerticalRaysKnownAnswers) {
+  const Torus torus{1.0, 0.25};
+  double roots[4];
+  // Through the top and bottom of the tube at ρ = R.
+  ASSERT_EQ(torus_roots(torus, Ray{Vec3(0.0, 2.0, 1.0), Vec3(0, -1, 0)}, 0.0, infinity, roots), 2);
+  EXPECT_NEAR(roots[0], 1.75, 1e-15);
+  EXPECT_NEAR(roots[1], 2.25, 1e-15);
+  // Negative controls: along the axis through the hole, and outside the ring.
+  EXPECT_EQ(torus_roots(torus, Ray{Vec3(0.0, 2.0, 0.0), Vec3(0, -1, 0)}, 0.0, infinity, roots), 0);
+  EXPECT_FALSE(torus_occludes(torus, Ray{Vec3(1.3, 2.0, 0.0), Vec3(0, -1, 0)}, 0.0, infinity));
+  EXPECT_TRUE(torus_occludes(torus, Ray{Vec3(1.2, 2.0, 0.0), Vec3(0, -1, 0)}, 0.0, infinity));
+}
+
+TEST(Torus, SpindleAxisRaysCrossLemonAndApple) {
+  // R = 1, r = 1.5: a vertical ray at ρ crosses (ρ − R)² + y² = r² (outer) and
+  // (ρ + R)² + y² = r² (the inner lemon), twice each.
+  const Torus torus{1.0, 1.5};
+  for (double rho : {0.3, 1e-3, 1e-7}) {
+    double roots[4];
+    ASSERT_EQ(torus_roots(torus, Ray{Vec3(rho, 3.0, 0.0), Vec3(0, -1, 0)}, 0.0, infinity, roots), 4) << rho;
+    const double y_out = std::sqrt(2.25 - (rho - 1) * (rho - 1));
+    const double y_in = std::sqrt(2.25 - (rho + 1) * (rho + 1));
+    const double expected[4] = {3 - y_out, 3 - y_in, 3 + y_in, 3 + y_out};
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(roots[i], expected[i], 1e-13) << rho << " " << i;
+  }
+}
+
+TEST(Torus, HornTorusRayThroughCuspRegion) {
+  // Horn R = r = 1: a vertical ray at small ρ enters near y = −√(2ρ − ρ²) and leaves at
+  // +√(2ρ − ρ²), where (ρ − 1)² + y² = 1.
+  const Torus torus{1.0, 1.0};
+  const double rho = 1e-6;
+  double roots[4];
+  ASSERT_EQ(torus_roots(torus, Ray{Vec3(0.0, 3.0, rho), Vec3(0, -1, 0)}, 0.0, infinity, roots), 2);
+  const double y = std::sqrt(2 * rho - rho * rho);
+  EXPECT_NEAR(roots[0], 3 - y, 1e-14);
+  EXPECT_NEAR(roots[1], 3 + y, 1e-14);
+}
+
+// pbrt-style re-intersection: rays leaving a surface point outward never hit the surface
+// again near their start on the convex (outer) half; anywhere, a reported hit is on the
+// surface and no root lies below t_min.
+TEST(Torus, RaysLeavingTheSurfaceDoNotSelfIntersect) {
+  std::mt19937_64 gen(11);
+  for (const Torus torus : {Torus{1.0, 0.25}, Torus{1.0, 0.01}, Torus{100.0, 25.0}}) {
+    const double S = torus_bounding_radius(torus);
+    for (int i = 0; i < 20000; ++i) {
+      const double theta = 2 * pi * uniform(gen), phi = 2 * pi * uniform(gen);
+      const Vec3 p = surface_point(torus, theta, phi);
+      const Vec3 n = torus_normal(torus, p);
+      Vec3 d = 2.0 * Vec3(uniform(gen), uniform(gen), uniform(gen)) - 1.0;
+      if (glm::dot(d, n) < 0) d = -d;
+      if (glm::dot(d, n) < 1e-3 * glm::length(d)) continue;
+      const double t_min = 1e-9 * S / glm::length(d);
+      double roots[4];
+      const int count = torus_roots(torus, Ray{p, d}, t_min, infinity, roots);
+      const bool convex = std::cos(phi) > 0.05;
+      if (convex && count > 0) {
+        // The convex patch curves away: any hit is far, on another part of the torus.
+        EXPECT_GT(roots[0] * glm::length(d), 1e-2 * torus.minor_radius) << i;
+      }
+      for (int k = 0; k < count; ++k) {
+        const Vec3 q = p + roots[k] * d;
+        const double rho = std::sqrt(q.x * q.x + q.z * q.z);
+        EXPECT_NEAR(std::hypot(rho - torus.major_radius, q.y), torus.minor_radius, 1e-12 * S);
+      }
+    }
+  }
+}
+
+TEST(Torus, NormalIsTheNormalisedGradient) {
+  std::mt19937_64 gen(12);
+  for (const Torus torus : {Torus{1.0, 0.25}, Torus{1.0, 1.0}, Torus{1.0, 1.5}, Torus{3.0, 0.5}}) {
+    for (int i = 0; i < 5000; ++i) {
+      const Vec3 p = surface_point(torus, 2 * pi * uniform(gen), 2 * pi * uniform(gen));
+      if (std::sqrt(p.x * p.x + p.z * p.z) < 1e-3) continue;  // cusps: tested below
+      const Vec3 g = gradient(torus, p);
+      const Vec3 n = torus_normal(torus, p);
+      EXPECT_NEAR(glm::length(n), 1.0, 1e-15);
+      EXPECT_LT(glm::length(n - glm::normalize(g)), 1e-9) << torus.minor_radius << " " << i;
+    }
+  }
+}
+
+TEST(Torus, NormalStaysAccurateOnThinTori) {
+  // Against the parametric normal (cos φ cos θ, sin φ, −cos φ sin θ): from p − R·ring
+  // direction the error is ~1e-16·S/r, where the expanded gradient would lose ~S²/r².
+  std::mt19937_64 gen(13);
+  const Torus torus{1.0, 1e-4};
+  for (int i = 0; i < 5000; ++i) {
+    const double theta = 2 * pi * uniform(gen), phi = 2 * pi * uniform(gen);
+    const Vec3 expected(std::cos(phi) * std::cos(theta), std::sin(phi), -std::cos(phi) * std::sin(theta));
+    EXPECT_LT(glm::length(torus_normal(torus, surface_point(torus, theta, phi)) - expected), 1e-10);
+  }
+}
+
+TEST(Torus, NormalOnTheAxisPointsAwayFromTheRingPlane) {
+  const Torus spindle{1.0, 1.5};
+  const double yc = std::sqrt(1.5 * 1.5 - 1.0);
+  EXPECT_EQ(torus_normal(spindle, Vec3(0.0, yc, 0.0)), Vec3(0.0, 1.0, 0.0));
+  EXPECT_EQ(torus_normal(spindle, Vec3(0.0, -yc, 0.0)), Vec3(0.0, -1.0, 0.0));
+  EXPECT_EQ(torus_normal(Torus{1.0, 1.0}, Vec3(0.0)), Vec3(0.0, 1.0, 0.0));
+}
+
+TEST(Torus, SpindleLemonNormalIsTheGradientDirection) {
+  // On the inner lemon, (ρ + R)² + y² = r²: grad f points into the lemon (towards the
+  // far ring point), which the normalised gradient must reproduce.
+  const Torus spindle{1.0, 1.5};
+  const double y = 0.5, rho = std::sqrt(2.25 - y * y) - 1.0;  // on the lemon
+  const Vec3 p(rho, y, 0.0);
+  EXPECT_LT(glm::length(torus_normal(spindle, p) - glm::normalize(gradient(spindle, p))), 1e-12);
+}
+
+TEST(Torus, SolverVariantsAgreeOnEasyRays) {
+  std::mt19937_64 gen(14);
+  const Torus torus{1.0, 0.25};
+  int hits = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 target(2.4 * uniform(gen) - 1.2, 0.6 * uniform(gen) - 0.3, 2.4 * uniform(gen) - 1.2);
+    const Ray ray{Vec3(0.5, 3.0, 5.0), target - Vec3(0.5, 3.0, 5.0)};
+    const auto robust = intersect_torus(torus, ray, 0.0, infinity, TorusSolver::robust);
+    for (TorusSolver v : {TorusSolver::closed_form, TorusSolver::closed_form_newton}) {
+      const auto other = intersect_torus(torus, ray, 0.0, infinity, v);
+      ASSERT_EQ(robust.has_value(), other.has_value()) << i;
+      if (robust) {
+        EXPECT_NEAR(*robust, *other, 1e-8);
+      }
+    }
+    hits += robust.has_value();
+  }
+  EXPECT_GT(hits, 200);  // the set is not trivially all misses
+}
+
+TEST(Torus, DegenerateRaysMissWithoutCrashing) {
+  const Torus torus{1.0, 0.25};
+  double roots[4];
+  EXPECT_EQ(torus_roots(torus, Ray{Vec3(-3, 0, 0), Vec3(0.0)}, 0.0, infinity, roots), 0);
+  EXPECT_EQ(torus_roots(torus, Ray{Vec3(NAN, 0, 0), Vec3(1, 0, 0)}, 0.0, infinity, roots), 0);
+  EXPECT_EQ(torus_roots(Torus{0.0, 0.0}, Ray{Vec3(-3, 0, 0), Vec3(1, 0, 0)}, 0.0, infinity, roots), 0);
+}
+
+}  // namespace
+}  // namespace adsx
