@@ -86,6 +86,8 @@ void check_ray(const Torus& torus, const Ray& ray, double t_min, double t_max, S
   const int n = std::min(n_got, n_exp);
   for (int i = 0; i < n; ++i) {
     const double err = double(oracle::qabs(oracle::quad(got[i]) - expected[i])) * scale;
+    if ((i == 0 || n_got == n_exp) && err > st.max_error && std::getenv("ADSX_STABILITY_VERBOSE"))
+      std::printf("  max: root %d/%d err %.3g o=(%a,%a,%a) d=(%a,%a,%a) fallback %d\n", i, n_got, err, o[0], o[1], o[2], d[0], d[1], d[2], int(info.used_fallback));
     if (i == 0 || n_got == n_exp) st.max_error = std::max(st.max_error, err);
     if (!(err <= depth_tolerance)) ok = false;
   }
