@@ -46,9 +46,18 @@ constexpr double trusted_last_step = 1e-10;
 constexpr double trusted_separation = 3.2e-5;
 
 // Exact product and sum (Dekker/Knuth) so that pc = o + t·d has only a final rounding.
+// Dekker's split rather than std::fma: without -mfma, fma is a library call.
+inline void split(double a, double& hi, double& lo) {
+  const double c = 134217729.0 * a;  // 2^27 + 1
+  hi = c - (c - a);
+  lo = a - hi;
+}
 inline void two_prod(double a, double b, double& hi, double& lo) {
   hi = a * b;
-  lo = std::fma(a, b, -hi);
+  double ah, al, bh, bl;
+  split(a, ah, al);
+  split(b, bh, bl);
+  lo = ((ah * bh - hi) + ah * bl + al * bh) + al * bl;
 }
 inline void two_sum(double a, double b, double& s, double& e) {
   s = a + b;
@@ -107,6 +116,14 @@ bool make_frame(const Torus& torus, const Ray& ray, double t_min, double t_max, 
   if (!(d2 > 0.0) || !(S > 0.0) || !(r >= 0.0) || !(R >= 0.0)) return false;
 
   fr.t_c = -glm::dot(o, d) / d2;
+  // Cheap sphere rejection with the plainly rounded pc, whose error is at most ~4ε|o|
+  // per component; the margin 1e-14·|o|·|pc| covers the resulting error in |pc|².
+  {
+    const Vec3 pc_plain = o + fr.t_c * d;
+    const double m_plain = glm::dot(pc_plain, pc_plain);
+    const double margin = 1e-14 * std::sqrt(glm::dot(o, o) * m_plain) + bound_pad * S * S;
+    if (!(m_plain - S * S <= margin)) return false;  // also rejects NaN
+  }
   Vec3 pc;
   for (int i = 0; i < 3; ++i) {
     double hi, lo, sum, err;
@@ -116,7 +133,8 @@ bool make_frame(const Torus& torus, const Ray& ray, double t_min, double t_max, 
   }
   const double len = std::sqrt(d2);
   const double inv_S = 1.0 / S;
-  fr.u = d / len;
+  const double inv_len = 1.0 / len;
+  fr.u = d * inv_len;
   fr.pc = pc * inv_S;
   fr.R = R * inv_S;
   fr.r = r * inv_S;
@@ -133,7 +151,8 @@ bool make_frame(const Torus& torus, const Ray& ray, double t_min, double t_max, 
   // Slab |y| <= r.
   const double uy = fr.u.y, py = fr.pc.y;
   if (uy != 0.0) {
-    double a = (-fr.r - py) / uy, b = (fr.r - py) / uy;
+    const double inv_uy = 1.0 / uy;
+    double a = (-fr.r - py) * inv_uy, b = (fr.r - py) * inv_uy;
     if (a > b) std::swap(a, b);
     lo = std::max(lo, a - bound_pad);
     hi = std::min(hi, b + bound_pad);
@@ -141,8 +160,9 @@ bool make_frame(const Torus& torus, const Ray& ray, double t_min, double t_max, 
     return false;
   }
   // The caller's range; (t − t_c) is exact enough: its rounding is ~1e-16·t.
-  lo = std::max(lo, (t_min - fr.t_c) / fr.t_per_s);
-  hi = std::min(hi, (t_max - fr.t_c) / fr.t_per_s);
+  const double s_per_t = len * inv_S;
+  lo = std::max(lo, (t_min - fr.t_c) * s_per_t);
+  hi = std::min(hi, (t_max - fr.t_c) * s_per_t);
   if (!(lo < hi)) return false;
   // Hole: ρ² is convex along the ray, so both ends inside ρ < R − r means the whole
   // segment is. The margin 1e-12 is far above the ~1e-16 rounding of ρ².
@@ -198,13 +218,14 @@ int solve_cubic(double a, double b, double c, double x[3]) {
   return n;
 }
 
-// Largest real root of x³ + a x² + b x + c, polished by up to 3 Newton steps.
+// Largest real root of x³ + a x² + b x + c, polished by one more Newton step (two in
+// all): the trusted-path checks and the root polish absorb what remains.
 double largest_cubic_root(double a, double b, double c) {
   double x[3];
   const int n = solve_cubic(a, b, c, x);
   double z = x[0];
   for (int i = 1; i < n; ++i) z = std::max(z, x[i]);
-  for (int it = 0; it < 2; ++it) {
+  for (int it = 0; it < 1; ++it) {
     const double v = ((z + a) * z + b) * z + c;
     const double dv = (3.0 * z + 2.0 * a) * z + b;
     if (dv == 0.0) break;
