@@ -179,7 +179,7 @@ PovrayRunResult run_povray(const Scene& scene, const std::string& output_exr,
     return result;
   }
   if (!output_exr.empty()) write_exr(result.image, output_exr);
-  result.message = "ok: " + std::to_string(result.command_lines.size()) + " povray render(s) in " +
+  result.message = std::to_string(result.command_lines.size()) + " povray render(s) in " +
                    format_number(std::round(result.seconds * 1000.0) / 1000.0) + " s";
   return result;
 }
