@@ -9,6 +9,7 @@
 #include "image/image.h"
 
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -53,8 +54,10 @@ int run_compare(const CompareArgs& args) {
     for (const std::string& c : args.components)
       options.components.push_back(component_from_name(c, "--component"));
   }
+  // Read both files at once (decompression dominates); a read error surfaces from get().
+  auto reading_b = std::async(std::launch::async, [&] { return read_image(args.file_b); });
   const Image a = read_image(args.file_a);
-  const Image b = read_image(args.file_b);
+  const Image b = reading_b.get();
   ComparisonRecord record;
   record.scene = args.scene.empty() ? std::filesystem::path(args.file_b).stem().string() : args.scene;
   record.backend_a = args.backend_a;

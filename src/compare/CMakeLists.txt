@@ -6,5 +6,5 @@ add_library(adsx_compare STATIC
   report_images.cpp
   tolerances.cpp
   verdict.cpp)
-target_link_libraries(adsx_compare PUBLIC adsx_core adsx_image
+target_link_libraries(adsx_compare PUBLIC adsx_core adsx_image Threads::Threads
                       PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)

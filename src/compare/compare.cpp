@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <sstream>
 
 namespace adsx {
@@ -82,21 +83,26 @@ void check_channels_and_values(const Image& image, const std::string& name,
       throw InputError(name + ": missing channel " + ch + " (needed for " + component + ")");
     }
   }
+  std::vector<int> index;
+  for (const std::string& ch : channels) index.push_back(image.channel_index(ch));
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x)
-      for (const std::string& ch : channels) {
-        const float v = image.at(x, y, image.channel_index(ch));
+      for (std::size_t k = 0; k < index.size(); ++k) {
+        const float v = image.at(x, y, index[k]);
         if (!std::isfinite(v))
           throw InputError(name + ": non-finite value " + format_number(v) + " at pixel (" +
-                           std::to_string(x) + ", " + std::to_string(y) + ") channel " + ch);
+                           std::to_string(x) + ", " + std::to_string(y) + ") channel " +
+                           channels[k]);
       }
 }
 
-// idiff's value test: fails unless within the absolute OR the relative bound.
+// idiff's value test: fails unless within the absolute OR the relative bound. The
+// division is skipped when the absolute bound already accepts (the common case).
 bool exceeds(double a, double b, double abs_threshold, double rel_threshold) {
   const double f = std::fabs(a - b);
-  const double rel = f / ((std::fabs(a) + std::fabs(b)) * 0.5);  // 0/0 = NaN: abs decides
-  return !(f <= abs_threshold) && !(rel <= rel_threshold);
+  if (f <= abs_threshold) return false;
+  const double rel = f / ((std::fabs(a) + std::fabs(b)) * 0.5);
+  return !(rel <= rel_threshold);
 }
 
 struct Accumulator {
@@ -105,34 +111,38 @@ struct Accumulator {
   long values = 0;
 };
 
-struct ValueError {
-  double error;
-  long ulp;
+// One pixel's errors over the component's channels, summarised once and then added to
+// every set the pixel belongs to.
+struct PixelSummary {
+  double sum = 0.0, sum_sq = 0.0;
+  double max_error = -1.0;
+  int max_channel = 0;
+  long ulp_max = -1;
+  int ulp_channel = 0;
+  std::array<long, 4> histogram{};
+  bool warned = false, failed = false;
 };
 
-void add_pixel(Accumulator& acc, int x, int y, const std::vector<std::string>& names,
-               const float* a, const float* b, const ValueError* errors, bool half,
-               bool warned, bool failed) {
+void add_pixel(Accumulator& acc, int x, int y, const PixelSummary& s,
+               const std::vector<std::string>& names, const float* a, const float* b, bool half) {
   ++acc.m.pixels;
-  acc.m.warn_pixels += warned ? 1 : 0;
-  acc.m.fail_pixels += failed ? 1 : 0;
-  for (std::size_t c = 0; c < names.size(); ++c) {
-    const double f = errors[c].error;
-    acc.sum += f;
-    acc.sum_sq += f * f;
-    ++acc.values;
-    if (f > acc.m.max.error) acc.m.max = MaxError{f, x, y, names[c], a[c], b[c]};
-    if (half) {
-      const long u = errors[c].ulp;
-      ++acc.m.ulp.histogram[static_cast<std::size_t>(std::min(u, 3L))];
-      if (!acc.m.ulp.present || u > acc.m.ulp.max) {
-        acc.m.ulp.present = true;
-        acc.m.ulp.max = u;
-        acc.m.ulp.x = x;
-        acc.m.ulp.y = y;
-        acc.m.ulp.channel = names[c];
-      }
-    }
+  acc.m.warn_pixels += s.warned ? 1 : 0;
+  acc.m.fail_pixels += s.failed ? 1 : 0;
+  acc.sum += s.sum;
+  acc.sum_sq += s.sum_sq;
+  acc.values += static_cast<long>(names.size());
+  if (s.max_error > acc.m.max.error) {
+    const int c = s.max_channel;
+    acc.m.max = MaxError{s.max_error, x, y, names[static_cast<std::size_t>(c)], a[c], b[c]};
+  }
+  if (!half) return;
+  for (std::size_t k = 0; k < 4; ++k) acc.m.ulp.histogram[k] += s.histogram[k];
+  if (!acc.m.ulp.present || s.ulp_max > acc.m.ulp.max) {
+    acc.m.ulp.present = true;
+    acc.m.ulp.max = s.ulp_max;
+    acc.m.ulp.x = x;
+    acc.m.ulp.y = y;
+    acc.m.ulp.channel = names[static_cast<std::size_t>(s.ulp_channel)];
   }
 }
 
@@ -211,22 +221,35 @@ ComponentResult measure_component(const Image& a, const Image& b, Component comp
   static const int class_slot[] = {3, 1, 2};  // background, interior, edge
   const std::size_t n = result.channels.size();
   float pa[3], pb[3];
-  ValueError errors[3];
   for (int y = 0; y < a.height; ++y) {
     for (int x = 0; x < a.width; ++x) {
       va.get(x, y, pa);
       vb.get(x, y, pb);
-      bool warned = false, failed = false;
+      PixelSummary px;
       for (std::size_t c = 0; c < n; ++c) {
-        errors[c].error = std::fabs(static_cast<double>(pa[c]) - static_cast<double>(pb[c]));
-        errors[c].ulp = result.half ? half_ulp_distance(pa[c], pb[c]) : 0;
-        warned = warned || exceeds(pa[c], pb[c], t.warn, t.warn_relative);
-        failed = failed || exceeds(pa[c], pb[c], t.fail, t.fail_relative);
+        const double f = std::fabs(static_cast<double>(pa[c]) - static_cast<double>(pb[c]));
+        px.sum += f;
+        px.sum_sq += f * f;
+        if (f > px.max_error) {
+          px.max_error = f;
+          px.max_channel = static_cast<int>(c);
+        }
+        if (result.half) {
+          const long u = half_ulp_distance(pa[c], pb[c]);
+          ++px.histogram[static_cast<std::size_t>(std::min(u, 3L))];
+          if (u > px.ulp_max) {
+            px.ulp_max = u;
+            px.ulp_channel = static_cast<int>(c);
+          }
+        }
+        px.warned = px.warned || exceeds(pa[c], pb[c], t.warn, t.warn_relative);
+        px.failed = px.failed || exceeds(pa[c], pb[c], t.fail, t.fail_relative);
       }
+      const bool warned = px.warned, failed = px.failed;
       const int cls = classes[static_cast<std::size_t>(y) * a.width + x];
       const std::size_t slot = cls < 3 ? class_slot[cls] : 4 + (cls - 3);
-      add_pixel(acc[0], x, y, result.channels, pa, pb, errors, result.half, warned, failed);
-      add_pixel(acc[slot], x, y, result.channels, pa, pb, errors, result.half, warned, failed);
+      add_pixel(acc[0], x, y, px, result.channels, pa, pb, result.half);
+      add_pixel(acc[slot], x, y, px, result.channels, pa, pb, result.half);
       if (cls >= 3) continue;  // caller masks are reported, never judged
       if (cls == 2 && t.edge == EdgePolicy::ignore) {
         ++result.edge_unjudged;
@@ -237,7 +260,7 @@ ComponentResult measure_component(const Image& a, const Image& b, Component comp
         ++result.position_tolerance_passes;
         continue;
       }
-      add_pixel(judged, x, y, result.channels, pa, pb, errors, result.half, warned, failed);
+      add_pixel(judged, x, y, px, result.channels, pa, pb, result.half);
     }
   }
   for (Accumulator& ac : acc) result.classes.push_back(finish(ac, result.half));
@@ -336,8 +359,16 @@ ComparisonResult compare_images(const Image& a, const Image& b, const ToleranceS
   result.tolerances = tolerances;
   const std::vector<std::uint8_t> classes = classify_pixels(a, b, options.masks);
   result.geometry = measure_geometry(a, b, tolerances.geometry, options.list_limit);
-  for (Component c : options.components) {
-    ComponentResult cr = measure_component(a, b, c, tolerances[c], classes, options.masks);
+  // Components are independent: measure them concurrently (each result is computed by
+  // one thread in scan order, so the numbers do not depend on the thread count).
+  std::vector<std::future<ComponentResult>> measured;
+  for (Component c : options.components)
+    measured.push_back(std::async(std::launch::async, [&, c] {
+      return measure_component(a, b, c, tolerances[c], classes, options.masks);
+    }));
+  for (std::size_t i = 0; i < measured.size(); ++i) {
+    const Component c = options.components[i];
+    ComponentResult cr = measured[i].get();
     const VerdictDecision d = decide_verdict(c, cr.judged, tolerances[c], cr.half,
                                              result.geometry, tolerances.geometry);
     cr.verdict = d.verdict;
