@@ -65,7 +65,8 @@ Diff diff_images(const Image& ref, const Image& pov) {
   };
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      if (ref.at(x, y, a_ref) != pov.at(x, y, a_pov)) {
+      // Coverage at half precision: POV-Ray's alpha of 3 hits in 10 samples is half(0.3).
+      if (half_place(ref.at(x, y, a_ref)) != half_place(pov.at(x, y, a_pov))) {
         ++d.coverage_mismatch;
         bool edge = false;
         for (int dy = -1; dy <= 1; ++dy)
@@ -181,6 +182,31 @@ TEST(PovrayConformance, ControlSceneConforms) {
   ASSERT_TRUE(failure.empty()) << failure;
   EXPECT_GT(d.interior_pixels, 200);
   EXPECT_EQ(d.interior_over, 0) << d.worst_where;
+}
+
+// The mesh torus (mesh2 from make_torus_mesh) and grid+centre anti-aliasing (POV-Ray's
+// method 1 at threshold 0) conform the same way.
+TEST(PovrayConformance, MeshAndAntialiasingConform) {
+  ADSX_NEED_POVRAY();
+  std::string mesh = test::basic_scene_json(64, 40);
+  const std::string material = "\"material\": \"m\"";
+  mesh.replace(mesh.find(material), material.size(),
+               R"("material": "m", "tessellation": { "rings": 32, "sides": 16 })");
+  std::string aa = test::basic_scene_json(48, 32);
+  aa.replace(aa.find("\"height\": 32"), 12,
+             R"("height": 32, "samples_per_pixel": 9, "sample_pattern": "grid+centre")");
+  const std::pair<const char*, std::string> cases[] = {{"mesh", mesh}, {"aa", aa}};
+  for (const auto& [tag, json] : cases) {
+    std::string failure;
+    const Diff d = reference_vs_povray(test::scene_from_json(json), tag, PovrayFault::none, failure);
+    ASSERT_TRUE(failure.empty()) << tag << ": " << failure;
+    std::cout << "[ note ] " << tag << ": interior " << d.interior_pixels << " px, over "
+              << d.interior_over << ", worst " << d.worst_ulp << " ULP " << d.worst_where
+              << ", coverage mismatches " << d.coverage_mismatch << "\n";
+    EXPECT_GT(d.interior_pixels, 200) << tag;
+    EXPECT_EQ(d.interior_over, 0) << tag << ": " << d.worst_where;
+    EXPECT_EQ(d.coverage_mismatch_off_edge, 0) << tag;
+  }
 }
 
 TEST(PovrayConformance, WrongMappingsFail) {
