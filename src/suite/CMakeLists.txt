@@ -1,3 +1,3 @@
-add_library(adsx_suite STATIC suite.cpp)
+add_library(adsx_suite STATIC suite_file.cpp suite_run.cpp suite_report.cpp)
 target_link_libraries(adsx_suite PUBLIC adsx_render adsx_compare adsx_povray adsx_blender adsx_scene
-                      PRIVATE nlohmann_json::nlohmann_json)
+                      PRIVATE nlohmann_json::nlohmann_json Threads::Threads)

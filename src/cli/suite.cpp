@@ -1,0 +1,92 @@
+// adsx suite: runs the conformance cases of golden/suite.json (docs/suite.md).
+// Exit 0 when every unit meets its expectation, 1 otherwise, 77 when every selected unit
+// was skipped for a missing renderer (CTest's SKIP_RETURN_CODE), 3 for a bad suite file,
+// scene or option.
+
+#include "cli/verbs.h"
+#include "core/error.h"
+#include "suite/suite.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace adsx::cli {
+
+namespace {
+
+// Not in ExitCode (verbs.h belongs to the CLI plumbing): only `suite` returns it.
+constexpr int exit_all_skipped = 77;  // automake's and CTest's conventional "skipped"
+
+struct SuiteArgs {
+  std::string backends = "reference,povray,blender";
+  std::string filter;
+  int jobs = 2;
+  std::string shard;
+  std::string out = "suite-out";
+  std::string suite = std::string(ADSX_SOURCE_DIR) + "/golden/suite.json";
+};
+
+std::vector<SuiteBackend> parse_backends(const std::string& list) {
+  std::vector<SuiteBackend> backends;
+  std::stringstream in(list);
+  std::string name;
+  while (std::getline(in, name, ','))
+    if (!name.empty()) backends.push_back(suite_backend_from_name(name, "--backends"));
+  if (backends.empty()) throw InputError("--backends: expected a comma-separated list of backends");
+  return backends;
+}
+
+std::string command_line(const SuiteArgs& a) {
+  std::string cmd = "adsx suite --suite " + a.suite + " --backends " + a.backends + " --jobs " +
+                    std::to_string(a.jobs) + " --out " + a.out;
+  if (!a.filter.empty()) cmd += " --filter '" + a.filter + "'";
+  if (!a.shard.empty()) cmd += " --shard " + a.shard;
+  return cmd;
+}
+
+int run_suite_verb(const SuiteArgs& args) {
+  SuiteRunOptions options;
+  options.backends = parse_backends(args.backends);
+  if (args.jobs < 1) throw InputError("--jobs: expected at least 1, got " + std::to_string(args.jobs));
+  options.jobs = args.jobs;
+  options.out_dir = args.out;
+  const char* require = std::getenv("ADSX_REQUIRE_RENDERERS");
+  options.require_renderers = require && std::string(require) == "1";
+  std::vector<SuiteCase> cases = filter_cases(load_suite(args.suite).cases, args.filter);
+  if (!args.shard.empty()) {
+    const auto [k, n] = parse_shard(args.shard);
+    cases = shard_cases(cases, k, n);
+  }
+  if (cases.empty()) throw InputError("--filter '" + args.filter + "': no case of " + args.suite + " matches");
+  options.on_unit = [](const UnitResult& unit, int done, int total) {
+    std::cerr << progress_line(unit, done, total) << std::endl;
+  };
+  const SuiteResult result = run_suite(cases, options);
+  write_suite_reports(result, args.out, command_line(args));
+  std::cerr << "suite: " << result.met() << "/" << result.units.size() << " units meet their expectation, "
+            << result.skipped() << " skipped, " << result.seconds << " s; reports in " << args.out << "\n";
+  if (result.all_skipped()) return exit_all_skipped;
+  return result.all_met() ? exit_ok : exit_comparison_failed;
+}
+
+}  // namespace
+
+void setup_suite(CLI::App& app, int& result) {
+  auto args = std::make_shared<SuiteArgs>();
+  auto* sub = app.add_subcommand("suite", "Run the conformance suite (golden/suite.json)");
+  sub->add_option("--backends", args->backends, "Comma-separated: reference,povray,blender")
+      ->capture_default_str();
+  sub->add_option("--filter", args->filter, "Only cases whose scene name matches this glob");
+  sub->add_option("--jobs", args->jobs, "POV-Ray renders at once")->capture_default_str();
+  sub->add_option("--shard", args->shard, "K/N: only cases with index mod N == K-1");
+  sub->add_option("--out", args->out, "Output directory (results.json, junit.xml, index.html)")
+      ->capture_default_str();
+  sub->add_option("--suite", args->suite, "The suite file")->capture_default_str();
+  sub->callback([args, &result] { result = run_suite_verb(*args); });
+}
+
+}  // namespace adsx::cli

@@ -1,1 +1,0 @@
-// placeholder: implementation lands with its issue

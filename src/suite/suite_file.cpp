@@ -1,0 +1,284 @@
+// golden/suite.json: parsing, filtering and sharding (docs/suite.md, "The suite file").
+
+#include "suite/suite.h"
+
+#include "core/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fnmatch.h>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace adsx {
+
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void fail_at(const std::string& file, const std::string& pointer,
+                          const std::string& what) {
+  throw InputError(file + ": " + pointer + ": " + what);
+}
+
+// Pointer tokens escape ~ and / (RFC 6901).
+std::string token(const std::string& key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+void check_keys(const json& object, const std::set<std::string>& allowed, const std::string& file,
+                const std::string& pointer) {
+  if (!object.is_object()) fail_at(file, pointer.empty() ? "/" : pointer, "must be an object");
+  for (const auto& item : object.items())
+    if (!allowed.count(item.key())) fail_at(file, pointer + "/" + token(item.key()), "unknown key");
+}
+
+const json& required(const json& object, const std::string& key, const std::string& file,
+                     const std::string& pointer) {
+  auto it = object.find(key);
+  if (it == object.end()) fail_at(file, pointer, "missing \"" + key + "\"");
+  return *it;
+}
+
+std::string required_string(const json& object, const std::string& key, const std::string& file,
+                            const std::string& pointer) {
+  const json& value = required(object, key, file, pointer);
+  if (!value.is_string() || value.get<std::string>().empty())
+    fail_at(file, pointer + "/" + token(key), "must be a non-empty string");
+  return value.get<std::string>();
+}
+
+// {"value": v, "reason": "why"} → v; anything else is an error at `pointer`.
+json reasoned_value(const json& entry, const std::string& file, const std::string& pointer) {
+  if (!entry.is_object())
+    fail_at(file, pointer, "must be {\"value\": ..., \"reason\": \"...\"}: every tolerance needs its reason");
+  check_keys(entry, {"value", "reason"}, file, pointer);
+  const json& value = required(entry, "value", file, pointer);
+  auto reason = entry.find("reason");
+  if (reason == entry.end() || !reason->is_string() || reason->get<std::string>().empty())
+    fail_at(file, pointer + "/reason", "missing reason (a non-empty string)");
+  return value;
+}
+
+// A block of reasoned values ({"fail": {...}, ...}) → the plain block parse_tolerances reads.
+json strip_reasons(const json& block, const std::string& file, const std::string& pointer) {
+  if (!block.is_object()) fail_at(file, pointer, "must be an object");
+  json plain = json::object();
+  for (const auto& item : block.items())
+    plain[item.key()] = reasoned_value(item.value(), file, pointer + "/" + token(item.key()));
+  return plain;
+}
+
+ToleranceSet parse_tolerance_set(const std::string& name, const json& set, const std::string& file,
+                                 const std::string& pointer) {
+  check_keys(set, {"base", "default", "components", "geometry"}, file, pointer);
+  json plain = json::object();
+  plain["name"] = name;
+  if (set.contains("base")) plain["base"] = reasoned_value(set["base"], file, pointer + "/base");
+  if (set.contains("default")) plain["default"] = strip_reasons(set["default"], file, pointer + "/default");
+  if (set.contains("geometry")) plain["geometry"] = strip_reasons(set["geometry"], file, pointer + "/geometry");
+  if (set.contains("components")) {
+    const json& components = set["components"];
+    if (!components.is_object()) fail_at(file, pointer + "/components", "must be an object");
+    plain["components"] = json::object();
+    for (const auto& item : components.items())
+      plain["components"][item.key()] =
+          strip_reasons(item.value(), file, pointer + "/components/" + token(item.key()));
+  }
+  // parse_tolerances checks key names, types and ranges; its pointers are within the set.
+  return parse_tolerances(plain.dump(), file + "#" + pointer);
+}
+
+Expectation parse_expectation(const json& entry, const std::string& file, const std::string& pointer) {
+  Expectation expected;
+  const std::string kind = required_string(entry, "expect", file, pointer);
+  if (kind == "pass") {
+    expected.kind = ExpectedKind::pass;
+    if (entry.contains("reason") || entry.contains("components"))
+      fail_at(file, pointer, "\"reason\"/\"components\" only go with \"not expressible\" or \"known disagreement\"");
+    return expected;
+  }
+  if (kind == "not expressible") expected.kind = ExpectedKind::not_expressible;
+  else if (kind == "known disagreement") expected.kind = ExpectedKind::known_disagreement;
+  else fail_at(file, pointer + "/expect",
+               "must be \"pass\", \"not expressible\" or \"known disagreement\", got \"" + kind + "\"");
+  expected.reason = required_string(entry, "reason", file, pointer);
+  if (expected.kind == ExpectedKind::known_disagreement) {
+    const json& components = required(entry, "components", file, pointer);
+    if (!components.is_array() || components.empty())
+      fail_at(file, pointer + "/components", "must be a non-empty list of components");
+    for (std::size_t i = 0; i < components.size(); ++i) {
+      const std::string at = pointer + "/components/" + std::to_string(i);
+      if (!components[i].is_string()) fail_at(file, at, "must be a component name");
+      expected.components.push_back(component_from_name(components[i].get<std::string>(), file + ": " + at));
+    }
+  } else if (entry.contains("components")) {
+    fail_at(file, pointer + "/components", "only a known disagreement lists components");
+  }
+  return expected;
+}
+
+BackendCase parse_backend_case(const std::string& case_name, SuiteBackend backend, const json& entry,
+                               const std::map<std::string, ToleranceSet>& sets,
+                               const std::string& file, const std::string& pointer) {
+  check_keys(entry, {"tolerances", "expect", "reason", "components"}, file, pointer);
+  BackendCase result;
+  result.backend = backend;
+  result.expected = parse_expectation(entry, file, pointer);
+  auto tolerances = entry.find("tolerances");
+  if (tolerances == entry.end()) {
+    if (result.expected.kind != ExpectedKind::not_expressible)
+      fail_at(file, pointer, "missing \"tolerances\" (a set name or an inline set)");
+    return result;  // never compared
+  }
+  if (tolerances->is_string()) {
+    auto it = sets.find(tolerances->get<std::string>());
+    if (it == sets.end())
+      fail_at(file, pointer + "/tolerances", "no tolerance set \"" + tolerances->get<std::string>() + "\"");
+    result.tolerance_name = it->first;
+    result.tolerances = it->second;
+  } else {
+    result.tolerance_name = case_name + "/" + suite_backend_name(backend);
+    result.tolerances = parse_tolerance_set(result.tolerance_name, *tolerances, file, pointer + "/tolerances");
+  }
+  return result;
+}
+
+SuiteCase parse_case(const json& entry, const std::map<std::string, ToleranceSet>& sets,
+                     const std::string& file, const std::string& pointer) {
+  check_keys(entry, {"scene", "backends"}, file, pointer);
+  SuiteCase result;
+  const std::string scene = required_string(entry, "scene", file, pointer);
+  const std::filesystem::path base = std::filesystem::path(file).parent_path();
+  result.scene_path = (base / scene).lexically_normal().string();
+  result.name = std::filesystem::path(scene).stem().string();
+  const json& backends = required(entry, "backends", file, pointer);
+  check_keys(backends, {"reference", "povray", "blender"}, file, pointer + "/backends");
+  for (SuiteBackend backend : {SuiteBackend::reference, SuiteBackend::povray, SuiteBackend::blender}) {
+    auto it = backends.find(suite_backend_name(backend));
+    if (it == backends.end()) continue;
+    result.backends.push_back(parse_backend_case(result.name, backend, *it, sets, file,
+                                                 pointer + "/backends/" + suite_backend_name(backend)));
+  }
+  if (result.backends.empty()) fail_at(file, pointer + "/backends", "names no backend");
+  return result;
+}
+
+}  // namespace
+
+const char* suite_backend_name(SuiteBackend backend) {
+  switch (backend) {
+    case SuiteBackend::reference: return "reference";
+    case SuiteBackend::povray: return "povray";
+    case SuiteBackend::blender: return "blender";
+  }
+  return "?";
+}
+
+SuiteBackend suite_backend_from_name(const std::string& name, const std::string& context) {
+  for (SuiteBackend backend : {SuiteBackend::reference, SuiteBackend::povray, SuiteBackend::blender})
+    if (name == suite_backend_name(backend)) return backend;
+  throw InputError(context + ": unknown backend \"" + name + "\" (expected reference, povray or blender)");
+}
+
+const char* expected_kind_name(ExpectedKind kind) {
+  switch (kind) {
+    case ExpectedKind::pass: return "pass";
+    case ExpectedKind::not_expressible: return "not expressible";
+    case ExpectedKind::known_disagreement: return "known disagreement";
+  }
+  return "?";
+}
+
+const BackendCase* SuiteCase::find(SuiteBackend backend) const {
+  for (const BackendCase& b : backends)
+    if (b.backend == backend) return &b;
+  return nullptr;
+}
+
+SuiteFile parse_suite(const std::string& json_text, const std::string& file) {
+  json root;
+  try {
+    root = json::parse(json_text);
+  } catch (const json::parse_error& e) {
+    throw InputError(file + ": malformed JSON at byte " + std::to_string(e.byte));
+  }
+  check_keys(root, {"adsx_suite", "description", "tolerance_sets", "cases"}, file, "");
+  const json& version = required(root, "adsx_suite", file, "");
+  if (version != 1) fail_at(file, "/adsx_suite", "must be 1");
+  std::map<std::string, ToleranceSet> sets;
+  if (root.contains("tolerance_sets")) {
+    const json& all = root["tolerance_sets"];
+    if (!all.is_object()) fail_at(file, "/tolerance_sets", "must be an object");
+    for (const auto& item : all.items())
+      sets[item.key()] = parse_tolerance_set(item.key(), item.value(), file, "/tolerance_sets/" + token(item.key()));
+  }
+  const json& cases = required(root, "cases", file, "");
+  if (!cases.is_array()) fail_at(file, "/cases", "must be a list");
+  SuiteFile suite;
+  suite.path = file;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string pointer = "/cases/" + std::to_string(i);
+    SuiteCase c = parse_case(cases[i], sets, file, pointer);
+    if (!names.insert(c.name).second) fail_at(file, pointer + "/scene", "case \"" + c.name + "\" appears twice");
+    suite.cases.push_back(std::move(c));
+  }
+  std::sort(suite.cases.begin(), suite.cases.end(),
+            [](const SuiteCase& a, const SuiteCase& b) { return a.name < b.name; });
+  return suite;
+}
+
+SuiteFile load_suite(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path)) throw InputError(path + ": cannot read the suite file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_suite(text.str(), path);
+}
+
+std::vector<SuiteCase> filter_cases(const std::vector<SuiteCase>& cases, const std::string& glob) {
+  if (glob.empty()) return cases;
+  std::vector<SuiteCase> kept;
+  for (const SuiteCase& c : cases)
+    if (fnmatch(glob.c_str(), c.name.c_str(), 0) == 0) kept.push_back(c);
+  return kept;
+}
+
+std::vector<SuiteCase> shard_cases(const std::vector<SuiteCase>& cases, int k, int n) {
+  if (n < 1 || k < 1 || k > n)
+    throw InputError("--shard: expected K/N with 1 <= K <= N, got " + std::to_string(k) + "/" + std::to_string(n));
+  std::vector<SuiteCase> sorted = cases;
+  std::sort(sorted.begin(), sorted.end(), [](const SuiteCase& a, const SuiteCase& b) { return a.name < b.name; });
+  std::vector<SuiteCase> shard;
+  for (std::size_t i = 0; i < sorted.size(); ++i)
+    if (static_cast<int>(i % n) == k - 1) shard.push_back(sorted[i]);
+  return shard;
+}
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used_k = 0, used_n = 0;
+    const int k = std::stoi(text.substr(0, slash), &used_k);
+    const int n = std::stoi(text.substr(slash + 1), &used_n);
+    if (used_k != slash || used_n != text.size() - slash - 1) throw std::invalid_argument("junk");
+    if (n < 1 || k < 1 || k > n) throw std::invalid_argument("range");
+    return {k, n};
+  } catch (const std::exception&) {
+    throw InputError("--shard: expected K/N with 1 <= K <= N, got \"" + text + "\"");
+  }
+}
+
+}  // namespace adsx
