@@ -11,6 +11,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -137,7 +138,12 @@ void write_lights(std::ostringstream& out, const Scene& scene, const Mapping& ma
     }
     if (l.type == LightType::spot) {
       // radius = falloff = cutoff: full cos^tightness inside the cone, 0 outside.
-      out << "  spotlight point_at " << vec(l.position + l.direction) << " radius "
+      // A power-of-two multiple of the axis, as long as the position is large, so that
+      // POV-Ray's point_at − location keeps the axis to double precision.
+      const double grow = std::ldexp(
+          1.0, std::max(0, std::ilogb(std::max(glm::length(l.position), 1.0)) -
+                               std::ilogb(glm::length(l.direction)) + 1));
+      out << "  spotlight point_at " << vec(l.position + grow * l.direction) << " radius "
           << format_number(l.cutoff_deg) << " falloff " << format_number(l.cutoff_deg)
           << " tightness " << format_number(l.exponent) << "\n";
     }
