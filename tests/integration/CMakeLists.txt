@@ -35,3 +35,29 @@ adsx_cli_test(render_broken_scene 3 "minor_radius" ${adsx} render ${src}/tests/s
 adsx_cli_test(usage_unknown_flag 2 "" ${adsx} render --no-such-flag)
 adsx_cli_test(usage_unknown_verb 2 "" ${adsx} frobnicate)
 adsx_cli_test(version 0 "OpenImageIO" ${adsx} version)
+
+# Conformance suite (docs/suite.md): one test per case x backend of golden/suite.json.
+# `adsx suite` exits 77 when every selected unit was skipped for a missing renderer;
+# with ADSX_REQUIRE_RENDERERS=1 in the environment it exits 1 instead, and the test fails.
+set(suite_file ${src}/golden/suite.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${suite_file})
+file(READ ${suite_file} suite_json)
+string(JSON suite_case_count LENGTH "${suite_json}" cases)
+math(EXPR suite_last "${suite_case_count} - 1")
+foreach(i RANGE ${suite_last})
+  string(JSON suite_scene GET "${suite_json}" cases ${i} scene)
+  get_filename_component(suite_name ${suite_scene} NAME_WE)
+  foreach(backend reference povray blender)
+    string(JSON suite_entry ERROR_VARIABLE suite_missing GET "${suite_json}" cases ${i} backends ${backend})
+    if(suite_missing)
+      continue()
+    endif()
+    add_test(NAME suite.${suite_name}.${backend}
+             COMMAND ${adsx} suite --suite ${suite_file} --filter ${suite_name} --backends ${backend}
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/suite/${suite_name}.${backend})
+    # Blender's start-up is ~1.3 s and POV-Ray's term renders a few seconds: 300 s is
+    # a hung renderer, not a slow one.
+    set_tests_properties(suite.${suite_name}.${backend} PROPERTIES
+                         LABELS "suite;${backend}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+  endforeach()
+endforeach()
