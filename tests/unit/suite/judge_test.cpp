@@ -1,0 +1,114 @@
+// Expectation logic: each unit status x expected kind meets its expectation or not.
+
+#include "suite/suite.h"
+
+#include <gtest/gtest.h>
+
+namespace adsx {
+namespace {
+
+// A compared unit whose components have the given verdicts (others pass).
+UnitResult compared(const std::vector<std::pair<Component, Verdict>>& verdicts, Expectation expected) {
+  UnitResult unit;
+  unit.status = UnitStatus::compared;
+  unit.expected = std::move(expected);
+  ComparisonRecord record;
+  for (Component c : all_components()) {
+    ComponentResult result;
+    result.component = c;
+    for (const auto& [component, verdict] : verdicts)
+      if (component == c) result.verdict = verdict;
+    record.result.components.push_back(result);
+  }
+  unit.record = record;
+  return unit;
+}
+
+Expectation pass() { return {}; }
+Expectation not_expressible() { return {ExpectedKind::not_expressible, "why", {}}; }
+Expectation known(std::vector<Component> components) {
+  return {ExpectedKind::known_disagreement, "explained", std::move(components)};
+}
+
+bool meets(UnitResult unit, bool require = false) {
+  judge_unit(unit, require);
+  return unit.meets;
+}
+
+TEST(SuiteJudge, PassExpectationMeetsOnlyWithoutFailingComponents) {
+  EXPECT_TRUE(meets(compared({}, pass())));
+  EXPECT_TRUE(meets(compared({{Component::specular, Verdict::warn}}, pass())));
+  UnitResult failing = compared({{Component::diffuse, Verdict::fail}}, pass());
+  judge_unit(failing, false);
+  EXPECT_FALSE(failing.meets);
+  EXPECT_NE(failing.judgement.find("diffuse"), std::string::npos) << failing.judgement;
+  EXPECT_EQ(failing.judgement.find("specular"), std::string::npos) << failing.judgement;
+}
+
+TEST(SuiteJudge, NotExpressibleMeetsOnlyWhenExpected) {
+  UnitResult unit;
+  unit.status = UnitStatus::not_expressible;
+  unit.message = "shadows";
+  unit.expected = not_expressible();
+  EXPECT_TRUE(meets(unit));
+  unit.expected = pass();
+  EXPECT_FALSE(meets(unit));
+  unit.expected = known({Component::diffuse});
+  EXPECT_FALSE(meets(unit));
+  // Expected not expressible but it rendered (and even passed): the expectation is stale.
+  EXPECT_FALSE(meets(compared({}, not_expressible())));
+}
+
+TEST(SuiteJudge, KnownDisagreementNeedsExactlyTheListedFailures) {
+  const Expectation listed = known({Component::specular, Component::combined});
+  EXPECT_TRUE(meets(compared({{Component::specular, Verdict::fail}}, listed)));
+  EXPECT_TRUE(meets(compared({{Component::specular, Verdict::fail}, {Component::combined, Verdict::fail}}, listed)));
+  EXPECT_FALSE(meets(compared({}, listed))) << "a fixed disagreement must be noticed";
+  EXPECT_FALSE(meets(compared({{Component::specular, Verdict::warn}}, listed)));
+  EXPECT_FALSE(meets(compared({{Component::specular, Verdict::fail}, {Component::diffuse, Verdict::fail}}, listed)));
+}
+
+TEST(SuiteJudge, MissingRendererSkipsUnlessRequired) {
+  UnitResult unit;
+  unit.status = UnitStatus::renderer_missing;
+  unit.expected = pass();
+  judge_unit(unit, false);
+  EXPECT_TRUE(unit.meets);
+  EXPECT_TRUE(unit.skipped);
+  judge_unit(unit, true);
+  EXPECT_FALSE(unit.meets);
+  EXPECT_FALSE(unit.skipped);
+}
+
+TEST(SuiteJudge, CrashNeverMeets) {
+  for (Expectation expected : {pass(), not_expressible(), known({Component::diffuse})}) {
+    UnitResult unit;
+    unit.status = UnitStatus::run_failed;
+    unit.outcome = "crash";
+    unit.expected = expected;
+    judge_unit(unit, false);
+    EXPECT_FALSE(unit.meets) << expected_kind_name(expected.kind);
+    EXPECT_FALSE(unit.skipped);
+    EXPECT_NE(unit.judgement.find("crash"), std::string::npos);
+  }
+}
+
+TEST(SuiteJudge, SuiteResultCounts) {
+  SuiteResult result;
+  EXPECT_FALSE(result.all_skipped()) << "an empty run skipped nothing";
+  UnitResult skipped;
+  skipped.status = UnitStatus::renderer_missing;
+  judge_unit(skipped, false);
+  result.units = {skipped, skipped};
+  EXPECT_TRUE(result.all_skipped());
+  EXPECT_TRUE(result.all_met());
+  result.units.push_back(compared({{Component::ambient, Verdict::fail}}, pass()));
+  judge_unit(result.units.back(), false);
+  EXPECT_FALSE(result.all_skipped());
+  EXPECT_FALSE(result.all_met());
+  EXPECT_EQ(result.met(), 2);
+  EXPECT_EQ(result.skipped(), 2);
+}
+
+}  // namespace
+}  // namespace adsx

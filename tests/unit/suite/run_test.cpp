@@ -1,0 +1,168 @@
+// End to end through run_suite with the reference backend: the determinism check passes
+// with every error 0, and a negative control (the backend's scene with its light moved)
+// fails on exactly the components the light drives. Also: a crashing backend fails only
+// its own unit, and a missing renderer is a skip.
+
+#include "scene/scene.h"
+#include "suite/suite.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace adsx {
+namespace {
+
+// Ambient plus Lambert, no specular: moving the light changes diffuse (and combined) only.
+const char* const scene_text = R"({
+  "adsx": 1,
+  "name": "suite-control",
+  "image": { "width": 48, "height": 48 },
+  "camera": { "eye": [0, 1.5, 4], "target": [0, 0, 0], "up": [0, 1, 0], "fov_y_deg": 45 },
+  "lights": [ { "type": "directional", "direction": [-1, -1, -1], "ambient": [0.2, 0.2, 0.2],
+                "specular": [0, 0, 0] } ],
+  "materials": { "clay": { "ambient": [0.5, 0.5, 0.5], "diffuse": [0.8, 0.5, 0.3],
+                           "specular": [0, 0, 0], "shininess": 1 } },
+  "objects": [ { "type": "torus", "major_radius": 1.0, "minor_radius": 0.4, "material": "clay",
+                 "transform": { "rotate_deg": [30, 0, 0] } } ]
+})";
+
+class SuiteRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("adsx_suite_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    std::ofstream(dir_ / "control.json") << scene_text;
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  SuiteCase make_case(const std::string& name, std::vector<BackendCase> backends) const {
+    SuiteCase c;
+    c.name = name;
+    c.scene_path = (dir_ / "control.json").string();
+    c.backends = std::move(backends);
+    return c;
+  }
+  static BackendCase backend(SuiteBackend which, Expectation expected = {}) {
+    BackendCase b;
+    b.backend = which;
+    b.tolerance_name = "exact";
+    b.tolerances = tolerance_preset("exact");
+    b.expected = std::move(expected);
+    return b;
+  }
+  SuiteRunOptions options(std::vector<SuiteBackend> backends) const {
+    SuiteRunOptions o;
+    o.backends = std::move(backends);
+    o.out_dir = (dir_ / "out").string();
+    o.write_images = false;
+    return o;
+  }
+
+  std::filesystem::path dir_;
+};
+
+void move_light(const std::string&, SuiteBackend, Scene& scene) {
+  scene.lights.at(0).direction = Vec3(1.0, -1.0, -1.0);  // from the upper right instead
+}
+
+TEST_F(SuiteRun, UnmodifiedReferencePassesWithEveryErrorZero) {
+  const SuiteResult result =
+      run_suite({make_case("control", {backend(SuiteBackend::reference)})}, options({SuiteBackend::reference}));
+  ASSERT_EQ(result.units.size(), 1u);
+  const UnitResult& unit = result.units[0];
+  ASSERT_EQ(unit.status, UnitStatus::compared) << unit.message;
+  EXPECT_TRUE(unit.meets) << unit.judgement;
+  ASSERT_TRUE(unit.record.has_value());
+  ASSERT_EQ(unit.record->result.components.size(), all_components().size());
+  for (const ComponentResult& c : unit.record->result.components) {
+    EXPECT_EQ(c.verdict, Verdict::pass) << component_name(c.component);
+    EXPECT_EQ(c.find("all")->max.error, 0.0) << component_name(c.component);
+  }
+  EXPECT_TRUE(result.all_met());
+}
+
+TEST_F(SuiteRun, MovedLightFailsOnDiffuseAndCombinedOnly) {
+  SuiteRunOptions o = options({SuiteBackend::reference});
+  o.edit_backend_scene = move_light;
+  const SuiteResult result = run_suite({make_case("control", {backend(SuiteBackend::reference)})}, o);
+  ASSERT_EQ(result.units.size(), 1u);
+  const UnitResult& unit = result.units[0];
+  ASSERT_EQ(unit.status, UnitStatus::compared) << unit.message;
+  EXPECT_FALSE(unit.meets);
+  EXPECT_FALSE(result.all_met());
+  EXPECT_NE(unit.judgement.find("diffuse"), std::string::npos) << unit.judgement;
+  const ComparisonResult& r = unit.record->result;
+  EXPECT_EQ(r.find(Component::diffuse)->verdict, Verdict::fail);
+  EXPECT_EQ(r.find(Component::combined)->verdict, Verdict::fail);
+  EXPECT_EQ(r.find(Component::ambient)->verdict, Verdict::pass) << "ambient does not depend on direction";
+  EXPECT_EQ(r.find(Component::specular)->verdict, Verdict::pass) << "no specular in the scene";
+  EXPECT_EQ(r.find(Component::coverage)->verdict, Verdict::pass) << "the geometry did not move";
+  EXPECT_GT(r.find(Component::diffuse)->find("all")->max.error, 0.01);
+
+  // The same failure, declared a known disagreement on those components, meets.
+  const SuiteResult known = run_suite(
+      {make_case("control", {backend(SuiteBackend::reference,
+                                     {ExpectedKind::known_disagreement, "light moved on purpose",
+                                      {Component::diffuse, Component::combined}})})},
+      o);
+  EXPECT_TRUE(known.units.at(0).meets) << known.units.at(0).judgement;
+}
+
+TEST_F(SuiteRun, CrashingBackendFailsOnlyItsUnit) {
+  SuiteRunOptions o = options({SuiteBackend::reference, SuiteBackend::povray});
+  o.povray_executable = "/bin/false";  // exits 1 for every render
+  const SuiteResult result = run_suite(
+      {make_case("a", {backend(SuiteBackend::reference), backend(SuiteBackend::povray)}),
+       make_case("b", {backend(SuiteBackend::reference), backend(SuiteBackend::povray)})},
+      o);
+  ASSERT_EQ(result.units.size(), 4u);
+  for (const UnitResult& unit : result.units) {
+    if (unit.backend == SuiteBackend::reference) {
+      EXPECT_TRUE(unit.meets) << unit.case_name << ": " << unit.judgement;
+    } else {
+      EXPECT_EQ(unit.status, UnitStatus::run_failed) << unit.case_name << ": " << unit.outcome;
+      EXPECT_FALSE(unit.meets);
+    }
+  }
+  EXPECT_EQ(result.met(), 2);
+}
+
+TEST_F(SuiteRun, MissingRendererIsASkipUnlessRequired) {
+  SuiteRunOptions o = options({SuiteBackend::povray, SuiteBackend::blender});
+  o.povray_executable = (dir_ / "no-povray").string();
+  o.blender_executable = (dir_ / "no-blender").string();
+  const std::vector<SuiteCase> cases = {
+      make_case("a", {backend(SuiteBackend::povray), backend(SuiteBackend::blender)})};
+  const SuiteResult skipped = run_suite(cases, o);
+  ASSERT_EQ(skipped.units.size(), 2u);
+  for (const UnitResult& unit : skipped.units)
+    EXPECT_EQ(unit.status, UnitStatus::renderer_missing) << suite_backend_name(unit.backend) << ": " << unit.message;
+  EXPECT_TRUE(skipped.all_skipped());
+  o.require_renderers = true;
+  const SuiteResult required = run_suite(cases, o);
+  EXPECT_FALSE(required.all_skipped());
+  EXPECT_EQ(required.met(), 0);
+}
+
+TEST_F(SuiteRun, ReportsHoldEveryUnit) {
+  SuiteRunOptions o = options({SuiteBackend::reference});
+  o.edit_backend_scene = move_light;
+  const SuiteResult result = run_suite({make_case("control", {backend(SuiteBackend::reference)})}, o);
+  const std::string junit = suite_junit(result);
+  EXPECT_NE(junit.find("classname=\"suite.reference\" name=\"control\""), std::string::npos);
+  EXPECT_NE(junit.find("<failure"), std::string::npos);
+  const std::string json = suite_results_json(result, "cmd");
+  EXPECT_NE(json.find("\"meets\": false"), std::string::npos);
+  const std::string html = suite_html(result, (dir_ / "index.html").string(), "cmd");
+  EXPECT_NE(html.find("suite-matrix"), std::string::npos);
+  const std::size_t body = html.find("<body>");
+  ASSERT_NE(body, std::string::npos);
+  EXPECT_EQ(html.find("<section id=\"suite-matrix\">"), body + 7) << "the matrix opens the page";
+}
+
+}  // namespace
+}  // namespace adsx

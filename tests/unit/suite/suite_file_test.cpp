@@ -1,0 +1,183 @@
+// suite.json parsing, its errors (each naming the JSON pointer), filtering and sharding.
+
+#include "core/error.h"
+#include "scene/load.h"
+#include "suite/suite.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <random>
+#include <set>
+
+namespace adsx {
+namespace {
+
+// A valid suite with one named set and one inline set; `extra` is spliced into the
+// named set's "default" block so tests can break it.
+std::string suite_text(const std::string& fail_entry = R"({ "value": 5e-5, "reason": "float node math" })",
+                       const std::string& case_extra = "") {
+  return R"({
+  "adsx_suite": 1,
+  "tolerance_sets": {
+    "mesh-tight": {
+      "base": { "value": "mesh", "reason": "same triangles" },
+      "default": { "fail": )" + fail_entry + R"( },
+      "components": { "specular": { "edge": { "value": "ignore", "reason": "highlights on silhouettes" } } }
+    }
+  },
+  "cases": [
+    { "scene": "scenes/zeta.json", "backends": {
+        "blender": { "tolerances": "mesh-tight", "expect": "pass" } } },
+    { "scene": "scenes/alpha.json", "backends": {
+        "reference": { "tolerances": { "base": { "value": "exact", "reason": "deterministic" } }, "expect": "pass" },
+        "povray": { "expect": "not expressible", "reason": "two colour ratios" }, )" + case_extra + R"(
+        "blender": { "tolerances": "mesh-tight", "expect": "known disagreement",
+                     "reason": "grazing", "components": ["specular", "combined"] } } }
+  ]
+})";
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_suite(text, "dir/suite.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(SuiteFile, ParsesCasesSortedWithTheirTolerancesAndExpectations) {
+  const SuiteFile suite = parse_suite(suite_text(), "dir/suite.json");
+  ASSERT_EQ(suite.cases.size(), 2u);
+  EXPECT_EQ(suite.cases[0].name, "alpha");
+  EXPECT_EQ(suite.cases[1].name, "zeta");
+  EXPECT_EQ(suite.cases[0].scene_path, "dir/scenes/alpha.json");
+
+  const SuiteCase& alpha = suite.cases[0];
+  ASSERT_EQ(alpha.backends.size(), 3u);
+  EXPECT_EQ(alpha.backends[0].backend, SuiteBackend::reference);
+  EXPECT_EQ(alpha.backends[0].tolerance_name, "alpha/reference");
+  EXPECT_EQ(alpha.backends[0].tolerances[Component::diffuse].hard_max, 0.0);  // the exact preset
+  EXPECT_EQ(alpha.find(SuiteBackend::povray)->expected.kind, ExpectedKind::not_expressible);
+  EXPECT_EQ(alpha.find(SuiteBackend::povray)->expected.reason, "two colour ratios");
+
+  const BackendCase& blender = *alpha.find(SuiteBackend::blender);
+  EXPECT_EQ(blender.tolerance_name, "mesh-tight");
+  EXPECT_EQ(blender.expected.kind, ExpectedKind::known_disagreement);
+  EXPECT_EQ(blender.expected.components, (std::vector<Component>{Component::specular, Component::combined}));
+  const ToleranceSet mesh = tolerance_preset("mesh");
+  for (Component c : all_components()) {
+    EXPECT_EQ(blender.tolerances[c].fail, 5e-5) << component_name(c);
+    EXPECT_EQ(blender.tolerances[c].fail_relative, mesh[c].fail_relative) << component_name(c);
+  }
+  EXPECT_EQ(blender.tolerances[Component::specular].edge, EdgePolicy::ignore);
+  EXPECT_EQ(blender.tolerances[Component::diffuse].edge, mesh[Component::diffuse].edge);
+}
+
+TEST(SuiteFile, EveryToleranceNeedsItsReasonNamedByPointer) {
+  EXPECT_NE(error_of(suite_text(R"({ "value": 5e-5 })"))
+                .find("dir/suite.json: /tolerance_sets/mesh-tight/default/fail/reason: missing reason"),
+            std::string::npos);
+  EXPECT_NE(error_of(suite_text(R"({ "value": 5e-5, "reason": "" })"))
+                .find("/tolerance_sets/mesh-tight/default/fail/reason"),
+            std::string::npos);
+  EXPECT_NE(error_of(suite_text("5e-5")).find("dir/suite.json: /tolerance_sets/mesh-tight/default/fail: must be"),
+            std::string::npos);
+  EXPECT_NE(error_of(suite_text(R"({ "value": 5e-5, "reason": "r", "why": "x" })"))
+                .find("/tolerance_sets/mesh-tight/default/fail/why: unknown key"),
+            std::string::npos);
+}
+
+TEST(SuiteFile, ToleranceValuesAreCheckedByTheCompareModule) {
+  const std::string message = error_of(suite_text(R"({ "value": -1, "reason": "r" })"));
+  EXPECT_NE(message.find("dir/suite.json#/tolerance_sets/mesh-tight"), std::string::npos) << message;
+  EXPECT_NE(message.find("fail"), std::string::npos) << message;
+}
+
+TEST(SuiteFile, CaseErrorsNameTheirPointer) {
+  std::string unknown_set = suite_text();
+  unknown_set.replace(unknown_set.find(R"("tolerances": "mesh-tight")"), 26, R"("tolerances": "nope")");
+  EXPECT_NE(error_of(unknown_set).find("/cases/0/backends/blender/tolerances: no tolerance set \"nope\""),
+            std::string::npos)
+      << error_of(unknown_set);
+
+  std::string no_reason = suite_text();
+  no_reason.replace(no_reason.find(R"("reason": "two colour ratios")"), 29, R"("x": 0                       )");
+  EXPECT_NE(error_of(no_reason).find("/cases/1/backends/povray/x: unknown key"), std::string::npos);
+
+  std::string bad_kind = suite_text();
+  bad_kind.replace(bad_kind.find(R"("expect": "pass" } } })"), 16, R"("expect": "fine")");
+  EXPECT_NE(error_of(bad_kind).find("/cases/0/backends/blender/expect: must be"), std::string::npos);
+
+  std::string bad_component = suite_text();
+  bad_component.replace(bad_component.find(R"("combined"])"), 10, R"("combind" )");
+  EXPECT_NE(error_of(bad_component).find("/cases/1/backends/blender/components/1"), std::string::npos);
+
+  EXPECT_NE(error_of("{ \"adsx_suite\": 2, \"cases\": [] }").find("/adsx_suite: must be 1"), std::string::npos);
+  EXPECT_NE(error_of("{ \"cases\": [").find("malformed JSON"), std::string::npos);
+}
+
+TEST(SuiteFile, TheGoldenSuiteLoadsAndNamesExistingScenes) {
+  const SuiteFile suite = load_suite(std::string(ADSX_SOURCE_DIR) + "/golden/suite.json");
+  EXPECT_FALSE(suite.cases.empty());
+  std::set<std::string> scenes;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(ADSX_SOURCE_DIR) + "/golden/scenes"))
+    if (entry.path().extension() == ".json") scenes.insert(entry.path().stem().string());
+  std::set<std::string> cases;
+  for (const SuiteCase& c : suite.cases) {
+    cases.insert(c.name);
+    EXPECT_NO_THROW(load_scene(c.scene_path)) << c.scene_path;
+  }
+  EXPECT_EQ(cases, scenes) << "every golden scene is a case";
+}
+
+std::vector<SuiteCase> named_cases(std::mt19937& rng, int count) {
+  std::vector<SuiteCase> cases(count);
+  for (int i = 0; i < count; ++i) cases[i].name = "case-" + std::to_string(rng() % 100000) + "-" + std::to_string(i);
+  return cases;
+}
+
+TEST(SuiteShard, ShardsPartitionTheCasesInNameOrder) {
+  std::mt19937 rng(20261212);
+  for (int trial = 0; trial < 20; ++trial) {
+    const std::vector<SuiteCase> cases = named_cases(rng, 1 + static_cast<int>(rng() % 30));
+    std::vector<std::string> sorted;
+    for (const SuiteCase& c : cases) sorted.push_back(c.name);
+    std::sort(sorted.begin(), sorted.end());
+    for (int n = 1; n <= 6; ++n) {
+      std::multiset<std::string> seen;
+      for (int k = 1; k <= n; ++k)
+        for (const SuiteCase& c : shard_cases(cases, k, n)) {
+          seen.insert(c.name);
+          const auto index = std::find(sorted.begin(), sorted.end(), c.name) - sorted.begin();
+          EXPECT_EQ(index % n, k - 1) << c.name << " in shard " << k << "/" << n;
+        }
+      EXPECT_EQ(seen, std::multiset<std::string>(sorted.begin(), sorted.end())) << "n=" << n;
+    }
+  }
+}
+
+TEST(SuiteShard, ShardTextIsKOverN) {
+  EXPECT_EQ(parse_shard("2/3"), std::make_pair(2, 3));
+  EXPECT_EQ(parse_shard("1/1"), std::make_pair(1, 1));
+  for (const char* bad : {"0/3", "4/3", "3", "a/b", "1/0", "1/2x", "/2", ""})
+    EXPECT_THROW(parse_shard(bad), InputError) << bad;
+  EXPECT_THROW(shard_cases({}, 3, 2), InputError);
+}
+
+TEST(SuiteFilter, GlobSelectsByName) {
+  std::vector<SuiteCase> cases(3);
+  cases[0].name = "blinn-phong";
+  cases[1].name = "phong-positional";
+  cases[2].name = "spot-attenuation";
+  EXPECT_EQ(filter_cases(cases, "").size(), 3u);
+  ASSERT_EQ(filter_cases(cases, "*phong*").size(), 2u);
+  ASSERT_EQ(filter_cases(cases, "phong*").size(), 1u);
+  EXPECT_EQ(filter_cases(cases, "phong*")[0].name, "phong-positional");
+  EXPECT_TRUE(filter_cases(cases, "phong").empty());
+}
+
+}  // namespace
+}  // namespace adsx
