@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 namespace adsx::testing {
 
@@ -61,7 +62,9 @@ Scene make_torus_scene(int width, int height, int rings, int sides) {
 }
 
 std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("adsx_blender_" + name);
+  // The process id keeps test processes that ctest runs in parallel apart.
+  const fs::path dir = fs::path(::testing::TempDir()) /
+                       ("adsx_blender_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
