@@ -214,7 +214,12 @@ void Runner::run_blender_batch(std::vector<std::size_t> indices) {
   std::vector<std::size_t> expressible;
   std::vector<Scene> scenes;
   for (std::size_t index : indices) {
-    const Expressibility x = blender_expressibility(units_[index].backend_scene, blender_options());
+    Expressibility x;
+    try {
+      x = blender_expressibility(units_[index].backend_scene, blender_options());
+    } catch (const std::exception& e) {
+      x = Expressibility::not_expressible(std::string("cannot be written for Blender: ") + e.what());
+    }
     if (x.exact()) {
       expressible.push_back(index);
       scenes.push_back(units_[index].backend_scene);
@@ -268,12 +273,22 @@ SuiteResult Runner::run() {
     }
   }
   std::vector<std::thread> threads;
-  if (!blender.empty()) threads.emplace_back([this, blender] { run_blender_batch(blender); });
+  if (!blender.empty()) threads.emplace_back([this, blender] {
+      try {
+        run_blender_batch(blender);
+      } catch (...) {  // the sweep after join() reports every unit this left unfinished
+      }
+    });
   std::atomic<std::size_t> next{0};
   const int workers = std::min<int>(std::max(1, options_.jobs), static_cast<int>(povray.size()));
   for (int w = 0; w < workers; ++w)
     threads.emplace_back([this, &povray, &next] {
-      for (std::size_t i = next++; i < povray.size(); i = next++) run_povray_unit(povray[i]);
+      for (std::size_t i = next++; i < povray.size(); i = next++) {
+        try {
+          run_povray_unit(povray[i]);
+        } catch (...) {  // reported by the sweep after join()
+        }
+      }
     });
   // Reference renders here, in case order, while the external renderers run.
   for (auto& job : references_) {
@@ -285,6 +300,15 @@ SuiteResult Runner::run() {
   }
   for (std::size_t index : reference) run_reference_unit(index);
   for (std::thread& t : threads) t.join();
+  // A unit that never finished (a bug, not a backend failure) must still fail visibly.
+  for (std::size_t i = 0; i < units_.size(); ++i)
+    if (result_.units[i].case_name.empty()) {
+      UnitResult unit;
+      unit.status = UnitStatus::run_failed;
+      unit.outcome = "crash";
+      unit.message = "the suite lost this unit (internal error)";
+      finish(i, std::move(unit), nullptr, start);
+    }
   result_.seconds = seconds_since(start);
   return std::move(result_);
 }

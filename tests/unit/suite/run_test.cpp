@@ -3,6 +3,7 @@
 // fails on exactly the components the light drives. Also: a crashing backend fails only
 // its own unit, and a missing renderer is a skip.
 
+#include "exporters/common/process.h"
 #include "scene/scene.h"
 #include "suite/suite.h"
 
@@ -162,6 +163,27 @@ TEST_F(SuiteRun, ReportsHoldEveryUnit) {
   const std::size_t body = html.find("<body>");
   ASSERT_NE(body, std::string::npos);
   EXPECT_EQ(html.find("<section id=\"suite-matrix\">"), body + 7) << "the matrix opens the page";
+}
+
+// The same control through POV-Ray: the unmodified scene passes the half preset, the
+// moved light fails it on diffuse. Skipped where POV-Ray is not installed.
+TEST_F(SuiteRun, PovrayNegativeControl) {
+  if (find_executable("povray").empty()) GTEST_SKIP() << "povray not on PATH";
+  BackendCase povray = backend(SuiteBackend::povray);
+  povray.tolerances = tolerance_preset("half");
+  const std::vector<SuiteCase> cases = {make_case("control", {povray})};
+  const SuiteResult good = run_suite(cases, options({SuiteBackend::povray}));
+  ASSERT_EQ(good.units.size(), 1u);
+  EXPECT_TRUE(good.units[0].meets) << good.units[0].judgement;
+
+  SuiteRunOptions o = options({SuiteBackend::povray});
+  o.edit_backend_scene = move_light;
+  const SuiteResult bad = run_suite(cases, o);
+  ASSERT_EQ(bad.units.size(), 1u);
+  ASSERT_EQ(bad.units[0].status, UnitStatus::compared) << bad.units[0].message;
+  EXPECT_FALSE(bad.units[0].meets);
+  EXPECT_EQ(bad.units[0].record->result.find(Component::diffuse)->verdict, Verdict::fail);
+  EXPECT_EQ(bad.units[0].record->result.find(Component::ambient)->verdict, Verdict::pass);
 }
 
 }  // namespace
