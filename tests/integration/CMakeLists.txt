@@ -61,3 +61,12 @@ foreach(i RANGE ${suite_last})
                          LABELS "suite;${backend}" TIMEOUT 300 SKIP_RETURN_CODE 77)
   endforeach()
 endforeach()
+
+# `adsx suite` input errors exit 3 and name what is wrong (docs/suite.md, "Exit codes").
+set(suite_out ${CMAKE_CURRENT_BINARY_DIR}/suite-cli)
+adsx_cli_test(suite_bad_shard 3 "--shard" ${adsx} suite --shard 3/2 --out ${suite_out})
+adsx_cli_test(suite_bad_backend 3 "unknown backend" ${adsx} suite --backends reference,mitsuba --out ${suite_out})
+adsx_cli_test(suite_no_match 3 "no case" ${adsx} suite --filter no-such-scene --out ${suite_out})
+adsx_cli_test(suite_missing_file 3 "cannot read" ${adsx} suite --suite /nonexistent/suite.json --out ${suite_out})
+adsx_cli_test(suite_missing_reason 3 "/tolerance_sets/loose/default/fail/reason: missing reason"
+              ${adsx} suite --suite ${src}/tests/unit/suite/data/missing-reason.json --out ${suite_out})
