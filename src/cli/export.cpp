@@ -4,7 +4,9 @@
 
 #include "cli/verbs.h"
 #include "core/error.h"
+#include "exporters/blender/blender.h"
 #include "exporters/povray/writer.h"
+#include "image/image.h"
 #include "scene/load.h"
 
 #include <filesystem>
@@ -22,14 +24,26 @@ std::string export_povray(const Scene& scene, const std::string& dir) {
   return dir + "/" + scene.name + ".pov, " + dir + "/" + scene.name + ".ini";
 }
 
+// Writes DIR/<scene name>.py: a self-contained script for
+// `blender -b --factory-startup -noaudio --python-exit-code 1 -P <name>.py`, which renders
+// DIR/<scene name>.blender.exr (Blender's multilayer EXR, before normalisation).
+std::string export_blender(const Scene& scene, const std::string& dir) {
+  const BlenderOptions options;
+  const Expressibility e = blender_expressibility(scene, options);
+  if (!e.exact()) throw InputError(scene.name + ": not expressible for blender: " + e.reason);
+  const std::string base = (std::filesystem::absolute(dir) / scene.name).string();
+  write_file_atomic(base + ".py", blender_script_for_scene(scene, options, base + ".blender.exr"));
+  return base + ".py";
+}
+
 struct ExportTarget {
   const char* name;
   std::string (*write)(const Scene& scene, const std::string& dir);
 };
 
-// Add a backend here (e.g. {"blender", export_blender}).
 const ExportTarget export_targets[] = {
     {"povray", export_povray},
+    {"blender", export_blender},
 };
 
 struct ExportVerbOptions {
@@ -58,7 +72,7 @@ void run(const ExportVerbOptions& opt) {
 void setup_export(CLI::App& app, int& result) {
   auto opt = std::make_shared<ExportVerbOptions>();
   auto* sub = app.add_subcommand("export", "Write a scene for an external renderer");
-  sub->add_option("--to", opt->target, "Backend: povray")->required();
+  sub->add_option("--to", opt->target, "Backend: povray, blender")->required();
   sub->add_option("scene", opt->scene, "Scene file (JSON)")->required();
   sub->add_option("-o,--out-dir", opt->out_dir, "Output directory (created if missing)")->required();
   sub->callback([opt, &result] {
