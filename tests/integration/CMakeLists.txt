@@ -70,3 +70,22 @@ adsx_cli_test(suite_no_match 3 "no case" ${adsx} suite --filter no-such-scene --
 adsx_cli_test(suite_missing_file 3 "cannot read" ${adsx} suite --suite /nonexistent/suite.json --out ${suite_out})
 adsx_cli_test(suite_missing_reason 3 "/tolerance_sets/loose/default/fail/reason: missing reason"
               ${adsx} suite --suite ${src}/tests/unit/suite/data/missing-reason.json --out ${suite_out})
+
+# adsx trace (docs/numerics.md, "adsx trace"): analytic answers on the R = 1, r = 0.25
+# torus. The ring-plane ray from (5,0,0) along -x crosses the tube at x = 1.25, 0.75,
+# -0.75, -1.25, i.e. t = 3.75, 4.25, 5.75, 6.25, with outward normal +x at the first.
+set(trace_rays ${CMAKE_CURRENT_SOURCE_DIR}/trace)
+adsx_cli_test(trace_ring_plane 0 "hit 3.75 1 0 0" ${adsx} trace ${trace_rays}/ring-plane.txt)
+adsx_cli_test(trace_miss 0 "miss" ${adsx} trace ${trace_rays}/miss.txt)
+adsx_cli_test(trace_all_four_roots 0 "roots 4 3.75 4.25 5.75 6.25" ${adsx} trace --all ${trace_rays}/ring-plane.txt)
+adsx_cli_test(trace_all_closed_form 0 "roots 4 3.75 4.25 5.75 6.25" ${adsx} trace --all --solver closed_form ${trace_rays}/ring-plane.txt)
+adsx_cli_test(trace_malformed_line 3 "malformed.txt:3: expected 8 or 9 numbers" ${adsx} trace ${trace_rays}/malformed.txt)
+adsx_cli_test(trace_missing_file 3 "no-such-rays.txt" ${adsx} trace /nonexistent/no-such-rays.txt)
+adsx_cli_test(trace_povray_all_refused 3 "--all" ${adsx} trace --all --backend povray ${trace_rays}/ring-plane.txt)
+# Both backends on the same 20 rays; 77 (skipped) without povray.
+add_test(NAME cli.trace_povray_agrees
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/trace_povray.sh ${adsx} ${trace_rays}/rays20.txt)
+add_test(NAME cli.trace_povray_sturm_agrees
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/trace_povray.sh ${adsx} ${trace_rays}/rays20.txt --povray-sturm)
+set_tests_properties(cli.trace_povray_agrees cli.trace_povray_sturm_agrees PROPERTIES
+                     LABELS "integration;cli;povray" TIMEOUT 120 SKIP_RETURN_CODE 77)
