@@ -65,6 +65,8 @@ struct Prepared {
   std::vector<SampleOffset> offsets;
   HighlightModel highlight = HighlightModel::phong;
   bool extra_channels = false;
+  TorusSolver solver = TorusSolver::robust;
+  bool gouraud = false;
 };
 
 Prepared prepare(const Scene& scene, const RenderOptions& options) {
@@ -76,6 +78,8 @@ Prepared prepare(const Scene& scene, const RenderOptions& options) {
   prep.highlight = scene.specular_model == SpecularModel::phong ? HighlightModel::phong
                                                                 : HighlightModel::blinn_phong;
   prep.extra_channels = options.extra_channels;
+  prep.solver = options.solver;
+  prep.gouraud = options.gouraud;
 
   for (const TorusObject& obj : scene.objects) {
     PreparedObject p;
@@ -143,7 +147,7 @@ void intersect_sample(const Prepared& prep, const Ray& ray, SampleHit& hit) {
         hit.mesh_hit = *h;
         hit.p_object = local.at(h->t);
       }
-    } else if (auto t = intersect_torus(obj.torus, local, 0.0, nearest)) {
+    } else if (auto t = intersect_torus(obj.torus, local, 0.0, nearest, prep.solver)) {
       nearest = *t;
       hit.object = static_cast<int>(k);
       hit.p_object = local.at(*t);
@@ -196,32 +200,11 @@ bool occluded(const Prepared& prep, const Vec3& p, const Vec3& n, const Vec3& l,
   return false;
 }
 
+// The light loop of the model at one point p with facing normal n, seen from direction
+// v; adds into terms.diffuse and terms.specular.
 template <unsigned F>
-void shade_sample(const Prepared& prep, const Ray& ray, const SampleHit& hit, ShadedSample& out,
-                  std::int64_t& shadow_rays) {
-  constexpr bool needs_lights = (F & (k_diffuse | k_specular)) != 0;
-  const PreparedObject& obj = prep.objects[hit.object];
-  const PreparedMaterial& mat = prep.materials[obj.material];
-  out.terms = AdsTerms{};
-  if constexpr ((F & k_ambient) != 0) out.terms.ambient = mat.ambient;
-  out.depth = prep.camera.depth_of(ray.at(hit.t));
-  if (!needs_lights && !prep.extra_channels) return;
-
-  // The full interaction: object-space normal, to world, then facing the viewer.
-  const Vec3 n_object = obj.mesh ? obj.mesh->shading_normal(hit.mesh_hit)
-                                 : torus_normal(obj.torus, hit.p_object);
-  Vec3 n = glm::normalize(obj.world_from_object.apply_normal(n_object));
-  const Vec3 v = -ray.dir;
-  if (glm::dot(n, v) < 0.0) n = -n;
-  out.normal = n;
-  if constexpr (!needs_lights) return;
-
-  const Vec3 p = ray.at(hit.t);
-  // Shadow-ray offset: 1e-9 of the object's size covers the solver's depth error with
-  // a wide margin; the second part covers rounding in p for far cameras, whose
-  // coordinates are large compared with the object.
-  const double offset = 1e-9 * obj.world_size +
-                        64.0 * DBL_EPSILON * (glm::length(ray.origin) + hit.t);
+void add_lights(const Prepared& prep, const PreparedMaterial& mat, const Vec3& p, const Vec3& n,
+                const Vec3& v, double offset, AdsTerms& terms, std::int64_t& shadow_rays) {
   for (std::size_t i = 0; i < prep.lights.size(); ++i) {
     const PreparedLight& light = prep.lights[i];
     Vec3 l = light.to_light;
@@ -249,15 +232,66 @@ void shade_sample(const Prepared& prep, const Ray& ray, const SampleHit& hit, Sh
     if constexpr ((F & k_shadows) != 0) {
       if (occluded(prep, p, n, l, distance, offset, shadow_rays)) continue;
     }
-    if constexpr ((F & k_diffuse) != 0)
-      out.terms.diffuse += (factor * n_dot_l) * mat.diffuse_by_light[i];
+    if constexpr ((F & k_diffuse) != 0) terms.diffuse += (factor * n_dot_l) * mat.diffuse_by_light[i];
     if constexpr ((F & k_specular) != 0) {
       constexpr HighlightModel model =
           (F & k_blinn) != 0 ? HighlightModel::blinn_phong : HighlightModel::phong;
       const double c = highlight_cosine(model, n, l, v);
-      out.terms.specular += (factor * highlight_power(c, mat.shininess)) * mat.specular_by_light[i];
+      terms.specular += (factor * highlight_power(c, mat.shininess)) * mat.specular_by_light[i];
     }
   }
+}
+
+// Gouraud shading of a mesh hit: the light loop at the triangle's three vertices (each
+// with its own vertex normal, facing the eye), interpolated with the hit's barycentrics.
+template <unsigned F>
+void add_lights_gouraud(const Prepared& prep, const PreparedObject& obj,
+                        const PreparedMaterial& mat, const Ray& ray, const MeshHit& hit,
+                        double offset, AdsTerms& terms, std::int64_t& shadow_rays) {
+  const TriangleMesh& mesh = obj.mesh->mesh();
+  const std::array<int, 3>& tri = mesh.triangles[hit.triangle];
+  const double weight[3] = {hit.b0, hit.b1, hit.b2};
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 p = obj.world_from_object.apply_point(mesh.positions[tri[k]]);
+    Vec3 n = glm::normalize(obj.world_from_object.apply_normal(mesh.normals[tri[k]]));
+    const Vec3 v = glm::normalize(ray.origin - p);
+    if (glm::dot(n, v) < 0.0) n = -n;
+    AdsTerms at_vertex;
+    add_lights<F>(prep, mat, p, n, v, offset, at_vertex, shadow_rays);
+    terms.diffuse += weight[k] * at_vertex.diffuse;
+    terms.specular += weight[k] * at_vertex.specular;
+  }
+}
+
+template <unsigned F>
+void shade_sample(const Prepared& prep, const Ray& ray, const SampleHit& hit, ShadedSample& out,
+                  std::int64_t& shadow_rays) {
+  constexpr bool needs_lights = (F & (k_diffuse | k_specular)) != 0;
+  const PreparedObject& obj = prep.objects[hit.object];
+  const PreparedMaterial& mat = prep.materials[obj.material];
+  out.terms = AdsTerms{};
+  if constexpr ((F & k_ambient) != 0) out.terms.ambient = mat.ambient;
+  out.depth = prep.camera.depth_of(ray.at(hit.t));
+  if (!needs_lights && !prep.extra_channels) return;
+
+  // The full interaction: object-space normal, to world, then facing the viewer.
+  const Vec3 n_object = obj.mesh ? obj.mesh->shading_normal(hit.mesh_hit)
+                                 : torus_normal(obj.torus, hit.p_object);
+  Vec3 n = glm::normalize(obj.world_from_object.apply_normal(n_object));
+  const Vec3 v = -ray.dir;
+  if (glm::dot(n, v) < 0.0) n = -n;
+  out.normal = n;
+  if constexpr (!needs_lights) return;
+
+  // Shadow-ray offset: 1e-9 of the object's size covers the solver's depth error with
+  // a wide margin; the second part covers rounding in p for far cameras, whose
+  // coordinates are large compared with the object.
+  const double offset = 1e-9 * obj.world_size +
+                        64.0 * DBL_EPSILON * (glm::length(ray.origin) + hit.t);
+  if (prep.gouraud && obj.mesh)
+    add_lights_gouraud<F>(prep, obj, mat, ray, hit.mesh_hit, offset, out.terms, shadow_rays);
+  else
+    add_lights<F>(prep, mat, ray.at(hit.t), n, v, offset, out.terms, shadow_rays);
 }
 
 // ---------------------------------------------------------------------------------

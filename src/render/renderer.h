@@ -9,6 +9,7 @@
 // cone or shadow ray the scene does not use costs nothing (docs/model.md, "Effects").
 // render() throws InputError only for scenes that bypassed validation.
 
+#include "geometry/torus.h"
 #include "image/image.h"
 #include "scene/scene.h"
 
@@ -22,6 +23,9 @@ struct RenderOptions {
   int threads = 0;                // 0: one per hardware thread
   int samples_per_pixel = 0;      // 0: the scene's; else 1 or n*n, overriding it
   bool extra_channels = false;    // also write N.X/Y/Z, Z and id
+  // The accuracy/time study only (docs/accuracy.md); the defaults are the reference.
+  TorusSolver solver = TorusSolver::robust;  // analytic tori, primary rays
+  bool gouraud = false;  // mesh tori: terms computed at the vertices and interpolated
   // Tests and benchmarks only: run the kernel of this effect set instead of the
   // scene's own. Specialisation must never change values (tests/unit/render).
   std::optional<Effects> force_effects;

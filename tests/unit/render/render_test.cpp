@@ -456,8 +456,9 @@ TEST(Camera, SampleOffsetsFollowTheFormula) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Golden, GoldenScene, ::testing::ValuesIn(golden_scene_paths()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = std::filesystem::path(info.param).stem().string();
+                         [](const ::testing::TestParamInfo<std::string>& param_info) {
+                           std::string name =
+                               std::filesystem::path(param_info.param).stem().string();
                            std::replace(name.begin(), name.end(), '-', '_');
                            return name;
                          });
