@@ -6,7 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <future>
+#include <thread>
 #include <sstream>
 
 namespace adsx {
@@ -200,72 +200,151 @@ bool component_is_half(const Image& a, const Image& b, const std::vector<int>& i
   return false;
 }
 
-ComponentResult measure_component(const Image& a, const Image& b, Component component,
-                                  const Tolerance& t, const std::vector<std::uint8_t>& classes,
-                                  const std::vector<PixelMask>& masks) {
-  ComponentResult result;
-  result.component = component;
-  result.channels = component_channels(component);
-  ComponentView va{a, {}}, vb{b, {}};
-  for (const std::string& ch : result.channels) {
-    va.index.push_back(a.channel_index(ch));
-    vb.index.push_back(b.channel_index(ch));
+// What one component needs to measure a pixel.
+struct ComponentSetup {
+  Component component;
+  std::vector<std::string> channels;
+  ComponentView va, vb;
+  Tolerance t;
+  bool half;
+};
+
+ComponentSetup setup_component(const Image& a, const Image& b, Component component,
+                               const Tolerance& t) {
+  ComponentSetup s{component, component_channels(component), {a, {}}, {b, {}}, t, false};
+  for (const std::string& ch : s.channels) {
+    s.va.index.push_back(a.channel_index(ch));
+    s.vb.index.push_back(b.channel_index(ch));
   }
-  result.half = component_is_half(a, b, va.index, vb.index);
-  // Accumulators: 0 all, 1 interior, 2 edge, 3 background, 4 + k mask k, and judged.
-  static const char* fixed[] = {"all", "interior", "edge", "background"};
-  std::vector<Accumulator> acc(4 + masks.size());
-  for (std::size_t i = 0; i < acc.size(); ++i) acc[i].m.name = i < 4 ? fixed[i] : masks[i - 4].name;
+  s.half = component_is_half(a, b, s.va.index, s.vb.index);
+  return s;
+}
+
+// Sums of one component over a band of rows: 0 all, 1 interior, 2 edge, 3 background,
+// 4 + k mask k, and the judged set.
+struct ComponentSums {
+  std::vector<Accumulator> acc;
   Accumulator judged;
-  judged.m.name = "judged";
-  static const int class_slot[] = {3, 1, 2};  // background, interior, edge
-  const std::size_t n = result.channels.size();
-  float pa[3], pb[3];
-  for (int y = 0; y < a.height; ++y) {
-    for (int x = 0; x < a.width; ++x) {
-      va.get(x, y, pa);
-      vb.get(x, y, pb);
-      PixelSummary px;
-      for (std::size_t c = 0; c < n; ++c) {
-        const double f = std::fabs(static_cast<double>(pa[c]) - static_cast<double>(pb[c]));
-        px.sum += f;
-        px.sum_sq += f * f;
-        if (f > px.max_error) {
-          px.max_error = f;
-          px.max_channel = static_cast<int>(c);
-        }
-        if (result.half) {
-          const long u = half_ulp_distance(pa[c], pb[c]);
-          ++px.histogram[static_cast<std::size_t>(std::min(u, 3L))];
-          if (u > px.ulp_max) {
-            px.ulp_max = u;
-            px.ulp_channel = static_cast<int>(c);
-          }
-        }
-        px.warned = px.warned || exceeds(pa[c], pb[c], t.warn, t.warn_relative);
-        px.failed = px.failed || exceeds(pa[c], pb[c], t.fail, t.fail_relative);
-      }
-      const bool warned = px.warned, failed = px.failed;
-      const int cls = classes[static_cast<std::size_t>(y) * a.width + x];
-      const std::size_t slot = cls < 3 ? class_slot[cls] : 4 + (cls - 3);
-      add_pixel(acc[0], x, y, px, result.channels, pa, pb, result.half);
-      add_pixel(acc[slot], x, y, px, result.channels, pa, pb, result.half);
-      if (cls >= 3) continue;  // caller masks are reported, never judged
-      if (cls == 2 && t.edge == EdgePolicy::ignore) {
-        ++result.edge_unjudged;
-        continue;
-      }
-      if (cls == 2 && t.edge == EdgePolicy::position_tolerance && (warned || failed) &&
-          matches_nearby(va, vb, x, y, t) && matches_nearby(vb, va, x, y, t)) {
-        ++result.position_tolerance_passes;
-        continue;
-      }
-      add_pixel(judged, x, y, px, result.channels, pa, pb, result.half);
-    }
+  long edge_unjudged = 0, position_tolerance_passes = 0;
+  explicit ComponentSums(const std::vector<PixelMask>& masks) : acc(4 + masks.size()) {
+    static const char* fixed[] = {"all", "interior", "edge", "background"};
+    for (std::size_t i = 0; i < acc.size(); ++i) acc[i].m.name = i < 4 ? fixed[i] : masks[i - 4].name;
+    judged.m.name = "judged";
   }
-  for (Accumulator& ac : acc) result.classes.push_back(finish(ac, result.half));
-  result.judged = finish(judged, result.half);
-  return result;
+};
+
+PixelSummary summarise_pixel(const ComponentSetup& s, const float* pa, const float* pb) {
+  PixelSummary px;
+  for (std::size_t c = 0; c < s.channels.size(); ++c) {
+    const double f = std::fabs(static_cast<double>(pa[c]) - static_cast<double>(pb[c]));
+    px.sum += f;
+    px.sum_sq += f * f;
+    if (f > px.max_error) {
+      px.max_error = f;
+      px.max_channel = static_cast<int>(c);
+    }
+    if (s.half) {
+      const long u = half_ulp_distance(pa[c], pb[c]);
+      ++px.histogram[static_cast<std::size_t>(std::min(u, 3L))];
+      if (u > px.ulp_max) {
+        px.ulp_max = u;
+        px.ulp_channel = static_cast<int>(c);
+      }
+    }
+    px.warned = px.warned || exceeds(pa[c], pb[c], s.t.warn, s.t.warn_relative);
+    px.failed = px.failed || exceeds(pa[c], pb[c], s.t.fail, s.t.fail_relative);
+  }
+  return px;
+}
+
+void measure_pixel(const ComponentSetup& s, int x, int y, int cls, ComponentSums& sums) {
+  static const int class_slot[] = {3, 1, 2};  // background, interior, edge
+  float pa[3], pb[3];
+  s.va.get(x, y, pa);
+  s.vb.get(x, y, pb);
+  const PixelSummary px = summarise_pixel(s, pa, pb);
+  const std::size_t slot = cls < 3 ? class_slot[cls] : 4 + (cls - 3);
+  add_pixel(sums.acc[0], x, y, px, s.channels, pa, pb, s.half);
+  add_pixel(sums.acc[slot], x, y, px, s.channels, pa, pb, s.half);
+  if (cls >= 3) return;  // caller masks are reported, never judged
+  if (cls == 2 && s.t.edge == EdgePolicy::ignore) {
+    ++sums.edge_unjudged;
+    return;
+  }
+  if (cls == 2 && s.t.edge == EdgePolicy::position_tolerance && (px.warned || px.failed) &&
+      matches_nearby(s.va, s.vb, x, y, s.t) && matches_nearby(s.vb, s.va, x, y, s.t)) {
+    ++sums.position_tolerance_passes;
+    return;
+  }
+  add_pixel(sums.judged, x, y, px, s.channels, pa, pb, s.half);
+}
+
+// Adds a later band's sums; strict comparisons keep the first maximum in scan order.
+void merge(Accumulator& into, const Accumulator& from) {
+  into.m.pixels += from.m.pixels;
+  into.m.warn_pixels += from.m.warn_pixels;
+  into.m.fail_pixels += from.m.fail_pixels;
+  into.sum += from.sum;
+  into.sum_sq += from.sum_sq;
+  into.values += from.values;
+  if (from.m.max.error > into.m.max.error) into.m.max = from.m.max;
+  for (std::size_t k = 0; k < 4; ++k) into.m.ulp.histogram[k] += from.m.ulp.histogram[k];
+  if (from.m.ulp.present && (!into.m.ulp.present || from.m.ulp.max > into.m.ulp.max)) {
+    const auto histogram = into.m.ulp.histogram;
+    into.m.ulp = from.m.ulp;
+    into.m.ulp.histogram = histogram;
+  }
+}
+
+// All components over all pixels, in fixed bands of rows spread over threads. The sums
+// of a band do not depend on which thread made them and bands merge in order, so the
+// numbers are the same for every thread count.
+std::vector<ComponentResult> measure_components(const Image& a,
+                                                const std::vector<ComponentSetup>& setups,
+                                                const std::vector<std::uint8_t>& classes,
+                                                const std::vector<PixelMask>& masks) {
+  constexpr int band_rows = 32;
+  const int bands = (a.height + band_rows - 1) / band_rows;
+  std::vector<std::vector<ComponentSums>> sums(static_cast<std::size_t>(bands));
+  auto run_band = [&](int band) {
+    std::vector<ComponentSums> local(setups.size(), ComponentSums(masks));
+    const int y1 = std::min(a.height, (band + 1) * band_rows);
+    for (int y = band * band_rows; y < y1; ++y)
+      for (int x = 0; x < a.width; ++x) {
+        const int cls = classes[static_cast<std::size_t>(y) * a.width + x];
+        for (std::size_t k = 0; k < setups.size(); ++k) measure_pixel(setups[k], x, y, cls, local[k]);
+      }
+    sums[static_cast<std::size_t>(band)] = std::move(local);
+  };
+  const int workers = std::max(1, std::min(bands, static_cast<int>(std::thread::hardware_concurrency())));
+  std::vector<std::thread> threads;
+  for (int w = 1; w < workers; ++w)
+    threads.emplace_back([&, w] {
+      for (int band = w; band < bands; band += workers) run_band(band);
+    });
+  for (int band = 0; band < bands; band += workers) run_band(band);
+  for (std::thread& t : threads) t.join();
+
+  std::vector<ComponentResult> results;
+  for (std::size_t k = 0; k < setups.size(); ++k) {
+    ComponentSums total(masks);
+    for (const auto& band : sums) {
+      for (std::size_t i = 0; i < total.acc.size(); ++i) merge(total.acc[i], band[k].acc[i]);
+      merge(total.judged, band[k].judged);
+      total.edge_unjudged += band[k].edge_unjudged;
+      total.position_tolerance_passes += band[k].position_tolerance_passes;
+    }
+    ComponentResult r;
+    r.component = setups[k].component;
+    r.channels = setups[k].channels;
+    r.half = setups[k].half;
+    for (Accumulator& ac : total.acc) r.classes.push_back(finish(ac, r.half));
+    r.judged = finish(total.judged, r.half);
+    r.edge_unjudged = total.edge_unjudged;
+    r.position_tolerance_passes = total.position_tolerance_passes;
+    results.push_back(std::move(r));
+  }
+  return results;
 }
 
 bool coverage_matches_nearby(const Image& here, int ch_here, const Image& other, int ch_other,
@@ -359,16 +438,12 @@ ComparisonResult compare_images(const Image& a, const Image& b, const ToleranceS
   result.tolerances = tolerances;
   const std::vector<std::uint8_t> classes = classify_pixels(a, b, options.masks);
   result.geometry = measure_geometry(a, b, tolerances.geometry, options.list_limit);
-  // Components are independent: measure them concurrently (each result is computed by
-  // one thread in scan order, so the numbers do not depend on the thread count).
-  std::vector<std::future<ComponentResult>> measured;
-  for (Component c : options.components)
-    measured.push_back(std::async(std::launch::async, [&, c] {
-      return measure_component(a, b, c, tolerances[c], classes, options.masks);
-    }));
+  std::vector<ComponentSetup> setups;
+  for (Component c : options.components) setups.push_back(setup_component(a, b, c, tolerances[c]));
+  std::vector<ComponentResult> measured = measure_components(a, setups, classes, options.masks);
   for (std::size_t i = 0; i < measured.size(); ++i) {
     const Component c = options.components[i];
-    ComponentResult cr = measured[i].get();
+    ComponentResult cr = std::move(measured[i]);
     const VerdictDecision d = decide_verdict(c, cr.judged, tolerances[c], cr.half,
                                              result.geometry, tolerances.geometry);
     cr.verdict = d.verdict;
