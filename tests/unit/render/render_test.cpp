@@ -3,6 +3,7 @@
 // silhouette from the ray's distance to the ring circle), and the ADS formula evaluated
 // by hand. Also determinism across thread counts and kernel specialisation.
 
+#include "geometry/torus_mesh.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "scene/load.h"
@@ -97,11 +98,25 @@ LD implicit_torus(const TorusObject& o, V3 p) {
   return k * k - 4.0L * R * R * (p.x * p.x + p.z * p.z);
 }
 
+// The part of the ray inside the object's bounding sphere (object space, radius R + r),
+// clipped to [t_min, t_max]; false when the ray misses the sphere.
+bool bounding_chord(const TorusObject& o, V3 po, V3 pd, LD& t_min, LD& t_max) {
+  const LD radius = 1.001L * (o.major_radius + o.minor_radius);
+  const LD a = dot(pd, pd), b = dot(po, pd), c = dot(po, po) - radius * radius;
+  const LD disc = b * b - a * c;
+  if (disc < 0) return false;
+  t_min = std::max(t_min, (-b - std::sqrt(disc)) / a);
+  t_max = std::min(t_max, (-b + std::sqrt(disc)) / a);
+  return t_min < t_max;
+}
+
 // First t in (t_min, t_max) where the ray enters or leaves the torus, by a fine scan
-// for a sign change and bisection in long double; -1 when there is none.
+// of the bounding-sphere chord for a sign change and bisection in long double; -1 when
+// there is none.
 LD first_crossing(const TorusObject& o, V3 origin, V3 dir, LD t_min, LD t_max) {
   const V3 po = object_from_world_point(o, origin), pd = object_from_world_vector(o, dir);
   auto f = [&](LD t) { return implicit_torus(o, po + t * pd); };
+  if (!bounding_chord(o, po, pd, t_min, t_max)) return -1;
   constexpr int steps = 20000;
   LD a = t_min, fa = f(a);
   for (int i = 1; i <= steps; ++i) {
@@ -132,6 +147,37 @@ LD scene_extent(const Scene& s) {
   return 3.0L * extent;
 }
 
+// Mesh tori: the nearest triangle by brute force (Möller–Trumbore in long double) and
+// the normalised barycentric mix of its vertex normals, in object space.
+struct MeshCrossing {
+  LD t = -1;
+  V3 normal;
+};
+
+MeshCrossing first_mesh_crossing(const TorusObject& o, V3 origin, V3 dir, LD t_max) {
+  const TriangleMesh mesh = make_torus_mesh(o.major_radius, o.minor_radius,
+                                            o.tessellation->rings, o.tessellation->sides);
+  const V3 po = object_from_world_point(o, origin), pd = object_from_world_vector(o, dir);
+  MeshCrossing best;
+  for (const auto& tri : mesh.triangles) {
+    const V3 v0 = from(mesh.positions[tri[0]]), v1 = from(mesh.positions[tri[1]]),
+             v2 = from(mesh.positions[tri[2]]);
+    const V3 e1 = v1 - v0, e2 = v2 - v0, pv = cross(pd, e2);
+    const LD det = dot(e1, pv);
+    if (det == 0) continue;
+    const V3 tv = po - v0;
+    const LD u = dot(tv, pv) / det;
+    const V3 qv = cross(tv, e1);
+    const LD v = dot(pd, qv) / det, t = dot(e2, qv) / det;
+    if (u < 0 || v < 0 || u + v > 1 || t <= 0 || t >= t_max) continue;
+    if (best.t > 0 && t >= best.t) continue;
+    best.t = t;
+    best.normal = normalized((1 - u - v) * from(mesh.normals[tri[0]]) + u * from(mesh.normals[tri[1]]) +
+                             v * from(mesh.normals[tri[2]]));
+  }
+  return best;
+}
+
 struct IndependentShade {
   bool hit = false;
   bool well_conditioned = false;  // far from grazing views, terminators and cone edges
@@ -144,7 +190,17 @@ IndependentShade shade_by_hand(const Scene& s, LD px, LD py) {
   const LD far = scene_extent(s);
   int hit_object = -1;
   LD t_hit = far;
+  V3 mesh_normal;
   for (std::size_t k = 0; k < s.objects.size(); ++k) {
+    if (s.objects[k].tessellation) {
+      const MeshCrossing m = first_mesh_crossing(s.objects[k], ray.origin, ray.dir, t_hit);
+      if (m.t > 0) {
+        t_hit = m.t;
+        hit_object = static_cast<int>(k);
+        mesh_normal = m.normal;
+      }
+      continue;
+    }
     const LD t = first_crossing(s.objects[k], ray.origin, ray.dir, 0.0L, t_hit);
     if (t > 0) {
       t_hit = t;
@@ -160,7 +216,9 @@ IndependentShade shade_by_hand(const Scene& s, LD px, LD py) {
   const V3 q = object_from_world_point(o, p);
   const LD R = o.major_radius, r = o.minor_radius;
   const LD k = dot(q, q) + R * R - r * r;
-  const V3 grad = {4 * k * q.x - 8 * R * R * q.x, 4 * k * q.y, 4 * k * q.z - 8 * R * R * q.z};
+  const V3 grad = o.tessellation ? mesh_normal
+                                  : V3{4 * k * q.x - 8 * R * R * q.x, 4 * k * q.y,
+                                       4 * k * q.z - 8 * R * R * q.z};
   V3 n = normalized(world_from_object_normal(o, grad));
   const V3 v = (-1.0L) * ray.dir;
   if (dot(n, v) < 0) n = (-1.0L) * n;
@@ -301,14 +359,17 @@ LD ray_ring_distance(const TorusObject& o, V3 origin, V3 dir, LD far) {
     const LD rho = std::sqrt(p.x * p.x + p.z * p.z);
     return std::sqrt((rho - o.major_radius) * (rho - o.major_radius) + p.y * p.y);
   };
+  LD t0 = 0, t1 = far;
+  if (!bounding_chord(o, po, pd, t0, t1)) return 2 * (o.major_radius + o.minor_radius);
   constexpr int steps = 400;
-  LD best = dist(0), best_t = 0;
+  const LD step = (t1 - t0) / steps;
+  LD best = dist(t0), best_t = t0;
   for (int i = 1; i <= steps; ++i) {
-    const LD t = far * i / steps, d = dist(t);
+    const LD t = t0 + step * i, d = dist(t);
     if (d < best) { best = d; best_t = t; }
   }
   // Golden-section refinement around the best sample.
-  LD lo = std::max<LD>(0, best_t - far / steps), hi = best_t + far / steps;
+  LD lo = std::max<LD>(t0, best_t - step), hi = best_t + step;
   for (int k = 0; k < 100; ++k) {
     const LD m1 = lo + (hi - lo) * 0.381966L, m2 = lo + (hi - lo) * 0.618034L;
     if (dist(m1) < dist(m2)) hi = m2; else lo = m1;
@@ -319,7 +380,7 @@ LD ray_ring_distance(const TorusObject& o, V3 origin, V3 dir, LD far) {
 TEST_P(GoldenScene, CoverageMatchesAnalyticSilhouette) {
   Scene scene = load_scene(GetParam());
   for (const TorusObject& o : scene.objects)
-    if (o.tessellation || o.minor_radius >= o.major_radius) GTEST_SKIP() << "not a ring torus";
+    if (o.tessellation) GTEST_SKIP() << "mesh torus: its silhouette is the triangles'";
   scene.image.samples_per_pixel = 1;
   const Image image = render(scene);
   const int a = image.channel_index("A");
