@@ -526,3 +526,92 @@ INSTANTIATE_TEST_SUITE_P(Golden, GoldenScene, ::testing::ValuesIn(golden_scene_p
 
 }  // namespace
 }  // namespace adsx
+
+namespace adsx {
+namespace {
+
+// Image-level hard cases (docs/numerics.md): no speckles, terms within their analytic
+// bounds, no shadow acne.
+
+// A pixel the reference leaves uncovered while all four neighbours are covered is a
+// root the solver lost (a speckle); the reverse is a false hit. Neither may occur.
+TEST_P(GoldenScene, NoIsolatedCoverageSpeckles) {
+  Scene scene = load_scene(GetParam());
+  scene.image.samples_per_pixel = 1;
+  const Image image = render(scene);
+  const int a = image.channel_index("A");
+  for (int y = 1; y + 1 < image.height; ++y)
+    for (int x = 1; x + 1 < image.width; ++x) {
+      const float c = image.at(x, y, a);
+      const float n[4] = {image.at(x - 1, y, a), image.at(x + 1, y, a), image.at(x, y - 1, a),
+                          image.at(x, y + 1, a)};
+      const bool all_covered = n[0] == 1 && n[1] == 1 && n[2] == 1 && n[3] == 1;
+      EXPECT_FALSE(c == 0.0f && all_covered) << "hole at (" << x << "," << y << ")";
+    }
+}
+
+// 0 <= diffuse <= Σ_i max_f_i · Ld_i ⊙ Kd and 0 <= specular <= Σ_i max_f_i · Ls_i ⊙ Ks,
+// where max_f_i = 1/kc bounds attenuation (d >= 0, kl, kq >= 0) and spot <= 1.
+TEST_P(GoldenScene, TermsStayWithinAnalyticBounds) {
+  const Scene scene = load_scene(GetParam());
+  const Image image = render(scene);
+  Rgb diffuse_bound(0.0), specular_bound(0.0);
+  for (const Light& light : scene.lights) {
+    const double max_f = light.type == LightType::directional ? 1.0 : 1.0 / light.attenuation.constant;
+    for (const Material& m : scene.materials) {
+      diffuse_bound = glm::max(diffuse_bound, max_f * mul(light.diffuse, m.diffuse));
+      specular_bound = glm::max(specular_bound, max_f * mul(light.specular, m.specular));
+    }
+  }
+  // Several lights add up.
+  diffuse_bound *= static_cast<double>(std::max<std::size_t>(1, scene.lights.size()));
+  specular_bound *= static_cast<double>(std::max<std::size_t>(1, scene.lights.size()));
+  const int d = image.channel_index("diffuse.R"), s = image.channel_index("specular.R");
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const float dv = image.at(x, y, d + c), sv = image.at(x, y, s + c);
+        ASSERT_GE(dv, 0.0f);
+        ASSERT_GE(sv, 0.0f);
+        ASSERT_LE(dv, static_cast<float>(diffuse_bound[c] * (1 + 1e-6))) << x << "," << y;
+        ASSERT_LE(sv, static_cast<float>(specular_bound[c] * (1 + 1e-6))) << x << "," << y;
+      }
+}
+
+// Shadow acne: a lit-facing point (N·L well above 0) that the renderer shadows must
+// have a blocker found independently by marching towards the light; and a point it
+// lights must have none.
+TEST(Render, ShadowsMatchIndependentVisibility) {
+  Scene scene = load_scene(ADSX_SOURCE_DIR "/golden/scenes/interlocked-shadows.json");
+  scene.image.width = 64;
+  scene.image.height = 64;
+  ASSERT_TRUE(scene.effects.shadows);
+  Scene unshadowed = scene;
+  unshadowed.effects.shadows = false;
+  const Image lit = render(unshadowed), shadowed = render(scene);
+  const int d = lit.channel_index("diffuse.R");
+  const Light& light = scene.lights.at(0);
+  int shadow_pixels = 0, checked = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      if (lit.at(x, y, lit.channel_index("A")) != 1.0f || lit.at(x, y, d) < 0.05f) continue;
+      const SampleProbe p = probe_sample(unshadowed, x + 0.5, y + 0.5);
+      const Vec3 to_light = light.position - p.point;
+      const double n_dot_l = glm::dot(p.normal, glm::normalize(to_light));
+      if (n_dot_l < 0.1) continue;  // near the terminator the marching is not reliable
+      bool blocked = false;
+      for (const TorusObject& o : scene.objects)
+        if (first_crossing(o, from(p.point) + 1e-7L * from(p.normal), from(glm::normalize(to_light)),
+                           0.0L, glm::length(to_light)) > 0)
+          blocked = true;
+      const bool renderer_shadowed = shadowed.at(x, y, d) < lit.at(x, y, d);
+      EXPECT_EQ(renderer_shadowed, blocked) << "pixel (" << x << "," << y << ")";
+      shadow_pixels += blocked;
+      ++checked;
+    }
+  EXPECT_GT(shadow_pixels, 10);  // the scene really has shadows
+  EXPECT_GT(checked, 500);
+}
+
+}  // namespace
+}  // namespace adsx
