@@ -1,0 +1,96 @@
+// adsx bench accuracy SCENE: what accuracy costs in time (docs/accuracy.md). Sweeps the
+// reference renderer's accuracy knobs and times the peers, each against a 256-spp
+// ground truth, and writes results.csv, results.json, report.md and one plot per knob
+// into --out. Exit 0 when the study ran (skipped peers are notes), 3 for bad input.
+
+#include "bench/accuracy.h"
+#include "cli/verbs.h"
+#include "core/error.h"
+#include "scene/load.h"
+
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace adsx::cli {
+
+namespace {
+
+struct BenchArgs {
+  std::string scene;
+  std::string out = "bench-accuracy";
+  std::string peers = "povray,blender";
+  std::string knobs;
+  std::string plot_prefix;
+  AccuracyOptions options;
+};
+
+std::vector<std::string> split_list(const std::string& list) {
+  std::vector<std::string> items;
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+std::vector<std::string> parse_peers(const std::string& list) {
+  std::vector<std::string> peers;
+  for (const std::string& peer : split_list(list)) {
+    if (peer == "none") continue;
+    if (peer != "povray" && peer != "blender")
+      throw InputError("--peers: expected povray, blender or none, got '" + peer + "'");
+    peers.push_back(peer);
+  }
+  return peers;
+}
+
+int run_bench_accuracy(BenchArgs args) {
+  args.options.peers = parse_peers(args.peers);
+  args.options.knobs = split_list(args.knobs);
+  args.options.scratch_directory = args.out + "/scratch";
+  const Scene scene = load_scene(args.scene);
+  const AccuracyReport report = run_accuracy_study(scene, args.options);
+  const std::vector<std::string> pngs =
+      write_accuracy_outputs(report, args.out, args.plot_prefix);
+  std::cout << "bench accuracy: " << report.points.size() << " points on " << scene.name << " ("
+            << report.width << "x" << report.height << "), " << pngs.size() << " plots in "
+            << args.out << "\n";
+  for (const std::string& note : report.notes) std::cout << "  note: " << note << "\n";
+  return exit_ok;
+}
+
+}  // namespace
+
+void setup_bench(CLI::App& app, int& result) {
+  auto args = std::make_shared<BenchArgs>();
+  auto* bench = app.add_subcommand("bench", "Measure what accuracy costs in time");
+  bench->require_subcommand(1);
+  auto* accuracy = bench->add_subcommand(
+      "accuracy", "Sweep the accuracy knobs against a high-accuracy ground truth");
+  AccuracyOptions& o = args->options;
+  accuracy->add_option("scene", args->scene, "Scene file (JSON)")->required();
+  accuracy->add_option("--out", args->out, "Output directory")->capture_default_str();
+  accuracy->add_option("--repeats", o.repeats, "Timed renders per point")->capture_default_str();
+  accuracy->add_option("--peer-repeats", o.peer_repeats, "Timed runs per peer point")
+      ->capture_default_str();
+  accuracy->add_option("--peers", args->peers, "Peers to time: povray,blender or none")
+      ->capture_default_str();
+  accuracy->add_option("--knobs", args->knobs, "Knobs to sweep (default all): samples,"
+                       "tessellation,solver,solver-isolated,specular-model,gouraud");
+  accuracy->add_option("--width", o.width, "Image width (0: the scene's)")->capture_default_str();
+  accuracy->add_option("--height", o.height, "Image height (0: the scene's)")
+      ->capture_default_str();
+  accuracy->add_option("--threads", o.threads, "Reference threads (0: all)")->capture_default_str();
+  accuracy->add_option("--ground-truth-spp", o.ground_truth_spp, "Ground-truth samples per pixel")
+      ->capture_default_str();
+  accuracy->add_option("--knob-spp", o.knob_spp, "Samples per pixel of the non-sampling knobs")
+      ->capture_default_str();
+  accuracy->add_option("--plot-prefix", args->plot_prefix,
+                       "Path prefix of the plots as report.md links them");
+  accuracy->callback([args, &result] { result = run_bench_accuracy(*args); });
+}
+
+}  // namespace adsx::cli
