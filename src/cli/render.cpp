@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +28,7 @@ struct RenderVerbOptions {
   int spp = 0;
   bool stats = false;
   bool extra_channels = false;
+  ExrCompression compression = ExrCompression::rle;
 };
 
 void print_stats(const Scene& scene, const RenderStats& s) {
@@ -61,7 +63,7 @@ void render_one(const RenderVerbOptions& opt, const std::string& scene_path,
   ro.extra_channels = opt.extra_channels;
   RenderStats stats;
   const Image image = render(scene, ro, &stats);
-  write_exr(image, exr_path);
+  write_exr(image, exr_path, opt.compression);
   if (!png_path.empty()) write_png_preview(image, png_path);
   if (opt.stats) print_stats(scene, stats);
 }
@@ -102,6 +104,12 @@ void setup_render(CLI::App& app, int& result) {
   sub->add_option("--spp", opt->spp, "Samples per pixel, 1 or n*n (overrides the scene)");
   sub->add_flag("--stats", opt->stats, "Print the effect set, rays, time per phase, rays/s");
   sub->add_flag("--extra-channels", opt->extra_channels, "Also write N.X/Y/Z, Z and id");
+  const std::map<std::string, ExrCompression> compressions = {
+      {"none", ExrCompression::none}, {"rle", ExrCompression::rle},
+      {"zip", ExrCompression::zip}, {"piz", ExrCompression::piz}};
+  sub->add_option("--compression", opt->compression, "EXR compression: rle (fast), zip (small), piz, none")
+      ->transform(CLI::CheckedTransformer(compressions, CLI::ignore_case))
+      ->capture_default_str();
   sub->callback([opt, &result] {
     run(*opt);
     result = exit_ok;

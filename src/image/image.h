@@ -45,7 +45,9 @@ struct Image {
 // Reads any image OpenImageIO can read (first subimage), as float. Throws InputError.
 Image read_image(const std::string& path);
 
-enum class ExrCompression { none, zip, piz };
+// rle is the fast choice for working images (a 1024² canonical image in ~0.05 s, about
+// 2× the size of zip); zip is for stored goldens (smallest, ~0.6 s at 1024²).
+enum class ExrCompression { none, zip, piz, rle };
 
 // Writes a single-part float32 EXR. The file is written to a temporary name in the same
 // directory and renamed into place, so a reader never sees half a file and a killed

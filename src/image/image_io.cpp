@@ -116,7 +116,7 @@ void write_exr(const Image& image, const std::string& path, ExrCompression compr
   spec.channelnames = image.channels;
   spec.alpha_channel = image.channel_index("A");
   spec.z_channel = image.channel_index("Z");
-  const char* names[] = {"none", "zip", "piz"};
+  const char* names[] = {"none", "zip", "piz", "rle"};
   spec.attribute("compression", names[static_cast<int>(compression)]);
   spec.attribute("Software", std::string("adsx ") + ADSX_VERSION);
   if (!out->open(tmp, spec))
