@@ -19,9 +19,16 @@ namespace adsx {
 
 namespace {
 
-// Nine significant digits: every timing and error reads back to well within its noise.
+// Seventeen significant digits: every double reads back exactly.
 std::string number(double value) {
   if (!std::isfinite(value)) return "nan";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+// Nine digits are plenty on a plot and keep the script readable.
+std::string plot_number(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.9g", value);
   return text;
@@ -216,15 +223,15 @@ std::string accuracy_gnuplot_script(const AccuracyReport& report, const std::str
      << "set format y '%.0e'\n"
      << "set grid\n"
      << "set key outside bottom center horizontal\n"
-     << "set xrange [" << number(range.x_min) << ":" << number(range.x_max) << "]\n"
-     << "set yrange [" << number(range.y_min) << ":" << number(range.y_max) << "]\n"
+     << "set xrange [" << plot_number(range.x_min) << ":" << plot_number(range.x_max) << "]\n"
+     << "set yrange [" << plot_number(range.y_min) << ":" << plot_number(range.y_max) << "]\n"
      << "set title '" << report.scene_name << ": " << knob << " (" << report.width << "x"
      << report.height << ", error against the " << report.ground_truth_spp
      << "-spp ground truth)' noenhanced\n"
      << "set xlabel 'median wall time per render (ms); bars: min..max over the runs'\n"
      << "set ylabel 'RMS error, " << (per_term ? "that term" : "combined RGB")
-     << " (0 drawn at " << number(plotted_zero) << ")'\n"
-     << "shown(v) = v > 0 ? v : " << number(plotted_zero) << "\n"
+     << " (0 drawn at " << plot_number(plotted_zero) << ")'\n"
+     << "shown(v) = v > 0 ? v : " << plot_number(plotted_zero) << "\n"
      << "sel(c) = strcol(1) eq '" << knob << "' && " << component << " && strcol(10) eq c\n";
   // The front, sorted by time, as a data block: a line through CSV rows would follow
   // file order instead.
@@ -239,7 +246,7 @@ std::string accuracy_gnuplot_script(const AccuracyReport& report, const std::str
   }
   std::sort(front_points.begin(), front_points.end());
   gp << "$front << EOD\n";
-  for (const auto& [x, y] : front_points) gp << number(x) << "," << number(y) << "\n";
+  for (const auto& [x, y] : front_points) gp << plot_number(x) << "," << plot_number(y) << "\n";
   gp << "EOD\n"
      << "plot $front using 1:2 with steps lw 2 dt 2 lc rgb '#d62728' title 'Pareto front', \\\n"
      << "     '" << csv_path << "' skip 1 using (sel('all') ? $5*1000 : NaN):(shown($12)):"
