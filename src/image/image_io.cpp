@@ -119,6 +119,8 @@ void write_exr(const Image& image, const std::string& path, ExrCompression compr
   const char* names[] = {"none", "zip", "piz", "rle"};
   spec.attribute("compression", names[static_cast<int>(compression)]);
   spec.attribute("Software", std::string("adsx ") + ADSX_VERSION);
+  // No capture date: the same image must give the same bytes on every run.
+  spec.attribute("DateTime", "");
   if (!out->open(tmp, spec))
     throw InputError(path + ": cannot write: " + one_line(out->geterror()));
   const bool ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());

@@ -38,6 +38,11 @@ struct PreparedObject {
   std::shared_ptr<const MeshAccel> mesh;  // null: the analytic torus
   int material = 0;
   double world_size = 0.0;  // bounding radius in world units, for offsets
+  Vec3 world_centre{0.0};   // centre of the bounding sphere in world space
+  // Squared radius of a world-space sphere that contains the object with a margin of
+  // 1e-9 of its size: the torus touches its bounding sphere along the outer equator,
+  // so the cull must never reject a ray that grazes the surface there.
+  double cull_radius_squared = 0.0;
 };
 
 struct PreparedLight {
@@ -92,6 +97,9 @@ Prepared prepare(const Scene& scene, const RenderOptions& options) {
     p.material = obj.material;
     const Vec3 s = glm::abs(obj.transform.scale);
     p.world_size = torus_bounding_radius(p.torus) * std::max({s.x, s.y, s.z});
+    p.world_centre = p.world_from_object.apply_point(Vec3(0.0));
+    const double cull_radius = p.world_size * (1.0 + 1e-9);
+    p.cull_radius_squared = cull_radius * cull_radius;
     prep.objects.push_back(std::move(p));
   }
 
@@ -133,11 +141,24 @@ struct SampleHit {
   MeshHit mesh_hit;
 };
 
+// True when the unit-direction ray cannot come within the object's cull sphere before
+// `nearest`: a few multiplies instead of a transform and a solve.
+bool culled(const PreparedObject& obj, const Ray& ray, double nearest) {
+  const Vec3 oc = ray.origin - obj.world_centre;
+  const double b = glm::dot(oc, ray.dir);
+  const double c = glm::dot(oc, oc) - obj.cull_radius_squared;
+  if (c <= 0.0) return false;  // the origin is inside the sphere
+  const double disc = b * b - c;
+  if (b >= 0.0 || disc < 0.0) return true;  // pointing away, or passing by
+  return -b - std::sqrt(disc) > nearest;   // enters only behind a nearer hit
+}
+
 void intersect_sample(const Prepared& prep, const Ray& ray, SampleHit& hit) {
   hit.object = -1;
   double nearest = infinity;
   for (std::size_t k = 0; k < prep.objects.size(); ++k) {
     const PreparedObject& obj = prep.objects[k];
+    if (culled(obj, ray, nearest)) continue;
     // The object-space ray keeps t: dir is transformed without renormalising.
     const Ray local = obj.object_from_world.apply(ray);
     if (obj.mesh) {

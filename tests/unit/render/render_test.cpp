@@ -15,6 +15,8 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -611,6 +613,30 @@ TEST(Render, ShadowsMatchIndependentVisibility) {
     }
   EXPECT_GT(shadow_pixels, 10);  // the scene really has shadows
   EXPECT_GT(checked, 500);
+}
+
+}  // namespace
+}  // namespace adsx
+
+namespace adsx {
+namespace {
+
+// The canonical EXR of a render is the same bytes on every run (no capture date).
+TEST(Render, ExrFileIsByteIdenticalAcrossRuns) {
+  Scene scene = load_scene(ADSX_SOURCE_DIR "/golden/scenes/blinn-phong.json");
+  scene.image.width = 32;
+  scene.image.height = 32;
+  const std::string dir = ::testing::TempDir();
+  const std::string a = dir + "/adsx_bytes_a.exr", b = dir + "/adsx_bytes_b.exr";
+  write_exr(render(scene), a);
+  write_exr(render(scene), b);
+  auto slurp = [](const std::string& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  const std::string bytes_a = slurp(a);
+  EXPECT_GT(bytes_a.size(), 1000u);
+  EXPECT_EQ(bytes_a, slurp(b));
 }
 
 }  // namespace
