@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -78,12 +79,64 @@ void rename_into_place(const std::string& tmp, const std::string& path) {
   }
 }
 
+// OpenEXR allocates an attribute's declared size before reading it, so a 1 KB file whose
+// header claims a 2 GB attribute costs 2 GB of memory (tests/fuzz/findings). Walk the
+// header ourselves first: every attribute must fit in the file.
+void check_exr_header(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  unsigned char magic[8];
+  if (!f.read(reinterpret_cast<char*>(magic), 8)) return;  // too short: OIIO says why
+  if (!(magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 && magic[3] == 0x01)) return;
+  const bool multipart = (magic[5] & 0x10) != 0;  // version flags, bit 12
+  std::error_code ec;
+  const auto file_size = static_cast<std::uint64_t>(fs::file_size(path, ec));
+  auto read_string = [&](std::string& out) {
+    out.clear();
+    for (char c; f.get(c);) {
+      if (c == '\0') return true;
+      if (out.size() >= 255) return false;  // OpenEXR names are at most 255 bytes
+      out.push_back(c);
+    }
+    return false;
+  };
+  const auto bad = [&](std::string why) {
+    for (char& c : why)
+      if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
+    throw InputError(path + ": corrupt EXR header: " + why);
+  };
+  int in_this_header = 0;  // attributes read since the last header ended
+  for (int attribute = 0; attribute < 65536; ++attribute) {
+    std::string name, type;
+    if (!read_string(name)) bad("truncated attribute name");
+    if (name.empty()) {
+      // A header ends with an empty name; a multi-part file's list of headers ends
+      // with one more.
+      if (!multipart || in_this_header == 0) return;
+      in_this_header = 0;
+      continue;
+    }
+    ++in_this_header;
+    if (!read_string(type)) bad("truncated type of attribute '" + name + "'");
+    unsigned char size_bytes[4];
+    if (!f.read(reinterpret_cast<char*>(size_bytes), 4)) bad("truncated size of '" + name + "'");
+    const std::int64_t size = static_cast<std::int32_t>(
+        size_bytes[0] | (size_bytes[1] << 8) | (size_bytes[2] << 16) |
+        (static_cast<std::uint32_t>(size_bytes[3]) << 24));
+    const auto at = static_cast<std::uint64_t>(f.tellg());
+    if (size < 0 || static_cast<std::uint64_t>(size) > file_size - at)
+      bad("attribute '" + name + "' claims " + std::to_string(size) + " bytes, the file has " +
+          std::to_string(file_size - at) + " left");
+    f.seekg(size, std::ios::cur);
+  }
+}
+
 }  // namespace
 
 Image read_image(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected an image");
+  check_exr_header(path);
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw InputError(path + ": cannot read image: " + one_line(OIIO::geterror()));
   const OIIO::ImageSpec& spec = in->spec();
