@@ -308,6 +308,14 @@ std::string accuracy_markdown(const AccuracyReport& report, const std::string& p
       const std::size_t d = static_cast<std::size_t>(def - report.points.data());
       md << "\nDefault `" << def->setting << "`: "
          << (front[d] ? "on the Pareto front." : "not on the Pareto front (dominated).");
+      const double* def_rms = combined_all_rms(*def);
+      for (std::size_t i = 0; i < report.points.size() && def_rms != nullptr; ++i) {
+        const AccuracyPoint& p = report.points[i];
+        if (p.knob != knob || !front[i] || &p == def || combined_all_rms(p) == nullptr) continue;
+        md << " `" << p.setting << "` is on the front at " << ratio(p.time.median_s,
+                                                                   def->time.median_s)
+           << "× the time for " << ratio(*combined_all_rms(p), *def_rms) << "× the RMS.";
+      }
     }
     md << "\n\n";
   }
