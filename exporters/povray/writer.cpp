@@ -178,7 +178,7 @@ void write_mesh(std::ostringstream& out, const TorusObject& o) {
   out << "\n  }\n  " << matrix_text(o.world_from_object.matrix()) << "\n";
 }
 
-void write_objects(std::ostringstream& out, const Scene& scene) {
+void write_objects(std::ostringstream& out, const Scene& scene, bool sturm) {
   for (const TorusObject& o : scene.objects) {
     if (o.tessellation) {
       write_mesh(out, o);
@@ -189,6 +189,7 @@ void write_objects(std::ostringstream& out, const Scene& scene) {
           glm::scale(o.world_from_object.matrix(), Vec3(o.major_radius));
       out << "torus {\n  1, " << format_number(o.minor_radius / o.major_radius) << "\n  "
           << matrix_text(m) << "\n";
+      if (sturm) out << "  sturm\n";
     }
     out << "  texture { pigment { ADSX_PIGMENT_" << o.material << " } finish { ADSX_FINISH_"
         << o.material << " } }\n";
@@ -228,7 +229,7 @@ PovrayFiles write_povray(const Scene& scene, const PovrayWriterOptions& options)
   write_terms(pov, scene, mapping, options.fault);
   write_camera(pov, scene, options.fault);
   write_lights(pov, scene, mapping);
-  write_objects(pov, scene);
+  write_objects(pov, scene, options.sturm);
   PovrayFiles files;
   files.pov = pov.str();
   files.ini = ini_text(scene);

@@ -33,6 +33,9 @@ enum class PovrayFault {
 
 struct PovrayWriterOptions {
   PovrayFault fault = PovrayFault::none;
+  // POV-Ray's Sturm root finder for analytic tori instead of its closed form: for the
+  // accuracy/time study (docs/accuracy.md); numerics.md measures where each fails.
+  bool sturm = false;
 };
 
 // Exact, or not expressible with a one-line reason (the first problem found).

@@ -60,18 +60,21 @@ bool wanted(const AccuracyOptions& options, const std::string& peer) {
 // One anti-aliasing setting: the whole run (all term renders) as the "povray" point, and
 // each term's trace time from its log as a "povray-term" point of that component.
 void povray_setting(const Scene& base, const Image& truth, const AccuracyOptions& options,
-                    int n, AccuracyReport& report) {
+                    int n, bool sturm, AccuracyReport& report) {
   Scene scene = base;
   scene.image.samples_per_pixel = n * n;
   scene.image.sample_pattern = n == 1 ? SamplePattern::grid : SamplePattern::grid_centre;
-  const std::string setting = n == 1 ? "1 spp" : "AA1 n=" + std::to_string(n) + " (" +
-                                                     std::to_string(n * n + 1) + " samples)";
+  const std::string setting = (n == 1 ? std::string("1 spp") : "AA1 n=" + std::to_string(n) + " (" +
+                                                     std::to_string(n * n + 1) + " samples)") +
+                              (sturm ? " sturm" : "");
   std::vector<double> seconds;
   std::map<std::string, std::vector<double>> term_seconds;
   PovrayRunResult last;
   for (int r = 0; r < options.peer_repeats; ++r) {
     PovrayRunOptions run;
-    run.scratch_directory = options.scratch_directory + "/povray-n" + std::to_string(n);
+    run.scratch_directory = options.scratch_directory + "/povray-n" + std::to_string(n) +
+                            (sturm ? "-sturm" : "");
+    run.writer.sturm = sturm;
     last = run_povray(scene, "", run);
     if (last.outcome != RunOutcome::ok) {
       report.notes.push_back("povray " + setting + ": skipped, " + to_string(last.outcome) +
@@ -90,7 +93,7 @@ void povray_setting(const Scene& base, const Image& truth, const AccuracyOptions
   whole.errors = error_rows(truth, last.image, all_components());
   whole.note = std::to_string(last.log_paths.size()) +
                " povray processes (combined + terms), wall clock; " + last.renderer_version;
-  whole.default_setting = n == 1;
+  whole.default_setting = n == 1 && !sturm;
   report.points.push_back(whole);
   for (const auto& [term, times] : term_seconds) {
     AccuracyPoint p = whole;
@@ -111,10 +114,9 @@ void run_povray_peer(const Scene& base, const Image& truth, const AccuracyOption
     report.notes.push_back("povray: skipped, 'povray' not found on PATH");
     return;
   }
-  for (int n : {1, 2, 3}) povray_setting(base, truth, options, n, report);
-  report.notes.push_back(
-      "povray: sturm on/off not measured: the writer (exporters/povray/writer.h) has no "
-      "sturm option; POV-Ray's torus is written without `sturm`");
+  for (int n : {1, 2, 3}) povray_setting(base, truth, options, n, false, report);
+  // Sturm's root finder instead of POV-Ray's closed form (analytic tori only).
+  povray_setting(base, truth, options, 1, true, report);
 }
 
 AccuracyPoint blender_point(const std::string& setting, const std::vector<double>& seconds,

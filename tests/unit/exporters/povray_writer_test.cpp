@@ -337,3 +337,22 @@ TEST(PovrayMapping, TermsEqualTheModelAtRandomPoints) {
 
 }  // namespace
 }  // namespace adsx
+
+namespace adsx {
+namespace {
+
+TEST(PovrayWriter, SturmIsWrittenOnlyWhenAsked) {
+  const Scene scene = scene_from_json(basic_scene_json(16, 16));
+  EXPECT_EQ(write_povray(scene).pov.find("sturm"), std::string::npos);
+  PovrayWriterOptions options;
+  options.sturm = true;
+  const std::string pov = write_povray(scene, options).pov;
+  const auto torus = pov.find("torus {");
+  ASSERT_NE(torus, std::string::npos);
+  const auto sturm = pov.find("  sturm\n", torus);
+  ASSERT_NE(sturm, std::string::npos);
+  EXPECT_LT(sturm, pov.find("texture", torus));  // inside the torus block
+}
+
+}  // namespace
+}  // namespace adsx
