@@ -1,0 +1,614 @@
+// The golden-image store: provenance, check and update (golden.h, docs/golden.md).
+
+#include "suite/golden.h"
+
+#include "compare/compare.h"
+#include "core/error.h"
+#include "exporters/blender/blender.h"
+#include "exporters/blender/runner.h"
+#include "exporters/common/process.h"
+#include "image/image.h"
+#include "render/renderer.h"
+#include "scene/load.h"
+
+#include <nlohmann/json.hpp>
+
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace adsx {
+
+namespace fs = std::filesystem;
+using Entries = std::vector<std::pair<std::string, GoldenProvenance>>;
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const GoldenProvenance* find_entry(const Entries& entries, const std::string& backend) {
+  for (const auto& [name, p] : entries)
+    if (name == backend) return &p;
+  return nullptr;
+}
+
+void set_entry(Entries& entries, const std::string& backend, const GoldenProvenance& p) {
+  for (auto& [name, q] : entries)
+    if (name == backend) {
+      q = p;
+      return;
+    }
+  entries.emplace_back(backend, p);
+  // Keep the suite's backend order so the file does not churn.
+  std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    return suite_backend_from_name(a.first, "provenance") < suite_backend_from_name(b.first, "provenance");
+  });
+}
+
+// ---- The environment a golden is made in ------------------------------------------
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return text;
+}
+
+std::string platform_name() {
+  utsname u{};
+  if (uname(&u) != 0) return "unknown";
+  return std::string(u.sysname) + " " + u.release + " " + u.machine;
+}
+
+// The non-empty lines `argv` prints (stdout and stderr), or {} when it cannot run.
+std::vector<std::string> output_lines(const std::vector<std::string>& argv) {
+  const std::string exe = argv[0].find('/') == std::string::npos ? find_executable(argv[0]) : argv[0];
+  if (exe.empty()) return {};
+  const fs::path log = fs::temp_directory_path() / ("adsx-golden-" + std::to_string(::getpid()) + ".txt");
+  ProcessOptions options;
+  options.log_path = log.string();
+  options.timeout_seconds = 60.0;  // --version and rev-parse take milliseconds: only a hang hits this
+  std::vector<std::string> args = argv;
+  args[0] = exe;
+  std::vector<std::string> lines;
+  if (run_process(args, options).succeeded()) {
+    std::istringstream in(read_text(log.string()));
+    for (std::string line; std::getline(in, line);)
+      if (!line.empty()) lines.push_back(line);
+  }
+  std::error_code ec;
+  fs::remove(log, ec);
+  return lines;
+}
+
+std::string git_commit(const std::string& git_dir) {
+  if (git_dir.empty()) return "unknown";
+  const auto lines = output_lines({"git", "-C", git_dir, "rev-parse", "HEAD"});
+  return lines.size() == 1 && lines[0].size() == 40 ? lines[0] : "unknown";
+}
+
+std::string renderer_name(SuiteBackend backend) {
+  switch (backend) {
+    case SuiteBackend::reference: return "adsx reference";
+    case SuiteBackend::povray: return "POV-Ray";
+    case SuiteBackend::blender: return "Blender";
+  }
+  return "?";
+}
+
+// The exact version of the renderer that makes a backend's images; "" when absent.
+std::string renderer_version(SuiteBackend backend, const std::string& executable) {
+  if (backend == SuiteBackend::reference) return std::string("adsx ") + ADSX_VERSION;
+  if (backend == SuiteBackend::blender) return blender_version(executable);
+  // A warning about a missing user povray.conf may come before the version line.
+  for (const std::string& line : output_lines({executable, "--version"}))
+    if (line.rfind("POV-Ray", 0) == 0) return line;
+  return "";
+}
+
+std::string compared_with(SuiteBackend backend) {
+  const Tessellation t = BlenderOptions{}.default_tessellation;
+  if (backend == SuiteBackend::blender)
+    return "reference render of the tessellated scene (objects without a tessellation get " +
+           std::to_string(t.rings) + "x" + std::to_string(t.sides) + ")";
+  if (backend == SuiteBackend::reference) return "reference render of the scene, bit for bit";
+  return "reference render of the scene";
+}
+
+// ---- Images -----------------------------------------------------------------------
+
+// True when `v` survives float → half → float unchanged (binary16: 11 significant
+// bits, exponents -14..15, subnormals down to 2^-24).
+bool is_half_value(float v) {
+  if (v == 0.0f) return true;
+  if (!std::isfinite(v)) return true;  // half has inf and NaN too
+  const double a = std::fabs(static_cast<double>(v));
+  if (a > 65504.0) return false;
+  if (a < std::ldexp(1.0, -14)) return std::ldexp(a, 24) == std::floor(std::ldexp(a, 24));
+  int e = 0;
+  const double m = std::frexp(a, &e);  // a = m 2^e, m in [0.5, 1)
+  return std::ldexp(m, 11) == std::floor(std::ldexp(m, 11));
+}
+
+// POV-Ray's canonical image is half data held as float (exporters/povray/runner.h);
+// the stored float EXR loses that mark, so provenance keeps it.
+std::vector<std::string> half_channels(const Image& image, SuiteBackend backend) {
+  std::vector<std::string> names;
+  if (backend != SuiteBackend::povray) return names;
+  for (int c = 0; c < image.channel_count(); ++c) {
+    bool all = true;
+    for (std::size_t i = static_cast<std::size_t>(c); i < image.pixels.size() && all;
+         i += image.channels.size())
+      all = is_half_value(image.pixels[i]);
+    if (all) names.push_back(image.channels[static_cast<std::size_t>(c)]);
+  }
+  return names;
+}
+
+Image read_golden(const std::string& path, const GoldenProvenance& provenance) {
+  Image image = read_image(path);
+  for (const std::string& name : provenance.half_channels) {
+    const int c = image.channel_index(name);
+    if (c >= 0) image.from_half[static_cast<std::size_t>(c)] = true;
+  }
+  return image;
+}
+
+std::size_t differing_pixels(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height || a.channels != b.channels) return a.pixels.size();
+  std::size_t count = 0;
+  const std::size_t n = a.channels.size();
+  for (std::size_t p = 0; p + n <= a.pixels.size(); p += n)
+    if (std::memcmp(&a.pixels[p], &b.pixels[p], n * sizeof(float)) != 0) ++count;
+  return count;
+}
+
+// ---- Atomic writes ----------------------------------------------------------------
+
+// Hidden, so nothing globbing *.exr or provenance.json ever sees a half-written file.
+std::string temporary_name(const std::string& final_path) {
+  const fs::path p(final_path);
+  return (p.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + p.filename().string())).string();
+}
+
+void rename_into_place(const std::string& temporary, const std::string& final_path,
+                       const GoldenUpdateOptions& options) {
+  try {
+    if (options.before_rename) options.before_rename(temporary, final_path);
+    fs::rename(temporary, final_path);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(temporary, ec);
+    throw;
+  }
+}
+
+void remove_leftover_temporaries(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  for (const auto& f : fs::directory_iterator(dir, ec))
+    if (f.path().filename().string().rfind(".tmp-", 0) == 0) fs::remove(f.path(), ec);
+}
+
+// ---- Check ------------------------------------------------------------------------
+
+struct CaseRenders {
+  Scene scene;
+  Image plain, tessellated;
+};
+
+bool backend_selected(const std::vector<SuiteBackend>& list, SuiteBackend backend) {
+  return std::find(list.begin(), list.end(), backend) != list.end();
+}
+
+GoldenCheckEntry check_one(const SuiteCase& c, const BackendCase& b, CaseRenders& renders,
+                           const Entries& entries, const std::string& images_dir) {
+  GoldenCheckEntry entry{c.name, b.backend, GoldenStatus::fail, ""};
+  const std::string backend = suite_backend_name(b.backend);
+  const std::string path = golden_image_path(images_dir, c.name, b.backend);
+  const bool exists = fs::exists(path);
+  if (b.expected.kind == ExpectedKind::not_expressible) {
+    entry.status = exists ? GoldenStatus::fail : GoldenStatus::not_expressible;
+    entry.message = exists ? "a golden exists but suite.json expects not expressible: " + path
+                           : "not expressible, as expected";
+    return entry;
+  }
+  const GoldenProvenance* p = find_entry(entries, backend);
+  if (!exists || !p) {
+    entry.status = GoldenStatus::missing;
+    entry.message = !exists ? "no golden " + path : "no provenance entry for " + backend;
+    return entry;
+  }
+  if (p->scene_hash != renders.scene.content_hash) {
+    entry.status = GoldenStatus::stale;
+    entry.message = "scene changed since the golden was made (scene hash " + p->scene_hash + ", now " +
+                    renders.scene.content_hash + ")";
+    return entry;
+  }
+  try {
+    const Image golden = read_golden(path, *p);
+    if (b.backend == SuiteBackend::reference) {
+      const std::size_t n = differing_pixels(renders.plain, golden);
+      entry.status = n == 0 ? GoldenStatus::pass : GoldenStatus::fail;
+      entry.message = n == 0 ? "bit-identical" : std::to_string(n) + " pixels differ from a fresh reference render";
+      return entry;
+    }
+    if (b.backend == SuiteBackend::blender && renders.tessellated.width == 0)
+      renders.tessellated = render(tessellated_scene(renders.scene, BlenderOptions{}));
+    const Image& reference = b.backend == SuiteBackend::blender ? renders.tessellated : renders.plain;
+    CompareOptions compare;
+    compare.name_a = "reference";
+    compare.name_b = backend + " golden";
+    UnitResult unit;
+    unit.expected = b.expected;
+    unit.status = UnitStatus::compared;
+    unit.record = ComparisonRecord{};
+    unit.record->result = compare_images(reference, golden, b.tolerances, compare);
+    judge_unit(unit, false);
+    entry.status = unit.meets ? GoldenStatus::pass : GoldenStatus::fail;
+    entry.message = unit.judgement;
+  } catch (const std::exception& e) {
+    entry.status = GoldenStatus::fail;
+    entry.message = e.what();
+  }
+  return entry;
+}
+
+// Re-renders the external backends and marks goldens whose renderer version or image
+// changed as stale.
+void rerender_check(const std::vector<SuiteCase>& cases, const GoldenCheckOptions& options,
+                    GoldenCheckResult& result) {
+  SuiteRunOptions run;
+  run.backends.clear();
+  for (SuiteBackend b : {SuiteBackend::povray, SuiteBackend::blender})
+    if (backend_selected(options.backends, b)) run.backends.push_back(b);
+  if (run.backends.empty()) return;
+  if (options.scratch_dir.empty()) throw InputError("golden check --rerender: a scratch directory is required");
+  run.out_dir = options.scratch_dir;
+  run.require_renderers = options.require_renderers;
+  run.povray_executable = options.povray_executable;
+  run.blender_executable = options.blender_executable;
+  const SuiteResult fresh = run_suite(cases, run);
+  std::map<SuiteBackend, std::string> versions;
+  for (SuiteBackend b : run.backends)
+    versions[b] = renderer_version(b, b == SuiteBackend::povray ? options.povray_executable
+                                                                : options.blender_executable);
+  for (const UnitResult& unit : fresh.units)
+    for (GoldenCheckEntry& entry : result.entries) {
+      if (entry.case_name != unit.case_name || entry.backend != unit.backend) continue;
+      if (entry.status != GoldenStatus::pass) break;  // already reported
+      if (unit.status == UnitStatus::renderer_missing) {
+        if (options.require_renderers) entry.status = GoldenStatus::fail;
+        entry.message += " (not re-rendered: renderer missing)";
+        break;
+      }
+      if (unit.status != UnitStatus::compared) {
+        entry.status = GoldenStatus::fail;
+        entry.message = "re-render: " + unit.judgement;
+        break;
+      }
+      const auto entries = read_provenance(golden_provenance_path(options.images_dir, entry.case_name));
+      const GoldenProvenance* p = find_entry(entries, suite_backend_name(entry.backend));
+      const std::string& now = versions[entry.backend];
+      if (p && p->renderer_version != now) {
+        entry.status = GoldenStatus::stale;
+        entry.message = "renderer version changed: golden from '" + p->renderer_version + "', now '" + now + "'";
+        break;
+      }
+      const Image image = read_image(unit.record->path_b);
+      const Image golden = read_image(golden_image_path(options.images_dir, entry.case_name, entry.backend));
+      const std::size_t n = differing_pixels(image, golden);
+      if (n != 0) {
+        entry.status = GoldenStatus::stale;
+        entry.message = "re-render differs from the golden in " + std::to_string(n) + " pixels (exporter changed?)";
+      }
+      break;
+    }
+}
+
+}  // namespace
+
+std::string golden_image_path(const std::string& images_dir, const std::string& case_name,
+                              SuiteBackend backend) {
+  return (fs::path(images_dir) / case_name / (std::string(suite_backend_name(backend)) + ".exr")).string();
+}
+
+std::string golden_provenance_path(const std::string& images_dir, const std::string& case_name) {
+  return (fs::path(images_dir) / case_name / "provenance.json").string();
+}
+
+Entries read_provenance(const std::string& path) {
+  Entries entries;
+  if (!fs::exists(path)) return entries;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_text(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not valid JSON (" + e.what() + ")");
+  }
+  if (!j.is_object() || !j.contains("backends") || !j["backends"].is_object())
+    throw InputError(path + ": expected an object with \"backends\"");
+  for (const auto& [name, v] : j["backends"].items()) {
+    suite_backend_from_name(name, path + ": /backends");
+    const auto text = [&](const char* key) {
+      if (!v.contains(key) || !v[key].is_string())
+        throw InputError(path + ": /backends/" + name + "/" + key + ": expected a string");
+      return v[key].get<std::string>();
+    };
+    GoldenProvenance p;
+    p.renderer = text("renderer");
+    p.renderer_version = text("renderer_version");
+    p.exporter_version = text("exporter_version");
+    p.command = text("command");
+    p.adsx_commit = text("adsx_commit");
+    p.oiio_version = text("oiio_version");
+    p.platform = text("platform");
+    p.date = text("date");
+    p.scene_hash = text("scene_hash");
+    p.compared_with = text("compared_with");
+    if (v.contains("half_channels")) {
+      if (!v["half_channels"].is_array())
+        throw InputError(path + ": /backends/" + name + "/half_channels: expected an array of names");
+      for (const auto& c : v["half_channels"]) {
+        if (!c.is_string())
+          throw InputError(path + ": /backends/" + name + "/half_channels: expected an array of names");
+        p.half_channels.push_back(c.get<std::string>());
+      }
+    }
+    entries.emplace_back(name, std::move(p));
+  }
+  return entries;
+}
+
+std::string provenance_json(const std::string& case_name, const Entries& entries) {
+  nlohmann::ordered_json j;
+  j["adsx_golden"] = 1;
+  j["scene"] = case_name;
+  j["backends"] = nlohmann::ordered_json::object();
+  for (const auto& [name, p] : entries) {
+    nlohmann::ordered_json e;
+    e["renderer"] = p.renderer;
+    e["renderer_version"] = p.renderer_version;
+    e["exporter_version"] = p.exporter_version;
+    e["command"] = p.command;
+    e["adsx_commit"] = p.adsx_commit;
+    e["oiio_version"] = p.oiio_version;
+    e["platform"] = p.platform;
+    e["date"] = p.date;
+    e["scene_hash"] = p.scene_hash;
+    e["compared_with"] = p.compared_with;
+    e["half_channels"] = p.half_channels;
+    j["backends"][name] = e;
+  }
+  return j.dump(2) + "\n";
+}
+
+const char* golden_status_name(GoldenStatus status) {
+  switch (status) {
+    case GoldenStatus::pass: return "pass";
+    case GoldenStatus::fail: return "FAIL";
+    case GoldenStatus::stale: return "STALE";
+    case GoldenStatus::missing: return "MISSING";
+    case GoldenStatus::not_expressible: return "not expressible";
+  }
+  return "?";
+}
+
+bool GoldenCheckResult::passed() const {
+  return std::all_of(entries.begin(), entries.end(), [](const GoldenCheckEntry& e) {
+    return e.status == GoldenStatus::pass || e.status == GoldenStatus::not_expressible;
+  });
+}
+
+std::vector<const GoldenCheckEntry*> GoldenCheckResult::with_status(GoldenStatus status) const {
+  std::vector<const GoldenCheckEntry*> out;
+  for (const GoldenCheckEntry& e : entries)
+    if (e.status == status) out.push_back(&e);
+  return out;
+}
+
+bool images_identical(const Image& a, const Image& b) {
+  return a.width == b.width && a.height == b.height && a.channels == b.channels &&
+         differing_pixels(a, b) == 0;
+}
+
+GoldenCheckResult check_goldens(const std::vector<SuiteCase>& cases, const GoldenCheckOptions& options) {
+  if (options.images_dir.empty()) throw InputError("golden check: an images directory is required");
+  GoldenCheckResult result;
+  for (const SuiteCase& c : cases) {
+    CaseRenders renders;
+    renders.scene = load_scene(c.scene_path);  // a broken golden scene stops the check
+    renders.plain = render(renders.scene);
+    Entries entries;
+    std::string provenance_error;
+    try {
+      entries = read_provenance(golden_provenance_path(options.images_dir, c.name));
+    } catch (const InputError& e) {
+      provenance_error = e.what();
+    }
+    for (const BackendCase& b : c.backends) {
+      if (!backend_selected(options.backends, b.backend)) continue;
+      if (!provenance_error.empty()) {
+        result.entries.push_back({c.name, b.backend, GoldenStatus::fail, provenance_error});
+        continue;
+      }
+      result.entries.push_back(check_one(c, b, renders, entries, options.images_dir));
+    }
+  }
+  if (options.rerender) rerender_check(cases, options, result);
+  return result;
+}
+
+namespace {
+
+// Writes one golden EXR unless the stored one has the same bits; true when written.
+bool store_image(const Image& image, const std::string& path, const GoldenUpdateOptions& options) {
+  if (fs::exists(path)) {
+    try {
+      if (images_identical(read_image(path), image)) return false;
+    } catch (const InputError&) {  // unreadable: replace it
+    }
+  }
+  fs::create_directories(fs::path(path).parent_path());
+  const std::string temporary = temporary_name(path);
+  write_exr(image, temporary, ExrCompression::zip);
+  rename_into_place(temporary, path, options);
+  return true;
+}
+
+bool store_text(const std::string& text, const std::string& path, const GoldenUpdateOptions& options) {
+  if (fs::exists(path) && read_text(path) == text) return false;
+  const std::string temporary = temporary_name(path);
+  write_file_atomic(temporary, text);
+  rename_into_place(temporary, path, options);
+  return true;
+}
+
+// One `git diff --stat` line: binary files by size, text files by changed lines.
+std::string stat_line(const std::string& name, const std::string& before, const std::string& after,
+                      bool binary) {
+  std::ostringstream line;
+  line << " " << name << " | ";
+  if (binary) {
+    line << "Bin " << before.size() << " -> " << after.size() << " bytes";
+    return line.str();
+  }
+  std::map<std::string, int> count;
+  std::istringstream a(before), b(after);
+  for (std::string l; std::getline(a, l);) ++count[l];
+  int added = 0, removed = 0;
+  for (std::string l; std::getline(b, l);)
+    if (count[l] > 0) --count[l];
+    else ++added;
+  for (const auto& [l, n] : count) removed += n;
+  line << added + removed << " " << std::string(static_cast<std::size_t>(std::min(added, 40)), '+')
+       << std::string(static_cast<std::size_t>(std::min(removed, 40)), '-');
+  return line.str();
+}
+
+GoldenProvenance make_provenance(SuiteBackend backend, const Scene& scene, const Image& image,
+                                 const std::string& version, const std::string& commit,
+                                 const GoldenUpdateOptions& options) {
+  GoldenProvenance p;
+  p.renderer = renderer_name(backend);
+  p.renderer_version = version;
+  p.exporter_version = ADSX_VERSION;
+  p.command = options.command;
+  p.adsx_commit = commit;
+  p.oiio_version = oiio_version();
+  p.platform = platform_name();
+  p.date = utc_now();
+  p.scene_hash = scene.content_hash;
+  p.compared_with = compared_with(backend);
+  p.half_channels = half_channels(image, backend);
+  return p;
+}
+
+}  // namespace
+
+GoldenUpdateResult update_goldens(const std::vector<SuiteCase>& cases, const GoldenUpdateOptions& options) {
+  if (std::getenv("CI"))
+    throw InputError("golden update: refused because CI is set (goldens are updated by a person, then reviewed)");
+  if (options.images_dir.empty() || options.scratch_dir.empty())
+    throw InputError("golden update: an images directory and a scratch directory are required");
+  GoldenUpdateResult result;
+
+  // What to render: every selected case x backend, or only what check does not pass.
+  std::map<std::pair<std::string, SuiteBackend>, bool> wanted;
+  std::vector<SuiteCase> to_run;
+  if (options.only_failing) {
+    GoldenCheckOptions check;
+    check.images_dir = options.images_dir;
+    check.backends = options.backends;
+    for (const GoldenCheckEntry& e : check_goldens(cases, check).entries)
+      if (e.status != GoldenStatus::pass && e.status != GoldenStatus::not_expressible)
+        wanted[{e.case_name, e.backend}] = true;
+    for (const SuiteCase& c : cases)
+      if (std::any_of(c.backends.begin(), c.backends.end(),
+                      [&](const BackendCase& b) { return wanted.count({c.name, b.backend}) > 0; }))
+        to_run.push_back(c);
+  } else {
+    to_run = cases;
+  }
+  if (to_run.empty()) return result;
+
+  SuiteRunOptions run;
+  run.backends = options.backends;
+  run.out_dir = options.scratch_dir;
+  run.require_renderers = options.require_renderers;
+  run.povray_executable = options.povray_executable;
+  run.blender_executable = options.blender_executable;
+  const SuiteResult fresh = run_suite(to_run, run);
+
+  const std::string commit = git_commit(options.git_dir);
+  std::map<SuiteBackend, std::string> versions;
+  for (SuiteBackend b : options.backends)
+    versions[b] = renderer_version(b, b == SuiteBackend::povray ? options.povray_executable
+                                                                : options.blender_executable);
+  for (const SuiteCase& c : to_run) {
+    const fs::path dir = fs::path(options.images_dir) / c.name;
+    remove_leftover_temporaries(dir);
+    const Scene scene = load_scene(c.scene_path);
+    const std::string provenance_path = golden_provenance_path(options.images_dir, c.name);
+    const std::string provenance_before = fs::exists(provenance_path) ? read_text(provenance_path) : "";
+    Entries entries = read_provenance(provenance_path);
+    for (const UnitResult& unit : fresh.units) {
+      if (unit.case_name != c.name) continue;
+      if (options.only_failing && !wanted.count({c.name, unit.backend})) continue;
+      const std::string label = c.name + " " + suite_backend_name(unit.backend);
+      if (unit.status == UnitStatus::not_expressible && unit.meets) continue;  // nothing to store
+      if (unit.status != UnitStatus::compared || !unit.meets) {
+        result.not_updated.push_back(label + ": " + unit.judgement);
+        if (!unit.skipped) ++result.not_updated_failures;
+        continue;
+      }
+      // The reference golden is the multi-threaded render (what check re-renders); the
+      // unit met `exact`, so it has the same bits as the one-thread render.
+      const std::string& source = unit.backend == SuiteBackend::reference ? unit.record->path_a
+                                                                         : unit.record->path_b;
+      const Image image = read_image(source);
+      const std::string path = golden_image_path(options.images_dir, c.name, unit.backend);
+      const std::string before = fs::exists(path) ? read_text(path) : "";
+      const bool wrote = store_image(image, path, options);
+      const GoldenProvenance* old = find_entry(entries, suite_backend_name(unit.backend));
+      const std::string& version = versions[unit.backend];
+      if (wrote || !old || old->scene_hash != scene.content_hash || old->renderer_version != version)
+        set_entry(entries, suite_backend_name(unit.backend),
+                  make_provenance(unit.backend, scene, image, version, commit, options));
+      if (wrote) {
+        result.changed.push_back(path);
+        result.diff_stat += stat_line(fs::relative(path, options.images_dir).string(), before,
+                                      read_text(path), true) + "\n";
+      } else {
+        result.unchanged.push_back(path);
+      }
+    }
+    if (entries.empty()) continue;
+    const std::string after = provenance_json(c.name, entries);
+    if (store_text(after, provenance_path, options)) {
+      result.changed.push_back(provenance_path);
+      result.diff_stat += stat_line(fs::relative(provenance_path, options.images_dir).string(),
+                                    provenance_before, after, false) + "\n";
+    }
+  }
+  result.diff_stat += " " + std::to_string(result.changed.size()) + " files changed\n";
+  return result;
+}
+
+}  // namespace adsx

@@ -1,0 +1,122 @@
+#pragma once
+// The golden-image store (DESIGN.md, "Golden images"; docs/golden.md). Conventions:
+//   - Layout: <images_dir>/<case>/<backend>.exr (single-part float32 EXR, ZIP) and
+//     <images_dir>/<case>/provenance.json with one entry per stored backend.
+//   - What a golden is compared with: the reference golden with a fresh reference render
+//     of the scene, bit for bit; a povray golden with the fresh reference render under
+//     the case's povray tolerance set; a blender golden with the fresh reference render
+//     of the tessellated scene (default tessellation, as the suite uses) under the
+//     blender set. Outcomes are judged against suite.json's expectations (judge_unit).
+//   - POV-Ray writes half EXR; goldens are stored as float32 (the values are exact) and
+//     provenance lists the channels that held half data, so check compares them with
+//     the half-ULP rules of the tolerance set, as the suite does.
+//   - Stale: the scene file's content hash (or, with rerender, the renderer's version
+//     or its fresh image) differs from what the golden was made from.
+//   - update writes every file to a hidden temporary name in the same directory and
+//     renames it into place, so a killed update leaves the previous golden intact.
+//     It refuses (InputError) when the environment variable CI is set.
+//   - Bad provenance or an unreadable golden is reported on its entry; only a broken
+//     suite or scene file throws (InputError).
+
+#include "suite/suite.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace adsx {
+
+// One backend's record in provenance.json (docs/golden.md lists the keys).
+struct GoldenProvenance {
+  std::string renderer;           // "adsx reference", "POV-Ray", "Blender"
+  std::string renderer_version;   // exact, e.g. "POV-Ray 3.7.0.10", "Blender 3.4.1"
+  std::string exporter_version;   // the adsx version that wrote the scene for it
+  std::string command;            // the command line that made the golden
+  std::string adsx_commit;        // `git rev-parse HEAD` at update time, or "unknown"
+  std::string oiio_version;
+  std::string platform;           // uname: system, release, machine
+  std::string date;               // UTC, ISO 8601
+  std::string scene_hash;         // Scene::content_hash of the scene file
+  std::string compared_with;      // what check renders to compare it with
+  std::vector<std::string> half_channels;  // channels that held half data
+};
+
+std::string golden_image_path(const std::string& images_dir, const std::string& case_name,
+                              SuiteBackend backend);
+std::string golden_provenance_path(const std::string& images_dir, const std::string& case_name);
+
+// provenance.json ⇄ entries by backend name. Reading throws InputError naming the file
+// and key; a missing file reads as no entries.
+std::vector<std::pair<std::string, GoldenProvenance>> read_provenance(const std::string& path);
+std::string provenance_json(const std::string& case_name,
+                            const std::vector<std::pair<std::string, GoldenProvenance>>& entries);
+
+enum class GoldenStatus {
+  pass,
+  fail,             // the comparison does not meet the expectation, or a broken golden
+  stale,            // made from another scene, renderer version or exporter output
+  missing,          // the backend renders this case but there is no golden
+  not_expressible,  // expected not expressible and no golden: nothing to check
+};
+const char* golden_status_name(GoldenStatus status);  // "pass", "FAIL", "STALE", ...
+
+struct GoldenCheckEntry {
+  std::string case_name;
+  SuiteBackend backend = SuiteBackend::reference;
+  GoldenStatus status = GoldenStatus::fail;
+  std::string message;  // one line: why
+};
+
+struct GoldenCheckOptions {
+  std::string images_dir;  // required
+  std::vector<SuiteBackend> backends{SuiteBackend::reference, SuiteBackend::povray,
+                                     SuiteBackend::blender};
+  // Also re-render povray/blender (run_suite) and report goldens whose renderer version
+  // or image changed. Needs scratch_dir.
+  bool rerender = false;
+  std::string scratch_dir;
+  bool require_renderers = false;
+  std::string povray_executable = "povray";
+  std::string blender_executable = "blender";
+};
+
+struct GoldenCheckResult {
+  std::vector<GoldenCheckEntry> entries;  // case order, then reference, povray, blender
+  bool passed() const;  // every entry pass or not_expressible
+  std::vector<const GoldenCheckEntry*> with_status(GoldenStatus status) const;
+};
+
+GoldenCheckResult check_goldens(const std::vector<SuiteCase>& cases, const GoldenCheckOptions& options);
+
+struct GoldenUpdateOptions {
+  std::string images_dir;   // required
+  std::string scratch_dir;  // required: run_suite's output directory
+  std::vector<SuiteBackend> backends{SuiteBackend::reference, SuiteBackend::povray,
+                                     SuiteBackend::blender};
+  bool only_failing = false;  // only what check_goldens does not pass
+  bool require_renderers = false;
+  std::string povray_executable = "povray";
+  std::string blender_executable = "blender";
+  std::string command;      // recorded in provenance
+  std::string git_dir;      // where `git rev-parse HEAD` runs; "" → commit "unknown"
+  // Tests only: called after a file is written under its temporary name, before the
+  // rename (a crash injected here must leave the old golden intact).
+  std::function<void(const std::string& temporary, const std::string& final_path)> before_rename;
+};
+
+struct GoldenUpdateResult {
+  std::vector<std::string> changed;      // files written (new or different), in order
+  std::vector<std::string> unchanged;    // goldens whose image was already identical
+  std::vector<std::string> not_updated;  // "<case> <backend>: why" (failing, missing renderer)
+  std::string diff_stat;                 // `git diff --stat`-style summary of `changed`
+  bool ok() const { return not_updated_failures == 0; }
+  int not_updated_failures = 0;          // not_updated entries that are failures, not skips
+};
+
+// Throws InputError when CI is set, before touching anything.
+GoldenUpdateResult update_goldens(const std::vector<SuiteCase>& cases, const GoldenUpdateOptions& options);
+
+// True when both images have the same size, channel names and pixel bits.
+bool images_identical(const Image& a, const Image& b);
+
+}  // namespace adsx
