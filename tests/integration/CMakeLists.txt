@@ -89,3 +89,13 @@ add_test(NAME cli.trace_povray_sturm_agrees
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/trace_povray.sh ${adsx} ${trace_rays}/rays20.txt --povray-sturm)
 set_tests_properties(cli.trace_povray_agrees cli.trace_povray_sturm_agrees PROPERTIES
                      LABELS "integration;cli;povray" TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# adsx golden check needs no external renderer (docs/golden.md): PATH names nothing.
+add_test(NAME cli.golden_check_without_renderers
+         COMMAND env PATH=/nonexistent $<TARGET_FILE:adsx> golden check)
+set_tests_properties(cli.golden_check_without_renderers PROPERTIES LABELS "integration;cli;golden" TIMEOUT 300)
+# The suite's HTML report in headless chromium: not blank, matrix and images present.
+add_test(NAME cli.report_screenshot
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_screenshot.sh $<TARGET_FILE:adsx>)
+set_tests_properties(cli.report_screenshot PROPERTIES LABELS "integration;cli;report" TIMEOUT 300
+                     SKIP_RETURN_CODE 77)
