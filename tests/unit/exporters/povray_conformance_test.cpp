@@ -146,15 +146,21 @@ TEST(PovrayConformance, GoldenScenesPerTerm) {
   std::sort(paths.begin(), paths.end());
   int compared = 0;
   for (const fs::path& p : paths) {
-    const Scene scene = shrunk(load_scene(p.string()));
+    Scene scene = shrunk(load_scene(p.string()));
     const Expressibility x = povray_expressibility(scene);
     if (!x.exact()) {
       std::cout << "[ note ] " << p.filename().string() << ": not expressible: " << x.reason << "\n";
       continue;
     }
     std::string failure;
-    const Diff d = reference_vs_povray(scene, p.stem().string(), PovrayFault::none, failure);
+    Diff d = reference_vs_povray(scene, p.stem().string(), PovrayFault::none, failure);
     ASSERT_TRUE(failure.empty()) << p << ": " << failure;
+    if (d.interior_pixels <= 50) {
+      // Thin objects (thin-grazing) have no interior at the shrunk size: use the scene's own.
+      scene = load_scene(p.string());
+      d = reference_vs_povray(scene, p.stem().string() + "-full", PovrayFault::none, failure);
+      ASSERT_TRUE(failure.empty()) << p << ": " << failure;
+    }
     ++compared;
     std::cout << "[ note ] " << p.filename().string() << ": " << scene.image.width << "x"
               << scene.image.height << ", interior " << d.interior_pixels << " px, over "
