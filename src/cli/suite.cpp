@@ -6,6 +6,7 @@
 #include "cli/verbs.h"
 #include "core/error.h"
 #include "suite/suite.h"
+#include "suite/suite_merge.h"
 
 #include <cstdlib>
 #include <iostream>
@@ -86,7 +87,24 @@ void setup_suite(CLI::App& app, int& result) {
   sub->add_option("--out", args->out, "Output directory (results.json, junit.xml, index.html)")
       ->capture_default_str();
   sub->add_option("--suite", args->suite, "The suite file")->capture_default_str();
-  sub->callback([args, &result] { result = run_suite_verb(*args); });
+
+  // adsx suite merge --out DIR SHARD_DIR...: one report from the shards' --out dirs.
+  auto shards = std::make_shared<std::vector<std::string>>();
+  auto merged_out = std::make_shared<std::string>("suite-out");
+  auto* merge = sub->add_subcommand("merge", "Join the results of several --shard runs into one report");
+  merge->add_option("shards", *shards, "The --out directories of the shard runs")->required();
+  merge->add_option("--out", *merged_out, "Directory for the merged results.json, junit.xml, index.html")
+      ->capture_default_str();
+  merge->callback([shards, merged_out, &result] {
+    const MergeSummary s = merge_suite_results(*shards, *merged_out);
+    std::cerr << "suite merge: " << s.met << "/" << s.units << " units meet their expectation, "
+              << s.skipped << " skipped; reports in " << *merged_out << "\n";
+    result = s.all_skipped() ? exit_all_skipped : s.all_met() ? exit_ok : exit_comparison_failed;
+  });
+  sub->callback([sub, args, &result] {
+    if (sub->got_subcommand("merge")) return;  // the merge callback has run
+    result = run_suite_verb(*args);
+  });
 }
 
 }  // namespace adsx::cli

@@ -3,3 +3,5 @@ target_link_libraries(adsx_suite PUBLIC adsx_render adsx_compare adsx_povray ads
                       PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 # The golden-image store (golden.h): adsx golden check/update.
 target_sources(adsx_suite PRIVATE golden.cpp)
+# Joining shard results (suite_merge.h): adsx suite merge.
+target_sources(adsx_suite PRIVATE suite_merge.cpp)

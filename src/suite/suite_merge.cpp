@@ -1,0 +1,171 @@
+// `adsx suite merge`: joins the results.json of several shards (adsx suite --shard K/N)
+// into one results.json, junit.xml and index.html. The units are taken as each shard
+// judged them; nothing is re-rendered or re-compared. The merged page shows the scene ×
+// backend matrix of all shards and links each unit to the full report of its shard,
+// where its images are.
+
+#include "core/error.h"
+#include "suite/suite_merge.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace adsx {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string escape_xml(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+json read_shard(const std::string& dir) {
+  const std::string path = (fs::path(dir) / "results.json").string();
+  std::ifstream f(path);
+  if (!f) throw InputError(path + ": cannot read (is " + dir + " an adsx suite --out directory?)");
+  json j;
+  try {
+    j = json::parse(f);
+  } catch (const json::exception& e) {
+    throw InputError(path + ": not valid JSON: " + e.what());
+  }
+  if (!j.is_object() || !j.contains("results") || !j["results"].is_array())
+    throw InputError(path + ": /results: missing, expected the array of units");
+  for (const json& unit : j["results"])
+    for (const char* key : {"scene", "backend", "meets", "skipped", "judgement"})
+      if (!unit.contains(key)) throw InputError(path + ": a unit lacks \"" + key + "\"");
+  return j;
+}
+
+std::string junit(const json& units) {
+  int failures = 0, skipped = 0;
+  for (const json& u : units) {
+    failures += !u["meets"].get<bool>();
+    skipped += u["skipped"].get<bool>();
+  }
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"adsx suite (merged)\" tests=\""
+      << units.size() << "\" failures=\"" << failures << "\" skipped=\"" << skipped << "\">\n";
+  for (const json& u : units) {
+    out << "  <testcase classname=\"" << escape_xml(u["scene"].get<std::string>()) << "\" name=\""
+        << escape_xml(u["backend"].get<std::string>()) << "\" time=\"" << u.value("seconds", 0.0)
+        << "\">";
+    const std::string why = escape_xml(u["judgement"].get<std::string>());
+    if (u["skipped"].get<bool>())
+      out << "<skipped message=\"" << why << "\"/>";
+    else if (!u["meets"].get<bool>())
+      out << "<failure message=\"" << why << "\"/>";
+    out << "</testcase>\n";
+  }
+  out << "</testsuite>\n";
+  return out.str();
+}
+
+std::string html(const json& units, const std::vector<std::string>& shard_links) {
+  std::set<std::string> backends;
+  std::map<std::string, std::map<std::string, const json*>> by_scene;
+  for (const json& u : units) {
+    backends.insert(u["backend"].get<std::string>());
+    by_scene[u["scene"].get<std::string>()][u["backend"].get<std::string>()] = &u;
+  }
+  std::ostringstream out;
+  out << "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>adsx suite (merged)</title>"
+         "<style>body{font-family:sans-serif}td,th{border:1px solid #ccc;padding:4px 8px}"
+         "table{border-collapse:collapse}.met{background:#c8f0c8}.unmet{background:#f4b8b8}"
+         ".skip{background:#eee}</style></head><body>\n<h1>adsx suite: "
+      << units.size() << " units from " << shard_links.size() << " shards</h1>\n<table><tr><th>scene</th>";
+  for (const std::string& b : backends) out << "<th>" << escape_xml(b) << "</th>";
+  out << "</tr>\n";
+  for (const auto& [scene, row] : by_scene) {
+    out << "<tr><td>" << escape_xml(scene) << "</td>";
+    for (const std::string& b : backends) {
+      const auto it = row.find(b);
+      if (it == row.end()) {
+        out << "<td></td>";
+        continue;
+      }
+      const json& u = *it->second;
+      const char* cls = u["skipped"].get<bool>() ? "skip" : u["meets"].get<bool>() ? "met" : "unmet";
+      out << "<td class=\"" << cls << "\" title=\"" << escape_xml(u["judgement"].get<std::string>())
+          << "\"><a href=\"" << escape_xml(u.value("shard_report", "")) << "\">"
+          << (u["skipped"].get<bool>() ? "skipped" : u["meets"].get<bool>() ? "meets" : "FAILS")
+          << "</a></td>";
+    }
+    out << "</tr>\n";
+  }
+  out << "</table>\n<h2>Shard reports</h2><ul>\n";
+  for (const std::string& link : shard_links)
+    out << "<li><a href=\"" << escape_xml(link) << "\">" << escape_xml(link) << "</a></li>\n";
+  out << "</ul></body></html>\n";
+  return out.str();
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  if (!(f << text)) throw InputError(path.string() + ": cannot write");
+}
+
+}  // namespace
+
+MergeSummary merge_suite_results(const std::vector<std::string>& shard_dirs,
+                                 const std::string& out_dir) {
+  if (shard_dirs.empty()) throw InputError("suite merge: give at least one shard directory");
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw InputError(out_dir + ": cannot create directory: " + ec.message());
+  json units = json::array();
+  std::vector<std::string> links;
+  std::set<std::pair<std::string, std::string>> seen;
+  for (const std::string& dir : shard_dirs) {
+    const json shard = read_shard(dir);
+    const std::string link =
+        fs::relative(fs::absolute(dir) / "index.html", fs::absolute(out_dir), ec).string();
+    links.push_back(link);
+    for (json unit : shard["results"]) {
+      const auto key = std::make_pair(unit["scene"].get<std::string>(), unit["backend"].get<std::string>());
+      if (!seen.insert(key).second)
+        throw InputError(dir + ": unit " + key.first + " " + key.second +
+                         " is in two shards (were they made with the same --shard N?)");
+      unit["shard"] = dir;
+      unit["shard_report"] = link;
+      units.push_back(std::move(unit));
+    }
+  }
+  std::sort(units.begin(), units.end(), [](const json& a, const json& b) {
+    return std::make_pair(a["scene"].get<std::string>(), a["backend"].get<std::string>()) <
+           std::make_pair(b["scene"].get<std::string>(), b["backend"].get<std::string>());
+  });
+  MergeSummary summary;
+  summary.units = static_cast<int>(units.size());
+  for (const json& u : units) {
+    summary.met += u["meets"].get<bool>();
+    summary.skipped += u["skipped"].get<bool>();
+  }
+  json merged = {{"merged_from", shard_dirs}, {"units", summary.units}, {"met", summary.met},
+                 {"skipped", summary.skipped}, {"all_met", summary.all_met()}, {"results", units}};
+  const fs::path out(out_dir);
+  write_text(out / "results.json", merged.dump(2) + "\n");
+  write_text(out / "junit.xml", junit(units));
+  write_text(out / "index.html", html(units, links));
+  return summary;
+}
+
+}  // namespace adsx
