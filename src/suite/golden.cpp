@@ -373,6 +373,10 @@ Entries read_provenance(const std::string& path) {
     }
     entries.emplace_back(name, std::move(p));
   }
+  // The parser sorts keys alphabetically; the file keeps the suite's backend order.
+  std::stable_sort(entries.begin(), entries.end(), [&](const auto& a, const auto& b) {
+    return suite_backend_from_name(a.first, path) < suite_backend_from_name(b.first, path);
+  });
   return entries;
 }
 
