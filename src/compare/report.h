@@ -40,6 +40,9 @@ struct ComparisonRecord {
 };
 
 // The table `adsx compare` prints: one row per component and pixel class.
+// Text escaped for XML and HTML attribute values and content (& < > " ').
+std::string xml_escape(const std::string& text);
+
 std::string format_table(const ComparisonRecord& record);
 
 std::string report_json(const std::vector<ComparisonRecord>& records);

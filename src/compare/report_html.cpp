@@ -15,20 +15,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string g(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   char buf[32];
@@ -123,7 +109,7 @@ const Column columns[] = {
     {"decided", "decided by", false}};
 
 std::string figure(const std::string& src, const std::string& caption) {
-  return "<figure><img src=\"" + html_escape(src) + "\" alt=\"" + html_escape(caption) +
+  return "<figure><img src=\"" + xml_escape(src) + "\" alt=\"" + xml_escape(caption) +
          "\"><figcaption>" + caption + "</figcaption></figure>";
 }
 
@@ -135,11 +121,11 @@ std::string classes_table(const ComponentResult& c) {
   std::vector<const ClassMetrics*> rows = {&c.judged};
   for (const ClassMetrics& m : c.classes) rows.push_back(&m);
   for (const ClassMetrics* m : rows) {
-    t << "<tr><td class=\"t\">" << html_escape(m->name) << "</td><td>" << m->pixels << "</td><td>"
+    t << "<tr><td class=\"t\">" << xml_escape(m->name) << "</td><td>" << m->pixels << "</td><td>"
       << g(m->mean) << "</td><td>" << g(m->rms) << "</td><td>";
     if (m->max.error >= 0)
       t << g(m->max.error) << " @ (" << m->max.x << "," << m->max.y << ","
-        << html_escape(m->max.channel) << ") " << g(m->max.a) << " vs " << g(m->max.b);
+        << xml_escape(m->max.channel) << ") " << g(m->max.a) << " vs " << g(m->max.b);
     else
       t << "-";
     t << "</td><td>" << g(m->psnr) << "</td><td>" << g(m->warn_percent) << "</td><td>"
@@ -161,38 +147,38 @@ std::string row_group(const ComparisonRecord& r, const ComponentResult& c, const
   const std::string backends = r.backend_a + " vs " + r.backend_b;
   const double ulp = m.ulp.present ? static_cast<double>(m.ulp.max) : -1.0;
   std::ostringstream s;
-  s << "<tbody class=\"rec\" data-status=\"" << status << "\" data-scene=\"" << html_escape(r.scene)
-    << "\" data-backends=\"" << html_escape(backends) << "\" data-component=\""
+  s << "<tbody class=\"rec\" data-status=\"" << status << "\" data-scene=\"" << xml_escape(r.scene)
+    << "\" data-backends=\"" << xml_escape(backends) << "\" data-component=\""
     << component_name(c.component) << "\" data-mean=\"" << key(m.mean) << "\" data-rms=\""
     << key(m.rms) << "\" data-max=\"" << key(m.max.error) << "\" data-psnr=\"" << key(m.psnr)
     << "\" data-warnpct=\"" << key(m.warn_percent) << "\" data-failpct=\"" << key(m.fail_percent)
-    << "\" data-ulp=\"" << key(ulp) << "\" data-decided=\"" << html_escape(c.decided_by) << "\">\n";
-  s << "<tr class=\"main " << status << "\"><td class=\"t\">" << html_escape(r.scene)
-    << "</td><td class=\"t\">" << html_escape(backends) << "</td><td class=\"t\">"
+    << "\" data-ulp=\"" << key(ulp) << "\" data-decided=\"" << xml_escape(c.decided_by) << "\">\n";
+  s << "<tr class=\"main " << status << "\"><td class=\"t\">" << xml_escape(r.scene)
+    << "</td><td class=\"t\">" << xml_escape(backends) << "</td><td class=\"t\">"
     << component_name(c.component) << "</td><td class=\"t status\">" << status
     << "</td><td class=\"imgs\">";
   for (const ComponentImages& img : r.images)
     if (img.component == c.component)
-      s << figure(relative_to(img.a_png, dir), html_escape(r.backend_a))
-        << figure(relative_to(img.b_png, dir), html_escape(r.backend_b))
+      s << figure(relative_to(img.a_png, dir), xml_escape(r.backend_a))
+        << figure(relative_to(img.b_png, dir), xml_escape(r.backend_b))
         << figure(relative_to(img.diff_png, dir), "inferno 0 &rarr; " + g(img.diff_scale));
   s << "</td><td>" << g(m.mean) << "</td><td>" << g(m.rms) << "</td><td>"
     << (m.max.error >= 0 ? g(m.max.error) : "-") << "</td><td class=\"t\">";
   if (m.max.error >= 0)
-    s << "(" << m.max.x << "," << m.max.y << "," << html_escape(m.max.channel) << "): "
+    s << "(" << m.max.x << "," << m.max.y << "," << xml_escape(m.max.channel) << "): "
       << g(m.max.a) << " vs " << g(m.max.b);
   s << "</td><td>" << g(m.psnr) << "</td><td>" << g(m.warn_percent) << "</td><td>"
     << g(m.fail_percent) << "</td><td>" << (m.ulp.present ? std::to_string(m.ulp.max) : "-")
-    << "</td><td class=\"t\">" << html_escape(c.decided_by) << "</td></tr>\n";
+    << "</td><td class=\"t\">" << xml_escape(c.decided_by) << "</td></tr>\n";
   s << "<tr class=\"detail\"><td colspan=\"" << std::size(columns) << "\">"
-    << html_escape(c.reason) << "; edge policy "
+    << xml_escape(c.reason) << "; edge policy "
     << edge_policy_name(r.result.tolerances[c.component].edge) << ", " << c.edge_unjudged
     << " edge pixels unjudged, " << c.position_tolerance_passes
     << " forgiven by position tolerance";
   if (c.component == Component::coverage)
     s << "; " << r.result.geometry.disagreements << " coverage disagreements";
-  s << classes_table(c) << "<div>files: <code>" << html_escape(r.path_a) << "</code> vs <code>"
-    << html_escape(r.path_b) << "</code>; reproduce: <code>" << html_escape(r.command)
+  s << classes_table(c) << "<div>files: <code>" << xml_escape(r.path_a) << "</code> vs <code>"
+    << xml_escape(r.path_b) << "</code>; reproduce: <code>" << xml_escape(r.command)
     << "</code></div></td></tr>\n</tbody>\n";
   return s.str();
 }
@@ -200,7 +186,7 @@ std::string row_group(const ComparisonRecord& r, const ComponentResult& c, const
 std::string options(const std::set<std::string>& values) {
   std::string out = "<option value=\"\">all</option>";
   for (const std::string& v : values)
-    out += "<option value=\"" + html_escape(v) + "\">" + html_escape(v) + "</option>";
+    out += "<option value=\"" + xml_escape(v) + "\">" + xml_escape(v) + "</option>";
   return out;
 }
 
@@ -227,7 +213,7 @@ std::string report_html(const std::vector<ComparisonRecord>& records, const std:
     << "<h1>adsx compare report</h1>\n<p>" << records.size() << " comparison"
     << (records.size() == 1 ? "" : "s") << ", " << total << " rows: " << fails << " fail, "
     << warns << " warn, " << (total - fails - warns) << " pass.</p>\n"
-    << "<p>Command: <code>" << html_escape(command) << "</code></p>\n"
+    << "<p>Command: <code>" << xml_escape(command) << "</code></p>\n"
     << "<p>Numbers are over the judged pixels (details row: every pixel class). Heat maps: per "
        "pixel the largest |A&minus;B| over the component's channels, colour map inferno from "
        "black (0) to pale yellow (the scale under each map: the component's largest error). "

@@ -4,6 +4,7 @@
 // backend matrix of all shards and links each unit to the full report of its shard,
 // where its images are.
 
+#include "compare/report.h"
 #include "core/error.h"
 #include "suite/suite_merge.h"
 
@@ -22,20 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::string escape_xml(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 json read_shard(const std::string& dir) {
   const std::string path = (fs::path(dir) / "results.json").string();
@@ -65,10 +52,10 @@ std::string junit(const json& units) {
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"adsx suite (merged)\" tests=\""
       << units.size() << "\" failures=\"" << failures << "\" skipped=\"" << skipped << "\">\n";
   for (const json& u : units) {
-    out << "  <testcase classname=\"" << escape_xml(u["scene"].get<std::string>()) << "\" name=\""
-        << escape_xml(u["backend"].get<std::string>()) << "\" time=\"" << u.value("seconds", 0.0)
+    out << "  <testcase classname=\"" << xml_escape(u["scene"].get<std::string>()) << "\" name=\""
+        << xml_escape(u["backend"].get<std::string>()) << "\" time=\"" << u.value("seconds", 0.0)
         << "\">";
-    const std::string why = escape_xml(u["judgement"].get<std::string>());
+    const std::string why = xml_escape(u["judgement"].get<std::string>());
     if (u["skipped"].get<bool>())
       out << "<skipped message=\"" << why << "\"/>";
     else if (!u["meets"].get<bool>())
@@ -92,10 +79,10 @@ std::string html(const json& units, const std::vector<std::string>& shard_links)
          "table{border-collapse:collapse}.met{background:#c8f0c8}.unmet{background:#f4b8b8}"
          ".skip{background:#eee}</style></head><body>\n<h1>adsx suite: "
       << units.size() << " units from " << shard_links.size() << " shards</h1>\n<table><tr><th>scene</th>";
-  for (const std::string& b : backends) out << "<th>" << escape_xml(b) << "</th>";
+  for (const std::string& b : backends) out << "<th>" << xml_escape(b) << "</th>";
   out << "</tr>\n";
   for (const auto& [scene, row] : by_scene) {
-    out << "<tr><td>" << escape_xml(scene) << "</td>";
+    out << "<tr><td>" << xml_escape(scene) << "</td>";
     for (const std::string& b : backends) {
       const auto it = row.find(b);
       if (it == row.end()) {
@@ -104,8 +91,8 @@ std::string html(const json& units, const std::vector<std::string>& shard_links)
       }
       const json& u = *it->second;
       const char* cls = u["skipped"].get<bool>() ? "skip" : u["meets"].get<bool>() ? "met" : "unmet";
-      out << "<td class=\"" << cls << "\" title=\"" << escape_xml(u["judgement"].get<std::string>())
-          << "\"><a href=\"" << escape_xml(u.value("shard_report", "")) << "\">"
+      out << "<td class=\"" << cls << "\" title=\"" << xml_escape(u["judgement"].get<std::string>())
+          << "\"><a href=\"" << xml_escape(u.value("shard_report", "")) << "\">"
           << (u["skipped"].get<bool>() ? "skipped" : u["meets"].get<bool>() ? "meets" : "FAILS")
           << "</a></td>";
     }
@@ -113,7 +100,7 @@ std::string html(const json& units, const std::vector<std::string>& shard_links)
   }
   out << "</table>\n<h2>Shard reports</h2><ul>\n";
   for (const std::string& link : shard_links)
-    out << "<li><a href=\"" << escape_xml(link) << "\">" << escape_xml(link) << "</a></li>\n";
+    out << "<li><a href=\"" << xml_escape(link) << "\">" << xml_escape(link) << "</a></li>\n";
   out << "</ul></body></html>\n";
   return out.str();
 }

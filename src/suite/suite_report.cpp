@@ -1,5 +1,6 @@
 // Suite outputs: progress lines, results.json, junit.xml, index.html (docs/suite.md).
 
+#include "compare/report.h"
 #include "suite/suite.h"
 
 #include "image/image.h"
@@ -20,24 +21,6 @@ using nlohmann::json;
 const char* unit_word(const UnitResult& unit) {
   if (unit.skipped) return "SKIP";
   return unit.meets ? "PASS" : "FAIL";
-}
-
-std::string escape_xml(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        // Control characters are not allowed in XML 1.0; they never carry meaning here.
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') out += ' ';
-        else out += c;
-    }
-  }
-  return out;
 }
 
 std::string fixed(double value, int digits) {
@@ -72,15 +55,15 @@ std::string matrix_html(const SuiteResult& result) {
   for (Component c : all_components()) out << "<th>" << component_name(c) << "</th>";
   out << "<th>why</th></tr>\n";
   for (const UnitResult& unit : result.units) {
-    out << "<tr><td>" << escape_xml(unit.case_name) << "</td><td>" << suite_backend_name(unit.backend)
+    out << "<tr><td>" << xml_escape(unit.case_name) << "</td><td>" << suite_backend_name(unit.backend)
         << "</td><td>" << expected_kind_name(unit.expected.kind) << "</td><td class=\""
         << (unit.skipped ? "skip" : unit.meets ? "pass" : "fail") << "\">" << unit_word(unit) << "</td>";
     for (Component c : all_components()) {
       std::string css;
       const std::string text = cell(unit, c, css);
-      out << "<td class=\"" << css << "\">" << escape_xml(text) << "</td>";
+      out << "<td class=\"" << css << "\">" << xml_escape(text) << "</td>";
     }
-    out << "<td style=\"text-align:left\">" << escape_xml(unit.judgement) << "</td></tr>\n";
+    out << "<td style=\"text-align:left\">" << xml_escape(unit.judgement) << "</td></tr>\n";
   }
   out << "</table></section>\n";
   return out.str();
@@ -153,13 +136,13 @@ std::string suite_junit(const SuiteResult& result) {
       << result.units.size() << "\" failures=\"" << failures << "\" skipped=\"" << result.skipped() << "\">\n";
   for (const UnitResult& unit : result.units) {
     out << "    <testcase classname=\"suite." << suite_backend_name(unit.backend) << "\" name=\""
-        << escape_xml(unit.case_name) << "\" time=\"" << fixed(unit.seconds, 3) << "\">";
-    if (unit.skipped) out << "<skipped message=\"" << escape_xml(unit.judgement) << "\"/>";
-    else if (!unit.meets) out << "<failure message=\"" << escape_xml(unit.judgement) << "\"/>";
+        << xml_escape(unit.case_name) << "\" time=\"" << fixed(unit.seconds, 3) << "\">";
+    if (unit.skipped) out << "<skipped message=\"" << xml_escape(unit.judgement) << "\"/>";
+    else if (!unit.meets) out << "<failure message=\"" << xml_escape(unit.judgement) << "\"/>";
     if (unit.record) {
       out << "<system-out>";
       for (const ComponentResult& c : unit.record->result.components)
-        out << escape_xml(std::string(component_name(c.component)) + ": " + verdict_name(c.verdict) + ", " +
+        out << xml_escape(std::string(component_name(c.component)) + ": " + verdict_name(c.verdict) + ", " +
                           c.reason) << "\n";
       out << "</system-out>";
     }
