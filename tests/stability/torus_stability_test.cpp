@@ -16,7 +16,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <cctype>
 #include <string>
+#include <vector>
 
 namespace adsx {
 namespace {
@@ -44,6 +46,44 @@ class Rng {
   std::mt19937_64 gen_;
 };
 
+// With ADSX_STABILITY_DUMP=DIR, the first `dump_rays` rays of each family are written
+// to DIR/<family>.rays in `adsx trace` format (R r ox oy oz dx dy dz tmin, %.17g) and the
+// oracle's first root to DIR/<family>.oracle ("t" or "miss"), so tools/numerics_table.py
+// can put POV-Ray's answers on the same rays next to ours (docs/numerics.md).
+constexpr std::size_t dump_rays = 2000;
+std::vector<std::string> dumped_rays, dumped_oracle;
+
+void dump_ray(const Torus& torus, const Ray& ray, double t_min, const oracle::quad* roots, int n) {
+  if (!std::getenv("ADSX_STABILITY_DUMP") || dumped_rays.size() >= dump_rays) return;
+  char line[512];
+  std::snprintf(line, sizeof line, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g",
+                torus.major_radius, torus.minor_radius, ray.origin.x, ray.origin.y, ray.origin.z,
+                ray.dir.x, ray.dir.y, ray.dir.z, t_min);
+  dumped_rays.push_back(line);
+  if (n == 0) {
+    dumped_oracle.push_back("miss");
+  } else {
+    std::snprintf(line, sizeof line, "%.17g", double(roots[0]));
+    dumped_oracle.push_back(line);
+  }
+}
+
+void flush_dump(const std::string& family) {
+  const char* dir = std::getenv("ADSX_STABILITY_DUMP");
+  if (!dir) return;
+  std::string stem;
+  for (char c : family) stem += std::isalnum(static_cast<unsigned char>(c)) || c == '.' ? c : '_';
+  for (const char* ext : {".rays", ".oracle"}) {
+    const std::vector<std::string>& lines = ext[1] == 'r' ? dumped_rays : dumped_oracle;
+    if (FILE* f = std::fopen((std::string(dir) + "/" + stem + ext).c_str(), "w")) {
+      for (const std::string& l : lines) std::fprintf(f, "%s\n", l.c_str());
+      std::fclose(f);
+    }
+  }
+  dumped_rays.clear();
+  dumped_oracle.clear();
+}
+
 struct Stats {
   long rays = 0, misses = 0, false_hits = 0, wrong = 0, fallbacks = 0;
   double max_error = 0.0;  // max |dt|·|dir| / S over matched roots
@@ -59,6 +99,7 @@ void check_ray(const Torus& torus, const Ray& ray, double t_min, double t_max, S
   int n_exp = 0;
   for (int i = 0; i < n_all; ++i)
     if (all[i] > t_min && all[i] < t_max) expected[n_exp++] = all[i];
+  if (t_max == infinity) dump_ray(torus, ray, t_min, expected, n_exp);
 
   double got[4];
   TorusSolveInfo info;
@@ -102,6 +143,7 @@ void check_ray(const Torus& torus, const Ray& ray, double t_min, double t_max, S
 }
 
 void report(const std::string& name, const Stats& st) {
+  flush_dump(name);
   std::printf("family %s: rays %ld, misses %ld, false %ld, wrong %ld, max |dt|/S %.2e, fallback %.3f%%\n",
               name.c_str(), st.rays, st.misses, st.false_hits, st.wrong, st.max_error,
               100.0 * double(st.fallbacks) / double(std::max(st.rays, 1L)));
