@@ -74,6 +74,21 @@ struct Prepared {
   bool gouraud = false;
 };
 
+// An upper bound of |M v| / |v| for the linear part of m: the largest column length
+// when the columns are orthogonal (every translate · rotate · scale), else the
+// Frobenius norm. It sizes the world-space bounding sphere, so it must never be low.
+double largest_stretch(const Transform& m) {
+  const glm::dmat4& a = m.matrix();
+  const Vec3 c0(a[0]), c1(a[1]), c2(a[2]);
+  const double l0 = glm::length(c0), l1 = glm::length(c1), l2 = glm::length(c2);
+  const double tolerance = 1e-12 * (l0 * l1 + l1 * l2 + l0 * l2);
+  const bool orthogonal = std::fabs(glm::dot(c0, c1)) <= tolerance &&
+                          std::fabs(glm::dot(c1, c2)) <= tolerance &&
+                          std::fabs(glm::dot(c0, c2)) <= tolerance;
+  return orthogonal ? std::max({l0, l1, l2}) * (1.0 + 1e-12)
+                    : std::sqrt(l0 * l0 + l1 * l1 + l2 * l2);
+}
+
 Prepared prepare(const Scene& scene, const RenderOptions& options) {
   Prepared prep;
   prep.camera = PinholeCamera(scene.camera, scene.image.width, scene.image.height);
@@ -95,8 +110,7 @@ Prepared prepare(const Scene& scene, const RenderOptions& options) {
       p.mesh = std::make_shared<const MeshAccel>(make_torus_mesh(
           obj.major_radius, obj.minor_radius, obj.tessellation->rings, obj.tessellation->sides));
     p.material = obj.material;
-    const Vec3 s = glm::abs(obj.transform.scale);
-    p.world_size = torus_bounding_radius(p.torus) * std::max({s.x, s.y, s.z});
+    p.world_size = torus_bounding_radius(p.torus) * largest_stretch(p.world_from_object);
     p.world_centre = p.world_from_object.apply_point(Vec3(0.0));
     const double cull_radius = p.world_size * (1.0 + 1e-9);
     p.cull_radius_squared = cull_radius * cull_radius;

@@ -37,10 +37,11 @@ TEST(ImageIo, RoundTripKeepsEveryChannelByName) {
     for (int y = 0; y < 3; ++y)
       for (int x = 0; x < 5; ++x) EXPECT_EQ(back.at(x, y, b), img.at(x, y, a)) << name;
   }
-  // No temporary file is left next to it.
+  // No temporary file of this write is left next to it.
+  const std::string stem = fs::path(path).stem().string();
   int files = 0;
   for (const auto& e : fs::directory_iterator(fs::path(path).parent_path()))
-    files += e.path().filename().string().find("round") != std::string::npos;
+    files += e.path().filename().string().find(stem) != std::string::npos;
   EXPECT_EQ(files, 1);
 }
 

@@ -641,3 +641,30 @@ TEST(Render, ExrFileIsByteIdenticalAcrossRuns) {
 
 }  // namespace
 }  // namespace adsx
+
+namespace adsx {
+namespace {
+
+// The renderer reads an object's placement from world_from_object alone (the bounding
+// sphere that culls rays included): a scaled, rotated, translated torus given only as a
+// matrix renders exactly like the same placement written as a transform.
+TEST(Render, PlacementComesFromTheMatrixAlone) {
+  Scene written = load_scene(ADSX_SOURCE_DIR "/golden/scenes/phong-positional.json");
+  written.image.width = 64;
+  written.image.height = 64;
+  written.objects[0].transform = ObjectTransform{Vec3(1.2, 0.8, 1.5), Vec3(25, 10, 0), Vec3(0.3, -0.2, 0)};
+  written.objects[0].world_from_object = make_world_from_object(
+      written.objects[0].transform.scale, written.objects[0].transform.rotate_deg,
+      written.objects[0].transform.translate);
+  Scene matrix_only = written;
+  matrix_only.objects[0].transform = ObjectTransform{};  // identity, as a test or API user may leave it
+  const Image a = render(written), b = render(matrix_only);
+  EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * 4), 0);
+  int covered = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) covered += a.at(x, y, a.channel_index("A")) == 1.0f;
+  EXPECT_GT(covered, 64 * 64 / 5);  // the scaled torus fills much of the frame
+}
+
+}  // namespace
+}  // namespace adsx
