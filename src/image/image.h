@@ -10,10 +10,56 @@
 // used only in image_io.cpp; this header does not expose it.
 
 #include <cstddef>
+#include <cstdlib>
+#include <cstring>
+#include <new>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace adsx {
+
+// A fixed-size float array that starts as zeros. It comes from calloc, whose large
+// blocks are pages the kernel zeroes only when first touched: a 1024² canonical image
+// (54 MB) costs nothing to create, and the render threads fault in their own tiles in
+// parallel instead of one thread spending ~20 ms on a memset first.
+class PixelBuffer {
+ public:
+  PixelBuffer() = default;
+  explicit PixelBuffer(std::size_t n) : data_(allocate(n)), size_(n) {}
+  PixelBuffer(const PixelBuffer& o) : data_(allocate(o.size_)), size_(o.size_) {
+    if (size_ > 0) std::memcpy(data_, o.data_, size_ * sizeof(float));
+  }
+  PixelBuffer(PixelBuffer&& o) noexcept
+      : data_(std::exchange(o.data_, nullptr)), size_(std::exchange(o.size_, 0)) {}
+  PixelBuffer& operator=(PixelBuffer o) noexcept {
+    std::swap(data_, o.data_);
+    std::swap(size_, o.size_);
+    return *this;
+  }
+  ~PixelBuffer() { std::free(data_); }
+
+  float* data() { return data_; }
+  const float* data() const { return data_; }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  float& operator[](std::size_t i) { return data_[i]; }
+  const float& operator[](std::size_t i) const { return data_[i]; }
+  float* begin() { return data_; }
+  float* end() { return data_ + size_; }
+  const float* begin() const { return data_; }
+  const float* end() const { return data_ + size_; }
+
+ private:
+  static float* allocate(std::size_t n) {
+    if (n == 0) return nullptr;
+    void* p = std::calloc(n, sizeof(float));
+    if (!p) throw std::bad_alloc();
+    return static_cast<float*>(p);
+  }
+  float* data_ = nullptr;
+  std::size_t size_ = 0;
+};
 
 // Channel names of the canonical image, in the order adsx writes them.
 const std::vector<std::string>& canonical_channels();        // R G B A + the terms
@@ -23,7 +69,7 @@ struct Image {
   int width = 0;
   int height = 0;
   std::vector<std::string> channels;
-  std::vector<float> pixels;  // (y * width + x) * channels.size() + c
+  PixelBuffer pixels;  // (y * width + x) * channels.size() + c; zeros when created
   // Per channel: true when the file it was read from stored the channel as half.
   std::vector<bool> from_half;
 

@@ -30,7 +30,7 @@ const std::vector<std::string>& canonical_optional_channels() {
 
 Image::Image(int w, int h, std::vector<std::string> names)
     : width(w), height(h), channels(std::move(names)),
-      pixels(static_cast<std::size_t>(w) * h * channels.size(), 0.0f),
+      pixels(static_cast<std::size_t>(w) * h * channels.size()),
       from_half(channels.size(), false) {}
 
 int Image::channel_index(const std::string& name) const {
