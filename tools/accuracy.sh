@@ -78,7 +78,7 @@ Knobs and what is held fixed:
   n²+1 samples, \`+A0.0 +AM1 +Rn -J\`); the time is the whole run, one process per term
   (combined, ambient, diffuse, specular), dominated by POV-Ray's start-up;
   **povray-term** gives POV-Ray's own Trace Time of each term's render, with that
-  term's error. The "1 spp sturm" rows use POV-Ray's Sturm root finder (`sturm` in the
+  term's error. The "1 spp sturm" rows use POV-Ray's Sturm root finder (\`sturm\` in the
   torus) instead of its closed form.
 - **blender**: shader-node mode, 1 spp, one Blender process per scene against a batch of
   scenes in one process (time per scene); errors against the reference render of the
