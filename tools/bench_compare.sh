@@ -10,9 +10,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 adsx=${1:-${ADSX:-}}
 runs=${2:-15}
-if [[ -z "$adsx" ]]; then
-  adsx=$(find "$root" -path '*/build*' -type f -name adsx -perm -u+x 2>/dev/null | head -n1 || true)
-fi
+[[ -n "$adsx" ]] || adsx=$root/build/adsx  # the binary tools/setup.sh builds
 [[ -x "$adsx" ]] || { echo "bench_compare: adsx binary not found (pass it as \$1)" >&2; exit 2; }
 command -v idiff >/dev/null || { echo "bench_compare: idiff not installed" >&2; exit 2; }
 command -v oiiotool >/dev/null || { echo "bench_compare: oiiotool not installed" >&2; exit 2; }
