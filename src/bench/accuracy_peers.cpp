@@ -4,6 +4,7 @@
 
 #include "bench/accuracy_internal.h"
 #include "core/error.h"
+#include "core/stopwatch.h"
 #include "exporters/blender/runner.h"
 #include "exporters/common/process.h"
 #include "exporters/povray/runner.h"
@@ -22,9 +23,6 @@ namespace adsx::bench_detail {
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // "Trace Time:  0 hours  0 minutes  0 seconds (0.030 seconds)" → 0.030; -1 if absent.
 double povray_trace_seconds(const std::string& log_path) {
@@ -153,7 +151,7 @@ void run_blender_peer(const Scene& base, const Image& truth, const AccuracyOptio
   for (int r = 0; r < options.peer_repeats; ++r) {
     BlenderRunOptions run;
     run.work_dir = options.scratch_directory + "/blender-process-" + std::to_string(r);
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     results = render_with_blender(std::vector<Scene>{scene}, blender, run);
     per_process.push_back(seconds_since(start));
     if (results.empty() || results[0].outcome != RunOutcome::ok) {
@@ -164,7 +162,7 @@ void run_blender_peer(const Scene& base, const Image& truth, const AccuracyOptio
   }
   BlenderRunOptions batch_run;
   batch_run.work_dir = options.scratch_directory + "/blender-batch";
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   const std::vector<BlenderResult> batch = render_with_blender(
       std::vector<Scene>(static_cast<std::size_t>(options.peer_repeats), scene), blender,
       batch_run);

@@ -5,6 +5,7 @@
 #include "bench/accuracy_internal.h"
 #include "compare/compare.h"
 #include "core/error.h"
+#include "core/stopwatch.h"
 #include "render/renderer.h"
 
 #include <algorithm>
@@ -95,10 +96,10 @@ Measured measure(const Scene& scene, const RenderOptions& options, int repeats) 
   Measured m;
   std::vector<double> seconds;
   for (int r = 0; r < repeats; ++r) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     m.image = render(scene, options);
     seconds.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        seconds_since(start));
   }
   m.time = timing_stats(std::move(seconds));
   return m;

@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include "core/error.h"
+#include "core/stopwatch.h"
 #include "geometry/mesh_accel.h"
 #include "geometry/torus.h"
 #include "render/camera.h"
@@ -20,12 +21,6 @@
 namespace adsx {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // ---------------------------------------------------------------------------------
 // The scene, prepared once: transforms inverted, lights normalised, and every

@@ -3,6 +3,7 @@
 // both of its images exist (docs/suite.md, "How a run proceeds").
 
 #include "suite/suite.h"
+#include "core/stopwatch.h"
 
 #include "compare/compare.h"
 #include "core/error.h"
@@ -24,12 +25,6 @@
 namespace adsx {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // One case x backend to run, with everything its thread needs.
 struct Unit {
