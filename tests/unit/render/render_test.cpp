@@ -668,3 +668,53 @@ TEST(Render, PlacementComesFromTheMatrixAlone) {
 
 }  // namespace
 }  // namespace adsx
+
+namespace adsx {
+namespace {
+
+// docs/model.md, "light exactly at P": the light adds nothing to diffuse and specular,
+// its La still counts in ambient. The hit point of a pixel is recomputed bit for bit, so
+// a light placed at the probed point sits exactly there.
+TEST(Render, LightExactlyAtTheShadedPointAddsOnlyAmbient) {
+  Scene scene = load_scene(ADSX_SOURCE_DIR "/golden/scenes/phong-positional.json");
+  const SampleProbe before = probe_sample(scene, 128.5, 100.5);
+  ASSERT_TRUE(before.hit);
+  ASSERT_GT(before.diffuse.x, 0.0);
+  scene.lights[0].position = before.point;
+  scene.lights[0].ambient = Rgb(0.25, 0.5, 1.0);
+  const SampleProbe at = probe_sample(scene, 128.5, 100.5);
+  ASSERT_TRUE(at.hit);
+  ASSERT_EQ(at.point, before.point);
+  EXPECT_EQ(at.diffuse, Rgb(0.0));
+  EXPECT_EQ(at.specular, Rgb(0.0));
+  const Material& m = scene.materials[scene.objects[at.object].material];
+  EXPECT_EQ(at.ambient, mul(scene.global_ambient + scene.lights[0].ambient, m.ambient));
+}
+
+// docs/model.md, "N·L = ±1e-17": the gate is N·L > 0, applied literally. A directional
+// light almost in the tangent plane gives diffuse = (N·L)·Ld⊙Kd when N·L comes out
+// positive and exactly 0 otherwise, finite either way.
+TEST(Render, GrazingLightFollowsTheStrictGate) {
+  Scene scene = load_scene(ADSX_SOURCE_DIR "/golden/scenes/diffuse-directional.json");
+  const SampleProbe p = probe_sample(scene, 128.5, 90.5);
+  ASSERT_TRUE(p.hit);
+  const Vec3 n = p.normal;
+  const Vec3 tangent = glm::normalize(glm::cross(n, std::fabs(n.x) < 0.6 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
+  int positive = 0, not_positive = 0;
+  for (double eps : {1e-17, -1e-17, 1e-16, -1e-16, 0.0, 3e-17}) {
+    scene.lights[0].direction = -(tangent + eps * n);
+    const Vec3 l = -glm::normalize(scene.lights[0].direction);  // as the renderer forms it
+    const double n_dot_l = glm::dot(n, l);
+    const SampleProbe g = probe_sample(scene, 128.5, 90.5);
+    const Material& m = scene.materials[scene.objects[g.object].material];
+    const Rgb expected = n_dot_l > 0.0 ? n_dot_l * mul(scene.lights[0].diffuse, m.diffuse) : Rgb(0.0);
+    EXPECT_EQ(g.diffuse, expected) << "eps " << eps << ", N.L " << n_dot_l;
+    EXPECT_TRUE(is_finite(g.diffuse));
+    (n_dot_l > 0.0 ? positive : not_positive)++;
+  }
+  EXPECT_GT(positive, 0);      // both sides of the gate were exercised
+  EXPECT_GT(not_positive, 0);
+}
+
+}  // namespace
+}  // namespace adsx
