@@ -52,11 +52,8 @@ void check_output_path(const std::string& path) {
     throw InputError(path + ": directory " + dir.string() + " does not exist");
 }
 
-void render_one(const RenderVerbOptions& opt, const std::string& scene_path,
-                const std::string& exr_path, const std::string& png_path) {
-  check_output_path(exr_path);
-  if (!png_path.empty()) check_output_path(png_path);
-  const Scene scene = load_scene(scene_path);
+void render_one(const RenderVerbOptions& opt, const Scene& scene, const std::string& exr_path,
+                const std::string& png_path) {
   RenderOptions ro;
   ro.threads = opt.threads;
   ro.samples_per_pixel = opt.spp;
@@ -76,7 +73,9 @@ void run(const RenderVerbOptions& opt) {
   }
   if (opt.scenes.size() == 1 && opt.out_dir.empty()) {
     if (opt.output.empty()) throw InputError("render: give -o OUT.exr (or --out-dir DIR)");
-    render_one(opt, opt.scenes[0], opt.output, opt.preview);
+    check_output_path(opt.output);
+    if (!opt.preview.empty()) check_output_path(opt.preview);
+    render_one(opt, load_scene(opt.scenes[0]), opt.output, opt.preview);
     return;
   }
   if (opt.out_dir.empty()) throw InputError("render: several scenes need --out-dir DIR");
@@ -87,7 +86,7 @@ void run(const RenderVerbOptions& opt) {
     const Scene scene = load_scene(opt.scenes[i]);
     const std::string base = (std::filesystem::path(opt.out_dir) / scene.name).string();
     std::cerr << "[" << i + 1 << "/" << opt.scenes.size() << "] " << scene.name << "\n";
-    render_one(opt, opt.scenes[i], base + ".exr", base + ".png");
+    render_one(opt, scene, base + ".exr", base + ".png");
   }
 }
 
