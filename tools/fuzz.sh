@@ -4,12 +4,17 @@
 # seed corpus. Exit 0 when no fuzzer found anything; otherwise non-zero, with each
 # crashing input saved as tests/fuzz/findings/<fuzzer>-<kind>-<hash>.
 # Environment: ADSX_FUZZ_BUILD (build dir, default build-fuzz), ADSX_FUZZ_JOBS (-j for
-# the build, default 2).
+# the build, default 2), ADSX_FUZZ_SEED (libFuzzer's -seed; unset: a new random seed
+# each run). With a seed and an empty scratch corpus a run tries the same inputs in the
+# same order on every machine, so CI's result can be reproduced; exploring is done
+# without one.
 set -u
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${ADSX_FUZZ_BUILD:-$root/build-fuzz}
 seconds=${1:-60}
 jobs=${ADSX_FUZZ_JOBS:-2}
+seed_flag=()
+[ -n "${ADSX_FUZZ_SEED:-}" ] && seed_flag=(-seed="$ADSX_FUZZ_SEED")
 fuzzers="fuzz_scene_loader:corpus_scene fuzz_image_checks:corpus_image"
 
 mkdir -p "$build"
@@ -30,11 +35,12 @@ for entry in $fuzzers; do
   # The fuzzer adds what it learns to its first corpus directory: keep the repository's
   # seeds read-only and let it grow a scratch copy.
   work=$build/corpus/$name
+  [ -n "${ADSX_FUZZ_SEED:-}" ] && rm -rf "$work"
   mkdir -p "$work"
-  echo "== $name: ${seconds}s"
+  echo "== $name: ${seconds}s${ADSX_FUZZ_SEED:+, seed $ADSX_FUZZ_SEED}"
   # halt_on_error: the first ASan/UBSan report ends the run with the input saved.
   ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    "$build/$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    "$build/$name" "${seed_flag[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -artifact_prefix="$findings/$name-" -print_final_stats=1 "$work" "$seeds" \
     >"$build/$name.log" 2>&1
   rc=$?

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 
 namespace {
@@ -71,6 +72,9 @@ int main(int argc, char** argv) {
   } catch (const adsx::ExternalError& e) {
     print_error(e.what());
     return exit_external_failure;
+  } catch (const std::bad_alloc&) {
+    print_error("out of memory");
+    return exit_internal_error;
   } catch (const std::exception& e) {
     print_error(std::string("internal error: ") + e.what());
     return exit_internal_error;

@@ -88,8 +88,13 @@ struct Image {
   bool any_half() const;
 };
 
-// Reads any image OpenImageIO can read (first subimage), as float. Throws InputError.
+// Reads an OpenEXR file (first part) as float, whatever its name; any other format is an
+// InputError. So is a header claiming more pixels than the file's size can hold (more
+// than 16 M + 1024 per byte samples), before anything that size is allocated.
 Image read_image(const std::string& path);
+
+// The same for any format OpenImageIO reads (PNG screenshots in tests, previews).
+Image read_any_image(const std::string& path);
 
 // rle is the fast choice for working images (a 1024² canonical image in ~0.05 s, about
 // 2× the size of zip); zip is for stored goldens (smallest, ~0.6 s at 1024²).

@@ -130,34 +130,73 @@ void check_exr_header(const std::string& path) {
   }
 }
 
-}  // namespace
+// The most samples a file of `file_size` bytes can plausibly decode to. No compression
+// OpenEXR or PNG uses gets more than deflate's ~1032:1, i.e. ~516 half or ~258 float
+// samples per byte of file; 1024 per byte leaves a margin of 2-4x, and 16 M samples are
+// allowed to any file (a 1024² canonical image has 13.6 M). A header that claims more is
+// lying, and allocating what it claims is how a 1 KB file costs gigabytes
+// (tests/fuzz/findings).
+std::uint64_t plausible_samples(std::uint64_t file_size) {
+  return (std::uint64_t{1} << 24) + 1024 * file_size;
+}
 
-Image read_image(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
-  if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected an image");
-  check_exr_header(path);
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw InputError(path + ": cannot read image: " + one_line(OIIO::geterror()));
-  const OIIO::ImageSpec& spec = in->spec();
+Image read_opened(OIIO::ImageInput& in, const std::string& path) {
+  const OIIO::ImageSpec& spec = in.spec();
   if (spec.deep) throw InputError(path + ": deep images are not supported");
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     throw InputError(path + ": image has no pixels");
+  std::error_code ec;
+  const auto file_size = static_cast<std::uint64_t>(fs::file_size(path, ec));
+  const std::uint64_t samples = static_cast<std::uint64_t>(spec.width) *
+                                static_cast<std::uint64_t>(spec.height) *
+                                static_cast<std::uint64_t>(spec.nchannels);
+  if (samples > plausible_samples(file_size))
+    throw InputError(path + ": header claims " + std::to_string(spec.width) + "x" +
+                     std::to_string(spec.height) + "x" + std::to_string(spec.nchannels) +
+                     " samples, more than a " + std::to_string(file_size) +
+                     "-byte file can hold");
+  // A data window that is not the display window: read it only if it covers the display
+  // window exactly; otherwise refuse rather than guess where it goes.
+  if (spec.full_width != 0 && (spec.full_width != spec.width || spec.full_height != spec.height))
+    throw InputError(path + ": data window differs from display window");
   Image img(spec.width, spec.height, spec.channelnames);
   for (int c = 0; c < spec.nchannels; ++c)
     img.from_half[c] = spec.channelformat(c) == OIIO::TypeDesc::HALF;
-  // Row 0 at the top is OIIO's convention as well; read the data window as float.
-  if (spec.x != 0 || spec.y != 0 || spec.full_width != spec.width ||
-      spec.full_height != spec.height) {
-    // A data window that is not the display window: read it, but place it at the origin
-    // only if it covers the display window exactly; otherwise refuse rather than guess.
-    if (spec.full_width != 0 && (spec.full_width != spec.width || spec.full_height != spec.height))
-      throw InputError(path + ": data window differs from display window");
-  }
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
-    throw InputError(path + ": cannot read pixels: " + one_line(in->geterror()));
-  in->close();
+  // Row 0 at the top is OIIO's convention as well.
+  if (!in.read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
+    throw InputError(path + ": cannot read pixels: " + one_line(in.geterror()));
+  in.close();
   return img;
+}
+
+void check_readable_file(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected an image");
+}
+
+}  // namespace
+
+Image read_image(const std::string& path) {
+  check_readable_file(path);
+  check_exr_header(path);
+  // Only the OpenEXR reader: a canonical image is an EXR whatever its name, and letting
+  // OIIO try every format it knows on a file that is not one opens adsx to every reader's
+  // bugs (the fuzzer's WebP file that claimed 16247x16384 pixels).
+  auto in = OIIO::ImageInput::create("openexr");
+  if (!in) throw InputError(path + ": OpenImageIO has no OpenEXR reader");
+  OIIO::ImageSpec spec;
+  if (!in->open(path, spec))
+    throw InputError(path + ": cannot read image: " + one_line(in->geterror()));
+  return read_opened(*in, path);
+}
+
+Image read_any_image(const std::string& path) {
+  check_readable_file(path);
+  check_exr_header(path);
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw InputError(path + ": cannot read image: " + one_line(OIIO::geterror()));
+  return read_opened(*in, path);
 }
 
 void write_exr(const Image& image, const std::string& path, ExrCompression compression) {

@@ -124,7 +124,7 @@ TEST(ReportHtml, PageRendersWithImagesTableAndControls) {
       html_path + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   ASSERT_TRUE(fs::exists(shot));
-  const Image png = read_image(shot.string());
+  const Image png = read_any_image(shot.string());
   EXPECT_EQ(png.width, 1200);
   // Not a single colour: count distinct pixel colours.
   std::set<std::array<float, 3>> colours;

@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <unistd.h>
 
@@ -54,6 +56,68 @@ TEST(ImageIo, CorruptHeaderIsAnInputErrorNotAHugeAllocation) {
     FAIL() << "read a corrupt file";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("corrupt EXR header"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ImageIo, OnlyOpenExrIsReadWhateverTheName) {
+  // The fuzzer's second finding: a WebP file named .exr that claims 16247x16384 pixels.
+  // read_image must not hand it to OIIO's other readers.
+  const std::string finding = ADSX_SOURCE_DIR
+      "/tests/fuzz/findings/fuzz_image_checks-oom-c89e492d29d08984c58f7ea4bcca94f3534d4a8f";
+  try {
+    read_image(finding);
+    FAIL() << "read a WebP file as a canonical image";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot read image"), std::string::npos) << e.what();
+  }
+  // A real PNG is refused by read_image and read by read_any_image.
+  Image img(3, 2, {"R", "G", "B"});
+  img.at(2, 1, 1) = 1.0f;
+  const std::string png = temp_path("tiny.png");
+  write_png_preview(img, png, 1.0, "R", "G", "B");
+  EXPECT_THROW(read_image(png), InputError);
+  const Image back = read_any_image(png);
+  EXPECT_EQ(back.width, 3);
+  EXPECT_EQ(back.at(2, 1, 1), 1.0f);
+  EXPECT_EQ(back.at(1, 1, 1), 0.0f);
+}
+
+// Rewrites both windows of an EXR header in place to (0,0)-(w-1,h-1).
+void patch_windows(const std::string& path, int w, int h) {
+  std::fstream f(path, std::ios::binary | std::ios::in | std::ios::out);
+  std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  for (const std::string name : {"dataWindow", "displayWindow"}) {
+    const std::string key = name + std::string("\0box2i\0", 7);
+    const std::size_t at = bytes.find(key);
+    ASSERT_NE(at, std::string::npos) << name;
+    const std::int32_t box[4] = {0, 0, w - 1, h - 1};  // little-endian on this machine
+    f.seekp(static_cast<std::streamoff>(at + key.size() + 4));
+    f.write(reinterpret_cast<const char*>(box), sizeof box);
+  }
+}
+
+TEST(ImageIo, HeaderClaimingMorePixelsThanTheFileHoldsIsRefusedBeforeAllocating) {
+  Image img(4, 4, canonical_channels());
+  const std::string path = temp_path("claims.exr");
+  write_exr(img, path, ExrCompression::zip);
+  // 2e6 x 16 x 13 float samples would be 1.7 GB; the file is well under 2 KB. (A taller
+  // claim fails earlier, in OpenEXR, on the missing table of chunk offsets.)
+  patch_windows(path, 2000000, 16);
+  try {
+    read_image(path);
+    FAIL() << "read an implausible header";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("header claims 2000000x16x13 samples"),
+              std::string::npos) << e.what();
+  }
+  // The limit is not a fixed size: a header that is merely large but plausible for the
+  // file gets to the pixel read, which then fails on the missing data, not on the size.
+  patch_windows(path, 64, 64);
+  try {
+    read_image(path);
+    FAIL() << "read pixels that are not there";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find("header claims"), std::string::npos) << e.what();
   }
 }
 
