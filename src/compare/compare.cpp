@@ -72,6 +72,28 @@ std::vector<std::string> needed_channels(const CompareOptions& options) {
   return names;
 }
 
+// Runs fn(band, y0, y1) over fixed bands of `band_rows` rows, spread over up to
+// hardware_concurrency threads. Callers keep results per band and combine them in band
+// order, so nothing depends on the thread count.
+template <class Fn>
+void for_each_band(int height, int band_rows, Fn&& fn) {
+  const int bands = (height + band_rows - 1) / band_rows;
+  auto run = [&](int first, int step) {
+    for (int band = first; band < bands; band += step)
+      fn(band, band * band_rows, std::min(height, (band + 1) * band_rows));
+  };
+  const int workers =
+      std::max(1, std::min(bands, static_cast<int>(std::thread::hardware_concurrency())));
+  std::vector<std::thread> threads;
+  for (int w = 1; w < workers; ++w) threads.emplace_back(run, w, workers);
+  run(0, workers);
+  for (std::thread& t : threads) t.join();
+}
+
+int band_count(int height, int band_rows) { return (height + band_rows - 1) / band_rows; }
+
+constexpr int band_rows = 32;
+
 void check_channels_and_values(const Image& image, const std::string& name,
                                const std::vector<std::string>& channels) {
   for (const std::string& ch : channels) {
@@ -85,15 +107,27 @@ void check_channels_and_values(const Image& image, const std::string& name,
   }
   std::vector<int> index;
   for (const std::string& ch : channels) index.push_back(image.channel_index(ch));
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x)
-      for (std::size_t k = 0; k < index.size(); ++k) {
-        const float v = image.at(x, y, index[k]);
-        if (!std::isfinite(v))
-          throw InputError(name + ": non-finite value " + format_number(v) + " at pixel (" +
-                           std::to_string(x) + ", " + std::to_string(y) + ") channel " +
-                           channels[k]);
-      }
+  // The first non-finite value of each band, as pixel * channels + k; -1 when none.
+  const std::size_t nc = image.channels.size();
+  std::vector<long> first_bad(static_cast<std::size_t>(band_count(image.height, band_rows)), -1);
+  for_each_band(image.height, band_rows, [&](int band, int y0, int y1) {
+    const auto p1 = static_cast<std::size_t>(y1) * image.width;
+    for (std::size_t p = static_cast<std::size_t>(y0) * image.width; p < p1; ++p)
+      for (std::size_t k = 0; k < index.size(); ++k)
+        if (!std::isfinite(image.pixels[p * nc + static_cast<std::size_t>(index[k])])) {
+          first_bad[static_cast<std::size_t>(band)] = static_cast<long>(p * index.size() + k);
+          return;
+        }
+  });
+  for (const long bad : first_bad) {
+    if (bad < 0) continue;
+    const auto k = static_cast<std::size_t>(bad) % index.size();
+    const long p = bad / static_cast<long>(index.size());
+    const int x = static_cast<int>(p % image.width), y = static_cast<int>(p / image.width);
+    throw InputError(name + ": non-finite value " + format_number(image.at(x, y, index[k])) +
+                     " at pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                     ") channel " + channels[k]);
+  }
 }
 
 // idiff's value test: fails unless within the absolute OR the relative bound. The
@@ -105,14 +139,27 @@ bool exceeds(double a, double b, double abs_threshold, double rel_threshold) {
   return !(rel <= rel_threshold);
 }
 
+// Sums over a set of pixels. A maximum keeps the earliest pixel in scan order among
+// equals, so sets merge in any order to the same numbers.
 struct Accumulator {
-  ClassMetrics m;
+  long pixels = 0, warn_pixels = 0, fail_pixels = 0, values = 0;
   double sum = 0.0, sum_sq = 0.0;
-  long values = 0;
+  double max_error = -1.0;
+  long max_at = -1;  // y * width + x of the maximum, -1 before the first pixel
+  int max_channel = 0;
+  float max_a = 0.0f, max_b = 0.0f;
+  long ulp_max = -1;
+  long ulp_at = -1;
+  int ulp_channel = 0;
+  std::array<long, 4> histogram{};  // half-ULP distances 0, 1, 2, more
 };
 
+bool replaces(double value, long at, double best, long best_at) {
+  return value > best || (value == best && at < best_at);
+}
+
 // One pixel's errors over the component's channels, summarised once and then added to
-// every set the pixel belongs to.
+// the set the pixel belongs to.
 struct PixelSummary {
   double sum = 0.0, sum_sq = 0.0;
   double max_error = -1.0;
@@ -123,32 +170,73 @@ struct PixelSummary {
   bool warned = false, failed = false;
 };
 
-void add_pixel(Accumulator& acc, int x, int y, const PixelSummary& s,
-               const std::vector<std::string>& names, const float* a, const float* b, bool half) {
-  ++acc.m.pixels;
-  acc.m.warn_pixels += s.warned ? 1 : 0;
-  acc.m.fail_pixels += s.failed ? 1 : 0;
+void add_pixel(Accumulator& acc, long at, const PixelSummary& s, int n, const float* a,
+               const float* b) {
+  ++acc.pixels;
+  acc.warn_pixels += s.warned ? 1 : 0;
+  acc.fail_pixels += s.failed ? 1 : 0;
   acc.sum += s.sum;
   acc.sum_sq += s.sum_sq;
-  acc.values += static_cast<long>(names.size());
-  if (s.max_error > acc.m.max.error) {
-    const int c = s.max_channel;
-    acc.m.max = MaxError{s.max_error, x, y, names[static_cast<std::size_t>(c)], a[c], b[c]};
+  acc.values += n;
+  if (s.max_error > acc.max_error) {  // pixels arrive in scan order within a set
+    acc.max_error = s.max_error;
+    acc.max_at = at;
+    acc.max_channel = s.max_channel;
+    acc.max_a = a[s.max_channel];
+    acc.max_b = b[s.max_channel];
   }
-  if (!half) return;
-  for (std::size_t k = 0; k < 4; ++k) acc.m.ulp.histogram[k] += s.histogram[k];
-  if (!acc.m.ulp.present || s.ulp_max > acc.m.ulp.max) {
-    acc.m.ulp.present = true;
-    acc.m.ulp.max = s.ulp_max;
-    acc.m.ulp.x = x;
-    acc.m.ulp.y = y;
-    acc.m.ulp.channel = names[static_cast<std::size_t>(s.ulp_channel)];
+  if (s.ulp_max < 0) return;  // not a half component
+  for (std::size_t k = 0; k < 4; ++k) acc.histogram[k] += s.histogram[k];
+  if (s.ulp_max > acc.ulp_max) {
+    acc.ulp_max = s.ulp_max;
+    acc.ulp_at = at;
+    acc.ulp_channel = s.ulp_channel;
   }
 }
 
-ClassMetrics finish(Accumulator& acc, bool half) {
-  ClassMetrics m = acc.m;
+void merge(Accumulator& into, const Accumulator& from) {
+  into.pixels += from.pixels;
+  into.warn_pixels += from.warn_pixels;
+  into.fail_pixels += from.fail_pixels;
+  into.sum += from.sum;
+  into.sum_sq += from.sum_sq;
+  into.values += from.values;
+  if (from.max_at >= 0 && replaces(from.max_error, from.max_at, into.max_error, into.max_at)) {
+    into.max_error = from.max_error;
+    into.max_at = from.max_at;
+    into.max_channel = from.max_channel;
+    into.max_a = from.max_a;
+    into.max_b = from.max_b;
+  }
+  for (std::size_t k = 0; k < 4; ++k) into.histogram[k] += from.histogram[k];
+  if (from.ulp_at >= 0 && replaces(static_cast<double>(from.ulp_max), from.ulp_at,
+                                   static_cast<double>(into.ulp_max), into.ulp_at)) {
+    into.ulp_max = from.ulp_max;
+    into.ulp_at = from.ulp_at;
+    into.ulp_channel = from.ulp_channel;
+  }
+}
+
+ClassMetrics finish(const Accumulator& acc, std::string name,
+                    const std::vector<std::string>& channels, int width, bool half) {
+  ClassMetrics m;
+  m.name = std::move(name);
+  m.pixels = acc.pixels;
+  m.warn_pixels = acc.warn_pixels;
+  m.fail_pixels = acc.fail_pixels;
+  if (acc.max_at >= 0) {
+    m.max = MaxError{acc.max_error, static_cast<int>(acc.max_at % width),
+                     static_cast<int>(acc.max_at / width),
+                     channels[static_cast<std::size_t>(acc.max_channel)], acc.max_a, acc.max_b};
+  }
   m.ulp.present = half;
+  m.ulp.histogram = acc.histogram;
+  if (half && acc.ulp_at >= 0) {
+    m.ulp.max = acc.ulp_max;
+    m.ulp.x = static_cast<int>(acc.ulp_at % width);
+    m.ulp.y = static_cast<int>(acc.ulp_at / width);
+    m.ulp.channel = channels[static_cast<std::size_t>(acc.ulp_channel)];
+  }
   if (acc.values > 0) {
     m.mean = acc.sum / static_cast<double>(acc.values);
     m.rms = std::sqrt(acc.sum_sq / static_cast<double>(acc.values));
@@ -161,12 +249,14 @@ ClassMetrics finish(Accumulator& acc, bool half) {
   return m;
 }
 
-// Channel values of one component at one pixel, gathered so the inner loops are plain.
+// Where one component's channels are in one image (at most three of them).
 struct ComponentView {
   const Image& image;
-  std::vector<int> index;
+  int n = 0;
+  std::array<int, 3> index{};
   void get(int x, int y, float* out) const {
-    for (std::size_t c = 0; c < index.size(); ++c) out[c] = image.at(x, y, index[c]);
+    const float* px = &image.pixels[(static_cast<std::size_t>(y) * image.width + x) * image.channels.size()];
+    for (int c = 0; c < n; ++c) out[c] = px[index[static_cast<std::size_t>(c)]];
   }
 };
 
@@ -176,24 +266,23 @@ bool matches_nearby(const ComponentView& here, const ComponentView& other, int x
                     const Tolerance& t) {
   float v[3], w[3];
   here.get(x, y, v);
-  const std::size_t n = here.index.size();
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       const int qx = x + dx, qy = y + dy;
       if (qx < 0 || qy < 0 || qx >= other.image.width || qy >= other.image.height) continue;
       other.get(qx, qy, w);
       bool all = true;
-      for (std::size_t c = 0; c < n && all; ++c)
-        all = !exceeds(v[c], w[c], t.fail, t.fail_relative);
+      for (int c = 0; c < here.n && all; ++c) all = !exceeds(v[c], w[c], t.fail, t.fail_relative);
       if (all) return true;
     }
   return false;
 }
 
-bool component_is_half(const Image& a, const Image& b, const std::vector<int>& ia,
-                       const std::vector<int>& ib) {
-  for (std::size_t c = 0; c < ia.size(); ++c) {
-    const auto ca = static_cast<std::size_t>(ia[c]), cb = static_cast<std::size_t>(ib[c]);
+bool component_is_half(const Image& a, const Image& b, const ComponentView& va,
+                       const ComponentView& vb) {
+  for (int c = 0; c < va.n; ++c) {
+    const auto ca = static_cast<std::size_t>(va.index[static_cast<std::size_t>(c)]);
+    const auto cb = static_cast<std::size_t>(vb.index[static_cast<std::size_t>(c)]);
     if ((ca < a.from_half.size() && a.from_half[ca]) || (cb < b.from_half.size() && b.from_half[cb]))
       return true;
   }
@@ -211,44 +300,42 @@ struct ComponentSetup {
 
 ComponentSetup setup_component(const Image& a, const Image& b, Component component,
                                const Tolerance& t) {
-  ComponentSetup s{component, component_channels(component), {a, {}}, {b, {}}, t, false};
-  for (const std::string& ch : s.channels) {
-    s.va.index.push_back(a.channel_index(ch));
-    s.vb.index.push_back(b.channel_index(ch));
+  ComponentSetup s{component, component_channels(component), {a}, {b}, t, false};
+  s.va.n = s.vb.n = static_cast<int>(s.channels.size());
+  for (std::size_t c = 0; c < s.channels.size(); ++c) {
+    s.va.index[c] = a.channel_index(s.channels[c]);
+    s.vb.index[c] = b.channel_index(s.channels[c]);
   }
-  s.half = component_is_half(a, b, s.va.index, s.vb.index);
+  s.half = component_is_half(a, b, s.va, s.vb);
   return s;
 }
 
-// Sums of one component over a band of rows: 0 all, 1 interior, 2 edge, 3 background,
-// 4 + k mask k, and the judged set.
+// Sums of one component over a band of rows, one set per pixel class (the values of
+// classify_pixels: 0 background, 1 interior, 2 edge, 3 + k mask k) and the edge pixels
+// that position tolerance did not pass.
 struct ComponentSums {
-  std::vector<Accumulator> acc;
-  Accumulator judged;
-  long edge_unjudged = 0, position_tolerance_passes = 0;
-  explicit ComponentSums(const std::vector<PixelMask>& masks) : acc(4 + masks.size()) {
-    static const char* fixed[] = {"all", "interior", "edge", "background"};
-    for (std::size_t i = 0; i < acc.size(); ++i) acc[i].m.name = i < 4 ? fixed[i] : masks[i - 4].name;
-    judged.m.name = "judged";
-  }
+  std::vector<Accumulator> by_class;
+  Accumulator edge_judged;
+  long position_tolerance_passes = 0;
+  explicit ComponentSums(std::size_t masks) : by_class(3 + masks) {}
 };
 
 PixelSummary summarise_pixel(const ComponentSetup& s, const float* pa, const float* pb) {
   PixelSummary px;
-  for (std::size_t c = 0; c < s.channels.size(); ++c) {
+  for (int c = 0; c < s.va.n; ++c) {
     const double f = std::fabs(static_cast<double>(pa[c]) - static_cast<double>(pb[c]));
     px.sum += f;
     px.sum_sq += f * f;
     if (f > px.max_error) {
       px.max_error = f;
-      px.max_channel = static_cast<int>(c);
+      px.max_channel = c;
     }
     if (s.half) {
       const long u = half_ulp_distance(pa[c], pb[c]);
       ++px.histogram[static_cast<std::size_t>(std::min(u, 3L))];
       if (u > px.ulp_max) {
         px.ulp_max = u;
-        px.ulp_channel = static_cast<int>(c);
+        px.ulp_channel = c;
       }
     }
     px.warned = px.warned || exceeds(pa[c], pb[c], s.t.warn, s.t.warn_relative);
@@ -257,92 +344,87 @@ PixelSummary summarise_pixel(const ComponentSetup& s, const float* pa, const flo
   return px;
 }
 
-void measure_pixel(const ComponentSetup& s, int x, int y, int cls, ComponentSums& sums) {
-  static const int class_slot[] = {3, 1, 2};  // background, interior, edge
+void measure_pixel(const ComponentSetup& s, const float* row_a, const float* row_b, int x,
+                   int y, int cls, ComponentSums& sums) {
   float pa[3], pb[3];
-  s.va.get(x, y, pa);
-  s.vb.get(x, y, pb);
-  const PixelSummary px = summarise_pixel(s, pa, pb);
-  const std::size_t slot = cls < 3 ? class_slot[cls] : 4 + (cls - 3);
-  add_pixel(sums.acc[0], x, y, px, s.channels, pa, pb, s.half);
-  add_pixel(sums.acc[slot], x, y, px, s.channels, pa, pb, s.half);
-  if (cls >= 3) return;  // caller masks are reported, never judged
-  if (cls == 2 && s.t.edge == EdgePolicy::ignore) {
-    ++sums.edge_unjudged;
-    return;
+  for (int c = 0; c < s.va.n; ++c) {
+    pa[c] = row_a[s.va.index[static_cast<std::size_t>(c)]];
+    pb[c] = row_b[s.vb.index[static_cast<std::size_t>(c)]];
   }
-  if (cls == 2 && s.t.edge == EdgePolicy::position_tolerance && (px.warned || px.failed) &&
-      matches_nearby(s.va, s.vb, x, y, s.t) && matches_nearby(s.vb, s.va, x, y, s.t)) {
+  const PixelSummary px = summarise_pixel(s, pa, pb);
+  const long at = static_cast<long>(y) * s.va.image.width + x;
+  add_pixel(sums.by_class[static_cast<std::size_t>(cls)], at, px, s.va.n, pa, pb);
+  if (cls != 2 || s.t.edge != EdgePolicy::position_tolerance) return;
+  if ((px.warned || px.failed) && matches_nearby(s.va, s.vb, x, y, s.t) &&
+      matches_nearby(s.vb, s.va, x, y, s.t)) {
     ++sums.position_tolerance_passes;
     return;
   }
-  add_pixel(sums.judged, x, y, px, s.channels, pa, pb, s.half);
+  add_pixel(sums.edge_judged, at, px, s.va.n, pa, pb);
 }
 
-// Adds a later band's sums; strict comparisons keep the first maximum in scan order.
-void merge(Accumulator& into, const Accumulator& from) {
-  into.m.pixels += from.m.pixels;
-  into.m.warn_pixels += from.m.warn_pixels;
-  into.m.fail_pixels += from.m.fail_pixels;
-  into.sum += from.sum;
-  into.sum_sq += from.sum_sq;
-  into.values += from.values;
-  if (from.m.max.error > into.m.max.error) into.m.max = from.m.max;
-  for (std::size_t k = 0; k < 4; ++k) into.m.ulp.histogram[k] += from.m.ulp.histogram[k];
-  if (from.m.ulp.present && (!into.m.ulp.present || from.m.ulp.max > into.m.ulp.max)) {
-    const auto histogram = into.m.ulp.histogram;
-    into.m.ulp = from.m.ulp;
-    into.m.ulp.histogram = histogram;
+ComponentResult finish_component(const ComponentSetup& setup, const ComponentSums& total,
+                                 const std::vector<PixelMask>& masks) {
+  ComponentResult r;
+  r.component = setup.component;
+  r.channels = setup.channels;
+  r.half = setup.half;
+  const int width = setup.va.image.width;
+  const auto metrics = [&](const Accumulator& acc, std::string name) {
+    return finish(acc, std::move(name), r.channels, width, r.half);
+  };
+  Accumulator all;
+  for (const Accumulator& acc : total.by_class) merge(all, acc);
+  r.classes.push_back(metrics(all, "all"));
+  r.classes.push_back(metrics(total.by_class[1], "interior"));
+  r.classes.push_back(metrics(total.by_class[2], "edge"));
+  r.classes.push_back(metrics(total.by_class[0], "background"));
+  for (std::size_t k = 0; k < masks.size(); ++k)
+    r.classes.push_back(metrics(total.by_class[3 + k], masks[k].name));
+  // Caller masks are reported, never judged; edge pixels as the policy says.
+  Accumulator judged = total.by_class[0];
+  merge(judged, total.by_class[1]);
+  switch (setup.t.edge) {
+    case EdgePolicy::ignore: r.edge_unjudged = total.by_class[2].pixels; break;
+    case EdgePolicy::position_tolerance: merge(judged, total.edge_judged); break;
+    default: merge(judged, total.by_class[2]); break;
   }
+  r.judged = metrics(judged, "judged");
+  r.position_tolerance_passes = total.position_tolerance_passes;
+  return r;
 }
 
 // All components over all pixels, in fixed bands of rows spread over threads. The sums
 // of a band do not depend on which thread made them and bands merge in order, so the
 // numbers are the same for every thread count.
-std::vector<ComponentResult> measure_components(const Image& a,
+std::vector<ComponentResult> measure_components(const Image& a, const Image& b,
                                                 const std::vector<ComponentSetup>& setups,
                                                 const std::vector<std::uint8_t>& classes,
                                                 const std::vector<PixelMask>& masks) {
-  constexpr int band_rows = 32;
-  const int bands = (a.height + band_rows - 1) / band_rows;
-  std::vector<std::vector<ComponentSums>> sums(static_cast<std::size_t>(bands));
-  auto run_band = [&](int band) {
-    std::vector<ComponentSums> local(setups.size(), ComponentSums(masks));
-    const int y1 = std::min(a.height, (band + 1) * band_rows);
-    for (int y = band * band_rows; y < y1; ++y)
+  std::vector<std::vector<ComponentSums>> sums(
+      static_cast<std::size_t>(band_count(a.height, band_rows)));
+  const std::size_t nca = a.channels.size(), ncb = b.channels.size();
+  for_each_band(a.height, band_rows, [&](int band, int y0, int y1) {
+    std::vector<ComponentSums> local(setups.size(), ComponentSums(masks.size()));
+    for (int y = y0; y < y1; ++y)
       for (int x = 0; x < a.width; ++x) {
-        const int cls = classes[static_cast<std::size_t>(y) * a.width + x];
-        for (std::size_t k = 0; k < setups.size(); ++k) measure_pixel(setups[k], x, y, cls, local[k]);
+        const std::size_t p = static_cast<std::size_t>(y) * a.width + x;
+        const int cls = classes[p];
+        for (std::size_t k = 0; k < setups.size(); ++k)
+          measure_pixel(setups[k], &a.pixels[p * nca], &b.pixels[p * ncb], x, y, cls, local[k]);
       }
     sums[static_cast<std::size_t>(band)] = std::move(local);
-  };
-  const int workers = std::max(1, std::min(bands, static_cast<int>(std::thread::hardware_concurrency())));
-  std::vector<std::thread> threads;
-  for (int w = 1; w < workers; ++w)
-    threads.emplace_back([&, w] {
-      for (int band = w; band < bands; band += workers) run_band(band);
-    });
-  for (int band = 0; band < bands; band += workers) run_band(band);
-  for (std::thread& t : threads) t.join();
-
+  });
   std::vector<ComponentResult> results;
   for (std::size_t k = 0; k < setups.size(); ++k) {
-    ComponentSums total(masks);
+    ComponentSums total(masks.size());
     for (const auto& band : sums) {
-      for (std::size_t i = 0; i < total.acc.size(); ++i) merge(total.acc[i], band[k].acc[i]);
-      merge(total.judged, band[k].judged);
-      total.edge_unjudged += band[k].edge_unjudged;
+      for (std::size_t i = 0; i < total.by_class.size(); ++i)
+        merge(total.by_class[i], band[k].by_class[i]);
+      merge(total.edge_judged, band[k].edge_judged);
       total.position_tolerance_passes += band[k].position_tolerance_passes;
     }
-    ComponentResult r;
-    r.component = setups[k].component;
-    r.channels = setups[k].channels;
-    r.half = setups[k].half;
-    for (Accumulator& ac : total.acc) r.classes.push_back(finish(ac, r.half));
-    r.judged = finish(total.judged, r.half);
-    r.edge_unjudged = total.edge_unjudged;
-    r.position_tolerance_passes = total.position_tolerance_passes;
-    results.push_back(std::move(r));
+    results.push_back(finish_component(setups[k], total, masks));
   }
   return results;
 }
@@ -401,25 +483,32 @@ void validate_inputs(const Image& a, const Image& b, const CompareOptions& optio
 std::vector<std::uint8_t> classify_pixels(const Image& a, const Image& b,
                                           const std::vector<PixelMask>& masks) {
   const int w = a.width, h = a.height;
-  const int ca = a.channel_index("A"), cb = b.channel_index("A");
-  std::vector<std::uint8_t> cls(static_cast<std::size_t>(w) * h, 0);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const float aa = a.at(x, y, ca), ab = b.at(x, y, cb);
-      std::uint8_t c = (aa > 0.0f || ab > 0.0f) ? 2 : 0;
-      if (aa == 1.0f && ab == 1.0f) {
-        // Interior only if no neighbour's coverage differs from 1 in either image.
-        bool all_full = true;
-        for (int dy = -1; dy <= 1 && all_full; ++dy)
-          for (int dx = -1; dx <= 1 && all_full; ++dx) {
-            const int qx = x + dx, qy = y + dy;
-            if (qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
-            all_full = a.at(qx, qy, ca) == 1.0f && b.at(qx, qy, cb) == 1.0f;
-          }
-        c = all_full ? 1 : 2;
-      }
-      cls[static_cast<std::size_t>(y) * w + x] = c;
+  const std::size_t nca = a.channels.size(), ncb = b.channels.size();
+  const auto ca = static_cast<std::size_t>(a.channel_index("A"));
+  const auto cb = static_cast<std::size_t>(b.channel_index("A"));
+  // First where each pixel is covered (bit 0) and fully covered in both images (bit 1),
+  // then interior = fully covered with no neighbour that is not.
+  std::vector<std::uint8_t> state(static_cast<std::size_t>(w) * h);
+  for_each_band(h, band_rows, [&](int, int y0, int y1) {
+    for (std::size_t p = static_cast<std::size_t>(y0) * w; p < static_cast<std::size_t>(y1) * w; ++p) {
+      const float aa = a.pixels[p * nca + ca], ab = b.pixels[p * ncb + cb];
+      state[p] = static_cast<std::uint8_t>(((aa > 0.0f || ab > 0.0f) ? 1 : 0) |
+                                           ((aa == 1.0f && ab == 1.0f) ? 2 : 0));
     }
+  });
+  std::vector<std::uint8_t> cls(state.size(), 0);
+  for_each_band(h, band_rows, [&](int, int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < w; ++x) {
+        const std::size_t p = static_cast<std::size_t>(y) * w + x;
+        if (!(state[p] & 1)) continue;  // background
+        bool all_full = true;
+        for (int qy = std::max(0, y - 1); qy <= std::min(h - 1, y + 1) && all_full; ++qy)
+          for (int qx = std::max(0, x - 1); qx <= std::min(w - 1, x + 1) && all_full; ++qx)
+            all_full = (state[static_cast<std::size_t>(qy) * w + qx] & 2) != 0;
+        cls[p] = all_full ? 1 : 2;
+      }
+  });
   for (std::size_t k = masks.size(); k-- > 0;)  // reverse, so the first mask wins
     for (std::size_t p = 0; p < cls.size(); ++p)
       if (masks[k].inside[p]) cls[p] = static_cast<std::uint8_t>(3 + k);
@@ -440,7 +529,7 @@ ComparisonResult compare_images(const Image& a, const Image& b, const ToleranceS
   result.geometry = measure_geometry(a, b, tolerances.geometry, options.list_limit);
   std::vector<ComponentSetup> setups;
   for (Component c : options.components) setups.push_back(setup_component(a, b, c, tolerances[c]));
-  std::vector<ComponentResult> measured = measure_components(a, setups, classes, options.masks);
+  std::vector<ComponentResult> measured = measure_components(a, b, setups, classes, options.masks);
   for (std::size_t i = 0; i < measured.size(); ++i) {
     const Component c = options.components[i];
     ComponentResult cr = std::move(measured[i]);
