@@ -28,6 +28,10 @@ find_package(OpenImageIO CONFIG REQUIRED)
 get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
 list(FILTER _oiio_includes EXCLUDE REGEX "opencv")
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_includes}")
+# Canonical images (src/image) are read and written with OpenEXR and libpng directly;
+# OpenImageIO is only linked into the plugin src/image builds (image/oiio_plugin.h).
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 
 # Flags every adsx translation unit shares. GLM macros live here, never in a header,

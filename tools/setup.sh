@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake ninja-build pkg-config git python3
-  libglm-dev libopenimageio-dev openimageio-tools nlohmann-json3-dev libcli11-dev
+  libglm-dev libopenimageio-dev openimageio-tools libopenexr-dev libpng-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   clang libclang-rt-14-dev
   povray blender

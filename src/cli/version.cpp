@@ -12,7 +12,8 @@ void setup_version(CLI::App& app, int& result) {
   auto* sub = app.add_subcommand("version", "Print the adsx version and its libraries' versions");
   sub->callback([&result] {
     std::cout << "adsx " << ADSX_VERSION << "\n"
-              << "OpenImageIO " << oiio_version() << "\n"
+              << "OpenEXR " << openexr_version() << "\n"
+              << "OpenImageIO " << oiio_version() << " (plugin)\n"
               << "GLM " << GLM_VERSION_MAJOR << "." << GLM_VERSION_MINOR << "."
               << GLM_VERSION_PATCH << "." << GLM_VERSION_REVISION << "\n";
     result = exit_ok;

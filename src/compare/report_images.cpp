@@ -1,6 +1,7 @@
 // Images of a report: thumbnails, heat maps and difference EXRs. The per-pixel
-// differences come from OpenImageIO (absdiff, maxchan, computePixelStats, color_map);
-// files are written through image/image.h so every write is atomic.
+// differences come from OpenImageIO (absdiff, maxchan, computePixelStats, color_map,
+// through the plugin of image/oiio_plugin.h); files are written through image/image.h so
+// every write is atomic.
 
 #include "compare/report.h"
 
@@ -8,8 +9,7 @@
 
 #include "core/error.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include "image/oiio_plugin.h"
 
 #include <cmath>
 #include <filesystem>
@@ -20,29 +20,27 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The component's channels of `image` as an OIIO buffer (a copy, channel order fixed).
-OIIO::ImageBuf component_buffer(const Image& image, Component component) {
+// The component's channels of `image`, contiguous and in the component's order.
+std::vector<float> component_pixels(const Image& image, Component component) {
   const std::vector<std::string>& names = component_channels(component);
-  const int n = static_cast<int>(names.size());
-  OIIO::ImageSpec spec(image.width, image.height, n, OIIO::TypeDesc::FLOAT);
-  spec.channelnames = names;
-  OIIO::ImageBuf buf(spec);
+  const std::size_t n = names.size(), nc = image.channels.size();
   std::vector<float> data(static_cast<std::size_t>(image.width) * image.height * n);
-  std::vector<int> index;
-  for (const std::string& ch : names) index.push_back(image.channel_index(ch));
-  std::size_t k = 0;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x)
-      for (int c = 0; c < n; ++c) data[k++] = image.at(x, y, index[static_cast<std::size_t>(c)]);
-  buf.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, data.data());
-  return buf;
+  std::vector<std::size_t> index;
+  for (const std::string& ch : names) index.push_back(static_cast<std::size_t>(image.channel_index(ch)));
+  for (std::size_t p = 0, k = 0; p < data.size() / n; ++p)
+    for (std::size_t c = 0; c < n; ++c) data[k++] = image.pixels[p * nc + index[c]];
+  return data;
 }
 
-OIIO::ImageBuf max_abs_buffer(const Image& a, const Image& b, Component component) {
-  const OIIO::ImageBuf diff =
-      OIIO::ImageBufAlgo::absdiff(component_buffer(a, component), component_buffer(b, component));
-  if (diff.has_error()) throw InputError("absdiff failed: " + diff.geterror());
-  return OIIO::ImageBufAlgo::maxchan(diff);
+// Per pixel, the largest |a - b| over the component's channels; `largest` its maximum.
+std::vector<float> max_abs(const Image& a, const Image& b, Component component, double& largest) {
+  const int n = static_cast<int>(component_channels(component).size());
+  std::vector<float> out(static_cast<std::size_t>(a.width) * a.height);
+  if (const char* error = oiio_plugin().max_abs_difference(
+          component_pixels(a, component).data(), component_pixels(b, component).data(), a.width,
+          a.height, n, out.data(), &largest))
+    throw InputError(std::string("difference of ") + component_name(component) + ": " + error);
+  return out;
 }
 
 // Inverse of srgb_encode, so that write_png_preview reproduces the colour map's bytes.
@@ -53,15 +51,14 @@ double srgb_decode(double encoded) {
 // Writes the heat map of `component`; returns its scale (the error mapped to 1).
 double write_heat_map(const Image& a, const Image& b, Component component,
                       const std::string& path) {
-  OIIO::ImageBuf maxabs = max_abs_buffer(a, b, component);
-  const auto stats = OIIO::ImageBufAlgo::computePixelStats(maxabs);
-  const double largest = stats.max.empty() ? 0.0 : stats.max[0];
+  double largest = 0.0;
+  std::vector<float> normalised = max_abs(a, b, component, largest);
   const double scale = largest > 0.0 ? largest : 1.0;  // equal images: all black
-  const OIIO::ImageBuf normalised = OIIO::ImageBufAlgo::mul(maxabs, static_cast<float>(1.0 / scale));
-  const OIIO::ImageBuf mapped = OIIO::ImageBufAlgo::color_map(normalised, 0, "inferno");
-  if (mapped.has_error()) throw InputError(path + ": colour map failed: " + mapped.geterror());
+  for (float& v : normalised) v *= static_cast<float>(1.0 / scale);
   Image heat(a.width, a.height, {"R", "G", "B"});
-  mapped.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, heat.pixels.data());
+  if (const char* error =
+          oiio_plugin().colour_map(normalised.data(), a.width, a.height, "inferno", heat.pixels.data()))
+    throw InputError(path + ": colour map failed: " + error);
   for (float& v : heat.pixels) v = static_cast<float>(srgb_decode(std::clamp(v, 0.0f, 1.0f)));
   write_png_preview(heat, path);
   return scale;
@@ -82,10 +79,8 @@ void make_directory(const std::string& dir) {
 }  // namespace
 
 std::vector<float> max_abs_difference(const Image& a, const Image& b, Component component) {
-  const OIIO::ImageBuf maxabs = max_abs_buffer(a, b, component);
-  std::vector<float> out(static_cast<std::size_t>(a.width) * a.height);
-  maxabs.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, out.data());
-  return out;
+  double largest = 0.0;
+  return max_abs(a, b, component, largest);
 }
 
 void write_report_images(const Image& a, const Image& b, ComparisonRecord& record,
@@ -131,19 +126,13 @@ std::vector<std::string> write_difference_images(const Image& a, const Image& b,
 // OpenImageIO's compare, for compare/oiio_check.h.
 OiioCompareNumbers oiio_compare(const Image& a, const Image& b, Component component,
                                 const Tolerance& t) {
-  const auto cr = OIIO::ImageBufAlgo::compare(
-      component_buffer(a, component), component_buffer(b, component), static_cast<float>(t.fail),
-      static_cast<float>(t.warn), static_cast<float>(t.fail_relative),
-      static_cast<float>(t.warn_relative));
-  OiioCompareNumbers n;
-  n.mean = cr.meanerror;
-  n.rms = cr.rms_error;
-  n.max_error = cr.maxerror;
-  n.max_x = cr.maxx;
-  n.max_y = cr.maxy;
-  n.warn_pixels = static_cast<long>(cr.nwarn);
-  n.fail_pixels = static_cast<long>(cr.nfail);
-  return n;
+  const double thresholds[4] = {t.fail, t.warn, t.fail_relative, t.warn_relative};
+  AdsxOiioCompare r{};
+  if (const char* error = oiio_plugin().compare(
+          component_pixels(a, component).data(), component_pixels(b, component).data(), a.width,
+          a.height, static_cast<int>(component_channels(component).size()), thresholds, &r))
+    throw InputError(std::string("OpenImageIO compare of ") + component_name(component) + ": " + error);
+  return OiioCompareNumbers{r.mean, r.rms, r.max_error, r.max_x, r.max_y, r.warn_pixels, r.fail_pixels};
 }
 
 }  // namespace adsx

@@ -6,8 +6,10 @@
 //   ambient.R/G/B, diffuse.R/G/B, specular.R/G/B   the three terms
 //   N.X/Y/Z, Z, id        optional: world normal, camera-space depth, object index
 // An Image owns its pixels (interleaved float32, channel-major within a pixel). I/O
-// failures throw InputError with the path and the reason in one line. OpenImageIO is
-// used only in image_io.cpp; this header does not expose it.
+// failures throw InputError with the path and the reason in one line. Canonical images
+// go through OpenEXR and previews through libpng, linked directly; OpenImageIO, whose
+// 260 shared libraries cost ~0.2 s to load, is a plugin loaded only by what needs it
+// (image/oiio_plugin.h). This header exposes none of them.
 
 #include <cstddef>
 #include <cstdlib>
@@ -89,7 +91,8 @@ struct Image {
 };
 
 // Reads an OpenEXR file (first part) as float, whatever its name; any other format is an
-// InputError. So is a header claiming more pixels than the file's size can hold (more
+// InputError. Channels come in canonical order (canonical_channels, then the optional
+// ones), then the others sorted by name. So is a header claiming more pixels than the file's size can hold (more
 // than 16 M + 1024 per byte samples), before anything that size is allocated.
 Image read_image(const std::string& path);
 
@@ -119,7 +122,10 @@ double srgb_encode(double linear);
 // Writes bytes to `path` through a temporary file and a rename (used for every golden).
 void write_file_atomic(const std::string& path, const std::string& bytes);
 
-// OpenImageIO's version string, e.g. "2.4.7".
+// Versions of the image libraries: OpenEXR reads and writes canonical images, e.g.
+// "3.1.5"; OpenImageIO (loaded on first use, see image/oiio_plugin.h) does the rest, e.g.
+// "2.4.7".
+std::string openexr_version();
 std::string oiio_version();
 
 }  // namespace adsx

@@ -1,7 +1,19 @@
 #include "core/error.h"
 #include "image/image.h"
 
-#include <OpenImageIO/imageio.h>
+#include "image/oiio_plugin.h"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfPartType.h>
+#include <OpenEXR/ImfStdIO.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
+#include <OpenEXR/OpenEXRConfig.h>
+#include <png.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +21,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <system_error>
+#include <thread>
 #include <unistd.h>
 
 namespace adsx {
@@ -85,7 +99,7 @@ void rename_into_place(const std::string& tmp, const std::string& path) {
 void check_exr_header(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   unsigned char magic[8];
-  if (!f.read(reinterpret_cast<char*>(magic), 8)) return;  // too short: OIIO says why
+  if (!f.read(reinterpret_cast<char*>(magic), 8)) return;  // too short: OpenEXR says why
   if (!(magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 && magic[3] == 0x01)) return;
   const bool multipart = (magic[5] & 0x10) != 0;  // version flags, bit 12
   std::error_code ec;
@@ -140,33 +154,18 @@ std::uint64_t plausible_samples(std::uint64_t file_size) {
   return (std::uint64_t{1} << 24) + 1024 * file_size;
 }
 
-Image read_opened(OIIO::ImageInput& in, const std::string& path) {
-  const OIIO::ImageSpec& spec = in.spec();
-  if (spec.deep) throw InputError(path + ": deep images are not supported");
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    throw InputError(path + ": image has no pixels");
+void check_plausible(const std::string& path, std::int64_t width, std::int64_t height,
+                     std::int64_t channels) {
+  if (width <= 0 || height <= 0 || channels <= 0) throw InputError(path + ": image has no pixels");
   std::error_code ec;
   const auto file_size = static_cast<std::uint64_t>(fs::file_size(path, ec));
-  const std::uint64_t samples = static_cast<std::uint64_t>(spec.width) *
-                                static_cast<std::uint64_t>(spec.height) *
-                                static_cast<std::uint64_t>(spec.nchannels);
-  if (samples > plausible_samples(file_size))
-    throw InputError(path + ": header claims " + std::to_string(spec.width) + "x" +
-                     std::to_string(spec.height) + "x" + std::to_string(spec.nchannels) +
+  const long double samples = static_cast<long double>(width) * height * channels;
+  if (width > INT32_MAX || height > INT32_MAX ||
+      samples > static_cast<long double>(plausible_samples(file_size)))
+    throw InputError(path + ": header claims " + std::to_string(width) + "x" +
+                     std::to_string(height) + "x" + std::to_string(channels) +
                      " samples, more than a " + std::to_string(file_size) +
                      "-byte file can hold");
-  // A data window that is not the display window: read it only if it covers the display
-  // window exactly; otherwise refuse rather than guess where it goes.
-  if (spec.full_width != 0 && (spec.full_width != spec.width || spec.full_height != spec.height))
-    throw InputError(path + ": data window differs from display window");
-  Image img(spec.width, spec.height, spec.channelnames);
-  for (int c = 0; c < spec.nchannels; ++c)
-    img.from_half[c] = spec.channelformat(c) == OIIO::TypeDesc::HALF;
-  // Row 0 at the top is OIIO's convention as well.
-  if (!in.read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
-    throw InputError(path + ": cannot read pixels: " + one_line(in.geterror()));
-  in.close();
-  return img;
 }
 
 void check_readable_file(const std::string& path) {
@@ -175,52 +174,168 @@ void check_readable_file(const std::string& path) {
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected an image");
 }
 
+// OpenEXR decodes and encodes chunks on its own thread pool; one thread per core, as
+// OpenImageIO would set it. The pixels do not depend on the count.
+void use_exr_threads() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    Imf::setGlobalThreadCount(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  });
+}
+
+// The header of `in`, checked: flat, unsampled channels, data window the size of the
+// display window (it is read to the origin), a plausible size. Returns width, height.
+std::pair<int, int> check_exr_image(const Imf::InputFile& in, const std::string& path) {
+  const Imf::Header& header = in.header();
+  if (header.hasType() && Imf::isDeepData(header.type()))
+    throw InputError(path + ": deep images are not supported");
+  const Imath::Box2i data = header.dataWindow(), display = header.displayWindow();
+  const std::int64_t width = std::int64_t{data.max.x} - data.min.x + 1;
+  const std::int64_t height = std::int64_t{data.max.y} - data.min.y + 1;
+  std::int64_t channels = 0;
+  for (auto c = header.channels().begin(); c != header.channels().end(); ++c, ++channels)
+    if (c.channel().xSampling != 1 || c.channel().ySampling != 1)
+      throw InputError(path + ": channel " + c.name() + " is subsampled, which is not supported");
+  check_plausible(path, width, height, channels);
+  if (display.max.x - display.min.x + 1 != width || display.max.y - display.min.y + 1 != height)
+    throw InputError(path + ": data window differs from display window");
+  return {static_cast<int>(width), static_cast<int>(height)};
+}
+
+// OpenEXR lists channels sorted by name. Put the canonical ones first, in the order
+// adsx writes them (what OpenImageIO returned too), then the rest as the file has them.
+std::vector<std::string> ordered_channels(const Imf::ChannelList& list) {
+  std::vector<std::string> names;
+  for (const auto* known : {&canonical_channels(), &canonical_optional_channels()})
+    for (const std::string& name : *known)
+      if (list.findChannel(name)) names.push_back(name);
+  for (auto c = list.begin(); c != list.end(); ++c)
+    if (std::find(names.begin(), names.end(), c.name()) == names.end()) names.emplace_back(c.name());
+  return names;
+}
+
 }  // namespace
 
 Image read_image(const std::string& path) {
   check_readable_file(path);
   check_exr_header(path);
-  // Only the OpenEXR reader: a canonical image is an EXR whatever its name, and letting
-  // OIIO try every format it knows on a file that is not one opens adsx to every reader's
-  // bugs (the fuzzer's WebP file that claimed 16247x16384 pixels).
-  auto in = OIIO::ImageInput::create("openexr");
-  if (!in) throw InputError(path + ": OpenImageIO has no OpenEXR reader");
-  OIIO::ImageSpec spec;
-  if (!in->open(path, spec))
-    throw InputError(path + ": cannot read image: " + one_line(in->geterror()));
-  return read_opened(*in, path);
+  use_exr_threads();
+  // OpenEXR only: a canonical image is an EXR whatever its name. OpenImageIO would try
+  // every reader it has on a file that is not one, which opens adsx to every reader's bugs
+  // (the fuzzer's WebP file that claimed 16247x16384 pixels).
+  std::unique_ptr<Imf::InputFile> in;
+  try {
+    in = std::make_unique<Imf::InputFile>(path.c_str());
+  } catch (const std::exception& e) {
+    throw InputError(path + ": cannot read image: " + one_line(e.what()));
+  }
+  const auto [width, height] = check_exr_image(*in, path);
+  Image img(width, height, ordered_channels(in->header().channels()));
+  for (std::size_t c = 0; c < img.channels.size(); ++c)
+    img.from_half[c] = in->header().channels().findChannel(img.channels[c])->type == Imf::HALF;
+  const std::size_t n = img.channels.size();
+  const Imath::Box2i data = in->header().dataWindow();
+  Imf::FrameBuffer frame;
+  for (std::size_t c = 0; c < n; ++c)  // half and uint channels are converted to float
+    frame.insert(img.channels[c],
+                 Imf::Slice::Make(Imf::FLOAT, img.pixels.data() + c, data, n * sizeof(float),
+                                  n * sizeof(float) * static_cast<std::size_t>(width)));
+  try {
+    in->setFrameBuffer(frame);
+    in->readPixels(data.min.y, data.max.y);
+  } catch (const std::exception& e) {
+    throw InputError(path + ": cannot read pixels: " + one_line(e.what()));
+  }
+  return img;
 }
 
 Image read_any_image(const std::string& path) {
   check_readable_file(path);
   check_exr_header(path);
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw InputError(path + ": cannot read image: " + one_line(OIIO::geterror()));
-  return read_opened(*in, path);
+  struct Target {
+    const std::string& path;
+    Image image;
+    std::string refused;  // why the size was refused
+  } target{path, {}, {}};
+  const auto allocate = [](void* context, int width, int height, int channels,
+                           const char* const* names, const int* is_half) -> float* {
+    auto& t = *static_cast<Target*>(context);
+    try {
+      check_plausible(t.path, width, height, channels);
+      t.image = Image(width, height, std::vector<std::string>(names, names + channels));
+    } catch (const std::exception& e) {  // no exception crosses the plugin
+      t.refused = e.what();
+      return nullptr;
+    }
+    for (int c = 0; c < channels; ++c) t.image.from_half[static_cast<std::size_t>(c)] = is_half[c] != 0;
+    return t.image.pixels.data();
+  };
+  const char* error = oiio_plugin().read_image(path.c_str(), allocate, &target);
+  if (!target.refused.empty()) throw InputError(target.refused);
+  if (error) throw InputError(path + ": cannot read image: " + one_line(error));
+  return std::move(target.image);
 }
+
+namespace {
+
+Imf::Compression exr_compression(ExrCompression compression) {
+  switch (compression) {
+    case ExrCompression::none: return Imf::NO_COMPRESSION;
+    case ExrCompression::zip: return Imf::ZIP_COMPRESSION;
+    case ExrCompression::piz: return Imf::PIZ_COMPRESSION;
+    case ExrCompression::rle: return Imf::RLE_COMPRESSION;
+  }
+  return Imf::ZIP_COMPRESSION;
+}
+
+// The EXR bytes of `image` into `file`; OpenEXR reports write errors as exceptions, and
+// the stream's state catches what its destructor (which writes the offset table) cannot.
+void encode_exr(const Image& image, std::ofstream& file, const std::string& name,
+                ExrCompression compression) {
+  Imf::Header header(image.width, image.height);
+  header.compression() = exr_compression(compression);
+  // Only what identifies the writer: no capture date, so the same image gives the same
+  // bytes on every run.
+  header.insert("Software", Imf::StringAttribute(std::string("adsx ") + ADSX_VERSION));
+  const std::size_t n = image.channels.size();
+  Imf::FrameBuffer frame;
+  for (std::size_t c = 0; c < n; ++c) {
+    header.channels().insert(image.channels[c], Imf::Channel(Imf::FLOAT));
+    frame.insert(image.channels[c],
+                 Imf::Slice(Imf::FLOAT,
+                            reinterpret_cast<char*>(const_cast<float*>(image.pixels.data() + c)),
+                            n * sizeof(float), n * sizeof(float) * static_cast<std::size_t>(image.width)));
+  }
+  Imf::StdOFStream stream(file, name.c_str());
+  Imf::OutputFile out(stream, header);
+  out.setFrameBuffer(frame);
+  out.writePixels(image.height);
+}
+
+}  // namespace
 
 void write_exr(const Image& image, const std::string& path, ExrCompression compression) {
   check_output_directory(path);
+  if (image.width <= 0 || image.height <= 0 || image.channels.empty())
+    throw InputError(path + ": cannot write an image without pixels");
+  use_exr_threads();
   const std::string tmp = temporary_name(path);
-  auto out = OIIO::ImageOutput::create("openexr");
-  if (!out) throw InputError(path + ": OpenImageIO has no OpenEXR writer");
-  OIIO::ImageSpec spec(image.width, image.height, image.channel_count(), OIIO::TypeDesc::FLOAT);
-  spec.channelnames = image.channels;
-  spec.alpha_channel = image.channel_index("A");
-  spec.z_channel = image.channel_index("Z");
-  const char* names[] = {"none", "zip", "piz", "rle"};
-  spec.attribute("compression", names[static_cast<int>(compression)]);
-  spec.attribute("Software", std::string("adsx ") + ADSX_VERSION);
-  // No capture date: the same image must give the same bytes on every run.
-  spec.attribute("DateTime", "");
-  if (!out->open(tmp, spec))
-    throw InputError(path + ": cannot write: " + one_line(out->geterror()));
-  const bool ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
-  const bool closed = out->close();
-  if (!ok || !closed) {
+  std::string error;
+  {
+    std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
+    if (!file) throw InputError(path + ": cannot write: cannot create " + tmp);
+    try {
+      encode_exr(image, file, tmp, compression);
+    } catch (const std::exception& e) {
+      error = one_line(e.what());
+    }
+    file.flush();
+    if (error.empty() && !file) error = "write failed";
+  }
+  if (!error.empty()) {
     std::error_code ec;
     fs::remove(tmp, ec);
-    throw InputError(path + ": cannot write: " + one_line(out->geterror()));
+    throw InputError(path + ": cannot write: " + error);
   }
   rename_into_place(tmp, path);
 }
@@ -251,21 +366,20 @@ void write_png_preview(const Image& image, const std::string& path, double expos
       px[3] = static_cast<unsigned char>(std::lround(255.0 * a));
     }
   }
+  // libpng's simplified writer: 8-bit RGBA with an sRGB chunk and nothing that varies
+  // between runs.
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = PNG_FORMAT_RGBA;
   const std::string tmp = temporary_name(path);
-  auto out = OIIO::ImageOutput::create("png");
-  if (!out) throw InputError(path + ": OpenImageIO has no PNG writer");
-  OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
-  spec.alpha_channel = 3;
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  spec.attribute("oiio:UnassociatedAlpha", 1);
-  if (!out->open(tmp, spec))
-    throw InputError(path + ": cannot write: " + one_line(out->geterror()));
-  const bool ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
-  const bool closed = out->close();
-  if (!ok || !closed) {
+  if (!png_image_write_to_file(&png, tmp.c_str(), 0, bytes.data(), 0, nullptr)) {
+    const std::string message = png.message;
+    png_image_free(&png);
     std::error_code ec;
     fs::remove(tmp, ec);
-    throw InputError(path + ": cannot write: " + one_line(out->geterror()));
+    throw InputError(path + ": cannot write: " + one_line(message));
   }
   rename_into_place(tmp, path);
 }
@@ -287,6 +401,8 @@ void write_file_atomic(const std::string& path, const std::string& bytes) {
   rename_into_place(tmp, path);
 }
 
-std::string oiio_version() { return OIIO_VERSION_STRING; }
+std::string openexr_version() { return OPENEXR_VERSION_STRING; }
+
+std::string oiio_version() { return oiio_plugin().oiio_version; }
 
 }  // namespace adsx
