@@ -358,6 +358,8 @@ Entries read_provenance(const std::string& path) {
     p.command = text("command");
     p.adsx_commit = text("adsx_commit");
     p.oiio_version = text("oiio_version");
+    // Goldens written before adsx wrote EXRs through OpenEXR itself have no such key.
+    if (v.contains("openexr_version")) p.openexr_version = text("openexr_version");
     p.platform = text("platform");
     p.date = text("date");
     p.scene_hash = text("scene_hash");
@@ -393,6 +395,7 @@ std::string provenance_json(const std::string& case_name, const Entries& entries
     e["command"] = p.command;
     e["adsx_commit"] = p.adsx_commit;
     e["oiio_version"] = p.oiio_version;
+    if (!p.openexr_version.empty()) e["openexr_version"] = p.openexr_version;
     e["platform"] = p.platform;
     e["date"] = p.date;
     e["scene_hash"] = p.scene_hash;
@@ -516,6 +519,7 @@ GoldenProvenance make_provenance(SuiteBackend backend, const Scene& scene, const
   p.command = options.command;
   p.adsx_commit = commit;
   p.oiio_version = oiio_version();
+  p.openexr_version = openexr_version();
   p.platform = platform_name();
   p.date = utc_now();
   p.scene_hash = scene.content_hash;

@@ -126,6 +126,7 @@ TEST_F(GoldenStore, UpdateWritesNewGoldenWithProvenance) {
   EXPECT_EQ(entries[0].first, "reference");
   EXPECT_EQ(entries[0].second.scene_hash, load_scene(cases()[0].scene_path).content_hash);
   EXPECT_EQ(entries[0].second.oiio_version, oiio_version());
+  EXPECT_EQ(entries[0].second.openexr_version, openexr_version());
   EXPECT_EQ(entries[0].second.command, "golden_test");
   EXPECT_EQ(entries[0].second.adsx_commit, "unknown");  // no git_dir given
   EXPECT_TRUE(entries[0].second.half_channels.empty());  // the reference writes float
