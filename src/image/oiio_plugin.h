@@ -54,10 +54,18 @@ const AdsxOiioApi* adsx_oiio_api(void);
 #ifdef __cplusplus
 }
 
+#include <string>
+#include <vector>
+
 namespace adsx {
 
 // The loaded plugin (loaded on the first call, thread-safe). Throws ExternalError.
 const AdsxOiioApi& oiio_plugin();
+
+// Loads the first of `paths` that is an adsx OpenImageIO plugin of this ABI (what
+// oiio_plugin does with the places above). Throws ExternalError naming every path
+// tried and why each failed.
+const AdsxOiioApi& load_oiio_plugin(const std::vector<std::string>& paths);
 
 }  // namespace adsx
 #endif

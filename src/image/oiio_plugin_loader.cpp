@@ -29,9 +29,11 @@ std::vector<std::string> candidates() {
   return paths;
 }
 
-const AdsxOiioApi* load() {
+}  // namespace
+
+const AdsxOiioApi& load_oiio_plugin(const std::vector<std::string>& paths) {
   std::string tried;
-  for (const std::string& path : candidates()) {
+  for (const std::string& path : paths) {
     std::error_code ec;
     if (!fs::exists(path, ec)) {
       tried += (tried.empty() ? "" : ", ") + path + " (missing)";
@@ -47,7 +49,7 @@ const AdsxOiioApi* load() {
     using Entry = const AdsxOiioApi* (*)();
     const auto entry = reinterpret_cast<Entry>(dlsym(handle, "adsx_oiio_api"));
     const AdsxOiioApi* api = entry ? entry() : nullptr;
-    if (api && api->abi == ADSX_OIIO_ABI) return api;
+    if (api && api->abi == ADSX_OIIO_ABI) return *api;
     tried += (tried.empty() ? "" : ", ") + path + " (not an adsx OpenImageIO plugin of ABI " +
              std::to_string(ADSX_OIIO_ABI) + ")";
   }
@@ -55,11 +57,9 @@ const AdsxOiioApi* load() {
                       ": tried " + tried);
 }
 
-}  // namespace
-
 const AdsxOiioApi& oiio_plugin() {
-  static const AdsxOiioApi* api = load();  // a throw leaves it to be tried again
-  return *api;
+  static const AdsxOiioApi& api = load_oiio_plugin(candidates());  // a throw: tried again
+  return api;
 }
 
 }  // namespace adsx

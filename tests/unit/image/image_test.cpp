@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "image/image.h"
+#include "image/oiio_plugin.h"
 
 #include <gtest/gtest.h>
 
@@ -131,6 +132,66 @@ TEST(ImageIo, MissingTruncatedAndDirectory) {
   fs::resize_file(path, size / 2);
   EXPECT_THROW(read_image(path), InputError);
   EXPECT_THROW(write_exr(img, "/nonexistent-dir/x.exr"), InputError);
+}
+
+TEST(ImageIo, ChannelsComeInCanonicalOrderThenByName) {
+  // OpenEXR stores channels sorted by name; read_image puts the canonical ones first.
+  Image img(2, 2, {"zz", "specular.B", "R", "A", "ambient.R", "Z", "B", "G", "aa"});
+  for (int c = 0; c < img.channel_count(); ++c) img.at(1, 0, c) = static_cast<float>(c);
+  const std::string path = temp_path("order.exr");
+  write_exr(img, path, ExrCompression::none);
+  const Image back = read_image(path);
+  const std::vector<std::string> expected = {"R", "G", "B", "A", "ambient.R", "specular.B",
+                                             "Z", "aa", "zz"};
+  EXPECT_EQ(back.channels, expected);
+  for (int c = 0; c < img.channel_count(); ++c)
+    EXPECT_EQ(back.at(1, 0, back.channel_index(img.channels[static_cast<std::size_t>(c)])),
+              static_cast<float>(c));
+}
+
+TEST(OiioPlugin, LoadsTheFirstUsablePathAndNamesEveryFailure) {
+  const std::string missing = temp_path("no-such-plugin.so");
+  const std::string not_elf = temp_path("not-a-plugin.so");
+  std::ofstream(not_elf) << "not a shared object\n";
+  const AdsxOiioApi& api = load_oiio_plugin({missing, not_elf, ADSX_OIIO_PLUGIN_FILE});
+  EXPECT_EQ(api.abi, ADSX_OIIO_ABI);
+  EXPECT_EQ(std::string(api.oiio_version).substr(0, 2), "2.");
+  try {
+    load_oiio_plugin({missing, not_elf});
+    FAIL() << "loaded a plugin from neither path";
+  } catch (const ExternalError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(missing + " (missing)"), std::string::npos) << what;
+    EXPECT_NE(what.find(not_elf + " ("), std::string::npos) << what;
+  }
+  // A shared object that is not the plugin: no adsx_oiio_api symbol.
+  const std::string zlib = "/lib/x86_64-linux-gnu/libz.so.1";
+  if (!fs::exists(zlib)) GTEST_SKIP() << zlib << " not found";
+  try {
+    load_oiio_plugin({zlib});
+    FAIL() << "took zlib for the plugin";
+  } catch (const ExternalError& e) {
+    EXPECT_NE(std::string(e.what()).find(zlib + " (not an adsx OpenImageIO plugin"),
+              std::string::npos) << e.what();
+  }
+}
+
+TEST(OiioPlugin, DifferenceAndColourMapThroughThePlugin) {
+  const AdsxOiioApi& api = oiio_plugin();
+  const float a[] = {0.0f, 1.0f, 0.5f, 0.25f};  // 2x1 pixels, 2 channels
+  const float b[] = {0.5f, 0.75f, 0.5f, 1.0f};
+  float out[2] = {-1.0f, -1.0f};
+  double largest = -1.0;
+  ASSERT_EQ(api.max_abs_difference(a, b, 2, 1, 2, out, &largest), nullptr);
+  EXPECT_EQ(out[0], 0.5f);   // max(|0 - 0.5|, |1 - 0.75|)
+  EXPECT_EQ(out[1], 0.75f);  // max(0, |0.25 - 1|)
+  EXPECT_EQ(largest, 0.75);
+  const float values[] = {0.0f, 1.0f};
+  float rgb[6] = {};
+  ASSERT_EQ(api.colour_map(values, 2, 1, "inferno", rgb), nullptr);
+  EXPECT_LT(rgb[0] + rgb[1] + rgb[2], 0.1f);  // inferno starts near black
+  EXPECT_GT(rgb[3] + rgb[4], 1.5f);           // and ends in pale yellow
+  EXPECT_NE(api.colour_map(values, 2, 1, "no-such-map", rgb), nullptr);
 }
 
 TEST(Srgb, TransferFunction) {
