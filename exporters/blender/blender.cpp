@@ -207,6 +207,7 @@ const char* fault_name(BlenderFault fault) {
   switch (fault) {
     case BlenderFault::python_error: return "python_error";
     case BlenderFault::crash_process: return "crash_process";
+    case BlenderFault::plain_power: return "plain_power";
     default: return "";  // the other faults change data, not the driver
   }
 }

@@ -38,6 +38,7 @@ enum class BlenderFault {
   denoise,           // use_denoising left on (this build has no OIDN: render fails)
   python_error,      // the job raises a Python exception before building anything
   crash_process,     // the job kills Blender with SIGKILL
+  plain_power,       // highlights as POWER(c, n) in float (off by n·1e-7 of the peak)
 };
 
 struct BlenderOptions {

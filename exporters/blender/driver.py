@@ -96,6 +96,33 @@ def power_or_one(g, base, exponent):
     return g.math("POWER", g.math("MAXIMUM", base, 0.0), exponent)
 
 
+# Below this x = 1 - c, ln(1 - x) comes from its series: the first five terms leave
+# x^6/6 < 2e-13 out, far below float rounding even when multiplied by n = 1e4.
+SERIES_BELOW = 0.01
+
+
+def highlight_power(g, a, b, c, exponent):
+    """c^n for c = a.b of two unit vectors, accurate where it matters for large n.
+    POWER(c, n) in float is off by n times the rounding of c (~1e-7): 5e-4 of the peak
+    at n = 5000. Here 1 - c = |a - b|^2 / 2, whose error is relative (the vectors' length
+    errors scale with a - b), and c^n = exp(n ln(1 - x)) with ln from its series for
+    small x. Zero where c <= 0 (as max(c, 0)^n)."""
+    if exponent == 0:
+        return None
+    d = g.vec("SUBTRACT", a, b)
+    x = g.math("MULTIPLY", 0.5, g.vec("DOT_PRODUCT", d, d))
+    # -ln(1 - x) = x (1 + x (1/2 + x (1/3 + x (1/4 + x / 5))))
+    inner = g.math("MULTIPLY_ADD", x, 0.2, 0.25)
+    for coefficient in (1.0 / 3.0, 0.5, 1.0):
+        inner = g.math("MULTIPLY_ADD", x, inner, coefficient)
+    series = g.math("MULTIPLY", -1.0, g.math("MULTIPLY", x, inner))
+    logarithm = g.math("LOGARITHM", g.math("SUBTRACT", 1.0, x), math.e)
+    small = g.math("LESS_THAN", x, SERIES_BELOW)
+    ln_c = g.math("MULTIPLY_ADD", small, g.math("SUBTRACT", series, logarithm), logarithm)
+    power = g.math("EXPONENT", g.math("MULTIPLY", exponent, ln_c))
+    return g.math("MULTIPLY", power, g.math("GREATER_THAN", c, 0.0))
+
+
 def light_factor(g, light, position):
     """Builds L (unit, to the light) and f = attenuation * spot (None when 1)."""
     if light["type"] == "directional":
@@ -150,12 +177,16 @@ def build_ads_material(job, material):
             diffuse.append(g.scaled(tuple(products["diffuse"]), g.product([f, gate, n_dot_l])))
         if terms["specular"]:
             if job["specular_model"] == "phong":
-                R = g.vec("REFLECT", g.vec("SCALE", L, scale=-1.0), N)  # 2(N.L)N - L
-                c = g.vec("DOT_PRODUCT", R, V)
+                a = g.vec("REFLECT", g.vec("SCALE", L, scale=-1.0), N)  # R = 2(N.L)N - L
+                b = V
             else:
-                H = g.vec("NORMALIZE", g.vec("ADD", L, V))  # zero vector when L+V = 0
-                c = g.vec("DOT_PRODUCT", N, H)
-            p = power_or_one(g, c, material["shininess"])
+                a = N
+                b = g.vec("NORMALIZE", g.vec("ADD", L, V))  # H; zero vector when L+V = 0
+            c = g.vec("DOT_PRODUCT", a, b)
+            if job.get("fault") == "plain_power":
+                p = power_or_one(g, c, material["shininess"])
+            else:
+                p = highlight_power(g, a, b, c, material["shininess"])
             specular.append(g.scaled(tuple(products["specular"]), g.product([f, gate, p])))
     ambient = tuple(material["ambient_term"]) if terms["ambient"] else (0.0, 0.0, 0.0)
     values = (ambient, g.total(diffuse), g.total(specular))

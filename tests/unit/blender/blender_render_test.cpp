@@ -9,6 +9,7 @@
 #include "exporters/common/process.h"
 #include "render/camera.h"
 #include "render/renderer.h"
+#include "scene/load.h"
 
 #include <gtest/gtest.h>
 
@@ -116,6 +117,11 @@ Scene blinn_scene() {
   return s;
 }
 
+// The golden shininess-5000 scene: c^n with n = 5000 amplifies float rounding of c.
+Scene high_shininess_scene() {
+  return load_scene(std::string(ADSX_SOURCE_DIR) + "/golden/scenes/shininess-5000.json");
+}
+
 BlenderRequest physical_request(Scene scene) {
   BlenderRequest r{std::move(scene), BlenderOptions{}};
   r.options.mode = BlenderMode::physical;
@@ -190,7 +196,9 @@ class BlenderBatch : public ::testing::Test {
                  request(shininess_zero),                                // 8: after the crash
                  request(shadows),                                       // 9
                  request(supersampled),                                  // 10
-                 physical_request(make_torus_scene(64, 64))};            // 11
+                 physical_request(make_torus_scene(64, 64)),             // 11
+                 request(high_shininess_scene()),                        // 12
+                 request(high_shininess_scene(), BlenderFault::plain_power)};  // 13
     BlenderRunOptions run;
     // 1 job = ~0.2 s; 60 s only catches a hang, and is far below CTest's limit.
     run.timeout_seconds = 60.0;
@@ -234,7 +242,7 @@ TEST_F(BlenderBatch, CanonicalImageHasTheChannelsAndCoverage) {
 
 TEST_F(BlenderBatch, ShaderNodeModeMatchesTheReferenceMesh) {
   ADSX_NEED_BLENDER();
-  for (int k : {0, 1, 8, 10}) {
+  for (int k : {0, 1, 8, 10, 12}) {
     ASSERT_EQ(results_[k].outcome, RunOutcome::ok) << k << ": " << results_[k].message;
     const Conformance c = compare_interior(reference(k), results_[k].image);
     EXPECT_GT(c.interior, 100) << k;
@@ -250,7 +258,8 @@ TEST_F(BlenderBatch, ShaderNodeModeMatchesTheReferenceMesh) {
 
 TEST_F(BlenderBatch, NegativeControlsFailTheCheck) {
   ADSX_NEED_BLENDER();
-  for (int k : {2, 3, 4}) {
+  // 13: highlights as POWER(c, n) in float, what the driver did before highlight_power.
+  for (int k : {2, 3, 4, 13}) {
     ASSERT_EQ(results_[k].outcome, RunOutcome::ok) << k << ": " << results_[k].message;
     const Conformance c = compare_interior(reference(k), results_[k].image);
     std::cout << "fault request " << k << ": worst " << c.worst() << ", coverage mismatches "
