@@ -168,6 +168,13 @@ void check_plausible(const std::string& path, std::int64_t width, std::int64_t h
                      "-byte file can hold");
 }
 
+bool has_exr_magic(const std::string& path) {
+  unsigned char magic[4] = {};
+  std::ifstream f(path, std::ios::binary);
+  f.read(reinterpret_cast<char*>(magic), 4);
+  return f && magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 && magic[3] == 0x01;
+}
+
 void check_readable_file(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
@@ -218,6 +225,8 @@ std::vector<std::string> ordered_channels(const Imf::ChannelList& list) {
 
 Image read_image(const std::string& path) {
   check_readable_file(path);
+  if (!has_exr_magic(path))
+    throw InputError(path + ": not an OpenEXR file (canonical images are OpenEXR)");
   check_exr_header(path);
   use_exr_threads();
   // OpenEXR only: a canonical image is an EXR whatever its name. OpenImageIO would try

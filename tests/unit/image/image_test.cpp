@@ -69,7 +69,7 @@ TEST(ImageIo, OnlyOpenExrIsReadWhateverTheName) {
     read_image(finding);
     FAIL() << "read a WebP file as a canonical image";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot read image"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not an OpenEXR file"), std::string::npos) << e.what();
   }
   // A real PNG is refused by read_image and read by read_any_image.
   Image img(3, 2, {"R", "G", "B"});
