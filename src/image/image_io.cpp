@@ -93,57 +93,6 @@ void rename_into_place(const std::string& tmp, const std::string& path) {
   }
 }
 
-// OpenEXR allocates an attribute's declared size before reading it, so a 1 KB file whose
-// header claims a 2 GB attribute costs 2 GB of memory (tests/fuzz/findings). Walk the
-// header ourselves first: every attribute must fit in the file.
-void check_exr_header(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  unsigned char magic[8];
-  if (!f.read(reinterpret_cast<char*>(magic), 8)) return;  // too short: OpenEXR says why
-  if (!(magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 && magic[3] == 0x01)) return;
-  const bool multipart = (magic[5] & 0x10) != 0;  // version flags, bit 12
-  std::error_code ec;
-  const auto file_size = static_cast<std::uint64_t>(fs::file_size(path, ec));
-  auto read_string = [&](std::string& out) {
-    out.clear();
-    for (char c; f.get(c);) {
-      if (c == '\0') return true;
-      if (out.size() >= 255) return false;  // OpenEXR names are at most 255 bytes
-      out.push_back(c);
-    }
-    return false;
-  };
-  const auto bad = [&](std::string why) {
-    for (char& c : why)
-      if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
-    throw InputError(path + ": corrupt EXR header: " + why);
-  };
-  int in_this_header = 0;  // attributes read since the last header ended
-  for (int attribute = 0; attribute < 65536; ++attribute) {
-    std::string name, type;
-    if (!read_string(name)) bad("truncated attribute name");
-    if (name.empty()) {
-      // A header ends with an empty name; a multi-part file's list of headers ends
-      // with one more.
-      if (!multipart || in_this_header == 0) return;
-      in_this_header = 0;
-      continue;
-    }
-    ++in_this_header;
-    if (!read_string(type)) bad("truncated type of attribute '" + name + "'");
-    unsigned char size_bytes[4];
-    if (!f.read(reinterpret_cast<char*>(size_bytes), 4)) bad("truncated size of '" + name + "'");
-    const std::int64_t size = static_cast<std::int32_t>(
-        size_bytes[0] | (size_bytes[1] << 8) | (size_bytes[2] << 16) |
-        (static_cast<std::uint32_t>(size_bytes[3]) << 24));
-    const auto at = static_cast<std::uint64_t>(f.tellg());
-    if (size < 0 || static_cast<std::uint64_t>(size) > file_size - at)
-      bad("attribute '" + name + "' claims " + std::to_string(size) + " bytes, the file has " +
-          std::to_string(file_size - at) + " left");
-    f.seekg(size, std::ios::cur);
-  }
-}
-
 // The most samples a file of `file_size` bytes can plausibly decode to. No compression
 // OpenEXR or PNG uses gets more than deflate's ~1032:1, i.e. ~516 half or ~258 float
 // samples per byte of file; 1024 per byte leaves a margin of 2-4x, and 16 M samples are
@@ -166,6 +115,130 @@ void check_plausible(const std::string& path, std::int64_t width, std::int64_t h
                      std::to_string(height) + "x" + std::to_string(channels) +
                      " samples, more than a " + std::to_string(file_size) +
                      "-byte file can hold");
+}
+
+// Little-endian integers of an EXR header.
+std::int32_t exr_int(const std::string& bytes, std::size_t at) {
+  std::uint32_t v = 0;
+  for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(bytes[at + static_cast<std::size_t>(k)]);
+  return static_cast<std::int32_t>(v);
+}
+
+// What the first header says about the pixels, read by check_exr_header.
+struct ExrHeaderFacts {
+  bool has_channels = false, has_data_window = false, has_compression = false;
+  int channel_count = 0;
+  std::int64_t width = 0, height = 0;
+  std::int64_t tile_width = 0, tile_height = 0;  // 0 for scanline files
+};
+
+// Checks the attributes whose values decide what OpenEXR allocates: the channel list,
+// the data window and the tile size. `bad` throws.
+template <class Bad>
+void read_exr_fact(const std::string& name, const std::string& type, const std::string& value,
+                   ExrHeaderFacts& facts, const Bad& bad) {
+  if (name == "channels" && type == "chlist") {
+    facts.has_channels = true;
+    std::size_t at = 0;
+    while (at < value.size() && value[at] != '\0') {
+      const std::size_t end = value.find('\0', at);
+      if (end == std::string::npos || end + 17 > value.size()) bad("truncated channel list");
+      const std::int32_t pixel_type = exr_int(value, end + 1);
+      const std::int32_t x_sampling = exr_int(value, end + 9), y_sampling = exr_int(value, end + 13);
+      if (pixel_type < 0 || pixel_type > 2) bad("channel '" + value.substr(at, end - at) + "' has pixel type " + std::to_string(pixel_type));
+      if (x_sampling != 1 || y_sampling != 1)
+        bad("channel '" + value.substr(at, end - at) + "' is subsampled (" + std::to_string(x_sampling) + "x" + std::to_string(y_sampling) + "), which adsx does not read");
+      ++facts.channel_count;
+      at = end + 17;
+    }
+  } else if (name == "dataWindow" && type == "box2i" && value.size() == 16) {
+    facts.has_data_window = true;
+    facts.width = std::int64_t{exr_int(value, 8)} - exr_int(value, 0) + 1;
+    facts.height = std::int64_t{exr_int(value, 12)} - exr_int(value, 4) + 1;
+    if (facts.width <= 0 || facts.height <= 0) bad("empty data window");
+  } else if (name == "tiles" && type == "tiledesc" && value.size() == 9) {
+    facts.tile_width = exr_int(value, 0);
+    facts.tile_height = exr_int(value, 4);
+    if (facts.tile_width <= 0 || facts.tile_height <= 0) bad("tile size is not positive");
+  } else if (name == "compression" && type == "compression") {
+    facts.has_compression = true;
+  }
+}
+
+// OpenEXR allocates what a header declares before it can find out that the file does
+// not hold it: an attribute's size (a 1 KB file claiming a 2 GB attribute), the line
+// buffers of a channel list with absurd sampling (3.6 GB for a 921-byte file), the
+// offsets of a tile count (tests/fuzz/findings). So adsx walks the header first: every
+// attribute must fit in the file, names appear once, the channel list, data window and
+// tiles must make sense, and the pixels claimed must be plausible for the file's size.
+void check_exr_header(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  unsigned char magic[8];
+  if (!f.read(reinterpret_cast<char*>(magic), 8)) return;  // too short: OpenEXR says why
+  if (!(magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 && magic[3] == 0x01)) return;
+  const bool multipart = (magic[5] & 0x10) != 0;  // version flags, bit 12
+  const bool deep = (magic[5] & 0x08) != 0;       // bit 11: read_image refuses it later
+  std::error_code ec;
+  const auto file_size = static_cast<std::uint64_t>(fs::file_size(path, ec));
+  auto read_string = [&](std::string& out) {
+    out.clear();
+    for (char c; f.get(c);) {
+      if (c == '\0') return true;
+      if (out.size() >= 255) return false;  // OpenEXR names are at most 255 bytes
+      out.push_back(c);
+    }
+    return false;
+  };
+  const auto bad = [&](std::string why) {
+    for (char& c : why)
+      if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
+    throw InputError(path + ": corrupt EXR header: " + why);
+  };
+  ExrHeaderFacts facts;
+  std::vector<std::string> seen;  // attribute names of the current header
+  int header = 0;
+  for (int attribute = 0; attribute < 65536; ++attribute) {
+    std::string name, type;
+    if (!read_string(name)) bad("truncated attribute name");
+    if (name.empty()) {
+      // A header ends with an empty name; a multi-part file's list of headers ends
+      // with one more.
+      if (!multipart || seen.empty()) break;
+      seen.clear();
+      ++header;
+      continue;
+    }
+    if (std::find(seen.begin(), seen.end(), name) != seen.end()) bad("attribute '" + name + "' appears twice");
+    seen.push_back(name);
+    if (!read_string(type)) bad("truncated type of attribute '" + name + "'");
+    unsigned char size_bytes[4];
+    if (!f.read(reinterpret_cast<char*>(size_bytes), 4)) bad("truncated size of '" + name + "'");
+    const std::int64_t size = exr_int(std::string(reinterpret_cast<char*>(size_bytes), 4), 0);
+    const auto at = static_cast<std::uint64_t>(f.tellg());
+    if (size < 0 || static_cast<std::uint64_t>(size) > file_size - at)
+      bad("attribute '" + name + "' claims " + std::to_string(size) + " bytes, the file has " +
+          std::to_string(file_size - at) + " left");
+    if (header == 0 && size <= 65536) {  // the part read_image reads
+      std::string value(static_cast<std::size_t>(size), '\0');
+      if (!f.read(value.data(), size)) bad("truncated value of '" + name + "'");
+      read_exr_fact(name, type, value, facts, bad);
+    } else {
+      f.seekg(size, std::ios::cur);
+    }
+  }
+  if (deep) return;
+  if (!facts.has_channels) bad("no channel list");
+  if (!facts.has_data_window) bad("no data window");
+  if (!facts.has_compression) bad("no compression attribute");
+  check_plausible(path, facts.width, facts.height, facts.channel_count);
+  if (facts.tile_width > 0) {
+    // Each tile of the first level needs an 8-byte offset in the file.
+    const long double tiles = std::ceil(static_cast<long double>(facts.width) / facts.tile_width) *
+                              std::ceil(static_cast<long double>(facts.height) / facts.tile_height);
+    if (tiles * 8 > static_cast<long double>(file_size))
+      bad(std::to_string(static_cast<long long>(tiles)) + " tiles cannot fit in " +
+          std::to_string(file_size) + " bytes");
+  }
 }
 
 bool has_exr_magic(const std::string& path) {

@@ -4,6 +4,10 @@
 #include "image/image.h"
 #include "image/oiio_plugin.h"
 
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfTiledOutputFile.h>
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -120,6 +124,52 @@ TEST(ImageIo, HeaderClaimingMorePixelsThanTheFileHoldsIsRefusedBeforeAllocating)
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()).find("header claims"), std::string::npos) << e.what();
   }
+}
+
+std::string read_error(const std::string& path) {
+  try {
+    read_image(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ImageIo, HeaderFieldsThatDecideAllocationsAreCheckedBeforeOpenExr) {
+  // The fuzzer's third finding: a 921-byte file whose channel list has garbage pixel
+  // type and sampling made OpenEXR allocate 3.6 GB before failing.
+  const std::string finding = ADSX_SOURCE_DIR
+      "/tests/fuzz/findings/fuzz_image_checks-oom-c70583857914b4be73443ad723a135ec01771a14";
+  EXPECT_NE(read_error(finding).find("corrupt EXR header: channel 'A' has pixel type"),
+            std::string::npos) << read_error(finding);
+  // A tiled file whose tile size is patched to 1x1: 64x64 tiles need 32 KB of offsets,
+  // more than the file has.
+  const std::string tiled = temp_path("tiled.exr");
+  {
+    Imf::Header header(64, 64);
+    header.channels().insert("R", Imf::Channel(Imf::FLOAT));
+    header.setTileDescription(Imf::TileDescription(32, 32, Imf::ONE_LEVEL));
+    std::vector<float> pixels(64 * 64, 0.25f);
+    Imf::FrameBuffer frame;
+    frame.insert("R", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(pixels.data()),
+                                 sizeof(float), 64 * sizeof(float)));
+    Imf::TiledOutputFile out(tiled.c_str(), header);
+    out.setFrameBuffer(frame);
+    out.writeTiles(0, out.numXTiles() - 1, 0, out.numYTiles() - 1);
+  }
+  EXPECT_EQ(read_error(tiled), "");  // as written, it reads
+  EXPECT_EQ(read_image(tiled).at(63, 63, 0), 0.25f);
+  {
+    std::fstream f(tiled, std::ios::binary | std::ios::in | std::ios::out);
+    std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::string key("tiles\0tiledesc\0", 15);
+    const std::size_t at = bytes.find(key);
+    ASSERT_NE(at, std::string::npos);
+    const std::int32_t one_by_one[2] = {1, 1};
+    f.seekp(static_cast<std::streamoff>(at + key.size() + 4));
+    f.write(reinterpret_cast<const char*>(one_by_one), sizeof one_by_one);
+  }
+  EXPECT_NE(read_error(tiled).find("4096 tiles cannot fit in"), std::string::npos) << read_error(tiled);
 }
 
 TEST(ImageIo, MissingTruncatedAndDirectory) {
