@@ -172,6 +172,21 @@ TEST(ImageIo, HeaderFieldsThatDecideAllocationsAreCheckedBeforeOpenExr) {
   EXPECT_NE(read_error(tiled).find("4096 tiles cannot fit in"), std::string::npos) << read_error(tiled);
 }
 
+TEST(ImageIo, AnAttributeNamedTwiceIsACorruptHeader) {
+  Image img(2, 2, canonical_channels());
+  const std::string path = temp_path("twice.exr");
+  write_exr(img, path, ExrCompression::none);
+  std::fstream f(path, std::ios::binary | std::ios::in | std::ios::out);
+  std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::size_t at = bytes.find(std::string("Software\0string", 15));
+  ASSERT_NE(at, std::string::npos);
+  f.seekp(static_cast<std::streamoff>(at));
+  f.write("channels", 8);  // same length: the rest of the header is unchanged
+  f.close();
+  EXPECT_NE(read_error(path).find("corrupt EXR header: attribute 'channels' appears twice"),
+            std::string::npos) << read_error(path);
+}
+
 TEST(ImageIo, MissingTruncatedAndDirectory) {
   EXPECT_THROW(read_image(temp_path("does-not-exist.exr")), InputError);
   EXPECT_THROW(read_image(::testing::TempDir()), InputError);
