@@ -263,8 +263,9 @@ void use_exr_threads() {
   });
 }
 
-// The header of `in`, checked: flat, unsampled channels, data window the size of the
-// display window (it is read to the origin), a plausible size. Returns width, height.
+// What check_exr_header (channels, sampling, plausible size) cannot see before OpenEXR
+// parses the header: the image is flat, and its data window is the size of the display
+// window (it is read to the origin). Returns width, height.
 std::pair<int, int> check_exr_image(const Imf::InputFile& in, const std::string& path) {
   const Imf::Header& header = in.header();
   if (header.hasType() && Imf::isDeepData(header.type()))
@@ -272,11 +273,6 @@ std::pair<int, int> check_exr_image(const Imf::InputFile& in, const std::string&
   const Imath::Box2i data = header.dataWindow(), display = header.displayWindow();
   const std::int64_t width = std::int64_t{data.max.x} - data.min.x + 1;
   const std::int64_t height = std::int64_t{data.max.y} - data.min.y + 1;
-  std::int64_t channels = 0;
-  for (auto c = header.channels().begin(); c != header.channels().end(); ++c, ++channels)
-    if (c.channel().xSampling != 1 || c.channel().ySampling != 1)
-      throw InputError(path + ": channel " + c.name() + " is subsampled, which is not supported");
-  check_plausible(path, width, height, channels);
   if (display.max.x - display.min.x + 1 != width || display.max.y - display.min.y + 1 != height)
     throw InputError(path + ": data window differs from display window");
   return {static_cast<int>(width), static_cast<int>(height)};
