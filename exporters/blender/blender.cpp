@@ -4,7 +4,6 @@
 #include "exporters/blender/blender.h"
 
 #include "core/error.h"
-#include "exporters/common/frames.h"
 #include "geometry/torus_mesh.h"
 #include "shading/ads.h"
 
@@ -41,23 +40,22 @@ struct WorldMesh {
   std::vector<std::int64_t> triangles;
 };
 
-// The reference's mesh torus in world space. An identity transform keeps the float32
-// positions bit-exact; otherwise the transform is applied in double and Blender rounds
-// the result once.
-WorldMesh world_mesh(const TorusObject& object) {
+// The reference's mesh torus in the Blender frame. Everything is applied in double and
+// Blender rounds the result once (~6e-8 of the coordinates, the objects being near the
+// frame's origin).
+WorldMesh world_mesh(const TorusObject& object, const BlenderFrame& frame) {
   const Tessellation& t = *object.tessellation;
   const TriangleMesh mesh = make_torus_mesh(object.major_radius, object.minor_radius, t.rings, t.sides);
   const Transform& m = object.world_from_object;
-  const bool identity = m.is_identity();
   WorldMesh out;
   out.vertices.reserve(mesh.positions.size() * 3);
   out.normals.reserve(mesh.normals.size() * 3);
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    const Vec3 p = blender_from_world(identity ? mesh.positions[i] : m.apply_point(mesh.positions[i]));
+    const Vec3 p = frame.point(m.apply_point(mesh.positions[i]));
     // Not normalised per vertex: the driver normalises after interpolation, and the
     // reference interpolates in object space, then transforms. A linear map commutes
     // with the barycentric mix, so both give normalize(M^-T · mix(n)).
-    const Vec3 n = blender_from_world(identity ? mesh.normals[i] : m.apply_normal(mesh.normals[i]));
+    const Vec3 n = frame.vector(m.apply_normal(mesh.normals[i]));
     out.vertices.insert(out.vertices.end(), {p.x, p.y, p.z});
     out.normals.insert(out.normals.end(), {n.x, n.y, n.z});
   }
@@ -69,15 +67,13 @@ WorldMesh world_mesh(const TorusObject& object) {
 // Clip planes at camera-space depth (Blender clips by depth, like GL). A triangle's
 // nearest and farthest points are vertices, so planes outside the vertex depth range
 // never cut the mesh.
-void clip_range(const Scene& scene, const std::vector<WorldMesh>& meshes, double& start, double& end) {
-  const CameraBasis b = camera_basis(scene.camera);
-  const Vec3 eye = blender_from_world(scene.camera.eye);
-  const Vec3 forward = blender_from_world(b.forward);
+void clip_range(const BlenderFrame& frame, const std::vector<WorldMesh>& meshes, double& start, double& end) {
   double nearest = infinity, farthest = 0.0;
   for (const WorldMesh& mesh : meshes)
     for (std::size_t i = 0; i < mesh.vertices.size(); i += 3) {
       const Vec3 p(mesh.vertices[i], mesh.vertices[i + 1], mesh.vertices[i + 2]);
-      const double depth = glm::dot(p - eye, forward);
+      // The eye is d behind the pivot along forward.
+      const double depth = glm::dot(frame.world_vector(p), frame.forward) + frame.camera_distance;
       nearest = std::min(nearest, depth);
       farthest = std::max(farthest, depth);
     }
@@ -87,11 +83,11 @@ void clip_range(const Scene& scene, const std::vector<WorldMesh>& meshes, double
   end = std::max(farthest, 1.0) * 2.0;
 }
 
-ScriptValue camera_value(const Scene& scene, const BlenderOptions& options,
+ScriptValue camera_value(const Scene& scene, const BlenderFrame& frame, const BlenderOptions& options,
                          const std::vector<WorldMesh>& meshes) {
   double start = 0.0, end = 0.0;
-  clip_range(scene, meshes, start, end);
-  const auto m = blender_camera_matrix(scene.camera, options.fault);
+  clip_range(frame, meshes, start, end);
+  const auto m = blender_camera_matrix(frame, options.fault);
   ScriptValue camera = ScriptValue::dict();
   camera.set("matrix_world", ScriptValue::numbers(std::vector<double>(m.begin(), m.end())));
   camera.set("fov", ScriptValue::number(radians(scene.camera.fov_y_deg)));
@@ -115,22 +111,22 @@ ScriptValue render_value(const BlenderOptions& options) {
   return render;
 }
 
-// Light data in Blender axes. to_light for directional lights; position, attenuation
-// (null when it is 1) and spot data otherwise.
-ScriptValue light_value(const Light& light) {
+// Light data in the Blender frame. to_light for directional lights; position,
+// attenuation (null when it is 1) and spot data otherwise.
+ScriptValue light_value(const Light& light, const BlenderFrame& frame) {
   ScriptValue v = ScriptValue::dict();
   if (light.type == LightType::directional) {
     v.set("type", ScriptValue::string("directional"));
-    v.set("to_light", vec_value(blender_from_world(-glm::normalize(light.direction))));
+    v.set("to_light", vec_value(frame.vector(-glm::normalize(light.direction))));
     return v;
   }
   v.set("type", ScriptValue::string(light.type == LightType::spot ? "spot" : "positional"));
-  v.set("position", vec_value(blender_from_world(light.position)));
+  v.set("position", vec_value(frame.point(light.position)));
   const Attenuation& a = light.attenuation;
   v.set("attenuation", a.is_identity() ? ScriptValue()
                                        : ScriptValue::numbers({a.constant, a.linear, a.quadratic}));
   if (light.type == LightType::spot) {
-    const Vec3 axis = blender_from_world(glm::normalize(light.direction));
+    const Vec3 axis = frame.vector(glm::normalize(light.direction));
     ScriptValue spot = ScriptValue::dict();
     spot.set("axis", vec_value(axis));
     spot.set("minus_axis", vec_value(-axis));  // cosθ = −L·axis = L·(−axis)
@@ -184,21 +180,21 @@ ScriptValue physical_material_value(const Scene& scene, std::size_t index, const
 }
 
 // Lamp matrix: translation at the light; local −z along the light's travel (suns).
-std::array<double, 16> lamp_matrix(const Light& light) {
-  const Vec3 z = light.type == LightType::directional ? blender_from_world(-glm::normalize(light.direction))
+std::array<double, 16> lamp_matrix(const Light& light, const BlenderFrame& frame) {
+  const Vec3 z = light.type == LightType::directional ? frame.vector(-glm::normalize(light.direction))
                                                       : Vec3(0.0, 0.0, 1.0);
   const Vec3 helper = std::abs(z.x) < 0.9 ? Vec3(1.0, 0.0, 0.0) : Vec3(0.0, 1.0, 0.0);
   const Vec3 x = glm::normalize(glm::cross(helper, z));
   const Vec3 y = glm::cross(z, x);
-  const Vec3 t = light.type == LightType::directional ? Vec3(0.0) : blender_from_world(light.position);
+  const Vec3 t = light.type == LightType::directional ? Vec3(0.0) : frame.point(light.position);
   return {x.x, y.x, z.x, t.x, x.y, y.y, z.y, t.y, x.z, y.z, z.z, t.z, 0.0, 0.0, 0.0, 1.0};
 }
 
-ScriptValue lamp_value(const Scene& scene, const Light& light) {
-  ScriptValue v = light_value(light);
+ScriptValue lamp_value(const Scene& scene, const Light& light, const BlenderFrame& frame) {
+  ScriptValue v = light_value(light, frame);
   v.set("colour", ScriptValue::numbers({1.0, 1.0, 1.0}));
   v.set("cast_shadow", ScriptValue::boolean(scene.effects.shadows));
-  const auto m = lamp_matrix(light);
+  const auto m = lamp_matrix(light, frame);
   v.set("matrix_world", ScriptValue::numbers(std::vector<double>(m.begin(), m.end())));
   return v;
 }
@@ -242,13 +238,49 @@ Scene tessellated_scene(const Scene& scene, const BlenderOptions& options) {
   return out;
 }
 
-std::array<double, 16> blender_camera_matrix(const Camera& camera, BlenderFault fault) {
-  const CameraBasis b = camera_basis(camera);
-  // The wrong_axes fault keeps GL coordinates for the camera only, a classic bug.
-  const auto convert = [fault](const Vec3& v) {
-    return fault == BlenderFault::wrong_axes ? v : blender_from_world(v);
-  };
-  const Vec3 cols[4] = {convert(b.right), convert(b.true_up), convert(-b.forward), convert(camera.eye)};
+namespace {
+// +90° about x, (x, y, z) → (x, −z, y): a y-up frame turned to Blender's z-up.
+Vec3 turn_to_z_up(const Vec3& v) { return Vec3(v.x, -v.z, v.y); }
+Vec3 turn_from_z_up(const Vec3& v) { return Vec3(v.x, v.z, -v.y); }
+}  // namespace
+
+Vec3 BlenderFrame::vector(const Vec3& world) const {
+  const Vec3 v(glm::dot(right, world), glm::dot(true_up, world), -glm::dot(forward, world));
+  return z_up ? turn_to_z_up(v) : v;
+}
+
+Vec3 BlenderFrame::world_vector(const Vec3& framed) const {
+  const Vec3 v = z_up ? turn_from_z_up(framed) : framed;
+  return right * v.x + true_up * v.y - forward * v.z;
+}
+
+BlenderFrame blender_frame(const Scene& scene, BlenderFault fault) {
+  const CameraBasis b = camera_basis(scene.camera);
+  BlenderFrame frame;
+  frame.z_up = fault == BlenderFault::rotated_camera;
+  frame.right = b.right;
+  frame.forward = b.forward;
+  frame.true_up = b.true_up;
+  Vec3 centre(0.0);
+  for (const TorusObject& object : scene.objects) centre += object.world_from_object.apply_point(Vec3(0.0));
+  if (!scene.objects.empty()) centre /= static_cast<double>(scene.objects.size());
+  const double depth = glm::dot(centre - scene.camera.eye, b.forward);
+  // Float-exact, so that Blender stores the camera at exactly (0, 0, d); beyond float's
+  // range the camera stays at the origin (such a scene is lost to float anyway).
+  frame.camera_distance = std::abs(depth) < 1e30 ? static_cast<double>(static_cast<float>(depth)) : 0.0;
+  frame.pivot = scene.camera.eye + b.forward * frame.camera_distance;
+  return frame;
+}
+
+std::array<double, 16> blender_camera_matrix(const BlenderFrame& frame, BlenderFault fault) {
+  // The camera's axes and eye in the frame: the identity and (0, 0, d), turned with the
+  // frame under the rotated_camera fault. The wrong_axes fault turns the camera alone,
+  // as for a y-up world, while the scene is not turned: a classic Y-up/Z-up bug.
+  const bool turn = frame.z_up != (fault == BlenderFault::wrong_axes);
+  const auto axis = [turn](const Vec3& v) { return turn ? turn_to_z_up(v) : v; };
+  const Vec3 eye(0.0, 0.0, frame.camera_distance);
+  const Vec3 cols[4] = {axis(Vec3(1.0, 0.0, 0.0)), axis(Vec3(0.0, 1.0, 0.0)), axis(Vec3(0.0, 0.0, 1.0)),
+                        frame.z_up ? turn_to_z_up(eye) : eye};
   std::array<double, 16> m{};
   for (int row = 0; row < 3; ++row)
     for (int col = 0; col < 4; ++col) m[row * 4 + col] = cols[col][row];
@@ -260,8 +292,9 @@ ScriptValue blender_job(const Scene& scene, const BlenderOptions& options,
                         const BlenderJobPaths& paths, int light_index) {
   for (const TorusObject& object : scene.objects)
     if (!object.tessellation) throw InputError("blender_job: scene " + scene.name + " has an analytic torus; use tessellated_scene first");
+  const BlenderFrame frame = blender_frame(scene, options.fault);
   std::vector<WorldMesh> meshes;
-  for (const TorusObject& object : scene.objects) meshes.push_back(world_mesh(object));
+  for (const TorusObject& object : scene.objects) meshes.push_back(world_mesh(object, frame));
   const int n = supersampling_factor(scene);
   ScriptValue job = ScriptValue::dict();
   job.set("scene_name", ScriptValue::string(scene.name));
@@ -272,7 +305,7 @@ ScriptValue blender_job(const Scene& scene, const BlenderOptions& options,
   job.set("width", ScriptValue::integer(scene.image.width * n));
   job.set("height", ScriptValue::integer(scene.image.height * n));
   job.set("render", render_value(options));
-  job.set("camera", camera_value(scene, options, meshes));
+  job.set("camera", camera_value(scene, frame, options, meshes));
   job.set("specular_model", ScriptValue::string(scene.specular_model == SpecularModel::phong ? "phong" : "blinn"));
   ScriptValue terms = ScriptValue::dict();
   terms.set("ambient", ScriptValue::boolean(scene.effects.ambient));
@@ -281,7 +314,7 @@ ScriptValue blender_job(const Scene& scene, const BlenderOptions& options,
   job.set("terms", terms);
   ScriptValue materials = ScriptValue::list(), lights = ScriptValue::list(), lamps = ScriptValue::list();
   if (options.mode == BlenderMode::shader_nodes) {
-    for (const Light& light : scene.lights) lights.push(light_value(light));
+    for (const Light& light : scene.lights) lights.push(light_value(light, frame));
     for (std::size_t i = 0; i < scene.materials.size(); ++i) materials.push(shader_material_value(scene, i));
   } else {
     // One lamp per render; a scene without lights is one render without a lamp.
@@ -292,7 +325,7 @@ ScriptValue blender_job(const Scene& scene, const BlenderOptions& options,
     Light dark;
     dark.diffuse = dark.specular = Rgb(0.0);
     const Light& light = light_index < 0 ? dark : scene.lights[static_cast<std::size_t>(light_index)];
-    if (light_index >= 0) lamps.push(lamp_value(scene, light));
+    if (light_index >= 0) lamps.push(lamp_value(scene, light, frame));
     for (std::size_t i = 0; i < scene.materials.size(); ++i)
       materials.push(physical_material_value(scene, i, light));
   }

@@ -2,8 +2,9 @@
 #   blender -b --factory-startup -noaudio --python-exit-code 1 -P script.py -- [--manifest jobs.json]
 # Every value comes from data: a JSON manifest named on the command line, or the JOBS
 # literal the C++ writer appends to a self-contained script. No scene text is ever
-# turned into code. All coordinates are already in Blender's world axes (x, -z, y of
-# adsx's +y-up world); colours are linear RGB.
+# turned into code. All coordinates are already in the camera-aligned Blender frame
+# (blender.h, BlenderFrame: the camera at (0, 0, d) with the identity rotation, which
+# Blender's float Euler angles store exactly); colours are linear RGB.
 # Each job writes its multilayer EXR and then a status file whose first line is "ok" or
 # "error" (the rest: the message), so one failing scene never stops the others, and the
 # runner can tell which job a hard crash interrupted (the first one without a status).

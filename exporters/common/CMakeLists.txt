@@ -1,5 +1,5 @@
-# Shared by the POV-Ray and Blender exporters: exact number text, frame conversions,
+# Shared by the POV-Ray and Blender exporters: exact number text,
 # running an external renderer with a timeout.
-add_library(adsx_exporters_common STATIC format.cpp frames.cpp process.cpp)
+add_library(adsx_exporters_common STATIC format.cpp process.cpp)
 target_include_directories(adsx_exporters_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(adsx_exporters_common PUBLIC adsx_core adsx_scene adsx_config)

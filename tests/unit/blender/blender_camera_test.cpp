@@ -4,7 +4,6 @@
 #include "blender_test_util.h"
 
 #include "exporters/blender/blender.h"
-#include "exporters/common/frames.h"
 #include "render/camera.h"
 
 #include <gtest/gtest.h>
@@ -19,8 +18,9 @@ using testing::make_torus_scene;
 
 // Cycles' perspective camera for pixel (i, j) of a W×H image, in adsx world axes:
 // NDC of the pixel centre scaled by tan(angle/2) on the fitted axis (VERTICAL: y, the
-// other scaled by the aspect), direction (x, y, −1) in camera space, then matrix_world.
-Ray blender_ray(const ScriptValue& job, int i, int j) {
+// other scaled by the aspect), direction (x, y, −1) in camera space, then matrix_world,
+// then back from the Blender frame.
+Ray blender_ray(const ScriptValue& job, const BlenderFrame& frame, int i, int j) {
   const ScriptValue& cam = job.at("camera");
   const double w = static_cast<double>(job.at("width").as_integer());
   const double h = static_cast<double>(job.at("height").as_integer());
@@ -38,18 +38,19 @@ Ray blender_ray(const ScriptValue& job, int i, int j) {
            m[r * 4 + 2].as_number() * d_cam.z;
     o[r] = m[r * 4 + 3].as_number();
   }
-  return Ray{world_from_blender(o), glm::normalize(world_from_blender(d))};
+  return Ray{frame.world_point(o), glm::normalize(frame.world_vector(d))};
 }
 
 // Largest difference between Blender's and our ray directions/origins over a pixel sample.
 double max_ray_difference(const Scene& scene, const BlenderOptions& options) {
   const ScriptValue job = blender_job(scene, options, {"/o.exr", "/o.status"});
+  const BlenderFrame frame = blender_frame(scene);
   const PinholeCamera ours(scene.camera, scene.image.width, scene.image.height);
   double worst = 0.0;
   const int w = scene.image.width, h = scene.image.height;
   for (int j : {0, 1, h / 3, h / 2, h - 1})
     for (int i : {0, w / 4, w / 2, w - 2, w - 1}) {
-      const Ray a = blender_ray(job, i, j);
+      const Ray a = blender_ray(job, frame, i, j);
       const Ray b = ours.ray_through(i + 0.5, j + 0.5);
       worst = std::max({worst, glm::length(a.dir - b.dir), glm::length(a.origin - b.origin)});
     }
@@ -69,9 +70,36 @@ TEST(BlenderCamera, RaysMatchOurCameraForRandomCameras) {
     if (glm::length(glm::cross(glm::normalize(scene.camera.target - scene.camera.eye), scene.camera.up)) < 0.1)
       continue;  // nearly parallel up: valid, but a poorly conditioned basis for both
     // 1e-12: both sides are the same double formulas in a different order; only
-    // rounding (~1e-15 per operation, amplified by tan near 150°) separates them.
+    // rounding (~1e-15 per operation, amplified by tan near 150°) separates them. The
+    // moved torus moves the frame's pivot.
+    scene.objects[0].world_from_object = make_world_from_object(Vec3(1.0), Vec3(0.0), Vec3(u(rng), u(rng), u(rng)));
     EXPECT_LT(max_ray_difference(scene, BlenderOptions{}), 1e-12) << "camera " << k;
   }
+}
+
+TEST(BlenderCamera, MatrixIsExactInFloatAndTheObjectsAreNearTheOrigin) {
+  Scene scene = make_torus_scene(64, 48, 8, 4);
+  scene.camera.eye = Vec3(0.0, 5250.0, 13000.0);  // golden far-camera
+  scene.objects[0].world_from_object = make_world_from_object(Vec3(1.0), Vec3(0.0), Vec3(0.3, -0.2, 0.1));
+  const ScriptValue job = blender_job(scene, BlenderOptions{}, {"/o.exr", "/o.status"});
+  const auto& m = job.at("camera").at("matrix_world").items();
+  // The identity rotation: Blender's float Euler angles store it exactly.
+  const double expected[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  for (int k = 0; k < 16; ++k) {
+    const double v = m[static_cast<std::size_t>(k)].as_number();
+    if (k == 11) {
+      EXPECT_NEAR(v, glm::length(scene.camera.eye - Vec3(0.3, -0.2, 0.1)), 0.02);
+      EXPECT_EQ(static_cast<double>(static_cast<float>(v)), v);
+    } else {
+      EXPECT_EQ(v, expected[k]) << "entry " << k;
+    }
+  }
+  // The torus centre is at depth 0 up to d's rounding to float (half an ulp of 1.4e4 is
+  // 4.9e-4), off the view axis by no more than it is off the target.
+  const BlenderFrame frame = blender_frame(scene);
+  const Vec3 centre = frame.point(Vec3(0.3, -0.2, 0.1));
+  EXPECT_LE(std::abs(centre.z), 4.9e-4);
+  EXPECT_LT(glm::length(centre), glm::length(Vec3(0.3, -0.2, 0.1)) + 1e-3);
 }
 
 TEST(BlenderCamera, NegativeControlsChangeTheRays) {
@@ -88,9 +116,10 @@ TEST(BlenderCamera, ClipPlanesNeverCutTheTorus) {
   const ScriptValue job = blender_job(scene, BlenderOptions{}, {"/o.exr", "/o.status"});
   const PinholeCamera cam(scene.camera, 16, 16);
   double nearest = 1e300, farthest = 0.0;
+  const BlenderFrame frame = blender_frame(scene);
   const auto& v = job.at("objects").items()[0].at("vertices").items();
   for (std::size_t i = 0; i < v.size(); i += 3) {
-    const Vec3 p = world_from_blender(Vec3(v[i].as_number(), v[i + 1].as_number(), v[i + 2].as_number()));
+    const Vec3 p = frame.world_point(Vec3(v[i].as_number(), v[i + 1].as_number(), v[i + 2].as_number()));
     nearest = std::min(nearest, cam.depth_of(p));
     farthest = std::max(farthest, cam.depth_of(p));
   }

@@ -122,6 +122,14 @@ Scene high_shininess_scene() {
   return load_scene(std::string(ADSX_SOURCE_DIR) + "/golden/scenes/shininess-5000.json");
 }
 
+// The golden far-camera scene, as a 96×48 mesh at 96²: 1.4e4 units away, the camera's
+// float-rounded rotation used to shift the image by 0.03 px (blender.h, BlenderFrame).
+Scene far_camera_scene() {
+  Scene s = load_scene(std::string(ADSX_SOURCE_DIR) + "/golden/scenes/far-camera.json");
+  s.image.width = s.image.height = 96;
+  return s;
+}
+
 BlenderRequest physical_request(Scene scene) {
   BlenderRequest r{std::move(scene), BlenderOptions{}};
   r.options.mode = BlenderMode::physical;
@@ -198,7 +206,9 @@ class BlenderBatch : public ::testing::Test {
                  request(supersampled),                                  // 10
                  physical_request(make_torus_scene(64, 64)),             // 11
                  request(high_shininess_scene()),                        // 12
-                 request(high_shininess_scene(), BlenderFault::plain_power)};  // 13
+                 request(high_shininess_scene(), BlenderFault::plain_power),   // 13
+                 request(far_camera_scene()),                                  // 14
+                 request(far_camera_scene(), BlenderFault::rotated_camera)};   // 15
     BlenderRunOptions run;
     // 1 job = ~0.2 s; 60 s only catches a hang, and is far below CTest's limit.
     run.timeout_seconds = 60.0;
@@ -242,7 +252,7 @@ TEST_F(BlenderBatch, CanonicalImageHasTheChannelsAndCoverage) {
 
 TEST_F(BlenderBatch, ShaderNodeModeMatchesTheReferenceMesh) {
   ADSX_NEED_BLENDER();
-  for (int k : {0, 1, 8, 10, 12}) {
+  for (int k : {0, 1, 8, 10, 12, 14}) {
     ASSERT_EQ(results_[k].outcome, RunOutcome::ok) << k << ": " << results_[k].message;
     const Conformance c = compare_interior(reference(k), results_[k].image);
     EXPECT_GT(c.interior, 100) << k;
@@ -259,7 +269,8 @@ TEST_F(BlenderBatch, ShaderNodeModeMatchesTheReferenceMesh) {
 TEST_F(BlenderBatch, NegativeControlsFailTheCheck) {
   ADSX_NEED_BLENDER();
   // 13: highlights as POWER(c, n) in float, what the driver did before highlight_power.
-  for (int k : {2, 3, 4, 13}) {
+  // 15: the far camera with a rotated (float-rounded) camera matrix, as before BlenderFrame.
+  for (int k : {2, 3, 4, 13, 15}) {
     ASSERT_EQ(results_[k].outcome, RunOutcome::ok) << k << ": " << results_[k].message;
     const Conformance c = compare_interior(reference(k), results_[k].image);
     std::cout << "fault request " << k << ": worst " << c.worst() << ", coverage mismatches "

@@ -6,7 +6,6 @@
 #include "core/error.h"
 #include "exporters/blender/blender.h"
 #include "exporters/blender/script_value.h"
-#include "exporters/common/frames.h"
 #include "geometry/torus_mesh.h"
 
 #include <gtest/gtest.h>
@@ -179,9 +178,10 @@ TEST(BlenderScript, DriverSourceParsesAndNeverEvaluatesData) {
   EXPECT_EQ(status, 0) << out;
 }
 
-TEST(BlenderJob, MeshIsTheGeneratorsTrianglesInBlenderAxesExactly) {
+TEST(BlenderJob, MeshIsTheGeneratorsTrianglesInTheBlenderFrame) {
   const Scene scene = make_torus_scene(16, 16, 12, 6);
   const ScriptValue job = blender_job(scene, BlenderOptions{}, {"/o.exr", "/o.status"});
+  const BlenderFrame frame = blender_frame(scene);
   const ScriptValue& object = job.at("objects").items().at(0);
   const TriangleMesh mesh = make_torus_mesh(1.0, 0.4, 12, 6);
   const auto& vertices = object.at("vertices").items();
@@ -190,14 +190,14 @@ TEST(BlenderJob, MeshIsTheGeneratorsTrianglesInBlenderAxesExactly) {
   ASSERT_EQ(vertices.size(), mesh.positions.size() * 3);
   ASSERT_EQ(triangles.size(), mesh.triangles.size() * 3);
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    const Vec3 p = blender_from_world(mesh.positions[i]);
-    const Vec3 n = blender_from_world(mesh.normals[i]);
+    const Vec3 p = frame.point(mesh.positions[i]);
+    const Vec3 n = frame.vector(mesh.normals[i]);
     for (int k = 0; k < 3; ++k) {
-      const double v = vertices[3 * i + k].as_number();
-      EXPECT_EQ(v, p[k]);
-      EXPECT_EQ(static_cast<double>(static_cast<float>(v)), v);  // float32 exactly
+      EXPECT_EQ(vertices[3 * i + k].as_number(), p[k]);  // written exactly (round-trip text)
       EXPECT_EQ(normals[3 * i + k].as_number(), n[k]);
     }
+    // A rigid motion: lengths survive, and the frame undoes to the generator's vertex.
+    EXPECT_NEAR(glm::length(frame.world_point(p) - mesh.positions[i]), 0.0, 1e-14);
   }
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) EXPECT_EQ(triangles[3 * t + k].as_integer(), mesh.triangles[t][k]);
@@ -208,13 +208,14 @@ TEST(BlenderJob, TransformedMeshAndLightsAreConvertedAsPointsAndDirections) {
   scene.objects[0].world_from_object = make_world_from_object(Vec3(2.0, 1.0, 1.0), Vec3(30, 0, 10), Vec3(0.5, 0, 0));
   const ScriptValue job = blender_job(scene, BlenderOptions{}, {"/o.exr", "/o.status"});
   const TriangleMesh mesh = make_torus_mesh(1.0, 0.4, 8, 4);
+  const BlenderFrame frame = blender_frame(scene);
   const auto& vertices = job.at("objects").items()[0].at("vertices").items();
-  const Vec3 expected = blender_from_world(scene.objects[0].world_from_object.apply_point(mesh.positions[5]));
+  const Vec3 expected = frame.point(scene.objects[0].world_from_object.apply_point(mesh.positions[5]));
   for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(vertices[15 + k].as_number(), expected[k]);
   const auto& lights = job.at("lights").items();
-  const Vec3 to_light = blender_from_world(-glm::normalize(scene.lights[2].direction));
+  const Vec3 to_light = frame.vector(-glm::normalize(scene.lights[2].direction));
   for (int k = 0; k < 3; ++k) EXPECT_EQ(lights[2].at("to_light").items()[k].as_number(), to_light[k]);
-  const Vec3 pos = blender_from_world(scene.lights[0].position);
+  const Vec3 pos = frame.point(scene.lights[0].position);
   for (int k = 0; k < 3; ++k) EXPECT_EQ(lights[0].at("position").items()[k].as_number(), pos[k]);
   EXPECT_NEAR(lights[1].at("spot").at("cos_cutoff").as_number(), std::cos(radians(30.0)), 1e-15);
   // The ambient term is (global + Σ La) ⊙ Ka, computed once.

@@ -3,7 +3,6 @@
 // injection, expressibility, and the term mapping evaluated with POV-Ray's formulas.
 
 #include "exporters/common/format.h"
-#include "exporters/common/frames.h"
 #include "exporters/povray/mapping.h"
 #include "exporters/povray/writer.h"
 #include "povray_test_util.h"
@@ -56,15 +55,6 @@ TEST(CommentText, NoControlCharactersSurvive) {
   const std::string t = comment_text("a\nb\r\"c\"{#}\x01\xff");
   EXPECT_EQ(t, "a?b?\"c\"{#}??");
   EXPECT_EQ(comment_text(std::string(500, 'x'), 10).size(), 10u);
-}
-
-TEST(Frames, BlenderRotationIsProperAndInvertible) {
-  const glm::dmat4 m = blender_from_world_matrix();
-  EXPECT_EQ(glm::determinant(m), 1.0);
-  EXPECT_EQ(blender_from_world(Vec3(0, 1, 0)), Vec3(0, 0, 1));  // our up is Blender's up
-  const Vec3 p(0.25, -3.5, 7.0);
-  EXPECT_EQ(world_from_blender(blender_from_world(p)), p);
-  EXPECT_EQ(Vec3(m * glm::dvec4(p, 1.0)), blender_from_world(p));
 }
 
 // --- camera ------------------------------------------------------------------------
