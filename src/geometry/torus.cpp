@@ -45,6 +45,18 @@ constexpr double trusted_last_step = 1e-10;
 // units) are treated as a possible double root and sent to the fallback.
 constexpr double trusted_separation = 3.2e-5;
 
+// Certificate of the coherent path (intersect_torus_near). The polynomial f is computed
+// to ~1e-15 (scaled units, O(1) coefficients); 1e-13 bounds that with a 100x margin.
+// A deflated factor g <= -gamma on [lo, s*] gives f >= gamma·(s* − s) − error, so a
+// root the rounding could hide lies within error/gamma of s*; with gamma = 1e-3 that
+// is 1e-10, ten times below the 1e-9 depth bar, where it is the same root.
+constexpr double certificate_f_error = 1e-13;
+constexpr double certificate_root_slack = 1e-10;
+// Bernstein bounds of g are split this many times before the certificate gives up.
+constexpr int certificate_splits = 3;
+// Newton steps from the hint before the coherent path gives up.
+constexpr int hint_newton_steps = 8;
+
 // Exact product and sum (Dekker/Knuth) so that pc = o + t·d has only a final rounding.
 // Dekker's split rather than std::fma: without -mfma, fma is a library call.
 inline void split(double a, double& hi, double& lo) {
@@ -413,6 +425,49 @@ int solve_robust(const Frame& fr, ClosedForm& cf, double t_min, double t_max, in
   return finish_roots(fr, s, n, t_min, t_max, roots);
 }
 
+// True when the cubic with Bernstein coefficients beta on an interval is <= −gamma on
+// all of it: every coefficient is (their hull contains the curve), or both halves are.
+bool bernstein_below(const double beta[4], double gamma, int splits) {
+  if (beta[0] > -gamma || beta[3] > -gamma) return false;  // the ends are values of g
+  if (std::max(beta[1], beta[2]) <= -gamma) return true;
+  if (splits == 0) return false;
+  // de Casteljau at w = 1/2.
+  const double m01 = 0.5 * (beta[0] + beta[1]), m12 = 0.5 * (beta[1] + beta[2]),
+               m23 = 0.5 * (beta[2] + beta[3]);
+  const double m012 = 0.5 * (m01 + m12), m123 = 0.5 * (m12 + m23);
+  const double mid = 0.5 * (m012 + m123);
+  const double left[4] = {beta[0], m01, m012, mid}, right[4] = {mid, m123, m23, beta[3]};
+  return bernstein_below(left, gamma, splits - 1) && bernstein_below(right, gamma, splits - 1);
+}
+
+// Is s a root of f with no root of f in [fr.lo, s)? f = (x − s)·g + rem with g the
+// deflated cubic; g < 0 on [lo, s] means f > 0 before s and f changes sign at s (the
+// ray enters the tube), g > 0 that f < 0 before s (it starts inside and leaves).
+bool first_root_certified(const Frame& fr, double s) {
+  const double b2 = s, b1 = fr.p + s * b2, b0 = fr.q + s * b1;  // g = x³ + b2 x² + b1 x + b0
+  const double rem = fr.c0 + s * b0;
+  const double gamma = (certificate_f_error + std::abs(rem)) / certificate_root_slack;
+  // g on [a, s] in powers of w = (x − a)/h, then in the Bernstein basis.
+  const double a = fr.lo, h = s - a;
+  const double g0 = ((a + b2) * a + b1) * a + b0;
+  const double g1 = ((3.0 * a + 2.0 * b2) * a + b1) * h;
+  const double g2 = (3.0 * a + b2) * h * h;
+  const double g3 = h * h * h;
+  const double beta[4] = {g0, g0 + g1 / 3.0, g0 + (2.0 * g1 + g2) / 3.0, g0 + g1 + g2 + g3};
+  if (g0 < 0.0) return bernstein_below(beta, gamma, certificate_splits);
+  const double negated[4] = {-beta[0], -beta[1], -beta[2], -beta[3]};
+  return bernstein_below(negated, gamma, certificate_splits);
+}
+
+// The coherent path: Newton from s_hint to a root, certified to be the first in
+// [lo, hi]. False when either step fails; the caller then runs the robust solver.
+bool hinted_first_root(const Frame& fr, double s_hint, double& s) {
+  if (!(s_hint > fr.lo && s_hint < fr.hi)) return false;
+  s = s_hint;
+  if (!polish_root(fr, s, hint_newton_steps)) return false;
+  return s > fr.lo && s < fr.hi && first_root_certified(fr, s);
+}
+
 int solve(const Torus& torus, const Ray& ray, double t_min, double t_max, double roots[4],
           TorusSolver solver, int wanted, TorusSolveInfo* info) {
   if (info) info->used_fallback = false;
@@ -447,6 +502,25 @@ std::optional<double> intersect_torus(const Torus& torus, const Ray& ray, double
                                       double t_max, TorusSolver solver) {
   double roots[4];
   if (solve(torus, ray, t_min, t_max, roots, solver, 1, nullptr) == 0) return std::nullopt;
+  return roots[0];
+}
+
+std::optional<double> intersect_torus_near(const Torus& torus, const Ray& ray, double t_min,
+                                           double t_max, double t_hint, TorusSolveInfo* info) {
+  if (info) *info = TorusSolveInfo{};
+  Frame fr;
+  if (!make_frame(torus, ray, t_min, t_max, fr)) return std::nullopt;
+  double s = 0.0;
+  if (hinted_first_root(fr, (t_hint - fr.t_c) / fr.t_per_s, s)) {
+    const double t = fr.t_c + s * fr.t_per_s;
+    if (t > t_min && t < t_max) {
+      if (info) info->used_hint = true;
+      return t;
+    }
+  }
+  double roots[4];
+  ClosedForm cf = closed_form_quartic(fr.p, fr.q, fr.c0);
+  if (solve_robust(fr, cf, t_min, t_max, 1, roots, info) == 0) return std::nullopt;
   return roots[0];
 }
 

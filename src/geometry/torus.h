@@ -36,11 +36,20 @@ enum class TorusSolver {
 // Optional report of how a query was solved, for the fallback-rate statistics.
 struct TorusSolveInfo {
   bool used_fallback = false;  // the certifying critical-point search ran
+  bool used_hint = false;      // intersect_torus_near: the coherent path answered
 };
 
 // Cheap hit test: the first root t with t_min < t < t_max, or nullopt.
 std::optional<double> intersect_torus(const Torus& torus, const Ray& ray, double t_min,
                                       double t_max, TorusSolver solver = TorusSolver::robust);
+
+// The same query, given t_hint, the hit of a nearby ray (the neighbouring pixel's):
+// Newton from it to a root, accepted only with a certificate (Bernstein bounds of the
+// deflated quartic) that no root lies before it; otherwise the robust solver answers.
+// The answer is the robust one to within the solver's accuracy, not bit for bit.
+std::optional<double> intersect_torus_near(const Torus& torus, const Ray& ray, double t_min,
+                                           double t_max, double t_hint,
+                                           TorusSolveInfo* info = nullptr);
 
 // Every root with t_min < t < t_max, ascending, at most 4 (a double root once).
 // Returns the count.

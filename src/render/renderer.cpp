@@ -67,6 +67,7 @@ struct Prepared {
   bool extra_channels = false;
   TorusSolver solver = TorusSolver::robust;
   bool gouraud = false;
+  bool coherent = true;  // neighbouring hits start the robust solver's coherent path
 };
 
 // An upper bound of |M v| / |v| for the linear part of m: the largest column length
@@ -95,6 +96,7 @@ Prepared prepare(const Scene& scene, const RenderOptions& options) {
   prep.extra_channels = options.extra_channels;
   prep.solver = options.solver;
   prep.gouraud = options.gouraud;
+  prep.coherent = options.coherent_primary_rays && options.solver == TorusSolver::robust;
 
   for (const TorusObject& obj : scene.objects) {
     PreparedObject p;
@@ -162,8 +164,12 @@ bool culled(const PreparedObject& obj, const Ray& ray, double nearest) {
   return -b - std::sqrt(disc) > nearest;   // enters only behind a nearer hit
 }
 
-void intersect_sample(const Prepared& prep, const Ray& ray, SampleHit& hit) {
+// `near` is a neighbouring sample's hit (or null): for the analytic torus it hit, its
+// depth starts the coherent path of intersect_torus_near. Returns whether that path
+// answered, for the statistics.
+bool intersect_sample(const Prepared& prep, const Ray& ray, const SampleHit* near, SampleHit& hit) {
   hit.object = -1;
+  bool coherent = false;
   double nearest = infinity;
   for (std::size_t k = 0; k < prep.objects.size(); ++k) {
     const PreparedObject& obj = prep.objects[k];
@@ -177,13 +183,22 @@ void intersect_sample(const Prepared& prep, const Ray& ray, SampleHit& hit) {
         hit.mesh_hit = *h;
         hit.p_object = local.at(h->t);
       }
-    } else if (auto t = intersect_torus(obj.torus, local, 0.0, nearest, prep.solver)) {
-      nearest = *t;
-      hit.object = static_cast<int>(k);
-      hit.p_object = local.at(*t);
+    } else {
+      const bool hinted = prep.coherent && near && near->object == static_cast<int>(k);
+      TorusSolveInfo info;
+      const std::optional<double> t =
+          hinted ? intersect_torus_near(obj.torus, local, 0.0, nearest, near->t, &info)
+                 : intersect_torus(obj.torus, local, 0.0, nearest, prep.solver);
+      coherent = coherent || info.used_hint;
+      if (t) {
+        nearest = *t;
+        hit.object = static_cast<int>(k);
+        hit.p_object = local.at(*t);
+      }
     }
   }
   hit.t = nearest;
+  return coherent;
 }
 
 // ---------------------------------------------------------------------------------
@@ -338,7 +353,7 @@ float to_float(double value) {
 }
 
 struct ThreadTotals {
-  std::int64_t primary_rays = 0, hits = 0, shadow_rays = 0;
+  std::int64_t primary_rays = 0, hits = 0, shadow_rays = 0, coherent = 0;
   double intersect = 0.0, shade = 0.0, output = 0.0;
 };
 
@@ -360,12 +375,16 @@ void render_tile(const Prepared& prep, int x0, int y0, Image& image, const Chann
   rays.resize(count);
 
   auto start = Clock::now();
+  // A sample's neighbour is the one before it in the row, or above it for the first of
+  // a row: both inside the tile, so the answers do not depend on the thread count.
+  const std::size_t row = static_cast<std::size_t>(x1 - x0) * spp;
   std::size_t s = 0;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x)
       for (const SampleOffset& o : prep.offsets) {
+        const SampleHit* near = s % row != 0 ? &hits[s - 1] : s >= row ? &hits[s - row] : nullptr;
         rays[s] = prep.camera.ray_through(x + 0.5 + o.dx, y + 0.5 + o.dy);
-        intersect_sample(prep, rays[s], hits[s]);
+        totals.coherent += intersect_sample(prep, rays[s], near, hits[s]);
         totals.hits += hits[s].object >= 0;
         ++s;
       }
@@ -455,7 +474,7 @@ SampleProbe probe_sample(const Scene& scene, double px, double py) {
   const Prepared prep = prepare(scene, options);
   const Ray ray = prep.camera.ray_through(px, py);
   SampleHit hit;
-  intersect_sample(prep, ray, hit);
+  intersect_sample(prep, ray, nullptr, hit);
   SampleProbe probe;
   if (hit.object < 0) return probe;
   ShadedSample shaded;
@@ -522,6 +541,7 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
       stats->primary_rays += t.primary_rays;
       stats->hits += t.hits;
       stats->shadow_rays += t.shadow_rays;
+      stats->coherent_solves += t.coherent;
       stats->seconds_intersect += t.intersect / threads;
       stats->seconds_shade += t.shade / threads;
       stats->seconds_output += t.output / threads;

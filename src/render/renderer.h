@@ -29,6 +29,9 @@ struct RenderOptions {
   // Tests and benchmarks only: run the kernel of this effect set instead of the
   // scene's own. Specialisation must never change values (tests/unit/render).
   std::optional<Effects> force_effects;
+  // Tests and benchmarks only: false sends every primary ray through the robust solver
+  // instead of starting from the neighbouring sample's hit (intersect_torus_near).
+  bool coherent_primary_rays = true;
 };
 
 struct RenderStats {
@@ -37,6 +40,7 @@ struct RenderStats {
   std::int64_t primary_rays = 0;   // camera samples traced
   std::int64_t hits = 0;           // samples that hit an object
   std::int64_t shadow_rays = 0;
+  std::int64_t coherent_solves = 0;  // primary rays answered by intersect_torus_near's fast path
   // Wall-clock phases of the whole render: setup (preparing the scene, building mesh
   // BVHs), and, summed over threads then divided by the thread count, intersection,
   // shading and output.

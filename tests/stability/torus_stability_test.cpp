@@ -86,8 +86,45 @@ void flush_dump(const std::string& family) {
 
 struct Stats {
   long rays = 0, misses = 0, false_hits = 0, wrong = 0, fallbacks = 0;
+  long hinted = 0, hint_certified = 0;  // intersect_torus_near queries, coherent answers
   double max_error = 0.0;  // max |dt|·|dir| / S over matched roots
 };
+
+// intersect_torus_near from several hints: the first root itself (what a neighbouring
+// pixel gives), one slightly behind it, the last root, and the ray's closest approach
+// to the centre (between the roots, where Newton may well find the second one). Each
+// answer must be the oracle's first root: a wrong certificate shows up here.
+void check_hints(const Torus& torus, const Ray& ray, double t_min, double t_max,
+                 const oracle::quad* expected, int n_exp, const double* got, int n_got, Stats& st) {
+  const double S = torus_bounding_radius(torus);
+  const double len = std::sqrt(glm::dot(ray.dir, ray.dir));
+  double hints[4];
+  int n_hints = 0;
+  hints[n_hints++] = -glm::dot(ray.origin, ray.dir) / (len * len);
+  if (n_got > 0) {
+    hints[n_hints++] = got[0];
+    hints[n_hints++] = got[0] + 1e-3 * S / len;
+    hints[n_hints++] = got[n_got - 1];
+  }
+  for (int i = 0; i < n_hints; ++i) {
+    TorusSolveInfo info;
+    const std::optional<double> t = intersect_torus_near(torus, ray, t_min, t_max, hints[i], &info);
+    ++st.hinted;
+    if (info.used_hint) ++st.hint_certified;
+    if (n_exp > 0 && !t) ++st.misses;
+    if (n_exp == 0 && t) ++st.false_hits;
+    if (n_exp == 0 || !t) continue;
+    const double err = double(oracle::qabs(oracle::quad(*t) - expected[0])) * len / S;
+    st.max_error = std::max(st.max_error, err);
+    if (!(err <= depth_tolerance)) {
+      ++st.wrong;
+      if (std::getenv("ADSX_STABILITY_VERBOSE"))
+        std::printf("  hint wrong: o=(%a,%a,%a) d=(%a,%a,%a) hint %.17g got %.17g exp %.17g\n",
+                    ray.origin.x, ray.origin.y, ray.origin.z, ray.dir.x, ray.dir.y, ray.dir.z,
+                    hints[i], *t, double(expected[0]));
+    }
+  }
+}
 
 // Compares the solver with the oracle on one ray.
 void check_ray(const Torus& torus, const Ray& ray, double t_min, double t_max, Stats& st) {
@@ -113,6 +150,7 @@ void check_ray(const Torus& torus, const Ray& ray, double t_min, double t_max, S
     ++st.wrong;
     return;
   }
+  check_hints(torus, ray, t_min, t_max, expected, n_exp, got, n_got, st);
   if (n_exp > 0 && n_got == 0) {
     ++st.misses;
     return;
@@ -144,9 +182,11 @@ void check_ray(const Torus& torus, const Ray& ray, double t_min, double t_max, S
 
 void report(const std::string& name, const Stats& st) {
   flush_dump(name);
-  std::printf("family %s: rays %ld, misses %ld, false %ld, wrong %ld, max |dt|/S %.2e, fallback %.3f%%\n",
+  std::printf("family %s: rays %ld, misses %ld, false %ld, wrong %ld, max |dt|/S %.2e, fallback %.3f%%, "
+              "hinted %ld (coherent %.1f%%)\n",
               name.c_str(), st.rays, st.misses, st.false_hits, st.wrong, st.max_error,
-              100.0 * double(st.fallbacks) / double(std::max(st.rays, 1L)));
+              100.0 * double(st.fallbacks) / double(std::max(st.rays, 1L)), st.hinted,
+              100.0 * double(st.hint_certified) / double(std::max(st.hinted, 1L)));
   EXPECT_EQ(st.misses, 0);
   EXPECT_EQ(st.false_hits, 0);
   EXPECT_EQ(st.wrong, 0);
@@ -378,6 +418,23 @@ TEST(TorusStability, ShadowRays) {
     check_ray(torus, Ray{p, dir * len}, t_min, infinity, st);
   }
   report("shadow rays", st);
+}
+
+// Origins inside the tube (a surface point moved inwards by up to the tube's diameter),
+// random directions: the first root is where the ray leaves, f < 0 before it (the
+// coherent path's second certificate, and a camera inside the tube).
+TEST(TorusStability, InsideTheTube) {
+  Rng rng(10);
+  Stats st;
+  const Torus tori[3] = {{1.0, 0.25}, {1.0, 1.0}, {1.0, 0.01}};
+  for (int i = 0; i < rays_per_family; ++i) {
+    const Torus& torus = tori[i % 3];
+    Vec3 p, n;
+    surface_point(torus, rng.uniform(0, 2 * pi), rng.uniform(0, 2 * pi), p, n);
+    const Vec3 origin = p - rng.uniform(1e-6, 2.0) * torus.minor_radius * n;
+    check_ray(torus, Ray{origin, rng.unit_vector() * rng.log_uniform(-1, 1)}, 0.0, infinity, st);
+  }
+  report("inside the tube", st);
 }
 
 }  // namespace

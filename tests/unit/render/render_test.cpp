@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -445,6 +446,36 @@ TEST(Render, BitIdenticalAcrossThreadCounts) {
   }
   const Image again = render(scene, one);
   EXPECT_EQ(std::memcmp(again.pixels.data(), reference.pixels.data(), again.pixels.size() * 4), 0);
+}
+
+// The coherent path (intersect_torus_near from the neighbouring sample's hit) answers
+// most primary hits of an analytic torus, and its image is the robust solver's to
+// within one float ULP in every channel.
+TEST_P(GoldenScene, CoherentPrimaryRaysAgreeWithTheRobustSolver) {
+  const Scene scene = load_scene(GetParam());
+  RenderOptions coherent, robust;
+  coherent.extra_channels = robust.extra_channels = true;  // the depth channel too
+  robust.coherent_primary_rays = false;
+  RenderStats with, without;
+  const Image a = render(scene, coherent, &with);
+  const Image b = render(scene, robust, &without);
+  EXPECT_EQ(without.coherent_solves, 0);
+  EXPECT_EQ(with.hits, without.hits);
+  const auto is_mesh = [](const TorusObject& o) { return o.tessellation.has_value(); };
+  if (std::none_of(scene.objects.begin(), scene.objects.end(), is_mesh)) {
+    EXPECT_GT(with.coherent_solves, with.hits / 2) << "coherent path unused";
+  }
+  if (std::all_of(scene.objects.begin(), scene.objects.end(), is_mesh)) {
+    EXPECT_EQ(with.coherent_solves, 0);
+  }
+  int differing = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    if (a.pixels[i] == b.pixels[i]) continue;
+    ++differing;
+    EXPECT_LE(std::abs(a.pixels[i] - b.pixels[i]), 1.2e-7f * std::abs(b.pixels[i])) << "sample " << i;
+  }
+  std::printf("%s: %lld of %lld hits coherent, %d values differ by an ULP\n", scene.name.c_str(),
+              static_cast<long long>(with.coherent_solves), static_cast<long long>(with.hits), differing);
 }
 
 // Specialisation changes speed, never values: the kernel with every effect the content
