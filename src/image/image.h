@@ -21,10 +21,12 @@
 
 namespace adsx {
 
-// A fixed-size float array that starts as zeros. It comes from calloc, whose large
-// blocks are pages the kernel zeroes only when first touched: a 1024² canonical image
-// (54 MB) costs nothing to create, and the render threads fault in their own tiles in
-// parallel instead of one thread spending ~20 ms on a memset first.
+// A fixed-size float array that starts as zeros. Large buffers (>= 2 MiB) are their own
+// anonymous mapping marked for transparent huge pages: the kernel zeroes pages only when
+// first touched, so the render threads fault in their own tiles, and one 2 MiB fault
+// replaces 512 small ones. On the project's VMs a small-page fault costs ~15 µs: a
+// 1024² canonical image (54 MB) took 200 ms to fault in with 4 KiB pages, 5 ms with
+// 2 MiB pages (docs/performance.md). Small buffers come from calloc.
 class PixelBuffer {
  public:
   PixelBuffer() = default;
@@ -39,7 +41,7 @@ class PixelBuffer {
     std::swap(size_, o.size_);
     return *this;
   }
-  ~PixelBuffer() { std::free(data_); }
+  ~PixelBuffer() { release(data_, size_); }
 
   float* data() { return data_; }
   const float* data() const { return data_; }
@@ -53,12 +55,8 @@ class PixelBuffer {
   const float* end() const { return data_ + size_; }
 
  private:
-  static float* allocate(std::size_t n) {
-    if (n == 0) return nullptr;
-    void* p = std::calloc(n, sizeof(float));
-    if (!p) throw std::bad_alloc();
-    return static_cast<float*>(p);
-  }
+  static float* allocate(std::size_t n);  // zeros; throws std::bad_alloc
+  static void release(float* data, std::size_t n) noexcept;
   float* data_ = nullptr;
   std::size_t size_ = 0;
 };

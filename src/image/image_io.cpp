@@ -23,10 +23,38 @@
 #include <fstream>
 #include <mutex>
 #include <system_error>
+#include <sys/mman.h>
 #include <thread>
 #include <unistd.h>
 
 namespace adsx {
+
+namespace {
+// From this size a buffer gets its own mapping: one huge page.
+constexpr std::size_t huge_page_bytes = std::size_t(2) << 20;
+bool own_mapping(std::size_t n) { return n * sizeof(float) >= huge_page_bytes; }
+}  // namespace
+
+float* PixelBuffer::allocate(std::size_t n) {
+  if (n == 0) return nullptr;
+  if (n > SIZE_MAX / sizeof(float)) throw std::bad_alloc();
+  if (own_mapping(n)) {
+    void* p = mmap(nullptr, n * sizeof(float), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    madvise(p, n * sizeof(float), MADV_HUGEPAGE);  // advice only: failure is harmless
+    return static_cast<float*>(p);
+  }
+  void* p = std::calloc(n, sizeof(float));
+  if (!p) throw std::bad_alloc();
+  return static_cast<float*>(p);
+}
+
+void PixelBuffer::release(float* data, std::size_t n) noexcept {
+  if (!data) return;
+  if (own_mapping(n)) munmap(data, n * sizeof(float));
+  else std::free(data);
+}
+
 
 namespace fs = std::filesystem;
 
