@@ -18,11 +18,12 @@ adsx::Scene default_scene() {
   return scene;
 }
 
-void run(benchmark::State& state, const adsx::Effects& effects) {
+void run(benchmark::State& state, const adsx::Effects& effects, bool coherent = true) {
   const adsx::Scene scene = default_scene();
   adsx::RenderOptions options;
   options.threads = static_cast<int>(state.range(0));
   options.force_effects = effects;
+  options.coherent_primary_rays = coherent;
   std::int64_t rays = 0;
   for (auto _ : state) {
     adsx::RenderStats stats;
@@ -45,6 +46,8 @@ adsx::Effects effects(bool ambient, bool diffuse, bool specular, bool attenuatio
 void BM_AmbientOnly(benchmark::State& s) { run(s, effects(true, false, false, false, false)); }
 void BM_AmbientDiffuse(benchmark::State& s) { run(s, effects(true, true, false, false, false)); }
 void BM_FullAds(benchmark::State& s) { run(s, effects(true, true, true, false, false)); }
+// Every primary ray through the robust solver, without the neighbouring hit's start.
+void BM_FullAdsRobustOnly(benchmark::State& s) { run(s, effects(true, true, true, false, false), false); }
 void BM_FullAdsAttenuation(benchmark::State& s) { run(s, effects(true, true, true, true, false)); }
 void BM_FullAdsShadows(benchmark::State& s) { run(s, effects(true, true, true, false, true)); }
 
@@ -53,6 +56,7 @@ void BM_FullAdsShadows(benchmark::State& s) { run(s, effects(true, true, true, f
 BENCHMARK(BM_AmbientOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_AmbientDiffuse)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullAds)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FullAdsRobustOnly)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullAdsAttenuation)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullAdsShadows)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
