@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
 
 namespace adsx {
@@ -37,6 +38,36 @@ TEST(Torus, RingPlaneRayHasFourKnownRoots) {
   EXPECT_NEAR(roots[0], 1.125, 1e-15);
   EXPECT_NEAR(roots[1], 1.875, 1e-15);
   EXPECT_NEAR(*intersect_torus(torus, ray, 1.0, 2.0), 1.125, 1e-15);
+}
+
+// The coherent query: whatever the hint (the true first root, a later root, a point
+// between roots, useless or non-finite values), the answer is the first root in range;
+// only a good hint takes the coherent path.
+TEST(Torus, NearQueryAnswersTheFirstRootForAnyHint) {
+  const Torus torus{1.0, 0.25};
+  const Ray ray{Vec3(-3.0, 0.0, 0.0), Vec3(2.0, 0.0, 0.0)};  // roots 0.875, 1.125, 1.875, 2.125
+  const double hints[] = {0.875, 0.8751, 1.125, 1.5, 2.125, 0.0, -5.0, 1e300,
+                          infinity, -infinity, std::nan("")};
+  for (double hint : hints) {
+    TorusSolveInfo info;
+    const std::optional<double> t = intersect_torus_near(torus, ray, 0.0, infinity, hint, &info);
+    ASSERT_TRUE(t) << "hint " << hint;
+    EXPECT_NEAR(*t, 0.875, 1e-15) << "hint " << hint;
+    const bool good = hint == 0.875 || hint == 0.8751;  // converges to the first root
+    const bool bad = hint >= 1.0 || !std::isfinite(hint) || hint <= 0.0;
+    if (good || bad) {
+      EXPECT_EQ(info.used_hint, good) << "hint " << hint;
+    }
+  }
+  // t_min cuts the first root off: the second is the answer, from its own hint too.
+  EXPECT_NEAR(*intersect_torus_near(torus, ray, 1.0, infinity, 1.125), 1.125, 1e-15);
+  EXPECT_NEAR(*intersect_torus_near(torus, ray, 1.0, infinity, 0.875), 1.125, 1e-15);
+  // A miss stays a miss, and a camera inside the tube leaves it (g > 0 certificate).
+  EXPECT_FALSE(intersect_torus_near(torus, Ray{Vec3(-3.0, 0.5, 0.0), Vec3(1.0, 0.0, 0.0)}, 0.0, infinity, 3.0));
+  TorusSolveInfo inside;
+  const Ray from_tube{Vec3(1.0, 0.0, 0.0), Vec3(0.0, 1.0, 0.0)};
+  EXPECT_NEAR(*intersect_torus_near(torus, from_tube, 0.0, infinity, 0.25, &inside), 0.25, 1e-15);
+  EXPECT_TRUE(inside.used_hint);
 }
 
 TEST(Torus, VerticalRaysKnownAnswers) {
