@@ -8,8 +8,8 @@
 //                 lamp per render: diffuse exact away from silhouettes, specular only
 //                 an approximation, ambient not rendered.
 // Conventions: every number the driver gets is in the camera-aligned frame of
-// blender_frame (below), a rigid motion of adsx's world in which Blender's +z is the
-// camera's up and the camera's rotation is exact. Analytic tori are
+// blender_frame (below), a rigid motion of adsx's world in which the camera's rotation
+// is the identity (exact in Blender's float Euler angles). Analytic tori are
 // replaced by the mesh torus of a stated tessellation (tessellated_scene), and that
 // Scene is what the comparison must render with the reference. Scene text reaches
 // Python only as escaped data (script_value.h). Errors: InputError for scenes that

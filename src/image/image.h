@@ -24,9 +24,9 @@ namespace adsx {
 // A fixed-size float array that starts as zeros. Large buffers (>= 2 MiB) are their own
 // anonymous mapping marked for transparent huge pages: the kernel zeroes pages only when
 // first touched, so the render threads fault in their own tiles, and one 2 MiB fault
-// replaces 512 small ones. On the project's VMs a small-page fault costs ~15 µs: a
-// 1024² canonical image (54 MB) took 200 ms to fault in with 4 KiB pages, 5 ms with
-// 2 MiB pages (docs/performance.md). Small buffers come from calloc.
+// replaces 512 small ones. On the project's VM (2026-12-15) a small-page fault cost
+// ~15 µs: zeroing 54 MB (a 1024² canonical image) took 200 ms with 4 KiB pages, 4.5 ms
+// with 2 MiB pages (docs/performance.md). Small buffers come from calloc.
 class PixelBuffer {
  public:
   PixelBuffer() = default;

@@ -55,7 +55,6 @@ void PixelBuffer::release(float* data, std::size_t n) noexcept {
   else std::free(data);
 }
 
-
 namespace fs = std::filesystem;
 
 const std::vector<std::string>& canonical_channels() {

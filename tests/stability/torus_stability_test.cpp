@@ -1,6 +1,7 @@
 // The ray/torus solver against the __float128 oracle, one test per family of hard rays
 // (docs/numerics.md, "Stability families"). Each test prints
-//   family <name>: rays N, misses a, false b, wrong c, max |dt|/S e, fallback f%
+//   family <name>: rays N, misses a, false b, wrong c, max |dt|/S e, fallback f%, hinted h (coherent k%)
+// where the counts include the hinted queries of intersect_torus_near (check_hints)
 // and requires 0 misses, 0 false hits, 0 wrong and every depth within 1e-9·S.
 // A ray is compared on its whole root list in (t_min, t_max): a lost, invented or
 // moved root anywhere counts. Rays are seeded (mt19937_64) and built with our own
