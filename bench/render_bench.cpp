@@ -25,12 +25,21 @@ void run(benchmark::State& state, const adsx::Effects& effects, bool coherent = 
   options.force_effects = effects;
   options.coherent_primary_rays = coherent;
   std::int64_t rays = 0;
+  double intersect = 0.0, shade = 0.0, output = 0.0;
   for (auto _ : state) {
     adsx::RenderStats stats;
     benchmark::DoNotOptimize(adsx::render(scene, options, &stats));
     rays += stats.primary_rays;
+    intersect += stats.seconds_intersect;
+    shade += stats.seconds_shade;
+    output += stats.seconds_output;
   }
   state.counters["rays/s"] = benchmark::Counter(static_cast<double>(rays), benchmark::Counter::kIsRate);
+  // Per-iteration wall time of each phase (ms), so a change can be placed.
+  const double per_ms = 1e3 / static_cast<double>(state.iterations());
+  state.counters["intersect_ms"] = intersect * per_ms;
+  state.counters["shade_ms"] = shade * per_ms;
+  state.counters["output_ms"] = output * per_ms;
 }
 
 adsx::Effects effects(bool ambient, bool diffuse, bool specular, bool attenuation, bool shadows) {

@@ -4,6 +4,7 @@
 #include "core/stopwatch.h"
 #include "geometry/mesh_accel.h"
 #include "geometry/torus.h"
+#include "geometry/torus_packet.h"
 #include "render/camera.h"
 #include "shading/ads.h"
 
@@ -164,6 +165,17 @@ bool culled(const PreparedObject& obj, const Ray& ray, double nearest) {
   return -b - std::sqrt(disc) > nearest;   // enters only behind a nearer hit
 }
 
+// The mesh object k, if the local ray hits it before `nearest`.
+void intersect_mesh(const PreparedObject& obj, int k, const Ray& local, double& nearest,
+                    SampleHit& hit) {
+  if (auto h = obj.mesh->intersect(local, 0.0, nearest)) {
+    nearest = h->t;
+    hit.object = k;
+    hit.mesh_hit = *h;
+    hit.p_object = local.at(h->t);
+  }
+}
+
 // `near` is a neighbouring sample's hit (or null): for the analytic torus it hit, its
 // depth starts the coherent path of intersect_torus_near. Returns whether that path
 // answered, for the statistics.
@@ -177,12 +189,7 @@ bool intersect_sample(const Prepared& prep, const Ray& ray, const SampleHit* nea
     // The object-space ray keeps t: dir is transformed without renormalising.
     const Ray local = obj.object_from_world.apply(ray);
     if (obj.mesh) {
-      if (auto h = obj.mesh->intersect(local, 0.0, nearest)) {
-        nearest = h->t;
-        hit.object = static_cast<int>(k);
-        hit.mesh_hit = *h;
-        hit.p_object = local.at(h->t);
-      }
+      intersect_mesh(obj, static_cast<int>(k), local, nearest, hit);
     } else {
       const bool hinted = prep.coherent && near && near->object == static_cast<int>(k);
       TorusSolveInfo info;
@@ -199,6 +206,54 @@ bool intersect_sample(const Prepared& prep, const Ray& ray, const SampleHit* nea
   }
   hit.t = nearest;
   return coherent;
+}
+
+// Up to 8 samples at once, sample i with neighbour near[i]: the answers of
+// intersect_sample, bit for bit, with each analytic torus solved as one SIMD packet
+// (geometry/torus_packet.h). Only for the coherent path. Returns how many samples the
+// coherent path answered.
+int intersect_samples(const Prepared& prep, const Ray* rays, const SampleHit* near, int n,
+                      SampleHit* hits) {
+  double nearest[torus_packet_lanes];
+  Ray local[torus_packet_lanes];
+  for (int i = 0; i < n; ++i) {
+    nearest[i] = infinity;
+    hits[i].object = -1;
+  }
+  unsigned coherent = 0;
+  for (std::size_t k = 0; k < prep.objects.size(); ++k) {
+    const PreparedObject& obj = prep.objects[k];
+    const int index = static_cast<int>(k);
+    TorusRayPacket packet;
+    for (int i = 0; i < n; ++i) {
+      if (culled(obj, rays[i], nearest[i])) continue;
+      local[i] = obj.object_from_world.apply(rays[i]);
+      if (obj.mesh) {
+        intersect_mesh(obj, index, local[i], nearest[i], hits[i]);
+        continue;
+      }
+      for (int axis = 0; axis < 3; ++axis) {
+        packet.origin[axis][i] = local[i].origin[axis];
+        packet.dir[axis][i] = local[i].dir[axis];
+      }
+      packet.t_max[i] = nearest[i];
+      // No hint: the scalar query with a NaN hint is the robust solver's answer.
+      packet.t_hint[i] = near[i].object == index ? near[i].t : std::nan("");
+      packet.active |= 1u << i;
+    }
+    if (packet.active == 0) continue;
+    TorusPacketResult result;
+    intersect_torus_near_packet(obj.torus, packet, 0.0, result);
+    coherent |= result.coherent;
+    for (int i = 0; i < n; ++i)
+      if (result.hit & (1u << i)) {
+        nearest[i] = result.t[i];
+        hits[i].object = index;
+        hits[i].p_object = local[i].at(result.t[i]);
+      }
+  }
+  for (int i = 0; i < n; ++i) hits[i].t = nearest[i];
+  return __builtin_popcount(coherent);
 }
 
 // ---------------------------------------------------------------------------------
@@ -375,19 +430,27 @@ void render_tile(const Prepared& prep, int x0, int y0, Image& image, const Chann
   rays.resize(count);
 
   auto start = Clock::now();
-  // A sample's neighbour is the one before it in the row, or above it for the first of
-  // a row: both inside the tile, so the answers do not depend on the thread count.
+  // A sample's neighbour is the one above it in the tile; in the tile's first row, the
+  // one before it. Both lie inside the tile, so the answers do not depend on the
+  // thread count. Rows after the first go 8 samples at a time (intersect_samples).
   const std::size_t row = static_cast<std::size_t>(x1 - x0) * spp;
   std::size_t s = 0;
-  for (int y = y0; y < y1; ++y)
+  for (int y = y0; y < y1; ++y) {
+    const std::size_t row_start = s;
     for (int x = x0; x < x1; ++x)
-      for (const SampleOffset& o : prep.offsets) {
-        const SampleHit* near = s % row != 0 ? &hits[s - 1] : s >= row ? &hits[s - row] : nullptr;
-        rays[s] = prep.camera.ray_through(x + 0.5 + o.dx, y + 0.5 + o.dy);
-        totals.coherent += intersect_sample(prep, rays[s], near, hits[s]);
-        totals.hits += hits[s].object >= 0;
-        ++s;
-      }
+      for (const SampleOffset& o : prep.offsets)
+        rays[s++] = prep.camera.ray_through(x + 0.5 + o.dx, y + 0.5 + o.dy);
+    if (prep.coherent && y > y0) {
+      for (std::size_t j = row_start; j < s; j += torus_packet_lanes)
+        totals.coherent += intersect_samples(
+            prep, &rays[j], &hits[j - row],
+            static_cast<int>(std::min<std::size_t>(torus_packet_lanes, s - j)), &hits[j]);
+    } else {
+      for (std::size_t j = row_start; j < s; ++j)
+        totals.coherent += intersect_sample(prep, rays[j], j > row_start ? &hits[j - 1] : nullptr, hits[j]);
+    }
+    for (std::size_t j = row_start; j < s; ++j) totals.hits += hits[j].object >= 0;
+  }
   totals.primary_rays += static_cast<std::int64_t>(count);
   totals.intersect += seconds_since(start);
 

@@ -1,0 +1,124 @@
+// Dispatch of the torus packet to the widest variant this build and CPU can run, and
+// the scalar answer for the lanes a variant leaves undecided.
+
+#include "geometry/torus_packet.h"
+
+#include "geometry/torus_detail.h"
+
+#include <cmath>
+
+namespace adsx {
+
+// Each variant's entry point (torus_packet_<isa>.cpp).
+#ifdef ADSX_PACKET_AVX512
+namespace packet_avx512 {
+void certify_packet(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
+}
+#endif
+#ifdef ADSX_PACKET_AVX2
+namespace packet_avx2 {
+void certify_packet(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
+}
+#endif
+namespace packet_sse2 {
+void certify_packet(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
+}
+
+namespace {
+
+using torus_detail::CertifyFunction;
+using torus_detail::PacketCertificate;
+
+// The scalar query for one lane, into result.
+void answer_lane(const Torus& torus, const TorusRayPacket& packet, double t_min, int lane,
+                 TorusPacketResult& result) {
+  const Ray ray{Vec3(packet.origin[0][lane], packet.origin[1][lane], packet.origin[2][lane]),
+                Vec3(packet.dir[0][lane], packet.dir[1][lane], packet.dir[2][lane])};
+  TorusSolveInfo info;
+  if (const auto t = intersect_torus_near(torus, ray, t_min, packet.t_max[lane],
+                                          packet.t_hint[lane], &info)) {
+    result.t[lane] = *t;
+    result.hit |= 1u << lane;
+    if (info.used_hint) result.coherent |= 1u << lane;
+  }
+}
+
+// Lanes the variant left undecided are asked again of the scalar query, which repeats
+// the same frame and hint and then runs the robust solver.
+template <CertifyFunction certify>
+void packet_with_fallback(const Torus& torus, const TorusRayPacket& packet, double t_min,
+                          TorusPacketResult& result) {
+  PacketCertificate cert;
+  certify(torus, packet, t_min, cert);
+  result.hit = cert.certified;
+  result.coherent = cert.certified;
+  for (int lane = 0; lane < torus_packet_lanes; ++lane) {
+    const unsigned bit = 1u << lane;
+    if (cert.certified & bit) {
+      result.t[lane] = cert.t[lane];
+    } else if (cert.framed & bit) {
+      answer_lane(torus, packet, t_min, lane, result);
+    }
+  }
+}
+
+// Every lane through the scalar query: the reference the variants are tested against.
+void packet_scalar(const Torus& torus, const TorusRayPacket& packet, double t_min,
+                   TorusPacketResult& result) {
+  result.hit = 0;
+  result.coherent = 0;
+  for (int lane = 0; lane < torus_packet_lanes; ++lane)
+    if (packet.active & (1u << lane)) answer_lane(torus, packet, t_min, lane, result);
+}
+
+struct Variant {
+  const char* name;
+  TorusPacketFunction function;
+  bool (*runs_here)();
+};
+
+bool always() { return true; }
+#if defined(__x86_64__) || defined(__i386__)
+bool has_avx512() { return __builtin_cpu_supports("avx512f"); }
+bool has_avx2() { return __builtin_cpu_supports("avx2"); }
+#endif
+
+constexpr Variant variants[] = {
+#ifdef ADSX_PACKET_AVX512
+    {"avx512", &packet_with_fallback<packet_avx512::certify_packet>, has_avx512},
+#endif
+#ifdef ADSX_PACKET_AVX2
+    {"avx2", &packet_with_fallback<packet_avx2::certify_packet>, has_avx2},
+#endif
+    {"sse2", &packet_with_fallback<packet_sse2::certify_packet>, always},
+    {"scalar", &packet_scalar, always},
+};
+
+TorusPacketFunction widest() {
+  for (const Variant& v : variants)
+    if (v.runs_here()) return v.function;
+  return &packet_scalar;
+}
+
+}  // namespace
+
+std::vector<std::string> torus_packet_variants() {
+  std::vector<std::string> names;
+  for (const Variant& v : variants)
+    if (v.runs_here()) names.emplace_back(v.name);
+  return names;
+}
+
+TorusPacketFunction torus_packet_function(const std::string& variant) {
+  for (const Variant& v : variants)
+    if (variant == v.name && v.runs_here()) return v.function;
+  return nullptr;
+}
+
+void intersect_torus_near_packet(const Torus& torus, const TorusRayPacket& packet, double t_min,
+                                 TorusPacketResult& result) {
+  static const TorusPacketFunction function = widest();
+  function(torus, packet, t_min, result);
+}
+
+}  // namespace adsx

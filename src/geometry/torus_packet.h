@@ -1,0 +1,48 @@
+#pragma once
+// The coherent path of intersect_torus_near for a packet of 8 rays at once, in SIMD.
+// Conventions: as torus.h — object space, dir of any length, t in units of |dir|,
+// double throughout, nothing allocates or throws. Arrays are structure-of-arrays, one
+// slot per lane; lanes not in `active` are neither read nor written.
+// Contract: for every active lane the answer (hit, t, and whether the coherent path
+// answered) is bit for bit that of intersect_torus_near(torus, ray, t_min, t_max[i],
+// t_hint[i]). The packet code repeats the scalar operations in the same order without
+// FMA contraction, so every variant agrees with the scalar code on every machine;
+// lanes the coherent path cannot certify are answered by the scalar robust solver.
+
+#include "geometry/torus.h"
+
+#include <string>
+#include <vector>
+
+namespace adsx {
+
+constexpr int torus_packet_lanes = 8;
+
+struct TorusRayPacket {
+  double origin[3][torus_packet_lanes];  // [axis][lane]
+  double dir[3][torus_packet_lanes];
+  double t_max[torus_packet_lanes];
+  double t_hint[torus_packet_lanes];     // a nearby ray's hit; NaN: none (robust solver)
+  unsigned active = 0;                   // bit i: lane i is asked
+};
+
+struct TorusPacketResult {
+  double t[torus_packet_lanes];  // the first root, for lanes in `hit`
+  unsigned hit = 0;
+  unsigned coherent = 0;         // lanes the coherent path answered (TorusSolveInfo::used_hint)
+};
+
+void intersect_torus_near_packet(const Torus& torus, const TorusRayPacket& packet, double t_min,
+                                 TorusPacketResult& result);
+
+// The implementations this build and this CPU can run, widest first ("avx512": 8
+// lanes, "avx2": 4, "sse2": 2, then "scalar", the loop over intersect_torus_near).
+// intersect_torus_near_packet above uses the first.
+std::vector<std::string> torus_packet_variants();
+
+using TorusPacketFunction = void (*)(const Torus&, const TorusRayPacket&, double,
+                                     TorusPacketResult&);
+// The named variant, or null when this build or CPU cannot run it (tests, benchmarks).
+TorusPacketFunction torus_packet_function(const std::string& variant);
+
+}  // namespace adsx

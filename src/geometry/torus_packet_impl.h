@@ -1,0 +1,297 @@
+// Private to src/geometry: the body of intersect_torus_near_packet for one vector width.
+// Included once per variant by torus_packet_<isa>.cpp, which defines
+//   ADSX_PACKET_NAMESPACE  the variant's namespace (each is compiled with other flags,
+//                          so nothing here may be shared between them: no ODR clash),
+//   ADSX_PACKET_WIDTH      doubles per vector (8, 4 or 2).
+// Every function mirrors one of torus.cpp's (named in its comment) operation for
+// operation: the same expressions in the same order, a branch replaced by computing
+// both sides and selecting per lane. Keep the two in step; the packet unit tests
+// compare them bit for bit.
+// This file calls no inline function shared with other translation units (no glm, no
+// std::optional): such a function could be emitted here with this variant's
+// instruction set and chosen by the linker for the whole program.
+
+#include "geometry/torus_detail.h"
+#include "geometry/torus_packet.h"
+
+#include <immintrin.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace adsx::ADSX_PACKET_NAMESPACE {
+namespace {
+
+using namespace torus_detail;
+
+constexpr int W = ADSX_PACKET_WIDTH;
+typedef double vd __attribute__((vector_size(8 * W)));
+typedef long long vm __attribute__((vector_size(8 * W)));  // per lane: 0 or all ones
+
+inline vd splat(double x) { return vd{} + x; }
+// Comparisons give a signed 64-bit lane vector whose exact type differs between
+// compilers; ADSX_CMP casts it to vm.
+#define ADSX_CMP(expr) ((vm)(expr))
+inline vd sel(vm m, vd a, vd b) { return (vd)(((vm)a & m) | ((vm)b & ~m)); }
+inline vd vabs(vd x) { return (vd)((vm)x & (vm{} + 0x7fffffffffffffffLL)); }
+// std::max and std::min exactly: max(a, b) = a < b ? b : a, min(a, b) = b < a ? b : a.
+inline vd vmax(vd a, vd b) { return sel(ADSX_CMP(a < b), b, a); }
+inline vd vmin(vd a, vd b) { return sel(ADSX_CMP(b < a), b, a); }
+inline bool any(vm m) {
+  long long acc = 0;
+  for (int i = 0; i < W; ++i) acc |= m[i];
+  return acc != 0;
+}
+// Correctly rounded, as std::sqrt.
+inline vd vsqrt(vd x) {
+#if ADSX_PACKET_WIDTH == 8 && defined(__AVX512F__)
+  // The masked form: GCC 12's _mm512_sqrt_pd trips -Wuninitialized in its own header.
+  return (vd)_mm512_mask_sqrt_pd((__m512d)x, 0xFF, (__m512d)x);
+#elif ADSX_PACKET_WIDTH == 4 && defined(__AVX__)
+  return (vd)_mm256_sqrt_pd((__m256d)x);
+#elif ADSX_PACKET_WIDTH == 2 && defined(__SSE2__)
+  return (vd)_mm_sqrt_pd((__m128d)x);
+#else
+  vd r;
+  for (int i = 0; i < W; ++i) r[i] = std::sqrt(x[i]);
+  return r;
+#endif
+}
+
+// The per-torus scalars of torus.cpp's Frame, computed by the same expressions.
+struct TorusScalars {
+  double S, inv_S, R, r, R2_minus_r2, B, hole2, sphere_pad, slab_limit;
+  double two_R, r2, R2, p_R2_4, q_R2_8;
+  bool has_hole;
+};
+
+// make_frame's per-lane state (Frame), for W lanes.
+struct FrameW {
+  vd pcx, pcy, pcz, ux, uy, uz;
+  vd t_c, t_per_s, lo, hi, p, q, c0;
+};
+
+// Dekker/Knuth, as torus.cpp's split, two_prod and two_sum.
+inline void split(vd a, vd& hi, vd& lo) {
+  const vd c = splat(134217729.0) * a;
+  hi = c - (c - a);
+  lo = a - hi;
+}
+inline void two_prod(vd a, vd b, vd& hi, vd& lo) {
+  hi = a * b;
+  vd ah, al, bh, bl;
+  split(a, ah, al);
+  split(b, bh, bl);
+  lo = ((ah * bh - hi) + ah * bl + al * bh) + al * bl;
+}
+inline void two_sum(vd a, vd b, vd& s, vd& e) {
+  s = a + b;
+  const vd bb = s - a;
+  e = (a - (s - bb)) + (b - bb);
+}
+
+// geometric_f.
+inline vd geometric_f(const TorusScalars& k, const FrameW& fr, vd s) {
+  const vd px = fr.pcx + s * fr.ux, py = fr.pcy + s * fr.uy, pz = fr.pcz + s * fr.uz;
+  const vd rho = vsqrt(px * px + pz * pz);
+  const vd y2 = py * py;
+  const vd c = y2 + k.R2_minus_r2;
+  const vd near_axis = (rho * (rho - k.two_R) + c) * (rho * (rho + k.two_R) + c);
+  const vd a = rho - k.R, b = rho + k.R;
+  const vd tube = (a * a + y2 - k.r2) * (b * b + y2 - k.r2);
+  return sel(ADSX_CMP(rho < 0.5 * k.R), near_axis, tube);
+}
+
+inline vd poly_df(const FrameW& fr, vd s) { return (4.0 * s * s + 2.0 * fr.p) * s + fr.q; }
+
+// make_frame for W lanes; returns the lanes it keeps (the others cannot have a root).
+vm make_frame(const TorusScalars& k, const vd o[3], const vd d[3], double t_min, vd t_max,
+              FrameW& fr) {
+  const vd d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  vm keep = ADSX_CMP(d2 > 0.0);
+  fr.t_c = -(o[0] * d[0] + o[1] * d[1] + o[2] * d[2]) / d2;
+  {
+    const vd px = o[0] + fr.t_c * d[0], py = o[1] + fr.t_c * d[1], pz = o[2] + fr.t_c * d[2];
+    const vd m_plain = px * px + py * py + pz * pz;
+    const vd oo = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
+    const vd margin = 1e-14 * vsqrt(oo * m_plain) + k.sphere_pad;
+    keep &= ADSX_CMP(m_plain - k.S * k.S <= margin);
+  }
+  vd pc[3];
+  for (int i = 0; i < 3; ++i) {
+    vd hi, lo, sum, err;
+    two_prod(fr.t_c, d[i], hi, lo);
+    two_sum(o[i], hi, sum, err);
+    pc[i] = sum + (err + lo);
+  }
+  const vd len = vsqrt(d2);
+  const vd inv_len = 1.0 / len;
+  fr.ux = d[0] * inv_len;
+  fr.uy = d[1] * inv_len;
+  fr.uz = d[2] * inv_len;
+  fr.pcx = pc[0] * k.inv_S;
+  fr.pcy = pc[1] * k.inv_S;
+  fr.pcz = pc[2] * k.inv_S;
+  fr.t_per_s = k.S / len;
+
+  const vd m = fr.pcx * fr.pcx + fr.pcy * fr.pcy + fr.pcz * fr.pcz;
+  const vd h2 = k.B * k.B - m;
+  keep &= ADSX_CMP(h2 > -bound_pad);
+  const vd h = vsqrt(vmax(h2, splat(0.0)));
+  vd lo = -h - bound_pad, hi = h + bound_pad;
+  // Slab |y| <= r.
+  const vm slanted = ADSX_CMP(fr.uy != 0.0);
+  {
+    const vd inv_uy = 1.0 / fr.uy;
+    const vd a = (-k.r - fr.pcy) * inv_uy, b = (k.r - fr.pcy) * inv_uy;
+    const vm swap = ADSX_CMP(a > b);
+    const vd first = sel(swap, b, a), second = sel(swap, a, b);
+    lo = sel(slanted, vmax(lo, first - bound_pad), lo);
+    hi = sel(slanted, vmin(hi, second + bound_pad), hi);
+    keep &= slanted | ADSX_CMP(!(vabs(fr.pcy) > k.slab_limit));
+  }
+  const vd s_per_t = len * k.inv_S;
+  lo = vmax(lo, (t_min - fr.t_c) * s_per_t);
+  hi = vmin(hi, (t_max - fr.t_c) * s_per_t);
+  keep &= ADSX_CMP(lo < hi);
+  if (k.has_hole) {
+    const vd ax = fr.pcx + lo * fr.ux, az = fr.pcz + lo * fr.uz;
+    const vd bx = fr.pcx + hi * fr.ux, bz = fr.pcz + hi * fr.uz;
+    keep &= ~(ADSX_CMP(ax * ax + az * az < k.hole2) & ADSX_CMP(bx * bx + bz * bz < k.hole2));
+  }
+  fr.lo = lo;
+  fr.hi = hi;
+  fr.p = 2.0 * (m - k.R2 - k.r2) + k.p_R2_4 * fr.uy * fr.uy;
+  fr.q = k.q_R2_8 * fr.pcy * fr.uy;
+  fr.c0 = geometric_f(k, fr, splat(0.0));
+  return keep;
+}
+
+// polish_root with hint_newton_steps: Newton on the geometric f until a step is below
+// trusted_last_step. Returns the lanes that converged; s moves only while a lane runs.
+vm polish_root(const TorusScalars& k, const FrameW& fr, vd& s, vm running) {
+  vm converged = vm{};
+  for (int it = 0; it < hint_newton_steps && any(running); ++it) {
+    const vd fs = geometric_f(k, fr, s);
+    const vm zero_f = running & ADSX_CMP(fs == 0.0);
+    converged |= zero_f;
+    running &= ~zero_f;
+    const vd df = poly_df(fr, s);
+    running &= ~ADSX_CMP(df == 0.0);  // a flat f: the scalar code gives up
+    const vd step = fs / df;
+    s = sel(running, s - step, s);
+    const vm small = running & ADSX_CMP(vabs(step) <= trusted_last_step);
+    converged |= small;
+    running &= ~small;
+  }
+  return converged;
+}
+
+// bernstein_below, for all lanes at once: the subdivision runs while any lane needs it.
+vm bernstein_below(const vd beta[4], vd gamma, int splits) {
+  const vd neg_gamma = -gamma;
+  const vm ends = ~ADSX_CMP(beta[0] > neg_gamma) & ~ADSX_CMP(beta[3] > neg_gamma);
+  const vm hull = ADSX_CMP(vmax(beta[1], beta[2]) <= neg_gamma);
+  if (splits == 0 || !any(ends & ~hull)) return ends & hull;
+  const vd m01 = 0.5 * (beta[0] + beta[1]), m12 = 0.5 * (beta[1] + beta[2]),
+           m23 = 0.5 * (beta[2] + beta[3]);
+  const vd m012 = 0.5 * (m01 + m12), m123 = 0.5 * (m12 + m23);
+  const vd mid = 0.5 * (m012 + m123);
+  const vd left[4] = {beta[0], m01, m012, mid}, right[4] = {mid, m123, m23, beta[3]};
+  return ends & (hull | (bernstein_below(left, gamma, splits - 1) &
+                         bernstein_below(right, gamma, splits - 1)));
+}
+
+// first_root_certified.
+vm first_root_certified(const FrameW& fr, vd s) {
+  const vd b2 = s, b1 = fr.p + s * b2, b0 = fr.q + s * b1;
+  const vd rem = fr.c0 + s * b0;
+  const vd gamma = (certificate_f_error + vabs(rem)) / certificate_root_slack;
+  const vd a = fr.lo, h = s - a;
+  const vd g0 = ((a + b2) * a + b1) * a + b0;
+  const vd g1 = ((3.0 * a + 2.0 * b2) * a + b1) * h;
+  const vd g2 = (3.0 * a + b2) * h * h;
+  const vd g3 = h * h * h;
+  const vd beta[4] = {g0, g0 + g1 / 3.0, g0 + (2.0 * g1 + g2) / 3.0, g0 + g1 + g2 + g3};
+  const vm entering = ADSX_CMP(g0 < 0.0);
+  const vd signed_beta[4] = {sel(entering, beta[0], -beta[0]), sel(entering, beta[1], -beta[1]),
+                             sel(entering, beta[2], -beta[2]), sel(entering, beta[3], -beta[3])};
+  return bernstein_below(signed_beta, gamma, certificate_splits);
+}
+
+TorusScalars torus_scalars(const Torus& torus) {
+  TorusScalars k;
+  const double R = torus.major_radius, r = torus.minor_radius;
+  k.S = R + r;
+  k.inv_S = 1.0 / k.S;
+  k.R = R * k.inv_S;
+  k.r = r * k.inv_S;
+  k.R2_minus_r2 = (k.R - k.r) * (k.R + k.r);
+  k.B = k.R + k.r;
+  k.has_hole = k.R > k.r;
+  k.hole2 = (k.R - k.r) * (k.R - k.r) - bound_pad;
+  k.sphere_pad = bound_pad * k.S * k.S;
+  k.slab_limit = k.r + bound_pad;
+  k.two_R = 2.0 * k.R;
+  k.r2 = k.r * k.r;
+  k.R2 = k.R * k.R;
+  k.p_R2_4 = 4.0 * k.R2;
+  k.q_R2_8 = 8.0 * k.R2;
+  return k;
+}
+
+vd load(const double* lanes) {
+  vd v;
+  std::memcpy(&v, lanes, sizeof v);
+  return v;
+}
+
+// W lanes starting at `first`: the lanes whose frame proves a miss are left out of
+// `framed`; of the others, those the coherent path certifies get their t.
+void certify_lanes(const TorusScalars& k, const TorusRayPacket& packet, int first,
+                   double t_min, PacketCertificate& out) {
+  vd o[3], d[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    o[axis] = load(packet.origin[axis] + first);
+    d[axis] = load(packet.dir[axis] + first);
+  }
+  const vd t_max = load(packet.t_max + first);
+  vm asked;
+  for (int i = 0; i < W; ++i) asked[i] = (packet.active >> (first + i)) & 1u ? -1 : 0;
+
+  FrameW fr;
+  const vm framed = asked & make_frame(k, o, d, t_min, t_max, fr);
+  // hinted_first_root, then intersect_torus_near's range check.
+  const vd s_hint = (load(packet.t_hint + first) - fr.t_c) / fr.t_per_s;
+  vd s = s_hint;
+  const vm in_range = framed & ADSX_CMP(s_hint > fr.lo) & ADSX_CMP(s_hint < fr.hi);
+  vm certified = polish_root(k, fr, s, in_range);
+  certified &= ADSX_CMP(s > fr.lo) & ADSX_CMP(s < fr.hi);
+  if (any(certified)) certified &= first_root_certified(fr, s);
+  const vd t = fr.t_c + s * fr.t_per_s;
+  certified &= ADSX_CMP(t > t_min) & ADSX_CMP(t < t_max);
+
+  for (int i = 0; i < W; ++i) {
+    const unsigned bit = 1u << (first + i);
+    if (framed[i]) out.framed |= bit;
+    if (certified[i]) {
+      out.certified |= bit;
+      out.t[first + i] = t[i];
+    }
+  }
+}
+
+}  // namespace
+
+void certify_packet(const Torus& torus, const TorusRayPacket& packet, double t_min,
+                    PacketCertificate& out) {
+  out.framed = 0;
+  out.certified = 0;
+  const double R = torus.major_radius, r = torus.minor_radius;
+  if (!(R + r > 0.0) || !(r >= 0.0) || !(R >= 0.0)) return;  // make_frame's torus check
+  const TorusScalars k = torus_scalars(torus);
+  for (int first = 0; first < torus_packet_lanes; first += W)
+    if (packet.active & (((1u << W) - 1u) << first)) certify_lanes(k, packet, first, t_min, out);
+}
+
+}  // namespace adsx::ADSX_PACKET_NAMESPACE
