@@ -362,10 +362,6 @@ int finish_roots(const Frame& fr, const double* s, int n, double t_min, double t
   return k;
 }
 
-// Margin (scaled units) around the search interval within which an unpolished
-// closed-form root is still polished before it is judged in or out of range.
-constexpr double range_margin = 1e-9;
-
 // The robust solver: the fast path when the closed form is trusted, otherwise the
 // certifying search. Stops after `wanted` roots in (t_min, t_max), ascending.
 int solve_robust(const Frame& fr, ClosedForm& cf, double t_min, double t_max, int wanted,

@@ -29,6 +29,10 @@ constexpr double trusted_last_step = 1e-10;
 // units) are treated as a possible double root and sent to the fallback.
 constexpr double trusted_separation = 3.2e-5;
 
+// Margin (scaled units) around the search interval within which an unpolished
+// closed-form root is still polished before it is judged in or out of range.
+constexpr double range_margin = 1e-9;
+
 // Certificate of the coherent path (intersect_torus_near). The polynomial f is computed
 // to ~1e-15 (scaled units, O(1) coefficients); 1e-13 bounds that with a 100x margin.
 // A deflated factor g <= -gamma on [lo, s*] gives f >= gamma·(s* − s) − error, so a
@@ -41,12 +45,22 @@ constexpr int certificate_splits = 3;
 // Newton steps from the hint before the coherent path gives up.
 constexpr int hint_newton_steps = 8;
 
+// Miss certificate of the packet path: f > miss_margin on the search interval widened
+// by range_margin means no root the scalar solver could return. The margin covers the
+// polynomial's error (certificate_f_error) and the rounding of its Bernstein
+// coefficients (|b| <= ~50, four de Casteljau levels: ~2e-14) ten times over; and
+// since |f''| = O(10), no point of the interval can pass Newton's trusted_last_step
+// test either (that would put f below the margin within 1e-10 of it).
+constexpr double miss_margin = 1e-12;
+// Bernstein bounds of the quartic are split this many times before giving up.
+constexpr int miss_splits = 4;
+
 // What one packet variant decides (torus_packet_impl.h); torus_packet.cpp answers the
-// lanes in `framed` but not in `certified` with the scalar query.
+// `undecided` lanes with the scalar query. Lanes in neither mask have no root.
 struct PacketCertificate {
   double t[torus_packet_lanes];
-  unsigned framed = 0;     // the frame does not rule out a root
   unsigned certified = 0;  // the coherent path's root, certified first, is t
+  unsigned undecided = 0;  // neither a certified root nor a certified miss
 };
 using CertifyFunction = void (*)(const Torus&, const TorusRayPacket&, double,
                                  PacketCertificate&);

@@ -56,7 +56,7 @@ void packet_with_fallback(const Torus& torus, const TorusRayPacket& packet, doub
     const unsigned bit = 1u << lane;
     if (cert.certified & bit) {
       result.t[lane] = cert.t[lane];
-    } else if (cert.framed & bit) {
+    } else if (cert.undecided & bit) {
       answer_lane(torus, packet, t_min, lane, result);
     }
   }

@@ -219,6 +219,42 @@ vm first_root_certified(const FrameW& fr, vd s) {
   return bernstein_below(signed_beta, gamma, certificate_splits);
 }
 
+// True where the quartic with Bernstein coefficients beta (degree 4) exceeds margin on
+// all of its interval: the ends are values, the hull bounds the rest; else both halves.
+vm bernstein_above(const vd beta[5], double margin, int splits) {
+  const vm ends = ADSX_CMP(beta[0] > margin) & ADSX_CMP(beta[4] > margin);
+  const vm hull = ADSX_CMP(beta[1] > margin) & ADSX_CMP(beta[2] > margin) &
+                  ADSX_CMP(beta[3] > margin);
+  if (splits == 0 || !any(ends & ~hull)) return ends & hull;
+  // de Casteljau at w = 1/2.
+  vd level[5] = {beta[0], beta[1], beta[2], beta[3], beta[4]};
+  vd left[5], right[5];
+  for (int k = 0; k < 5; ++k) {
+    left[k] = level[0];
+    right[4 - k] = level[4 - k];
+    for (int i = 0; i + k < 4; ++i) level[i] = 0.5 * (level[i] + level[i + 1]);
+  }
+  return ends & (hull | (bernstein_above(left, margin, splits - 1) &
+                         bernstein_above(right, margin, splits - 1)));
+}
+
+// The packet path's own miss certificate (the scalar solver has none): f > miss_margin
+// on [lo − range_margin, hi + range_margin], from the Bernstein form of
+// s⁴ + p s² + q s + c0 on that interval.
+vm certified_miss(const FrameW& fr) {
+  const vd a = fr.lo - range_margin, h = (fr.hi + range_margin) - a;
+  const vd a2 = a * a;
+  // Taylor coefficients at a in powers of w = (s − a)/h.
+  const vd c0 = (a2 + fr.p) * a2 + fr.q * a + fr.c0;
+  const vd c1 = ((4.0 * a2 + 2.0 * fr.p) * a + fr.q) * h;
+  const vd c2 = (6.0 * a2 + fr.p) * (h * h);
+  const vd c3 = 4.0 * a * (h * h * h);
+  const vd c4 = (h * h) * (h * h);
+  const vd beta[5] = {c0, c0 + 0.25 * c1, c0 + 0.5 * c1 + c2 / 6.0,
+                      c0 + 0.75 * c1 + 0.5 * c2 + 0.25 * c3, c0 + c1 + c2 + c3 + c4};
+  return bernstein_above(beta, miss_margin, miss_splits);
+}
+
 TorusScalars torus_scalars(const Torus& torus) {
   TorusScalars k;
   const double R = torus.major_radius, r = torus.minor_radius;
@@ -246,8 +282,8 @@ vd load(const double* lanes) {
   return v;
 }
 
-// W lanes starting at `first`: the lanes whose frame proves a miss are left out of
-// `framed`; of the others, those the coherent path certifies get their t.
+// W lanes starting at `first`: those the coherent path certifies get their t; those
+// whose frame or miss certificate rules out a root are done; the rest are undecided.
 void certify_lanes(const TorusScalars& k, const TorusRayPacket& packet, int first,
                    double t_min, PacketCertificate& out) {
   vd o[3], d[3];
@@ -270,10 +306,12 @@ void certify_lanes(const TorusScalars& k, const TorusRayPacket& packet, int firs
   if (any(certified)) certified &= first_root_certified(fr, s);
   const vd t = fr.t_c + s * fr.t_per_s;
   certified &= ADSX_CMP(t > t_min) & ADSX_CMP(t < t_max);
+  vm undecided = framed & ~certified;
+  if (any(undecided)) undecided &= ~certified_miss(fr);
 
   for (int i = 0; i < W; ++i) {
     const unsigned bit = 1u << (first + i);
-    if (framed[i]) out.framed |= bit;
+    if (undecided[i]) out.undecided |= bit;
     if (certified[i]) {
       out.certified |= bit;
       out.t[first + i] = t[i];
@@ -285,7 +323,7 @@ void certify_lanes(const TorusScalars& k, const TorusRayPacket& packet, int firs
 
 void certify_packet(const Torus& torus, const TorusRayPacket& packet, double t_min,
                     PacketCertificate& out) {
-  out.framed = 0;
+  out.undecided = 0;
   out.certified = 0;
   const double R = torus.major_radius, r = torus.minor_radius;
   if (!(R + r > 0.0) || !(r >= 0.0) || !(R >= 0.0)) return;  // make_frame's torus check

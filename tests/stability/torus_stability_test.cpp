@@ -1,13 +1,14 @@
 // The ray/torus solver against the __float128 oracle, one test per family of hard rays
 // (docs/numerics.md, "Stability families"). Each test prints
 //   family <name>: rays N, misses a, false b, wrong c, max |dt|/S e, fallback f%, hinted h (coherent k%)
-// where the counts include the hinted queries of intersect_torus_near (check_hints)
-// and requires 0 misses, 0 false hits, 0 wrong and every depth within 1e-9·S.
+// where the counts include the hinted queries of intersect_torus_near and the SIMD
+// packet's answers to the same queries (check_hints), and requires 0 misses, 0 false hits, 0 wrong and every depth within 1e-9·S.
 // A ray is compared on its whole root list in (t_min, t_max): a lost, invented or
 // moved root anywhere counts. Rays are seeded (mt19937_64) and built with our own
 // uniform mapping, so the corpus is the same on every platform.
 
 #include "geometry/torus.h"
+#include "geometry/torus_packet.h"
 #include "oracle.h"
 
 #include <gtest/gtest.h>
@@ -106,6 +107,33 @@ void check_hints(const Torus& torus, const Ray& ray, double t_min, double t_max,
     hints[n_hints++] = got[0];
     hints[n_hints++] = got[0] + 1e-3 * S / len;
     hints[n_hints++] = got[n_got - 1];
+  }
+  // The same queries through the SIMD packet, one hint per lane and the rest without
+  // (NaN: the robust solver's answer, or the packet's own miss certificate). Each lane
+  // must repeat the scalar answer bit for bit.
+  TorusRayPacket packet;
+  for (int lane = 0; lane < torus_packet_lanes; ++lane) {
+    for (int axis = 0; axis < 3; ++axis) {
+      packet.origin[axis][lane] = ray.origin[axis];
+      packet.dir[axis][lane] = ray.dir[axis];
+    }
+    packet.t_max[lane] = t_max;
+    packet.t_hint[lane] = lane < n_hints ? hints[lane] : std::nan("");
+  }
+  packet.active = (1u << torus_packet_lanes) - 1u;
+  TorusPacketResult packet_result;
+  intersect_torus_near_packet(torus, packet, t_min, packet_result);
+  const std::optional<double> unhinted = intersect_torus(torus, ray, t_min, t_max);
+  for (int lane = 0; lane < torus_packet_lanes; ++lane) {
+    const std::optional<double> scalar =
+        lane < n_hints ? intersect_torus_near(torus, ray, t_min, t_max, hints[lane]) : unhinted;
+    const bool hit = (packet_result.hit >> lane) & 1u;
+    if (hit != scalar.has_value() || (hit && !(packet_result.t[lane] == *scalar))) {
+      ++st.wrong;
+      if (std::getenv("ADSX_STABILITY_VERBOSE"))
+        std::printf("  packet differs: o=(%a,%a,%a) d=(%a,%a,%a) lane %d\n", ray.origin.x,
+                    ray.origin.y, ray.origin.z, ray.dir.x, ray.dir.y, ray.dir.z, lane);
+    }
   }
   for (int i = 0; i < n_hints; ++i) {
     TorusSolveInfo info;
