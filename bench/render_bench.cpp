@@ -18,12 +18,14 @@ adsx::Scene default_scene() {
   return scene;
 }
 
-void run(benchmark::State& state, const adsx::Effects& effects, bool coherent = true) {
+void run(benchmark::State& state, const adsx::Effects& effects, bool coherent = true,
+         const char* packet_variant = "") {
   const adsx::Scene scene = default_scene();
   adsx::RenderOptions options;
   options.threads = static_cast<int>(state.range(0));
   options.force_effects = effects;
   options.coherent_primary_rays = coherent;
+  options.packet_variant = packet_variant;
   std::int64_t rays = 0;
   double intersect = 0.0, shade = 0.0, output = 0.0;
   for (auto _ : state) {
@@ -57,6 +59,11 @@ void BM_AmbientDiffuse(benchmark::State& s) { run(s, effects(true, true, false, 
 void BM_FullAds(benchmark::State& s) { run(s, effects(true, true, true, false, false)); }
 // Every primary ray through the robust solver, without the neighbouring hit's start.
 void BM_FullAdsRobustOnly(benchmark::State& s) { run(s, effects(true, true, true, false, false), false); }
+// The coherent path in each packet variant (geometry/torus_packet.h); the default
+// above is the widest this CPU runs.
+void BM_FullAdsPacketAvx2(benchmark::State& s) { run(s, effects(true, true, true, false, false), true, "avx2"); }
+void BM_FullAdsPacketSse2(benchmark::State& s) { run(s, effects(true, true, true, false, false), true, "sse2"); }
+void BM_FullAdsPacketScalar(benchmark::State& s) { run(s, effects(true, true, true, false, false), true, "scalar"); }
 void BM_FullAdsAttenuation(benchmark::State& s) { run(s, effects(true, true, true, true, false)); }
 void BM_FullAdsShadows(benchmark::State& s) { run(s, effects(true, true, true, false, true)); }
 
@@ -66,6 +73,9 @@ BENCHMARK(BM_AmbientOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRea
 BENCHMARK(BM_AmbientDiffuse)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullAds)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullAdsRobustOnly)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FullAdsPacketAvx2)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FullAdsPacketSse2)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FullAdsPacketScalar)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullAdsAttenuation)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullAdsShadows)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -148,7 +148,7 @@ vm make_frame(const TorusScalars& k, const vd o[3], const vd d[3], double t_min,
     const vd first = sel(swap, b, a), second = sel(swap, a, b);
     lo = sel(slanted, vmax(lo, first - bound_pad), lo);
     hi = sel(slanted, vmin(hi, second + bound_pad), hi);
-    keep &= slanted | ADSX_CMP(!(vabs(fr.pcy) > k.slab_limit));
+    keep &= slanted | ~ADSX_CMP(vabs(fr.pcy) > k.slab_limit);
   }
   const vd s_per_t = len * k.inv_S;
   lo = vmax(lo, (t_min - fr.t_c) * s_per_t);

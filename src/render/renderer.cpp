@@ -69,6 +69,7 @@ struct Prepared {
   TorusSolver solver = TorusSolver::robust;
   bool gouraud = false;
   bool coherent = true;  // neighbouring hits start the robust solver's coherent path
+  TorusPacketFunction packet = nullptr;  // the coherent path, 8 samples at a time
 };
 
 // An upper bound of |M v| / |v| for the linear part of m: the largest column length
@@ -98,6 +99,8 @@ Prepared prepare(const Scene& scene, const RenderOptions& options) {
   prep.solver = options.solver;
   prep.gouraud = options.gouraud;
   prep.coherent = options.coherent_primary_rays && options.solver == TorusSolver::robust;
+  prep.packet = torus_packet_function(options.packet_variant);
+  if (!prep.packet) prep.packet = &intersect_torus_near_packet;
 
   for (const TorusObject& obj : scene.objects) {
     PreparedObject p;
@@ -208,12 +211,12 @@ bool intersect_sample(const Prepared& prep, const Ray& ray, const SampleHit* nea
   return coherent;
 }
 
-// Up to 8 samples at once, sample i with neighbour near[i]: the answers of
-// intersect_sample, bit for bit, with each analytic torus solved as one SIMD packet
+// Up to 8 samples at once, sample i with neighbour near[i · near_stride]: the answers
+// of intersect_sample, bit for bit, with each analytic torus solved as one SIMD packet
 // (geometry/torus_packet.h). Only for the coherent path. Returns how many samples the
 // coherent path answered.
-int intersect_samples(const Prepared& prep, const Ray* rays, const SampleHit* near, int n,
-                      SampleHit* hits) {
+int intersect_samples(const Prepared& prep, const Ray* rays, const SampleHit* near,
+                      std::size_t near_stride, int n, SampleHit* hits) {
   double nearest[torus_packet_lanes];
   Ray local[torus_packet_lanes];
   for (int i = 0; i < n; ++i) {
@@ -238,12 +241,13 @@ int intersect_samples(const Prepared& prep, const Ray* rays, const SampleHit* ne
       }
       packet.t_max[i] = nearest[i];
       // No hint: the scalar query with a NaN hint is the robust solver's answer.
-      packet.t_hint[i] = near[i].object == index ? near[i].t : std::nan("");
+      const SampleHit& neighbour = near[i * near_stride];
+      packet.t_hint[i] = neighbour.object == index ? neighbour.t : std::nan("");
       packet.active |= 1u << i;
     }
     if (packet.active == 0) continue;
     TorusPacketResult result;
-    intersect_torus_near_packet(obj.torus, packet, 0.0, result);
+    prep.packet(obj.torus, packet, 0.0, result);
     coherent |= result.coherent;
     for (int i = 0; i < n; ++i)
       if (result.hit & (1u << i)) {
@@ -430,9 +434,10 @@ void render_tile(const Prepared& prep, int x0, int y0, Image& image, const Chann
   rays.resize(count);
 
   auto start = Clock::now();
-  // A sample's neighbour is the one above it in the tile; in the tile's first row, the
-  // one before it. Both lie inside the tile, so the answers do not depend on the
-  // thread count. Rows after the first go 8 samples at a time (intersect_samples).
+  // A sample's neighbour is the one above it in the tile. In the tile's first row the
+  // first sample has none and the others share the sample just before their group of
+  // 8. Both lie inside the tile, so the answers do not depend on the thread count.
+  // Without the coherent path (another solver, or switched off) there are no hints.
   const std::size_t row = static_cast<std::size_t>(x1 - x0) * spp;
   std::size_t s = 0;
   for (int y = y0; y < y1; ++y) {
@@ -440,14 +445,16 @@ void render_tile(const Prepared& prep, int x0, int y0, Image& image, const Chann
     for (int x = x0; x < x1; ++x)
       for (const SampleOffset& o : prep.offsets)
         rays[s++] = prep.camera.ray_through(x + 0.5 + o.dx, y + 0.5 + o.dy);
-    if (prep.coherent && y > y0) {
-      for (std::size_t j = row_start; j < s; j += torus_packet_lanes)
-        totals.coherent += intersect_samples(
-            prep, &rays[j], &hits[j - row],
-            static_cast<int>(std::min<std::size_t>(torus_packet_lanes, s - j)), &hits[j]);
+    if (!prep.coherent) {
+      for (std::size_t j = row_start; j < s; ++j) intersect_sample(prep, rays[j], nullptr, hits[j]);
     } else {
-      for (std::size_t j = row_start; j < s; ++j)
-        totals.coherent += intersect_sample(prep, rays[j], j > row_start ? &hits[j - 1] : nullptr, hits[j]);
+      std::size_t j = row_start;
+      if (y == y0) totals.coherent += intersect_sample(prep, rays[j], nullptr, hits[j]), ++j;
+      for (; j < s; j += torus_packet_lanes) {
+        const int n = static_cast<int>(std::min<std::size_t>(torus_packet_lanes, s - j));
+        totals.coherent += y == y0 ? intersect_samples(prep, &rays[j], &hits[j - 1], 0, n, &hits[j])
+                                   : intersect_samples(prep, &rays[j], &hits[j - row], 1, n, &hits[j]);
+      }
     }
     for (std::size_t j = row_start; j < s; ++j) totals.hits += hits[j].object >= 0;
   }

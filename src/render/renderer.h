@@ -32,6 +32,10 @@ struct RenderOptions {
   // Tests and benchmarks only: false sends every primary ray through the robust solver
   // instead of starting from the neighbouring sample's hit (intersect_torus_near).
   bool coherent_primary_rays = true;
+  // Benchmarks only: the packet variant of geometry/torus_packet.h the coherent path
+  // uses ("avx512", "avx2", "sse2", "scalar"); empty, or one this CPU cannot run, means
+  // the widest it can. Every variant gives the same bits.
+  std::string packet_variant;
 };
 
 struct RenderStats {

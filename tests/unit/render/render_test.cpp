@@ -4,6 +4,7 @@
 // by hand. Also determinism across thread counts and kernel specialisation.
 
 #include "geometry/torus_mesh.h"
+#include "geometry/torus_packet.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "scene/load.h"
@@ -476,6 +477,27 @@ TEST_P(GoldenScene, CoherentPrimaryRaysAgreeWithTheRobustSolver) {
   }
   std::printf("%s: %lld of %lld hits coherent, %d values differ by an ULP\n", scene.name.c_str(),
               static_cast<long long>(with.coherent_solves), static_cast<long long>(with.hits), differing);
+}
+
+// The packet variant is the CPU's business, never the image's: every variant this
+// machine runs (geometry/torus_packet.h) gives the scalar variant's bits, with 2 threads
+// and with 1.
+TEST_P(GoldenScene, EveryPacketVariantRendersTheSameBits) {
+  const Scene scene = load_scene(GetParam());
+  RenderOptions reference_options;
+  reference_options.extra_channels = true;
+  reference_options.packet_variant = "scalar";
+  reference_options.threads = 1;
+  const Image reference = render(scene, reference_options);
+  for (const std::string& variant : torus_packet_variants()) {
+    RenderOptions options = reference_options;
+    options.packet_variant = variant;
+    options.threads = 2;
+    const Image image = render(scene, options);
+    ASSERT_EQ(image.pixels.size(), reference.pixels.size());
+    EXPECT_EQ(std::memcmp(image.pixels.data(), reference.pixels.data(),
+                          reference.pixels.size() * sizeof(float)), 0) << variant;
+  }
 }
 
 // Specialisation changes speed, never values: the kernel with every effect the content
