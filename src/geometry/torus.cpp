@@ -26,26 +26,6 @@ namespace {
 
 using namespace torus_detail;
 
-// Exact product and sum (Dekker/Knuth) so that pc = o + t·d has only a final rounding.
-// Dekker's split rather than std::fma: without -mfma, fma is a library call.
-inline void split(double a, double& hi, double& lo) {
-  const double c = 134217729.0 * a;  // 2^27 + 1
-  hi = c - (c - a);
-  lo = a - hi;
-}
-inline void two_prod(double a, double b, double& hi, double& lo) {
-  hi = a * b;
-  double ah, al, bh, bl;
-  split(a, ah, al);
-  split(b, bh, bl);
-  lo = ((ah * bh - hi) + ah * bl + al * bh) + al * bl;
-}
-inline void two_sum(double a, double b, double& s, double& e) {
-  s = a + b;
-  const double bb = s - a;
-  e = (a - (s - bb)) + (b - bb);
-}
-
 // Insertion sort for at most 4 values (std::sort trips -Warray-bounds on tiny arrays).
 inline void sort_small(double* v, int n) {
   for (int i = 1; i < n; ++i)
@@ -409,17 +389,9 @@ bool bernstein_below(const double beta[4], double gamma, int splits) {
 // deflated cubic; g < 0 on [lo, s] means f > 0 before s and f changes sign at s (the
 // ray enters the tube), g > 0 that f < 0 before s (it starts inside and leaves).
 bool first_root_certified(const Frame& fr, double s) {
-  const double b2 = s, b1 = fr.p + s * b2, b0 = fr.q + s * b1;  // g = x³ + b2 x² + b1 x + b0
-  const double rem = fr.c0 + s * b0;
-  const double gamma = (certificate_f_error + std::abs(rem)) / certificate_root_slack;
-  // g on [a, s] in powers of w = (x − a)/h, then in the Bernstein basis.
-  const double a = fr.lo, h = s - a;
-  const double g0 = ((a + b2) * a + b1) * a + b0;
-  const double g1 = ((3.0 * a + 2.0 * b2) * a + b1) * h;
-  const double g2 = (3.0 * a + b2) * h * h;
-  const double g3 = h * h * h;
-  const double beta[4] = {g0, g0 + g1 / 3.0, g0 + (2.0 * g1 + g2) / 3.0, g0 + g1 + g2 + g3};
-  if (g0 < 0.0) return bernstein_below(beta, gamma, certificate_splits);
+  double beta[4], gamma;
+  deflated_bernstein(fr.p, fr.q, fr.c0, fr.lo, s, [](double x) { return std::abs(x); }, beta, gamma);
+  if (beta[0] < 0.0) return bernstein_below(beta, gamma, certificate_splits);
   const double negated[4] = {-beta[0], -beta[1], -beta[2], -beta[3]};
   return bernstein_below(negated, gamma, certificate_splits);
 }

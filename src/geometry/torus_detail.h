@@ -55,6 +55,54 @@ constexpr double miss_margin = 1e-12;
 // Bernstein bounds of the quartic are split this many times before giving up.
 constexpr int miss_splits = 4;
 
+// Exact product and sum (Dekker/Knuth) so that pc = o + t·d has only a final rounding.
+// Dekker's split rather than std::fma: without -mfma, fma is a library call. T is
+// double, or a vector of doubles in the packet variants (the same operations per lane).
+// Internal linkage: each variant's copy keeps its own instruction set (see
+// torus_packet_impl.h on inline functions shared between translation units).
+namespace {
+template <typename T>
+inline void split(T a, T& hi, T& lo) {
+  const T c = 134217729.0 * a;  // 2^27 + 1
+  hi = c - (c - a);
+  lo = a - hi;
+}
+template <typename T>
+inline void two_prod(T a, T b, T& hi, T& lo) {
+  hi = a * b;
+  T ah, al, bh, bl;
+  split(a, ah, al);
+  split(b, bh, bl);
+  lo = ((ah * bh - hi) + ah * bl + al * bh) + al * bl;
+}
+template <typename T>
+inline void two_sum(T a, T b, T& s, T& e) {
+  s = a + b;
+  const T bb = s - a;
+  e = (a - (s - bb)) + (b - bb);
+}
+
+// The coherent path's certificate data for a root s of s⁴ + p s² + q s + c0 searched
+// from lo: f = (x − s)·g + rem with g = x³ + b2 x² + b1 x + b0, g on [lo, s] in the
+// Bernstein basis (beta), and the bound gamma that g must keep from 0. abs is |·| for T.
+template <typename T, typename Abs>
+inline void deflated_bernstein(T p, T q, T c0, T lo, T s, Abs abs, T beta[4], T& gamma) {
+  const T b2 = s, b1 = p + s * b2, b0 = q + s * b1;
+  const T rem = c0 + s * b0;
+  gamma = (certificate_f_error + abs(rem)) / certificate_root_slack;
+  // g on [a, s] in powers of w = (x − a)/h, then in the Bernstein basis.
+  const T a = lo, h = s - a;
+  const T g0 = ((a + b2) * a + b1) * a + b0;
+  const T g1 = ((3.0 * a + 2.0 * b2) * a + b1) * h;
+  const T g2 = (3.0 * a + b2) * h * h;
+  const T g3 = h * h * h;
+  beta[0] = g0;
+  beta[1] = g0 + g1 / 3.0;
+  beta[2] = g0 + (2.0 * g1 + g2) / 3.0;
+  beta[3] = g0 + g1 + g2 + g3;
+}
+}  // namespace
+
 // What one packet variant decides (torus_packet_impl.h); torus_packet.cpp answers the
 // `undecided` lanes with the scalar query. Lanes in neither mask have no root.
 struct PacketCertificate {

@@ -71,25 +71,6 @@ struct FrameW {
   vd t_c, t_per_s, lo, hi, p, q, c0;
 };
 
-// Dekker/Knuth, as torus.cpp's split, two_prod and two_sum.
-inline void split(vd a, vd& hi, vd& lo) {
-  const vd c = splat(134217729.0) * a;
-  hi = c - (c - a);
-  lo = a - hi;
-}
-inline void two_prod(vd a, vd b, vd& hi, vd& lo) {
-  hi = a * b;
-  vd ah, al, bh, bl;
-  split(a, ah, al);
-  split(b, bh, bl);
-  lo = ((ah * bh - hi) + ah * bl + al * bh) + al * bl;
-}
-inline void two_sum(vd a, vd b, vd& s, vd& e) {
-  s = a + b;
-  const vd bb = s - a;
-  e = (a - (s - bb)) + (b - bb);
-}
-
 // geometric_f.
 inline vd geometric_f(const TorusScalars& k, const FrameW& fr, vd s) {
   const vd px = fr.pcx + s * fr.ux, py = fr.pcy + s * fr.uy, pz = fr.pcz + s * fr.uz;
@@ -204,16 +185,9 @@ vm bernstein_below(const vd beta[4], vd gamma, int splits) {
 
 // first_root_certified.
 vm first_root_certified(const FrameW& fr, vd s) {
-  const vd b2 = s, b1 = fr.p + s * b2, b0 = fr.q + s * b1;
-  const vd rem = fr.c0 + s * b0;
-  const vd gamma = (certificate_f_error + vabs(rem)) / certificate_root_slack;
-  const vd a = fr.lo, h = s - a;
-  const vd g0 = ((a + b2) * a + b1) * a + b0;
-  const vd g1 = ((3.0 * a + 2.0 * b2) * a + b1) * h;
-  const vd g2 = (3.0 * a + b2) * h * h;
-  const vd g3 = h * h * h;
-  const vd beta[4] = {g0, g0 + g1 / 3.0, g0 + (2.0 * g1 + g2) / 3.0, g0 + g1 + g2 + g3};
-  const vm entering = ADSX_CMP(g0 < 0.0);
+  vd beta[4], gamma;
+  deflated_bernstein(fr.p, fr.q, fr.c0, fr.lo, s, [](vd x) { return vabs(x); }, beta, gamma);
+  const vm entering = ADSX_CMP(beta[0] < 0.0);
   const vd signed_beta[4] = {sel(entering, beta[0], -beta[0]), sel(entering, beta[1], -beta[1]),
                              sel(entering, beta[2], -beta[2]), sel(entering, beta[3], -beta[3])};
   return bernstein_below(signed_beta, gamma, certificate_splits);
