@@ -2,7 +2,8 @@
 // The coherent path of intersect_torus_near for a packet of 8 rays at once, in SIMD.
 // Conventions: as torus.h — object space, dir of any length, t in units of |dir|,
 // double throughout, nothing allocates or throws. Arrays are structure-of-arrays, one
-// slot per lane; lanes not in `active` are neither read nor written.
+// slot per lane. Lanes not in `active` are computed on with the others (so fill them,
+// e.g. value-initialise the packet) but their answers are never written.
 // Contract: for every active lane the answer (hit, t, and whether the coherent path
 // answered) is bit for bit that of intersect_torus_near(torus, ray, t_min, t_max[i],
 // t_hint[i]). The packet code repeats the scalar operations in the same order without

@@ -227,7 +227,7 @@ int intersect_samples(const Prepared& prep, const Ray* rays, const SampleHit* ne
   for (std::size_t k = 0; k < prep.objects.size(); ++k) {
     const PreparedObject& obj = prep.objects[k];
     const int index = static_cast<int>(k);
-    TorusRayPacket packet;
+    TorusRayPacket packet{};  // unused lanes are computed on too: zeros, not garbage
     for (int i = 0; i < n; ++i) {
       if (culled(obj, rays[i], nearest[i])) continue;
       local[i] = obj.object_from_world.apply(rays[i]);
@@ -449,7 +449,10 @@ void render_tile(const Prepared& prep, int x0, int y0, Image& image, const Chann
       for (std::size_t j = row_start; j < s; ++j) intersect_sample(prep, rays[j], nullptr, hits[j]);
     } else {
       std::size_t j = row_start;
-      if (y == y0) totals.coherent += intersect_sample(prep, rays[j], nullptr, hits[j]), ++j;
+      if (y == y0) {
+        totals.coherent += intersect_sample(prep, rays[j], nullptr, hits[j]);
+        ++j;
+      }
       for (; j < s; j += torus_packet_lanes) {
         const int n = static_cast<int>(std::min<std::size_t>(torus_packet_lanes, s - j));
         totals.coherent += y == y0 ? intersect_samples(prep, &rays[j], &hits[j - 1], 0, n, &hits[j])
