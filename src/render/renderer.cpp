@@ -70,6 +70,7 @@ struct Prepared {
   bool gouraud = false;
   bool coherent = true;  // neighbouring hits start the robust solver's coherent path
   TorusPacketFunction packet = nullptr;  // the coherent path, 8 samples at a time
+  bool skip_empty_tiles = true;
 };
 
 // An upper bound of |M v| / |v| for the linear part of m: the largest column length
@@ -99,6 +100,7 @@ Prepared prepare(const Scene& scene, const RenderOptions& options) {
   prep.solver = options.solver;
   prep.gouraud = options.gouraud;
   prep.coherent = options.coherent_primary_rays && options.solver == TorusSolver::robust;
+  prep.skip_empty_tiles = options.skip_empty_tiles;
   prep.packet = torus_packet_function(options.packet_variant);
   if (!prep.packet) prep.packet = &intersect_torus_near_packet;
 
@@ -412,7 +414,7 @@ float to_float(double value) {
 }
 
 struct ThreadTotals {
-  std::int64_t primary_rays = 0, hits = 0, shadow_rays = 0, coherent = 0;
+  std::int64_t primary_rays = 0, hits = 0, shadow_rays = 0, coherent = 0, in_empty_tiles = 0;
   double intersect = 0.0, shade = 0.0, output = 0.0;
 };
 
@@ -420,6 +422,40 @@ struct ChannelIndex {
   int r, g, b, a, ambient, diffuse, specular;  // ambient etc. index the .R channel
   int nx = -1, depth = -1, id = -1;
 };
+
+// Angle between two vectors, accurate near 0 (acos of a dot product is not).
+double angle_between(const Vec3& a, const Vec3& b) {
+  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+
+// True when no camera ray through the raster rectangle [x0, x1] × [y0, y1] comes near
+// any object's cull sphere, so that every sample would be culled: the tile keeps the
+// zeros the image starts with. The rays form a pyramid, bounded by the cone around
+// its centre ray through the farthest corner; a ray meets a sphere seen from outside
+// only within the sphere's angular radius of its centre. 1e-6 rad covers the rounding
+// of atan2 and of the directions (~1e-15) many times over.
+bool tile_misses_everything(const Prepared& prep, int x0, int y0, int x1, int y1) {
+  constexpr double angle_margin = 1e-6;
+  const PinholeCamera& cam = prep.camera;
+  const auto direction = [&](double px, double py) {
+    const double ndc_x = px / cam.width * 2.0 - 1.0, ndc_y = 1.0 - py / cam.height * 2.0;
+    return cam.forward + (ndc_x * cam.half_width) * cam.right + (ndc_y * cam.half_height) * cam.true_up;
+  };
+  const Vec3 axis = direction(0.5 * (x0 + x1), 0.5 * (y0 + y1));
+  double cone = 0.0;
+  for (const double px : {double(x0), double(x1)})
+    for (const double py : {double(y0), double(y1)})
+      cone = std::max(cone, angle_between(axis, direction(px, py)));
+  for (const PreparedObject& obj : prep.objects) {
+    const Vec3 to_centre = obj.world_centre - cam.eye;
+    const double distance = glm::length(to_centre);
+    const double radius = std::sqrt(obj.cull_radius_squared);
+    if (!(distance > radius * (1.0 + 1e-6))) return false;  // the eye is (nearly) inside
+    const double sphere = std::asin(radius / distance);
+    if (!(angle_between(axis, to_centre) > cone + sphere + angle_margin)) return false;
+  }
+  return true;
+}
 
 template <unsigned F>
 void render_tile(const Prepared& prep, int x0, int y0, Image& image, const ChannelIndex& ch,
@@ -429,6 +465,11 @@ void render_tile(const Prepared& prep, int x0, int y0, Image& image, const Chann
   const int y1 = std::min(y0 + tile_size, image.height);
   const std::size_t spp = prep.offsets.size();
   const std::size_t count = static_cast<std::size_t>(x1 - x0) * (y1 - y0) * spp;
+  if (prep.skip_empty_tiles && tile_misses_everything(prep, x0, y0, x1, y1)) {
+    totals.primary_rays += static_cast<std::int64_t>(count);
+    totals.in_empty_tiles += static_cast<std::int64_t>(count);
+    return;
+  }
   hits.resize(count);
   shaded.resize(count);
   rays.resize(count);
@@ -615,6 +656,7 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
       stats->hits += t.hits;
       stats->shadow_rays += t.shadow_rays;
       stats->coherent_solves += t.coherent;
+      stats->rays_in_empty_tiles += t.in_empty_tiles;
       stats->seconds_intersect += t.intersect / threads;
       stats->seconds_shade += t.shade / threads;
       stats->seconds_output += t.output / threads;

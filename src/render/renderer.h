@@ -32,6 +32,8 @@ struct RenderOptions {
   // Tests and benchmarks only: false sends every primary ray through the robust solver
   // instead of starting from the neighbouring sample's hit (intersect_torus_near).
   bool coherent_primary_rays = true;
+  // Tests and benchmarks only: false traces tiles that no object can reach too.
+  bool skip_empty_tiles = true;
   // Benchmarks only: the packet variant of geometry/torus_packet.h the coherent path
   // uses ("avx512", "avx2", "sse2", "scalar"); empty, or one this CPU cannot run, means
   // the widest it can. Every variant gives the same bits.
@@ -45,6 +47,7 @@ struct RenderStats {
   std::int64_t hits = 0;           // samples that hit an object
   std::int64_t shadow_rays = 0;
   std::int64_t coherent_solves = 0;  // primary rays answered by intersect_torus_near's fast path
+  std::int64_t rays_in_empty_tiles = 0;  // of primary_rays: in tiles no object can reach, not traced
   // Wall-clock phases of the whole render: setup (preparing the scene, building mesh
   // BVHs), and, summed over threads then divided by the thread count, intersection,
   // shading and output.

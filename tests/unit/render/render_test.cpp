@@ -500,6 +500,37 @@ TEST_P(GoldenScene, EveryPacketVariantRendersTheSameBits) {
   }
 }
 
+// A tile no object's cull sphere can reach is left as the image starts; tracing it
+// would change nothing. Most golden scenes have such tiles, so this is not vacuous.
+TEST_P(GoldenScene, SkippingEmptyTilesChangesNothing) {
+  const Scene scene = load_scene(GetParam());
+  RenderOptions skip, trace_all;
+  skip.extra_channels = trace_all.extra_channels = true;
+  trace_all.skip_empty_tiles = false;
+  RenderStats skipped, traced;
+  const Image a = render(scene, skip, &skipped);
+  const Image b = render(scene, trace_all, &traced);
+  EXPECT_EQ(traced.rays_in_empty_tiles, 0);
+  EXPECT_EQ(skipped.primary_rays, traced.primary_rays);
+  EXPECT_EQ(skipped.hits, traced.hits);
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)), 0);
+  std::printf("%s: %lld of %lld rays in empty tiles\n", scene.name.c_str(),
+              static_cast<long long>(skipped.rays_in_empty_tiles),
+              static_cast<long long>(skipped.primary_rays));
+}
+
+TEST(Render, MostGoldenScenesHaveEmptyTiles) {
+  int with_empty_tiles = 0, scenes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(ADSX_SOURCE_DIR "/golden/scenes")) {
+    RenderStats stats;
+    render(load_scene(entry.path().string()), RenderOptions{}, &stats);
+    ++scenes;
+    with_empty_tiles += stats.rays_in_empty_tiles > 0;
+  }
+  EXPECT_GE(with_empty_tiles, scenes * 3 / 4) << "of " << scenes;
+}
+
 // Specialisation changes speed, never values: the kernel with every effect the content
 // could use gives the same bits as the scene's specialised kernel.
 TEST_P(GoldenScene, SpecialisedKernelEqualsGeneralKernel) {
