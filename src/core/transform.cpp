@@ -7,14 +7,6 @@ namespace adsx {
 
 Transform::Transform(const glm::dmat4& m) : m_(m), m_inv_(glm::inverse(m)) {}
 
-Vec3 Transform::apply_point(const Vec3& p) const {
-  return Vec3(m_ * glm::dvec4(p, 1.0));
-}
-
-Vec3 Transform::apply_vector(const Vec3& v) const {
-  return Vec3(m_ * glm::dvec4(v, 0.0));
-}
-
 Vec3 Transform::apply_normal(const Vec3& n) const {
   // (M^-1)^T n: row i of M^-1 dotted with n.
   return Vec3(glm::transpose(m_inv_) * glm::dvec4(n, 0.0));

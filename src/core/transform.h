@@ -17,8 +17,9 @@ class Transform {
   explicit Transform(const glm::dmat4& m);
   Transform(const glm::dmat4& m, const glm::dmat4& m_inverse) : m_(m), m_inv_(m_inverse) {}
 
-  Vec3 apply_point(const Vec3& p) const;
-  Vec3 apply_vector(const Vec3& v) const;
+  // Inline: every primary ray is moved to object space with these.
+  Vec3 apply_point(const Vec3& p) const { return Vec3(m_ * glm::dvec4(p, 1.0)); }
+  Vec3 apply_vector(const Vec3& v) const { return Vec3(m_ * glm::dvec4(v, 0.0)); }
   // Transforms a surface normal (not normalised afterwards).
   Vec3 apply_normal(const Vec3& n) const;
   Ray apply(const Ray& r) const { return Ray{apply_point(r.origin), apply_vector(r.dir)}; }

@@ -21,13 +21,6 @@ void PinholeCamera::initialize() {
   half_width = half_height * static_cast<double>(width) / static_cast<double>(height);
 }
 
-Ray PinholeCamera::ray_through(double px, double py) const {
-  const double ndc_x = px / width * 2.0 - 1.0;
-  const double ndc_y = 1.0 - py / height * 2.0;
-  const Vec3 dir = forward + (ndc_x * half_width) * right + (ndc_y * half_height) * true_up;
-  return Ray{eye, glm::normalize(dir)};
-}
-
 std::vector<SampleOffset> sample_offsets(int samples_per_pixel, SamplePattern pattern) {
   std::vector<SampleOffset> offsets;
   int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(samples_per_pixel))));

@@ -33,7 +33,12 @@ class PinholeCamera {
 
   // The primary ray through raster position (px, py); (i + 0.5, j + 0.5) is the centre
   // of pixel (i, j).
-  Ray ray_through(double px, double py) const;
+  Ray ray_through(double px, double py) const {  // inline: once per camera sample
+    const double ndc_x = px / width * 2.0 - 1.0;
+    const double ndc_y = 1.0 - py / height * 2.0;
+    const Vec3 dir = forward + (ndc_x * half_width) * right + (ndc_y * half_height) * true_up;
+    return Ray{eye, glm::normalize(dir)};
+  }
 
   // Camera-space depth of a world point: its distance along the view direction.
   double depth_of(const Vec3& p) const { return glm::dot(p - eye, forward); }
