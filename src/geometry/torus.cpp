@@ -476,14 +476,12 @@ Vec3 torus_normal(const Torus& torus, const Vec3& p) {
   // From the nearest ring point rather than the expanded gradient: stays accurate on
   // thin tori, where the gradient's terms cancel.
   const Vec3 from_near = p - R * ring_dir;   // tube around the ring point on p's side
-  const Vec3 from_far = p + R * ring_dir;    // the spindle's inner "lemon" (F2 = 0)
-  const double g1 = std::abs(glm::length(from_near) - r);
-  const double g2 = std::abs(glm::length(from_far) - r);
-  if (r > R && g2 < g1) {
-    // On the lemon f = F1·F2 with F1 < 0, so grad f points into the lemon.
-    return -glm::normalize(from_far);
-  }
   const double len = glm::length(from_near);
+  if (r > R) {
+    const Vec3 from_far = p + R * ring_dir;  // the spindle's inner "lemon" (F2 = 0)
+    // On the lemon f = F1·F2 with F1 < 0, so grad f points into the lemon.
+    if (std::abs(glm::length(from_far) - r) < std::abs(len - r)) return -glm::normalize(from_far);
+  }
   if (!(len > 0.0)) return Vec3(0.0, p.y < 0.0 ? -1.0 : 1.0, 0.0);
   return from_near / len;
 }

@@ -20,6 +20,9 @@ double blinn_cosine(const Vec3& n, const Vec3& l, const Vec3& v) {
 }
 
 double highlight_power(double c, double shininess) {
+  // pow(±0, n > 0) is ±0, which the cut below makes +0: the same answer without the
+  // call, for the half of a lit surface whose highlight cosine is clamped to 0.
+  if (c == 0.0 && shininess > 0.0) return 0.0;
   const double p = std::pow(c, shininess);  // pow(0, 0) = 1 by IEEE 754
   return p < 1e-300 ? 0.0 : p;
 }
