@@ -167,6 +167,7 @@ bool culled(const PreparedObject& obj, const Ray& ray, double nearest) {
   if (c <= 0.0) return false;  // the origin is inside the sphere
   const double disc = b * b - c;
   if (b >= 0.0 || disc < 0.0) return true;  // pointing away, or passing by
+  if (nearest == infinity) return false;    // nothing nearer yet: no need for the entry
   return -b - std::sqrt(disc) > nearest;   // enters only behind a nearer hit
 }
 
