@@ -6,6 +6,7 @@
 #include "geometry/torus.h"
 #include "geometry/torus_packet.h"
 #include "render/camera.h"
+#include "render/ray_lanes.h"
 #include "shading/ads.h"
 
 #include <algorithm>
@@ -214,53 +215,80 @@ bool intersect_sample(const Prepared& prep, const Ray& ray, const SampleHit* nea
   return coherent;
 }
 
-// Up to 8 samples at once, sample i with neighbour near[i · near_stride]: the answers
-// of intersect_sample, bit for bit, with each analytic torus solved as one SIMD packet
-// (geometry/torus_packet.h). Only for the coherent path. Returns how many samples the
-// coherent path answered.
+// Up to 8 camera samples at once (all from the eye), sample i with neighbour
+// near[i · near_stride]: the answers of intersect_sample, bit for bit, with each
+// analytic torus culled, moved to object space (ray_lanes.h) and solved as one SIMD
+// packet (geometry/torus_packet.h). Only for the coherent path. Returns how many
+// samples the coherent path answered.
 int intersect_samples(const Prepared& prep, const Ray* rays, const SampleHit* near,
                       std::size_t near_stride, int n, SampleHit* hits) {
-  double nearest[torus_packet_lanes];
-  Ray local[torus_packet_lanes];
-  for (int i = 0; i < n; ++i) {
+  double nearest[ray_lanes];
+  double dir[3][ray_lanes];
+  for (int i = 0; i < ray_lanes; ++i) {
+    const Ray& ray = rays[i < n ? i : 0];  // spare lanes repeat a real ray
+    for (int axis = 0; axis < 3; ++axis) dir[axis][i] = ray.dir[axis];
     nearest[i] = infinity;
-    hits[i].object = -1;
+    if (i < n) hits[i].object = -1;
   }
+  const Vec3& eye = rays[0].origin;
+  const unsigned lanes = (1u << n) - 1u;
   unsigned coherent = 0;
   for (std::size_t k = 0; k < prep.objects.size(); ++k) {
     const PreparedObject& obj = prep.objects[k];
     const int index = static_cast<int>(k);
-    TorusRayPacket packet{};  // unused lanes are computed on too: zeros, not garbage
-    for (int i = 0; i < n; ++i) {
-      if (culled(obj, rays[i], nearest[i])) continue;
-      local[i] = obj.object_from_world.apply(rays[i]);
-      if (obj.mesh) {
-        intersect_mesh(obj, index, local[i], nearest[i], hits[i]);
-        continue;
-      }
-      for (int axis = 0; axis < 3; ++axis) {
-        packet.origin[axis][i] = local[i].origin[axis];
-        packet.dir[axis][i] = local[i].dir[axis];
-      }
+    if (obj.mesh) {
+      for (int i = 0; i < n; ++i)
+        if (!culled(obj, rays[i], nearest[i]))
+          intersect_mesh(obj, index, obj.object_from_world.apply(rays[i]), nearest[i], hits[i]);
+      continue;
+    }
+    const Vec3 oc = eye - obj.world_centre;
+    TorusRayPacket packet{};
+    packet.active = lanes & reaching_lanes(&oc.x, glm::dot(oc, oc) - obj.cull_radius_squared,
+                                           dir, nearest);
+    if (packet.active == 0) continue;
+    apply_vector_lanes(obj.object_from_world.matrix(), dir, packet.dir);
+    const Vec3 origin = obj.object_from_world.apply_point(eye);
+    for (int i = 0; i < ray_lanes; ++i) {
+      for (int axis = 0; axis < 3; ++axis) packet.origin[axis][i] = origin[axis];
       packet.t_max[i] = nearest[i];
       // No hint: the scalar query with a NaN hint is the robust solver's answer.
-      const SampleHit& neighbour = near[i * near_stride];
+      const SampleHit& neighbour = near[(i < n ? i : 0) * near_stride];
       packet.t_hint[i] = neighbour.object == index ? neighbour.t : std::nan("");
-      packet.active |= 1u << i;
     }
-    if (packet.active == 0) continue;
     TorusPacketResult result;
     prep.packet(obj.torus, packet, 0.0, result);
     coherent |= result.coherent;
     for (int i = 0; i < n; ++i)
       if (result.hit & (1u << i)) {
-        nearest[i] = result.t[i];
+        const double t = result.t[i];
+        nearest[i] = t;
         hits[i].object = index;
-        hits[i].p_object = local[i].at(result.t[i]);
+        // Ray::at of the object-space ray.
+        hits[i].p_object = Vec3(origin.x + t * packet.dir[0][i], origin.y + t * packet.dir[1][i],
+                                origin.z + t * packet.dir[2][i]);
       }
   }
   for (int i = 0; i < n; ++i) hits[i].t = nearest[i];
   return __builtin_popcount(coherent);
+}
+
+// The camera rays of one tile row, 8 at a time (ray_lanes.h): ray_through's bits.
+void camera_row(const Prepared& prep, int x0, int x1, int y, Ray* rays) {
+  const std::size_t spp = prep.offsets.size();
+  const std::size_t count = static_cast<std::size_t>(x1 - x0) * spp;
+  for (std::size_t j = 0; j < count; j += ray_lanes) {
+    double px[ray_lanes], py[ray_lanes], dir[3][ray_lanes];
+    for (int i = 0; i < ray_lanes; ++i) {
+      const std::size_t sample = std::min(j + i, count - 1);  // spare lanes repeat one
+      const SampleOffset& o = prep.offsets[sample % spp];
+      px[i] = x0 + static_cast<int>(sample / spp) + 0.5 + o.dx;
+      py[i] = y + 0.5 + o.dy;
+    }
+    camera_directions(prep.camera, px, py, dir);
+    for (std::size_t i = 0; i < ray_lanes && j + i < count; ++i)
+      rays[j + i] = Ray{prep.camera.eye, Vec3(dir[0][i], dir[1][i], dir[2][i])};
+  }
 }
 
 // ---------------------------------------------------------------------------------
@@ -484,9 +512,8 @@ void render_tile(const Prepared& prep, int x0, int y0, Image& image, const Chann
   std::size_t s = 0;
   for (int y = y0; y < y1; ++y) {
     const std::size_t row_start = s;
-    for (int x = x0; x < x1; ++x)
-      for (const SampleOffset& o : prep.offsets)
-        rays[s++] = prep.camera.ray_through(x + 0.5 + o.dx, y + 0.5 + o.dy);
+    camera_row(prep, x0, x1, y, &rays[s]);
+    s += row;
     if (!prep.coherent) {
       for (std::size_t j = row_start; j < s; ++j) intersect_sample(prep, rays[j], nullptr, hits[j]);
     } else {
