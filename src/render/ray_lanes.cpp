@@ -21,13 +21,13 @@ namespace {
 typedef double lanes __attribute__((vector_size(8 * ray_lanes)));
 typedef long long lane_mask __attribute__((vector_size(8 * ray_lanes)));
 
-inline lanes load(const double* p) {
+__attribute__((always_inline)) inline lanes load(const double* p) {
   lanes v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-inline void store(double* p, lanes v) { std::memcpy(p, &v, sizeof v); }
-inline lanes square_root(lanes v) {
+__attribute__((always_inline)) inline void store(double* p, lanes v) { std::memcpy(p, &v, sizeof v); }
+__attribute__((always_inline)) inline lanes square_root(lanes v) {
   for (int i = 0; i < ray_lanes; ++i) v[i] = std::sqrt(v[i]);
   return v;
 }

@@ -7,6 +7,7 @@
 #include "geometry/torus_packet.h"
 #include "render/camera.h"
 #include "render/ray_lanes.h"
+#include "render/shade_lanes.h"
 #include "shading/ads.h"
 
 #include <algorithm>
@@ -57,6 +58,7 @@ struct PreparedMaterial {
   std::vector<Rgb> diffuse_by_light;   // Ld ⊙ Kd per light
   std::vector<Rgb> specular_by_light;  // Ls ⊙ Ks per light
   double shininess = 0.0;
+  std::vector<LaneLight> lane_lights;  // the lights with these colours, for shade_lanes
 };
 
 struct Prepared {
@@ -72,6 +74,7 @@ struct Prepared {
   bool coherent = true;  // neighbouring hits start the robust solver's coherent path
   TorusPacketFunction packet = nullptr;  // the coherent path, 8 samples at a time
   bool skip_empty_tiles = true;
+  bool lane_shading = true;
 };
 
 // An upper bound of |M v| / |v| for the linear part of m: the largest column length
@@ -102,6 +105,7 @@ Prepared prepare(const Scene& scene, const RenderOptions& options) {
   prep.gouraud = options.gouraud;
   prep.coherent = options.coherent_primary_rays && options.solver == TorusSolver::robust;
   prep.skip_empty_tiles = options.skip_empty_tiles;
+  prep.lane_shading = options.lane_shading;
   prep.packet = torus_packet_function(options.packet_variant);
   if (!prep.packet) prep.packet = &intersect_torus_near_packet;
 
@@ -144,6 +148,23 @@ Prepared prepare(const Scene& scene, const RenderOptions& options) {
       p.specular_by_light.push_back(mul(light.specular, m.specular));
     }
     p.shininess = m.shininess;
+    for (std::size_t i = 0; i < prep.lights.size(); ++i) {
+      const PreparedLight& light = prep.lights[i];
+      LaneLight lane;
+      lane.directional = light.type == LightType::directional;
+      lane.spot = light.type == LightType::spot;
+      lane.to_light = light.to_light;
+      lane.position = light.position;
+      lane.spot_axis = light.spot_axis;
+      lane.cos_cutoff = light.cos_cutoff;
+      lane.exponent = light.exponent;
+      lane.constant = light.attenuation.constant;
+      lane.linear = light.attenuation.linear;
+      lane.quadratic = light.attenuation.quadratic;
+      lane.diffuse = p.diffuse_by_light[i];
+      lane.specular = p.specular_by_light[i];
+      p.lane_lights.push_back(lane);
+    }
     prep.materials.push_back(std::move(p));
   }
   return prep;
@@ -429,6 +450,79 @@ void shade_sample(const Prepared& prep, const Ray& ray, const SampleHit& hit, Sh
     add_lights<F>(prep, mat, ray.at(hit.t), n, v, offset, out.terms, shadow_rays);
 }
 
+// shade_sample for up to 8 hits on one analytic torus (`batch` indexes them), in lanes
+// (shade_lanes.h): the same bits.
+template <unsigned F>
+void shade_batch(const Prepared& prep, const Ray* rays, const SampleHit* hits,
+                 const std::size_t* batch, int n, ShadedSample* shaded) {
+  const PreparedObject& obj = prep.objects[hits[batch[0]].object];
+  const PreparedMaterial& mat = prep.materials[obj.material];
+  LaneShading shading;
+  shading.torus = obj.torus;
+  shading.object_from_world = &obj.object_from_world.matrix();
+  shading.eye = prep.camera.eye;
+  shading.forward = prep.camera.forward;
+  shading.lights = mat.lane_lights.data();
+  shading.light_count = static_cast<int>(mat.lane_lights.size());
+  shading.shininess = mat.shininess;
+  shading.diffuse = (F & k_diffuse) != 0;
+  shading.specular = (F & k_specular) != 0;
+  shading.attenuation = (F & k_attenuation) != 0;
+  shading.spot = (F & k_spot) != 0;
+  shading.blinn = (F & k_blinn) != 0;
+  shading.lights_needed = (F & (k_diffuse | k_specular)) != 0;
+  LaneHits in;
+  for (int i = 0; i < shade_lanes_count; ++i) {
+    const std::size_t k = batch[i < n ? i : 0];  // spare lanes repeat a real hit
+    for (int axis = 0; axis < 3; ++axis) {
+      in.dir[axis][i] = rays[k].dir[axis];
+      in.p_object[axis][i] = hits[k].p_object[axis];
+    }
+    in.t[i] = hits[k].t;
+  }
+  LaneShaded out;
+  shade_lanes(shading, in, out);
+  for (int i = 0; i < n; ++i) {
+    ShadedSample& s = shaded[batch[i]];
+    s.terms = AdsTerms{};
+    if constexpr ((F & k_ambient) != 0) s.terms.ambient = mat.ambient;
+    s.terms.diffuse = Rgb(out.diffuse[0][i], out.diffuse[1][i], out.diffuse[2][i]);
+    s.terms.specular = Rgb(out.specular[0][i], out.specular[1][i], out.specular[2][i]);
+    s.normal = Vec3(out.normal[0][i], out.normal[1][i], out.normal[2][i]);
+    s.depth = out.depth[i];
+  }
+}
+
+// Shades every hit of a tile: runs of hits on one analytic torus 8 at a time in lanes,
+// the rest (meshes, spindles, shadow rays, the spare) one by one.
+template <unsigned F>
+void shade_tile(const Prepared& prep, const Ray* rays, const SampleHit* hits, std::size_t count,
+                ShadedSample* shaded, std::int64_t& shadow_rays) {
+  constexpr bool lanes_apply = (F & k_shadows) == 0;
+  const bool normals_needed = (F & (k_diffuse | k_specular)) != 0 || prep.extra_channels;
+  const bool use_lanes = lanes_apply && normals_needed && prep.lane_shading;
+  std::size_t batch[shade_lanes_count];
+  int n = 0;
+  const auto flush = [&] {
+    if (n > 0) shade_batch<F>(prep, rays, hits, batch, n, shaded);
+    n = 0;
+  };
+  for (std::size_t k = 0; k < count; ++k) {
+    const int object = hits[k].object;
+    if (object < 0) continue;
+    const PreparedObject& obj = prep.objects[object];
+    const bool in_lanes = use_lanes && !obj.mesh && obj.torus.minor_radius <= obj.torus.major_radius;
+    if (!in_lanes) {
+      shade_sample<F>(prep, rays[k], hits[k], shaded[k], shadow_rays);
+      continue;
+    }
+    if (n > 0 && hits[batch[0]].object != object) flush();
+    batch[n++] = k;
+    if (n == shade_lanes_count) flush();
+  }
+  flush();
+}
+
 // ---------------------------------------------------------------------------------
 // Tiles: intersect every sample of the tile, shade the hits, then average into the
 // image. Each phase is timed per tile.
@@ -534,8 +628,7 @@ void render_tile(const Prepared& prep, int x0, int y0, Image& image, const Chann
   totals.intersect += seconds_since(start);
 
   start = Clock::now();
-  for (std::size_t k = 0; k < count; ++k)
-    if (hits[k].object >= 0) shade_sample<F>(prep, rays[k], hits[k], shaded[k], totals.shadow_rays);
+  shade_tile<F>(prep, rays.data(), hits.data(), count, shaded.data(), totals.shadow_rays);
   totals.shade += seconds_since(start);
 
   start = Clock::now();
@@ -607,6 +700,14 @@ constexpr auto make_shade_table(std::index_sequence<I...>) {
   return std::array<ShadeFunction, sizeof...(I)>{&shade_sample<static_cast<unsigned>(I)>...};
 }
 
+using ShadeTileFunction = void (*)(const Prepared&, const Ray*, const SampleHit*, std::size_t,
+                                   ShadedSample*, std::int64_t&);
+
+template <std::size_t... I>
+constexpr auto make_shade_tile_table(std::index_sequence<I...>) {
+  return std::array<ShadeTileFunction, sizeof...(I)>{&shade_tile<static_cast<unsigned>(I)>...};
+}
+
 }  // namespace
 
 SampleProbe probe_sample(const Scene& scene, double px, double py) {
@@ -631,6 +732,39 @@ SampleProbe probe_sample(const Scene& scene, double px, double py) {
   probe.diffuse = shaded.terms.diffuse;
   probe.specular = shaded.terms.specular;
   return probe;
+}
+
+std::vector<SampleProbe> probe_samples(const Scene& scene, const std::vector<double>& px,
+                                       const std::vector<double>& py) {
+  static constexpr auto table = make_shade_tile_table(std::make_index_sequence<1u << k_flag_count>{});
+  RenderOptions options;
+  options.extra_channels = true;
+  const Prepared prep = prepare(scene, options);
+  const std::size_t n = std::min(px.size(), py.size());
+  std::vector<Ray> rays(n);
+  std::vector<SampleHit> hits(n);
+  std::vector<ShadedSample> shaded(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    rays[i] = prep.camera.ray_through(px[i], py[i]);
+    intersect_sample(prep, rays[i], nullptr, hits[i]);
+  }
+  std::int64_t shadow_rays = 0;
+  table[kernel_flags(scene.effects, prep.highlight)](prep, rays.data(), hits.data(), n,
+                                                      shaded.data(), shadow_rays);
+  std::vector<SampleProbe> probes(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (hits[i].object < 0) continue;
+    SampleProbe& probe = probes[i];
+    probe.hit = true;
+    probe.object = hits[i].object;
+    probe.t = hits[i].t;
+    probe.point = rays[i].at(hits[i].t);
+    probe.normal = shaded[i].normal;
+    probe.ambient = shaded[i].terms.ambient;
+    probe.diffuse = shaded[i].terms.diffuse;
+    probe.specular = shaded[i].terms.specular;
+  }
+  return probes;
 }
 
 Image render(const Scene& scene, const RenderOptions& options, RenderStats* stats) {

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace adsx {
 
@@ -32,6 +33,9 @@ struct RenderOptions {
   // Tests and benchmarks only: false sends every primary ray through the robust solver
   // instead of starting from the neighbouring sample's hit (intersect_torus_near).
   bool coherent_primary_rays = true;
+  // Tests and benchmarks only: false shades every hit one by one instead of 8 hits of
+  // an analytic torus at a time in SIMD lanes (the same bits).
+  bool lane_shading = true;
   // Tests and benchmarks only: false traces tiles that no object can reach too.
   bool skip_empty_tiles = true;
   // Benchmarks only: the packet variant of geometry/torus_packet.h the coherent path
@@ -74,5 +78,10 @@ struct SampleProbe {
   Rgb ambient{0.0}, diffuse{0.0}, specular{0.0};
 };
 SampleProbe probe_sample(const Scene& scene, double px, double py);
+// The samples at (px[i], py[i]) shaded together as render() shades a tile's hits:
+// runs of hits on one analytic torus in SIMD lanes. For the tests that hold the lanes
+// to probe_sample's bits.
+std::vector<SampleProbe> probe_samples(const Scene& scene, const std::vector<double>& px,
+                                       const std::vector<double>& py);
 
 }  // namespace adsx

@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -498,6 +499,60 @@ TEST_P(GoldenScene, EveryPacketVariantRendersTheSameBits) {
     EXPECT_EQ(std::memcmp(image.pixels.data(), reference.pixels.data(),
                           reference.pixels.size() * sizeof(float)), 0) << variant;
   }
+}
+
+// Shading 8 hits at a time in SIMD lanes gives the bits of shading them one by one, for
+// the scene's own effects and with attenuation and spot cones forced on (both light
+// paths of every light type, and the extra channels' normals and depths).
+TEST_P(GoldenScene, LaneShadingEqualsScalarShading) {
+  const Scene scene = load_scene(GetParam());
+  Effects everything = scene.effects;
+  everything.attenuation = everything.spot = true;
+  for (const Effects& effects : {scene.effects, everything}) {
+    RenderOptions lanes, one_by_one;
+    lanes.extra_channels = one_by_one.extra_channels = true;
+    lanes.force_effects = one_by_one.force_effects = effects;
+    one_by_one.lane_shading = false;
+    const Image a = render(scene, lanes);
+    const Image b = render(scene, one_by_one);
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)), 0)
+        << effects.to_string();
+  }
+}
+
+// The lanes hold shade_sample's double-precision bits, not only the float image's: 8
+// samples shaded together against each shaded alone, at seeded points of the image.
+TEST_P(GoldenScene, LaneShadingKeepsTheDoubleBits) {
+  Scene scene = load_scene(GetParam());
+  if (GetParam().find("two-lights") != std::string::npos) {
+    // One scene also with attenuation on every light that has a position.
+    scene.effects.attenuation = true;
+    for (Light& light : scene.lights) light.attenuation = Attenuation{0.7, 0.31, 0.043};
+  }
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> x(0.0, scene.image.width), y(0.0, scene.image.height);
+  int compared = 0;
+  for (int batch = 0; batch < 64; ++batch) {
+    std::vector<double> px(8), py(8);
+    for (int i = 0; i < 8; ++i) {
+      px[i] = x(rng);
+      py[i] = y(rng);
+    }
+    const std::vector<SampleProbe> together = probe_samples(scene, px, py);
+    for (int i = 0; i < 8; ++i) {
+      const SampleProbe alone = probe_sample(scene, px[i], py[i]);
+      ASSERT_EQ(together[i].hit, alone.hit);
+      if (!alone.hit) continue;
+      ++compared;
+      const auto same = [](const Vec3& a, const Vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+      EXPECT_TRUE(same(together[i].normal, alone.normal)) << px[i] << " " << py[i];
+      EXPECT_TRUE(same(together[i].ambient, alone.ambient)) << px[i] << " " << py[i];
+      EXPECT_TRUE(same(together[i].diffuse, alone.diffuse)) << px[i] << " " << py[i];
+      EXPECT_TRUE(same(together[i].specular, alone.specular)) << px[i] << " " << py[i];
+    }
+  }
+  EXPECT_GT(compared, 10);
 }
 
 // A tile no object's cull sphere can reach is left as the image starts; tracing it
