@@ -26,6 +26,12 @@
 namespace adsx {
 namespace {
 
+// Same size and the same bits in every channel of every pixel (NaN-safe, unlike ==).
+bool same_bits(const Image& a, const Image& b) {
+  return a.pixels.size() == b.pixels.size() &&
+         std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)) == 0;
+}
+
 using LD = long double;
 
 struct V3 {
@@ -443,11 +449,11 @@ TEST(Render, BitIdenticalAcrossThreadCounts) {
     o.threads = threads;
     const Image image = render(scene, o);
     ASSERT_EQ(image.pixels.size(), reference.pixels.size());
-    EXPECT_EQ(std::memcmp(image.pixels.data(), reference.pixels.data(), image.pixels.size() * 4), 0)
+    EXPECT_TRUE(same_bits(image, reference))
         << threads << " threads";
   }
   const Image again = render(scene, one);
-  EXPECT_EQ(std::memcmp(again.pixels.data(), reference.pixels.data(), again.pixels.size() * 4), 0);
+  EXPECT_TRUE(same_bits(again, reference));
 }
 
 // The coherent path (intersect_torus_near from the neighbouring sample's hit) answers
@@ -495,9 +501,7 @@ TEST_P(GoldenScene, EveryPacketVariantRendersTheSameBits) {
     options.packet_variant = variant;
     options.threads = 2;
     const Image image = render(scene, options);
-    ASSERT_EQ(image.pixels.size(), reference.pixels.size());
-    EXPECT_EQ(std::memcmp(image.pixels.data(), reference.pixels.data(),
-                          reference.pixels.size() * sizeof(float)), 0) << variant;
+    EXPECT_TRUE(same_bits(image, reference)) << variant;
   }
 }
 
@@ -515,8 +519,7 @@ TEST_P(GoldenScene, LaneShadingEqualsScalarShading) {
     one_by_one.lane_shading = false;
     const Image a = render(scene, lanes);
     const Image b = render(scene, one_by_one);
-    ASSERT_EQ(a.pixels.size(), b.pixels.size());
-    EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)), 0)
+    EXPECT_TRUE(same_bits(a, b))
         << effects.to_string();
   }
 }
@@ -568,8 +571,7 @@ TEST_P(GoldenScene, SkippingEmptyTilesChangesNothing) {
   EXPECT_EQ(traced.rays_in_empty_tiles, 0);
   EXPECT_EQ(skipped.primary_rays, traced.primary_rays);
   EXPECT_EQ(skipped.hits, traced.hits);
-  ASSERT_EQ(a.pixels.size(), b.pixels.size());
-  EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)), 0);
+  EXPECT_TRUE(same_bits(a, b));
   std::printf("%s: %lld of %lld rays in empty tiles\n", scene.name.c_str(),
               static_cast<long long>(skipped.rays_in_empty_tiles),
               static_cast<long long>(skipped.primary_rays));
@@ -600,7 +602,7 @@ TEST_P(GoldenScene, SpecialisedKernelEqualsGeneralKernel) {
   o.force_effects = general;
   const Image forced = render(scene, o);
   const Image specialised = render(scene);
-  EXPECT_EQ(std::memcmp(forced.pixels.data(), specialised.pixels.data(), forced.pixels.size() * 4), 0);
+  EXPECT_TRUE(same_bits(forced, specialised));
 }
 
 // Supersampling: a pixel is the mean of its samples at the documented offsets.
@@ -798,7 +800,7 @@ TEST(Render, PlacementComesFromTheMatrixAlone) {
   Scene matrix_only = written;
   matrix_only.objects[0].transform = ObjectTransform{};  // identity, as a test or API user may leave it
   const Image a = render(written), b = render(matrix_only);
-  EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * 4), 0);
+  EXPECT_TRUE(same_bits(a, b));
   int covered = 0;
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x) covered += a.at(x, y, a.channel_index("A")) == 1.0f;
