@@ -3,8 +3,10 @@
 // written to the canonical image (image/image.h). Conventions: world space right-handed,
 // +y up; camera and sampling as in render/camera.h; normals face the viewer; colours
 // linear and unclamped, computed in double and rounded to float32 once per pixel.
-// Output is bit-identical for every thread count and every run: each pixel is computed
-// by one thread from the scene alone, and samples are summed in a fixed order.
+// Output is bit-identical for every thread count, every run and every instruction set:
+// each pixel is computed by one thread from the scene alone, samples are summed in a
+// fixed order, and the SIMD paths (8 primary rays or 8 hits at a time) repeat the scalar
+// operations lane by lane. Tiles no object can reach are not traced.
 // The kernel is specialised for the scene's effect set, so a term, attenuation, spot
 // cone or shadow ray the scene does not use costs nothing (docs/model.md, "Effects").
 // render() throws InputError only for scenes that bypassed validation.
