@@ -19,7 +19,7 @@ enum class RunOutcome {
   not_expressible,   // the scene cannot be written exactly for this renderer
   renderer_missing,  // the executable is not on PATH
   timeout,           // killed after the time limit
-  crash,             // killed by a signal or non-zero exit status
+  crash,             // killed by a signal, non-zero exit status, or a fatal error in its log
   no_output,         // exited 0 but an expected image is missing
   bad_output,        // an image is unreadable or has the wrong size or channels
 };

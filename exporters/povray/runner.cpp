@@ -37,6 +37,28 @@ std::string read_version(const std::string& exe, const std::string& scratch,
   return first;
 }
 
+}  // namespace
+
+std::string povray_log_error(const std::string& log_text) {
+  // "File 'scene.pov' line 33: Parse Error: ..."; "Possible Parse Error" is a warning.
+  std::istringstream lines(log_text);
+  std::string line;
+  while (std::getline(lines, line))
+    if (line.find("Parse Error:") != std::string::npos &&
+        line.find("Possible Parse Error") == std::string::npos)
+      return line;
+  return "";
+}
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 void fail(PovrayRunResult& result, RunOutcome outcome, const std::string& message) {
   result.outcome = outcome;
   result.message = message;
@@ -74,6 +96,12 @@ bool render_term(PovrayTerm term, const std::string& exe, const std::string& scr
     fail(result, RunOutcome::crash,
          p.signal != 0 ? "povray killed by signal " + std::to_string(p.signal) + where
                        : "povray exited with status " + std::to_string(p.exit_status) + where);
+    return false;
+  }
+  // POV-Ray 3.7 now and then reports a parse error, renders what it parsed anyway and
+  // exits 0 (seen once in CI, under load); the log decides.
+  if (const std::string error = povray_log_error(read_text(options.log_path)); !error.empty()) {
+    fail(result, RunOutcome::crash, "povray exited 0 after an error: " + error + where);
     return false;
   }
   if (!fs::exists(out)) {

@@ -48,6 +48,10 @@ struct PovrayRunResult {
 PovrayRunResult run_povray(const Scene& scene, const std::string& output_exr,
                            const PovrayRunOptions& options);
 
+// The first line of a POV-Ray log that reports a fatal parse error, or "" (warnings
+// such as "Possible Parse Error" do not count). Exposed for tests.
+std::string povray_log_error(const std::string& log_text);
+
 // Combines term renders (half EXRs already read) into the canonical image; exposed for
 // tests. `renders` is indexed by PovrayTerm; a term whose image is empty (width 0) is
 // zero. Throws ExternalError for wrong sizes or channels.

@@ -10,7 +10,10 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 namespace adsx {
 namespace {
@@ -120,8 +123,20 @@ TEST(PovrayRun, SceneErrorIsCrash) {
   p.set_env = {{"HOME", dir}};
   const ProcessResult pr = run_process({find_executable("povray"), dir + "/scene.ini",
                                         "Declare=ADSX_TERM=7", "+O" + dir + "/x.exr", "-D"}, p);
-  EXPECT_FALSE(pr.succeeded());
-  EXPECT_FALSE(fs::exists(dir + "/x.exr"));
+  // The log always reports the error. POV-Ray 3.7 nearly always exits 1 as well, but
+  // now and then exits 0 with an image of what it parsed, so the runner reads the log.
+  std::ifstream log(p.log_path);
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  const std::string error = povray_log_error(text);
+  EXPECT_NE(error.find("#error directive"), std::string::npos) << text;
+  if (pr.succeeded()) std::printf("povray exited 0 after the #error this time\n");
+}
+
+TEST(PovrayRun, ParseErrorsInTheLogAreErrorsAndWarningsAreNot) {
+  EXPECT_EQ(povray_log_error("a\nFile 'scene.pov' line 33: Parse Error: Parse halted by #error directive\nb"),
+            "File 'scene.pov' line 33: Parse Error: Parse halted by #error directive");
+  EXPECT_EQ(povray_log_error("File 'x.pov' line 2: Possible Parse Error: Suspicious identifier\n"), "");
+  EXPECT_EQ(povray_log_error("POV-Ray finished\n"), "");
 }
 
 TEST(PovrayRun, FailureClassesFromFakeRenderers) {
@@ -135,6 +150,11 @@ TEST(PovrayRun, FailureClassesFromFakeRenderers) {
       {"exit1", "echo POV-Ray 3.7 fake; exit 1", RunOutcome::crash},
       {"signal", "[ \"$1\" = --version ] && exit 0; kill -SEGV $$", RunOutcome::crash},
       {"silent", "exit 0", RunOutcome::no_output},
+      // POV-Ray's rare failure: a parse error in the log, exit 0 and an image anyway.
+      {"parse_error_exit0",
+       "echo \"File 'scene.pov' line 3: Parse Error: Expected 'object', '}' found instead\"; "
+       "for a in \"$@\"; do case $a in +O*) echo junk > \"${a#+O}\";; esac; done; exit 0",
+       RunOutcome::crash},
       {"garbage", "for a in \"$@\"; do case $a in +O*) echo junk > \"${a#+O}\";; esac; done",
        RunOutcome::bad_output},
   };
