@@ -1,38 +1,12 @@
-// The lanes of ray_lanes.h, as GCC vectors; -fno-math-errno (CMakeLists.txt) lets the
-// lane-wise std::sqrt become a vector square root, which rounds as the scalar one.
+// The lanes of ray_lanes.h, as GCC vectors (render/lanes.h).
 
 #include "render/ray_lanes.h"
 
-#include <cmath>
-#include <cstring>
+#include "render/lanes.h"
 
 namespace adsx {
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define ADSX_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define ADSX_LANE_CLONES
-#endif
-
-// Eight doubles as one GCC vector: AVX-512 in that copy, halves or quarters in the
-// others. Operations are lane-wise IEEE operations, as on scalars.
-namespace {
-
-typedef double lanes __attribute__((vector_size(8 * ray_lanes)));
-typedef long long lane_mask __attribute__((vector_size(8 * ray_lanes)));
-
-__attribute__((always_inline)) inline lanes load(const double* p) {
-  lanes v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-__attribute__((always_inline)) inline void store(double* p, lanes v) { std::memcpy(p, &v, sizeof v); }
-__attribute__((always_inline)) inline lanes square_root(lanes v) {
-  for (int i = 0; i < ray_lanes; ++i) v[i] = std::sqrt(v[i]);
-  return v;
-}
-
-}  // namespace
+static_assert(ray_lanes == lane_count);
 
 ADSX_LANE_CLONES
 void camera_directions(const PinholeCamera& cam, const double px[ray_lanes],

@@ -1,47 +1,19 @@
-// shade_lanes.h, as GCC vectors (see ray_lanes.cpp for the flags and the clones).
+// shade_lanes.h, as GCC vectors (render/lanes.h).
 
 #include "render/shade_lanes.h"
 
+#include "render/lanes.h"
 #include "shading/ads.h"
 
 #include <cfloat>
 #include <cmath>
-#include <cstring>
 
 namespace adsx {
-
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define ADSX_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define ADSX_LANE_CLONES
-#endif
-
 namespace {
 
-// Helpers are always inlined, so that each copy of shade_lanes has them in its own
-// instruction set (an out-of-line helper would be the baseline one for all copies).
-#define ADSX_LANE_INLINE __attribute__((always_inline)) inline
-
 constexpr int W = shade_lanes_count;
-typedef double lanes __attribute__((vector_size(8 * W)));
-typedef long long mask __attribute__((vector_size(8 * W)));
-
-ADSX_LANE_INLINE lanes load(const double* p) {
-  lanes v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-ADSX_LANE_INLINE void store(double* p, lanes v) { std::memcpy(p, &v, sizeof v); }
-ADSX_LANE_INLINE lanes square_root(lanes v) {
-  for (int i = 0; i < W; ++i) v[i] = std::sqrt(v[i]);
-  return v;
-}
-ADSX_LANE_INLINE lanes select(mask m, lanes a, lanes b) { return (lanes)(((mask)a & m) | ((mask)b & ~m)); }
-ADSX_LANE_INLINE bool any(mask m) {
-  long long acc = 0;
-  for (int i = 0; i < W; ++i) acc |= m[i];
-  return acc != 0;
-}
+static_assert(W == lane_count);
+typedef lane_mask mask;
 
 struct V3 {
   lanes x, y, z;
