@@ -178,6 +178,8 @@ void read_exr_fact(const std::string& name, const std::string& type, const std::
       ++facts.channel_count;
       at = end + 17;
     }
+    // OpenEXR reads up to the terminating empty name, wherever that is.
+    if (at + 1 != value.size()) bad("channel list does not end where its size says");
   } else if (name == "dataWindow" && type == "box2i" && value.size() == 16) {
     facts.has_data_window = true;
     facts.width = std::int64_t{exr_int(value, 8)} - exr_int(value, 0) + 1;
@@ -190,6 +192,34 @@ void read_exr_fact(const std::string& name, const std::string& type, const std::
   } else if (name == "compression" && type == "compression") {
     facts.has_compression = true;
   }
+  // Types whose contents tell OpenEXR how much to allocate.
+  if (type == "stringvector") {
+    for (std::size_t at = 0; at < value.size();) {
+      const std::int64_t length = at + 4 <= value.size() ? exr_int(value, at) : -1;
+      if (length < 0 || static_cast<std::uint64_t>(length) > value.size() - at - 4)
+        bad("attribute '" + name + "' holds a string longer than the attribute");
+      at += 4 + static_cast<std::size_t>(length);
+    }
+  } else if (type == "preview") {
+    const std::int64_t w = value.size() >= 8 ? exr_int(value, 0) : -1;
+    const std::int64_t h = value.size() >= 8 ? exr_int(value, 4) : -1;
+    if (w < 0 || h < 0 || 8 + 4 * static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) != value.size())
+      bad("attribute '" + name + "' is a preview whose size does not match its pixels");
+  }
+}
+
+// The size of a fixed-size OpenEXR attribute type, or -1 for the variable ones.
+int exr_fixed_size(const std::string& type) {
+  static const std::pair<const char*, int> sizes[] = {
+      {"box2i", 16}, {"box2f", 16}, {"v2i", 8},        {"v2f", 8},           {"v2d", 16},
+      {"v3i", 12},   {"v3f", 12},   {"v3d", 24},       {"int", 4},           {"float", 4},
+      {"double", 8}, {"m33f", 36},  {"m33d", 72},      {"m44f", 64},         {"m44d", 128},
+      {"compression", 1}, {"lineOrder", 1}, {"envmap", 1}, {"deepImageState", 1},
+      {"chromaticities", 32}, {"keycode", 28}, {"timecode", 8}, {"rational", 8},
+      {"tiledesc", 9}};
+  for (const auto& [name, size] : sizes)
+    if (type == name) return size;
+  return -1;
 }
 
 // OpenEXR allocates what a header declares before it can find out that the file does
@@ -245,6 +275,11 @@ void check_exr_header(const std::string& path) {
     if (size < 0 || static_cast<std::uint64_t>(size) > file_size - at)
       bad("attribute '" + name + "' claims " + std::to_string(size) + " bytes, the file has " +
           std::to_string(file_size - at) + " left");
+    // OpenEXR reads a fixed-size type's own size whatever the header says, and then
+    // parses the rest of the header from the wrong place.
+    if (const int fixed = exr_fixed_size(type); fixed >= 0 && size != fixed)
+      bad("attribute '" + name + "' of type " + type + " has " + std::to_string(size) +
+          " bytes, expected " + std::to_string(fixed));
     if (header == 0 && size <= 65536) {  // the part read_image reads
       std::string value(static_cast<std::size_t>(size), '\0');
       if (!f.read(value.data(), size)) bad("truncated value of '" + name + "'");

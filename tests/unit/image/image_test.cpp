@@ -135,6 +135,16 @@ std::string read_error(const std::string& path) {
   return "";
 }
 
+TEST(ImageIo, FixedSizeAttributesMustHaveTheirSize) {
+  // The fuzzer's fourth finding (CI, 2026-12-15): a 650-byte file whose displayWindow
+  // (a box2i, 16 bytes) says 13. OpenEXR reads 16 anyway, parses the rest of the header
+  // from the wrong place and allocated over 200 MB for a string it found there.
+  const std::string finding = ADSX_SOURCE_DIR
+      "/tests/fuzz/findings/fuzz_image_checks-oom-2cb39d388c6af7030fda8ac714c3edf8007b4f06";
+  EXPECT_NE(read_error(finding).find("attribute 'displayWindow' of type box2i has 13 bytes, expected 16"),
+            std::string::npos) << read_error(finding);
+}
+
 TEST(ImageIo, HeaderFieldsThatDecideAllocationsAreCheckedBeforeOpenExr) {
   // The fuzzer's third finding: a 921-byte file whose channel list has garbage pixel
   // type and sampling made OpenEXR allocate 3.6 GB before failing.
