@@ -33,7 +33,9 @@ class PinholeCamera {
 
   // The primary ray through raster position (px, py); (i + 0.5, j + 0.5) is the centre
   // of pixel (i, j).
-  Ray ray_through(double px, double py) const {  // inline: once per camera sample
+  // The renderer traces rows with camera_directions (ray_lanes.h), which must give
+  // these bits; this is the reference, and the ray of probes and single samples.
+  Ray ray_through(double px, double py) const {
     const double ndc_x = px / width * 2.0 - 1.0;
     const double ndc_y = 1.0 - py / height * 2.0;
     const Vec3 dir = forward + (ndc_x * half_width) * right + (ndc_y * half_height) * true_up;
