@@ -59,18 +59,34 @@ endif()
 
 # adsx_add_unit_test(NAME module SOURCES ... LIBS ...): one GoogleTest binary per module,
 # registered test by test, labelled "unit" and with the module's name.
+# With ONE_PROCESS the binary is one CTest test instead (skipped when nothing failed and
+# a test skipped): for tests that share an expensive set-up, a batch of external renders
+# that would otherwise run once per test process. Every binary gets
+# tests/unit/common/scratch.cpp (its files are removed after a passing run).
 function(adsx_add_unit_test name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "ONE_PROCESS" "LABEL" "SOURCES;LIBS" ${ARGN})
   if(NOT ADSX_BUILD_TESTS)
     return()
   endif()
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main adsx_config)
+  set(common ${PROJECT_SOURCE_DIR}/tests/unit/common)
+  if(ARG_ONE_PROCESS)
+    add_executable(${name} ${ARG_SOURCES} ${common}/scratch.cpp ${common}/one_process_main.cpp)
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest adsx_config)
+  else()
+    add_executable(${name} ${ARG_SOURCES} ${common}/scratch.cpp)
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main adsx_config)
+  endif()
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
   target_compile_definitions(${name} PRIVATE ADSX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # One label "unit.<module>": gtest_discover_tests (CMake 3.25) splits a label list
   # into separate properties, and ctest -L takes a regex, so both "-L unit" and
   # "-L <module>" select these tests.
-  gtest_discover_tests(${name} PROPERTIES LABELS "unit.${ARG_LABEL}" DISCOVERY_TIMEOUT 60)
+  if(ARG_ONE_PROCESS)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS "unit.${ARG_LABEL}" SKIP_RETURN_CODE 77)
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS "unit.${ARG_LABEL}" DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 add_subdirectory(src/core)

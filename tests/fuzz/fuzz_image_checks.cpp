@@ -20,9 +20,13 @@
 
 namespace {
 
-// One file per process, so parallel fuzzing jobs (-jobs=N) do not share it.
+// One file per process, so parallel fuzzing jobs (-jobs=N) do not share it; removed
+// when the fuzzer exits normally (after a crash libFuzzer saves the input itself).
 const std::string& input_path() {
-  static const std::string path = "/tmp/adsx-fuzz-image-" + std::to_string(getpid()) + ".exr";
+  static const std::string path = [] {
+    std::atexit([] { std::remove(input_path().c_str()); });
+    return "/tmp/adsx-fuzz-image-" + std::to_string(getpid()) + ".exr";
+  }();
   return path;
 }
 

@@ -4,7 +4,9 @@ adsx_add_unit_test(adsx_blender_tests
   SOURCES blender_test_util.cpp blender_script_test.cpp blender_camera_test.cpp
   LIBS adsx_blender adsx_render adsx_scene adsx_geometry
   LABEL exporters)
-adsx_add_unit_test(adsx_blender_render_tests
+# One CTest test: its tests share one batch of Blender renders (~7 s), which a process
+# per test would repeat.
+adsx_add_unit_test(adsx_blender_render_tests ONE_PROCESS
   SOURCES blender_test_util.cpp blender_render_test.cpp
   LIBS adsx_blender adsx_render adsx_scene adsx_geometry
   LABEL blender)

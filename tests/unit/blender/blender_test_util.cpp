@@ -61,15 +61,6 @@ Scene make_torus_scene(int width, int height, int rings, int sides) {
   return s;
 }
 
-std::string fresh_dir(const std::string& name) {
-  // The process id keeps test processes that ctest runs in parallel apart.
-  const fs::path dir = fs::path(::testing::TempDir()) /
-                       ("adsx_blender_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
-
 std::string run_python(const std::string& code, const std::string& file, int* status) {
   const std::string python = find_executable("python3");
   if (python.empty()) {

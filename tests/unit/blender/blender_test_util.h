@@ -1,7 +1,8 @@
 #pragma once
 // Helpers shared by the Blender tests: scenes built in code (no loader needed), and
-// running python3 on a file.
+// running python3 on a file. Their files go in fresh_dir (common/scratch.h).
 
+#include "common/scratch.h"
 #include "scene/scene.h"
 
 #include <string>
@@ -14,8 +15,5 @@ Scene make_torus_scene(int width, int height, int rings = 32, int sides = 16);
 
 // Runs `python3 -c code file` and returns its stdout; exit status in *status.
 std::string run_python(const std::string& code, const std::string& file, int* status);
-
-// A fresh empty directory under the test temp dir.
-std::string fresh_dir(const std::string& name);
 
 }  // namespace adsx::testing

@@ -1,6 +1,7 @@
 // Running POV-Ray: the outcome classes of the runner and the canonical image it makes.
 // Skipped when povray is not on PATH, unless ADSX_REQUIRE_RENDERERS=1 (then they fail).
 
+#include "common/scratch.h"
 #include "exporters/common/process.h"
 #include "exporters/povray/runner.h"
 #include "image/image.h"
@@ -34,10 +35,9 @@ bool require_renderers() {
   } while (0)
 
 std::string scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() /
-                     ("adsx_povray_test_" + std::to_string(getpid()) + "_" + name);
+  const std::string p = adsx::testing::scratch_path(name);
   fs::remove_all(p);
-  return p.string();
+  return p;
 }
 
 PovrayRunOptions options_in(const std::string& name) {

@@ -1,5 +1,6 @@
 // Canonical image I/O: round trips by channel name, atomic writes, bad files.
 
+#include "common/scratch.h"
 #include "core/error.h"
 #include "image/image.h"
 #include "image/oiio_plugin.h"
@@ -22,9 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string temp_path(const std::string& name) {
-  return (fs::path(::testing::TempDir()) / ("adsx_image_" + std::to_string(::getpid()) + "_" + name)).string();
-}
+std::string temp_path(const std::string& name) { return adsx::testing::scratch_path(name); }
 
 TEST(ImageIo, RoundTripKeepsEveryChannelByName) {
   Image img(5, 3, canonical_channels());

@@ -3,6 +3,7 @@
 // silhouette from the ray's distance to the ring circle), and the ADS formula evaluated
 // by hand. Also determinism across thread counts and kernel specialisation.
 
+#include "common/scratch.h"
 #include "geometry/torus_mesh.h"
 #include "geometry/torus_packet.h"
 #include "render/camera.h"
@@ -767,8 +768,8 @@ TEST(Render, ExrFileIsByteIdenticalAcrossRuns) {
   Scene scene = load_scene(ADSX_SOURCE_DIR "/golden/scenes/blinn-phong.json");
   scene.image.width = 32;
   scene.image.height = 32;
-  const std::string dir = ::testing::TempDir();
-  const std::string a = dir + "/adsx_bytes_a.exr", b = dir + "/adsx_bytes_b.exr";
+  const std::string a = adsx::testing::scratch_path("bytes_a.exr"),
+                    b = adsx::testing::scratch_path("bytes_b.exr");
   write_exr(render(scene), a);
   write_exr(render(scene), b);
   auto slurp = [](const std::string& p) {

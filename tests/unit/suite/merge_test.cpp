@@ -1,5 +1,6 @@
 // adsx suite merge: shards join into one report; duplicates and bad shards are errors.
 
+#include "common/scratch.h"
 #include "core/error.h"
 #include "suite/suite_merge.h"
 
@@ -23,8 +24,7 @@ std::string unit(const std::string& scene, const std::string& backend, bool meet
 }
 
 std::string shard(const std::string& name, const std::string& units) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("adsx_merge_" + std::to_string(::getpid()) + "_" + name);
-  fs::create_directories(dir);
+  const fs::path dir = adsx::testing::fresh_dir(name);
   std::ofstream(dir / "results.json") << "{\"results\": [" << units << "]}";
   return dir.string();
 }
