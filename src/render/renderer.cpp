@@ -16,10 +16,16 @@
 #include <cfloat>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 #include <thread>
 #include <utility>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace adsx {
 
@@ -264,7 +270,7 @@ int intersect_samples(const Prepared& prep, const Ray* rays, const SampleHit* ne
       continue;
     }
     const Vec3 oc = eye - obj.world_centre;
-    TorusRayPacket packet{};
+    TorusRayPacket packet;  // every field is set below (zeroing it first cost 4% of a render)
     packet.active = lanes & reaching_lanes(&oc.x, glm::dot(oc, oc) - obj.cull_radius_squared,
                                            dir, nearest);
     if (packet.active == 0) continue;
@@ -532,8 +538,17 @@ constexpr int tile_size = 16;
 // Doubles become float32 once per channel; values beyond the float range saturate at
 // the largest float so that the canonical image never holds inf (docs/model.md).
 float to_float(double value) {
-  return static_cast<float>(std::clamp(value, -static_cast<double>(FLT_MAX),
-                                       static_cast<double>(FLT_MAX)));
+  // std::clamp(value, -FLT_MAX, FLT_MAX), NaN included: below = largest < value ?
+  // largest : value, then -largest > below ? -largest : below. SSE2's min and max are
+  // exactly these (GCC turns the ternaries into two branches).
+  constexpr double largest = FLT_MAX;
+#if defined(__SSE2__)
+  const __m128d below = _mm_min_sd(_mm_set_sd(largest), _mm_set_sd(value));
+  return static_cast<float>(_mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(-largest), below)));
+#else
+  const double below = largest < value ? largest : value;
+  return static_cast<float>(-largest > below ? -largest : below);
+#endif
 }
 
 struct ThreadTotals {
@@ -541,10 +556,13 @@ struct ThreadTotals {
   double intersect = 0.0, shade = 0.0, output = 0.0;
 };
 
-struct ChannelIndex {
-  int r, g, b, a, ambient, diffuse, specular;  // ambient etc. index the .R channel
-  int nx = -1, depth = -1, id = -1;
-};
+// Where each channel lies in a pixel of render()'s image: canonical_channels(), then
+// canonical_optional_channels() (image/image.h); render() checks the names.
+namespace channel {
+constexpr int r = 0, a = 3, ambient = 4, diffuse = 7, specular = 10;  // .R of each triple
+constexpr int normal = 13, depth = 16, id = 17;                        // the optional ones
+constexpr int count = 13, count_extra = 18;
+}  // namespace channel
 
 // Angle between two vectors, accurate near 0 (acos of a dot product is not).
 double angle_between(const Vec3& a, const Vec3& b) {
@@ -580,8 +598,79 @@ bool tile_misses_everything(const Prepared& prep, int x0, int y0, int x1, int y1
   return true;
 }
 
+// Copies n floats to dst; where dst is 16-byte aligned and n a multiple of 4, with
+// streaming stores. Those do not first read the lines they write, and the core runs on
+// while the lines drain to memory: the canonical image (~54 MB at 1024²) is far larger
+// than the caches, and writing it with ordinary stores cost ~1 ms more of a 25 ms
+// render (docs/performance.md). Streaming stores are weakly ordered; each render thread
+// fences when it is done (store_fence).
+void store_floats(float* dst, const float* src, std::size_t n) {
+#if defined(__SSE2__)
+  if (reinterpret_cast<std::uintptr_t>(dst) % 16 == 0 && n % 4 == 0) {
+    for (std::size_t k = 0; k < n; k += 4) _mm_stream_ps(dst + k, _mm_loadu_ps(src + k));
+    return;
+  }
+#endif
+  std::memcpy(dst, src, n * sizeof(float));
+}
+
+void store_fence() {
+#if defined(__SSE2__)
+  _mm_sfence();
+#endif
+}
+
+// Averages each pixel's samples into the image, a tile row at a time: the row is built
+// on the stack, then stored whole. Rows that no sample covers are not stored: the image
+// starts all zero. OneSample: spp is 1, the same sums with the loop unrolled away.
+template <bool OneSample>
+void write_tile_rows(const Prepared& prep, const SampleHit* hits, const ShadedSample* shaded,
+                     int x0, int y0, int x1, int y1, Image& image) {
+  const std::size_t spp = OneSample ? 1 : prep.offsets.size();
+  const double inv_spp = OneSample ? 1.0 : 1.0 / static_cast<double>(spp);
+  const bool extra = prep.extra_channels;
+  const std::size_t stride = extra ? channel::count_extra : channel::count;
+  const std::size_t row_floats = static_cast<std::size_t>(x1 - x0) * stride;
+  alignas(64) float row[tile_size * channel::count_extra];
+  std::size_t s = 0;
+  for (int y = y0; y < y1; ++y) {
+    std::fill(row, row + row_floats, 0.0f);
+    bool any_covered = false;
+    for (float* pixel = row; pixel < row + row_floats; pixel += stride) {
+      AdsTerms sum;
+      int covered = 0;
+      std::size_t first = 0;  // the first covered sample
+      for (std::size_t k = 0; k < spp; ++k, ++s) {
+        if (hits[s].object < 0) continue;
+        if (covered++ == 0) first = s;
+        sum.ambient += shaded[s].terms.ambient;
+        sum.diffuse += shaded[s].terms.diffuse;
+        sum.specular += shaded[s].terms.specular;
+      }
+      if (covered == 0) continue;
+      any_covered = true;
+      const Rgb ambient = sum.ambient * inv_spp, diffuse = sum.diffuse * inv_spp,
+                specular = sum.specular * inv_spp;
+      const Rgb combined = ambient + diffuse + specular;
+      for (int c = 0; c < 3; ++c) {
+        pixel[channel::r + c] = to_float(combined[c]);
+        pixel[channel::ambient + c] = to_float(ambient[c]);
+        pixel[channel::diffuse + c] = to_float(diffuse[c]);
+        pixel[channel::specular + c] = to_float(specular[c]);
+      }
+      pixel[channel::a] = static_cast<float>(covered * inv_spp);
+      if (extra) {
+        for (int c = 0; c < 3; ++c) pixel[channel::normal + c] = static_cast<float>(shaded[first].normal[c]);
+        pixel[channel::depth] = static_cast<float>(shaded[first].depth);
+        pixel[channel::id] = static_cast<float>(hits[first].object + 1);
+      }
+    }
+    if (any_covered) store_floats(&image.at(x0, y, 0), row, row_floats);
+  }
+}
+
 template <unsigned F>
-void render_tile(const Prepared& prep, int x0, int y0, Image& image, const ChannelIndex& ch,
+void render_tile(const Prepared& prep, int x0, int y0, Image& image,
                  std::vector<SampleHit>& hits, std::vector<ShadedSample>& shaded,
                  std::vector<Ray>& rays, ThreadTotals& totals) {
   const int x1 = std::min(x0 + tile_size, image.width);
@@ -632,46 +721,14 @@ void render_tile(const Prepared& prep, int x0, int y0, Image& image, const Chann
   totals.shade += seconds_since(start);
 
   start = Clock::now();
-  const double inv_spp = 1.0 / static_cast<double>(spp);
-  s = 0;
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) {
-      AdsTerms sum;
-      int covered = 0;
-      const SampleHit* first_hit = nullptr;
-      const ShadedSample* first_shade = nullptr;
-      for (std::size_t k = 0; k < spp; ++k, ++s) {
-        if (hits[s].object < 0) continue;
-        ++covered;
-        sum.ambient += shaded[s].terms.ambient;
-        sum.diffuse += shaded[s].terms.diffuse;
-        sum.specular += shaded[s].terms.specular;
-        if (!first_hit) {
-          first_hit = &hits[s];
-          first_shade = &shaded[s];
-        }
-      }
-      if (covered == 0) continue;  // the image starts all zero
-      const Rgb ambient = sum.ambient * inv_spp, diffuse = sum.diffuse * inv_spp,
-                specular = sum.specular * inv_spp;
-      const Rgb combined = ambient + diffuse + specular;
-      for (int c = 0; c < 3; ++c) {
-        image.at(x, y, ch.r + c) = to_float(combined[c]);
-        image.at(x, y, ch.ambient + c) = to_float(ambient[c]);
-        image.at(x, y, ch.diffuse + c) = to_float(diffuse[c]);
-        image.at(x, y, ch.specular + c) = to_float(specular[c]);
-      }
-      image.at(x, y, ch.a) = static_cast<float>(covered * inv_spp);
-      if (ch.nx >= 0) {
-        for (int c = 0; c < 3; ++c) image.at(x, y, ch.nx + c) = static_cast<float>(first_shade->normal[c]);
-        image.at(x, y, ch.depth) = static_cast<float>(first_shade->depth);
-        image.at(x, y, ch.id) = static_cast<float>(first_hit->object + 1);
-      }
-    }
+  if (spp == 1)
+    write_tile_rows<true>(prep, hits.data(), shaded.data(), x0, y0, x1, y1, image);
+  else
+    write_tile_rows<false>(prep, hits.data(), shaded.data(), x0, y0, x1, y1, image);
   totals.output += seconds_since(start);
 }
 
-using TileFunction = void (*)(const Prepared&, int, int, Image&, const ChannelIndex&,
+using TileFunction = void (*)(const Prepared&, int, int, Image&,
                               std::vector<SampleHit>&, std::vector<ShadedSample>&,
                               std::vector<Ray>&, ThreadTotals&);
 
@@ -777,15 +834,16 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
   const double setup_seconds = seconds_since(start);
 
   Image image(scene.image.width, scene.image.height, output_channels(options.extra_channels));
-  ChannelIndex ch{image.channel_index("R"),         image.channel_index("G"),
-                  image.channel_index("B"),         image.channel_index("A"),
-                  image.channel_index("ambient.R"), image.channel_index("diffuse.R"),
-                  image.channel_index("specular.R")};
-  if (options.extra_channels) {
-    ch.nx = image.channel_index("N.X");
-    ch.depth = image.channel_index("Z");
-    ch.id = image.channel_index("id");
-  }
+  const bool layout_holds =
+      image.channel_count() == (options.extra_channels ? channel::count_extra : channel::count) &&
+      image.channel_index("R") == channel::r && image.channel_index("A") == channel::a &&
+      image.channel_index("ambient.R") == channel::ambient &&
+      image.channel_index("diffuse.R") == channel::diffuse &&
+      image.channel_index("specular.R") == channel::specular &&
+      (!options.extra_channels ||
+       (image.channel_index("N.X") == channel::normal && image.channel_index("Z") == channel::depth &&
+        image.channel_index("id") == channel::id));
+  if (!layout_holds) throw std::logic_error("render: the canonical channels moved; update `channel`");
 
   const int tiles_x = (image.width + tile_size - 1) / tile_size;
   const int tiles_y = (image.height + tile_size - 1) / tile_size;
@@ -801,8 +859,9 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
     std::vector<ShadedSample> shaded;
     std::vector<Ray> rays;
     for (int tile = next_tile++; tile < tile_count; tile = next_tile++)
-      kernel(prep, (tile % tiles_x) * tile_size, (tile / tiles_x) * tile_size, image, ch, hits,
+      kernel(prep, (tile % tiles_x) * tile_size, (tile / tiles_x) * tile_size, image, hits,
              shaded, rays, totals[index]);
+    store_fence();  // this thread's streaming stores into the image, before the join
   };
   std::vector<std::thread> pool;
   for (int i = 1; i < threads; ++i) pool.emplace_back(worker, i);

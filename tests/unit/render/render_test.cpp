@@ -858,5 +858,35 @@ TEST(Render, GrazingLightFollowsTheStrictGate) {
   EXPECT_GT(not_positive, 0);
 }
 
+// docs/model.md: a double beyond the float range is stored as ±FLT_MAX, never as inf.
+// A light of 1e200 on a diffuse colour of 1e10 gives terms of ~1e210: every lit pixel's
+// diffuse and combined channels are exactly FLT_MAX, while the ambient term keeps its
+// ordinary value.
+TEST(Render, TermsBeyondTheFloatRangeSaturate) {
+  Scene scene = load_scene(ADSX_SOURCE_DIR "/golden/scenes/diffuse-directional.json");
+  scene.image.width = 48;
+  scene.image.height = 48;
+  scene.lights[0].diffuse = Rgb(1e200);
+  scene.materials[0].diffuse = Rgb(1e10);
+  const Image image = render(scene);
+  int saturated = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      for (int c = 0; c < image.channel_count(); ++c) ASSERT_TRUE(std::isfinite(image.at(x, y, c)));
+      const float diffuse = image.at(x, y, image.channel_index("diffuse.R"));
+      if (diffuse == 0.0f) continue;
+      if (saturated == 0) {  // the double the float comes from is indeed out of range
+        const SampleProbe probe = probe_sample(scene, x + 0.5, y + 0.5);
+        ASSERT_TRUE(probe.hit);
+        EXPECT_GT(probe.diffuse.x, static_cast<double>(FLT_MAX));
+      }
+      EXPECT_EQ(diffuse, FLT_MAX);
+      EXPECT_EQ(image.at(x, y, image.channel_index("R")), FLT_MAX);
+      EXPECT_LT(image.at(x, y, image.channel_index("ambient.R")), 1.0f);
+      ++saturated;
+    }
+  EXPECT_GT(saturated, 48 * 48 / 10);
+}
+
 }  // namespace
 }  // namespace adsx
