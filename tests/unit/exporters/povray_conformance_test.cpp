@@ -38,11 +38,25 @@ bool require_renderers() {
   return v && std::string(v) == "1";
 }
 
+// The binary16 bits of v rounded to nearest even, as a cast to _Float16 gives them
+// (which clang 14 lacks on x86): checked against GCC's cast for every non-NaN float.
+std::uint16_t half_bits(float v) {
+  std::uint32_t f;
+  std::memcpy(&f, &v, sizeof f);
+  const auto sign = static_cast<std::uint16_t>((f >> 16) & 0x8000u);
+  const std::uint32_t magnitude = f & 0x7fffffffu;
+  if (magnitude > 0x7f800000u) return sign | 0x7e00u;   // NaN
+  if (magnitude >= 0x477ff000u) return sign | 0x7c00u;  // 65520 and up round to inf
+  if (magnitude < 0x38800000u)                          // below 2^-14: a subnormal half
+    return sign | static_cast<std::uint16_t>(std::nearbyint(std::fabs(v) * 0x1p24f));
+  // Round the 13 dropped mantissa bits to nearest even, then rebias the exponent.
+  const std::uint32_t rounded = magnitude + 0xfffu + ((magnitude >> 13) & 1u);
+  return sign | static_cast<std::uint16_t>((rounded - 0x38000000u) >> 13);
+}
+
 // Ordered position of a float's half rounding on the number line (±0 the same place).
 long half_place(float v) {
-  const _Float16 h = static_cast<_Float16>(v);
-  std::uint16_t bits;
-  std::memcpy(&bits, &h, sizeof bits);
+  const std::uint16_t bits = half_bits(v);
   const long magnitude = bits & 0x7fff;
   return (bits & 0x8000) ? -magnitude : magnitude;
 }
