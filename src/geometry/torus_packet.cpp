@@ -90,7 +90,11 @@ constexpr Variant variants[] = {
 #ifdef ADSX_PACKET_AVX2
     {"avx2", &packet_with_fallback<packet_avx2::certify_packet>, has_avx2},
 #endif
+#if defined(__SSE2__)
     {"sse2", &packet_with_fallback<packet_sse2::certify_packet>, always},
+#else
+    {"generic", &packet_with_fallback<packet_sse2::certify_packet>, always},
+#endif
     {"scalar", &packet_scalar, always},
 };
 

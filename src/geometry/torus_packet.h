@@ -37,7 +37,8 @@ void intersect_torus_near_packet(const Torus& torus, const TorusRayPacket& packe
                                  TorusPacketResult& result);
 
 // The implementations this build and this CPU can run, widest first ("avx512": 8
-// lanes, "avx2": 4, "sse2": 2, then "scalar", the loop over intersect_torus_near).
+// lanes, "avx2": 4, "sse2": 2 — named "generic" off x86, where it is plain GCC vectors —
+// then "scalar", the loop over intersect_torus_near).
 // intersect_torus_near_packet above uses the first.
 std::vector<std::string> torus_packet_variants();
 

@@ -1,5 +1,5 @@
-// The sse2 variant of the torus packet (2 doubles per vector); CMake compiles this
-// file with that instruction set, and torus_packet.cpp calls it only on a CPU that has it.
+// The 2-lane variant of the torus packet: SSE2 on x86-64, whose baseline it is; on other
+// hosts the same GCC vectors in whatever the compiler makes of them ("generic").
 #define ADSX_PACKET_NAMESPACE packet_sse2
 #define ADSX_PACKET_WIDTH 2
 #include "geometry/torus_packet_impl.h"

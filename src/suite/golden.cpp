@@ -344,7 +344,10 @@ Entries read_provenance(const std::string& path) {
   }
   if (!j.is_object() || !j.contains("backends") || !j["backends"].is_object())
     throw InputError(path + ": expected an object with \"backends\"");
-  for (const auto& [name, v] : j["backends"].items()) {
+  for (const auto& entry : j["backends"].items()) {
+    // Named references, not a structured binding: C++17 lambdas cannot capture those.
+    const std::string& name = entry.key();
+    const nlohmann::json& v = entry.value();
     suite_backend_from_name(name, path + ": /backends");
     const auto text = [&](const char* key) {
       if (!v.contains(key) || !v[key].is_string())
