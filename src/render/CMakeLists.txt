@@ -1,8 +1,16 @@
-add_library(adsx_render STATIC camera.cpp renderer.cpp ray_lanes.cpp shade_lanes.cpp)
+add_library(adsx_render STATIC camera.cpp renderer.cpp lane_variants.cpp lanes_baseline.cpp)
 target_link_libraries(adsx_render PUBLIC adsx_core adsx_geometry adsx_shading adsx_scene adsx_image
                       PRIVATE Threads::Threads)
+# The render lanes once per instruction set, each file with its own flags (lanes.h);
+# lane_variants.cpp picks one at run time. No -mfma: the lanes round as the scalar code.
 # -fno-math-errno lets the lanes' std::sqrt vectorise; it changes no value, only drops
-# errno. -Wno-psabi: the file's vector helpers are internal and inlined, so the note
-# that 64-byte vectors pass differently without AVX-512 does not apply.
-set_source_files_properties(ray_lanes.cpp shade_lanes.cpp PROPERTIES
-  COMPILE_OPTIONS "-fno-math-errno;-Wno-psabi")
+# errno. -Wno-psabi: the vector helpers are internal and inlined, so the note that
+# 64-byte vectors pass differently without AVX-512 does not apply.
+set(lane_flags "-fno-math-errno;-Wno-psabi")
+set_source_files_properties(lanes_baseline.cpp PROPERTIES COMPILE_OPTIONS "${lane_flags}")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  target_sources(adsx_render PRIVATE lanes_avx2.cpp lanes_avx512.cpp)
+  set_source_files_properties(lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "${lane_flags};-mavx2")
+  set_source_files_properties(lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS "${lane_flags};-mavx512f")
+  set_source_files_properties(lane_variants.cpp PROPERTIES COMPILE_DEFINITIONS ADSX_LANES_X86)
+endif()

@@ -1,21 +1,18 @@
 #pragma once
-// Private to src/render: 8 doubles as one GCC vector, for ray_lanes.cpp and
-// shade_lanes.cpp. Operations on them are lane-wise IEEE operations, exactly as on
-// scalars (no FMA contraction: -ffp-contract=off). Functions marked ADSX_LANE_CLONES
-// get AVX-512, AVX2 and baseline copies that GCC picks from at load time; the helpers
-// here are always inlined, so each copy has them in its own instruction set (an
-// out-of-line helper would be the baseline one for all copies). Files that include this
-// are compiled with -fno-math-errno, so the lane-wise std::sqrt is a vector square
-// root (which rounds as the scalar one), and -Wno-psabi (nothing here crosses a call).
+// Private to src/render: 8 doubles as one GCC vector, for ray_lanes_impl.h and
+// shade_lanes_impl.h. Operations on them are lane-wise IEEE operations, exactly as on
+// scalars (no FMA contraction: -ffp-contract=off). Each instruction set is its own
+// translation unit, lanes_<isa>.cpp, compiled with that set's flags and chosen at run
+// time (lane_variants.h). GCC's target_clones, used before, left these vectors'
+// comparisons as 8 scalar compares each: it gives a 64-byte vector type the layout of
+// the file's base instruction set, not the clone's. Everything here has internal
+// linkage, so each file has its own copy. The files are compiled with -fno-math-errno,
+// so the lane-wise std::sqrt is a vector square root (which rounds as the scalar one),
+// and -Wno-psabi (nothing here crosses a call).
 
 #include <cmath>
 #include <cstring>
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define ADSX_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define ADSX_LANE_CLONES
-#endif
 #define ADSX_LANE_INLINE __attribute__((always_inline)) inline
 
 namespace adsx {

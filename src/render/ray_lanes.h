@@ -3,7 +3,8 @@
 // structure-of-arrays form, for the packet path of renderer.cpp. Each function repeats
 // the scalar code it names operation for operation (no FMA contraction), so the lanes
 // hold exactly the values the scalar code computes; the render tests compare images
-// bit for bit. GCC builds AVX-512, AVX2 and baseline copies and picks one at load time.
+// bit for bit. Built for AVX-512, AVX2 and the baseline; the widest the CPU runs is used
+// (lane_variants.h).
 
 #include "render/camera.h"
 

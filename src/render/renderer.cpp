@@ -465,7 +465,7 @@ void shade_batch(const Prepared& prep, const Ray* rays, const SampleHit* hits,
   const PreparedMaterial& mat = prep.materials[obj.material];
   LaneShading shading;
   shading.torus = obj.torus;
-  shading.object_from_world = &obj.object_from_world.matrix();
+  shading.object_from_world = &obj.object_from_world.matrix()[0][0];
   shading.eye = prep.camera.eye;
   shading.forward = prep.camera.forward;
   shading.lights = mat.lane_lights.data();

@@ -5,12 +5,11 @@
 // functions of shading/ads.h) operation for operation without FMA contraction, so each
 // lane holds the scalar code's bits; highlight_power and spot_factor, which call pow,
 // run lane by lane. Tori with r > R (the spindle's lemon) and shadow rays stay scalar.
-// GCC builds AVX-512, AVX2 and baseline copies and picks one at load time.
+// Built for AVX-512, AVX2 and the baseline; the widest the CPU runs is used
+// (lane_variants.h).
 
 #include "core/vec.h"
 #include "geometry/torus.h"
-
-#include <glm/mat4x4.hpp>
 
 namespace adsx {
 
@@ -32,7 +31,9 @@ struct LaneLight {
 
 struct LaneShading {
   Torus torus;                          // r <= R
-  const glm::dmat4* object_from_world;  // its transpose turns object normals to world
+  // Transform::matrix() of object_from_world, 16 doubles column by column (glm's
+  // layout); its transpose turns object normals to world.
+  const double* object_from_world = nullptr;
   Vec3 eye{0.0}, forward{0.0};          // the camera, for depth
   const LaneLight* lights = nullptr;
   int light_count = 0;

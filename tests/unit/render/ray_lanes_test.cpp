@@ -1,8 +1,12 @@
 // The 8-lane primary-ray set-up (render/ray_lanes.h) against the scalar code it must
-// repeat bit for bit, on seeded random cameras, rays and transforms.
+// repeat bit for bit, on seeded random cameras, rays and transforms, in every
+// instruction-set variant this CPU runs (render/lane_variants.h); and shade_lanes of
+// every variant against the default one, which the render tests hold to the scalar
+// shading.
 
 #include "core/transform.h"
 #include "render/camera.h"
+#include "render/lane_variants.h"
 #include "render/ray_lanes.h"
 
 #include <gtest/gtest.h>
@@ -16,14 +20,14 @@ namespace {
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-class Lanes : public ::testing::Test {
+class Lanes : public ::testing::TestWithParam<LaneVariant> {
  protected:
   std::mt19937_64 rng{20261215};
   double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
   Vec3 vector(double scale) { return Vec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)) * scale; }
 };
 
-TEST_F(Lanes, CameraDirectionsAreRayThroughs) {
+TEST_P(Lanes, CameraDirectionsAreRayThroughs) {
   int compared = 0;
   for (int n = 0; n < 2000; ++n) {
     PinholeCamera cam;
@@ -39,7 +43,7 @@ TEST_F(Lanes, CameraDirectionsAreRayThroughs) {
       px[i] = uniform(0.0, cam.width);
       py[i] = uniform(0.0, cam.height);
     }
-    camera_directions(cam, px, py, dir);
+    GetParam().camera_directions(cam, px, py, dir);
     for (int i = 0; i < ray_lanes; ++i, ++compared) {
       const Ray ray = cam.ray_through(px[i], py[i]);
       for (int axis = 0; axis < 3; ++axis)
@@ -49,14 +53,14 @@ TEST_F(Lanes, CameraDirectionsAreRayThroughs) {
   EXPECT_EQ(compared, 16000);
 }
 
-TEST_F(Lanes, DirectionTransformsAreApplyVector) {
+TEST_P(Lanes, DirectionTransformsAreApplyVector) {
   for (int n = 0; n < 2000; ++n) {
     const Transform m = make_world_from_object(Vec3(uniform(0.01, 100), uniform(0.01, 100), uniform(0.01, 100)),
                                                vector(180.0), vector(50.0));
     double in[3][ray_lanes], out[3][ray_lanes];
     for (int i = 0; i < ray_lanes; ++i)
       for (int axis = 0; axis < 3; ++axis) in[axis][i] = uniform(-1.0, 1.0);
-    apply_vector_lanes(m.matrix(), in, out);
+    GetParam().apply_vector_lanes(&m.matrix()[0][0], in, out);
     for (int i = 0; i < ray_lanes; ++i) {
       const Vec3 expected = m.apply_vector(Vec3(in[0][i], in[1][i], in[2][i]));
       for (int axis = 0; axis < 3; ++axis)
@@ -76,7 +80,7 @@ bool scalar_culled(const Vec3& oc, double c, const Vec3& dir, double nearest) {
   return -b - std::sqrt(disc) > nearest;
 }
 
-TEST_F(Lanes, ReachingLanesAreTheScalarCull) {
+TEST_P(Lanes, ReachingLanesAreTheScalarCull) {
   int reached = 0, culled = 0;
   for (int n = 0; n < 5000; ++n) {
     const Vec3 oc = vector(5.0);
@@ -89,7 +93,7 @@ TEST_F(Lanes, ReachingLanesAreTheScalarCull) {
       for (int axis = 0; axis < 3; ++axis) dir[axis][i] = d[axis];
       nearest[i] = rng() % 3 == 0 ? infinity : uniform(0.0, 10.0);
     }
-    const unsigned bits = reaching_lanes(&oc.x, c, dir, nearest);
+    const unsigned bits = GetParam().reaching_lanes(&oc.x, c, dir, nearest);
     for (int i = 0; i < ray_lanes; ++i) {
       const bool expected = !scalar_culled(oc, c, Vec3(dir[0][i], dir[1][i], dir[2][i]), nearest[i]);
       ASSERT_EQ(((bits >> i) & 1u) != 0, expected) << "case " << n << " lane " << i;
@@ -99,6 +103,73 @@ TEST_F(Lanes, ReachingLanesAreTheScalarCull) {
   EXPECT_GT(reached, 5000);
   EXPECT_GT(culled, 5000);
 }
+
+// Seeded hits on random tori under random lights of every kind, with every effect: each
+// variant's normal, depth and terms have the default variant's bits.
+TEST_P(Lanes, ShadingHasTheDefaultVariantsBits) {
+  const LaneVariant reference = lane_variants().front();
+  int lit = 0;
+  for (int n = 0; n < 500; ++n) {
+    LaneLight lights[3];
+    for (int k = 0; k < 3; ++k) {
+      lights[k].directional = k == 0;
+      lights[k].spot = k == 2;
+      lights[k].to_light = glm::normalize(vector(1.0));
+      lights[k].position = vector(6.0);
+      lights[k].spot_axis = glm::normalize(-lights[k].position);
+      lights[k].cos_cutoff = uniform(0.5, 0.99);
+      lights[k].exponent = uniform(0.0, 20.0);
+      lights[k].linear = uniform(0.0, 0.3);
+      lights[k].quadratic = uniform(0.0, 0.1);
+      lights[k].diffuse = Rgb(uniform(0, 1), uniform(0, 1), uniform(0, 1));
+      lights[k].specular = Rgb(uniform(0, 1), uniform(0, 1), uniform(0, 1));
+    }
+    const Transform world_from_object = make_world_from_object(Vec3(uniform(0.5, 2.0)), vector(180.0), vector(1.0));
+    const Transform object_from_world = world_from_object.inverse();
+    LaneShading shading;
+    shading.torus = Torus{1.0, uniform(0.05, 1.0)};
+    shading.object_from_world = &object_from_world.matrix()[0][0];
+    shading.eye = vector(8.0);
+    shading.forward = glm::normalize(-shading.eye);
+    shading.lights = lights;
+    shading.light_count = 3;
+    shading.shininess = uniform(0.0, 200.0);
+    shading.diffuse = shading.specular = shading.lights_needed = true;
+    shading.attenuation = n % 2 == 0;
+    shading.spot = n % 3 != 0;
+    shading.blinn = n % 4 < 2;
+    LaneHits hits;
+    for (int i = 0; i < shade_lanes_count; ++i) {
+      // A point on the tube, and the eye ray towards it.
+      const double u = uniform(0.0, 6.283), v = uniform(0.0, 6.283);
+      const double R = shading.torus.major_radius, r = shading.torus.minor_radius;
+      const Vec3 p_object((R + r * std::cos(v)) * std::cos(u), r * std::sin(v), (R + r * std::cos(v)) * std::sin(u));
+      const Vec3 to_point = world_from_object.apply_point(p_object) - shading.eye;
+      const Vec3 dir = glm::normalize(to_point);
+      for (int axis = 0; axis < 3; ++axis) {
+        hits.dir[axis][i] = dir[axis];
+        hits.p_object[axis][i] = p_object[axis];
+      }
+      hits.t[i] = glm::length(to_point);
+    }
+    LaneShaded expected, got;
+    reference.shade_lanes(shading, hits, expected);
+    GetParam().shade_lanes(shading, hits, got);
+    ASSERT_EQ(std::memcmp(&expected, &got, sizeof got), 0) << GetParam().name << ", case " << n;
+    for (int i = 0; i < shade_lanes_count; ++i) lit += got.diffuse[0][i] > 0.0 && got.specular[0][i] > 0.0;
+  }
+  EXPECT_GT(lit, 500);  // the light loop ran, not only its early exits
+}
+
+std::string variant_name(const ::testing::TestParamInfo<LaneVariant>& info) { return info.param.name; }
+
+}  // namespace
+
+void PrintTo(const LaneVariant& variant, std::ostream* out) { *out << variant.name; }
+
+namespace {
+
+INSTANTIATE_TEST_SUITE_P(Variants, Lanes, ::testing::ValuesIn(lane_variants()), variant_name);
 
 }  // namespace
 }  // namespace adsx

@@ -1,0 +1,68 @@
+// The lane variants of this build, and the entry points of ray_lanes.h and
+// shade_lanes.h, which use the widest variant the CPU runs.
+
+#include "render/lane_variants.h"
+
+namespace adsx {
+
+static_assert(ray_lanes == shade_lanes_count);
+
+// Each variant's functions (lanes_<isa>.cpp).
+#define ADSX_DECLARE_LANES(ns)                                                                \
+  namespace ns {                                                                              \
+  void camera_directions(const PinholeCamera&, const double[ray_lanes], const double[ray_lanes], \
+                         double[3][ray_lanes]);                                               \
+  unsigned reaching_lanes(const double[3], double, const double[3][ray_lanes],                \
+                          const double[ray_lanes]);                                           \
+  void apply_vector_lanes(const double*, const double[3][ray_lanes], double[3][ray_lanes]);   \
+  void shade_lanes(const LaneShading&, const LaneHits&, LaneShaded&);                         \
+  }
+#ifdef ADSX_LANES_X86
+ADSX_DECLARE_LANES(lanes_avx512)
+ADSX_DECLARE_LANES(lanes_avx2)
+#endif
+ADSX_DECLARE_LANES(lanes_baseline)
+#undef ADSX_DECLARE_LANES
+
+namespace {
+
+#define ADSX_LANE_VARIANT(name, ns) \
+  LaneVariant { name, &ns::camera_directions, &ns::reaching_lanes, &ns::apply_vector_lanes, &ns::shade_lanes }
+
+const LaneVariant& widest() {
+  static const LaneVariant chosen = lane_variants().front();
+  return chosen;
+}
+
+}  // namespace
+
+std::vector<LaneVariant> lane_variants() {
+  std::vector<LaneVariant> variants;
+#ifdef ADSX_LANES_X86
+  if (__builtin_cpu_supports("avx512f")) variants.push_back(ADSX_LANE_VARIANT("avx512", lanes_avx512));
+  if (__builtin_cpu_supports("avx2")) variants.push_back(ADSX_LANE_VARIANT("avx2", lanes_avx2));
+#endif
+  variants.push_back(ADSX_LANE_VARIANT("baseline", lanes_baseline));
+  return variants;
+}
+
+void camera_directions(const PinholeCamera& camera, const double px[ray_lanes],
+                       const double py[ray_lanes], double dir[3][ray_lanes]) {
+  widest().camera_directions(camera, px, py, dir);
+}
+
+unsigned reaching_lanes(const double oc[3], double c, const double dir[3][ray_lanes],
+                        const double nearest[ray_lanes]) {
+  return widest().reaching_lanes(oc, c, dir, nearest);
+}
+
+void apply_vector_lanes(const glm::dmat4& m, const double in[3][ray_lanes],
+                        double out[3][ray_lanes]) {
+  widest().apply_vector_lanes(&m[0][0], in, out);
+}
+
+void shade_lanes(const LaneShading& shading, const LaneHits& hits, LaneShaded& out) {
+  widest().shade_lanes(shading, hits, out);
+}
+
+}  // namespace adsx

@@ -1,0 +1,5 @@
+// The render lanes (ray_lanes.h, shade_lanes.h) built for AVX2 (4 doubles per vector, two per lane vector). CMake compiles this
+// file with that set's flags; lane_variants.cpp calls it only on a CPU that has it.
+#define ADSX_LANES_NAMESPACE lanes_avx2
+#include "render/ray_lanes_impl.h"
+#include "render/shade_lanes_impl.h"

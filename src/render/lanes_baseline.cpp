@@ -1,0 +1,5 @@
+// The render lanes (ray_lanes.h, shade_lanes.h) built for the build's baseline instruction set (SSE2 on x86-64). CMake compiles this
+// file with that set's flags; lane_variants.cpp calls it only on a CPU that has it.
+#define ADSX_LANES_NAMESPACE lanes_baseline
+#include "render/ray_lanes_impl.h"
+#include "render/shade_lanes_impl.h"

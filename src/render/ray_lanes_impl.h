@@ -1,0 +1,53 @@
+// Private to src/render: the bodies of ray_lanes.h for one instruction set, included by
+// lanes_<isa>.cpp, which defines ADSX_LANES_NAMESPACE and is compiled with that set's
+// flags (render/lanes.h says why this is not done with target_clones). Like
+// geometry/torus_packet_impl.h, nothing here calls an inline function shared with other
+// translation units (no glm functions: the matrix comes as 16 doubles), because the
+// linker could pick this file's copy, built for a wider instruction set, for all.
+
+#include "render/lanes.h"
+#include "render/ray_lanes.h"
+
+namespace adsx::ADSX_LANES_NAMESPACE {
+void camera_directions(const PinholeCamera& cam, const double px[ray_lanes],
+                       const double py[ray_lanes], double dir[3][ray_lanes]) {
+  const double width = cam.width, height = cam.height;
+  const lanes ndc_x = load(px) / width * 2.0 - 1.0;
+  const lanes ndc_y = 1.0 - load(py) / height * 2.0;
+  const lanes a = ndc_x * cam.half_width, b = ndc_y * cam.half_height;
+  const lanes x = cam.forward.x + a * cam.right.x + b * cam.true_up.x;
+  const lanes y = cam.forward.y + a * cam.right.y + b * cam.true_up.y;
+  const lanes z = cam.forward.z + a * cam.right.z + b * cam.true_up.z;
+  // glm::normalize: v · (1 / sqrt(v·v)).
+  const lanes inv = 1.0 / square_root(x * x + y * y + z * z);
+  store(dir[0], x * inv);
+  store(dir[1], y * inv);
+  store(dir[2], z * inv);
+}
+
+unsigned reaching_lanes(const double oc[3], double c, const double dir[3][ray_lanes],
+                        const double nearest[ray_lanes]) {
+  if (c <= 0.0) return (1u << ray_lanes) - 1u;  // the origin is inside the sphere
+  const lanes b = oc[0] * load(dir[0]) + oc[1] * load(dir[1]) + oc[2] * load(dir[2]);
+  const lanes disc = b * b - c;
+  const lanes limit = load(nearest);
+  // Not pointing away and not passing by; then the entry distance matters only behind
+  // an earlier hit (sqrt of a negative disc gives NaN, in a lane already ruled out).
+  const lane_mask passes = ~((lane_mask)(b >= 0.0) | (lane_mask)(disc < 0.0));
+  const lane_mask in_time =
+      (lane_mask)(limit == infinity) | ~(lane_mask)(-b - square_root(disc) > limit);
+  const lane_mask reach = passes & in_time;
+  unsigned bits = 0;
+  for (int i = 0; i < ray_lanes; ++i) bits |= static_cast<unsigned>(reach[i] & 1) << i;
+  return bits;
+}
+
+void apply_vector_lanes(const double* m, const double in[3][ray_lanes],
+                        double out[3][ray_lanes]) {
+  const lanes x = load(in[0]), y = load(in[1]), z = load(in[2]);
+  for (int row = 0; row < 3; ++row)
+    // glm's mat4 · vec4 with w = 0: (m0·x + m1·y) + (m2·z + m3·0), column k at m + 4k.
+    store(out[row], (m[row] * x + m[4 + row] * y) + (m[8 + row] * z + m[12 + row] * 0.0));
+}
+
+}  // namespace adsx::ADSX_LANES_NAMESPACE

@@ -1,0 +1,140 @@
+// Private to src/render: the body of shade_lanes.h for one instruction set, included by
+// lanes_<isa>.cpp (see ray_lanes_impl.h: the same rules). highlight_power and
+// spot_factor are out-of-line functions of shading/ads.cpp, built once for all.
+
+#include "render/lanes.h"
+#include "render/shade_lanes.h"
+#include "shading/ads.h"
+
+#include <cfloat>
+#include <cmath>
+
+namespace adsx::ADSX_LANES_NAMESPACE {
+namespace {
+
+constexpr int W = shade_lanes_count;
+typedef lane_mask mask;
+
+struct V3 {
+  lanes x, y, z;
+};
+ADSX_LANE_INLINE lanes dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+ADSX_LANE_INLINE V3 scaled(lanes s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
+
+// torus_normal for r <= R (no lemon).
+ADSX_LANE_INLINE V3 torus_normal_lanes(const Torus& torus, const V3& p) {
+  const double R = torus.major_radius, r = torus.minor_radius;
+  const lanes rho = square_root(p.x * p.x + p.z * p.z);
+  const V3 ring{p.x / rho, lanes{} + 0.0, p.z / rho};
+  const V3 from_near{p.x - R * ring.x, p.y - R * ring.y, p.z - R * ring.z};
+  const lanes len = square_root(dot(from_near, from_near));
+  // The cusp normal where the ring direction or the tube vector is undefined.
+  const mask cusp = ~(mask)(rho > 1e-300 * (R + r)) | ~(mask)(len > 0.0);
+  const lanes cusp_y = select((mask)(p.y < 0.0), lanes{} - 1.0, lanes{} + 1.0);
+  return {select(cusp, lanes{} + 0.0, from_near.x / len),
+          select(cusp, cusp_y, from_near.y / len),
+          select(cusp, lanes{} + 0.0, from_near.z / len)};
+}
+
+// Transform::apply_normal (the transpose of object_from_world times (n, 0)), then
+// glm::normalize.
+ADSX_LANE_INLINE V3 world_normal(const double* m_inv, const V3& n) {
+  V3 w;
+  lanes* out[3] = {&w.x, &w.y, &w.z};
+  for (int row = 0; row < 3; ++row)
+    *out[row] = (m_inv[4 * row] * n.x + m_inv[4 * row + 1] * n.y) +
+                (m_inv[4 * row + 2] * n.z + m_inv[4 * row + 3] * 0.0);
+  return scaled(1.0 / square_root(dot(w, w)), w);
+}
+
+// highlight_cosine: phong_cosine or blinn_cosine.
+ADSX_LANE_INLINE lanes highlight_cosine_lanes(bool blinn, const V3& n, const V3& l, const V3& v) {
+  lanes c;
+  if (!blinn) {
+    const lanes s = 2.0 * dot(n, l);
+    const V3 r{s * n.x - l.x, s * n.y - l.y, s * n.z - l.z};
+    c = dot(r, v);
+  } else {
+    const V3 h{l.x + v.x, l.y + v.y, l.z + v.z};
+    const lanes length = square_root(dot(h, h));
+    c = select((mask)(length > 0.0), dot(n, h) / length, lanes{} + 0.0);
+  }
+  // std::clamp(c, 0, 1): c < 0 ? 0 : (1 < c ? 1 : c).
+  return select((mask)(c < 0.0), lanes{} + 0.0, select((mask)(1.0 < c), lanes{} + 1.0, c));
+}
+
+// The light loop of add_lights for one light; adds into diffuse and specular where
+// the light reaches.
+ADSX_LANE_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& light, const V3& p, const V3& n,
+                     const V3& v, V3& diffuse, V3& specular) {
+  V3 l{lanes{} + light.to_light.x, lanes{} + light.to_light.y, lanes{} + light.to_light.z};
+  lanes distance = lanes{} + INFINITY;
+  mask lit = (mask)(lanes{} == 0.0);  // all lanes
+  if (!light.directional) {
+    const V3 to_light{light.position.x - p.x, light.position.y - p.y, light.position.z - p.z};
+    distance = square_root(dot(to_light, to_light));
+    lit &= (mask)(distance > 0.0);  // light at the point: no direction, no light
+    l = {to_light.x / distance, to_light.y / distance, to_light.z / distance};
+  }
+  const lanes n_dot_l = dot(n, l);
+  lit &= (mask)(n_dot_l > 0.0);
+  if (!any(lit)) return;
+  lanes factor = lanes{} + 1.0;
+  if (s.attenuation && !light.directional) {
+    const lanes denominator = light.constant + light.linear * distance + light.quadratic * distance * distance;
+    factor = 1.0 / select((mask)(denominator < DBL_MIN), lanes{} + DBL_MIN, denominator);
+  }
+  if (s.spot && light.spot) {
+    const lanes cos_theta = -dot(l, V3{lanes{} + light.spot_axis.x, lanes{} + light.spot_axis.y,
+                                      lanes{} + light.spot_axis.z});
+    for (int i = 0; i < W; ++i)
+      if (lit[i]) factor[i] *= spot_factor(cos_theta[i], light.cos_cutoff, light.exponent);
+    lit &= ~(mask)(factor == 0.0);
+  }
+  if (s.diffuse) {
+    const lanes k = factor * n_dot_l;
+    diffuse.x = select(lit, diffuse.x + k * light.diffuse.x, diffuse.x);
+    diffuse.y = select(lit, diffuse.y + k * light.diffuse.y, diffuse.y);
+    diffuse.z = select(lit, diffuse.z + k * light.diffuse.z, diffuse.z);
+  }
+  if (s.specular) {
+    const lanes c = highlight_cosine_lanes(s.blinn, n, l, v);
+    lanes power = lanes{} + 0.0;
+    for (int i = 0; i < W; ++i)
+      if (lit[i]) power[i] = highlight_power(c[i], s.shininess);
+    const lanes k = factor * power;
+    specular.x = select(lit, specular.x + k * light.specular.x, specular.x);
+    specular.y = select(lit, specular.y + k * light.specular.y, specular.y);
+    specular.z = select(lit, specular.z + k * light.specular.z, specular.z);
+  }
+}
+
+}  // namespace
+
+void shade_lanes(const LaneShading& s, const LaneHits& hits, LaneShaded& out) {
+  const V3 dir{load(hits.dir[0]), load(hits.dir[1]), load(hits.dir[2])};
+  const lanes t = load(hits.t);
+  // Ray::at, then PinholeCamera::depth_of.
+  const V3 p{s.eye.x + t * dir.x, s.eye.y + t * dir.y, s.eye.z + t * dir.z};
+  store(out.depth, (p.x - s.eye.x) * s.forward.x + (p.y - s.eye.y) * s.forward.y +
+                       (p.z - s.eye.z) * s.forward.z);
+  const V3 p_object{load(hits.p_object[0]), load(hits.p_object[1]), load(hits.p_object[2])};
+  V3 n = world_normal(s.object_from_world, torus_normal_lanes(s.torus, p_object));
+  const V3 v{-dir.x, -dir.y, -dir.z};
+  const mask away = (mask)(dot(n, v) < 0.0);
+  n = {select(away, -n.x, n.x), select(away, -n.y, n.y), select(away, -n.z, n.z)};
+  store(out.normal[0], n.x);
+  store(out.normal[1], n.y);
+  store(out.normal[2], n.z);
+  V3 diffuse{lanes{} + 0.0, lanes{} + 0.0, lanes{} + 0.0}, specular = diffuse;
+  if (s.lights_needed)
+    for (int i = 0; i < s.light_count; ++i) add_light_lanes(s, s.lights[i], p, n, v, diffuse, specular);
+  store(out.diffuse[0], diffuse.x);
+  store(out.diffuse[1], diffuse.y);
+  store(out.diffuse[2], diffuse.z);
+  store(out.specular[0], specular.x);
+  store(out.specular[1], specular.y);
+  store(out.specular[2], specular.z);
+}
+
+}  // namespace adsx::ADSX_LANES_NAMESPACE
