@@ -40,6 +40,11 @@ ADSX_LANE_INLINE bool any(lane_mask m) {
   for (int i = 0; i < lane_count; ++i) acc |= m[i];
   return acc != 0;
 }
+ADSX_LANE_INLINE bool all(lane_mask m) {
+  long long acc = -1;
+  for (int i = 0; i < lane_count; ++i) acc &= m[i];
+  return acc == -1;
+}
 
 }  // namespace
 }  // namespace adsx

@@ -12,8 +12,13 @@ namespace adsx::ADSX_LANES_NAMESPACE {
 void camera_directions(const PinholeCamera& cam, const double px[ray_lanes],
                        const double py[ray_lanes], double dir[3][ray_lanes]) {
   const double width = cam.width, height = cam.height;
-  const lanes ndc_x = load(px) / width * 2.0 - 1.0;
-  const lanes ndc_y = 1.0 - load(py) / height * 2.0;
+  // x / w is x · (1/w), bit for bit, when w is a power of two: 1/w is exact and both
+  // scale x by it exactly. The multiply is much cheaper than the division.
+  const auto power_of_two = [](int n) { return n > 0 && (n & (n - 1)) == 0; };
+  const lanes sx = power_of_two(cam.width) ? load(px) * (1.0 / width) : load(px) / width;
+  const lanes sy = power_of_two(cam.height) ? load(py) * (1.0 / height) : load(py) / height;
+  const lanes ndc_x = sx * 2.0 - 1.0;
+  const lanes ndc_y = 1.0 - sy * 2.0;
   const lanes a = ndc_x * cam.half_width, b = ndc_y * cam.half_height;
   const lanes x = cam.forward.x + a * cam.right.x + b * cam.true_up.x;
   const lanes y = cam.forward.y + a * cam.right.y + b * cam.true_up.y;
@@ -34,8 +39,11 @@ unsigned reaching_lanes(const double oc[3], double c, const double dir[3][ray_la
   // Not pointing away and not passing by; then the entry distance matters only behind
   // an earlier hit (sqrt of a negative disc gives NaN, in a lane already ruled out).
   const lane_mask passes = ~((lane_mask)(b >= 0.0) | (lane_mask)(disc < 0.0));
+  // Its square root (a slow instruction) is left out while no lane has an earlier hit:
+  // then every lane is in time.
+  const lane_mask unlimited = (lane_mask)(limit == infinity);
   const lane_mask in_time =
-      (lane_mask)(limit == infinity) | ~(lane_mask)(-b - square_root(disc) > limit);
+      all(unlimited) ? unlimited : unlimited | ~(lane_mask)(-b - square_root(disc) > limit);
   const lane_mask reach = passes & in_time;
   unsigned bits = 0;
   for (int i = 0; i < ray_lanes; ++i) bits |= static_cast<unsigned>(reach[i] & 1) << i;

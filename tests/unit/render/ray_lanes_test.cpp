@@ -35,8 +35,9 @@ TEST_P(Lanes, CameraDirectionsAreRayThroughs) {
     cam.target = vector(1.0);
     cam.up = Vec3(uniform(-0.2, 0.2), 1.0, uniform(-0.2, 0.2));
     cam.fov_y_deg = uniform(1.0, 150.0);
-    cam.width = 1 + static_cast<int>(rng() % 2048);
-    cam.height = 1 + static_cast<int>(rng() % 2048);
+    // A quarter of the cameras have power-of-two sizes, which take a path of their own.
+    cam.width = n % 4 == 0 ? 1 << (rng() % 13) : 1 + static_cast<int>(rng() % 2048);
+    cam.height = n % 4 == 1 ? 1 << (rng() % 13) : 1 + static_cast<int>(rng() % 2048);
     cam.initialize();
     double px[ray_lanes], py[ray_lanes], dir[3][ray_lanes];
     for (int i = 0; i < ray_lanes; ++i) {
