@@ -7,7 +7,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <atomic>
+#include <cstring>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace {
 
@@ -67,8 +71,42 @@ void BM_FullAdsPacketScalar(benchmark::State& s) { run(s, effects(true, true, tr
 void BM_FullAdsAttenuation(benchmark::State& s) { run(s, effects(true, true, true, true, false)); }
 void BM_FullAdsShadows(benchmark::State& s) { run(s, effects(true, true, true, false, true)); }
 
+// The memory floor under every kernel above: a fresh canonical image (what render()
+// allocates) and only the stores of the output loop. The pixels are copied from a
+// finished render, one 16-pixel tile row at a time wherever the row covers anything,
+// with the render's tiles shared out between the threads the same way.
+void BM_ImageStoresOnly(benchmark::State& state) {
+  const adsx::Scene scene = default_scene();
+  const adsx::Image done = adsx::render(scene);
+  const int threads = static_cast<int>(state.range(0));
+  const int tiles_x = done.width / 16, tile_count = tiles_x * (done.height / 16);
+  const std::size_t row_floats = 16 * done.channels.size();
+  const int a = done.channel_index("A");
+  for (auto _ : state) {
+    adsx::Image image(done.width, done.height, done.channels);
+    std::atomic<int> next{0};
+    const auto work = [&] {
+      for (int tile = next++; tile < tile_count; tile = next++) {
+        const int x0 = (tile % tiles_x) * 16, y0 = (tile / tiles_x) * 16;
+        for (int y = y0; y < y0 + 16; ++y) {
+          bool covered = false;
+          for (int x = x0; x < x0 + 16; ++x) covered = covered || done.at(x, y, a) > 0.0f;
+          const std::size_t first = (static_cast<std::size_t>(y) * done.width + x0) * done.channels.size();
+          if (covered) std::memcpy(&image.pixels[first], &done.pixels[first], row_floats * sizeof(float));
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int i = 1; i < threads; ++i) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+    benchmark::DoNotOptimize(image.pixels.data());
+  }
+}
+
 }  // namespace
 
+BENCHMARK(BM_ImageStoresOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_AmbientOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_AmbientDiffuse)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullAds)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
