@@ -20,15 +20,20 @@
 
 namespace {
 
+void remove_input();
+
 // One file per process, so parallel fuzzing jobs (-jobs=N) do not share it; removed
-// when the fuzzer exits normally (after a crash libFuzzer saves the input itself).
+// when the fuzzer exits normally (after a crash libFuzzer saves the input itself). The
+// exit handler is registered after the string is built, so that it runs before the
+// string's destructor.
 const std::string& input_path() {
-  static const std::string path = [] {
-    std::atexit([] { std::remove(input_path().c_str()); });
-    return "/tmp/adsx-fuzz-image-" + std::to_string(getpid()) + ".exr";
-  }();
+  static const std::string path = "/tmp/adsx-fuzz-image-" + std::to_string(getpid()) + ".exr";
+  static const int registered = std::atexit(remove_input);
+  (void)registered;
   return path;
 }
+
+void remove_input() { std::remove(input_path().c_str()); }
 
 adsx::Image reference_image() {
   adsx::Image image(4, 4, adsx::canonical_channels());
