@@ -270,7 +270,7 @@ int intersect_samples(const Prepared& prep, const Ray* rays, const SampleHit* ne
       continue;
     }
     const Vec3 oc = eye - obj.world_centre;
-    TorusRayPacket packet;  // every field is set below (zeroing it first cost 4% of a render)
+    TorusRayPacket packet;  // every field is set below (zeroing it first cost ~2% of a render)
     packet.active = lanes & reaching_lanes(&oc.x, glm::dot(oc, oc) - obj.cull_radius_squared,
                                            dir, nearest);
     if (packet.active == 0) continue;
