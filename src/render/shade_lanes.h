@@ -3,8 +3,8 @@
 // at once, in structure-of-arrays lanes. Every step repeats the scalar code it names
 // (torus_normal, Transform::apply_normal, glm::normalize, the light loop, the ADS
 // functions of shading/ads.h) operation for operation without FMA contraction, so each
-// lane holds the scalar code's bits; highlight_power and spot_factor, which call pow,
-// run lane by lane. Tori with r > R (the spindle's lemon) and shadow rays stay scalar.
+// lane holds the scalar code's bits; highlight_power is shading/unit_power.h's algorithm
+// on lanes, and spot_factor runs lane by lane. Tori with r > R (the spindle's lemon) and shadow rays stay scalar.
 // Built for AVX-512, AVX2 and the baseline; the widest the CPU runs is used
 // (lane_variants.h).
 

@@ -1,10 +1,12 @@
 // Private to src/render: the body of shade_lanes.h for one instruction set, included by
-// lanes_<isa>.cpp (see ray_lanes_impl.h: the same rules). highlight_power and
-// spot_factor are out-of-line functions of shading/ads.cpp, built once for all.
+// lanes_<isa>.cpp (see ray_lanes_impl.h: the same rules). The highlight power is
+// unit_power.h's, with internal linkage; spot_factor, and highlight_power where it
+// turns to std::pow, are out-of-line functions of shading/ads.cpp, built once for all.
 
 #include "render/lanes.h"
 #include "render/shade_lanes.h"
 #include "shading/ads.h"
+#include "shading/unit_power.h"
 
 #include <cfloat>
 #include <cmath>
@@ -45,6 +47,33 @@ ADSX_LANE_INLINE V3 world_normal(const double* m_inv, const V3& n) {
     *out[row] = (m_inv[4 * row] * n.x + m_inv[4 * row + 1] * n.y) +
                 (m_inv[4 * row + 2] * n.z + m_inv[4 * row + 3] * 0.0);
   return scaled(1.0 / square_root(dot(w, w)), w);
+}
+
+// unit_power.h's operations on lanes.
+struct LanePowerOps {
+  typedef unsigned long long Bits __attribute__((vector_size(8 * W)));
+  static ADSX_LANE_INLINE Bits bits(lanes x) { return (Bits)x; }
+  static ADSX_LANE_INLINE lanes from_bits(Bits u) { return (lanes)u; }
+  static ADSX_LANE_INLINE Bits bit_constant(unsigned long long u) { return Bits{} + u; }
+  static ADSX_LANE_INLINE mask greater(lanes a, double b) { return (mask)(a > b); }
+  static ADSX_LANE_INLINE lanes select(mask m, lanes a, lanes b) { return adsx::select(m, a, b); }
+};
+
+// highlight_power in the lit lanes (0 in the others): its branches as lane masks; a
+// lane it would hand to std::pow gets the scalar function itself.
+ADSX_LANE_INLINE lanes highlight_power_lanes(lanes c, double n, mask lit) {
+  const mask zero = (mask)(c == 0.0) & (mask)(lanes{} + n > 0.0);
+  const mask own = (mask)(c >= DBL_MIN) & (mask)(c <= 1.0) & (mask)(lanes{} + n >= 0.0);
+  const lanes z = unit_power_exponent<lanes, LanePowerOps>(select(own, c, lanes{} + 1.0), n);
+  const mask below = own & (mask)(z < unit_power_detail::z_floor);
+  const mask computed = own & (mask)(z <= 0.0) & ~below;
+  lanes p = unit_power_exp<lanes, LanePowerOps>(select(computed, z, lanes{} + 0.0));
+  p = select(computed & ~(mask)(p < 1e-300), p, lanes{} + 0.0);
+  const mask by_pow = lit & ~(zero | below | computed);
+  if (any(by_pow))
+    for (int i = 0; i < W; ++i)
+      if (by_pow[i]) p[i] = highlight_power(c[i], n);
+  return select(lit, p, lanes{} + 0.0);
 }
 
 // highlight_cosine: phong_cosine or blinn_cosine.
@@ -99,10 +128,7 @@ ADSX_LANE_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& lig
   }
   if (s.specular) {
     const lanes c = highlight_cosine_lanes(s.blinn, n, l, v);
-    lanes power = lanes{} + 0.0;
-    for (int i = 0; i < W; ++i)
-      if (lit[i]) power[i] = highlight_power(c[i], s.shininess);
-    const lanes k = factor * power;
+    const lanes k = factor * highlight_power_lanes(c, s.shininess, lit);
     specular.x = select(lit, specular.x + k * light.specular.x, specular.x);
     specular.y = select(lit, specular.y + k * light.specular.y, specular.y);
     specular.z = select(lit, specular.z + k * light.specular.z, specular.z);

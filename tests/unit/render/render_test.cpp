@@ -559,6 +559,40 @@ TEST_P(GoldenScene, LaneShadingKeepsTheDoubleBits) {
   EXPECT_GT(compared, 10);
 }
 
+// The lanes' highlight power (shading/unit_power.h on lanes) against highlight_power,
+// at shininess values that take each of its paths: n = 0 (1 everywhere lit), tiny n,
+// ordinary ones, and n so large that most powers fall under the 1e-300 flush.
+TEST(Render, LanePowersKeepTheDoubleBitsAtEveryShininess) {
+  Scene scene = load_scene(ADSX_SOURCE_DIR "/golden/scenes/phong-positional.json");
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> x(0.0, scene.image.width), y(0.0, scene.image.height);
+  int compared = 0, highlights = 0;
+  for (const double shininess : {0.0, 1e-3, 0.5, 1.0, 7.0, 40.0, 333.3, 5000.0, 1e6}) {
+    for (const SpecularModel model : {SpecularModel::phong, SpecularModel::blinn_phong}) {
+      scene.materials[0].shininess = shininess;
+      scene.specular_model = model;
+      for (int batch = 0; batch < 16; ++batch) {
+        std::vector<double> px(8), py(8);
+        for (int i = 0; i < 8; ++i) {
+          px[i] = x(rng);
+          py[i] = y(rng);
+        }
+        const std::vector<SampleProbe> together = probe_samples(scene, px, py);
+        for (int i = 0; i < 8; ++i) {
+          const SampleProbe alone = probe_sample(scene, px[i], py[i]);
+          if (!alone.hit) continue;
+          ++compared;
+          highlights += alone.specular[0] > 0.0;
+          EXPECT_EQ(std::memcmp(&together[i].specular, &alone.specular, sizeof alone.specular), 0)
+              << "shininess " << shininess << " at " << px[i] << " " << py[i];
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 500);
+  EXPECT_GT(highlights, 200);
+}
+
 // A tile no object's cull sphere can reach is left as the image starts; tracing it
 // would change nothing. Most golden scenes have such tiles, so this is not vacuous.
 TEST_P(GoldenScene, SkippingEmptyTilesChangesNothing) {
