@@ -37,10 +37,27 @@ inline vd vabs(vd x) { return (vd)((vm)x & (vm{} + 0x7fffffffffffffffLL)); }
 // std::max and std::min exactly: max(a, b) = a < b ? b : a, min(a, b) = b < a ? b : a.
 inline vd vmax(vd a, vd b) { return sel(ADSX_CMP(a < b), b, a); }
 inline vd vmin(vd a, vd b) { return sel(ADSX_CMP(b < a), b, a); }
-inline bool any(vm m) {
-  long long acc = 0;
-  for (int i = 0; i < W; ++i) acc |= m[i];
-  return acc != 0;
+// Bit i set where lane i of m is set (masks are 0 or all ones), by the instruction
+// set's mask move rather than W lane extractions.
+inline unsigned lane_bits(vm m) {
+#if ADSX_PACKET_WIDTH == 8 && defined(__AVX512F__)
+  return _mm512_cmplt_epi64_mask((__m512i)m, _mm512_setzero_si512());
+#elif ADSX_PACKET_WIDTH == 4 && defined(__AVX__)
+  return static_cast<unsigned>(_mm256_movemask_pd((__m256d)m));
+#elif ADSX_PACKET_WIDTH == 2 && defined(__SSE2__)
+  return static_cast<unsigned>(_mm_movemask_pd((__m128d)m));
+#else
+  unsigned bits = 0;
+  for (int i = 0; i < W; ++i) bits |= static_cast<unsigned>(m[i] & 1) << i;
+  return bits;
+#endif
+}
+inline bool any(vm m) { return lane_bits(m) != 0; }
+// The lanes whose bit is set in `bits`, as a mask.
+inline vm mask_from_bits(unsigned bits) {
+  vm lane_bit;
+  for (int i = 0; i < W; ++i) lane_bit[i] = 1LL << i;
+  return ADSX_CMP(((vm{} + static_cast<long long>(bits)) & lane_bit) != 0);
 }
 // Correctly rounded, as std::sqrt.
 inline vd vsqrt(vd x) {
@@ -266,8 +283,7 @@ void certify_lanes(const TorusScalars& k, const TorusRayPacket& packet, int firs
     d[axis] = load(packet.dir[axis] + first);
   }
   const vd t_max = load(packet.t_max + first);
-  vm asked;
-  for (int i = 0; i < W; ++i) asked[i] = (packet.active >> (first + i)) & 1u ? -1 : 0;
+  const vm asked = mask_from_bits(packet.active >> first);
 
   FrameW fr;
   const vm framed = asked & make_frame(k, o, d, t_min, t_max, fr);
@@ -283,14 +299,11 @@ void certify_lanes(const TorusScalars& k, const TorusRayPacket& packet, int firs
   vm undecided = framed & ~certified;
   if (any(undecided)) undecided &= ~certified_miss(fr);
 
-  for (int i = 0; i < W; ++i) {
-    const unsigned bit = 1u << (first + i);
-    if (undecided[i]) out.undecided |= bit;
-    if (certified[i]) {
-      out.certified |= bit;
-      out.t[first + i] = t[i];
-    }
-  }
+  out.undecided |= lane_bits(undecided) << first;
+  const unsigned certified_bits = lane_bits(certified);
+  out.certified |= certified_bits << first;
+  for (unsigned bits = certified_bits; bits != 0; bits &= bits - 1)
+    out.t[first + __builtin_ctz(bits)] = t[__builtin_ctz(bits)];
 }
 
 }  // namespace

@@ -13,6 +13,10 @@
 #include <cmath>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 #define ADSX_LANE_INLINE __attribute__((always_inline)) inline
 
 namespace adsx {
@@ -35,16 +39,29 @@ ADSX_LANE_INLINE lanes square_root(lanes v) {
 ADSX_LANE_INLINE lanes select(lane_mask m, lanes a, lanes b) {
   return (lanes)(((lane_mask)a & m) | ((lane_mask)b & ~m));
 }
-ADSX_LANE_INLINE bool any(lane_mask m) {
-  long long acc = 0;
-  for (int i = 0; i < lane_count; ++i) acc |= m[i];
-  return acc != 0;
+// Bit i set where lane i of m is set (all ones; masks are 0 or all ones), with the
+// instruction set's mask moves: a lane-by-lane loop becomes 8 lane extractions.
+ADSX_LANE_INLINE unsigned lane_bits(lane_mask m) {
+#if defined(__AVX512F__)
+  return _mm512_cmplt_epi64_mask((__m512i)m, _mm512_setzero_si512());
+#elif defined(__AVX__)
+  __m256d half[2];
+  std::memcpy(half, &m, sizeof half);
+  return static_cast<unsigned>(_mm256_movemask_pd(half[0]) | (_mm256_movemask_pd(half[1]) << 4));
+#elif defined(__SSE2__)
+  __m128d quarter[4];
+  std::memcpy(quarter, &m, sizeof quarter);
+  unsigned bits = 0;
+  for (int q = 0; q < 4; ++q) bits |= static_cast<unsigned>(_mm_movemask_pd(quarter[q])) << (2 * q);
+  return bits;
+#else
+  unsigned bits = 0;
+  for (int i = 0; i < lane_count; ++i) bits |= static_cast<unsigned>(m[i] & 1) << i;
+  return bits;
+#endif
 }
-ADSX_LANE_INLINE bool all(lane_mask m) {
-  long long acc = -1;
-  for (int i = 0; i < lane_count; ++i) acc &= m[i];
-  return acc == -1;
-}
+ADSX_LANE_INLINE bool any(lane_mask m) { return lane_bits(m) != 0; }
+ADSX_LANE_INLINE bool all(lane_mask m) { return lane_bits(m) == (1u << lane_count) - 1u; }
 
 }  // namespace
 }  // namespace adsx

@@ -44,10 +44,7 @@ unsigned reaching_lanes(const double oc[3], double c, const double dir[3][ray_la
   const lane_mask unlimited = (lane_mask)(limit == infinity);
   const lane_mask in_time =
       all(unlimited) ? unlimited : unlimited | ~(lane_mask)(-b - square_root(disc) > limit);
-  const lane_mask reach = passes & in_time;
-  unsigned bits = 0;
-  for (int i = 0; i < ray_lanes; ++i) bits |= static_cast<unsigned>(reach[i] & 1) << i;
-  return bits;
+  return lane_bits(passes & in_time);
 }
 
 void apply_vector_lanes(const double* m, const double in[3][ray_lanes],
