@@ -62,12 +62,21 @@ void run_batches(std::vector<Job>& jobs, const std::string& exe, const std::stri
     const std::string manifest = (fs::path(run.work_dir) / ("batch" + std::to_string(process) + ".json")).string();
     const std::string log = (fs::path(run.work_dir) / ("batch" + std::to_string(process) + ".log")).string();
     write_file_atomic(manifest, blender_manifest(data));
+    // Blender makes a session directory (blender_XXXXXX) in its temporary directory and
+    // removes it only when it exits normally: give it one of its own, removed after
+    // the process whatever its end, so a killed Blender leaves nothing in /tmp.
+    const fs::path temp = fs::path(run.work_dir) / ("batch" + std::to_string(process) + ".tmp");
+    std::error_code temp_ec;
+    fs::create_directories(temp, temp_ec);
     ProcessOptions po;
     po.log_path = log;
     po.timeout_seconds = run.timeout_seconds * static_cast<double>(remaining.size());
+    if (!temp_ec)
+      for (const char* name : {"TMPDIR", "TMP", "TEMP"}) po.set_env.emplace_back(name, temp.string());
     const ProcessResult r = run_process({exe, "-b", "--factory-startup", "-noaudio", "--python-exit-code",
                                          "1", "-P", driver, "--", "--manifest", manifest},
                                         po);
+    fs::remove_all(temp, temp_ec);
     std::vector<std::size_t> next;
     bool interrupted = false;
     for (std::size_t j : remaining) {

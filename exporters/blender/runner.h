@@ -6,7 +6,8 @@
 // scene ends with one RunOutcome (exporters/common/process.h), never an exception.
 // Conventions: work_dir holds everything a run writes (driver, manifests, Blender's
 // EXRs, status files, logs), one subdirectory per scene index; paths are made absolute
-// before they reach Blender. The timeout is per job: a batch of k jobs may run for
+// before they reach Blender. Each Blender process has its own TMPDIR (TMP, TEMP) in
+// work_dir, removed when the process ends, however it ends. The timeout is per job: a batch of k jobs may run for
 // k·timeout_seconds plus one start-up.
 
 #include "exporters/blender/blender.h"

@@ -15,6 +15,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 
@@ -324,6 +326,39 @@ TEST(BlenderRunner, MissingExecutableAndTimeout) {
   run.work_dir = fresh_dir("timeout");
   const auto late = render_with_blender({make_torus_scene(8, 8, 8, 4)}, BlenderOptions{}, run);
   EXPECT_EQ(late[0].outcome, RunOutcome::timeout) << late[0].message;
+}
+
+// Blender removes its session directory (blender_XXXXXX in its temporary directory)
+// only when it exits normally. The runner gives each process a temporary directory of
+// its own in work_dir and removes it after the process, so a Blender killed mid-batch
+// leaves nothing in /tmp. A stand-in that records $TMPDIR, makes such a directory and
+// kills itself; it needs no Blender.
+TEST(BlenderRunner, KilledBlenderLeavesNoTemporaryDirectory) {
+  namespace fs = std::filesystem;
+  const std::string dir = fresh_dir("killed");
+  const std::string record = dir + "/tmpdir.txt", stand_in = dir + "/stand-in-blender";
+  {
+    std::ofstream script(stand_in);
+    script << "#!/bin/sh\n"
+              "if [ \"$1\" = --version ]; then echo 'Blender 3.4.1'; exit 0; fi\n"
+              "printf '%s' \"$TMPDIR\" > '" << record << "'\n"
+              "mkdir \"$TMPDIR/blender_stand_in\" || exit 3\n"
+              "kill -9 $$\n";
+  }
+  fs::permissions(stand_in, fs::perms::owner_all);
+  BlenderRunOptions run;
+  run.executable = stand_in;
+  run.work_dir = dir + "/work";
+  const auto killed = render_with_blender({make_torus_scene(8, 8, 8, 4)}, BlenderOptions{}, run);
+  ASSERT_EQ(killed.size(), 1u);
+  EXPECT_EQ(killed[0].outcome, RunOutcome::crash) << killed[0].message;
+  EXPECT_NE(killed[0].message.find("signal 9"), std::string::npos) << killed[0].message;
+  std::ifstream in(record);
+  std::string seen;
+  std::getline(in, seen);
+  const std::string work = fs::absolute(run.work_dir).lexically_normal().string();
+  ASSERT_EQ(seen.rfind(work + "/", 0), 0u) << "TMPDIR was " << seen;
+  EXPECT_FALSE(fs::exists(seen)) << seen << " is left behind";
 }
 
 }  // namespace
