@@ -7,8 +7,8 @@
 // Conventions: work_dir holds everything a run writes (driver, manifests, Blender's
 // EXRs, status files, logs), one subdirectory per scene index; paths are made absolute
 // before they reach Blender. Each Blender process has its own TMPDIR (TMP, TEMP) in
-// work_dir, removed when the process ends, however it ends. The timeout is per job: a batch of k jobs may run for
-// k·timeout_seconds plus one start-up.
+// work_dir, removed when the process ends, however it ends. The timeout is per job: a
+// batch of k jobs may run for k·timeout_seconds plus one start-up.
 
 #include "exporters/blender/blender.h"
 #include "exporters/common/process.h"
