@@ -11,3 +11,14 @@ set_target_properties(adsx_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINA
 target_compile_definitions(adsx_image PRIVATE ADSX_OIIO_PLUGIN_PATH="$<TARGET_FILE:adsx_oiio>")
 # Whatever links adsx_image may load the plugin: build it first.
 add_dependencies(adsx_image adsx_oiio)
+# The ASan build only: OpenImageIO and its ~100 dependencies load at start-up, as a
+# dependency of every binary, instead of with the plugin. Loaded by dlopen, their
+# thread-local storage made glibc resize the main thread's DTV (_dl_resize_dtv), and
+# LeakSanitizer (GCC 12) then read a stale dynamic-TLS entry at exit: "Tracer caught
+# signal 11", a fatal error of the sanitizer after the tests had passed, every time in
+# GoldenStore.CheckReportsMissingThenStaleAfterSceneChange. Loaded at start-up their TLS
+# is static and the DTV is sized for them. The plugin itself is still what is used.
+if(ADSX_SANITIZE)
+  target_link_libraries(adsx_image PUBLIC OpenImageIO::OpenImageIO)
+  target_link_options(adsx_image INTERFACE "LINKER:--no-as-needed")
+endif()
