@@ -52,10 +52,13 @@ inline D unit_power_exponent(D c, double n) {
   const D e = (biased - 1023.0) + Ops::select(big, D{} + 1.0, D{} + 0.0);
   const D f = (m - 1.0) / (m + 1.0);  // m − 1 is exact
   const D s = f * f;
-  D series = D{} + 1.0 / 21;
-  constexpr double odd_reciprocals[] = {1.0 / 19, 1.0 / 17, 1.0 / 15, 1.0 / 13, 1.0 / 11,
-                                        1.0 / 9,  1.0 / 7,  1.0 / 5,  1.0 / 3};
-  for (const double r : odd_reciprocals) series = series * s + r;
+  // 1/3 + s/5 + … + s⁹/21 by Estrin's scheme: pairs, then powers s², s⁴, s⁸, so that the
+  // chain of dependent operations is 4 multiply-adds long instead of Horner's 9.
+  const D s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
+  const D pair0 = 1.0 / 3 + s * (1.0 / 5), pair1 = 1.0 / 7 + s * (1.0 / 9),
+          pair2 = 1.0 / 11 + s * (1.0 / 13), pair3 = 1.0 / 15 + s * (1.0 / 17),
+          pair4 = 1.0 / 19 + s * (1.0 / 21);
+  const D series = ((pair0 + s2 * pair1) + s4 * (pair2 + s2 * pair3)) + s8 * pair4;
   const D log_m = 2.0 * f + (2.0 * f) * (s * series);
   const D log_c = e * ln2_hi + (log_m + e * ln2_lo);
   return n * log_c;
@@ -69,13 +72,14 @@ inline D unit_power_exp(D z) {
   const D shifted = z * inv_ln2 + round_shifter;
   const D k = shifted - round_shifter;
   const D r = (z - k * ln2_hi) - k * ln2_lo;
-  constexpr double inverse_factorials[] = {
-      1.0 / 6227020800.0, 1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0,
-      1.0 / 362880.0,     1.0 / 40320.0,     1.0 / 5040.0,     1.0 / 720.0,
-      1.0 / 120.0,        1.0 / 24.0,        1.0 / 6.0,        1.0 / 2.0,
-      1.0,                1.0};
-  D p = D{} + inverse_factorials[0];
-  for (int i = 1; i < 14; ++i) p = p * r + inverse_factorials[i];
+  // Σ r^i / i! for i <= 13 by Estrin's scheme (see unit_power_exponent).
+  const D r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+  const D pair0 = 1.0 + r, pair1 = 1.0 / 2 + r * (1.0 / 6), pair2 = 1.0 / 24 + r * (1.0 / 120),
+          pair3 = 1.0 / 720 + r * (1.0 / 5040), pair4 = 1.0 / 40320 + r * (1.0 / 362880),
+          pair5 = 1.0 / 3628800 + r * (1.0 / 39916800),
+          pair6 = 1.0 / 479001600 + r * (1.0 / 6227020800.0);
+  const D p = ((pair0 + r2 * pair1) + r4 * (pair2 + r2 * pair3)) +
+              r8 * ((pair4 + r2 * pair5) + r4 * pair6);
   // The low bits of `shifted` hold k as a two's-complement integer; k >= -1022.
   const auto scale_bits = (Ops::bits(shifted) + Ops::bit_constant(1023)) << 52;
   return p * Ops::from_bits(scale_bits);
