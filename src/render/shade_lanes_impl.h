@@ -64,10 +64,18 @@ struct LanePowerOps {
 ADSX_LANE_INLINE lanes highlight_power_lanes(lanes c, double n, mask lit) {
   const mask zero = (mask)(c == 0.0) & (mask)(lanes{} + n > 0.0);
   const mask own = (mask)(c >= DBL_MIN) & (mask)(c <= 1.0) & (mask)(lanes{} + n >= 0.0);
-  const lanes z = unit_power_exponent<lanes, LanePowerOps>(select(own, c, lanes{} + 1.0), n);
-  const mask below = own & (mask)(z < unit_power_detail::z_floor);
-  const mask computed = own & (mask)(z <= 0.0) & ~below;
-  lanes p = unit_power_exp<lanes, LanePowerOps>(select(computed, z, lanes{} + 0.0));
+  lanes p;
+  mask computed;
+  mask below = mask{};
+  if (integer_exponent(n)) {
+    p = unit_power_integer(select(own, c, lanes{} + 1.0), static_cast<int>(n));
+    computed = own;
+  } else {
+    const lanes z = unit_power_exponent<lanes, LanePowerOps>(select(own, c, lanes{} + 1.0), n);
+    below = own & (mask)(z < unit_power_detail::z_floor);
+    computed = own & (mask)(z <= 0.0) & ~below;
+    p = unit_power_exp<lanes, LanePowerOps>(select(computed, z, lanes{} + 0.0));
+  }
   p = select(computed & ~(mask)(p < 1e-300), p, lanes{} + 0.0);
   const mask by_pow = lit & ~(zero | below | computed);
   if (any(by_pow))

@@ -32,6 +32,33 @@ constexpr double sqrt2 = 1.41421356237309514547e+00;
 constexpr double round_shifter = 6755399441055744.0;
 // exp(z) for z below this is < 3.3e-308, under the 1e-300 that highlight_power keeps.
 constexpr double z_floor = -708.0;
+// Integer exponents up to this go by repeated squaring (unit_power_integer).
+constexpr double integer_limit = 1024.0;
+
+}  // namespace unit_power_detail
+
+// True for the exponents unit_power_integer takes: the integers 1 … 1024.
+inline bool integer_exponent(double n) {
+  return n >= 1.0 && n <= unit_power_detail::integer_limit && static_cast<double>(static_cast<int>(n)) == n;
+}
+
+// c^n for c in [DBL_MIN, 1] and integer n in [1, 1024] (integer_exponent): ⌊log2 n⌋
+// squarings and a multiply per further set bit of n, 6 multiplies for n = 40, where
+// exp(n · log c) costs ~60 operations. Each squaring doubles the relative error of the
+// power before it, so the error stays below (n + 1) · 2^-53 (< 1.2e-13). A partial power
+// below DBL_MIN means the result is below it too (c <= 1), which highlight_power flushes.
+template <class D>
+inline D unit_power_integer(D c, int n) {
+  D result = D{} + 1.0, base = c;
+  for (;;) {
+    if (n & 1) result = result * base;
+    n >>= 1;
+    if (n == 0) return result;
+    base = base * base;
+  }
+}
+
+namespace unit_power_detail {
 
 }  // namespace unit_power_detail
 

@@ -561,13 +561,14 @@ TEST_P(GoldenScene, LaneShadingKeepsTheDoubleBits) {
 
 // The lanes' highlight power (shading/unit_power.h on lanes) against highlight_power,
 // at shininess values that take each of its paths: n = 0 (1 everywhere lit), tiny n,
-// ordinary ones, and n so large that most powers fall under the 1e-300 flush.
+// fractional ones, the integers 1 … 1024 (repeated squaring), and n so large that most
+// powers fall under the 1e-300 flush.
 TEST(Render, LanePowersKeepTheDoubleBitsAtEveryShininess) {
   Scene scene = load_scene(ADSX_SOURCE_DIR "/golden/scenes/phong-positional.json");
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> x(0.0, scene.image.width), y(0.0, scene.image.height);
   int compared = 0, highlights = 0;
-  for (const double shininess : {0.0, 1e-3, 0.5, 1.0, 7.0, 40.0, 333.3, 5000.0, 1e6}) {
+  for (const double shininess : {0.0, 1e-3, 0.5, 1.0, 7.0, 40.0, 333.3, 1024.0, 5000.0, 1e6}) {
     for (const SpecularModel model : {SpecularModel::phong, SpecularModel::blinn_phong}) {
       scene.materials[0].shininess = shininess;
       scene.specular_model = model;

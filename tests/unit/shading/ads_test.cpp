@@ -81,23 +81,25 @@ TEST(HighlightPower, HugeShininessUnderflowsToExactZero) {
   EXPECT_GT(highlight_power(0.5, 990.0), 0.0);
 }
 
-// highlight_power is its own exp(n · log c) (shading/unit_power.h), not the C library's
-// pow: held here to long double powl (64-bit mantissa) on 4·10^5 seeded (c, n) pairs
-// over the whole domain: c log-uniform down to 1e-300 and within 1e-17..1e-1 of 1, n
-// log-uniform over [1e-3, 1e6] and small integers. The bound is unit_power.h's:
-// relative error below 4e-16 · |n log c| + 4.5e-16 (2 ulp) wherever c^n is kept.
+// highlight_power is adsx's own (shading/unit_power.h), not the C library's pow: held
+// here to long double powl (64-bit mantissa) on 4·10^5 seeded (c, n) pairs over the
+// whole domain: c log-uniform down to 1e-300, within 1e-17..1e-1 of 1, and uniform; n
+// log-uniform over [1e-3, 1e6], and integers 1 … 1024, which go by repeated squaring.
+// The bounds are unit_power.h's: relative error below 4e-16 · |n log c| + 4.5e-16 for
+// exp(n · log c), and below (n + 1) · 2^-53 for the integer powers, wherever c^n is kept.
 TEST(HighlightPower, MatchesLongDoublePowOverTheDomain) {
   std::mt19937_64 rng(20261215);
   std::uniform_real_distribution<double> unit01(0.0, 1.0);
-  double worst_scaled = 0.0;  // the largest error / bound
-  int kept = 0, flushed = 0;
+  double worst_scaled[2] = {0.0, 0.0};  // the largest error / bound: exp-log, integer
+  int kept[2] = {0, 0}, flushed = 0;
   for (int i = 0; i < 400000; ++i) {
     const int family = i % 4;
-    double c = 0.0, n = 0.0;
+    const bool integer = family == 3;
+    double c = 0.0;
     if (family == 0) c = std::pow(10.0, -300.0 * unit01(rng));
-    if (family == 1) c = 1.0 - std::pow(10.0, -1.0 - 16.0 * unit01(rng));
-    if (family >= 2) c = unit01(rng);
-    n = family == 3 ? std::floor(1.0 + 200.0 * unit01(rng)) : std::pow(10.0, -3.0 + 9.0 * unit01(rng));
+    if (family == 1 || (integer && i % 8 == 3)) c = 1.0 - std::pow(10.0, -1.0 - 16.0 * unit01(rng));
+    if (family == 2 || (integer && i % 8 == 7)) c = unit01(rng);
+    const double n = integer ? std::floor(1.0 + 1024.0 * unit01(rng)) : std::pow(10.0, -3.0 + 9.0 * unit01(rng));
     if (!(c > 0.0)) continue;
     const long double exact = powl(static_cast<long double>(c), static_cast<long double>(n));
     const double got = highlight_power(c, n);
@@ -108,16 +110,18 @@ TEST(HighlightPower, MatchesLongDoublePowOverTheDomain) {
       continue;
     }
     if (exact < 1e-300L * (1.0L + 1e-12L)) continue;
-    const long double z = n * logl(static_cast<long double>(c));
-    const double bound = 4e-16 * static_cast<double>(fabsl(z)) + 4.5e-16;
+    const double z = static_cast<double>(fabsl(n * logl(static_cast<long double>(c))));
+    const double bound = integer ? (n + 1.0) * 0x1p-53 : 4e-16 * z + 4.5e-16;
     const double error = static_cast<double>(fabsl((got - exact) / exact));
     ASSERT_LE(error, bound) << std::setprecision(17) << "c=" << c << " n=" << n;
-    worst_scaled = std::max(worst_scaled, error / bound);
-    ++kept;
+    worst_scaled[integer] = std::max(worst_scaled[integer], error / bound);
+    ++kept[integer];
   }
-  EXPECT_GT(kept, 200000);
+  EXPECT_GT(kept[0], 200000);
+  EXPECT_GT(kept[1], 50000);
   EXPECT_GT(flushed, 20000);
-  std::printf("worst error: %.3f of the bound\n", worst_scaled);
+  std::printf("worst error: %.3f of the exp-log bound, %.3f of the integer bound\n",
+              worst_scaled[0], worst_scaled[1]);
 }
 
 // Where the answer is exact by the model's own rules.
@@ -125,6 +129,10 @@ TEST(HighlightPower, ExactAnswers) {
   for (const double n : {0.0, 1e-3, 1.0, 40.0, 1e6, double(INFINITY)}) EXPECT_EQ(highlight_power(1.0, n), 1.0) << n;
   for (const double c : {DBL_MIN, 1e-200, 0.25, 0.7, 1.0}) EXPECT_EQ(highlight_power(c, 0.0), 1.0) << c;
   EXPECT_EQ(highlight_power(0.5, INFINITY), 0.0);
+  // Integer exponents go by repeated squaring: exact wherever every product is.
+  EXPECT_EQ(highlight_power(0.3, 1.0), 0.3);
+  EXPECT_EQ(highlight_power(0.5, 40.0), std::ldexp(1.0, -40));
+  EXPECT_EQ(highlight_power(0.75, 2.0), 0.5625);
   // Outside [DBL_MIN, 1] it is IEEE pow, then the flush.
   EXPECT_EQ(highlight_power(1e-310, 0.5), std::pow(1e-310, 0.5));
   EXPECT_EQ(highlight_power(1e-310, 2.0), 0.0);
