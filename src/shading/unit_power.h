@@ -1,18 +1,22 @@
 #pragma once
-// c^n for c in [DBL_MIN, 1] and n >= 0, as exp(n · log c) in plain double arithmetic:
-// the one algorithm behind highlight_power (shading/ads.cpp, on doubles) and its SIMD
-// twin (render/shade_lanes_impl.h, on 8-lane vectors). Both instantiate the template
-// below with the same operations in the same order, so each lane holds the scalar
-// bits; neither depends on the C library's pow, whose last bits differ between glibc
-// versions and between its FMA and non-FMA builds (docs/model.md, "Powers").
+// c^n for c in [DBL_MIN, 1] and n >= 0 in plain double arithmetic: integer n in 1 … 1024
+// by repeated squaring (unit_power_integer), any other n as exp(n · log c)
+// (unit_power_exponent, then unit_power_exp). These are the one algorithm behind
+// highlight_power (shading/ads.cpp, on doubles) and its SIMD twin
+// (render/shade_lanes_impl.h, on 8-lane vectors): both instantiate the templates below
+// with the same operations in the same order, so each lane holds the scalar bits, and
+// neither depends on the C library's pow, whose last bits are glibc's to choose (its
+// version, its FMA or non-FMA build) (docs/model.md, "Powers").
 // Conventions: D is double or a GCC vector of doubles; Ops supplies, for D, bits(D) and
-// from_bits, its 64-bit unsigned bit pattern and back; bit_constant(u), u in every lane;
-// greater(D, double), a lane mask; and select(mask, D, D); everything has internal linkage, so each translation
-// unit (each compiled with its own instruction set) has its own copy.
-// Accuracy: log c is within ~2 ulp, so z = n · log c is within ~3.5 ulp of |z|; the
-// result's relative error is below 4e-16 · |z| + 4.5e-16. Results that matter are above
-// 1e-300 (highlight_power flushes the rest), so |z| < 691 and the relative error is
-// below 3e-13 (tests/unit/shading: against long double powl).
+// from_bits (its 64-bit unsigned bit pattern and back), bit_constant(u) (u in every
+// lane), greater(D, double) (a lane mask) and select(mask, D, D). Everything has internal
+// linkage, so each translation unit (each built for its own instruction set) has its own
+// copy.
+// Accuracy (tests/unit/shading, against long double powl): the integer powers are within
+// (n + 1) · 2^-53 relative. For exp(n · log c), log c is within ~2 ulp, so z = n · log c
+// is within ~3.5 ulp of |z|, and the result's relative error is below
+// 4e-16 · |z| + 4.5e-16; results that matter are above 1e-300 (highlight_power flushes
+// the rest), so |z| < 691 and the error is below 3e-13.
 // The caller handles c outside [DBL_MIN, 1], n < 0 and NaN: it passes such lanes to
 // std::pow. unit_power_exponent returns z; a z that is NaN or above 0 also goes there.
 
@@ -39,7 +43,8 @@ constexpr double integer_limit = 1024.0;
 
 // True for the exponents unit_power_integer takes: the integers 1 … 1024.
 inline bool integer_exponent(double n) {
-  return n >= 1.0 && n <= unit_power_detail::integer_limit && static_cast<double>(static_cast<int>(n)) == n;
+  return n >= 1.0 && n <= unit_power_detail::integer_limit &&
+         static_cast<double>(static_cast<int>(n)) == n;
 }
 
 // c^n for c in [DBL_MIN, 1] and integer n in [1, 1024] (integer_exponent): ⌊log2 n⌋

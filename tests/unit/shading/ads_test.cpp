@@ -99,7 +99,8 @@ TEST(HighlightPower, MatchesLongDoublePowOverTheDomain) {
     if (family == 0) c = std::pow(10.0, -300.0 * unit01(rng));
     if (family == 1 || (integer && i % 8 == 3)) c = 1.0 - std::pow(10.0, -1.0 - 16.0 * unit01(rng));
     if (family == 2 || (integer && i % 8 == 7)) c = unit01(rng);
-    const double n = integer ? std::floor(1.0 + 1024.0 * unit01(rng)) : std::pow(10.0, -3.0 + 9.0 * unit01(rng));
+    const double n = integer ? std::floor(1.0 + 1024.0 * unit01(rng))
+                             : std::pow(10.0, -3.0 + 9.0 * unit01(rng));
     if (!(c > 0.0)) continue;
     const long double exact = powl(static_cast<long double>(c), static_cast<long double>(n));
     const double got = highlight_power(c, n);
@@ -126,8 +127,10 @@ TEST(HighlightPower, MatchesLongDoublePowOverTheDomain) {
 
 // Where the answer is exact by the model's own rules.
 TEST(HighlightPower, ExactAnswers) {
-  for (const double n : {0.0, 1e-3, 1.0, 40.0, 1e6, double(INFINITY)}) EXPECT_EQ(highlight_power(1.0, n), 1.0) << n;
-  for (const double c : {DBL_MIN, 1e-200, 0.25, 0.7, 1.0}) EXPECT_EQ(highlight_power(c, 0.0), 1.0) << c;
+  for (const double n : {0.0, 1e-3, 1.0, 40.0, 1e6, double(INFINITY)})
+    EXPECT_EQ(highlight_power(1.0, n), 1.0) << n;
+  for (const double c : {DBL_MIN, 1e-200, 0.25, 0.7, 1.0})
+    EXPECT_EQ(highlight_power(c, 0.0), 1.0) << c;
   EXPECT_EQ(highlight_power(0.5, INFINITY), 0.0);
   // Integer exponents go by repeated squaring: exact wherever every product is.
   EXPECT_EQ(highlight_power(0.3, 1.0), 0.3);
