@@ -525,19 +525,16 @@ TEST_P(GoldenScene, LaneShadingEqualsScalarShading) {
   }
 }
 
-// The lanes hold shade_sample's double-precision bits, not only the float image's: 8
-// samples shaded together against each shaded alone, at seeded points of the image.
-TEST_P(GoldenScene, LaneShadingKeepsTheDoubleBits) {
-  Scene scene = load_scene(GetParam());
-  if (GetParam().find("two-lights") != std::string::npos) {
-    // One scene also with attenuation on every light that has a position.
-    scene.effects.attenuation = true;
-    for (Light& light : scene.lights) light.attenuation = Attenuation{0.7, 0.31, 0.043};
-  }
-  std::mt19937_64 rng(7);
+// probe_samples (8 samples shaded together, in lanes) against probe_sample (each
+// alone) at `batches` × 8 seeded points of the image: the hit and every double of the
+// normal and the terms must agree. Returns the hits compared; `highlights`, if given,
+// counts those with a specular term.
+int expect_lanes_match_alone(const Scene& scene, std::mt19937_64& rng, int batches,
+                             int* highlights = nullptr) {
   std::uniform_real_distribution<double> x(0.0, scene.image.width), y(0.0, scene.image.height);
+  const auto same = [](const Vec3& a, const Vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; };
   int compared = 0;
-  for (int batch = 0; batch < 64; ++batch) {
+  for (int batch = 0; batch < batches; ++batch) {
     std::vector<double> px(8), py(8);
     for (int i = 0; i < 8; ++i) {
       px[i] = x(rng);
@@ -546,17 +543,29 @@ TEST_P(GoldenScene, LaneShadingKeepsTheDoubleBits) {
     const std::vector<SampleProbe> together = probe_samples(scene, px, py);
     for (int i = 0; i < 8; ++i) {
       const SampleProbe alone = probe_sample(scene, px[i], py[i]);
-      ASSERT_EQ(together[i].hit, alone.hit);
-      if (!alone.hit) continue;
+      EXPECT_EQ(together[i].hit, alone.hit) << px[i] << " " << py[i];
+      if (!alone.hit || !together[i].hit) continue;
       ++compared;
-      const auto same = [](const Vec3& a, const Vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+      if (highlights) *highlights += alone.specular[0] > 0.0;
       EXPECT_TRUE(same(together[i].normal, alone.normal)) << px[i] << " " << py[i];
       EXPECT_TRUE(same(together[i].ambient, alone.ambient)) << px[i] << " " << py[i];
       EXPECT_TRUE(same(together[i].diffuse, alone.diffuse)) << px[i] << " " << py[i];
       EXPECT_TRUE(same(together[i].specular, alone.specular)) << px[i] << " " << py[i];
     }
   }
-  EXPECT_GT(compared, 10);
+  return compared;
+}
+
+// The lanes hold shade_sample's double-precision bits, not only the float image's.
+TEST_P(GoldenScene, LaneShadingKeepsTheDoubleBits) {
+  Scene scene = load_scene(GetParam());
+  if (GetParam().find("two-lights") != std::string::npos) {
+    // One scene also with attenuation on every light that has a position.
+    scene.effects.attenuation = true;
+    for (Light& light : scene.lights) light.attenuation = Attenuation{0.7, 0.31, 0.043};
+  }
+  std::mt19937_64 rng(7);
+  EXPECT_GT(expect_lanes_match_alone(scene, rng, 64), 10);
 }
 
 // The lanes' highlight power (shading/unit_power.h on lanes) against highlight_power,
@@ -566,28 +575,12 @@ TEST_P(GoldenScene, LaneShadingKeepsTheDoubleBits) {
 TEST(Render, LanePowersKeepTheDoubleBitsAtEveryShininess) {
   Scene scene = load_scene(ADSX_SOURCE_DIR "/golden/scenes/phong-positional.json");
   std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> x(0.0, scene.image.width), y(0.0, scene.image.height);
   int compared = 0, highlights = 0;
   for (const double shininess : {0.0, 1e-3, 0.5, 1.0, 7.0, 40.0, 333.3, 1024.0, 5000.0, 1e6}) {
     for (const SpecularModel model : {SpecularModel::phong, SpecularModel::blinn_phong}) {
       scene.materials[0].shininess = shininess;
       scene.specular_model = model;
-      for (int batch = 0; batch < 16; ++batch) {
-        std::vector<double> px(8), py(8);
-        for (int i = 0; i < 8; ++i) {
-          px[i] = x(rng);
-          py[i] = y(rng);
-        }
-        const std::vector<SampleProbe> together = probe_samples(scene, px, py);
-        for (int i = 0; i < 8; ++i) {
-          const SampleProbe alone = probe_sample(scene, px[i], py[i]);
-          if (!alone.hit) continue;
-          ++compared;
-          highlights += alone.specular[0] > 0.0;
-          EXPECT_EQ(std::memcmp(&together[i].specular, &alone.specular, sizeof alone.specular), 0)
-              << "shininess " << shininess << " at " << px[i] << " " << py[i];
-        }
-      }
+      compared += expect_lanes_match_alone(scene, rng, 16, &highlights);
     }
   }
   EXPECT_GT(compared, 500);
