@@ -4,7 +4,8 @@
 // (torus_normal, Transform::apply_normal, glm::normalize, the light loop, the ADS
 // functions of shading/ads.h) operation for operation without FMA contraction, so each
 // lane holds the scalar code's bits; highlight_power is shading/unit_power.h's algorithm
-// on lanes, and spot_factor runs lane by lane. Tori with r > R (the spindle's lemon) and shadow rays stay scalar.
+// on lanes, and spot_factor runs lane by lane. Tori with r > R (the spindle's lemon) and
+// shadow rays stay scalar.
 // Built for AVX-512, AVX2 and the baseline; the widest the CPU runs is used
 // (lane_variants.h).
 

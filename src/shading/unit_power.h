@@ -50,8 +50,9 @@ inline bool integer_exponent(double n) {
 // c^n for c in [DBL_MIN, 1] and integer n in [1, 1024] (integer_exponent): ⌊log2 n⌋
 // squarings and a multiply per further set bit of n, 6 multiplies for n = 40, where
 // exp(n · log c) costs ~60 operations. Each squaring doubles the relative error of the
-// power before it, so the error stays below (n + 1) · 2^-53 (< 1.2e-13). A partial power
-// below DBL_MIN means the result is below it too (c <= 1), which highlight_power flushes.
+// power before it and adds one rounding, so the error stays below (n + 1) · 2^-53
+// (< 1.2e-13). A partial power below DBL_MIN (slow subnormal arithmetic, but exact IEEE)
+// means the result is below it too (c <= 1), and highlight_power flushes that to 0.
 template <class D>
 inline D unit_power_integer(D c, int n) {
   D result = D{} + 1.0, base = c;
@@ -62,10 +63,6 @@ inline D unit_power_integer(D c, int n) {
     base = base * base;
   }
 }
-
-namespace unit_power_detail {
-
-}  // namespace unit_power_detail
 
 // log c for c in [DBL_MIN, 1], times n. c = 2^e · m with m in [√½, √2); then
 // log m = 2 atanh(f), f = (m − 1)/(m + 1), |f| <= 0.1716, and the series
