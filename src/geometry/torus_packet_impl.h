@@ -302,8 +302,10 @@ void certify_lanes(const TorusScalars& k, const TorusRayPacket& packet, int firs
   out.undecided |= lane_bits(undecided) << first;
   const unsigned certified_bits = lane_bits(certified);
   out.certified |= certified_bits << first;
-  for (unsigned bits = certified_bits; bits != 0; bits &= bits - 1)
-    out.t[first + __builtin_ctz(bits)] = t[__builtin_ctz(bits)];
+  for (unsigned bits = certified_bits; bits != 0; bits &= bits - 1) {
+    const int lane = __builtin_ctz(bits);
+    out.t[first + lane] = t[lane];
+  }
 }
 
 }  // namespace

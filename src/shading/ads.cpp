@@ -46,16 +46,18 @@ double highlight_power(double c, double shininess) {
   // pow(±0, n > 0) is ±0, which the cut below makes +0: the same answer without the
   // call, for the half of a lit surface whose highlight cosine is clamped to 0.
   if (c == 0.0 && shininess > 0.0) return 0.0;
-  if (c >= DBL_MIN && c <= 1.0 && integer_exponent(shininess)) {
-    const double p = unit_power_integer(c, static_cast<int>(shininess));
-    return p < 1e-300 ? 0.0 : p;
-  }
-  if (c >= DBL_MIN && c <= 1.0 && shininess >= 0.0) {
-    const double z = unit_power_exponent<double, ScalarPowerOps>(c, shininess);
-    if (z < unit_power_detail::z_floor) return 0.0;
-    if (z <= 0.0) {
-      const double p = unit_power_exp<double, ScalarPowerOps>(z);
+  if (c >= DBL_MIN && c <= 1.0) {
+    if (integer_exponent(shininess)) {
+      const double p = unit_power_integer(c, static_cast<int>(shininess));
       return p < 1e-300 ? 0.0 : p;
+    }
+    if (shininess >= 0.0) {
+      const double z = unit_power_exponent<double, ScalarPowerOps>(c, shininess);
+      if (z < unit_power_detail::z_floor) return 0.0;
+      if (z <= 0.0) {
+        const double p = unit_power_exp<double, ScalarPowerOps>(z);
+        return p < 1e-300 ? 0.0 : p;
+      }
     }
   }
   // The rest (subnormal c, c > 1, NaN, 0^0, and n = inf at c = 1) as IEEE pow has it.

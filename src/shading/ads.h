@@ -24,7 +24,8 @@ inline double highlight_cosine(HighlightModel model, const Vec3& n, const Vec3& 
 // c^n for c in [0, 1] and n >= 0, with 0^0 = 1 (the limit of c^n as n → 0, and IEEE
 // pow). Results below 1e-300 are returned as 0: they are 250 orders of magnitude below
 // the smallest float32 the image can hold, and keeping them would mean subnormal
-// arithmetic in every later product (docs/model.md, "huge shininess").
+// arithmetic in every later product (docs/model.md, "huge shininess"). Computed by
+// shading/unit_power.h, not the C library's pow (docs/model.md, "Powers").
 double highlight_power(double c, double shininess);
 
 // 1 / (kc + kl·d + kq·d²). The denominator is kept >= the smallest normal double so
