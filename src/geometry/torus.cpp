@@ -397,10 +397,13 @@ bool first_root_certified(const Frame& fr, double s) {
 }
 
 // The coherent path: Newton from s_hint to a root, certified to be the first in
-// [lo, hi]. False when either step fails; the caller then runs the robust solver.
+// [lo, hi]. A hint outside the interval starts at its nearer end: a neighbour's hit
+// just before this ray enters the slab |y| <= r (the top of the tube seen at an angle)
+// then still leads to this ray's first root. False when there is no hint (NaN) or
+// either step fails; the caller then runs the robust solver.
 bool hinted_first_root(const Frame& fr, double s_hint, double& s) {
-  if (!(s_hint > fr.lo && s_hint < fr.hi)) return false;
-  s = s_hint;
+  if (std::isnan(s_hint)) return false;
+  s = std::min(std::max(s_hint, fr.lo), fr.hi);
   if (!polish_root(fr, s, hint_newton_steps)) return false;
   return s > fr.lo && s < fr.hi && first_root_certified(fr, s);
 }

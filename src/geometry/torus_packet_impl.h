@@ -289,9 +289,9 @@ void certify_lanes(const TorusScalars& k, const TorusRayPacket& packet, int firs
   const vm framed = asked & make_frame(k, o, d, t_min, t_max, fr);
   // hinted_first_root, then intersect_torus_near's range check.
   const vd s_hint = (load(packet.t_hint + first) - fr.t_c) / fr.t_per_s;
-  vd s = s_hint;
-  const vm in_range = framed & ADSX_CMP(s_hint > fr.lo) & ADSX_CMP(s_hint < fr.hi);
-  vm certified = polish_root(k, fr, s, in_range);
+  const vm hinted = framed & ADSX_CMP(s_hint == s_hint);  // not NaN
+  vd s = vmin(vmax(s_hint, fr.lo), fr.hi);
+  vm certified = polish_root(k, fr, s, hinted);
   certified &= ADSX_CMP(s > fr.lo) & ADSX_CMP(s < fr.hi);
   if (any(certified)) certified &= first_root_certified(fr, s);
   const vd t = fr.t_c + s * fr.t_per_s;

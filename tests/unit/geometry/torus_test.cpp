@@ -41,8 +41,10 @@ TEST(Torus, RingPlaneRayHasFourKnownRoots) {
 }
 
 // The coherent query: whatever the hint (the true first root, a later root, a point
-// between roots, useless or non-finite values), the answer is the first root in range;
-// only a good hint takes the coherent path.
+// between roots, useless or non-finite values), the answer is the first root in range.
+// A hint near the first root takes the coherent path, and so does one before the search
+// interval, which starts Newton at the interval's entry: here that is the sphere
+// |p| = R + r, on which the first root lies.
 TEST(Torus, NearQueryAnswersTheFirstRootForAnyHint) {
   const Torus torus{1.0, 0.25};
   const Ray ray{Vec3(-3.0, 0.0, 0.0), Vec3(2.0, 0.0, 0.0)};  // roots 0.875, 1.125, 1.875, 2.125
@@ -53,8 +55,8 @@ TEST(Torus, NearQueryAnswersTheFirstRootForAnyHint) {
     const std::optional<double> t = intersect_torus_near(torus, ray, 0.0, infinity, hint, &info);
     ASSERT_TRUE(t) << "hint " << hint;
     EXPECT_NEAR(*t, 0.875, 1e-15) << "hint " << hint;
-    const bool good = hint == 0.875 || hint == 0.8751;  // converges to the first root
-    const bool bad = hint >= 1.0 || !std::isfinite(hint) || hint <= 0.0;
+    const bool good = hint == 0.875 || hint == 0.8751 || hint <= 0.0;  // to the first root
+    const bool bad = hint >= 1.0 || std::isnan(hint);  // to a later root, or no hint
     if (good || bad) {
       EXPECT_EQ(info.used_hint, good) << "hint " << hint;
     }
