@@ -6,6 +6,7 @@
 #include "geometry/torus.h"
 #include "geometry/torus_packet.h"
 #include "render/camera.h"
+#include "render/depth_hint.h"
 #include "render/ray_lanes.h"
 #include "render/shade_lanes.h"
 #include "shading/ads.h"
@@ -242,13 +243,34 @@ bool intersect_sample(const Prepared& prep, const Ray& ray, const SampleHit* nea
   return coherent;
 }
 
-// Up to 8 camera samples at once (all from the eye), sample i with neighbour
-// near[i · near_stride]: the answers of intersect_sample, bit for bit, with each
-// analytic torus culled, moved to object space (ray_lanes.h) and solved as one SIMD
-// packet (geometry/torus_packet.h). Only for the coherent path. Returns how many
-// samples the coherent path answered.
-int intersect_samples(const Prepared& prep, const Ray* rays, const SampleHit* near,
-                      std::size_t near_stride, int n, SampleHit* hits) {
+// The answered samples a group of 8 takes its coherent-path starts from: for lane i,
+// nearest[i · lane_stride], and `rows` - 1 more behind it, each row_stride further back.
+struct Neighbours {
+  const SampleHit* nearest;
+  std::size_t lane_stride, row_stride;
+  int rows;  // 1 to 3
+};
+
+// The coherent path's start for lane i (depth_hint.h): NaN when its nearest neighbour
+// missed this object; a farther one that missed shortens the line.
+double depth_hint(const Neighbours& from, int lane, int object) {
+  const SampleHit* near = from.nearest + lane * from.lane_stride;
+  double t[3];
+  int count = 0;
+  for (; count < from.rows; ++count) {
+    const SampleHit& earlier = near[-static_cast<std::ptrdiff_t>(count * from.row_stride)];
+    if (earlier.object != object) break;
+    t[count] = earlier.t;
+  }
+  return continued_depth(t, count);
+}
+
+// Up to 8 camera samples at once (all from the eye), hinted from `from`: the answers
+// of intersect_sample, bit for bit, with each analytic torus culled, moved to object
+// space (ray_lanes.h) and solved as one SIMD packet (geometry/torus_packet.h). Only
+// for the coherent path. Returns how many samples the coherent path answered.
+int intersect_samples(const Prepared& prep, const Ray* rays, const Neighbours& from, int n,
+                      SampleHit* hits) {
   double nearest[ray_lanes];
   double dir[3][ray_lanes];
   for (int i = 0; i < ray_lanes; ++i) {
@@ -279,9 +301,7 @@ int intersect_samples(const Prepared& prep, const Ray* rays, const SampleHit* ne
     for (int i = 0; i < ray_lanes; ++i) {
       for (int axis = 0; axis < 3; ++axis) packet.origin[axis][i] = origin[axis];
       packet.t_max[i] = nearest[i];
-      // No hint: the scalar query with a NaN hint is the robust solver's answer.
-      const SampleHit& neighbour = near[(i < n ? i : 0) * near_stride];
-      packet.t_hint[i] = neighbour.object == index ? neighbour.t : std::nan("");
+      packet.t_hint[i] = depth_hint(from, i < n ? i : 0, index);
     }
     TorusPacketResult result;
     prep.packet(obj.torus, packet, 0.0, result);
@@ -687,9 +707,10 @@ void render_tile(const Prepared& prep, int x0, int y0, Image& image,
   rays.resize(count);
 
   auto start = Clock::now();
-  // A sample's neighbour is the one above it in the tile. In the tile's first row the
-  // first sample has none and the others share the sample just before their group of
-  // 8. Both lie inside the tile, so the answers do not depend on the thread count.
+  // A sample's neighbours are the ones above it in the tile, up to three. In the tile's
+  // first row the first sample has none and the others share the sample just before
+  // their group of 8. All lie inside the tile, so the answers do not depend on the
+  // thread count.
   // Without the coherent path (another solver, or switched off) there are no hints.
   const std::size_t row = static_cast<std::size_t>(x1 - x0) * spp;
   std::size_t s = 0;
@@ -707,8 +728,9 @@ void render_tile(const Prepared& prep, int x0, int y0, Image& image,
       }
       for (; j < s; j += torus_packet_lanes) {
         const int n = static_cast<int>(std::min<std::size_t>(torus_packet_lanes, s - j));
-        totals.coherent += y == y0 ? intersect_samples(prep, &rays[j], &hits[j - 1], 0, n, &hits[j])
-                                   : intersect_samples(prep, &rays[j], &hits[j - row], 1, n, &hits[j]);
+        const Neighbours from = y == y0 ? Neighbours{&hits[j - 1], 0, 0, 1}
+                                        : Neighbours{&hits[j - row], 1, row, std::min(y - y0, 3)};
+        totals.coherent += intersect_samples(prep, &rays[j], from, n, &hits[j]);
       }
     }
     for (std::size_t j = row_start; j < s; ++j) totals.hits += hits[j].object >= 0;
