@@ -27,10 +27,17 @@ namespace adsx {
 // replaces 512 small ones. On the project's VM (2026-12-15) a small-page fault cost
 // ~15 µs: zeroing 54 MB (a 1024² canonical image) took 200 ms with 4 KiB pages, 4.5 ms
 // with 2 MiB pages (docs/performance.md). Small buffers come from calloc.
+// The mapping of the last large buffer released (up to 128 MiB) is kept, not returned
+// to the kernel, for the next for_overwrite of the same size.
 class PixelBuffer {
  public:
   PixelBuffer() = default;
   explicit PixelBuffer(std::size_t n) : data_(allocate(n)), size_(n) {}
+  // n floats for a writer that stores every one of them (the renderer): the kept
+  // mapping when it has this size, its values whatever the released buffer held, and
+  // *zeroed = false; else a new buffer of zeros and *zeroed = true. The renderer
+  // then need not store what is already zero, and on reuse the kernel zeroes no pages.
+  static PixelBuffer for_overwrite(std::size_t n, bool* zeroed);
   PixelBuffer(const PixelBuffer& o) : data_(allocate(o.size_)), size_(o.size_) {
     if (size_ > 0) std::memcpy(data_, o.data_, size_ * sizeof(float));
   }
@@ -55,6 +62,7 @@ class PixelBuffer {
   const float* end() const { return data_ + size_; }
 
  private:
+  PixelBuffer(float* data, std::size_t n) : data_(data), size_(n) {}
   static float* allocate(std::size_t n);  // zeros; throws std::bad_alloc
   static void release(float* data, std::size_t n) noexcept;
   float* data_ = nullptr;
@@ -75,6 +83,8 @@ struct Image {
 
   Image() = default;
   Image(int w, int h, std::vector<std::string> names);
+  // With these pixels, which must hold w · h · names.size() floats (std::logic_error).
+  Image(int w, int h, std::vector<std::string> names, PixelBuffer pixels);
 
   int channel_count() const { return static_cast<int>(channels.size()); }
   int channel_index(const std::string& name) const;  // -1 when absent

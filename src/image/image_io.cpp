@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <stdexcept>
 #include <system_error>
 #include <sys/mman.h>
 #include <thread>
@@ -33,7 +34,34 @@ namespace {
 // From this size a buffer gets its own mapping: one huge page.
 constexpr std::size_t huge_page_bytes = std::size_t(2) << 20;
 bool own_mapping(std::size_t n) { return n * sizeof(float) >= huge_page_bytes; }
+
+// The one released mapping kept for PixelBuffer::for_overwrite. A 1024² canonical
+// image is 54 MB; larger ones go back to the kernel rather than sit idle.
+constexpr std::size_t spare_limit_bytes = std::size_t(128) << 20;
+struct SpareMapping {
+  std::mutex mutex;
+  float* data = nullptr;
+  std::size_t n = 0;
+};
+// Never destroyed: buffers may be released during static destruction.
+SpareMapping& spare() {
+  static SpareMapping* const s = new SpareMapping;
+  return *s;
+}
 }  // namespace
+
+PixelBuffer PixelBuffer::for_overwrite(std::size_t n, bool* zeroed) {
+  if (own_mapping(n)) {
+    SpareMapping& s = spare();
+    const std::lock_guard<std::mutex> lock(s.mutex);
+    if (s.data && s.n == n) {
+      *zeroed = false;
+      return PixelBuffer(std::exchange(s.data, nullptr), std::exchange(s.n, 0));
+    }
+  }
+  *zeroed = true;
+  return PixelBuffer(n);
+}
 
 float* PixelBuffer::allocate(std::size_t n) {
   if (n == 0) return nullptr;
@@ -51,8 +79,17 @@ float* PixelBuffer::allocate(std::size_t n) {
 
 void PixelBuffer::release(float* data, std::size_t n) noexcept {
   if (!data) return;
-  if (own_mapping(n)) munmap(data, n * sizeof(float));
-  else std::free(data);
+  if (!own_mapping(n)) {
+    std::free(data);
+    return;
+  }
+  if (n * sizeof(float) <= spare_limit_bytes) {  // kept; the older one goes
+    SpareMapping& s = spare();
+    const std::lock_guard<std::mutex> lock(s.mutex);
+    std::swap(data, s.data);
+    std::swap(n, s.n);
+  }
+  if (data) munmap(data, n * sizeof(float));
 }
 
 namespace fs = std::filesystem;
@@ -73,6 +110,14 @@ Image::Image(int w, int h, std::vector<std::string> names)
     : width(w), height(h), channels(std::move(names)),
       pixels(static_cast<std::size_t>(w) * h * channels.size()),
       from_half(channels.size(), false) {}
+
+Image::Image(int w, int h, std::vector<std::string> names, PixelBuffer buffer)
+    : width(w), height(h), channels(std::move(names)), pixels(std::move(buffer)),
+      from_half(channels.size(), false) {
+  if (pixels.size() != static_cast<std::size_t>(w) * h * channels.size())
+    throw std::logic_error("Image: the pixel buffer does not fit " + std::to_string(w) + "x" +
+                           std::to_string(h) + "x" + std::to_string(channels.size()));
+}
 
 int Image::channel_index(const std::string& name) const {
   for (std::size_t i = 0; i < channels.size(); ++i)

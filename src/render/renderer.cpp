@@ -640,12 +640,27 @@ void store_fence() {
 #endif
 }
 
+// The image render() writes into, and whether its pixels start as zeros (else they hold
+// an earlier image's values: PixelBuffer::for_overwrite).
+struct Target {
+  Image& image;
+  bool zeroed;
+};
+
+// Zeros into the tile's rows of the image; for a target that does not start as zeros.
+void store_zero_rows(int x0, int y0, int x1, int y1, Image& image) {
+  alignas(64) static const float zeros[tile_size * channel::count_extra] = {};
+  const std::size_t row_floats = static_cast<std::size_t>(x1 - x0) * image.channels.size();
+  for (int y = y0; y < y1; ++y) store_floats(&image.at(x0, y, 0), zeros, row_floats);
+}
+
 // Averages each pixel's samples into the image, a tile row at a time: the row is built
-// on the stack, then stored whole. Rows that no sample covers are not stored: the image
-// starts all zero. OneSample: spp is 1, the same sums with the loop unrolled away.
+// on the stack, then stored whole. Rows that no sample covers are stored only when the
+// image does not start as zeros. OneSample: spp is 1, the same sums with the loop
+// unrolled away.
 template <bool OneSample>
 void write_tile_rows(const Prepared& prep, const SampleHit* hits, const ShadedSample* shaded,
-                     int x0, int y0, int x1, int y1, Image& image) {
+                     int x0, int y0, int x1, int y1, const Target& target) {
   const std::size_t spp = OneSample ? 1 : prep.offsets.size();
   const double inv_spp = OneSample ? 1.0 : 1.0 / static_cast<double>(spp);
   const bool extra = prep.extra_channels;
@@ -685,21 +700,22 @@ void write_tile_rows(const Prepared& prep, const SampleHit* hits, const ShadedSa
         pixel[channel::id] = static_cast<float>(hits[first].object + 1);
       }
     }
-    if (any_covered) store_floats(&image.at(x0, y, 0), row, row_floats);
+    if (any_covered || !target.zeroed) store_floats(&target.image.at(x0, y, 0), row, row_floats);
   }
 }
 
 template <unsigned F>
-void render_tile(const Prepared& prep, int x0, int y0, Image& image,
+void render_tile(const Prepared& prep, int x0, int y0, const Target& target,
                  std::vector<SampleHit>& hits, std::vector<ShadedSample>& shaded,
                  std::vector<Ray>& rays, ThreadTotals& totals) {
-  const int x1 = std::min(x0 + tile_size, image.width);
-  const int y1 = std::min(y0 + tile_size, image.height);
+  const int x1 = std::min(x0 + tile_size, target.image.width);
+  const int y1 = std::min(y0 + tile_size, target.image.height);
   const std::size_t spp = prep.offsets.size();
   const std::size_t count = static_cast<std::size_t>(x1 - x0) * (y1 - y0) * spp;
   if (prep.skip_empty_tiles && tile_misses_everything(prep, x0, y0, x1, y1)) {
     totals.primary_rays += static_cast<std::int64_t>(count);
     totals.in_empty_tiles += static_cast<std::int64_t>(count);
+    if (!target.zeroed) store_zero_rows(x0, y0, x1, y1, target.image);
     return;
   }
   hits.resize(count);
@@ -744,13 +760,13 @@ void render_tile(const Prepared& prep, int x0, int y0, Image& image,
 
   start = Clock::now();
   if (spp == 1)
-    write_tile_rows<true>(prep, hits.data(), shaded.data(), x0, y0, x1, y1, image);
+    write_tile_rows<true>(prep, hits.data(), shaded.data(), x0, y0, x1, y1, target);
   else
-    write_tile_rows<false>(prep, hits.data(), shaded.data(), x0, y0, x1, y1, image);
+    write_tile_rows<false>(prep, hits.data(), shaded.data(), x0, y0, x1, y1, target);
   totals.output += seconds_since(start);
 }
 
-using TileFunction = void (*)(const Prepared&, int, int, Image&,
+using TileFunction = void (*)(const Prepared&, int, int, const Target&,
                               std::vector<SampleHit>&, std::vector<ShadedSample>&,
                               std::vector<Ray>&, ThreadTotals&);
 
@@ -855,7 +871,15 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
   const TileFunction kernel = select_kernel(kernel_flags(effects, prep.highlight));
   const double setup_seconds = seconds_since(start);
 
-  Image image(scene.image.width, scene.image.height, output_channels(options.extra_channels));
+  // Pixels from the last image released, when it had this size: every tile then stores
+  // every row, and the kernel zeroes no fresh pages (docs/performance.md).
+  std::vector<std::string> channels = output_channels(options.extra_channels);
+  const std::size_t floats =
+      static_cast<std::size_t>(scene.image.width) * scene.image.height * channels.size();
+  bool zeroed = true;
+  Image image(scene.image.width, scene.image.height, std::move(channels),
+              PixelBuffer::for_overwrite(floats, &zeroed));
+  const Target target{image, zeroed};
   const bool layout_holds =
       image.channel_count() == (options.extra_channels ? channel::count_extra : channel::count) &&
       image.channel_index("R") == channel::r && image.channel_index("A") == channel::a &&
@@ -881,7 +905,7 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
     std::vector<ShadedSample> shaded;
     std::vector<Ray> rays;
     for (int tile = next_tile++; tile < tile_count; tile = next_tile++)
-      kernel(prep, (tile % tiles_x) * tile_size, (tile / tiles_x) * tile_size, image, hits,
+      kernel(prep, (tile % tiles_x) * tile_size, (tile / tiles_x) * tile_size, target, hits,
              shaded, rays, totals[index]);
     store_fence();  // this thread's streaming stores into the image, before the join
   };
@@ -894,6 +918,7 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
     *stats = RenderStats{};
     stats->effects = effects;
     stats->threads = threads;
+    stats->reused_pixels = !zeroed;
     for (const ThreadTotals& t : totals) {
       stats->primary_rays += t.primary_rays;
       stats->hits += t.hits;

@@ -49,6 +49,7 @@ struct RenderOptions {
 struct RenderStats {
   Effects effects;                 // the kernel that ran
   int threads = 0;
+  bool reused_pixels = false;      // the image took a released image's pixels (image.h)
   std::int64_t primary_rays = 0;   // camera samples traced
   std::int64_t hits = 0;           // samples that hit an object
   std::int64_t shadow_rays = 0;

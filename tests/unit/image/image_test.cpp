@@ -268,6 +268,58 @@ TEST(OiioPlugin, DifferenceAndColourMapThroughThePlugin) {
   EXPECT_NE(api.colour_map(values, 2, 1, "no-such-map", rgb), nullptr);
 }
 
+// PixelBuffer::for_overwrite takes the mapping of the last large buffer released when
+// the size matches, with its values; nothing else ever does.
+TEST(PixelBuffer, ForOverwriteReusesOnlyTheReleasedMappingOfItsSize) {
+  const std::size_t n = std::size_t(3) << 20;  // 12 MiB: its own mapping
+  {
+    PixelBuffer first(n);
+    first[n / 2] = 7.0f;
+  }
+  // A plain buffer of the same size never takes it: zeros, always.
+  {
+    PixelBuffer plain(n);
+    EXPECT_EQ(plain[n / 2], 0.0f);
+  }
+  // `plain` was released in turn and is now the spare, still holding zeros at n / 2,
+  // while `first` went back to the kernel. Write a mark for the next owner to find.
+  bool zeroed = true;
+  float* spare = nullptr;
+  {
+    PixelBuffer again = PixelBuffer::for_overwrite(n, &zeroed);
+    EXPECT_FALSE(zeroed);
+    again[n / 3] = 5.0f;
+    spare = again.data();
+  }
+  PixelBuffer taken = PixelBuffer::for_overwrite(n, &zeroed);
+  EXPECT_FALSE(zeroed);
+  EXPECT_EQ(taken.data(), spare);
+  EXPECT_EQ(taken[n / 3], 5.0f);  // whatever the released buffer held
+  // The spare is taken: the next one is new, and zeros.
+  PixelBuffer next = PixelBuffer::for_overwrite(n, &zeroed);
+  EXPECT_TRUE(zeroed);
+  EXPECT_EQ(next[n / 3], 0.0f);
+  // Another size is never the spare's.
+  { PixelBuffer released_again(n); }
+  PixelBuffer other = PixelBuffer::for_overwrite(n + 1024, &zeroed);
+  EXPECT_TRUE(zeroed);
+  // Small buffers (calloc) and ones above 128 MiB are not kept.
+  { PixelBuffer small(1000); }
+  PixelBuffer small_again = PixelBuffer::for_overwrite(1000, &zeroed);
+  EXPECT_TRUE(zeroed);
+  const std::size_t huge = (std::size_t(129) << 20) / sizeof(float);
+  { PixelBuffer big(huge); }
+  PixelBuffer big_again = PixelBuffer::for_overwrite(huge, &zeroed);
+  EXPECT_TRUE(zeroed);
+}
+
+TEST(Image, TakesOnlyAPixelBufferOfItsSize) {
+  bool zeroed = false;
+  const Image image(4, 3, {"R", "G"}, PixelBuffer::for_overwrite(24, &zeroed));
+  EXPECT_EQ(image.pixels.size(), 24u);
+  EXPECT_THROW(Image(4, 3, {"R"}, PixelBuffer(24)), std::logic_error);
+}
+
 TEST(Srgb, TransferFunction) {
   EXPECT_EQ(srgb_encode(0.0), 0.0);
   EXPECT_EQ(srgb_encode(1.0), 1.0);

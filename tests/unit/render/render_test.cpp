@@ -457,6 +457,38 @@ TEST(Render, BitIdenticalAcrossThreadCounts) {
   EXPECT_TRUE(same_bits(again, reference));
 }
 
+// render() may take the pixels of the last image released (PixelBuffer::for_overwrite);
+// then it stores every row itself, so nothing of the earlier image shows through. The
+// earlier image here covers every pixel; the later one has empty tiles and uncovered
+// rows, and must equal the same render into fresh zeros, with and without the extra
+// channels and with 4 samples per pixel.
+TEST(Render, ReusedPixelsNeverShowThrough) {
+  Scene later = load_scene(ADSX_SOURCE_DIR "/golden/scenes/phong-positional.json");
+  Scene earlier = load_scene(ADSX_SOURCE_DIR "/golden/scenes/camera-inside-tube.json");
+  for (Scene* scene : {&later, &earlier}) {
+    scene->image.width = 240;  // 240² · 13 floats: its own mapping (≥ 2 MiB), reusable
+    scene->image.height = 200;
+  }
+  Scene other_size = later;
+  other_size.image.width = 300;
+  for (const char* mode : {"plain", "extra channels", "4 spp"}) {
+    RenderOptions options;
+    options.extra_channels = std::string(mode) == "extra channels";
+    if (std::string(mode) == "4 spp") options.samples_per_pixel = 4;
+    render(other_size, options);  // leaves a spare of another size: the next is fresh
+    RenderStats stats;
+    const Image fresh = render(later, options, &stats);
+    ASSERT_FALSE(stats.reused_pixels) << mode;
+    {
+      const Image full = render(earlier, options, &stats);
+      ASSERT_EQ(stats.hits, stats.primary_rays) << mode << ": the earlier image covers everything";
+    }
+    const Image reused = render(later, options, &stats);
+    ASSERT_TRUE(stats.reused_pixels) << mode;
+    EXPECT_TRUE(same_bits(reused, fresh)) << mode;
+  }
+}
+
 // The coherent path (intersect_torus_near from the neighbouring sample's hit) answers
 // most primary hits of an analytic torus, and its image is the robust solver's to
 // within one float ULP in every channel.
