@@ -328,8 +328,10 @@ void camera_row(const Prepared& prep, int x0, int x1, int y, Ray* rays) {
     double px[ray_lanes], py[ray_lanes], dir[3][ray_lanes];
     for (int i = 0; i < ray_lanes; ++i) {
       const std::size_t sample = std::min(j + i, count - 1);  // spare lanes repeat one
-      const SampleOffset& o = prep.offsets[sample % spp];
-      px[i] = x0 + static_cast<int>(sample / spp) + 0.5 + o.dx;
+      // One sample per pixel: no integer divisions by spp, two per lane otherwise.
+      const std::size_t pixel = spp == 1 ? sample : sample / spp;
+      const SampleOffset& o = prep.offsets[spp == 1 ? 0 : sample % spp];
+      px[i] = x0 + static_cast<int>(pixel) + 0.5 + o.dx;
       py[i] = y + 0.5 + o.dy;
     }
     camera_directions(prep.camera, px, py, dir);
