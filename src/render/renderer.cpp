@@ -642,6 +642,36 @@ void store_fence() {
 #endif
 }
 
+// The optional channels of a pixel, from its first covered sample.
+void extra_channels(const SampleHit& hit, const ShadedSample& shaded, float* pixel) {
+  for (int c = 0; c < 3; ++c) pixel[channel::normal + c] = static_cast<float>(shaded.normal[c]);
+  pixel[channel::depth] = static_cast<float>(shaded.depth);
+  pixel[channel::id] = static_cast<float>(hit.object + 1);
+}
+
+#if defined(__SSE2__)
+// The 13 floats of a pixel that its one sample covers, from the sample's terms in
+// memory, two doubles at a time: the same sums as write_tile_rows' loop (0 + each term,
+// then (ambient + diffuse) + specular), with to_float's clamp and rounding
+// (MINPD, MAXPD and CVTPD2PS decide and round per value as their scalar forms).
+void one_sample_pixel(const AdsTerms& terms, float* pixel) {
+  static_assert(sizeof(AdsTerms) == 9 * sizeof(double), "ambient, diffuse, specular: 9 doubles");
+  const double* term = &terms.ambient[0];
+  const __m128d zero = _mm_setzero_pd(), high = _mm_set1_pd(FLT_MAX), low = _mm_set1_pd(-FLT_MAX);
+  const auto to_floats = [&](__m128d v) { return _mm_cvtpd_ps(_mm_max_pd(low, _mm_min_pd(high, v))); };
+  const auto pair = [&](int k) { return _mm_add_pd(zero, _mm_loadu_pd(term + k)); };
+  const auto single = [&](int k) { return _mm_add_sd(zero, _mm_load_sd(term + k)); };
+  for (int k = 0; k < 8; k += 2)
+    _mm_storel_pi(reinterpret_cast<__m64*>(pixel + channel::ambient + k), to_floats(pair(k)));
+  pixel[channel::ambient + 8] = _mm_cvtss_f32(to_floats(single(8)));
+  const __m128d combined01 = _mm_add_pd(_mm_add_pd(pair(0), pair(3)), pair(6));
+  const __m128d combined2 = _mm_add_sd(_mm_add_sd(single(2), single(5)), single(8));
+  _mm_storel_pi(reinterpret_cast<__m64*>(pixel + channel::r), to_floats(combined01));
+  pixel[channel::r + 2] = _mm_cvtss_f32(to_floats(combined2));
+  pixel[channel::a] = 1.0f;
+}
+#endif
+
 // The image render() writes into, and whether its pixels start as zeros (else they hold
 // an earlier image's values: PixelBuffer::for_overwrite).
 struct Target {
@@ -674,6 +704,16 @@ void write_tile_rows(const Prepared& prep, const SampleHit* hits, const ShadedSa
     std::fill(row, row + row_floats, 0.0f);
     bool any_covered = false;
     for (float* pixel = row; pixel < row + row_floats; pixel += stride) {
+#if defined(__SSE2__)
+      if constexpr (OneSample) {
+        const std::size_t sample = s++;
+        if (hits[sample].object < 0) continue;
+        any_covered = true;
+        one_sample_pixel(shaded[sample].terms, pixel);
+        if (extra) extra_channels(hits[sample], shaded[sample], pixel);
+        continue;
+      }
+#endif
       AdsTerms sum;
       int covered = 0;
       std::size_t first = 0;  // the first covered sample
@@ -696,11 +736,7 @@ void write_tile_rows(const Prepared& prep, const SampleHit* hits, const ShadedSa
         pixel[channel::specular + c] = to_float(specular[c]);
       }
       pixel[channel::a] = static_cast<float>(covered * inv_spp);
-      if (extra) {
-        for (int c = 0; c < 3; ++c) pixel[channel::normal + c] = static_cast<float>(shaded[first].normal[c]);
-        pixel[channel::depth] = static_cast<float>(shaded[first].depth);
-        pixel[channel::id] = static_cast<float>(hits[first].object + 1);
-      }
+      if (extra) extra_channels(hits[first], shaded[first], pixel);
     }
     if (any_covered || !target.zeroed) store_floats(&target.image.at(x0, y, 0), row, row_floats);
   }
