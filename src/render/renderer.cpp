@@ -317,7 +317,12 @@ int intersect_samples(const Prepared& prep, const Ray* rays, const Neighbours& f
       }
   }
   for (int i = 0; i < n; ++i) hits[i].t = nearest[i];
-  return __builtin_popcount(coherent);
+  // The 8 bits counted in place: the baseline x86-64 build has no POPCNT, and
+  // __builtin_popcount became a libgcc call.
+  static_assert(torus_packet_lanes == 8, "counts 8 bits");
+  coherent = coherent - ((coherent >> 1) & 0x55u);
+  coherent = (coherent & 0x33u) + ((coherent >> 2) & 0x33u);
+  return static_cast<int>((coherent + (coherent >> 4)) & 0x0Fu);
 }
 
 // The camera rays of one tile row, 8 at a time (ray_lanes.h): ray_through's bits.
