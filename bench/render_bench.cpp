@@ -23,13 +23,14 @@ adsx::Scene default_scene() {
 }
 
 void run(benchmark::State& state, const adsx::Effects& effects, bool coherent = true,
-         const char* packet_variant = "") {
+         const char* packet_variant = "", bool reuse_pixels = true) {
   const adsx::Scene scene = default_scene();
   adsx::RenderOptions options;
   options.threads = static_cast<int>(state.range(0));
   options.force_effects = effects;
   options.coherent_primary_rays = coherent;
   options.packet_variant = packet_variant;
+  options.reuse_released_pixels = reuse_pixels;
   std::int64_t rays = 0;
   double intersect = 0.0, shade = 0.0, output = 0.0;
   for (auto _ : state) {
@@ -60,7 +61,14 @@ adsx::Effects effects(bool ambient, bool diffuse, bool specular, bool attenuatio
 
 void BM_AmbientOnly(benchmark::State& s) { run(s, effects(true, false, false, false, false)); }
 void BM_AmbientDiffuse(benchmark::State& s) { run(s, effects(true, true, false, false, false)); }
+// Each render after the first takes the pixels of the image the one before released
+// (PixelBuffer::for_overwrite), as repeated renders in one process do.
 void BM_FullAds(benchmark::State& s) { run(s, effects(true, true, true, false, false)); }
+// Fresh zeros for every render, as the one render of a new process gets: the kernel
+// zeroes each page the render touches.
+void BM_FullAdsFreshImage(benchmark::State& s) {
+  run(s, effects(true, true, true, false, false), true, "", false);
+}
 // Every primary ray through the robust solver, without the neighbouring hit's start.
 void BM_FullAdsRobustOnly(benchmark::State& s) { run(s, effects(true, true, true, false, false), false); }
 // The coherent path in each packet variant (geometry/torus_packet.h); the default
@@ -71,8 +79,8 @@ void BM_FullAdsPacketScalar(benchmark::State& s) { run(s, effects(true, true, tr
 void BM_FullAdsAttenuation(benchmark::State& s) { run(s, effects(true, true, true, true, false)); }
 void BM_FullAdsShadows(benchmark::State& s) { run(s, effects(true, true, true, false, true)); }
 
-// The memory floor under every kernel above: a fresh canonical image (what render()
-// allocates) and only the stores of the output loop. The pixels are copied from a
+// The memory floor under BM_FullAdsFreshImage: a fresh canonical image (what the first
+// render() of a process allocates) and only the stores of the output loop. The pixels are copied from a
 // finished render, one 16-pixel tile row at a time wherever the row covers anything,
 // with the render's tiles shared out between the threads the same way.
 void BM_ImageStoresOnly(benchmark::State& state) {
@@ -110,6 +118,7 @@ BENCHMARK(BM_ImageStoresOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Us
 BENCHMARK(BM_AmbientOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_AmbientDiffuse)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullAds)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FullAdsFreshImage)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullAdsRobustOnly)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullAdsPacketAvx2)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullAdsPacketSse2)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -921,7 +921,8 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
       static_cast<std::size_t>(scene.image.width) * scene.image.height * channels.size();
   bool zeroed = true;
   Image image(scene.image.width, scene.image.height, std::move(channels),
-              PixelBuffer::for_overwrite(floats, &zeroed));
+              options.reuse_released_pixels ? PixelBuffer::for_overwrite(floats, &zeroed)
+                                            : PixelBuffer(floats));
   const Target target{image, zeroed};
   const bool layout_holds =
       image.channel_count() == (options.extra_channels ? channel::count_extra : channel::count) &&

@@ -40,6 +40,9 @@ struct RenderOptions {
   bool lane_shading = true;
   // Tests and benchmarks only: false traces tiles that no object can reach too.
   bool skip_empty_tiles = true;
+  // Benchmarks only: false never takes a released image's pixels (image.h,
+  // PixelBuffer::for_overwrite): fresh zeros, as the one render of a new process gets.
+  bool reuse_released_pixels = true;
   // Benchmarks only: the packet variant of geometry/torus_packet.h the coherent path
   // uses ("avx512", "avx2", "sse2", "scalar"); empty, or one this CPU cannot run, means
   // the widest it can. Every variant gives the same bits.
