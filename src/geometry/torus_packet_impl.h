@@ -165,24 +165,41 @@ vm make_frame(const TorusScalars& k, const vd o[3], const vd d[3], double t_min,
   return keep;
 }
 
+constexpr int N = torus_packet_lanes / W;  // vectors per packet
+
+// One vector of a packet (lanes W·h … W·h + W − 1) between its frame and its answer.
+struct VectorState {
+  FrameW fr;
+  vm framed, hinted;  // lanes asked whose frame may hold a root; those with a hint
+  vd s;               // the Newton iterate
+};
+
 // polish_root with hint_newton_steps: Newton on the geometric f until a step is below
-// trusted_last_step. Returns the lanes that converged; s moves only while a lane runs.
-vm polish_root(const TorusScalars& k, const FrameW& fr, vd& s, vm running) {
-  vm converged = vm{};
-  for (int it = 0; it < hint_newton_steps && any(running); ++it) {
-    const vd fs = geometric_f(k, fr, s);
-    const vm zero_f = running & ADSX_CMP(fs == 0.0);
-    converged |= zero_f;
-    running &= ~zero_f;
-    const vd df = poly_df(fr, s);
-    running &= ~ADSX_CMP(df == 0.0);  // a flat f: the scalar code gives up
-    const vd step = fs / df;
-    s = sel(running, s - step, s);
-    const vm small = running & ADSX_CMP(vabs(step) <= trusted_last_step);
-    converged |= small;
-    running &= ~small;
+// trusted_last_step, for the N vectors of a packet in lockstep, so that their chains of
+// dependent square roots and divisions overlap (one vector's chain alone leaves the
+// units idle). Returns in converged the lanes that converged; s moves only while a lane
+// runs, so the extra rounds a lane sits out while others run change nothing.
+void polish_roots(const TorusScalars& k, VectorState v[N], vm running[N], vm converged[N]) {
+  for (int h = 0; h < N; ++h) converged[h] = vm{};
+  for (int it = 0; it < hint_newton_steps; ++it) {
+    vm still = vm{};
+    for (int h = 0; h < N; ++h) still |= running[h];
+    if (!any(still)) return;
+    for (int h = 0; h < N; ++h) {
+      if (!any(running[h])) continue;
+      const vd fs = geometric_f(k, v[h].fr, v[h].s);
+      const vm zero_f = running[h] & ADSX_CMP(fs == 0.0);
+      converged[h] |= zero_f;
+      running[h] &= ~zero_f;
+      const vd df = poly_df(v[h].fr, v[h].s);
+      running[h] &= ~ADSX_CMP(df == 0.0);  // a flat f: the scalar code gives up
+      const vd step = fs / df;
+      v[h].s = sel(running[h], v[h].s - step, v[h].s);
+      const vm small = running[h] & ADSX_CMP(vabs(step) <= trusted_last_step);
+      converged[h] |= small;
+      running[h] &= ~small;
+    }
   }
-  return converged;
 }
 
 // bernstein_below, for all lanes at once: the subdivision runs while any lane needs it.
@@ -273,10 +290,10 @@ vd load(const double* lanes) {
   return v;
 }
 
-// W lanes starting at `first`: those the coherent path certifies get their t; those
-// whose frame or miss certificate rules out a root are done; the rest are undecided.
-void certify_lanes(const TorusScalars& k, const TorusRayPacket& packet, int first,
-                   double t_min, PacketCertificate& out) {
+// make_frame for one vector, then hinted_first_root's start (its Newton rounds run for
+// all vectors at once, in polish_roots).
+void frame_vector(const TorusScalars& k, const TorusRayPacket& packet, int first, double t_min,
+                  VectorState& v) {
   vd o[3], d[3];
   for (int axis = 0; axis < 3; ++axis) {
     o[axis] = load(packet.origin[axis] + first);
@@ -284,19 +301,24 @@ void certify_lanes(const TorusScalars& k, const TorusRayPacket& packet, int firs
   }
   const vd t_max = load(packet.t_max + first);
   const vm asked = mask_from_bits(packet.active >> first);
-
-  FrameW fr;
-  const vm framed = asked & make_frame(k, o, d, t_min, t_max, fr);
+  v.framed = asked & make_frame(k, o, d, t_min, t_max, v.fr);
   // hinted_first_root, then intersect_torus_near's range check.
-  const vd s_hint = (load(packet.t_hint + first) - fr.t_c) / fr.t_per_s;
-  const vm hinted = framed & ADSX_CMP(s_hint == s_hint);  // not NaN
-  vd s = vmin(vmax(s_hint, fr.lo), fr.hi);
-  vm certified = polish_root(k, fr, s, hinted);
-  certified &= ADSX_CMP(s > fr.lo) & ADSX_CMP(s < fr.hi);
-  if (any(certified)) certified &= first_root_certified(fr, s);
-  const vd t = fr.t_c + s * fr.t_per_s;
+  const vd s_hint = (load(packet.t_hint + first) - v.fr.t_c) / v.fr.t_per_s;
+  v.hinted = v.framed & ADSX_CMP(s_hint == s_hint);  // not NaN
+  v.s = vmin(vmax(s_hint, v.fr.lo), v.fr.hi);
+}
+
+// After Newton: the lanes the coherent path certifies get their t; those whose frame or
+// miss certificate rules out a root are done; the rest are undecided.
+void settle_vector(const TorusRayPacket& packet, int first, double t_min, const VectorState& v,
+                   vm certified, PacketCertificate& out) {
+  const FrameW& fr = v.fr;
+  const vd t_max = load(packet.t_max + first);
+  certified &= ADSX_CMP(v.s > fr.lo) & ADSX_CMP(v.s < fr.hi);
+  if (any(certified)) certified &= first_root_certified(fr, v.s);
+  const vd t = fr.t_c + v.s * fr.t_per_s;
   certified &= ADSX_CMP(t > t_min) & ADSX_CMP(t < t_max);
-  vm undecided = framed & ~certified;
+  vm undecided = v.framed & ~certified;
   if (any(undecided)) undecided &= ~certified_miss(fr);
 
   out.undecided |= lane_bits(undecided) << first;
@@ -317,8 +339,19 @@ void certify_packet(const Torus& torus, const TorusRayPacket& packet, double t_m
   const double R = torus.major_radius, r = torus.minor_radius;
   if (!(R + r > 0.0) || !(r >= 0.0) || !(R >= 0.0)) return;  // make_frame's torus check
   const TorusScalars k = torus_scalars(torus);
-  for (int first = 0; first < torus_packet_lanes; first += W)
-    if (packet.active & (((1u << W) - 1u) << first)) certify_lanes(k, packet, first, t_min, out);
+  VectorState v[N];
+  vm running[N], converged[N];
+  for (int h = 0; h < N; ++h) {
+    if (packet.active & (((1u << W) - 1u) << (W * h))) {
+      frame_vector(k, packet, W * h, t_min, v[h]);
+    } else {
+      v[h] = VectorState{};  // no lane asked: framed and hinted are empty
+    }
+    running[h] = v[h].hinted;
+  }
+  polish_roots(k, v, running, converged);
+  for (int h = 0; h < N; ++h)
+    if (any(v[h].framed)) settle_vector(packet, W * h, t_min, v[h], converged[h], out);
 }
 
 }  // namespace adsx::ADSX_PACKET_NAMESPACE

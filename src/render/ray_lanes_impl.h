@@ -9,50 +9,62 @@
 #include "render/ray_lanes.h"
 
 namespace adsx::ADSX_LANES_NAMESPACE {
+
+static_assert(ray_lanes % vector_lanes == 0);
+
 void camera_directions(const PinholeCamera& cam, const double px[ray_lanes],
                        const double py[ray_lanes], double dir[3][ray_lanes]) {
   const double width = cam.width, height = cam.height;
   // x / w is x · (1/w), bit for bit, when w is a power of two: 1/w is exact and both
   // scale x by it exactly. The multiply is much cheaper than the division.
   const auto power_of_two = [](int n) { return n > 0 && (n & (n - 1)) == 0; };
-  const lanes sx = power_of_two(cam.width) ? load(px) * (1.0 / width) : load(px) / width;
-  const lanes sy = power_of_two(cam.height) ? load(py) * (1.0 / height) : load(py) / height;
-  const lanes ndc_x = sx * 2.0 - 1.0;
-  const lanes ndc_y = 1.0 - sy * 2.0;
-  const lanes a = ndc_x * cam.half_width, b = ndc_y * cam.half_height;
-  const lanes x = cam.forward.x + a * cam.right.x + b * cam.true_up.x;
-  const lanes y = cam.forward.y + a * cam.right.y + b * cam.true_up.y;
-  const lanes z = cam.forward.z + a * cam.right.z + b * cam.true_up.z;
-  // glm::normalize: v · (1 / sqrt(v·v)).
-  const lanes inv = 1.0 / square_root(x * x + y * y + z * z);
-  store(dir[0], x * inv);
-  store(dir[1], y * inv);
-  store(dir[2], z * inv);
+  const bool scale_x = power_of_two(cam.width), scale_y = power_of_two(cam.height);
+  for (int k = 0; k < ray_lanes; k += vector_lanes) {
+    const lanes sx = scale_x ? load(px + k) * (1.0 / width) : load(px + k) / width;
+    const lanes sy = scale_y ? load(py + k) * (1.0 / height) : load(py + k) / height;
+    const lanes ndc_x = sx * 2.0 - 1.0;
+    const lanes ndc_y = 1.0 - sy * 2.0;
+    const lanes a = ndc_x * cam.half_width, b = ndc_y * cam.half_height;
+    const lanes x = cam.forward.x + a * cam.right.x + b * cam.true_up.x;
+    const lanes y = cam.forward.y + a * cam.right.y + b * cam.true_up.y;
+    const lanes z = cam.forward.z + a * cam.right.z + b * cam.true_up.z;
+    // glm::normalize: v · (1 / sqrt(v·v)).
+    const lanes inv = 1.0 / square_root(x * x + y * y + z * z);
+    store(dir[0] + k, x * inv);
+    store(dir[1] + k, y * inv);
+    store(dir[2] + k, z * inv);
+  }
 }
 
 unsigned reaching_lanes(const double oc[3], double c, const double dir[3][ray_lanes],
                         const double nearest[ray_lanes]) {
   if (c <= 0.0) return (1u << ray_lanes) - 1u;  // the origin is inside the sphere
-  const lanes b = oc[0] * load(dir[0]) + oc[1] * load(dir[1]) + oc[2] * load(dir[2]);
-  const lanes disc = b * b - c;
-  const lanes limit = load(nearest);
-  // Not pointing away and not passing by; then the entry distance matters only behind
-  // an earlier hit (sqrt of a negative disc gives NaN, in a lane already ruled out).
-  const lane_mask passes = ~((lane_mask)(b >= 0.0) | (lane_mask)(disc < 0.0));
-  // Its square root (a slow instruction) is left out while no lane has an earlier hit:
-  // then every lane is in time.
-  const lane_mask unlimited = (lane_mask)(limit == infinity);
-  const lane_mask in_time =
-      all(unlimited) ? unlimited : unlimited | ~(lane_mask)(-b - square_root(disc) > limit);
-  return lane_bits(passes & in_time);
+  unsigned reaching = 0;
+  for (int k = 0; k < ray_lanes; k += vector_lanes) {
+    const lanes b = oc[0] * load(dir[0] + k) + oc[1] * load(dir[1] + k) + oc[2] * load(dir[2] + k);
+    const lanes disc = b * b - c;
+    const lanes limit = load(nearest + k);
+    // Not pointing away and not passing by; then the entry distance matters only behind
+    // an earlier hit (sqrt of a negative disc gives NaN, in a lane already ruled out).
+    const lane_mask passes = ~((lane_mask)(b >= 0.0) | (lane_mask)(disc < 0.0));
+    // Its square root (a slow instruction) is left out while no lane has an earlier hit:
+    // then every lane is in time.
+    const lane_mask unlimited = (lane_mask)(limit == infinity);
+    const lane_mask in_time =
+        all(unlimited) ? unlimited : unlimited | ~(lane_mask)(-b - square_root(disc) > limit);
+    reaching |= lane_bits(passes & in_time) << k;
+  }
+  return reaching;
 }
 
 void apply_vector_lanes(const double* m, const double in[3][ray_lanes],
                         double out[3][ray_lanes]) {
-  const lanes x = load(in[0]), y = load(in[1]), z = load(in[2]);
-  for (int row = 0; row < 3; ++row)
-    // glm's mat4 · vec4 with w = 0: (m0·x + m1·y) + (m2·z + m3·0), column k at m + 4k.
-    store(out[row], (m[row] * x + m[4 + row] * y) + (m[8 + row] * z + m[12 + row] * 0.0));
+  for (int k = 0; k < ray_lanes; k += vector_lanes) {
+    const lanes x = load(in[0] + k), y = load(in[1] + k), z = load(in[2] + k);
+    for (int row = 0; row < 3; ++row)
+      // glm's mat4 · vec4 with w = 0: (m0·x + m1·y) + (m2·z + m3·0), column k at m + 4k.
+      store(out[row] + k, (m[row] * x + m[4 + row] * y) + (m[8 + row] * z + m[12 + row] * 0.0));
+  }
 }
 
 }  // namespace adsx::ADSX_LANES_NAMESPACE

@@ -14,7 +14,7 @@
 namespace adsx::ADSX_LANES_NAMESPACE {
 namespace {
 
-constexpr int W = shade_lanes_count;
+static_assert(shade_lanes_count % vector_lanes == 0);
 typedef lane_mask mask;
 
 struct V3 {
@@ -51,7 +51,7 @@ ADSX_LANE_INLINE V3 world_normal(const double* m_inv, const V3& n) {
 
 // unit_power.h's operations on lanes.
 struct LanePowerOps {
-  typedef unsigned long long Bits __attribute__((vector_size(8 * W)));
+  typedef unsigned long long Bits __attribute__((vector_size(8 * vector_lanes)));
   static ADSX_LANE_INLINE Bits bits(lanes x) { return (Bits)x; }
   static ADSX_LANE_INLINE lanes from_bits(Bits u) { return (lanes)u; }
   static ADSX_LANE_INLINE Bits bit_constant(unsigned long long u) { return Bits{} + u; }
@@ -79,7 +79,7 @@ ADSX_LANE_INLINE lanes highlight_power_lanes(lanes c, double n, mask lit) {
   p = select(computed & ~(mask)(p < 1e-300), p, lanes{} + 0.0);
   const mask by_pow = lit & ~(zero | below | computed);
   if (any(by_pow))
-    for (int i = 0; i < W; ++i)
+    for (int i = 0; i < vector_lanes; ++i)
       if (by_pow[i]) p[i] = highlight_power(c[i], n);
   return select(lit, p, lanes{} + 0.0);
 }
@@ -124,7 +124,7 @@ ADSX_LANE_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& lig
   if (s.spot && light.spot) {
     const lanes cos_theta = -dot(l, V3{lanes{} + light.spot_axis.x, lanes{} + light.spot_axis.y,
                                       lanes{} + light.spot_axis.z});
-    for (int i = 0; i < W; ++i)
+    for (int i = 0; i < vector_lanes; ++i)
       if (lit[i]) factor[i] *= spot_factor(cos_theta[i], light.cos_cutoff, light.exponent);
     lit &= ~(mask)(factor == 0.0);
   }
@@ -145,30 +145,35 @@ ADSX_LANE_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& lig
 
 }  // namespace
 
-void shade_lanes(const LaneShading& s, const LaneHits& hits, LaneShaded& out) {
-  const V3 dir{load(hits.dir[0]), load(hits.dir[1]), load(hits.dir[2])};
-  const lanes t = load(hits.t);
+// shade_lanes for the vector of lanes k … k + vector_lanes − 1.
+static ADSX_LANE_INLINE void shade_vector(const LaneShading& s, const LaneHits& hits, LaneShaded& out, int k) {
+  const V3 dir{load(hits.dir[0] + k), load(hits.dir[1] + k), load(hits.dir[2] + k)};
+  const lanes t = load(hits.t + k);
   // Ray::at, then PinholeCamera::depth_of.
   const V3 p{s.eye.x + t * dir.x, s.eye.y + t * dir.y, s.eye.z + t * dir.z};
-  store(out.depth, (p.x - s.eye.x) * s.forward.x + (p.y - s.eye.y) * s.forward.y +
+  store(out.depth + k, (p.x - s.eye.x) * s.forward.x + (p.y - s.eye.y) * s.forward.y +
                        (p.z - s.eye.z) * s.forward.z);
-  const V3 p_object{load(hits.p_object[0]), load(hits.p_object[1]), load(hits.p_object[2])};
+  const V3 p_object{load(hits.p_object[0] + k), load(hits.p_object[1] + k), load(hits.p_object[2] + k)};
   V3 n = world_normal(s.object_from_world, torus_normal_lanes(s.torus, p_object));
   const V3 v{-dir.x, -dir.y, -dir.z};
   const mask away = (mask)(dot(n, v) < 0.0);
   n = {select(away, -n.x, n.x), select(away, -n.y, n.y), select(away, -n.z, n.z)};
-  store(out.normal[0], n.x);
-  store(out.normal[1], n.y);
-  store(out.normal[2], n.z);
+  store(out.normal[0] + k, n.x);
+  store(out.normal[1] + k, n.y);
+  store(out.normal[2] + k, n.z);
   V3 diffuse{lanes{} + 0.0, lanes{} + 0.0, lanes{} + 0.0}, specular = diffuse;
   if (s.lights_needed)
     for (int i = 0; i < s.light_count; ++i) add_light_lanes(s, s.lights[i], p, n, v, diffuse, specular);
-  store(out.diffuse[0], diffuse.x);
-  store(out.diffuse[1], diffuse.y);
-  store(out.diffuse[2], diffuse.z);
-  store(out.specular[0], specular.x);
-  store(out.specular[1], specular.y);
-  store(out.specular[2], specular.z);
+  store(out.diffuse[0] + k, diffuse.x);
+  store(out.diffuse[1] + k, diffuse.y);
+  store(out.diffuse[2] + k, diffuse.z);
+  store(out.specular[0] + k, specular.x);
+  store(out.specular[1] + k, specular.y);
+  store(out.specular[2] + k, specular.z);
+}
+
+void shade_lanes(const LaneShading& s, const LaneHits& hits, LaneShaded& out) {
+  for (int k = 0; k < shade_lanes_count; k += vector_lanes) shade_vector(s, hits, out, k);
 }
 
 }  // namespace adsx::ADSX_LANES_NAMESPACE
