@@ -143,16 +143,19 @@ ADSX_LANE_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& lig
   }
 }
 
-}  // namespace
-
-// shade_lanes for the vector of lanes k … k + vector_lanes − 1.
-static ADSX_LANE_INLINE void shade_vector(const LaneShading& s, const LaneHits& hits, LaneShaded& out, int k) {
+// The hit point and the facing normal of the lanes k … k + vector_lanes − 1; stores
+// their depth and normal.
+struct Surface {
+  V3 p, n, v;  // world point, facing normal, towards the eye
+};
+ADSX_LANE_INLINE Surface surface_vector(const LaneShading& s, const LaneHits& hits, LaneShaded& out,
+                                               int k) {
   const V3 dir{load(hits.dir[0] + k), load(hits.dir[1] + k), load(hits.dir[2] + k)};
   const lanes t = load(hits.t + k);
   // Ray::at, then PinholeCamera::depth_of.
   const V3 p{s.eye.x + t * dir.x, s.eye.y + t * dir.y, s.eye.z + t * dir.z};
   store(out.depth + k, (p.x - s.eye.x) * s.forward.x + (p.y - s.eye.y) * s.forward.y +
-                       (p.z - s.eye.z) * s.forward.z);
+                           (p.z - s.eye.z) * s.forward.z);
   const V3 p_object{load(hits.p_object[0] + k), load(hits.p_object[1] + k), load(hits.p_object[2] + k)};
   V3 n = world_normal(s.object_from_world, torus_normal_lanes(s.torus, p_object));
   const V3 v{-dir.x, -dir.y, -dir.z};
@@ -161,9 +164,15 @@ static ADSX_LANE_INLINE void shade_vector(const LaneShading& s, const LaneHits& 
   store(out.normal[0] + k, n.x);
   store(out.normal[1] + k, n.y);
   store(out.normal[2] + k, n.z);
+  return {p, n, v};
+}
+
+// The light loop for the lanes k … k + vector_lanes − 1.
+ADSX_LANE_INLINE void light_vector(const LaneShading& s, const Surface& at, LaneShaded& out, int k) {
   V3 diffuse{lanes{} + 0.0, lanes{} + 0.0, lanes{} + 0.0}, specular = diffuse;
   if (s.lights_needed)
-    for (int i = 0; i < s.light_count; ++i) add_light_lanes(s, s.lights[i], p, n, v, diffuse, specular);
+    for (int i = 0; i < s.light_count; ++i)
+      add_light_lanes(s, s.lights[i], at.p, at.n, at.v, diffuse, specular);
   store(out.diffuse[0] + k, diffuse.x);
   store(out.diffuse[1] + k, diffuse.y);
   store(out.diffuse[2] + k, diffuse.z);
@@ -172,8 +181,16 @@ static ADSX_LANE_INLINE void shade_vector(const LaneShading& s, const LaneHits& 
   store(out.specular[2] + k, specular.z);
 }
 
+}  // namespace
+
 void shade_lanes(const LaneShading& s, const LaneHits& hits, LaneShaded& out) {
-  for (int k = 0; k < shade_lanes_count; k += vector_lanes) shade_vector(s, hits, out, k);
+  // Every vector's surface first, then every vector's lights: the surfaces' chains of
+  // dependent square roots and divisions are short enough for the core to run them side
+  // by side, where one vector's whole shading would fill its window.
+  constexpr int parts = shade_lanes_count / vector_lanes;
+  Surface at[parts];
+  for (int h = 0; h < parts; ++h) at[h] = surface_vector(s, hits, out, h * vector_lanes);
+  for (int h = 0; h < parts; ++h) light_vector(s, at[h], out, h * vector_lanes);
 }
 
 }  // namespace adsx::ADSX_LANES_NAMESPACE
