@@ -172,6 +172,7 @@ struct VectorState {
   FrameW fr;
   vm framed, hinted;  // lanes asked whose frame may hold a root; those with a hint
   vd s;               // the Newton iterate
+  vd t;               // its depth
 };
 
 // polish_root with hint_newton_steps: Newton on the geometric f until a step is below
@@ -308,25 +309,29 @@ void frame_vector(const TorusScalars& k, const TorusRayPacket& packet, int first
   v.s = vmin(vmax(s_hint, v.fr.lo), v.fr.hi);
 }
 
-// After Newton: the lanes the coherent path certifies get their t; those whose frame or
-// miss certificate rules out a root are done; the rest are undecided.
-void settle_vector(const TorusRayPacket& packet, int first, double t_min, const VectorState& v,
-                   vm certified, PacketCertificate& out) {
+// After Newton, where the root is certified: in range, first (first_root_certified)
+// and with t in (t_min, t_max). Sets v.t.
+vm certified_roots(const TorusRayPacket& packet, int first, double t_min, VectorState& v,
+                   vm certified) {
   const FrameW& fr = v.fr;
   const vd t_max = load(packet.t_max + first);
   certified &= ADSX_CMP(v.s > fr.lo) & ADSX_CMP(v.s < fr.hi);
   if (any(certified)) certified &= first_root_certified(fr, v.s);
-  const vd t = fr.t_c + v.s * fr.t_per_s;
-  certified &= ADSX_CMP(t > t_min) & ADSX_CMP(t < t_max);
-  vm undecided = v.framed & ~certified;
-  if (any(undecided)) undecided &= ~certified_miss(fr);
+  v.t = fr.t_c + v.s * fr.t_per_s;
+  return certified & ADSX_CMP(v.t > t_min) & ADSX_CMP(v.t < t_max);
+}
 
+// The lanes certified get their t; those whose frame or miss certificate rules out a
+// root are done; the rest are undecided.
+void settle_vector(int first, const VectorState& v, vm certified, PacketCertificate& out) {
+  vm undecided = v.framed & ~certified;
+  if (any(undecided)) undecided &= ~certified_miss(v.fr);
   out.undecided |= lane_bits(undecided) << first;
   const unsigned certified_bits = lane_bits(certified);
   out.certified |= certified_bits << first;
   for (unsigned bits = certified_bits; bits != 0; bits &= bits - 1) {
     const int lane = __builtin_ctz(bits);
-    out.t[first + lane] = t[lane];
+    out.t[first + lane] = v.t[lane];
   }
 }
 
@@ -350,8 +355,12 @@ void certify_packet(const Torus& torus, const TorusRayPacket& packet, double t_m
     running[h] = v[h].hinted;
   }
   polish_roots(k, v, running, converged);
+  // Each step for every vector before the next, as in polish_roots.
+  vm certified[N];
   for (int h = 0; h < N; ++h)
-    if (any(v[h].framed)) settle_vector(packet, W * h, t_min, v[h], converged[h], out);
+    certified[h] = any(v[h].framed) ? certified_roots(packet, W * h, t_min, v[h], converged[h]) : vm{};
+  for (int h = 0; h < N; ++h)
+    if (any(v[h].framed)) settle_vector(W * h, v[h], certified[h], out);
 }
 
 }  // namespace adsx::ADSX_PACKET_NAMESPACE
