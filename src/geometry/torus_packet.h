@@ -1,5 +1,6 @@
 #pragma once
-// The coherent path of intersect_torus_near for a packet of 8 rays at once, in SIMD.
+// The coherent path of intersect_torus_near for a packet of 16 rays at once, in SIMD
+// (several vectors per packet, so that their dependent chains overlap).
 // Conventions: as torus.h — object space, dir of any length, t in units of |dir|,
 // double throughout, nothing allocates or throws. Arrays are structure-of-arrays, one
 // slot per lane. Lanes not in `active` are computed on with the others (so fill them,
@@ -17,7 +18,7 @@
 
 namespace adsx {
 
-constexpr int torus_packet_lanes = 8;
+constexpr int torus_packet_lanes = 16;
 
 struct TorusRayPacket {
   double origin[3][torus_packet_lanes];  // [axis][lane]

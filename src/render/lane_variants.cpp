@@ -5,8 +5,6 @@
 
 namespace adsx {
 
-static_assert(ray_lanes == shade_lanes_count);
-
 // Each variant's functions (lanes_<isa>.cpp).
 #define ADSX_DECLARE_LANES(ns)                                                                \
   namespace ns {                                                                              \

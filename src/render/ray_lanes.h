@@ -1,5 +1,5 @@
 #pragma once
-// Private to src/render: the per-ray set-up of 8 primary rays at once, lane by lane in
+// Private to src/render: the per-ray set-up of 16 primary rays at once, lane by lane in
 // structure-of-arrays form, for the packet path of renderer.cpp. Each function repeats
 // the scalar code it names operation for operation (no FMA contraction), so the lanes
 // hold exactly the values the scalar code computes; the render tests compare images
@@ -12,7 +12,7 @@
 
 namespace adsx {
 
-constexpr int ray_lanes = 8;
+constexpr int ray_lanes = 16;  // a torus packet (geometry/torus_packet.h)
 
 // PinholeCamera::ray_through's unit directions for raster positions (px[i], py[i]).
 void camera_directions(const PinholeCamera& camera, const double px[ray_lanes],

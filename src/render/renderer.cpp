@@ -243,7 +243,7 @@ bool intersect_sample(const Prepared& prep, const Ray& ray, const SampleHit* nea
   return coherent;
 }
 
-// The answered samples a group of 8 takes its coherent-path starts from: for lane i,
+// The answered samples a group of samples takes its coherent-path starts from: for lane i,
 // nearest[i · lane_stride], and `rows` - 1 more behind it, each row_stride further back.
 struct Neighbours {
   const SampleHit* nearest;
@@ -265,7 +265,7 @@ double depth_hint(const Neighbours& from, int lane, int object) {
   return continued_depth(t, count);
 }
 
-// Up to 8 camera samples at once (all from the eye), hinted from `from`: the answers
+// Up to 16 camera samples at once (all from the eye), hinted from `from`: the answers
 // of intersect_sample, bit for bit, with each analytic torus culled, moved to object
 // space (ray_lanes.h) and solved as one SIMD packet (geometry/torus_packet.h). Only
 // for the coherent path. Returns how many samples the coherent path answered.
@@ -317,15 +317,16 @@ int intersect_samples(const Prepared& prep, const Ray* rays, const Neighbours& f
       }
   }
   for (int i = 0; i < n; ++i) hits[i].t = nearest[i];
-  // The 8 bits counted in place: the baseline x86-64 build has no POPCNT, and
+  // The 16 bits counted in place: the baseline x86-64 build has no POPCNT, and
   // __builtin_popcount became a libgcc call.
-  static_assert(torus_packet_lanes == 8, "counts 8 bits");
-  coherent = coherent - ((coherent >> 1) & 0x55u);
-  coherent = (coherent & 0x33u) + ((coherent >> 2) & 0x33u);
-  return static_cast<int>((coherent + (coherent >> 4)) & 0x0Fu);
+  static_assert(torus_packet_lanes <= 16, "counts 16 bits");
+  coherent = coherent - ((coherent >> 1) & 0x5555u);
+  coherent = (coherent & 0x3333u) + ((coherent >> 2) & 0x3333u);
+  coherent = (coherent + (coherent >> 4)) & 0x0F0Fu;
+  return static_cast<int>((coherent + (coherent >> 8)) & 0x1Fu);
 }
 
-// The camera rays of one tile row, 8 at a time (ray_lanes.h): ray_through's bits.
+// The camera rays of one tile row, 16 at a time (ray_lanes.h): ray_through's bits.
 void camera_row(const Prepared& prep, int x0, int x1, int y, Ray* rays) {
   const std::size_t spp = prep.offsets.size();
   const std::size_t count = static_cast<std::size_t>(x1 - x0) * spp;
@@ -561,6 +562,9 @@ void shade_tile(const Prepared& prep, const Ray* rays, const SampleHit* hits, st
 // image. Each phase is timed per tile.
 
 constexpr int tile_size = 16;
+// In a tile's first row the samples have no row above; a group of this many takes its
+// hints from the answer just before it (render_tile).
+constexpr std::size_t first_row_group = 8;
 
 // Doubles become float32 once per channel; values beyond the float range saturate at
 // the largest float so that the canonical image never holds inf (docs/model.md).
@@ -768,7 +772,7 @@ void render_tile(const Prepared& prep, int x0, int y0, const Target& target,
   auto start = Clock::now();
   // A sample's neighbours are the ones above it in the tile, up to three. In the tile's
   // first row the first sample has none and the others share the sample just before
-  // their group of 8. All lie inside the tile, so the answers do not depend on the
+  // their group of first_row_group. All lie inside the tile, so the answers do not depend on the
   // thread count.
   // Without the coherent path (another solver, or switched off) there are no hints.
   const std::size_t row = static_cast<std::size_t>(x1 - x0) * spp;
@@ -785,8 +789,10 @@ void render_tile(const Prepared& prep, int x0, int y0, const Target& target,
         totals.coherent += intersect_sample(prep, rays[j], nullptr, hits[j]);
         ++j;
       }
-      for (; j < s; j += torus_packet_lanes) {
-        const int n = static_cast<int>(std::min<std::size_t>(torus_packet_lanes, s - j));
+      // The first row's groups keep 8 samples, each hinted by the answer just before it.
+      const std::size_t group = y == y0 ? first_row_group : torus_packet_lanes;
+      for (; j < s; j += group) {
+        const int n = static_cast<int>(std::min(group, s - j));
         const Neighbours from = y == y0 ? Neighbours{&hits[j - 1], 0, 0, 1}
                                         : Neighbours{&hits[j - row], 1, row, std::min(y - y0, 3)};
         totals.coherent += intersect_samples(prep, &rays[j], from, n, &hits[j]);

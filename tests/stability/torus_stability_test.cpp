@@ -111,8 +111,11 @@ void check_hints(const Torus& torus, const Ray& ray, double t_min, double t_max,
   // The same queries through the SIMD packet, one hint per lane and the rest without
   // (NaN: the robust solver's answer, or the packet's own miss certificate). Each lane
   // must repeat the scalar answer bit for bit.
-  TorusRayPacket packet;
-  for (int lane = 0; lane < torus_packet_lanes; ++lane) {
+  // 8 lanes: the hints (at most 4), then unhinted ones; the others stay inactive.
+  constexpr int lanes_used = 8;
+  static_assert(lanes_used <= torus_packet_lanes);
+  TorusRayPacket packet{};
+  for (int lane = 0; lane < lanes_used; ++lane) {
     for (int axis = 0; axis < 3; ++axis) {
       packet.origin[axis][lane] = ray.origin[axis];
       packet.dir[axis][lane] = ray.dir[axis];
@@ -120,11 +123,11 @@ void check_hints(const Torus& torus, const Ray& ray, double t_min, double t_max,
     packet.t_max[lane] = t_max;
     packet.t_hint[lane] = lane < n_hints ? hints[lane] : std::nan("");
   }
-  packet.active = (1u << torus_packet_lanes) - 1u;
+  packet.active = (1u << lanes_used) - 1u;
   TorusPacketResult packet_result;
   intersect_torus_near_packet(torus, packet, t_min, packet_result);
   const std::optional<double> unhinted = intersect_torus(torus, ray, t_min, t_max);
-  for (int lane = 0; lane < torus_packet_lanes; ++lane) {
+  for (int lane = 0; lane < lanes_used; ++lane) {
     const std::optional<double> scalar =
         lane < n_hints ? intersect_torus_near(torus, ray, t_min, t_max, hints[lane]) : unhinted;
     const bool hit = (packet_result.hit >> lane) & 1u;

@@ -30,7 +30,7 @@ const Case cases[] = {
     {{1.0, 0.4}, 1e4, "far camera"},  {{1.0, 0.4}, 0.6, "eye inside the sphere"},
 };
 
-// One packet: 8 rays of a small fan from one eye, the neighbouring fan's hits as hints
+// One packet: 16 rays of a small fan from one eye, the neighbouring fan's hits as hints
 // (some lanes without, some with a hint far off), a random t_max and active mask.
 struct Fan {
   TorusRayPacket packet;
@@ -50,7 +50,7 @@ Fan make_fan(const Case& c, std::mt19937_64& rng) {
   const Vec3 step = Vec3(unit(rng), unit(rng), unit(rng)) * (1e-2 * r);
   const Vec3 row_step = Vec3(unit(rng), unit(rng), unit(rng)) * (1e-2 * r);
   Fan fan;
-  fan.packet.active = static_cast<unsigned>(rng() & 0xFFu) | 0x81u;
+  fan.packet.active = static_cast<unsigned>(rng() & 0xFFFFu) | 0x8001u;
   for (int lane = 0; lane < torus_packet_lanes; ++lane) {
     const Vec3 target = aim + static_cast<double>(lane) * step;
     const Vec3 dir = glm::normalize(target - eye);
@@ -130,7 +130,7 @@ TEST(TorusPacket, InactiveLanesAreLeftAlone) {
     TorusPacketResult result;
     for (double& t : result.t) t = -7.0;
     torus_packet_function(variant)(cases[0].torus, fan.packet, 0.0, result);
-    EXPECT_EQ(result.hit & 0xF0u, 0u) << variant;
+    EXPECT_EQ(result.hit & ~0x0Fu, 0u) << variant;
     for (int lane = 4; lane < torus_packet_lanes; ++lane) EXPECT_EQ(result.t[lane], -7.0) << variant;
   }
 }

@@ -1,4 +1,4 @@
-// The 8-lane primary-ray set-up (render/ray_lanes.h) against the scalar code it must
+// The 16-lane primary-ray set-up (render/ray_lanes.h) against the scalar code it must
 // repeat bit for bit, on seeded random cameras, rays and transforms, in every
 // instruction-set variant this CPU runs (render/lane_variants.h); and shade_lanes of
 // every variant against the default one, which the render tests hold to the scalar
@@ -51,7 +51,7 @@ TEST_P(Lanes, CameraDirectionsAreRayThroughs) {
         ASSERT_TRUE(same_bits(dir[axis][i], ray.dir[axis])) << "camera " << n << " lane " << i;
     }
   }
-  EXPECT_EQ(compared, 16000);
+  EXPECT_EQ(compared, 2000 * ray_lanes);
 }
 
 TEST_P(Lanes, DirectionTransformsAreApplyVector) {
