@@ -100,10 +100,14 @@ ADSX_LANE_INLINE lanes highlight_cosine_lanes(bool blinn, const V3& n, const V3&
   return select((mask)(c < 0.0), lanes{} + 0.0, select((mask)(1.0 < c), lanes{} + 1.0, c));
 }
 
-// The light loop of add_lights for one light; adds into diffuse and specular where
-// the light reaches.
-ADSX_LANE_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& light, const V3& p, const V3& n,
-                     const V3& v, V3& diffuse, V3& specular) {
+// The direction to one light from p, where it is lit (n · l > 0): the first part of
+// add_lights' loop for one light.
+struct LightSight {
+  V3 l;
+  lanes distance, n_dot_l;
+  mask lit;
+};
+ADSX_LANE_INLINE LightSight light_sight(const LaneLight& light, const V3& p, const V3& n) {
   V3 l{lanes{} + light.to_light.x, lanes{} + light.to_light.y, lanes{} + light.to_light.z};
   lanes distance = lanes{} + INFINITY;
   mask lit = (mask)(lanes{} == 0.0);  // all lanes
@@ -115,6 +119,15 @@ ADSX_LANE_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& lig
   }
   const lanes n_dot_l = dot(n, l);
   lit &= (mask)(n_dot_l > 0.0);
+  return {l, distance, n_dot_l, lit};
+}
+
+// The rest of the loop for that light; adds into diffuse and specular where it reaches.
+ADSX_LANE_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& light, const LightSight& sight,
+                                      const V3& n, const V3& v, V3& diffuse, V3& specular) {
+  const V3& l = sight.l;
+  const lanes distance = sight.distance, n_dot_l = sight.n_dot_l;
+  mask lit = sight.lit;
   if (!any(lit)) return;
   lanes factor = lanes{} + 1.0;
   if (s.attenuation && !light.directional) {
@@ -167,12 +180,8 @@ ADSX_LANE_INLINE Surface surface_vector(const LaneShading& s, const LaneHits& hi
   return {p, n, v};
 }
 
-// The light loop for the lanes k … k + vector_lanes − 1.
-ADSX_LANE_INLINE void light_vector(const LaneShading& s, const Surface& at, LaneShaded& out, int k) {
-  V3 diffuse{lanes{} + 0.0, lanes{} + 0.0, lanes{} + 0.0}, specular = diffuse;
-  if (s.lights_needed)
-    for (int i = 0; i < s.light_count; ++i)
-      add_light_lanes(s, s.lights[i], at.p, at.n, at.v, diffuse, specular);
+// The shaded terms of the lanes k … k + vector_lanes − 1.
+ADSX_LANE_INLINE void store_terms(const V3& diffuse, const V3& specular, LaneShaded& out, int k) {
   store(out.diffuse[0] + k, diffuse.x);
   store(out.diffuse[1] + k, diffuse.y);
   store(out.diffuse[2] + k, diffuse.z);
@@ -184,13 +193,25 @@ ADSX_LANE_INLINE void light_vector(const LaneShading& s, const Surface& at, Lane
 }  // namespace
 
 void shade_lanes(const LaneShading& s, const LaneHits& hits, LaneShaded& out) {
-  // Every vector's surface first, then every vector's lights: the surfaces' chains of
-  // dependent square roots and divisions are short enough for the core to run them side
-  // by side, where one vector's whole shading would fill its window.
+  // Each step for every vector before the next (the surfaces, then per light the
+  // directions, then the terms): the steps' chains of dependent square roots and
+  // divisions are short enough for the core to run the vectors' side by side, where one
+  // vector's whole shading would fill its window.
   constexpr int parts = shade_lanes_count / vector_lanes;
   Surface at[parts];
   for (int h = 0; h < parts; ++h) at[h] = surface_vector(s, hits, out, h * vector_lanes);
-  for (int h = 0; h < parts; ++h) light_vector(s, at[h], out, h * vector_lanes);
+  const V3 zero{lanes{} + 0.0, lanes{} + 0.0, lanes{} + 0.0};
+  V3 diffuse[parts], specular[parts];
+  for (int h = 0; h < parts; ++h) diffuse[h] = specular[h] = zero;
+  if (s.lights_needed)
+    for (int i = 0; i < s.light_count; ++i) {
+      const LaneLight& light = s.lights[i];
+      LightSight sight[parts];
+      for (int h = 0; h < parts; ++h) sight[h] = light_sight(light, at[h].p, at[h].n);
+      for (int h = 0; h < parts; ++h)
+        add_light_lanes(s, light, sight[h], at[h].n, at[h].v, diffuse[h], specular[h]);
+    }
+  for (int h = 0; h < parts; ++h) store_terms(diffuse[h], specular[h], out, h * vector_lanes);
 }
 
 }  // namespace adsx::ADSX_LANES_NAMESPACE
