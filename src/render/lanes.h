@@ -5,10 +5,11 @@
 // instruction set is its own translation unit, lanes_<isa>.cpp, compiled with that set's
 // flags, which defines ADSX_LANE_WIDTH (doubles per vector: 8 for AVX-512, 4 for AVX2, 2
 // for the baseline) and is chosen at run time (lane_variants.h). The public functions
-// take 8 rays; each runs over them one native vector at a time. A vector wider than the
-// instruction set's (8 doubles under AVX2, as both this file and target_clones once
-// used) leaves its comparisons as scalar compares and spills its masks: the AVX2 shading
-// ran at half speed. Everything here has internal linkage, so each file has its own
+// take 16 rays (ray_lanes.h) or 8 hits (shade_lanes.h) and run over them one native
+// vector at a time, each step for every vector before the next where chains are long.
+// A vector wider than the instruction set's (8 doubles under AVX2, as both this file and
+// target_clones once used) leaves its comparisons as scalar compares and spills its
+// masks (GCC 12): the AVX2 shading ran at half speed. Everything here has internal linkage, so each file has its own
 // copy. The files are compiled with -fno-math-errno, so the lane-wise std::sqrt is a
 // vector square root (which rounds as the scalar one).
 
