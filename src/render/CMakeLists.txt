@@ -4,9 +4,8 @@ target_link_libraries(adsx_render PUBLIC adsx_core adsx_geometry adsx_shading ad
 # The render lanes once per instruction set, each file with its own flags (lanes.h);
 # lane_variants.cpp picks one at run time. No -mfma: the lanes round as the scalar code.
 # -fno-math-errno lets the lanes' std::sqrt vectorise; it changes no value, only drops
-# errno. -Wno-psabi: the vector helpers are internal and inlined, so the note that
-# 64-byte vectors pass differently without AVX-512 does not apply.
-set(lane_flags "-fno-math-errno;-Wno-psabi")
+# errno. Each file's vectors are its instruction set's own width (render/lanes.h).
+set(lane_flags "-fno-math-errno")
 set_source_files_properties(lanes_baseline.cpp PROPERTIES COMPILE_OPTIONS "${lane_flags}")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   target_sources(adsx_render PRIVATE lanes_avx2.cpp lanes_avx512.cpp)

@@ -9,9 +9,9 @@
 // vector at a time, each step for every vector before the next where chains are long.
 // A vector wider than the instruction set's (8 doubles under AVX2, as both this file and
 // target_clones once used) leaves its comparisons as scalar compares and spills its
-// masks (GCC 12): the AVX2 shading ran at half speed. Everything here has internal linkage, so each file has its own
-// copy. The files are compiled with -fno-math-errno, so the lane-wise std::sqrt is a
-// vector square root (which rounds as the scalar one).
+// masks (GCC 12): the AVX2 shading ran at half speed. Everything here has internal
+// linkage, so each file has its own copy. The files are compiled with -fno-math-errno,
+// so the lane-wise std::sqrt is a vector square root (which rounds as the scalar one).
 
 #include <cmath>
 #include <cstring>
