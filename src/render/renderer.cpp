@@ -243,7 +243,7 @@ bool intersect_sample(const Prepared& prep, const Ray& ray, const SampleHit* nea
   return coherent;
 }
 
-// The answered samples a group of samples takes its coherent-path starts from: for lane i,
+// The answered samples a group takes its coherent-path starts from: for lane i,
 // nearest[i · lane_stride], and `rows` - 1 more behind it, each row_stride further back.
 struct Neighbours {
   const SampleHit* nearest;
@@ -772,8 +772,8 @@ void render_tile(const Prepared& prep, int x0, int y0, const Target& target,
   auto start = Clock::now();
   // A sample's neighbours are the ones above it in the tile, up to three. In the tile's
   // first row the first sample has none and the others share the sample just before
-  // their group of first_row_group. All lie inside the tile, so the answers do not depend on the
-  // thread count.
+  // their group (first_row_group). All lie inside the tile, so the answers do not depend
+  // on the thread count.
   // Without the coherent path (another solver, or switched off) there are no hints.
   const std::size_t row = static_cast<std::size_t>(x1 - x0) * spp;
   std::size_t s = 0;
@@ -789,7 +789,6 @@ void render_tile(const Prepared& prep, int x0, int y0, const Target& target,
         totals.coherent += intersect_sample(prep, rays[j], nullptr, hits[j]);
         ++j;
       }
-      // The first row's groups keep 8 samples, each hinted by the answer just before it.
       const std::size_t group = y == y0 ? first_row_group : torus_packet_lanes;
       for (; j < s; j += group) {
         const int n = static_cast<int>(std::min(group, s - j));

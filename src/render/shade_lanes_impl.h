@@ -123,8 +123,9 @@ ADSX_LANE_INLINE LightSight light_sight(const LaneLight& light, const V3& p, con
 }
 
 // The rest of the loop for that light; adds into diffuse and specular where it reaches.
-ADSX_LANE_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& light, const LightSight& sight,
-                                      const V3& n, const V3& v, V3& diffuse, V3& specular) {
+ADSX_LANE_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& light,
+                                      const LightSight& sight, const V3& n, const V3& v,
+                                      V3& diffuse, V3& specular) {
   const V3& l = sight.l;
   const lanes distance = sight.distance, n_dot_l = sight.n_dot_l;
   mask lit = sight.lit;
@@ -161,8 +162,8 @@ ADSX_LANE_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& lig
 struct Surface {
   V3 p, n, v;  // world point, facing normal, towards the eye
 };
-ADSX_LANE_INLINE Surface surface_vector(const LaneShading& s, const LaneHits& hits, LaneShaded& out,
-                                               int k) {
+ADSX_LANE_INLINE Surface surface_vector(const LaneShading& s, const LaneHits& hits,
+                                        LaneShaded& out, int k) {
   const V3 dir{load(hits.dir[0] + k), load(hits.dir[1] + k), load(hits.dir[2] + k)};
   const lanes t = load(hits.t + k);
   // Ray::at, then PinholeCamera::depth_of.
