@@ -385,6 +385,33 @@ bool bernstein_below(const double beta[4], double gamma, int splits) {
   return bernstein_below(left, gamma, splits - 1) && bernstein_below(right, gamma, splits - 1);
 }
 
+// True when the quartic with Bernstein coefficients beta on an interval exceeds margin
+// on all of it: the ends are values, the hull bounds the rest; else both halves.
+bool bernstein_above(const double beta[5], double margin, int splits) {
+  if (!(beta[0] > margin && beta[4] > margin)) return false;
+  if (beta[1] > margin && beta[2] > margin && beta[3] > margin) return true;
+  if (splits == 0) return false;
+  // de Casteljau at w = 1/2.
+  double level[5] = {beta[0], beta[1], beta[2], beta[3], beta[4]};
+  double left[5], right[5];
+  for (int k = 0; k < 5; ++k) {
+    left[k] = level[0];
+    right[4 - k] = level[4 - k];
+    for (int i = 0; i + k < 4; ++i) level[i] = 0.5 * (level[i] + level[i + 1]);
+  }
+  return bernstein_above(left, margin, splits - 1) && bernstein_above(right, margin, splits - 1);
+}
+
+// No root solve_robust could return: f > miss_margin on the search interval widened by
+// range_margin (torus_detail.h has why that suffices), from the Bernstein form of the
+// quartic. The packet path's certified_miss, lane by lane.
+bool certified_miss(const Frame& fr) {
+  const double a = fr.lo - range_margin, h = (fr.hi + range_margin) - a;
+  double beta[5];
+  quartic_bernstein(fr.p, fr.q, fr.c0, a, h, beta);
+  return bernstein_above(beta, miss_margin, miss_splits);
+}
+
 // Is s a root of f with no root of f in [fr.lo, s)? f = (x − s)·g + rem with g the
 // deflated cubic; g < 0 on [lo, s] means f > 0 before s and f changes sign at s (the
 // ray enters the tube), g > 0 that f < 0 before s (it starts inside and leaves).
@@ -464,9 +491,19 @@ std::optional<double> intersect_torus_near(const Torus& torus, const Ray& ray, d
   return roots[0];
 }
 
+bool torus_miss_certified(const Torus& torus, const Ray& ray, double t_min, double t_max) {
+  Frame fr;
+  return !make_frame(torus, ray, t_min, t_max, fr) || certified_miss(fr);
+}
+
 bool torus_occludes(const Torus& torus, const Ray& ray, double t_min, double t_max) {
+  Frame fr;
+  if (!make_frame(torus, ray, t_min, t_max, fr)) return false;
+  // Most shadow rays miss: the certificate settles them without the closed form.
+  if (certified_miss(fr)) return false;
+  ClosedForm cf = closed_form_quartic(fr.p, fr.q, fr.c0);
   double roots[4];
-  return solve(torus, ray, t_min, t_max, roots, TorusSolver::robust, 1, nullptr) > 0;
+  return solve_robust(fr, cf, t_min, t_max, 1, roots, nullptr) > 0;
 }
 
 Vec3 torus_normal(const Torus& torus, const Vec3& p) {

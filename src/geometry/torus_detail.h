@@ -45,11 +45,11 @@ constexpr int certificate_splits = 3;
 // Newton steps from the hint before the coherent path gives up.
 constexpr int hint_newton_steps = 8;
 
-// Miss certificate of the packet path: f > miss_margin on the search interval widened
-// by range_margin means no root the scalar solver could return. The margin covers the
-// polynomial's error (certificate_f_error) and the rounding of its Bernstein
-// coefficients (|b| <= ~50, four de Casteljau levels: ~2e-14) ten times over; and
-// since |f''| = O(10), no point of the interval can pass Newton's trusted_last_step
+// Miss certificate (the packet path and torus_occludes): f > miss_margin on the search
+// interval widened by range_margin means no root the robust solver could return. The
+// margin covers the polynomial's error (certificate_f_error) and the rounding of its
+// Bernstein coefficients (|b| <= ~50, four de Casteljau levels: ~2e-14) ten times over;
+// and since |f''| = O(10), no point of the interval can pass Newton's trusted_last_step
 // test either (that would put f below the margin within 1e-10 of it).
 constexpr double miss_margin = 1e-12;
 // Bernstein bounds of the quartic are split this many times before giving up.
@@ -100,6 +100,24 @@ inline void deflated_bernstein(T p, T q, T c0, T lo, T s, Abs abs, T beta[4], T&
   beta[1] = g0 + g1 / 3.0;
   beta[2] = g0 + (2.0 * g1 + g2) / 3.0;
   beta[3] = g0 + g1 + g2 + g3;
+}
+
+// The miss certificate's quartic s⁴ + p s² + q s + c0 on [a, a + h] in the Bernstein
+// basis (degree 4): its Taylor coefficients at a in powers of w = (s − a)/h, then the
+// change of basis. Shared by the scalar any-hit query and the packet path.
+template <typename T>
+inline void quartic_bernstein(T p, T q, T c0, T a, T h, T beta[5]) {
+  const T a2 = a * a;
+  const T t0 = (a2 + p) * a2 + q * a + c0;
+  const T t1 = ((4.0 * a2 + 2.0 * p) * a + q) * h;
+  const T t2 = (6.0 * a2 + p) * (h * h);
+  const T t3 = 4.0 * a * (h * h * h);
+  const T t4 = (h * h) * (h * h);
+  beta[0] = t0;
+  beta[1] = t0 + 0.25 * t1;
+  beta[2] = t0 + 0.5 * t1 + t2 / 6.0;
+  beta[3] = t0 + 0.75 * t1 + 0.5 * t2 + 0.25 * t3;
+  beta[4] = t0 + t1 + t2 + t3 + t4;
 }
 }  // namespace
 

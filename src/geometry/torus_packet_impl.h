@@ -247,20 +247,12 @@ vm bernstein_above(const vd beta[5], double margin, int splits) {
                          bernstein_above(right, margin, splits - 1)));
 }
 
-// The packet path's own miss certificate (the scalar solver has none): f > miss_margin
-// on [lo − range_margin, hi + range_margin], from the Bernstein form of
-// s⁴ + p s² + q s + c0 on that interval.
+// certified_miss: f > miss_margin on [lo − range_margin, hi + range_margin], from the
+// Bernstein form of s⁴ + p s² + q s + c0 on that interval.
 vm certified_miss(const FrameW& fr) {
   const vd a = fr.lo - range_margin, h = (fr.hi + range_margin) - a;
-  const vd a2 = a * a;
-  // Taylor coefficients at a in powers of w = (s − a)/h.
-  const vd c0 = (a2 + fr.p) * a2 + fr.q * a + fr.c0;
-  const vd c1 = ((4.0 * a2 + 2.0 * fr.p) * a + fr.q) * h;
-  const vd c2 = (6.0 * a2 + fr.p) * (h * h);
-  const vd c3 = 4.0 * a * (h * h * h);
-  const vd c4 = (h * h) * (h * h);
-  const vd beta[5] = {c0, c0 + 0.25 * c1, c0 + 0.5 * c1 + c2 / 6.0,
-                      c0 + 0.75 * c1 + 0.5 * c2 + 0.25 * c3, c0 + c1 + c2 + c3 + c4};
+  vd beta[5];
+  quartic_bernstein(fr.p, fr.q, fr.c0, a, h, beta);
   return bernstein_above(beta, miss_margin, miss_splits);
 }
 

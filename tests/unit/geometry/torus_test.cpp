@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <random>
 
@@ -139,6 +140,59 @@ TEST(Torus, RaysLeavingTheSurfaceDoNotSelfIntersect) {
         EXPECT_NEAR(std::hypot(rho - torus.major_radius, q.y), torus.minor_radius, 1e-12 * S);
       }
     }
+  }
+}
+
+// The any-hit query settles most shadow rays by the miss certificate. A certified miss
+// must never hide a root the robust solver finds: shadow rays as the renderer casts
+// them (from 1e-9·S off the surface, towards positional and directional lights) and
+// rays grazing the tube from outside at 1e-14·S … 1e-2·S, which pass closest to the
+// surface where the certificate's margin is tightest.
+TEST(Torus, MissCertificateNeverHidesARoot) {
+  std::mt19937_64 gen(23);
+  for (const Torus torus : {Torus{1.0, 0.25}, Torus{1.0, 0.01}, Torus{1.0, 1.0}, Torus{100.0, 25.0}}) {
+    const double S = torus_bounding_radius(torus);
+    int shadow_misses = 0, shadow_certified = 0, grazing_hits = 0, grazing_certified = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const double theta = 2 * pi * uniform(gen), phi = 2 * pi * uniform(gen);
+      const Vec3 p = surface_point(torus, theta, phi);
+      const Vec3 n = torus_normal(torus, p);
+      // A shadow ray: a light in a random direction, n · l > 0, positional (t_max at the
+      // light) or directional.
+      Vec3 l = 2.0 * Vec3(uniform(gen), uniform(gen), uniform(gen)) - 1.0;
+      if (glm::dot(l, n) < 0) l = -l;
+      const bool positional = i % 2 == 0;
+      const double t_max = positional ? (1.5 + 4.0 * uniform(gen)) * S : infinity;
+      const Ray shadow{p + 1e-9 * S * n, glm::normalize(l)};
+      double roots[4];
+      const int count = torus_roots(torus, shadow, 0.0, t_max, roots);
+      const bool certified = torus_miss_certified(torus, shadow, 0.0, t_max);
+      EXPECT_FALSE(certified && count > 0) << "shadow ray " << i << " has " << count << " roots";
+      EXPECT_EQ(torus_occludes(torus, shadow, 0.0, t_max), count > 0) << i;
+      shadow_misses += count == 0;
+      shadow_certified += certified;
+      // A ray tangent to the surface at p, moved outward by h: it misses the tube near p
+      // by h, or (on the inner, saddle-shaped side) crosses it close by.
+      Vec3 tangent = glm::cross(n, 2.0 * Vec3(uniform(gen), uniform(gen), uniform(gen)) - 1.0);
+      if (!(glm::length(tangent) > 1e-3)) continue;
+      tangent = glm::normalize(tangent);
+      const double h = S * std::pow(10.0, -14.0 + 12.0 * uniform(gen));
+      const Ray grazing{p + h * n - 3.0 * S * tangent, tangent};
+      const int grazing_count = torus_roots(torus, grazing, 0.0, infinity, roots);
+      const bool grazing_miss = torus_miss_certified(torus, grazing, 0.0, infinity);
+      EXPECT_FALSE(grazing_miss && grazing_count > 0) << "grazing ray " << i << ", h/S " << h / S;
+      EXPECT_EQ(torus_occludes(torus, grazing, 0.0, infinity), grazing_count > 0) << i;
+      grazing_hits += grazing_count > 0;
+      grazing_certified += grazing_miss;
+    }
+    // The certificate is what makes the query fast: it must settle most unblocked
+    // shadow rays, and both kinds of grazing ray must occur.
+    EXPECT_GT(shadow_certified, 0.8 * shadow_misses) << S;
+    EXPECT_GT(grazing_hits, 500) << S;
+    EXPECT_GT(grazing_certified, 1000) << S;
+    std::printf("R %g r %g: shadow misses %d, certified %d; grazing hits %d, certified misses %d\n",
+                torus.major_radius, torus.minor_radius, shadow_misses, shadow_certified,
+                grazing_hits, grazing_certified);
   }
 }
 
