@@ -453,6 +453,13 @@ void add_lights_gouraud(const Prepared& prep, const PreparedObject& obj,
   }
 }
 
+// How far shadow rays start off the surface: 1e-9 of the object's size covers the
+// solver's depth error with a wide margin; the second part covers rounding in p for far
+// cameras, whose coordinates are large compared with the object.
+double shadow_offset(const PreparedObject& obj, const Ray& ray, const SampleHit& hit) {
+  return 1e-9 * obj.world_size + 64.0 * DBL_EPSILON * (glm::length(ray.origin) + hit.t);
+}
+
 template <unsigned F>
 void shade_sample(const Prepared& prep, const Ray& ray, const SampleHit& hit, ShadedSample& out,
                   std::int64_t& shadow_rays) {
@@ -473,22 +480,39 @@ void shade_sample(const Prepared& prep, const Ray& ray, const SampleHit& hit, Sh
   out.normal = n;
   if constexpr (!needs_lights) return;
 
-  // Shadow-ray offset: 1e-9 of the object's size covers the solver's depth error with
-  // a wide margin; the second part covers rounding in p for far cameras, whose
-  // coordinates are large compared with the object.
-  const double offset = 1e-9 * obj.world_size +
-                        64.0 * DBL_EPSILON * (glm::length(ray.origin) + hit.t);
+  const double offset = shadow_offset(obj, ray, hit);
   if (prep.gouraud && obj.mesh)
     add_lights_gouraud<F>(prep, obj, mat, ray, hit.mesh_hit, offset, out.terms, shadow_rays);
   else
     add_lights<F>(prep, mat, ray.at(hit.t), n, v, offset, out.terms, shadow_rays);
 }
 
+// The shadow rays of a batch in lanes: LaneShading::occluded for the hits `batch`
+// indexes, cast as shade_sample casts them.
+struct BatchShadows {
+  const Prepared& prep;
+  const PreparedObject& obj;
+  const Ray* rays;
+  const SampleHit* hits;
+  const std::size_t* batch;
+  int n;  // lanes from n on are spare: they cast nothing
+  std::int64_t& shadow_rays;
+};
+bool batch_occluded(void* context, int lane, const double p[3], const double n[3],
+                    const double l[3], double distance) {
+  BatchShadows& b = *static_cast<BatchShadows*>(context);
+  if (lane >= b.n) return false;
+  const std::size_t k = b.batch[lane];
+  return occluded(b.prep, Vec3(p[0], p[1], p[2]), Vec3(n[0], n[1], n[2]), Vec3(l[0], l[1], l[2]),
+                  distance, shadow_offset(b.obj, b.rays[k], b.hits[k]), b.shadow_rays);
+}
+
 // shade_sample for up to 8 hits on one analytic torus (`batch` indexes them), in lanes
 // (shade_lanes.h): the same bits.
 template <unsigned F>
 void shade_batch(const Prepared& prep, const Ray* rays, const SampleHit* hits,
-                 const std::size_t* batch, int n, ShadedSample* shaded) {
+                 const std::size_t* batch, int n, ShadedSample* shaded,
+                 std::int64_t& shadow_rays) {
   const PreparedObject& obj = prep.objects[hits[batch[0]].object];
   const PreparedMaterial& mat = prep.materials[obj.material];
   LaneShading shading;
@@ -505,6 +529,11 @@ void shade_batch(const Prepared& prep, const Ray* rays, const SampleHit* hits,
   shading.spot = (F & k_spot) != 0;
   shading.blinn = (F & k_blinn) != 0;
   shading.lights_needed = (F & (k_diffuse | k_specular)) != 0;
+  BatchShadows shadows{prep, obj, rays, hits, batch, n, shadow_rays};
+  if constexpr ((F & k_shadows) != 0) {
+    shading.occluded = &batch_occluded;
+    shading.occlusion_context = &shadows;
+  }
   LaneHits in;
   for (int i = 0; i < shade_lanes_count; ++i) {
     const std::size_t k = batch[i < n ? i : 0];  // spare lanes repeat a real hit
@@ -528,17 +557,16 @@ void shade_batch(const Prepared& prep, const Ray* rays, const SampleHit* hits,
 }
 
 // Shades every hit of a tile: runs of hits on one analytic torus 8 at a time in lanes,
-// the rest (meshes, spindles, shadow rays, the spare) one by one.
+// the rest (meshes, spindles) one by one.
 template <unsigned F>
 void shade_tile(const Prepared& prep, const Ray* rays, const SampleHit* hits, std::size_t count,
                 ShadedSample* shaded, std::int64_t& shadow_rays) {
-  constexpr bool lanes_apply = (F & k_shadows) == 0;
   const bool normals_needed = (F & (k_diffuse | k_specular)) != 0 || prep.extra_channels;
-  const bool use_lanes = lanes_apply && normals_needed && prep.lane_shading;
+  const bool use_lanes = normals_needed && prep.lane_shading;
   std::size_t batch[shade_lanes_count];
   int n = 0;
   const auto flush = [&] {
-    if (n > 0) shade_batch<F>(prep, rays, hits, batch, n, shaded);
+    if (n > 0) shade_batch<F>(prep, rays, hits, batch, n, shaded, shadow_rays);
     n = 0;
   };
   for (std::size_t k = 0; k < count; ++k) {

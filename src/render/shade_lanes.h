@@ -4,8 +4,8 @@
 // (torus_normal, Transform::apply_normal, glm::normalize, the light loop, the ADS
 // functions of shading/ads.h) operation for operation without FMA contraction, so each
 // lane holds the scalar code's bits; highlight_power is shading/unit_power.h's algorithm
-// on lanes, and spot_factor runs lane by lane. Tori with r > R (the spindle's lemon) and
-// shadow rays stay scalar.
+// on lanes, and spot_factor runs lane by lane, as do shadow rays (through the caller's
+// `occluded`). Tori with r > R (the spindle's lemon) stay scalar.
 // Built for AVX-512, AVX2 and the baseline; the widest the CPU runs is used
 // (lane_variants.h).
 
@@ -41,6 +41,14 @@ struct LaneShading {
   double shininess = 0.0;
   bool diffuse = false, specular = false, attenuation = false, spot = false, blinn = false;
   bool lights_needed = false;  // diffuse or specular
+  // Shadows (null: none). Asked, in lane order, for every lane a light reaches (n · l > 0
+  // and a spot factor above 0) with the lane's world point, facing normal, unit
+  // direction to the light and its distance (infinity for a directional light); true
+  // when the light is blocked there. lane is 0 … shade_lanes_count − 1. Plain arrays,
+  // not Vec3: the lanes' translation units call no inline function shared with others.
+  bool (*occluded)(void* context, int lane, const double p[3], const double n[3],
+                   const double l[3], double distance) = nullptr;
+  void* occlusion_context = nullptr;
 };
 
 struct LaneHits {

@@ -122,10 +122,22 @@ ADSX_LANE_INLINE LightSight light_sight(const LaneLight& light, const V3& p, con
   return {l, distance, n_dot_l, lit};
 }
 
+// The shadow rays of the lit lanes (first … first + vector_lanes − 1 of the 8): the
+// lanes whose light is blocked leave `lit`.
+ADSX_LANE_INLINE void cast_shadow_rays(const LaneShading& s, int first, const V3& p, const V3& n,
+                                       const LightSight& sight, mask& lit) {
+  for (int i = 0; i < vector_lanes; ++i) {
+    if (!lit[i]) continue;
+    const double at[3] = {p.x[i], p.y[i], p.z[i]}, normal[3] = {n.x[i], n.y[i], n.z[i]},
+                 to_light[3] = {sight.l.x[i], sight.l.y[i], sight.l.z[i]};
+    if (s.occluded(s.occlusion_context, first + i, at, normal, to_light, sight.distance[i])) lit[i] = 0;
+  }
+}
+
 // The rest of the loop for that light; adds into diffuse and specular where it reaches.
 ADSX_LANE_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& light,
-                                      const LightSight& sight, const V3& n, const V3& v,
-                                      V3& diffuse, V3& specular) {
+                                      const LightSight& sight, int first, const V3& p,
+                                      const V3& n, const V3& v, V3& diffuse, V3& specular) {
   const V3& l = sight.l;
   const lanes distance = sight.distance, n_dot_l = sight.n_dot_l;
   mask lit = sight.lit;
@@ -141,6 +153,10 @@ ADSX_LANE_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& lig
     for (int i = 0; i < vector_lanes; ++i)
       if (lit[i]) factor[i] *= spot_factor(cos_theta[i], light.cos_cutoff, light.exponent);
     lit &= ~(mask)(factor == 0.0);
+  }
+  if (s.occluded) {
+    cast_shadow_rays(s, first, p, n, sight, lit);
+    if (!any(lit)) return;
   }
   if (s.diffuse) {
     const lanes k = factor * n_dot_l;
@@ -210,7 +226,8 @@ void shade_lanes(const LaneShading& s, const LaneHits& hits, LaneShaded& out) {
       LightSight sight[parts];
       for (int h = 0; h < parts; ++h) sight[h] = light_sight(light, at[h].p, at[h].n);
       for (int h = 0; h < parts; ++h)
-        add_light_lanes(s, light, sight[h], at[h].n, at[h].v, diffuse[h], specular[h]);
+        add_light_lanes(s, light, sight[h], h * vector_lanes, at[h].p, at[h].n, at[h].v,
+                        diffuse[h], specular[h]);
     }
   for (int h = 0; h < parts; ++h) store_terms(diffuse[h], specular[h], out, h * vector_lanes);
 }

@@ -539,21 +539,28 @@ TEST_P(GoldenScene, EveryPacketVariantRendersTheSameBits) {
 }
 
 // Shading 8 hits at a time in SIMD lanes gives the bits of shading them one by one, for
-// the scene's own effects and with attenuation and spot cones forced on (both light
-// paths of every light type, and the extra channels' normals and depths).
+// the scene's own effects and with attenuation, spot cones and shadows forced on (both
+// light paths of every light type, the shadow rays, and the extra channels' normals and
+// depths).
 TEST_P(GoldenScene, LaneShadingEqualsScalarShading) {
   const Scene scene = load_scene(GetParam());
   Effects everything = scene.effects;
-  everything.attenuation = everything.spot = true;
+  everything.attenuation = everything.spot = everything.shadows = true;
   for (const Effects& effects : {scene.effects, everything}) {
     RenderOptions lanes, one_by_one;
     lanes.extra_channels = one_by_one.extra_channels = true;
     lanes.force_effects = one_by_one.force_effects = effects;
     one_by_one.lane_shading = false;
-    const Image a = render(scene, lanes);
-    const Image b = render(scene, one_by_one);
+    RenderStats lane_stats, one_by_one_stats;
+    const Image a = render(scene, lanes, &lane_stats);
+    const Image b = render(scene, one_by_one, &one_by_one_stats);
     EXPECT_TRUE(same_bits(a, b))
         << effects.to_string();
+    // The same shadow rays: none from the spare lanes of a batch.
+    EXPECT_EQ(lane_stats.shadow_rays, one_by_one_stats.shadow_rays) << effects.to_string();
+    if (effects.shadows && (effects.diffuse || effects.specular) && !scene.lights.empty()) {
+      EXPECT_GT(lane_stats.shadow_rays, 0) << effects.to_string();
+    }
   }
 }
 
