@@ -13,15 +13,18 @@ namespace adsx {
 #ifdef ADSX_PACKET_AVX512
 namespace packet_avx512 {
 void certify_packet(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
+void certify_misses(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
 }
 #endif
 #ifdef ADSX_PACKET_AVX2
 namespace packet_avx2 {
 void certify_packet(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
+void certify_misses(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
 }
 #endif
 namespace packet_sse2 {
 void certify_packet(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
+void certify_misses(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
 }
 
 namespace {
@@ -29,11 +32,15 @@ namespace {
 using torus_detail::CertifyFunction;
 using torus_detail::PacketCertificate;
 
+Ray lane_ray(const TorusRayPacket& packet, int lane) {
+  return Ray{Vec3(packet.origin[0][lane], packet.origin[1][lane], packet.origin[2][lane]),
+             Vec3(packet.dir[0][lane], packet.dir[1][lane], packet.dir[2][lane])};
+}
+
 // The scalar query for one lane, into result.
 void answer_lane(const Torus& torus, const TorusRayPacket& packet, double t_min, int lane,
                  TorusPacketResult& result) {
-  const Ray ray{Vec3(packet.origin[0][lane], packet.origin[1][lane], packet.origin[2][lane]),
-                Vec3(packet.dir[0][lane], packet.dir[1][lane], packet.dir[2][lane])};
+  const Ray ray = lane_ray(packet, lane);
   TorusSolveInfo info;
   if (const auto t = intersect_torus_near(torus, ray, t_min, packet.t_max[lane],
                                           packet.t_hint[lane], &info)) {
@@ -71,9 +78,33 @@ void packet_scalar(const Torus& torus, const TorusRayPacket& packet, double t_mi
     if (packet.active & (1u << lane)) answer_lane(torus, packet, t_min, lane, result);
 }
 
+// The any-hit query: the variant's miss certificate, then torus_occludes for the lanes
+// it leaves undecided.
+template <CertifyFunction certify_misses>
+unsigned occludes_with_fallback(const Torus& torus, const TorusRayPacket& packet, double t_min) {
+  PacketCertificate cert;
+  certify_misses(torus, packet, t_min, cert);
+  unsigned blocked = 0;
+  for (unsigned bits = cert.undecided; bits != 0; bits &= bits - 1) {
+    const int lane = __builtin_ctz(bits);
+    if (torus_occludes(torus, lane_ray(packet, lane), t_min, packet.t_max[lane])) blocked |= 1u << lane;
+  }
+  return blocked;
+}
+
+unsigned occludes_scalar(const Torus& torus, const TorusRayPacket& packet, double t_min) {
+  unsigned blocked = 0;
+  for (int lane = 0; lane < torus_packet_lanes; ++lane)
+    if ((packet.active & (1u << lane)) &&
+        torus_occludes(torus, lane_ray(packet, lane), t_min, packet.t_max[lane]))
+      blocked |= 1u << lane;
+  return blocked;
+}
+
 struct Variant {
   const char* name;
   TorusPacketFunction function;
+  TorusOccludesPacketFunction occludes;
   bool (*runs_here)();
 };
 
@@ -85,23 +116,27 @@ bool has_avx2() { return __builtin_cpu_supports("avx2"); }
 
 constexpr Variant variants[] = {
 #ifdef ADSX_PACKET_AVX512
-    {"avx512", &packet_with_fallback<packet_avx512::certify_packet>, has_avx512},
+    {"avx512", &packet_with_fallback<packet_avx512::certify_packet>,
+     &occludes_with_fallback<packet_avx512::certify_misses>, has_avx512},
 #endif
 #ifdef ADSX_PACKET_AVX2
-    {"avx2", &packet_with_fallback<packet_avx2::certify_packet>, has_avx2},
+    {"avx2", &packet_with_fallback<packet_avx2::certify_packet>,
+     &occludes_with_fallback<packet_avx2::certify_misses>, has_avx2},
 #endif
 #if defined(__SSE2__)
-    {"sse2", &packet_with_fallback<packet_sse2::certify_packet>, always},
+    {"sse2", &packet_with_fallback<packet_sse2::certify_packet>,
+     &occludes_with_fallback<packet_sse2::certify_misses>, always},
 #else
-    {"generic", &packet_with_fallback<packet_sse2::certify_packet>, always},
+    {"generic", &packet_with_fallback<packet_sse2::certify_packet>,
+     &occludes_with_fallback<packet_sse2::certify_misses>, always},
 #endif
-    {"scalar", &packet_scalar, always},
+    {"scalar", &packet_scalar, &occludes_scalar, always},
 };
 
-TorusPacketFunction widest() {
+const Variant& widest() {
   for (const Variant& v : variants)
-    if (v.runs_here()) return v.function;
-  return &packet_scalar;
+    if (v.runs_here()) return v;
+  return variants[sizeof variants / sizeof variants[0] - 1];  // scalar runs everywhere
 }
 
 }  // namespace
@@ -119,10 +154,21 @@ TorusPacketFunction torus_packet_function(const std::string& variant) {
   return nullptr;
 }
 
+TorusOccludesPacketFunction torus_occludes_packet_function(const std::string& variant) {
+  for (const Variant& v : variants)
+    if (variant == v.name && v.runs_here()) return v.occludes;
+  return nullptr;
+}
+
 void intersect_torus_near_packet(const Torus& torus, const TorusRayPacket& packet, double t_min,
                                  TorusPacketResult& result) {
-  static const TorusPacketFunction function = widest();
+  static const TorusPacketFunction function = widest().function;
   function(torus, packet, t_min, result);
+}
+
+unsigned torus_occludes_packet(const Torus& torus, const TorusRayPacket& packet, double t_min) {
+  static const TorusOccludesPacketFunction function = widest().occludes;
+  return function(torus, packet, t_min);
 }
 
 }  // namespace adsx

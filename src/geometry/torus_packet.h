@@ -1,6 +1,7 @@
 #pragma once
-// The coherent path of intersect_torus_near for a packet of 16 rays at once, in SIMD
-// (several vectors per packet, so that their dependent chains overlap).
+// The coherent path of intersect_torus_near, and the any-hit query, for a packet of 16
+// rays at once, in SIMD (several vectors per packet, so that their dependent chains
+// overlap).
 // Conventions: as torus.h — object space, dir of any length, t in units of |dir|,
 // double throughout, nothing allocates or throws. Arrays are structure-of-arrays, one
 // slot per lane. Lanes not in `active` are computed on with the others (so fill them,
@@ -37,6 +38,12 @@ struct TorusPacketResult {
 void intersect_torus_near_packet(const Torus& torus, const TorusRayPacket& packet, double t_min,
                                  TorusPacketResult& result);
 
+// The any-hit query (torus_occludes) for a packet, the shadow rays of several points:
+// bit i is set when active lane i has a root in (t_min, t_max[i]). t_hint is not read.
+// Bit for bit torus_occludes's answers: the variant's miss certificate settles most
+// lanes, torus_occludes the rest.
+unsigned torus_occludes_packet(const Torus& torus, const TorusRayPacket& packet, double t_min);
+
 // The implementations this build and this CPU can run, widest first ("avx512": 8
 // lanes, "avx2": 4, "sse2": 2 — named "generic" off x86, where it is plain GCC vectors —
 // then "scalar", the loop over intersect_torus_near).
@@ -45,7 +52,9 @@ std::vector<std::string> torus_packet_variants();
 
 using TorusPacketFunction = void (*)(const Torus&, const TorusRayPacket&, double,
                                      TorusPacketResult&);
+using TorusOccludesPacketFunction = unsigned (*)(const Torus&, const TorusRayPacket&, double);
 // The named variant, or null when this build or CPU cannot run it (tests, benchmarks).
 TorusPacketFunction torus_packet_function(const std::string& variant);
+TorusOccludesPacketFunction torus_occludes_packet_function(const std::string& variant);
 
 }  // namespace adsx

@@ -284,7 +284,8 @@ vd load(const double* lanes) {
 }
 
 // make_frame for one vector, then hinted_first_root's start (its Newton rounds run for
-// all vectors at once, in polish_roots).
+// all vectors at once, in polish_roots). Without Hinted, no lane has a hint.
+template <bool Hinted>
 void frame_vector(const TorusScalars& k, const TorusRayPacket& packet, int first, double t_min,
                   VectorState& v) {
   vd o[3], d[3];
@@ -295,6 +296,11 @@ void frame_vector(const TorusScalars& k, const TorusRayPacket& packet, int first
   const vd t_max = load(packet.t_max + first);
   const vm asked = mask_from_bits(packet.active >> first);
   v.framed = asked & make_frame(k, o, d, t_min, t_max, v.fr);
+  if (!Hinted) {
+    v.hinted = vm{};
+    v.s = vd{};
+    return;
+  }
   // hinted_first_root, then intersect_torus_near's range check.
   const vd s_hint = (load(packet.t_hint + first) - v.fr.t_c) / v.fr.t_per_s;
   v.hinted = v.framed & ADSX_CMP(s_hint == s_hint);  // not NaN
@@ -327,10 +333,11 @@ void settle_vector(int first, const VectorState& v, vm certified, PacketCertific
   }
 }
 
-}  // namespace
-
-void certify_packet(const Torus& torus, const TorusRayPacket& packet, double t_min,
-                    PacketCertificate& out) {
+// certify_packet, and with Hinted false its any-hit form certify_misses: no Newton from
+// the hints (t_hint is not read), so no lane is certified a hit.
+template <bool Hinted>
+void certify(const Torus& torus, const TorusRayPacket& packet, double t_min,
+             PacketCertificate& out) {
   out.undecided = 0;
   out.certified = 0;
   const double R = torus.major_radius, r = torus.minor_radius;
@@ -340,19 +347,32 @@ void certify_packet(const Torus& torus, const TorusRayPacket& packet, double t_m
   vm running[N], converged[N];
   for (int h = 0; h < N; ++h) {
     if (packet.active & (((1u << W) - 1u) << (W * h))) {
-      frame_vector(k, packet, W * h, t_min, v[h]);
+      frame_vector<Hinted>(k, packet, W * h, t_min, v[h]);
     } else {
       v[h] = VectorState{};  // no lane asked: framed and hinted are empty
     }
     running[h] = v[h].hinted;
   }
-  polish_roots(k, v, running, converged);
+  if (Hinted) polish_roots(k, v, running, converged);
   // Each step for every vector before the next, as in polish_roots.
   vm certified[N];
   for (int h = 0; h < N; ++h)
-    certified[h] = any(v[h].framed) ? certified_roots(packet, W * h, t_min, v[h], converged[h]) : vm{};
+    certified[h] = Hinted && any(v[h].framed)
+                       ? certified_roots(packet, W * h, t_min, v[h], converged[h])
+                       : vm{};
   for (int h = 0; h < N; ++h)
     if (any(v[h].framed)) settle_vector(W * h, v[h], certified[h], out);
+}
+}  // namespace
+
+void certify_packet(const Torus& torus, const TorusRayPacket& packet, double t_min,
+                    PacketCertificate& out) {
+  certify<true>(torus, packet, t_min, out);
+}
+
+void certify_misses(const Torus& torus, const TorusRayPacket& packet, double t_min,
+                    PacketCertificate& out) {
+  certify<false>(torus, packet, t_min, out);
 }
 
 }  // namespace adsx::ADSX_PACKET_NAMESPACE

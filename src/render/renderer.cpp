@@ -79,7 +79,8 @@ struct Prepared {
   TorusSolver solver = TorusSolver::robust;
   bool gouraud = false;
   bool coherent = true;  // neighbouring hits start the robust solver's coherent path
-  TorusPacketFunction packet = nullptr;  // the coherent path, 8 samples at a time
+  TorusPacketFunction packet = nullptr;  // the coherent path, 16 samples at a time
+  TorusOccludesPacketFunction occludes_packet = nullptr;  // shadow rays, 8 at a time
   bool skip_empty_tiles = true;
   bool lane_shading = true;
 };
@@ -115,6 +116,8 @@ Prepared prepare(const Scene& scene, const RenderOptions& options) {
   prep.lane_shading = options.lane_shading;
   prep.packet = torus_packet_function(options.packet_variant);
   if (!prep.packet) prep.packet = &intersect_torus_near_packet;
+  prep.occludes_packet = torus_occludes_packet_function(options.packet_variant);
+  if (!prep.occludes_packet) prep.occludes_packet = &torus_occludes_packet;
 
   for (const TorusObject& obj : scene.objects) {
     PreparedObject p;
@@ -488,7 +491,7 @@ void shade_sample(const Prepared& prep, const Ray& ray, const SampleHit& hit, Sh
 }
 
 // The shadow rays of a batch in lanes: LaneShading::occluded for the hits `batch`
-// indexes, cast as shade_sample casts them.
+// indexes, each ray cast as occluded() casts it, the analytic tori's 8 at a time.
 struct BatchShadows {
   const Prepared& prep;
   const PreparedObject& obj;
@@ -498,13 +501,57 @@ struct BatchShadows {
   int n;  // lanes from n on are spare: they cast nothing
   std::int64_t& shadow_rays;
 };
-bool batch_occluded(void* context, int lane, const double p[3], const double n[3],
-                    const double l[3], double distance) {
+static_assert(shade_lanes_count <= torus_packet_lanes, "a batch's shadow rays fit one packet");
+
+unsigned batch_occluded(void* context, unsigned lanes, const LaneShadowRays& in) {
   BatchShadows& b = *static_cast<BatchShadows*>(context);
-  if (lane >= b.n) return false;
-  const std::size_t k = b.batch[lane];
-  return occluded(b.prep, Vec3(p[0], p[1], p[2]), Vec3(n[0], n[1], n[2]), Vec3(l[0], l[1], l[2]),
-                  distance, shadow_offset(b.obj, b.rays[k], b.hits[k]), b.shadow_rays);
+  lanes &= (1u << b.n) - 1u;
+  Ray world[shade_lanes_count];
+  for (unsigned bits = lanes; bits != 0; bits &= bits - 1) {
+    const int i = __builtin_ctz(bits);
+    const std::size_t k = b.batch[i];
+    const Vec3 p(in.p[0][i], in.p[1][i], in.p[2][i]), n(in.n[0][i], in.n[1][i], in.n[2][i]);
+    world[i] = Ray{p + shadow_offset(b.obj, b.rays[k], b.hits[k]) * n,
+                   Vec3(in.l[0][i], in.l[1][i], in.l[2][i])};
+    ++b.shadow_rays;
+  }
+  unsigned blocked = 0;
+  for (const PreparedObject& obj : b.prep.objects) {
+    const unsigned open = lanes & ~blocked;
+    if (open == 0) break;
+    if (obj.mesh) {
+      for (unsigned bits = open; bits != 0; bits &= bits - 1) {
+        const int i = __builtin_ctz(bits);
+        if (obj.mesh->occluded(obj.object_from_world.apply(world[i]), 0.0, in.distance[i]))
+          blocked |= 1u << i;
+      }
+      continue;
+    }
+    // The open lanes' rays in object space; every other lane repeats the first of them.
+    TorusRayPacket packet;
+    for (unsigned bits = open; bits != 0; bits &= bits - 1) {
+      const int i = __builtin_ctz(bits);
+      const Ray local = obj.object_from_world.apply(world[i]);
+      for (int axis = 0; axis < 3; ++axis) {
+        packet.origin[axis][i] = local.origin[axis];
+        packet.dir[axis][i] = local.dir[axis];
+      }
+      packet.t_max[i] = in.distance[i];
+    }
+    const int first = __builtin_ctz(open);
+    for (int i = 0; i < torus_packet_lanes; ++i) {
+      packet.t_hint[i] = 0.0;  // not read
+      if (open & (1u << i)) continue;
+      for (int axis = 0; axis < 3; ++axis) {
+        packet.origin[axis][i] = packet.origin[axis][first];
+        packet.dir[axis][i] = packet.dir[axis][first];
+      }
+      packet.t_max[i] = packet.t_max[first];
+    }
+    packet.active = open;
+    blocked |= b.prep.occludes_packet(obj.torus, packet, 0.0);
+  }
+  return blocked;
 }
 
 // shade_sample for up to 8 hits on one analytic torus (`batch` indexes them), in lanes

@@ -44,8 +44,8 @@ struct RenderOptions {
   // PixelBuffer::for_overwrite): fresh zeros, as the one render of a new process gets.
   bool reuse_released_pixels = true;
   // Benchmarks only: the packet variant of geometry/torus_packet.h the coherent path
-  // uses ("avx512", "avx2", "sse2", "scalar"); empty, or one this CPU cannot run, means
-  // the widest it can. Every variant gives the same bits.
+  // and the shadow rays use ("avx512", "avx2", "sse2", "scalar"); empty, or one this CPU
+  // cannot run, means the widest it can. Every variant gives the same bits.
   std::string packet_variant;
 };
 

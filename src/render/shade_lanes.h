@@ -4,8 +4,9 @@
 // (torus_normal, Transform::apply_normal, glm::normalize, the light loop, the ADS
 // functions of shading/ads.h) operation for operation without FMA contraction, so each
 // lane holds the scalar code's bits; highlight_power is shading/unit_power.h's algorithm
-// on lanes, and spot_factor runs lane by lane, as do shadow rays (through the caller's
-// `occluded`). Tori with r > R (the spindle's lemon) stay scalar.
+// on lanes, and spot_factor runs lane by lane. Shadow rays are the caller's
+// (LaneShading::occluded), all lanes of a light at once. Tori with r > R (the spindle's
+// lemon) stay scalar.
 // Built for AVX-512, AVX2 and the baseline; the widest the CPU runs is used
 // (lane_variants.h).
 
@@ -30,6 +31,16 @@ struct LaneLight {
   Rgb specular{0.0};  // Ls ⊙ Ks
 };
 
+// The shadow rays of one light, for shade_lanes_count lanes (set where the light
+// reaches). Plain arrays, not Vec3: the lanes' translation units call no inline function
+// shared with others.
+struct LaneShadowRays {
+  double p[3][shade_lanes_count];      // world hit point
+  double n[3][shade_lanes_count];      // facing normal
+  double l[3][shade_lanes_count];      // unit direction to the light
+  double distance[shade_lanes_count];  // to the light; infinity for a directional light
+};
+
 struct LaneShading {
   Torus torus;                          // r <= R
   // Transform::matrix() of object_from_world, 16 doubles column by column (glm's
@@ -41,13 +52,10 @@ struct LaneShading {
   double shininess = 0.0;
   bool diffuse = false, specular = false, attenuation = false, spot = false, blinn = false;
   bool lights_needed = false;  // diffuse or specular
-  // Shadows (null: none). Asked, in lane order, for every lane a light reaches (n · l > 0
-  // and a spot factor above 0) with the lane's world point, facing normal, unit
-  // direction to the light and its distance (infinity for a directional light); true
-  // when the light is blocked there. lane is 0 … shade_lanes_count − 1. Plain arrays,
-  // not Vec3: the lanes' translation units call no inline function shared with others.
-  bool (*occluded)(void* context, int lane, const double p[3], const double n[3],
-                   const double l[3], double distance) = nullptr;
+  // Shadows (null: none). Asked once per light with the lanes it reaches (bit i: lane i
+  // has n · l > 0 and a spot factor above 0) and their shadow rays; returns the lanes
+  // among them where the light is blocked.
+  unsigned (*occluded)(void* context, unsigned lanes, const LaneShadowRays& rays) = nullptr;
   void* occlusion_context = nullptr;
 };
 

@@ -122,50 +122,61 @@ ADSX_LANE_INLINE LightSight light_sight(const LaneLight& light, const V3& p, con
   return {l, distance, n_dot_l, lit};
 }
 
-// The shadow rays of the lit lanes (first … first + vector_lanes − 1 of the 8): the
-// lanes whose light is blocked leave `lit`.
-ADSX_LANE_INLINE void cast_shadow_rays(const LaneShading& s, int first, const V3& p, const V3& n,
-                                       const LightSight& sight, mask& lit) {
-  for (int i = 0; i < vector_lanes; ++i) {
-    if (!lit[i]) continue;
-    const double at[3] = {p.x[i], p.y[i], p.z[i]}, normal[3] = {n.x[i], n.y[i], n.z[i]},
-                 to_light[3] = {sight.l.x[i], sight.l.y[i], sight.l.z[i]};
-    if (s.occluded(s.occlusion_context, first + i, at, normal, to_light, sight.distance[i])) lit[i] = 0;
-  }
-}
+// The hit point and facing normal of vector_lanes lanes (surface_vector).
+struct Surface {
+  V3 p, n, v;  // world point, facing normal, towards the eye
+};
 
-// The rest of the loop for that light; adds into diffuse and specular where it reaches.
-ADSX_LANE_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& light,
-                                      const LightSight& sight, int first, const V3& p,
-                                      const V3& n, const V3& v, V3& diffuse, V3& specular) {
-  const V3& l = sight.l;
-  const lanes distance = sight.distance, n_dot_l = sight.n_dot_l;
-  mask lit = sight.lit;
-  if (!any(lit)) return;
+// The attenuation and spot factor of one light where it reaches (add_lights' loop
+// after n · l); lanes where the spot factor is 0 leave sight.lit.
+ADSX_LANE_INLINE lanes light_factor(const LaneShading& s, const LaneLight& light, LightSight& sight) {
   lanes factor = lanes{} + 1.0;
+  if (!any(sight.lit)) return factor;
   if (s.attenuation && !light.directional) {
+    const lanes distance = sight.distance;
     const lanes denominator = light.constant + light.linear * distance + light.quadratic * distance * distance;
     factor = 1.0 / select((mask)(denominator < DBL_MIN), lanes{} + DBL_MIN, denominator);
   }
   if (s.spot && light.spot) {
+    const V3& l = sight.l;
     const lanes cos_theta = -dot(l, V3{lanes{} + light.spot_axis.x, lanes{} + light.spot_axis.y,
                                       lanes{} + light.spot_axis.z});
     for (int i = 0; i < vector_lanes; ++i)
-      if (lit[i]) factor[i] *= spot_factor(cos_theta[i], light.cos_cutoff, light.exponent);
-    lit &= ~(mask)(factor == 0.0);
+      if (sight.lit[i]) factor[i] *= spot_factor(cos_theta[i], light.cos_cutoff, light.exponent);
+    sight.lit &= ~(mask)(factor == 0.0);
   }
-  if (s.occluded) {
-    cast_shadow_rays(s, first, p, n, sight, lit);
-    if (!any(lit)) return;
-  }
+  return factor;
+}
+
+// The shadow rays of lanes first … first + vector_lanes − 1 into rays.
+ADSX_LANE_INLINE void put_shadow_rays(const Surface& at, const LightSight& sight, int first,
+                                      LaneShadowRays& rays) {
+  store(rays.p[0] + first, at.p.x);
+  store(rays.p[1] + first, at.p.y);
+  store(rays.p[2] + first, at.p.z);
+  store(rays.n[0] + first, at.n.x);
+  store(rays.n[1] + first, at.n.y);
+  store(rays.n[2] + first, at.n.z);
+  store(rays.l[0] + first, sight.l.x);
+  store(rays.l[1] + first, sight.l.y);
+  store(rays.l[2] + first, sight.l.z);
+  store(rays.distance + first, sight.distance);
+}
+
+// The terms of one light where it reaches; adds into diffuse and specular.
+ADSX_LANE_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& light,
+                                      const LightSight& sight, lanes factor, const V3& n,
+                                      const V3& v, V3& diffuse, V3& specular) {
+  const mask lit = sight.lit;
+  if (!any(lit)) return;
   if (s.diffuse) {
-    const lanes k = factor * n_dot_l;
+    const lanes k = factor * sight.n_dot_l;
     diffuse.x = select(lit, diffuse.x + k * light.diffuse.x, diffuse.x);
     diffuse.y = select(lit, diffuse.y + k * light.diffuse.y, diffuse.y);
     diffuse.z = select(lit, diffuse.z + k * light.diffuse.z, diffuse.z);
   }
   if (s.specular) {
-    const lanes c = highlight_cosine_lanes(s.blinn, n, l, v);
+    const lanes c = highlight_cosine_lanes(s.blinn, n, sight.l, v);
     const lanes k = factor * highlight_power_lanes(c, s.shininess, lit);
     specular.x = select(lit, specular.x + k * light.specular.x, specular.x);
     specular.y = select(lit, specular.y + k * light.specular.y, specular.y);
@@ -175,9 +186,6 @@ ADSX_LANE_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& lig
 
 // The hit point and the facing normal of the lanes k … k + vector_lanes − 1; stores
 // their depth and normal.
-struct Surface {
-  V3 p, n, v;  // world point, facing normal, towards the eye
-};
 ADSX_LANE_INLINE Surface surface_vector(const LaneShading& s, const LaneHits& hits,
                                         LaneShaded& out, int k) {
   const V3 dir{load(hits.dir[0] + k), load(hits.dir[1] + k), load(hits.dir[2] + k)};
@@ -207,6 +215,22 @@ ADSX_LANE_INLINE void store_terms(const V3& diffuse, const V3& specular, LaneSha
   store(out.specular[2] + k, specular.z);
 }
 
+// The shadow rays of the lanes one light reaches, all parts at once (add_lights asks
+// occluded after the spot factor); the lanes whose light is blocked leave sight.lit.
+template <int Parts>
+ADSX_LANE_INLINE void cast_shadow_rays(const LaneShading& s, const Surface (&at)[Parts],
+                                       LightSight (&sight)[Parts]) {
+  unsigned reached = 0;
+  for (int h = 0; h < Parts; ++h) reached |= lane_bits(sight[h].lit) << (h * vector_lanes);
+  if (reached == 0) return;
+  LaneShadowRays rays;
+  for (int h = 0; h < Parts; ++h) put_shadow_rays(at[h], sight[h], h * vector_lanes, rays);
+  const unsigned blocked = s.occluded(s.occlusion_context, reached, rays);
+  for (int h = 0; h < Parts; ++h)
+    for (int i = 0; i < vector_lanes; ++i)
+      if (blocked & (1u << (h * vector_lanes + i))) sight[h].lit[i] = 0;
+}
+
 }  // namespace
 
 void shade_lanes(const LaneShading& s, const LaneHits& hits, LaneShaded& out) {
@@ -224,10 +248,12 @@ void shade_lanes(const LaneShading& s, const LaneHits& hits, LaneShaded& out) {
     for (int i = 0; i < s.light_count; ++i) {
       const LaneLight& light = s.lights[i];
       LightSight sight[parts];
+      lanes factor[parts];
       for (int h = 0; h < parts; ++h) sight[h] = light_sight(light, at[h].p, at[h].n);
+      for (int h = 0; h < parts; ++h) factor[h] = light_factor(s, light, sight[h]);
+      if (s.occluded) cast_shadow_rays(s, at, sight);
       for (int h = 0; h < parts; ++h)
-        add_light_lanes(s, light, sight[h], h * vector_lanes, at[h].p, at[h].n, at[h].v,
-                        diffuse[h], specular[h]);
+        add_light_lanes(s, light, sight[h], factor[h], at[h].n, at[h].v, diffuse[h], specular[h]);
     }
   for (int h = 0; h < parts; ++h) store_terms(diffuse[h], specular[h], out, h * vector_lanes);
 }

@@ -135,5 +135,67 @@ TEST(TorusPacket, InactiveLanesAreLeftAlone) {
   }
 }
 
+// A packet of shadow rays as the renderer casts them: from 1e-9·S off random surface
+// points towards lights (positional: t_max at the light; directional: infinity), a
+// quarter of them grazing (the light direction nearly in the tangent plane), a random
+// active mask. The hints are NaN-free garbage: the any-hit query must not read them.
+TorusRayPacket shadow_packet(const Torus& torus, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), angle(0.0, 6.283185307179586);
+  const double R = torus.major_radius, r = torus.minor_radius, S = R + r;
+  TorusRayPacket packet;
+  packet.active = static_cast<unsigned>(rng() & 0xFFFFu) | 0x0101u;
+  for (int lane = 0; lane < torus_packet_lanes; ++lane) {
+    const double theta = angle(rng), phi = angle(rng);
+    const double w = R + r * std::cos(phi);
+    const Vec3 p(w * std::cos(theta), r * std::sin(phi), -w * std::sin(theta));
+    const Vec3 n = torus_normal(torus, p);
+    Vec3 l = glm::normalize(Vec3(unit(rng), unit(rng), unit(rng)));
+    if (glm::dot(l, n) < 0.0) l = -l;
+    if (rng() % 4 == 0) l = glm::normalize(l - glm::dot(l, n) * n + 1e-3 * unit(rng) * n);
+    const Vec3 origin = p + 1e-9 * S * n;
+    for (int axis = 0; axis < 3; ++axis) {
+      packet.origin[axis][lane] = origin[axis];
+      packet.dir[axis][lane] = l[axis];
+    }
+    packet.t_max[lane] = rng() % 2 == 0 ? (1.5 + 2.0 * (unit(rng) + 1.0)) * S : infinity;
+    packet.t_hint[lane] = 0.1 * S;
+  }
+  return packet;
+}
+
+// Every variant's any-hit query gives torus_occludes's answer for every active lane and
+// sets no other bit; both answers must be common, or the test would compare little.
+TEST(TorusPacket, EveryVariantOccludesAsTheScalarQuery) {
+  for (const std::string& variant : torus_packet_variants()) {
+    const TorusOccludesPacketFunction occludes = torus_occludes_packet_function(variant);
+    ASSERT_NE(occludes, nullptr) << variant;
+    for (const Case& c : cases) {
+      std::mt19937_64 rng(20261217);
+      int lanes = 0, blocked = 0, mismatches = 0;
+      for (int n = 0; n < 1000; ++n) {
+        const TorusRayPacket packet = shadow_packet(c.torus, rng);
+        const unsigned answer = occludes(c.torus, packet, 0.0);
+        EXPECT_EQ(answer & ~packet.active, 0u) << variant << ", " << c.name;
+        for (int lane = 0; lane < torus_packet_lanes; ++lane) {
+          const unsigned bit = 1u << lane;
+          if (!(packet.active & bit)) continue;
+          const Ray ray{Vec3(packet.origin[0][lane], packet.origin[1][lane], packet.origin[2][lane]),
+                        Vec3(packet.dir[0][lane], packet.dir[1][lane], packet.dir[2][lane])};
+          const bool expected = torus_occludes(c.torus, ray, 0.0, packet.t_max[lane]);
+          if (((answer & bit) != 0) != expected && ++mismatches <= 3)
+            ADD_FAILURE() << variant << ", " << c.name << ", packet " << n << " lane " << lane
+                          << ": scalar " << expected;
+          ++lanes;
+          blocked += expected;
+        }
+      }
+      EXPECT_EQ(mismatches, 0) << variant << ", " << c.name;
+      EXPECT_GT(blocked, lanes / 50) << variant << ", " << c.name;
+      EXPECT_LT(blocked, lanes - lanes / 20) << variant << ", " << c.name;
+    }
+  }
+  EXPECT_EQ(torus_occludes_packet_function("no-such-isa"), nullptr);
+}
+
 }  // namespace
 }  // namespace adsx
