@@ -103,8 +103,11 @@ inline vd geometric_f(const TorusScalars& k, const FrameW& fr, vd s) {
 inline vd poly_df(const FrameW& fr, vd s) { return (4.0 * s * s + 2.0 * fr.p) * s + fr.q; }
 
 // make_frame for W lanes; returns the lanes it keeps (the others cannot have a root).
-vm make_frame(const TorusScalars& k, const vd o[3], const vd d[3], double t_min, vd t_max,
-              FrameW& fr) {
+// Always inline: both certify variants call it, and out of line its many vector
+// arguments and results would go through memory.
+__attribute__((always_inline)) inline vm make_frame(const TorusScalars& k, const vd o[3],
+                                                   const vd d[3], double t_min, vd t_max,
+                                                   FrameW& fr) {
   const vd d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
   vm keep = ADSX_CMP(d2 > 0.0);
   fr.t_c = -(o[0] * d[0] + o[1] * d[1] + o[2] * d[2]) / d2;

@@ -248,10 +248,17 @@ void shade_lanes(const LaneShading& s, const LaneHits& hits, LaneShaded& out) {
     for (int i = 0; i < s.light_count; ++i) {
       const LaneLight& light = s.lights[i];
       LightSight sight[parts];
-      lanes factor[parts];
       for (int h = 0; h < parts; ++h) sight[h] = light_sight(light, at[h].p, at[h].n);
+      if (!s.occluded) {
+        for (int h = 0; h < parts; ++h)
+          add_light_lanes(s, light, sight[h], light_factor(s, light, sight[h]), at[h].n, at[h].v,
+                          diffuse[h], specular[h]);
+        continue;
+      }
+      // With shadows, every lane's factor first: one light's shadow rays go out together.
+      lanes factor[parts];
       for (int h = 0; h < parts; ++h) factor[h] = light_factor(s, light, sight[h]);
-      if (s.occluded) cast_shadow_rays(s, at, sight);
+      cast_shadow_rays(s, at, sight);
       for (int h = 0; h < parts; ++h)
         add_light_lanes(s, light, sight[h], factor[h], at[h].n, at[h].v, diffuse[h], specular[h]);
     }
