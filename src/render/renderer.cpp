@@ -48,6 +48,11 @@ struct PreparedObject {
   // 1e-9 of its size: the torus touches its bounding sphere along the outer equator,
   // so the cull must never reject a ray that grazes the surface there.
   double cull_radius_squared = 0.0;
+  // The cull sphere seen from the eye, for tile_misses_everything: the direction to its
+  // centre and its angular radius; eye_near_cull when the eye is (nearly) inside it.
+  Vec3 eye_to_centre{0.0};
+  double cull_angle = 0.0;
+  bool eye_near_cull = true;
 };
 
 struct PreparedLight {
@@ -132,6 +137,11 @@ Prepared prepare(const Scene& scene, const RenderOptions& options) {
     p.world_centre = p.world_from_object.apply_point(Vec3(0.0));
     const double cull_radius = p.world_size * (1.0 + 1e-9);
     p.cull_radius_squared = cull_radius * cull_radius;
+    p.eye_to_centre = p.world_centre - prep.camera.eye;
+    const double distance = glm::length(p.eye_to_centre);
+    const double radius = std::sqrt(p.cull_radius_squared);
+    p.eye_near_cull = !(distance > radius * (1.0 + 1e-6));
+    if (!p.eye_near_cull) p.cull_angle = std::asin(radius / distance);
     prep.objects.push_back(std::move(p));
   }
 
@@ -694,12 +704,8 @@ bool tile_misses_everything(const Prepared& prep, int x0, int y0, int x1, int y1
     for (const double py : {double(y0), double(y1)})
       cone = std::max(cone, angle_between(axis, direction(px, py)));
   for (const PreparedObject& obj : prep.objects) {
-    const Vec3 to_centre = obj.world_centre - cam.eye;
-    const double distance = glm::length(to_centre);
-    const double radius = std::sqrt(obj.cull_radius_squared);
-    if (!(distance > radius * (1.0 + 1e-6))) return false;  // the eye is (nearly) inside
-    const double sphere = std::asin(radius / distance);
-    if (!(angle_between(axis, to_centre) > cone + sphere + angle_margin)) return false;
+    if (obj.eye_near_cull) return false;
+    if (!(angle_between(axis, obj.eye_to_centre) > cone + obj.cull_angle + angle_margin)) return false;
   }
   return true;
 }
