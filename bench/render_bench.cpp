@@ -15,16 +15,18 @@
 
 namespace {
 
-adsx::Scene default_scene() {
-  adsx::Scene scene = adsx::load_scene(ADSX_SOURCE_DIR "/golden/scenes/phong-positional.json");
+adsx::Scene scene_at_1024(const char* name) {
+  adsx::Scene scene = adsx::load_scene(std::string(ADSX_SOURCE_DIR "/golden/scenes/") + name);
   scene.image.width = 1024;
   scene.image.height = 1024;
   return scene;
 }
 
+adsx::Scene default_scene() { return scene_at_1024("phong-positional.json"); }
+
 void run(benchmark::State& state, const adsx::Effects& effects, bool coherent = true,
-         const char* packet_variant = "", bool reuse_pixels = true) {
-  const adsx::Scene scene = default_scene();
+         const char* packet_variant = "", bool reuse_pixels = true,
+         const adsx::Scene& scene = default_scene()) {
   adsx::RenderOptions options;
   options.threads = static_cast<int>(state.range(0));
   options.force_effects = effects;
@@ -78,6 +80,12 @@ void BM_FullAdsPacketSse2(benchmark::State& s) { run(s, effects(true, true, true
 void BM_FullAdsPacketScalar(benchmark::State& s) { run(s, effects(true, true, true, false, false), true, "scalar"); }
 void BM_FullAdsAttenuation(benchmark::State& s) { run(s, effects(true, true, true, true, false)); }
 void BM_FullAdsShadows(benchmark::State& s) { run(s, effects(true, true, true, false, true)); }
+// Two interlocked tori shadowing each other (golden/scenes/interlocked-shadows.json at
+// 1024², its own effects): every shadow ray is tested against both tori.
+void BM_InterlockedShadows(benchmark::State& s) {
+  run(s, effects(true, true, true, false, true), true, "", true,
+      scene_at_1024("interlocked-shadows.json"));
+}
 
 // The memory floor under BM_FullAdsFreshImage: a fresh canonical image (what the first
 // render() of a process allocates) and only the stores of the output loop. The pixels are copied from a
@@ -125,5 +133,6 @@ BENCHMARK(BM_FullAdsPacketSse2)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealT
 BENCHMARK(BM_FullAdsPacketScalar)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullAdsAttenuation)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullAdsShadows)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_InterlockedShadows)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();
