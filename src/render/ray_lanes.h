@@ -6,13 +6,14 @@
 // bit for bit. Built for AVX-512, AVX2 and the baseline; the widest the CPU runs is used
 // (lane_variants.h).
 
+#include "geometry/torus_packet.h"
 #include "render/camera.h"
 
 #include <glm/mat4x4.hpp>
 
 namespace adsx {
 
-constexpr int ray_lanes = 16;  // a torus packet (geometry/torus_packet.h)
+constexpr int ray_lanes = torus_packet_lanes;  // the rays of one torus packet
 
 // PinholeCamera::ray_through's unit directions for raster positions (px[i], py[i]).
 void camera_directions(const PinholeCamera& camera, const double px[ray_lanes],
