@@ -115,21 +115,35 @@ TEST(Torus, HornTorusRayThroughCuspRegion) {
 // pbrt-style re-intersection: rays leaving a surface point outward never hit the surface
 // again near their start on the convex (outer) half; anywhere, a reported hit is on the
 // surface and no root lies below t_min.
+// A random point of the surface (θ and φ uniform), its outward normal, and a random
+// direction on the normal's side (not of unit length).
+struct SurfaceSample {
+  double phi;  // around the tube: cos φ > 0 on the outer, convex side
+  Vec3 p, n, above;
+};
+SurfaceSample random_surface_sample(const Torus& torus, std::mt19937_64& gen) {
+  const double theta = 2 * pi * uniform(gen), phi = 2 * pi * uniform(gen);
+  SurfaceSample s;
+  s.phi = phi;
+  s.p = surface_point(torus, theta, phi);
+  s.n = torus_normal(torus, s.p);
+  s.above = 2.0 * Vec3(uniform(gen), uniform(gen), uniform(gen)) - 1.0;
+  if (glm::dot(s.above, s.n) < 0) s.above = -s.above;
+  return s;
+}
+
 TEST(Torus, RaysLeavingTheSurfaceDoNotSelfIntersect) {
   std::mt19937_64 gen(11);
   for (const Torus torus : {Torus{1.0, 0.25}, Torus{1.0, 0.01}, Torus{100.0, 25.0}}) {
     const double S = torus_bounding_radius(torus);
     for (int i = 0; i < 20000; ++i) {
-      const double theta = 2 * pi * uniform(gen), phi = 2 * pi * uniform(gen);
-      const Vec3 p = surface_point(torus, theta, phi);
-      const Vec3 n = torus_normal(torus, p);
-      Vec3 d = 2.0 * Vec3(uniform(gen), uniform(gen), uniform(gen)) - 1.0;
-      if (glm::dot(d, n) < 0) d = -d;
+      const SurfaceSample sample = random_surface_sample(torus, gen);
+      const Vec3 p = sample.p, n = sample.n, d = sample.above;
       if (glm::dot(d, n) < 1e-3 * glm::length(d)) continue;
       const double t_min = 1e-9 * S / glm::length(d);
       double roots[4];
       const int count = torus_roots(torus, Ray{p, d}, t_min, infinity, roots);
-      const bool convex = std::cos(phi) > 0.05;
+      const bool convex = std::cos(sample.phi) > 0.05;
       if (convex && count > 0) {
         // The convex patch curves away: any hit is far, on another part of the torus.
         EXPECT_GT(roots[0] * glm::length(d), 1e-2 * torus.minor_radius) << i;
@@ -154,13 +168,10 @@ TEST(Torus, MissCertificateNeverHidesARoot) {
     const double S = torus_bounding_radius(torus);
     int shadow_misses = 0, shadow_certified = 0, grazing_hits = 0, grazing_certified = 0;
     for (int i = 0; i < 20000; ++i) {
-      const double theta = 2 * pi * uniform(gen), phi = 2 * pi * uniform(gen);
-      const Vec3 p = surface_point(torus, theta, phi);
-      const Vec3 n = torus_normal(torus, p);
       // A shadow ray: a light in a random direction, n · l > 0, positional (t_max at the
       // light) or directional.
-      Vec3 l = 2.0 * Vec3(uniform(gen), uniform(gen), uniform(gen)) - 1.0;
-      if (glm::dot(l, n) < 0) l = -l;
+      const SurfaceSample sample = random_surface_sample(torus, gen);
+      const Vec3 p = sample.p, n = sample.n, l = sample.above;
       const bool positional = i % 2 == 0;
       const double t_max = positional ? (1.5 + 4.0 * uniform(gen)) * S : infinity;
       const Ray shadow{p + 1e-9 * S * n, glm::normalize(l)};
