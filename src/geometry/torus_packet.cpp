@@ -87,7 +87,8 @@ unsigned occludes_with_fallback(const Torus& torus, const TorusRayPacket& packet
   unsigned blocked = 0;
   for (unsigned bits = cert.undecided; bits != 0; bits &= bits - 1) {
     const int lane = __builtin_ctz(bits);
-    if (torus_occludes(torus, lane_ray(packet, lane), t_min, packet.t_max[lane])) blocked |= 1u << lane;
+    if (torus_occludes(torus, lane_ray(packet, lane), t_min, packet.t_max[lane]))
+      blocked |= 1u << lane;
   }
   return blocked;
 }

@@ -705,7 +705,8 @@ bool tile_misses_everything(const Prepared& prep, int x0, int y0, int x1, int y1
       cone = std::max(cone, angle_between(axis, direction(px, py)));
   for (const PreparedObject& obj : prep.objects) {
     if (obj.eye_near_cull) return false;
-    if (!(angle_between(axis, obj.eye_to_centre) > cone + obj.cull_angle + angle_margin)) return false;
+    if (!(angle_between(axis, obj.eye_to_centre) > cone + obj.cull_angle + angle_margin))
+      return false;
   }
   return true;
 }

@@ -129,7 +129,8 @@ struct Surface {
 
 // The attenuation and spot factor of one light where it reaches (add_lights' loop
 // after n · l); lanes where the spot factor is 0 leave sight.lit.
-ADSX_LANE_INLINE lanes light_factor(const LaneShading& s, const LaneLight& light, LightSight& sight) {
+ADSX_LANE_INLINE lanes light_factor(const LaneShading& s, const LaneLight& light,
+                                    LightSight& sight) {
   lanes factor = lanes{} + 1.0;
   if (!any(sight.lit)) return factor;
   if (s.attenuation && !light.directional) {

@@ -164,7 +164,8 @@ TEST(Torus, RaysLeavingTheSurfaceDoNotSelfIntersect) {
 // surface where the certificate's margin is tightest.
 TEST(Torus, MissCertificateNeverHidesARoot) {
   std::mt19937_64 gen(23);
-  for (const Torus torus : {Torus{1.0, 0.25}, Torus{1.0, 0.01}, Torus{1.0, 1.0}, Torus{100.0, 25.0}}) {
+  for (const Torus torus :
+       {Torus{1.0, 0.25}, Torus{1.0, 0.01}, Torus{1.0, 1.0}, Torus{100.0, 25.0}}) {
     const double S = torus_bounding_radius(torus);
     int shadow_misses = 0, shadow_certified = 0, grazing_hits = 0, grazing_certified = 0;
     for (int i = 0; i < 20000; ++i) {
