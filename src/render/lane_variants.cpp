@@ -13,6 +13,7 @@ namespace adsx {
   unsigned reaching_lanes(const double[3], double, const double[3][ray_lanes],                \
                           const double[ray_lanes]);                                           \
   void apply_vector_lanes(const double*, const double[3][ray_lanes], double[3][ray_lanes]);   \
+  void apply_point_lanes(const double*, const double[3][ray_lanes], double[3][ray_lanes]);    \
   void shade_lanes(const LaneShading&, const LaneHits&, LaneShaded&);                         \
   }
 #ifdef ADSX_LANES_X86
@@ -24,8 +25,11 @@ ADSX_DECLARE_LANES(lanes_baseline)
 
 namespace {
 
-#define ADSX_LANE_VARIANT(name, ns) \
-  LaneVariant { name, &ns::camera_directions, &ns::reaching_lanes, &ns::apply_vector_lanes, &ns::shade_lanes }
+#define ADSX_LANE_VARIANT(name, ns)                                                       \
+  LaneVariant {                                                                           \
+    name, &ns::camera_directions, &ns::reaching_lanes, &ns::apply_vector_lanes,           \
+        &ns::apply_point_lanes, &ns::shade_lanes                                          \
+  }
 
 const LaneVariant& widest() {
   static const LaneVariant chosen = lane_variants().front();
@@ -57,6 +61,11 @@ unsigned reaching_lanes(const double oc[3], double c, const double dir[3][ray_la
 void apply_vector_lanes(const glm::dmat4& m, const double in[3][ray_lanes],
                         double out[3][ray_lanes]) {
   widest().apply_vector_lanes(&m[0][0], in, out);
+}
+
+void apply_point_lanes(const glm::dmat4& m, const double in[3][ray_lanes],
+                       double out[3][ray_lanes]) {
+  widest().apply_point_lanes(&m[0][0], in, out);
 }
 
 void shade_lanes(const LaneShading& shading, const LaneHits& hits, LaneShaded& out) {

@@ -20,6 +20,7 @@ struct LaneVariant {
                              const double[ray_lanes]);
   // The matrix as 16 doubles, column by column (glm's layout).
   void (*apply_vector_lanes)(const double*, const double[3][ray_lanes], double[3][ray_lanes]);
+  void (*apply_point_lanes)(const double*, const double[3][ray_lanes], double[3][ray_lanes]);
   void (*shade_lanes)(const LaneShading&, const LaneHits&, LaneShaded&);
 };
 

@@ -1,5 +1,6 @@
 #pragma once
-// Private to src/render: the per-ray set-up of 16 primary rays at once, lane by lane in
+// Private to src/render: the per-ray set-up of 16 rays at once (primary rays, and the
+// shadow rays' transforms), lane by lane in
 // structure-of-arrays form, for the packet path of renderer.cpp. Each function repeats
 // the scalar code it names operation for operation (no FMA contraction), so the lanes
 // hold exactly the values the scalar code computes; the render tests compare images
@@ -25,8 +26,10 @@ void camera_directions(const PinholeCamera& camera, const double px[ray_lanes],
 unsigned reaching_lanes(const double oc[3], double c, const double dir[3][ray_lanes],
                         const double nearest[ray_lanes]);
 
-// Transform::apply_vector with matrix m, lane by lane.
+// Transform::apply_vector and apply_point with matrix m, lane by lane.
 void apply_vector_lanes(const glm::dmat4& m, const double in[3][ray_lanes],
                         double out[3][ray_lanes]);
+void apply_point_lanes(const glm::dmat4& m, const double in[3][ray_lanes],
+                       double out[3][ray_lanes]);
 
 }  // namespace adsx

@@ -57,14 +57,26 @@ unsigned reaching_lanes(const double oc[3], double c, const double dir[3][ray_la
   return reaching;
 }
 
-void apply_vector_lanes(const double* m, const double in[3][ray_lanes],
-                        double out[3][ray_lanes]) {
+namespace {
+// glm's mat4 · vec4: (m0·x + m1·y) + (m2·z + m3·w), column k at m + 4k; w is 0 for a
+// vector, 1 for a point.
+ADSX_LANE_INLINE void apply_lanes(const double* m, double w, const double in[3][ray_lanes],
+                                  double out[3][ray_lanes]) {
   for (int k = 0; k < ray_lanes; k += vector_lanes) {
     const lanes x = load(in[0] + k), y = load(in[1] + k), z = load(in[2] + k);
     for (int row = 0; row < 3; ++row)
-      // glm's mat4 · vec4 with w = 0: (m0·x + m1·y) + (m2·z + m3·0), column k at m + 4k.
-      store(out[row] + k, (m[row] * x + m[4 + row] * y) + (m[8 + row] * z + m[12 + row] * 0.0));
+      store(out[row] + k, (m[row] * x + m[4 + row] * y) + (m[8 + row] * z + m[12 + row] * w));
   }
+}
+}  // namespace
+
+void apply_vector_lanes(const double* m, const double in[3][ray_lanes],
+                        double out[3][ray_lanes]) {
+  apply_lanes(m, 0.0, in, out);
+}
+
+void apply_point_lanes(const double* m, const double in[3][ray_lanes], double out[3][ray_lanes]) {
+  apply_lanes(m, 1.0, in, out);
 }
 
 }  // namespace adsx::ADSX_LANES_NAMESPACE

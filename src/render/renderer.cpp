@@ -516,14 +516,29 @@ static_assert(shade_lanes_count <= torus_packet_lanes, "a batch's shadow rays fi
 unsigned batch_occluded(void* context, unsigned lanes, const LaneShadowRays& in) {
   BatchShadows& b = *static_cast<BatchShadows*>(context);
   lanes &= (1u << b.n) - 1u;
-  Ray world[shade_lanes_count];
+  if (lanes == 0) return 0;
+  // The world rays (occluded()'s p + offset · n and l), 16 lanes as a torus packet has;
+  // the lanes not cast repeat the first that is.
+  double origin[3][ray_lanes], dir[3][ray_lanes], t_max[ray_lanes];
   for (unsigned bits = lanes; bits != 0; bits &= bits - 1) {
     const int i = __builtin_ctz(bits);
     const std::size_t k = b.batch[i];
-    const Vec3 p(in.p[0][i], in.p[1][i], in.p[2][i]), n(in.n[0][i], in.n[1][i], in.n[2][i]);
-    world[i] = Ray{p + shadow_offset(b.obj, b.rays[k], b.hits[k]) * n,
-                   Vec3(in.l[0][i], in.l[1][i], in.l[2][i])};
+    const double offset = shadow_offset(b.obj, b.rays[k], b.hits[k]);
+    for (int axis = 0; axis < 3; ++axis) {
+      origin[axis][i] = in.p[axis][i] + offset * in.n[axis][i];
+      dir[axis][i] = in.l[axis][i];
+    }
+    t_max[i] = in.distance[i];
     ++b.shadow_rays;
+  }
+  const int first = __builtin_ctz(lanes);
+  for (int i = 0; i < ray_lanes; ++i) {
+    if (lanes & (1u << i)) continue;
+    for (int axis = 0; axis < 3; ++axis) {
+      origin[axis][i] = origin[axis][first];
+      dir[axis][i] = dir[axis][first];
+    }
+    t_max[i] = t_max[first];
   }
   unsigned blocked = 0;
   for (const PreparedObject& obj : b.prep.objects) {
@@ -532,32 +547,17 @@ unsigned batch_occluded(void* context, unsigned lanes, const LaneShadowRays& in)
     if (obj.mesh) {
       for (unsigned bits = open; bits != 0; bits &= bits - 1) {
         const int i = __builtin_ctz(bits);
-        if (obj.mesh->occluded(obj.object_from_world.apply(world[i]), 0.0, in.distance[i]))
-          blocked |= 1u << i;
+        const Ray world{Vec3(origin[0][i], origin[1][i], origin[2][i]),
+                        Vec3(dir[0][i], dir[1][i], dir[2][i])};
+        if (obj.mesh->occluded(obj.object_from_world.apply(world), 0.0, t_max[i])) blocked |= 1u << i;
       }
       continue;
     }
-    // The open lanes' rays in object space; every other lane repeats the first of them.
     TorusRayPacket packet;
-    for (unsigned bits = open; bits != 0; bits &= bits - 1) {
-      const int i = __builtin_ctz(bits);
-      const Ray local = obj.object_from_world.apply(world[i]);
-      for (int axis = 0; axis < 3; ++axis) {
-        packet.origin[axis][i] = local.origin[axis];
-        packet.dir[axis][i] = local.dir[axis];
-      }
-      packet.t_max[i] = in.distance[i];
-    }
-    const int first = __builtin_ctz(open);
-    for (int i = 0; i < torus_packet_lanes; ++i) {
-      packet.t_hint[i] = 0.0;  // not read
-      if (open & (1u << i)) continue;
-      for (int axis = 0; axis < 3; ++axis) {
-        packet.origin[axis][i] = packet.origin[axis][first];
-        packet.dir[axis][i] = packet.dir[axis][first];
-      }
-      packet.t_max[i] = packet.t_max[first];
-    }
+    apply_point_lanes(obj.object_from_world.matrix(), origin, packet.origin);
+    apply_vector_lanes(obj.object_from_world.matrix(), dir, packet.dir);
+    std::copy(t_max, t_max + ray_lanes, packet.t_max);
+    std::fill(packet.t_hint, packet.t_hint + ray_lanes, 0.0);  // not read
     packet.active = open;
     blocked |= b.prep.occludes_packet(obj.torus, packet, 0.0);
   }

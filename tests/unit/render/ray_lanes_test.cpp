@@ -54,18 +54,22 @@ TEST_P(Lanes, CameraDirectionsAreRayThroughs) {
   EXPECT_EQ(compared, 2000 * ray_lanes);
 }
 
-TEST_P(Lanes, DirectionTransformsAreApplyVector) {
+TEST_P(Lanes, TransformsAreApplyVectorAndApplyPoint) {
   for (int n = 0; n < 2000; ++n) {
     const Transform m = make_world_from_object(Vec3(uniform(0.01, 100), uniform(0.01, 100), uniform(0.01, 100)),
                                                vector(180.0), vector(50.0));
-    double in[3][ray_lanes], out[3][ray_lanes];
+    double in[3][ray_lanes], vectors[3][ray_lanes], points[3][ray_lanes];
     for (int i = 0; i < ray_lanes; ++i)
-      for (int axis = 0; axis < 3; ++axis) in[axis][i] = uniform(-1.0, 1.0);
-    GetParam().apply_vector_lanes(&m.matrix()[0][0], in, out);
+      for (int axis = 0; axis < 3; ++axis) in[axis][i] = uniform(-10.0, 10.0);
+    GetParam().apply_vector_lanes(&m.matrix()[0][0], in, vectors);
+    GetParam().apply_point_lanes(&m.matrix()[0][0], in, points);
     for (int i = 0; i < ray_lanes; ++i) {
-      const Vec3 expected = m.apply_vector(Vec3(in[0][i], in[1][i], in[2][i]));
-      for (int axis = 0; axis < 3; ++axis)
-        ASSERT_TRUE(same_bits(out[axis][i], expected[axis])) << "transform " << n << " lane " << i;
+      const Vec3 v(in[0][i], in[1][i], in[2][i]);
+      const Vec3 expected_vector = m.apply_vector(v), expected_point = m.apply_point(v);
+      for (int axis = 0; axis < 3; ++axis) {
+        ASSERT_TRUE(same_bits(vectors[axis][i], expected_vector[axis])) << "transform " << n << " lane " << i;
+        ASSERT_TRUE(same_bits(points[axis][i], expected_point[axis])) << "transform " << n << " lane " << i;
+      }
     }
   }
 }
