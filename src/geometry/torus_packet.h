@@ -46,8 +46,8 @@ unsigned torus_occludes_packet(const Torus& torus, const TorusRayPacket& packet,
 
 // The implementations this build and this CPU can run, widest first ("avx512": 8
 // lanes, "avx2": 4, "sse2": 2 — named "generic" off x86, where it is plain GCC vectors —
-// then "scalar", the loop over intersect_torus_near).
-// intersect_torus_near_packet above uses the first.
+// then "scalar", the loop over intersect_torus_near or torus_occludes).
+// intersect_torus_near_packet and torus_occludes_packet above use the first.
 std::vector<std::string> torus_packet_variants();
 
 using TorusPacketFunction = void (*)(const Torus&, const TorusRayPacket&, double,
