@@ -412,6 +412,13 @@ bool certified_miss(const Frame& fr) {
   return bernstein_above(beta, miss_margin, miss_splits);
 }
 
+// A root solve_robust must return: f changes sign between two points hit_guard inside
+// the search interval (torus_detail.h). The packet path's certified_hit, lane by lane.
+bool certified_hit(const Frame& fr) {
+  const double a = fr.lo + hit_guard, b = fr.hi - hit_guard;
+  return a < b && quartic_changes_sign<double, bool>(fr.p, fr.q, fr.c0, a, b);
+}
+
 // Is s a root of f with no root of f in [fr.lo, s)? f = (x − s)·g + rem with g the
 // deflated cubic; g < 0 on [lo, s] means f > 0 before s and f changes sign at s (the
 // ray enters the tube), g > 0 that f < 0 before s (it starts inside and leaves).
@@ -496,11 +503,18 @@ bool torus_miss_certified(const Torus& torus, const Ray& ray, double t_min, doub
   return !make_frame(torus, ray, t_min, t_max, fr) || certified_miss(fr);
 }
 
+bool torus_hit_certified(const Torus& torus, const Ray& ray, double t_min, double t_max) {
+  Frame fr;
+  return make_frame(torus, ray, t_min, t_max, fr) && certified_hit(fr);
+}
+
 bool torus_occludes(const Torus& torus, const Ray& ray, double t_min, double t_max) {
   Frame fr;
   if (!make_frame(torus, ray, t_min, t_max, fr)) return false;
-  // Most shadow rays miss: the certificate settles them without the closed form.
+  // Most shadow rays miss, and most blocked ones cross the tube well inside: the
+  // certificates settle both without the closed form.
   if (certified_miss(fr)) return false;
+  if (certified_hit(fr)) return true;
   ClosedForm cf = closed_form_quartic(fr.p, fr.q, fr.c0);
   double roots[4];
   return solve_robust(fr, cf, t_min, t_max, 1, roots, nullptr) > 0;

@@ -58,13 +58,18 @@ int torus_roots(const Torus& torus, const Ray& ray, double t_min, double t_max,
                 TorusSolveInfo* info = nullptr);
 
 // True if any root lies in (t_min, t_max): the shadow-ray query. The same answer as
-// torus_roots(...) > 0; most misses are settled by the miss certificate below first.
+// torus_roots(...) > 0; most rays are settled by one of the two certificates below
+// first.
 bool torus_occludes(const Torus& torus, const Ray& ray, double t_min, double t_max);
 
 // True when the bounds or a certificate (Bernstein bounds of the quartic above a margin
 // on the whole search interval) show that torus_roots finds no root in (t_min, t_max);
 // false means undecided, not a hit.
 bool torus_miss_certified(const Torus& torus, const Ray& ray, double t_min, double t_max);
+
+// True when f changes sign between two sample points well inside the search interval,
+// so that torus_roots finds a root in (t_min, t_max); false means undecided, not a miss.
+bool torus_hit_certified(const Torus& torus, const Ray& ray, double t_min, double t_max);
 
 // Outward unit normal at a point on (or within rounding of) the surface. On the
 // symmetry axis (the cusps of horn and spindle tori) the normal is undefined; there it

@@ -54,6 +54,16 @@ constexpr int hint_newton_steps = 8;
 constexpr double miss_margin = 1e-12;
 // Bernstein bounds of the quartic are split this many times before giving up.
 constexpr int miss_splits = 4;
+// Hit certificate (the any-hit queries): f above miss_margin at one of hit_samples
+// evenly spread points and below −miss_margin at another puts a root between them;
+// miss_margin is ten times the polynomial's error, so both signs are f's own. The
+// points keep hit_guard (scaled units) inside the search interval: the root is then
+// 1e-6·S inside (t_min, t_max), where no rounding of t or of the interval's ends
+// (~1e-16·|t|) can move it out. 17 points, 16 intervals: a straight crossing of a
+// tube of r/S = 0.2 is sampled several times inside; grazing rays are left to the
+// solver.
+constexpr int hit_samples = 17;
+constexpr double hit_guard = 1e-6;
 
 // Exact product and sum (Dekker/Knuth) so that pc = o + t·d has only a final rounding.
 // Dekker's split rather than std::fma: without -mfma, fma is a library call. T is
@@ -119,14 +129,33 @@ inline void quartic_bernstein(T p, T q, T c0, T a, T h, T beta[5]) {
   beta[3] = t0 + 0.75 * t1 + 0.5 * t2 + 0.25 * t3;
   beta[4] = t0 + t1 + t2 + t3 + t4;
 }
+
+// The hit certificate's test on [a, b] (a < b): true where one of the hit_samples
+// values of s⁴ + p s² + q s + c0 exceeds miss_margin and another is below −miss_margin.
+// Shared by the scalar any-hit query and the packet path; Mask is bool there, the
+// lane mask here (a comparison of T, cast).
+template <typename T, typename Mask>
+inline Mask quartic_changes_sign(T p, T q, T c0, T a, T b) {
+  Mask above{}, below{};
+  const T step = (b - a) / double(hit_samples - 1);
+  for (int k = 0; k < hit_samples; ++k) {
+    const T s = k + 1 == hit_samples ? b : a + double(k) * step;
+    const T s2 = s * s;
+    const T f = (s2 + p) * s2 + q * s + c0;
+    above |= static_cast<Mask>(f > miss_margin);
+    below |= static_cast<Mask>(f < -miss_margin);
+  }
+  return above & below;
+}
 }  // namespace
 
 // What one packet variant decides (torus_packet_impl.h); torus_packet.cpp answers the
-// `undecided` lanes with the scalar query. Lanes in neither mask have no root.
+// `undecided` lanes with the scalar query. Lanes in no mask have no root.
 struct PacketCertificate {
   double t[torus_packet_lanes];
   unsigned certified = 0;  // the coherent path's root, certified first, is t
-  unsigned undecided = 0;  // neither a certified root nor a certified miss
+  unsigned undecided = 0;  // no certificate settled the lane
+  unsigned blocked = 0;    // the any-hit form: a root is certified in (t_min, t_max)
 };
 using CertifyFunction = void (*)(const Torus&, const TorusRayPacket&, double,
                                  PacketCertificate&);

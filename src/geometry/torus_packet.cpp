@@ -13,18 +13,18 @@ namespace adsx {
 #ifdef ADSX_PACKET_AVX512
 namespace packet_avx512 {
 void certify_packet(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
-void certify_misses(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
+void certify_any_hit(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
 }
 #endif
 #ifdef ADSX_PACKET_AVX2
 namespace packet_avx2 {
 void certify_packet(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
-void certify_misses(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
+void certify_any_hit(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
 }
 #endif
 namespace packet_sse2 {
 void certify_packet(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
-void certify_misses(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
+void certify_any_hit(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
 }
 
 namespace {
@@ -78,13 +78,13 @@ void packet_scalar(const Torus& torus, const TorusRayPacket& packet, double t_mi
     if (packet.active & (1u << lane)) answer_lane(torus, packet, t_min, lane, result);
 }
 
-// The any-hit query: the variant's miss certificate, then torus_occludes for the lanes
-// it leaves undecided.
-template <CertifyFunction certify_misses>
+// The any-hit query: the variant's miss and hit certificates, then torus_occludes for
+// the lanes they leave undecided.
+template <CertifyFunction certify_any_hit>
 unsigned occludes_with_fallback(const Torus& torus, const TorusRayPacket& packet, double t_min) {
   PacketCertificate cert;
-  certify_misses(torus, packet, t_min, cert);
-  unsigned blocked = 0;
+  certify_any_hit(torus, packet, t_min, cert);
+  unsigned blocked = cert.blocked;
   for (unsigned bits = cert.undecided; bits != 0; bits &= bits - 1) {
     const int lane = __builtin_ctz(bits);
     if (torus_occludes(torus, lane_ray(packet, lane), t_min, packet.t_max[lane]))
@@ -118,18 +118,18 @@ bool has_avx2() { return __builtin_cpu_supports("avx2"); }
 constexpr Variant variants[] = {
 #ifdef ADSX_PACKET_AVX512
     {"avx512", &packet_with_fallback<packet_avx512::certify_packet>,
-     &occludes_with_fallback<packet_avx512::certify_misses>, has_avx512},
+     &occludes_with_fallback<packet_avx512::certify_any_hit>, has_avx512},
 #endif
 #ifdef ADSX_PACKET_AVX2
     {"avx2", &packet_with_fallback<packet_avx2::certify_packet>,
-     &occludes_with_fallback<packet_avx2::certify_misses>, has_avx2},
+     &occludes_with_fallback<packet_avx2::certify_any_hit>, has_avx2},
 #endif
 #if defined(__SSE2__)
     {"sse2", &packet_with_fallback<packet_sse2::certify_packet>,
-     &occludes_with_fallback<packet_sse2::certify_misses>, always},
+     &occludes_with_fallback<packet_sse2::certify_any_hit>, always},
 #else
     {"generic", &packet_with_fallback<packet_sse2::certify_packet>,
-     &occludes_with_fallback<packet_sse2::certify_misses>, always},
+     &occludes_with_fallback<packet_sse2::certify_any_hit>, always},
 #endif
     {"scalar", &packet_scalar, &occludes_scalar, always},
 };

@@ -40,8 +40,8 @@ void intersect_torus_near_packet(const Torus& torus, const TorusRayPacket& packe
 
 // The any-hit query (torus_occludes) for a packet, the shadow rays of several points:
 // bit i is set when active lane i has a root in (t_min, t_max[i]). t_hint is not read.
-// Bit for bit torus_occludes's answers: the variant's miss certificate settles most
-// lanes, torus_occludes the rest.
+// Bit for bit torus_occludes's answers: the variant's miss and hit certificates settle
+// most lanes, torus_occludes the rest.
 unsigned torus_occludes_packet(const Torus& torus, const TorusRayPacket& packet, double t_min);
 
 // The implementations this build and this CPU can run, widest first ("avx512": 8

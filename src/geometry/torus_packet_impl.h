@@ -259,6 +259,12 @@ vm certified_miss(const FrameW& fr) {
   return bernstein_above(beta, miss_margin, miss_splits);
 }
 
+// certified_hit: f changes sign between two points hit_guard inside [lo, hi].
+vm certified_hit(const FrameW& fr) {
+  const vd a = fr.lo + hit_guard, b = fr.hi - hit_guard;
+  return ADSX_CMP(a < b) & quartic_changes_sign<vd, vm>(fr.p, fr.q, fr.c0, a, b);
+}
+
 TorusScalars torus_scalars(const Torus& torus) {
   TorusScalars k;
   const double R = torus.major_radius, r = torus.minor_radius;
@@ -323,10 +329,17 @@ vm certified_roots(const TorusRayPacket& packet, int first, double t_min, Vector
 }
 
 // The lanes certified get their t; those whose frame or miss certificate rules out a
-// root are done; the rest are undecided.
+// root are done; in the any-hit form (no Hinted), so are those the hit certificate
+// shows blocked. The rest are undecided.
+template <bool Hinted>
 void settle_vector(int first, const VectorState& v, vm certified, PacketCertificate& out) {
   vm undecided = v.framed & ~certified;
   if (any(undecided)) undecided &= ~certified_miss(v.fr);
+  if (!Hinted && any(undecided)) {
+    const vm blocked = undecided & certified_hit(v.fr);
+    out.blocked |= lane_bits(blocked) << first;
+    undecided &= ~blocked;
+  }
   out.undecided |= lane_bits(undecided) << first;
   const unsigned certified_bits = lane_bits(certified);
   out.certified |= certified_bits << first;
@@ -336,13 +349,15 @@ void settle_vector(int first, const VectorState& v, vm certified, PacketCertific
   }
 }
 
-// certify_packet, and with Hinted false its any-hit form certify_misses: no Newton from
-// the hints (t_hint is not read), so no lane is certified a hit.
+// certify_packet, and with Hinted false its any-hit form certify_any_hit: no Newton
+// from the hints (t_hint is not read), so no lane gets a t; the hit certificate marks
+// the lanes that are blocked.
 template <bool Hinted>
 void certify(const Torus& torus, const TorusRayPacket& packet, double t_min,
              PacketCertificate& out) {
   out.undecided = 0;
   out.certified = 0;
+  out.blocked = 0;
   const double R = torus.major_radius, r = torus.minor_radius;
   if (!(R + r > 0.0) || !(r >= 0.0) || !(R >= 0.0)) return;  // make_frame's torus check
   const TorusScalars k = torus_scalars(torus);
@@ -364,7 +379,7 @@ void certify(const Torus& torus, const TorusRayPacket& packet, double t_min,
                        ? certified_roots(packet, W * h, t_min, v[h], converged[h])
                        : vm{};
   for (int h = 0; h < N; ++h)
-    if (any(v[h].framed)) settle_vector(W * h, v[h], certified[h], out);
+    if (any(v[h].framed)) settle_vector<Hinted>(W * h, v[h], certified[h], out);
 }
 }  // namespace
 
@@ -373,7 +388,7 @@ void certify_packet(const Torus& torus, const TorusRayPacket& packet, double t_m
   certify<true>(torus, packet, t_min, out);
 }
 
-void certify_misses(const Torus& torus, const TorusRayPacket& packet, double t_min,
+void certify_any_hit(const Torus& torus, const TorusRayPacket& packet, double t_min,
                     PacketCertificate& out) {
   certify<false>(torus, packet, t_min, out);
 }

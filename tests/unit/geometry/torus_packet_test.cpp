@@ -137,8 +137,9 @@ TEST(TorusPacket, InactiveLanesAreLeftAlone) {
 
 // A packet of shadow rays as the renderer casts them: from 1e-9·S off random surface
 // points towards lights (positional: t_max at the light; directional: infinity), a
-// quarter of them grazing (the light direction nearly in the tangent plane), a random
-// active mask. The hints are NaN-free garbage: the any-hit query must not read them.
+// quarter of them grazing (the light direction nearly in the tangent plane), a quarter
+// of those with a root ending right at it, a random active mask. The hints are
+// NaN-free garbage: the any-hit query must not read them.
 TorusRayPacket shadow_packet(const Torus& torus, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0), angle(0.0, 6.283185307179586);
   const double R = torus.major_radius, r = torus.minor_radius, S = R + r;
@@ -158,6 +159,11 @@ TorusRayPacket shadow_packet(const Torus& torus, std::mt19937_64& rng) {
       packet.dir[axis][lane] = l[axis];
     }
     packet.t_max[lane] = rng() % 2 == 0 ? (1.5 + 2.0 * (unit(rng) + 1.0)) * S : infinity;
+    // A quarter end 1e-15·S … 1e-3·S before or after their first root, if any: the
+    // light just behind or just in front of the blocking surface.
+    double roots[4];
+    if (rng() % 4 == 0 && torus_roots(torus, Ray{origin, l}, 0.0, infinity, roots) > 0)
+      packet.t_max[lane] = roots[0] + unit(rng) * S * std::pow(10.0, -15.0 + 6.0 * (unit(rng) + 1.0));
     packet.t_hint[lane] = 0.1 * S;
   }
   return packet;

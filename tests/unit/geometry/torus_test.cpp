@@ -208,6 +208,67 @@ TEST(Torus, MissCertificateNeverHidesARoot) {
   }
 }
 
+// The any-hit query settles most blocked shadow rays by the hit certificate. A
+// certified hit must be a root the robust solver finds in (t_min, t_max): blocked
+// shadow rays as the renderer casts them; rays tangent to the tube 1e-14·S … 1e-2·S
+// inside it, which cross it that shallowly (the inward twin of the grazing rays
+// above); and those rays again, ended 1e-15·S … 1e-3·S before or after their first
+// root, where the certificate's guard at t_max decides.
+TEST(Torus, HitCertificateNeverInventsARoot) {
+  std::mt19937_64 gen(29);
+  for (const Torus torus :
+       {Torus{1.0, 0.25}, Torus{1.0, 0.01}, Torus{1.0, 1.0}, Torus{100.0, 25.0}}) {
+    const double S = torus_bounding_radius(torus);
+    int shadow_blocked = 0, shadow_certified = 0, shallow_hits = 0, shallow_certified = 0;
+    int ended_hits = 0, ended_misses = 0;
+    const auto check = [&](const Ray& ray, double t_max, const char* kind, int i) {
+      double roots[4];
+      const int count = torus_roots(torus, ray, 0.0, t_max, roots);
+      const bool certified = torus_hit_certified(torus, ray, 0.0, t_max);
+      EXPECT_FALSE(certified && count == 0) << kind << " ray " << i << " has no root";
+      EXPECT_EQ(torus_occludes(torus, ray, 0.0, t_max), count > 0) << kind << " ray " << i;
+      return std::make_pair(count > 0 ? roots[0] : -1.0, certified);
+    };
+    for (int i = 0; i < 20000; ++i) {
+      const SurfaceSample sample = random_surface_sample(torus, gen);
+      const Vec3 p = sample.p, n = sample.n;
+      const double t_max = i % 2 == 0 ? (1.5 + 4.0 * uniform(gen)) * S : infinity;
+      const auto shadow = check(Ray{p + 1e-9 * S * n, glm::normalize(sample.above)}, t_max,
+                                "shadow", i);
+      shadow_blocked += shadow.first > 0.0;
+      shadow_certified += shadow.second;
+      Vec3 tangent = glm::cross(n, 2.0 * Vec3(uniform(gen), uniform(gen), uniform(gen)) - 1.0);
+      if (!(glm::length(tangent) > 1e-3)) continue;
+      tangent = glm::normalize(tangent);
+      const double h = S * std::pow(10.0, -14.0 + 12.0 * uniform(gen));
+      const Ray shallow{p - h * n - 3.0 * S * tangent, tangent};
+      const auto crossing = check(shallow, infinity, "shallow", i);
+      shallow_hits += crossing.first > 0.0;
+      shallow_certified += crossing.second;
+      if (!(crossing.first > 0.0)) continue;
+      const double gap = S * std::pow(10.0, -15.0 + 12.0 * uniform(gen));
+      const bool past = i % 2 == 0;
+      const auto ended = check(shallow, crossing.first + (past ? gap : -gap), "ended", i);
+      ended_hits += ended.first > 0.0;
+      ended_misses += !past && ended.first < 0.0;
+    }
+    // The certificate must settle most blocked shadow rays (its 17 points sample a tube
+    // of r/S = 0.01 less often: about half there), and every kind of ray must occur:
+    // shallow crossings, and segments ending on either side of their root.
+    const bool thin = torus.minor_radius < 0.1 * S;
+    EXPECT_GT(shadow_certified, (thin ? 0.3 : 0.95) * shadow_blocked) << S;
+    EXPECT_GT(shadow_blocked, thin ? 50 : 1000) << S;
+    EXPECT_GT(shallow_certified, 1000) << S;
+    EXPECT_GT(shallow_hits, shallow_certified + 1000) << S;
+    EXPECT_GT(ended_hits, 1000) << S;
+    EXPECT_GT(ended_misses, 1000) << S;
+    std::printf("R %g r %g: shadow blocked %d, certified %d; shallow hits %d, certified %d; "
+                "ended before the root %d, after %d\n",
+                torus.major_radius, torus.minor_radius, shadow_blocked, shadow_certified,
+                shallow_hits, shallow_certified, ended_misses, ended_hits);
+  }
+}
+
 TEST(Torus, NormalIsTheNormalisedGradient) {
   std::mt19937_64 gen(12);
   for (const Torus torus : {Torus{1.0, 0.25}, Torus{1.0, 1.0}, Torus{1.0, 1.5}, Torus{3.0, 0.5}}) {
