@@ -157,6 +157,18 @@ TEST(Torus, RaysLeavingTheSurfaceDoNotSelfIntersect) {
   }
 }
 
+// The tori of the certificate tests: plain, thin, horn and a large scale.
+const Torus certificate_tori[] = {{1.0, 0.25}, {1.0, 0.01}, {1.0, 1.0}, {100.0, 25.0}};
+
+// A random unit tangent at a surface point of normal n; false (draw again) when the
+// random vector was too close to n.
+bool random_tangent(const Vec3& n, std::mt19937_64& gen, Vec3& tangent) {
+  tangent = glm::cross(n, 2.0 * Vec3(uniform(gen), uniform(gen), uniform(gen)) - 1.0);
+  if (!(glm::length(tangent) > 1e-3)) return false;
+  tangent = glm::normalize(tangent);
+  return true;
+}
+
 // The any-hit query settles most shadow rays by the miss certificate. A certified miss
 // must never hide a root the robust solver finds: shadow rays as the renderer casts
 // them (from 1e-9·S off the surface, towards positional and directional lights) and
@@ -164,8 +176,7 @@ TEST(Torus, RaysLeavingTheSurfaceDoNotSelfIntersect) {
 // surface where the certificate's margin is tightest.
 TEST(Torus, MissCertificateNeverHidesARoot) {
   std::mt19937_64 gen(23);
-  for (const Torus torus :
-       {Torus{1.0, 0.25}, Torus{1.0, 0.01}, Torus{1.0, 1.0}, Torus{100.0, 25.0}}) {
+  for (const Torus& torus : certificate_tori) {
     const double S = torus_bounding_radius(torus);
     int shadow_misses = 0, shadow_certified = 0, grazing_hits = 0, grazing_certified = 0;
     for (int i = 0; i < 20000; ++i) {
@@ -185,9 +196,8 @@ TEST(Torus, MissCertificateNeverHidesARoot) {
       shadow_certified += certified;
       // A ray tangent to the surface at p, moved outward by h: it misses the tube near p
       // by h, or (on the inner, saddle-shaped side) crosses it close by.
-      Vec3 tangent = glm::cross(n, 2.0 * Vec3(uniform(gen), uniform(gen), uniform(gen)) - 1.0);
-      if (!(glm::length(tangent) > 1e-3)) continue;
-      tangent = glm::normalize(tangent);
+      Vec3 tangent;
+      if (!random_tangent(n, gen, tangent)) continue;
       const double h = S * std::pow(10.0, -14.0 + 12.0 * uniform(gen));
       const Ray grazing{p + h * n - 3.0 * S * tangent, tangent};
       const int grazing_count = torus_roots(torus, grazing, 0.0, infinity, roots);
@@ -216,8 +226,7 @@ TEST(Torus, MissCertificateNeverHidesARoot) {
 // root, where the certificate's guard at t_max decides.
 TEST(Torus, HitCertificateNeverInventsARoot) {
   std::mt19937_64 gen(29);
-  for (const Torus torus :
-       {Torus{1.0, 0.25}, Torus{1.0, 0.01}, Torus{1.0, 1.0}, Torus{100.0, 25.0}}) {
+  for (const Torus& torus : certificate_tori) {
     const double S = torus_bounding_radius(torus);
     int shadow_blocked = 0, shadow_certified = 0, shallow_hits = 0, shallow_certified = 0;
     int ended_hits = 0, ended_misses = 0;
@@ -237,9 +246,8 @@ TEST(Torus, HitCertificateNeverInventsARoot) {
                                 "shadow", i);
       shadow_blocked += shadow.first > 0.0;
       shadow_certified += shadow.second;
-      Vec3 tangent = glm::cross(n, 2.0 * Vec3(uniform(gen), uniform(gen), uniform(gen)) - 1.0);
-      if (!(glm::length(tangent) > 1e-3)) continue;
-      tangent = glm::normalize(tangent);
+      Vec3 tangent;
+      if (!random_tangent(n, gen, tangent)) continue;
       const double h = S * std::pow(10.0, -14.0 + 12.0 * uniform(gen));
       const Ray shallow{p - h * n - 3.0 * S * tangent, tangent};
       const auto crossing = check(shallow, infinity, "shallow", i);
