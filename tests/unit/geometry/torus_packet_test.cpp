@@ -138,7 +138,7 @@ TEST(TorusPacket, InactiveLanesAreLeftAlone) {
 // A packet of shadow rays as the renderer casts them: from 1e-9·S off random surface
 // points towards lights (positional: t_max at the light; directional: infinity), a
 // quarter of them grazing (the light direction nearly in the tangent plane), a quarter
-// of those with a root ending right at it, a random active mask. The hints are
+// (drawn apart) ending right at their first root, a random active mask. The hints are
 // NaN-free garbage: the any-hit query must not read them.
 TorusRayPacket shadow_packet(const Torus& torus, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0), angle(0.0, 6.283185307179586);
