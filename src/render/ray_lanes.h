@@ -1,7 +1,7 @@
 #pragma once
 // Private to src/render: the per-ray set-up of 16 rays at once (primary rays, and the
-// shadow rays' transforms), lane by lane in
-// structure-of-arrays form, for the packet path of renderer.cpp. Each function repeats
+// shadow rays' transforms), lane by lane in structure-of-arrays form, for the packet
+// path of renderer.cpp. Each function repeats
 // the scalar code it names operation for operation (no FMA contraction), so the lanes
 // hold exactly the values the scalar code computes; the render tests compare images
 // bit for bit. Built for AVX-512, AVX2 and the baseline; the widest the CPU runs is used
