@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "geometry/torus_mesh.h"
+#include "scene/camera.h"
 #include "shading/ads.h"
 
 #include <algorithm>
@@ -15,20 +16,6 @@ namespace adsx {
 namespace {
 
 ScriptValue vec_value(const Vec3& v) { return ScriptValue::numbers({v.x, v.y, v.z}); }
-
-// The camera basis of render/camera.h, recomputed here because exporters do not depend
-// on the renderer: forward to the target, right = forward × up, true_up = right × forward.
-struct CameraBasis {
-  Vec3 forward, right, true_up;
-};
-
-CameraBasis camera_basis(const Camera& camera) {
-  CameraBasis b;
-  b.forward = glm::normalize(camera.target - camera.eye);
-  b.right = glm::normalize(glm::cross(b.forward, camera.up));
-  b.true_up = glm::cross(b.right, b.forward);
-  return b;
-}
 
 int supersampling_factor(const Scene& scene) {
   return static_cast<int>(std::lround(std::sqrt(static_cast<double>(scene.image.samples_per_pixel))));
@@ -255,7 +242,7 @@ Vec3 BlenderFrame::world_vector(const Vec3& framed) const {
 }
 
 BlenderFrame blender_frame(const Scene& scene, BlenderFault fault) {
-  const CameraBasis b = camera_basis(scene.camera);
+  const PinholeCamera b(scene.camera, scene.image.width, scene.image.height);
   BlenderFrame frame;
   frame.z_up = fault == BlenderFault::rotated_camera;
   frame.right = b.right;

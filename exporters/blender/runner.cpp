@@ -247,30 +247,4 @@ std::vector<BlenderResult> render_with_blender(const std::vector<BlenderRequest>
   return results;
 }
 
-void write_blender_result(const BlenderResult& result, const BlenderOptions& options,
-                          const std::string& exr_path) {
-  ScriptValue meta = ScriptValue::dict();
-  meta.set("backend", ScriptValue::string("blender"));
-  meta.set("mode", ScriptValue::string(options.mode == BlenderMode::shader_nodes ? "shader_nodes" : "physical"));
-  meta.set("outcome", ScriptValue::string(to_string(result.outcome)));
-  meta.set("message", ScriptValue::string(result.message));
-  meta.set("fidelity", ScriptValue::string(result.expressibility.fidelity == Fidelity::exact ? "exact"
-                                           : result.expressibility.fidelity == Fidelity::approximate
-                                               ? "approximate" : "not expressible"));
-  meta.set("fidelity_reason", ScriptValue::string(result.expressibility.reason));
-  meta.set("renderer_version", ScriptValue::string(result.blender_version));
-  meta.set("scene", ScriptValue::string(result.rendered_scene.name));
-  meta.set("effects", ScriptValue::string(result.rendered_scene.effects.to_string()));
-  ScriptValue tess = ScriptValue::list();
-  for (const TorusObject& object : result.rendered_scene.objects) {
-    ScriptValue t = ScriptValue::dict();
-    t.set("rings", ScriptValue::integer(object.tessellation ? object.tessellation->rings : 0));
-    t.set("sides", ScriptValue::integer(object.tessellation ? object.tessellation->sides : 0));
-    tess.push(t);
-  }
-  meta.set("tessellation", tess);
-  if (result.outcome == RunOutcome::ok) write_exr(result.image, exr_path);
-  write_file_atomic(exr_path + ".json", meta.to_json() + "\n");
-}
-
 }  // namespace adsx

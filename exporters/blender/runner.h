@@ -53,10 +53,4 @@ std::vector<BlenderResult> render_with_blender(const std::vector<Scene>& scenes,
 // First line of `<executable> --version` (e.g. "Blender 3.4.1"); "" when it cannot run.
 std::string blender_version(const std::string& executable);
 
-// Writes the canonical EXR and, next to it, <path>.json with the metadata a comparison
-// needs: backend, mode, outcome, message, Blender version, the tessellation of every
-// object and the effect set. The EXR is written only when the outcome is ok.
-void write_blender_result(const BlenderResult& result, const BlenderOptions& options,
-                          const std::string& exr_path);
-
 }  // namespace adsx

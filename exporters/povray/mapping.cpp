@@ -25,6 +25,11 @@ constexpr double max_float_colour = 1e30;
 // Fade is applied only when |fade_distance| > 1e-10 (Attenuate_Light).
 constexpr double min_fade_distance = 1e-9;
 
+// Marks `c` not expressible with x's reason unless x is exact or c already is.
+void not_expressible(TermSupport& support, Component c, const Expressibility& x) {
+  if (!x.exact() && support.renders(c)) support[c] = x;
+}
+
 const char* channel_name(int c) { return c == 0 ? "red" : c == 1 ? "green" : "blue"; }
 
 double max_channel(const Rgb& v) { return std::max({v.x, v.y, v.z}); }
@@ -158,7 +163,6 @@ Expressibility build_combined(const Scene& scene, const std::vector<bool>& used,
                               const std::vector<double>& k, const Mapping& mapping,
                               TermSetup& t) {
   const Effects& e = scene.effects;
-  t.rendered = true;
   if (e.diffuse && e.specular) {
     const Expressibility x = combined_diffuse_specular(scene, used, s, mapping, t);
     if (!x.exact()) return x;
@@ -174,6 +178,7 @@ Expressibility build_combined(const Scene& scene, const std::vector<bool>& used,
       t.light_colour[i] = mul(scene.lights[i].specular, s) * mapping.fades[i].fold;
   }
   if (e.specular) t.finish_highlight = k;
+  t.rendered = true;
   if (!e.ambient) return Expressibility::exactly();
   t.ambient_light = ambient_sum(scene);
   for (std::size_t m = 0; m < scene.materials.size(); ++m)
@@ -200,10 +205,11 @@ Expressibility check_float_range(const Rgb& v, const std::string& what) {
   return Expressibility::exactly();
 }
 
-Expressibility check_ranges(const Mapping& mapping) {
+// Colour values outside float range make that term's render not expressible.
+void check_ranges(Mapping& mapping, TermSupport& support) {
   static const char* names[4] = {"combined", "ambient", "diffuse", "specular"};
   for (int term = 0; term < 4; ++term) {
-    const TermSetup& t = mapping.terms[term];
+    TermSetup& t = mapping.terms[term];
     if (!t.rendered) continue;
     const std::string what = std::string(names[term]) + " render";
     Expressibility x = check_float_range(t.ambient_light, what);
@@ -214,9 +220,10 @@ Expressibility check_ranges(const Mapping& mapping) {
       if (x.exact()) x = check_float_range(t.finish_ambient[m], what);
       if (x.exact()) x = check_float_range(Rgb(t.finish_highlight[m]), what);
     }
-    if (!x.exact()) return x;
+    if (x.exact()) continue;
+    t.rendered = false;
+    not_expressible(support, term_component(static_cast<PovrayTerm>(term)), x);
   }
-  return Expressibility::exactly();
 }
 
 // Parallel lights need a source position outside the scene (it bounds their shadow
@@ -234,42 +241,52 @@ double parallel_light_distance(const Scene& scene) {
 
 }  // namespace
 
-Expressibility build_mapping(const Scene& scene, Mapping& mapping) {
+TermSupport build_mapping(const Scene& scene, Mapping& mapping) {
   mapping = Mapping{};
+  TermSupport support;
   const ImageSettings& image = scene.image;
   if (image.samples_per_pixel > 1 && image.sample_pattern == SamplePattern::grid)
-    return Expressibility::not_expressible(
+    return TermSupport::all(Expressibility::not_expressible(
         "image: plain grid supersampling; POV-Ray's anti-aliasing always adds the pixel "
-        "centre (use sample_pattern \"grid+centre\")");
+        "centre (use sample_pattern \"grid+centre\")"));
+  mapping.parallel_distance = parallel_light_distance(scene);
+  if (mapping.parallel_distance > 1e6)  // POV-Ray's MAX_DISTANCE is 1e7
+    return TermSupport::all(
+        Expressibility::not_expressible("scene too large for POV-Ray's parallel lights"));
+  const Effects& e = scene.effects;
+  // A problem of the lights (their fade) concerns every term they light.
   mapping.fades.resize(scene.lights.size());
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Expressibility x = map_attenuation(scene.lights[i], i, mapping.fades[i]);
-    if (!x.exact()) return x;
+    if (x.exact() || !(e.diffuse || e.specular)) continue;
+    if (e.diffuse) not_expressible(support, Component::diffuse, x);
+    if (e.specular) not_expressible(support, Component::specular, x);
+    not_expressible(support, Component::combined, x);
   }
-  mapping.parallel_distance = parallel_light_distance(scene);
-  if (mapping.parallel_distance > 1e6)  // POV-Ray's MAX_DISTANCE is 1e7
-    return Expressibility::not_expressible("scene too large for POV-Ray's parallel lights");
   const std::vector<bool> used = used_materials(scene);
   Rgb s(0.0);
   std::vector<double> k;
-  if (scene.effects.specular) {
+  if (e.specular) {
     const Expressibility x = specular_basis(scene, used, s, k);
-    if (!x.exact()) return x;
+    not_expressible(support, Component::specular, x);
+    not_expressible(support, Component::combined, x);
   }
   const std::size_t nl = scene.lights.size(), nm = scene.materials.size();
   for (TermSetup& t : mapping.terms) resize_term(t, nl, nm);
-  const Expressibility x =
-      build_combined(scene, used, s, k, mapping, mapping.terms[0]);
-  if (!x.exact()) return x;
+  if (support.renders(Component::combined)) {
+    const Expressibility x = build_combined(scene, used, s, k, mapping, mapping.terms[0]);
+    if (!x.exact()) mapping.terms[0].rendered = false;
+    not_expressible(support, Component::combined, x);
+  }
 
   TermSetup& ambient = mapping.terms[1];
-  ambient.rendered = scene.effects.ambient;
+  ambient.rendered = e.ambient;
   ambient.ambient_light = ambient_sum(scene);
   for (std::size_t m = 0; m < nm; ++m) ambient.finish_ambient[m] = scene.materials[m].ambient;
 
   TermSetup& diffuse = mapping.terms[2];
-  diffuse.rendered = scene.effects.diffuse;
-  for (std::size_t i = 0; i < nl; ++i)
+  diffuse.rendered = e.diffuse && support.renders(Component::diffuse);
+  for (std::size_t i = 0; i < nl && diffuse.rendered; ++i)
     diffuse.light_colour[i] = scene.lights[i].diffuse * mapping.fades[i].fold;
   for (std::size_t m = 0; m < nm; ++m) {
     diffuse.pigment[m] = scene.materials[m].diffuse;
@@ -277,13 +294,14 @@ Expressibility build_mapping(const Scene& scene, Mapping& mapping) {
   }
 
   TermSetup& specular = mapping.terms[3];
-  specular.rendered = scene.effects.specular;
+  specular.rendered = e.specular && support.renders(Component::specular);
   if (specular.rendered) {
     for (std::size_t i = 0; i < nl; ++i)
       specular.light_colour[i] = mul(scene.lights[i].specular, s) * mapping.fades[i].fold;
     specular.finish_highlight = k;
   }
-  return check_ranges(mapping);
+  check_ranges(mapping, support);
+  return support;
 }
 
 }  // namespace adsx::povray_detail

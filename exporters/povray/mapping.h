@@ -9,7 +9,8 @@
 // Attenuation 1/(kc + k·d^p) is POV-Ray's fade 2/(1 + (d/fd)^p) times the constant
 // 1/(2 kc) folded into the light colour (fold).
 
-#include "exporters/common/expressibility.h"
+#include "exporters/common/backend.h"
+#include "exporters/povray/writer.h"
 #include "scene/scene.h"
 
 #include <vector>
@@ -17,7 +18,7 @@
 namespace adsx::povray_detail {
 
 struct TermSetup {
-  bool rendered = false;
+  bool rendered = false;  // in the effect set (combined: always) and expressible
   Rgb ambient_light{0.0};
   std::vector<Rgb> light_colour;         // per light, fold included
   std::vector<Rgb> pigment;              // per material
@@ -38,7 +39,11 @@ struct Mapping {
   double parallel_distance = 0.0;  // how far parallel lights sit from the origin
 };
 
-// Fills `mapping` and returns exact, or returns not expressible with the reason.
-Expressibility build_mapping(const Scene& scene, Mapping& mapping);
+// Fills `mapping` and says per component what POV-Ray can render exactly. A term that is
+// not expressible has rendered = false; coverage follows the terms (exact when any is).
+TermSupport build_mapping(const Scene& scene, Mapping& mapping);
+
+// The canonical component of a term render.
+Component term_component(PovrayTerm term);
 
 }  // namespace adsx::povray_detail

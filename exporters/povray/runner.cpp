@@ -5,6 +5,8 @@
 #include "core/error.h"
 #include "exporters/common/format.h"
 
+#include <stdlib.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -38,6 +40,21 @@ std::string read_version(const std::string& exe, const std::string& scratch,
 }
 
 }  // namespace
+
+std::string povray_version(const std::string& executable, const std::string& path_list) {
+  const std::string exe = find_executable(executable, path_list);
+  if (exe.empty()) return "";
+  std::string scratch = (fs::temp_directory_path() / "adsx-povray-version-XXXXXX").string();
+  if (!mkdtemp(scratch.data())) return "";
+  ProcessOptions process;
+  process.working_directory = scratch;
+  write_file_atomic(scratch + "/empty.ini", "");
+  process.set_env = {{"HOME", scratch}, {"POVINI", scratch + "/empty.ini"}};
+  std::string version = read_version(exe, scratch, process);
+  std::error_code ec;
+  fs::remove_all(scratch, ec);
+  return version.rfind("POV-Ray", 0) == 0 ? version : "";
+}
 
 std::string povray_log_error(const std::string& log_text) {
   // "File 'scene.pov' line 33: Parse Error: ..."; "Possible Parse Error" is a warning.
@@ -131,11 +148,14 @@ void copy_rgb(const Image& from, Image& to, const std::string& prefix) {
 
 }  // namespace
 
-Image povray_canonical_image(const Image renders[4], int width, int height) {
+Image povray_canonical_image(const Image renders[4], int width, int height,
+                             const TermSupport& terms) {
   Image out(width, height, canonical_channels());
+  const int ta = out.channel_index("A");
+  bool have_coverage = false;
   for (int term = 0; term < 4; ++term) {
     const Image& r = renders[term];
-    if (r.width == 0 && term != 0) continue;  // an unused term stays 0
+    if (r.width == 0) continue;  // a term outside the effect set stays 0
     const std::string name = to_string(static_cast<PovrayTerm>(term));
     if (r.width != width || r.height != height)
       throw ExternalError("povray " + name + " render is " + std::to_string(r.width) + "x" +
@@ -144,34 +164,35 @@ Image povray_canonical_image(const Image renders[4], int width, int height) {
     for (const char* c : {"R", "G", "B", "A"})
       if (!r.has_channel(c))
         throw ExternalError("povray " + name + " render has no channel " + c);
-    if (term == 0) {
-      copy_rgb(r, out, "");
-      const int a = r.channel_index("A"), ta = out.channel_index("A");
+    const int a = r.channel_index("A");
+    if (!have_coverage) {  // the first render's alpha is the coverage
       for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) out.at(x, y, ta) = r.at(x, y, a);
-      continue;
+      have_coverage = true;
+    } else {
+      // Same geometry and samples in every render: the coverage must agree exactly.
+      for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+          if (r.at(x, y, a) != out.at(x, y, ta))
+            throw ExternalError("povray " + name + " render: coverage differs from the " +
+                                "first render at pixel (" + std::to_string(x) + ", " +
+                                std::to_string(y) + ")");
     }
-    // Same geometry and samples in every render: the coverage must agree exactly.
-    const int a = r.channel_index("A"), ta = out.channel_index("A");
-    for (int y = 0; y < height; ++y)
-      for (int x = 0; x < width; ++x)
-        if (r.at(x, y, a) != out.at(x, y, ta))
-          throw ExternalError("povray " + name + " render: coverage differs from the combined "
-                              "render at pixel (" + std::to_string(x) + ", " +
-                              std::to_string(y) + ")");
-    copy_rgb(r, out, name + ".");
+    copy_rgb(r, out, term == 0 ? "" : name + ".");
   }
+  if (!have_coverage) throw ExternalError("povray: no render to take the coverage from");
   // Every stored value is a half read back exactly; unused terms are exact zeros.
   out.from_half.assign(out.channels.size(), true);
+  keep_rendered_terms(out, terms);
   return out;
 }
 
 PovrayRunResult run_povray(const Scene& scene, const std::string& output_exr,
                            const PovrayRunOptions& options) {
   PovrayRunResult result;
-  const Expressibility x = povray_expressibility(scene);
-  if (!x.exact()) {
-    fail(result, RunOutcome::not_expressible, x.reason);
+  result.terms = povray_expressibility(scene);
+  if (!result.terms.any()) {
+    fail(result, RunOutcome::not_expressible, result.terms.first_problem().reason);
     return result;
   }
   const std::string exe = find_executable(options.executable, options.path_list);
@@ -201,7 +222,7 @@ PovrayRunResult run_povray(const Scene& scene, const std::string& output_exr,
       return result;
   }
   try {
-    result.image = povray_canonical_image(renders, scene.image.width, scene.image.height);
+    result.image = povray_canonical_image(renders, scene.image.width, scene.image.height, files.terms);
   } catch (const ExternalError& e) {
     fail(result, RunOutcome::bad_output, e.what());
     return result;

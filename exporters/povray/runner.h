@@ -10,7 +10,8 @@
 // - The whole process group is killed on timeout. The run never throws for a failed
 //   render: the result carries the outcome and a one-line message.
 // - The canonical image holds the half values as float32: R, G, B from the combined
-//   render, A from its +UA alpha (coverage), the terms from the term renders. POV-Ray's
+//   render, A from its +UA alpha (coverage), the terms from the term renders. A term
+//   POV-Ray cannot render exactly is not rendered and has no channels. POV-Ray's
 //   EXR colours are premultiplied: with one sample per pixel coverage is 0 or 1, so
 //   that changes nothing; with anti-aliasing they are averages over all samples
 //   (background samples count as 0), which is what the canonical terms are too.
@@ -40,7 +41,9 @@ struct PovrayRunResult {
   std::vector<std::string> command_lines;  // one per render, as run
   std::vector<std::string> log_paths;      // one per render
   double seconds = 0.0;          // wall clock of the renders
-  Image image;                   // the canonical image when outcome is ok
+  TermSupport terms;             // per component: what POV-Ray can render of the scene
+  Image image;                   // the canonical image when outcome is ok: A and the
+                                 // channels of every expressible term
 };
 
 // Runs every render the scene needs. When output_exr is not empty and the outcome is
@@ -48,13 +51,20 @@ struct PovrayRunResult {
 PovrayRunResult run_povray(const Scene& scene, const std::string& output_exr,
                            const PovrayRunOptions& options);
 
+// The version line of `<executable> --version` (e.g. "POV-Ray 3.7.0.10"), run isolated
+// from user configuration; "" when it is not found or prints no such line.
+std::string povray_version(const std::string& executable, const std::string& path_list = "");
+
 // The first line of a POV-Ray log that reports a fatal parse error, or "" (warnings
 // such as "Possible Parse Error" do not count). Exposed for tests.
 std::string povray_log_error(const std::string& log_text);
 
 // Combines term renders (half EXRs already read) into the canonical image; exposed for
 // tests. `renders` is indexed by PovrayTerm; a term whose image is empty (width 0) is
-// zero. Throws ExternalError for wrong sizes or channels.
-Image povray_canonical_image(const Image renders[4], int width, int height);
+// zero, and the channels of a term `terms` cannot render are left out. A comes from the
+// first render; the others must agree with it. Throws ExternalError for wrong sizes,
+// channels or coverage.
+Image povray_canonical_image(const Image renders[4], int width, int height,
+                             const TermSupport& terms = {});
 
 }  // namespace adsx

@@ -30,10 +30,28 @@ const char* to_string(PovrayTerm term) {
   return "?";
 }
 
-Expressibility povray_expressibility(const Scene& scene) {
+TermSupport povray_expressibility(const Scene& scene) {
   Mapping mapping;
-  return povray_detail::build_mapping(scene, mapping);
+  TermSupport support = povray_detail::build_mapping(scene, mapping);
+  if (!support.any() && support.renders(Component::coverage))
+    support[Component::coverage] =
+        Expressibility::not_expressible("no term of the scene is expressible");
+  return support;
 }
+
+namespace povray_detail {
+
+Component term_component(PovrayTerm term) {
+  switch (term) {
+    case PovrayTerm::combined: return Component::combined;
+    case PovrayTerm::ambient: return Component::ambient;
+    case PovrayTerm::diffuse: return Component::diffuse;
+    case PovrayTerm::specular: return Component::specular;
+  }
+  return Component::combined;
+}
+
+}  // namespace povray_detail
 
 // The camera, derived (docs/exporters.md, "Camera"). POV-Ray's Parse_Camera with
 // look_at rebuilds the basis as D̂ = normalize(look_at − location),
@@ -68,13 +86,15 @@ namespace {
 std::string vec(const Vec3& v) { return "<" + format_vec3(v) + ">"; }
 std::string rgb(const Rgb& v) { return "rgb <" + format_vec3(v) + ">"; }
 
-void write_header(std::ostringstream& out, const Scene& scene) {
+void write_header(std::ostringstream& out, const Scene& scene, const Mapping& mapping) {
+  int first = 0;
+  while (first < 3 && !mapping.terms[first].rendered) ++first;
   out << "// adsx export for POV-Ray 3.7 (docs/exporters.md, \"POV-Ray\").\n"
       << "// scene: " << comment_text(scene.name) << "\n"
-      << "// ADSX_TERM selects the render: 0 combined (default), 1 ambient, 2 diffuse,\n"
-      << "// 3 specular, e.g. povray scene.ini Declare=ADSX_TERM=2 +Oscene.diffuse.exr\n"
-      << "#version 3.7;\n"
-      << "#ifndef (ADSX_TERM) #declare ADSX_TERM = 0; #end\n";
+      << "// ADSX_TERM selects the render: 0 combined, 1 ambient, 2 diffuse, 3 specular\n"
+      << "// (default " << first << "), e.g. povray scene.ini Declare=ADSX_TERM=2 +Oscene.diffuse.exr\n";
+  out << "#version 3.7;\n"
+      << "#ifndef (ADSX_TERM) #declare ADSX_TERM = " << first << "; #end\n";
 }
 
 void write_term(std::ostringstream& out, const Scene& scene, const TermSetup& t, int index,
@@ -220,12 +240,15 @@ std::string ini_text(const Scene& scene) {
 
 PovrayFiles write_povray(const Scene& scene, const PovrayWriterOptions& options) {
   Mapping mapping;
-  const Expressibility x = povray_detail::build_mapping(scene, mapping);
-  if (!x.exact())
+  const TermSupport support = povray_detail::build_mapping(scene, mapping);
+  if (!support.any())
     throw InputError("povray: scene '" + comment_text(scene.name) + "' is not expressible: " +
-                     x.reason);
+                     support.first_problem().reason);
   std::ostringstream pov;
-  write_header(pov, scene);
+  write_header(pov, scene, mapping);
+  for (Component c : support.absent())
+    pov << "// not expressible, left out: " << component_name(c) << ": "
+        << comment_text(support[c].reason) << "\n";
   write_terms(pov, scene, mapping, options.fault);
   write_camera(pov, scene, options.fault);
   write_lights(pov, scene, mapping);
@@ -234,6 +257,7 @@ PovrayFiles write_povray(const Scene& scene, const PovrayWriterOptions& options)
   files.pov = pov.str();
   files.ini = ini_text(scene);
   for (int term = 0; term < 4; ++term) files.has_term[term] = mapping.terms[term].rendered;
+  files.terms = support;
   return files;
 }
 

@@ -4,16 +4,18 @@
 // - World coordinates are written unchanged. POV-Ray's camera is made right-handed with
 //   a negative `right` vector (the handedness test of Parse_Camera), so its image
 //   equals ours; camera_for_povray documents the derivation.
-// - The .pov renders the combined image by default; `Declare=ADSX_TERM=k` selects one
-//   term alone: 0 combined, 1 ambient, 2 diffuse, 3 specular (PovrayTerm).
+// - The .pov renders the combined image by default (or, when the combined image is not
+//   expressible, the first term that is); `Declare=ADSX_TERM=k` selects one term alone:
+//   0 combined, 1 ambient, 2 diffuse, 3 specular (PovrayTerm).
 // - Every number is written to read back as the same double (exporters/common/format.h);
 //   scene names and paths appear only in comments, through comment_text.
-// - A scene that POV-Ray cannot render exactly is refused: write_povray throws
-//   InputError with povray_expressibility's reason. "Exact" means: the same formula,
+// - Expressibility is per term (povray_expressibility): a term POV-Ray cannot render
+//   exactly is left out of the .pov; a scene with no such term is refused (write_povray
+//   throws InputError with the reason). "Exact" means: the same formula,
 //   evaluated in POV-Ray's float colour arithmetic (a few float ULP from the reference's
 //   double), which is far below the half-float precision of its output.
 
-#include "exporters/common/expressibility.h"
+#include "exporters/common/backend.h"
 #include "scene/scene.h"
 
 #include <string>
@@ -38,8 +40,9 @@ struct PovrayWriterOptions {
   bool sturm = false;
 };
 
-// Exact, or not expressible with a one-line reason (the first problem found).
-Expressibility povray_expressibility(const Scene& scene);
+// Per component: exact, or not expressible with a one-line reason (the first problem
+// found for that term). Coverage is exact when any term is.
+TermSupport povray_expressibility(const Scene& scene);
 
 // The POV-Ray camera vectors, as written (see writer.cpp for the derivation).
 struct PovrayCamera {
@@ -57,9 +60,10 @@ struct PovrayFiles {
   std::string pov;  // the scene description
   std::string ini;  // the render options (size, sampling, EXR with alpha, no display)
   bool has_term[4] = {true, false, false, false};  // which PovrayTerm renders are meaningful
+  TermSupport terms;  // povray_expressibility of the scene
 };
 
-// Throws InputError when the scene is not expressible.
+// Throws InputError when no term of the scene is expressible.
 PovrayFiles write_povray(const Scene& scene, const PovrayWriterOptions& options = {});
 
 // Writes <directory>/<stem>.pov and <stem>.ini (the directory must exist). The .ini

@@ -32,7 +32,7 @@ struct AccuracyOptions {
   // the knob's error stands above the sampling error (that floor is reported too).
   int knob_spp = 16;
   std::vector<std::string> knobs;  // empty: all of accuracy_knob_names()
-  std::vector<std::string> peers;  // of "povray", "blender"
+  std::vector<std::string> peers;  // backend names of the registry (backends/registry.h)
   std::string scratch_directory;   // required when peers are run
 };
 
@@ -65,6 +65,7 @@ struct AccuracyPoint {
   std::vector<ErrorRow> errors;
   std::string note;  // e.g. what a peer's time includes
   bool default_setting = false;  // what adsx (or the peer) does unless told otherwise
+  bool table_only = false;  // shown in report.md's tables, not plotted (per-term times, second references)
   const ErrorRow* find(const std::string& component, const std::string& pixel_class) const;
 };
 

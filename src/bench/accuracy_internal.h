@@ -16,7 +16,7 @@ std::vector<ErrorRow> error_rows(const Image& truth, const Image& image,
 
 bool is_perfect_square(int n);
 
-// POV-Ray and Blender points (options.peers), appended to report; skips are notes.
+// The points of every backend in options.peers, appended to report; skips are notes.
 void run_peers(const Scene& base, const Image& truth, const AccuracyOptions& options,
                AccuracyReport& report);
 

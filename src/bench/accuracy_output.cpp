@@ -207,11 +207,24 @@ PlotRange plot_range(const AccuracyReport& report, const std::string& knob) {
 
 }  // namespace
 
+namespace {
+
+// True when every point of the knob is for the tables only.
+bool knob_table_only(const AccuracyReport& report, const std::string& knob) {
+  for (const AccuracyPoint& p : report.points)
+    if (p.knob == knob && !p.table_only) return false;
+  return true;
+}
+
+}  // namespace
+
 std::string accuracy_gnuplot_script(const AccuracyReport& report, const std::string& knob,
                                     const std::string& csv_path, const std::string& png_path) {
   // Columns of accuracy_csv: 1 knob, 2 setting, 5 median_s, 6 min_s, 7 max_s,
   // 9 component, 10 class, 12 rms. A per-term peer point has only its own component.
-  const bool per_term = knob == "povray-term";
+  bool per_term = false;
+  for (const AccuracyPoint& p : report.points)
+    if (p.knob == knob && p.find("combined", "all") == nullptr) per_term = true;
   const std::string component = per_term ? "1" : "strcol(9) eq \"combined\"";
   const PlotRange range = plot_range(report, knob);
   std::ostringstream gp;
@@ -277,8 +290,7 @@ std::string accuracy_markdown(const AccuracyReport& report, const std::string& p
     for (const AccuracyPoint& p : report.points)
       if (p.knob == knob && p.default_setting && def == nullptr) def = &p;
     md << "#### " << knob << "\n\n";
-    if (knob != "povray-term" && knob != "blender-vs-analytic")
-      md << "![" << knob << "](" << plot_prefix << knob << ".png)\n\n";
+    if (!knob_table_only(report, knob)) md << "![" << knob << "](" << plot_prefix << knob << ".png)\n\n";
     md << "| setting | spp | reference | median ms (min–max) | time ×default | RMS all | "
           "×default | RMS interior | RMS edge | max all | coverage RMS | Pareto |\n"
           "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -349,7 +361,7 @@ std::vector<std::string> write_accuracy_outputs(const AccuracyReport& report,
   std::vector<std::string> pngs;
   const std::string gnuplot = find_executable("gnuplot");
   for (const std::string& knob : report_knobs(report)) {
-    if (knob == "povray-term" || knob == "blender-vs-analytic") continue;  // tables only
+    if (knob_table_only(report, knob)) continue;
     const std::string gp = dir + "/" + knob + ".gp", png = dir + "/" + knob + ".png";
     write_text(gp, accuracy_gnuplot_script(report, knob, csv, png));
     if (gnuplot.empty()) continue;

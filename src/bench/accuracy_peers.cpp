@@ -1,196 +1,151 @@
-// The peers of the accuracy study: POV-Ray (1 spp, anti-aliasing method 1 with n = 2, 3)
-// and Blender's shader-node mode (one process per scene, and batched), each timed over
-// whole external runs and compared with the same ground truth as the reference knobs.
+// The peers of the accuracy study: every backend of the registry with accuracy variants
+// (backend.h: POV-Ray's anti-aliasing and root finder, one setting for the others), each
+// timed over whole runs and compared with the same ground truth as the reference knobs.
+// A backend that renders the tessellated scene is compared with the reference's render
+// of that mesh (its knob) and with the analytic ground truth (<name>-vs-analytic); one
+// that renders whole batches is also timed on a batch (setting "batched"). Phases a
+// backend reports per term (POV-Ray's own trace time) become <name>-term points.
 
+#include "backends/registry.h"
 #include "bench/accuracy_internal.h"
 #include "core/error.h"
 #include "core/stopwatch.h"
-#include "exporters/blender/runner.h"
-#include "exporters/common/process.h"
-#include "exporters/povray/runner.h"
 #include "render/renderer.h"
 
-#include <chrono>
-#include <filesystem>
-#include <fstream>
+#include <algorithm>
 #include <map>
-#include <sstream>
 #include <utility>
-
-namespace fs = std::filesystem;
 
 namespace adsx::bench_detail {
 
 namespace {
 
-
-// "Trace Time:  0 hours  0 minutes  0 seconds (0.030 seconds)" → 0.030; -1 if absent.
-double povray_trace_seconds(const std::string& log_path) {
-  std::ifstream in(log_path);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.find("Trace Time:") == std::string::npos) continue;
-    const std::size_t open = line.rfind('(');
-    if (open == std::string::npos) return -1.0;
-    std::istringstream number(line.substr(open + 1));
-    double seconds = -1.0;
-    number >> seconds;
-    return number ? seconds : -1.0;
-  }
-  return -1.0;
-}
-
-std::string log_term(const std::string& log_path) { return fs::path(log_path).stem().string(); }
-
-Component term_component(const std::string& term) {
-  if (term == "ambient") return Component::ambient;
-  if (term == "diffuse") return Component::diffuse;
-  if (term == "specular") return Component::specular;
-  return Component::combined;
-}
-
 bool wanted(const AccuracyOptions& options, const std::string& peer) {
-  for (const std::string& p : options.peers)
-    if (p == peer) return true;
-  return false;
+  return std::find(options.peers.begin(), options.peers.end(), peer) != options.peers.end();
 }
 
-// One anti-aliasing setting: the whole run (all term renders) as the "povray" point, and
-// each term's trace time from its log as a "povray-term" point of that component.
-void povray_setting(const Scene& base, const Image& truth, const AccuracyOptions& options,
-                    int n, bool sturm, AccuracyReport& report) {
-  Scene scene = base;
-  scene.image.samples_per_pixel = n * n;
-  scene.image.sample_pattern = n == 1 ? SamplePattern::grid : SamplePattern::grid_centre;
-  const std::string setting = (n == 1 ? std::string("1 spp") : "AA1 n=" + std::to_string(n) + " (" +
-                                                     std::to_string(n * n + 1) + " samples)") +
-                              (sturm ? " sturm" : "");
+// One variant's runs: the median time, the last run (its image) and per-term phases.
+struct Measured {
   std::vector<double> seconds;
-  std::map<std::string, std::vector<double>> term_seconds;
-  PovrayRunResult last;
-  for (int r = 0; r < options.peer_repeats; ++r) {
-    PovrayRunOptions run;
-    run.scratch_directory = options.scratch_directory + "/povray-n" + std::to_string(n) +
-                            (sturm ? "-sturm" : "");
-    run.writer.sturm = sturm;
-    last = run_povray(scene, "", run);
-    if (last.outcome != RunOutcome::ok) {
-      report.notes.push_back("povray " + setting + ": skipped, " + to_string(last.outcome) +
-                             ": " + last.message);
-      return;
-    }
-    seconds.push_back(last.seconds);
-    for (const std::string& log : last.log_paths)
-      term_seconds[log_term(log)].push_back(povray_trace_seconds(log));
+  std::map<std::string, std::vector<double>> phases;
+  BackendRun last;
+};
+
+// Renders `copies` copies of the scene per run, `repeats` times; false (with a note)
+// when a run is not ok.
+bool measure(const Backend& backend, const Scene& scene, int copies, int repeats,
+             const std::string& work_dir, const std::string& label, Measured& m, AccuracyReport& report) {
+  for (int r = 0; r < repeats; ++r) {
+    const auto start = Clock::now();
+    std::vector<BackendRun> runs =
+        backend.render(std::vector<Scene>(static_cast<std::size_t>(copies), scene), work_dir + "-" + std::to_string(r));
+    m.seconds.push_back(seconds_since(start) / copies);
+    for (const BackendRun& run : runs)
+      if (run.outcome != RunOutcome::ok) {
+        report.notes.push_back(label + ": skipped, " + to_string(run.outcome) + ": " + run.message);
+        return false;
+      }
+    for (const auto& [term, s] : runs.front().phases) m.phases[term].push_back(s);
+    m.last = std::move(runs.front());
   }
-  AccuracyPoint whole;
-  whole.knob = "povray";
-  whole.setting = setting;
-  whole.samples_per_pixel = n == 1 ? 1 : n * n + 1;
-  whole.time = timing_stats(seconds);
-  whole.errors = error_rows(truth, last.image, all_components());
-  whole.note = std::to_string(last.log_paths.size()) +
-               " povray processes (combined + terms), wall clock; " + last.renderer_version;
-  whole.default_setting = n == 1 && !sturm;
-  report.points.push_back(whole);
-  for (const auto& [term, times] : term_seconds) {
-    AccuracyPoint p = whole;
-    p.knob = "povray-term";
-    p.setting = setting + " " + term;
-    p.time = timing_stats(times);
-    const Component c = term_component(term);
-    p.errors = error_rows(truth, last.image, {c});
-    p.note = "POV-Ray's own Trace Time of the " + term + " render (its log)";
-    p.default_setting = false;
-    report.points.push_back(std::move(p));
-  }
+  return true;
 }
 
-void run_povray_peer(const Scene& base, const Image& truth, const AccuracyOptions& options,
-                     AccuracyReport& report) {
-  if (find_executable("povray").empty()) {
-    report.notes.push_back("povray: skipped, 'povray' not found on PATH");
-    return;
-  }
-  for (int n : {1, 2, 3}) povray_setting(base, truth, options, n, false, report);
-  // Sturm's root finder instead of POV-Ray's closed form (analytic tori only).
-  povray_setting(base, truth, options, 1, true, report);
+std::vector<Component> rendered_components(const TermSupport& terms) {
+  std::vector<Component> out;
+  for (Component c : all_components())
+    if (terms.renders(c)) out.push_back(c);
+  return out;
 }
 
-AccuracyPoint blender_point(const std::string& setting, const std::vector<double>& seconds,
-                            const Image& reference_image, const std::string& reference,
-                            const BlenderResult& result, const std::string& note) {
+AccuracyPoint point(const std::string& knob, const AccuracyVariant& v, const Measured& m,
+                    const Image& truth, const std::string& reference, const std::string& note) {
   AccuracyPoint p;
-  p.knob = reference == "ground_truth" ? "blender-vs-analytic" : "blender";
-  p.setting = setting;
-  p.samples_per_pixel = 1;
+  p.knob = knob;
+  p.setting = v.setting;
+  p.samples_per_pixel = v.samples_per_pixel;
   p.reference = reference;
-  p.time = timing_stats(seconds);
-  p.errors = error_rows(reference_image, result.image, all_components());
-  p.note = note + "; " + result.blender_version;
-  p.default_setting = setting == "per process";
+  p.time = timing_stats(m.seconds);
+  p.errors = error_rows(truth, m.last.image, rendered_components(m.last.terms));
+  p.note = note + "; " + m.last.renderer_version;
+  p.default_setting = v.is_default;
   return p;
 }
 
-void run_blender_peer(const Scene& base, const Image& truth, const AccuracyOptions& options,
-                      AccuracyReport& report) {
-  if (find_executable("blender").empty()) {
-    report.notes.push_back("blender: skipped, 'blender' not found on PATH");
+void run_peer(const BackendEntry& entry, const Scene& base, const Image& truth,
+              const AccuracyOptions& options, AccuracyReport& report) {
+  const std::unique_ptr<Backend> probe = create_backend(entry.name);
+  const std::vector<AccuracyVariant> variants = probe->accuracy_variants(base);
+  if (variants.empty()) return;
+  if (probe->version().empty()) {
+    report.notes.push_back(std::string(entry.name) + ": skipped, renderer not found");
     return;
   }
-  Scene scene = base;
-  scene.image.samples_per_pixel = 1;
-  const BlenderOptions blender;  // shader-node mode, the default 96x48 tessellation
-  const Expressibility x = blender_expressibility(scene, blender);
-  if (!x.exact()) {
-    report.notes.push_back("blender: skipped, not expressible: " + x.reason);
-    return;
-  }
-  std::vector<double> per_process;
-  std::vector<BlenderResult> results;
-  for (int r = 0; r < options.peer_repeats; ++r) {
-    BlenderRunOptions run;
-    run.work_dir = options.scratch_directory + "/blender-process-" + std::to_string(r);
-    const auto start = Clock::now();
-    results = render_with_blender(std::vector<Scene>{scene}, blender, run);
-    per_process.push_back(seconds_since(start));
-    if (results.empty() || results[0].outcome != RunOutcome::ok) {
-      report.notes.push_back("blender: skipped, " +
-                             (results.empty() ? std::string("no result") : results[0].message));
-      return;
+  const std::string name = entry.name;
+  for (const AccuracyVariant& v : variants) {
+    BackendSettings settings;
+    settings.mode = v.mode;
+    const std::unique_ptr<Backend> backend = create_backend(name, settings);
+    const std::string label = name + " " + v.setting;
+    if (!backend->expressibility(v.scene).any()) {
+      report.notes.push_back(label + ": skipped, not expressible: " +
+                             backend->expressibility(v.scene).first_problem().reason);
+      continue;
     }
-  }
-  BlenderRunOptions batch_run;
-  batch_run.work_dir = options.scratch_directory + "/blender-batch";
-  const auto start = Clock::now();
-  const std::vector<BlenderResult> batch = render_with_blender(
-      std::vector<Scene>(static_cast<std::size_t>(options.peer_repeats), scene), blender,
-      batch_run);
-  const double batch_seconds = seconds_since(start);
-  for (const BlenderResult& b : batch)
-    if (b.outcome != RunOutcome::ok) {
-      report.notes.push_back("blender batched: skipped, " + b.message);
-      return;
+    const std::string dir = options.scratch_directory + "/" + backend_file_stem(backend->spec()) + "-" +
+                            std::to_string(&v - variants.data());
+    Measured m;
+    if (!measure(*backend, v.scene, 1, options.peer_repeats, dir, label, m, report)) continue;
+    const std::string per_process = "one run per scene, wall clock";
+    if (!backend->renders_tessellated()) {
+      report.points.push_back(point(name, v, m, truth, "ground_truth", per_process));
+    } else {
+      // The mesh it rendered, by the reference at the ground truth's sampling.
+      RenderOptions truth_options;
+      truth_options.threads = options.threads;
+      truth_options.samples_per_pixel = options.ground_truth_spp;
+      const Image mesh_truth = render(backend->reference_scene(v.scene), truth_options);
+      std::string mesh = "mesh_ground_truth";
+      for (const TorusObject& o : backend->reference_scene(v.scene).objects)
+        if (o.tessellation) mesh += " " + std::to_string(o.tessellation->rings) + "x" + std::to_string(o.tessellation->sides);
+      AccuracyVariant shown = v;
+      shown.setting = v.is_default ? "per process" : v.setting;
+      report.points.push_back(point(name, shown, m, mesh_truth, mesh, per_process));
+      AccuracyPoint analytic = point(name + "-vs-analytic", shown, m, truth, "ground_truth", per_process);
+      analytic.table_only = true;
+      report.points.push_back(analytic);
+      if (backend->batching() == Batching::whole_batch && v.is_default) {
+        Measured batched;
+        if (!measure(*backend, v.scene, options.peer_repeats, 1, dir + "-batch", name + " batched", batched, report))
+          continue;
+        const std::string note = std::to_string(options.peer_repeats) + " scenes in one run, wall clock / scenes";
+        AccuracyVariant b = shown;
+        b.setting = "batched";
+        b.is_default = false;
+        report.points.push_back(point(name, b, batched, mesh_truth, mesh, note));
+        AccuracyPoint b_analytic = point(name + "-vs-analytic", b, batched, truth, "ground_truth", note);
+        b_analytic.table_only = true;
+        report.points.push_back(b_analytic);
+      }
     }
-
-  // The mesh Blender rendered, by the reference at the ground truth's sampling.
-  RenderOptions truth_options;
-  truth_options.threads = options.threads;
-  truth_options.samples_per_pixel = options.ground_truth_spp;
-  const Image mesh_truth = render(results[0].rendered_scene, truth_options);
-  const Tessellation t = blender.default_tessellation;
-  const std::string mesh_reference =
-      "mesh_ground_truth " + std::to_string(t.rings) + "x" + std::to_string(t.sides);
-  const std::vector<double> batched(1, batch_seconds / static_cast<double>(batch.size()));
-  const std::string batch_note = std::to_string(batch.size()) +
-                                 " scenes in one Blender process, wall clock / scenes";
-  for (const auto& [reference_image, reference] :
-       {std::pair<const Image&, std::string>{mesh_truth, mesh_reference},
-        std::pair<const Image&, std::string>{truth, "ground_truth"}}) {
-    report.points.push_back(blender_point("per process", per_process, reference_image, reference,
-                                          results[0], "one Blender process per scene, wall clock"));
-    report.points.push_back(
-        blender_point("batched", batched, reference_image, reference, batch[0], batch_note));
+    // The renderer's own time of each term render.
+    for (const auto& [term, times] : m.phases) {
+      Component c;
+      try {
+        c = component_from_name(term, "phase");
+      } catch (const InputError&) {
+        continue;  // not one term's render
+      }
+      AccuracyVariant t = v;
+      t.setting = v.setting + " " + term;
+      t.is_default = false;
+      AccuracyPoint p = point(name + "-term", t, m, truth, "ground_truth", "");
+      p.time = timing_stats(times);
+      p.errors = error_rows(truth, m.last.image, {c});
+      p.note = backend->renderer_name() + "'s own time of the " + term + " render (its log)";
+      p.table_only = true;
+      report.points.push_back(std::move(p));
+    }
   }
 }
 
@@ -200,8 +155,8 @@ void run_peers(const Scene& base, const Image& truth, const AccuracyOptions& opt
                AccuracyReport& report) {
   if (!options.peers.empty() && options.scratch_directory.empty())
     throw InputError("bench accuracy: peers need a scratch directory");
-  if (wanted(options, "povray")) run_povray_peer(base, truth, options, report);
-  if (wanted(options, "blender")) run_blender_peer(base, truth, options, report);
+  for (const BackendEntry& entry : backend_registry())
+    if (wanted(options, entry.name)) run_peer(entry, base, truth, options, report);
 }
 
 }  // namespace adsx::bench_detail

@@ -3,6 +3,7 @@
 // ground truth, and writes results.csv, results.json, report.md and one plot per knob
 // into --out. Exit 0 when the study ran (skipped peers are notes), 3 for bad input.
 
+#include "backends/registry.h"
 #include "bench/accuracy.h"
 #include "cli/verbs.h"
 #include "core/error.h"
@@ -21,7 +22,7 @@ namespace {
 struct BenchArgs {
   std::string scene;
   std::string out = "bench-accuracy";
-  std::string peers = "povray,blender";
+  std::string peers = "all";
   std::string knobs;
   std::string plot_prefix;
   AccuracyOptions options;
@@ -36,12 +37,14 @@ std::vector<std::string> split_list(const std::string& list) {
   return items;
 }
 
+// "all" (every backend of the registry), "none", or backend names.
 std::vector<std::string> parse_peers(const std::string& list) {
   std::vector<std::string> peers;
   for (const std::string& peer : split_list(list)) {
     if (peer == "none") continue;
-    if (peer != "povray" && peer != "blender")
-      throw InputError("--peers: expected povray, blender or none, got '" + peer + "'");
+    if (peer == "all") return backend_names();
+    if (!is_backend_spec(peer) || peer.find(':') != std::string::npos)
+      throw InputError("--peers: expected all, none or backend names (" + backend_name_list() + "), got '" + peer + "'");
     peers.push_back(peer);
   }
   return peers;
@@ -76,7 +79,7 @@ void setup_bench(CLI::App& app, int& result) {
   accuracy->add_option("--repeats", o.repeats, "Timed renders per point")->capture_default_str();
   accuracy->add_option("--peer-repeats", o.peer_repeats, "Timed runs per peer point")
       ->capture_default_str();
-  accuracy->add_option("--peers", args->peers, "Peers to time: povray,blender or none")
+  accuracy->add_option("--peers", args->peers, "Backends to time: all, none, or names (" + backend_name_list() + ")")
       ->capture_default_str();
   accuracy->add_option("--knobs", args->knobs, "Knobs to sweep (default all): samples,"
                        "tessellation,solver,solver-isolated,specular-model,gouraud");

@@ -5,6 +5,7 @@
 
 #include "cli/verbs.h"
 #include "core/error.h"
+#include "backends/registry.h"
 #include "suite/golden.h"
 
 #include <unistd.h>
@@ -35,9 +36,9 @@ std::string images_dir(const GoldenArgs& a) {
   return (std::filesystem::path(a.suite).parent_path() / "images").string();
 }
 
-std::vector<SuiteBackend> backends(const GoldenArgs& a) {
-  if (a.backend.empty()) return {SuiteBackend::reference, SuiteBackend::povray, SuiteBackend::blender};
-  return {suite_backend_from_name(a.backend, "--backend")};
+std::vector<std::string> backends(const GoldenArgs& a) {
+  if (a.backend.empty()) return {};  // every backend the cases name
+  return parse_backend_list(a.backend, "--backend");
 }
 
 std::vector<SuiteCase> cases(const GoldenArgs& a) {
@@ -88,13 +89,13 @@ int run_check(const GoldenArgs& a) {
   }
   const GoldenCheckResult result = check_goldens(selected, options);
   for (const GoldenCheckEntry& e : result.entries)
-    std::cout << e.case_name << " " << suite_backend_name(e.backend) << " " << golden_status_name(e.status)
+    std::cout << e.case_name << " " << e.backend << " " << golden_status_name(e.status)
               << "  " << e.message << "\n";
   const auto stale = result.with_status(GoldenStatus::stale);
   if (!stale.empty()) {
     std::cout << "stale goldens (run adsx golden update, then review):\n";
     for (const GoldenCheckEntry* e : stale)
-      std::cout << "  " << e->case_name << "/" << suite_backend_name(e->backend) << ".exr\n";
+      std::cout << "  " << e->case_name << "/" << backend_file_stem(e->backend) << ".exr\n";
   }
   std::cout << "golden check: " << (result.passed() ? "pass" : "FAIL") << " (" << result.entries.size()
             << " goldens in " << options.images_dir << ")\n";
@@ -134,7 +135,7 @@ void add_common(CLI::App* sub, GoldenArgs& a) {
   sub->add_option("--suite", a.suite, "The suite file")->capture_default_str();
   sub->add_option("--images", a.images, "The golden store (default: <suite dir>/images)");
   sub->add_option("--filter", a.filter, "Only cases whose scene name matches this glob");
-  sub->add_option("--backend", a.backend, "Only this backend: reference, povray or blender");
+  sub->add_option("--backend", a.backend, "Only these backends (comma-separated: " + backend_name_list() + ", name:mode)");
   sub->add_option("--scratch", a.scratch, "Directory for renders (default: a temporary one)");
 }
 
@@ -146,7 +147,7 @@ void setup_golden(CLI::App& app, int& result) {
   golden->require_subcommand(1);
   auto* check = golden->add_subcommand("check", "Compare fresh reference renders with every stored golden");
   add_common(check, *args);
-  check->add_flag("--rerender", args->rerender, "Also re-render POV-Ray/Blender and list stale goldens");
+  check->add_flag("--rerender", args->rerender, "Also re-render every selected backend and list stale goldens");
   check->callback([args, &result] { result = run_check(*args); });
   auto* update = golden->add_subcommand("update", "Re-render and rewrite the goldens that changed or are new");
   add_common(update, *args);

@@ -5,6 +5,8 @@
 
 #include "cli/verbs.h"
 #include "core/error.h"
+#include "backends/registry.h"
+#include "suite/golden.h"
 #include "suite/suite.h"
 #include "suite/suite_merge.h"
 
@@ -23,7 +25,7 @@ namespace {
 constexpr int exit_all_skipped = 77;  // automake's and CTest's conventional "skipped"
 
 struct SuiteArgs {
-  std::string backends = "reference,povray,blender";
+  std::string backends;  // "": every backend the selected cases name
   std::string filter;
   int jobs = 2;
   std::string shard;
@@ -31,19 +33,9 @@ struct SuiteArgs {
   std::string suite = std::string(ADSX_SOURCE_DIR) + "/golden/suite.json";
 };
 
-std::vector<SuiteBackend> parse_backends(const std::string& list) {
-  std::vector<SuiteBackend> backends;
-  std::stringstream in(list);
-  std::string name;
-  while (std::getline(in, name, ','))
-    if (!name.empty()) backends.push_back(suite_backend_from_name(name, "--backends"));
-  if (backends.empty()) throw InputError("--backends: expected a comma-separated list of backends");
-  return backends;
-}
-
 std::string command_line(const SuiteArgs& a) {
-  std::string cmd = "adsx suite --suite " + a.suite + " --backends " + a.backends + " --jobs " +
-                    std::to_string(a.jobs) + " --out " + a.out;
+  std::string cmd = "adsx suite --suite " + a.suite + (a.backends.empty() ? "" : " --backends " + a.backends) +
+                    " --jobs " + std::to_string(a.jobs) + " --out " + a.out;
   if (!a.filter.empty()) cmd += " --filter '" + a.filter + "'";
   if (!a.shard.empty()) cmd += " --shard " + a.shard;
   return cmd;
@@ -51,7 +43,8 @@ std::string command_line(const SuiteArgs& a) {
 
 int run_suite_verb(const SuiteArgs& args) {
   SuiteRunOptions options;
-  options.backends = parse_backends(args.backends);
+  const std::vector<std::string> specs =
+      args.backends.empty() ? std::vector<std::string>{} : parse_backend_list(args.backends, "--backends");
   if (args.jobs < 1) throw InputError("--jobs: expected at least 1, got " + std::to_string(args.jobs));
   options.jobs = args.jobs;
   options.out_dir = args.out;
@@ -63,6 +56,7 @@ int run_suite_verb(const SuiteArgs& args) {
     cases = shard_cases(cases, k, n);
   }
   if (cases.empty()) throw InputError("--filter '" + args.filter + "': no case of " + args.suite + " matches");
+  options.backends = suite_backends(specs.empty() ? case_backends(cases) : specs);
   options.on_unit = [](const UnitResult& unit, int done, int total) {
     std::cerr << progress_line(unit, done, total) << std::endl;
   };
@@ -79,10 +73,11 @@ int run_suite_verb(const SuiteArgs& args) {
 void setup_suite(CLI::App& app, int& result) {
   auto args = std::make_shared<SuiteArgs>();
   auto* sub = app.add_subcommand("suite", "Run the conformance suite (golden/suite.json)");
-  sub->add_option("--backends", args->backends, "Comma-separated: reference,povray,blender")
-      ->capture_default_str();
+  sub->add_option("--backends", args->backends,
+                  "Comma-separated backends (" + backend_name_list() + ", name:mode); default: every backend the cases name");
   sub->add_option("--filter", args->filter, "Only cases whose scene name matches this glob");
-  sub->add_option("--jobs", args->jobs, "POV-Ray renders at once")->capture_default_str();
+  sub->add_option("--jobs", args->jobs, "Backend renders of one scene at a time (e.g. POV-Ray) run at once")
+      ->capture_default_str();
   sub->add_option("--shard", args->shard, "K/N: only cases with index mod N == K-1");
   sub->add_option("--out", args->out, "Output directory (results.json, junit.xml, index.html)")
       ->capture_default_str();

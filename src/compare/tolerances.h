@@ -10,22 +10,14 @@
 //   - Sets come from named presets or JSON; a bad file or key throws InputError naming
 //     the file and the JSON pointer.
 
+#include "image/components.h"
+
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace adsx {
-
-// The lighting components of the canonical image, each a fixed set of channel names.
-enum class Component { ambient, diffuse, specular, combined, coverage };
-
-const std::vector<Component>& all_components();
-const char* component_name(Component component);
-// Throws InputError naming `context` when `name` is not a component.
-Component component_from_name(const std::string& name, const std::string& context);
-// ambient → ambient.R/G/B, diffuse → …, combined → R G B, coverage → A.
-const std::vector<std::string>& component_channels(Component component);
 
 // What to do with edge pixels (silhouettes, coverage boundaries) in the verdict.
 enum class EdgePolicy {

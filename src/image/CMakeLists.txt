@@ -1,5 +1,5 @@
 # Canonical images through OpenEXR, previews through libpng, linked directly.
-add_library(adsx_image STATIC image_io.cpp oiio_plugin_loader.cpp)
+add_library(adsx_image STATIC image_io.cpp components.cpp oiio_plugin_loader.cpp)
 target_link_libraries(adsx_image PUBLIC adsx_core
                       PRIVATE OpenEXR::OpenEXR PNG::PNG ${CMAKE_DL_LIBS})
 # OpenImageIO as a plugin, loaded on first use (oiio_plugin.h), next to the adsx binary.

@@ -4,7 +4,7 @@
 // those headers call the widest this CPU runs, chosen once. Every variant gives the
 // same bits (the lanes repeat the scalar code without FMA); the tests hold each to it.
 
-#include "render/camera.h"
+#include "scene/camera.h"
 #include "render/ray_lanes.h"
 #include "render/shade_lanes.h"
 

@@ -8,7 +8,7 @@
 // (lane_variants.h).
 
 #include "geometry/torus_packet.h"
-#include "render/camera.h"
+#include "scene/camera.h"
 
 #include <glm/mat4x4.hpp>
 

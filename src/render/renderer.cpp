@@ -5,7 +5,7 @@
 #include "geometry/mesh_accel.h"
 #include "geometry/torus.h"
 #include "geometry/torus_packet.h"
-#include "render/camera.h"
+#include "scene/camera.h"
 #include "render/depth_hint.h"
 #include "render/ray_lanes.h"
 #include "render/shade_lanes.h"

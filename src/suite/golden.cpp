@@ -2,10 +2,9 @@
 
 #include "suite/golden.h"
 
+#include "backends/registry.h"
 #include "compare/compare.h"
 #include "core/error.h"
-#include "exporters/blender/blender.h"
-#include "exporters/blender/runner.h"
 #include "exporters/common/process.h"
 #include "image/image.h"
 #include "render/renderer.h"
@@ -40,6 +39,12 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
+void sort_entries(Entries& entries) {
+  std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    return std::make_pair(backend_order(a.first), a.first) < std::make_pair(backend_order(b.first), b.first);
+  });
+}
+
 const GoldenProvenance* find_entry(const Entries& entries, const std::string& backend) {
   for (const auto& [name, p] : entries)
     if (name == backend) return &p;
@@ -53,10 +58,8 @@ void set_entry(Entries& entries, const std::string& backend, const GoldenProvena
       return;
     }
   entries.emplace_back(backend, p);
-  // Keep the suite's backend order so the file does not churn.
-  std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
-    return suite_backend_from_name(a.first, "provenance") < suite_backend_from_name(b.first, "provenance");
-  });
+  // Keep the registry's backend order so the file does not churn.
+  sort_entries(entries);
 }
 
 // ---- The environment a golden is made in ------------------------------------------
@@ -103,63 +106,7 @@ std::string git_commit(const std::string& git_dir) {
   return lines.size() == 1 && lines[0].size() == 40 ? lines[0] : "unknown";
 }
 
-std::string renderer_name(SuiteBackend backend) {
-  switch (backend) {
-    case SuiteBackend::reference: return "adsx reference";
-    case SuiteBackend::povray: return "POV-Ray";
-    case SuiteBackend::blender: return "Blender";
-  }
-  return "?";
-}
-
-// The exact version of the renderer that makes a backend's images; "" when absent.
-std::string renderer_version(SuiteBackend backend, const std::string& executable) {
-  if (backend == SuiteBackend::reference) return std::string("adsx ") + ADSX_VERSION;
-  if (backend == SuiteBackend::blender) return blender_version(executable);
-  // A warning about a missing user povray.conf may come before the version line.
-  for (const std::string& line : output_lines({executable, "--version"}))
-    if (line.rfind("POV-Ray", 0) == 0) return line;
-  return "";
-}
-
-std::string compared_with(SuiteBackend backend) {
-  const Tessellation t = BlenderOptions{}.default_tessellation;
-  if (backend == SuiteBackend::blender)
-    return "reference render of the tessellated scene (objects without a tessellation get " +
-           std::to_string(t.rings) + "x" + std::to_string(t.sides) + ")";
-  if (backend == SuiteBackend::reference) return "reference render of the scene, bit for bit";
-  return "reference render of the scene";
-}
-
 // ---- Images -----------------------------------------------------------------------
-
-// True when `v` survives float → half → float unchanged (binary16: 11 significant
-// bits, exponents -14..15, subnormals down to 2^-24).
-bool is_half_value(float v) {
-  if (v == 0.0f) return true;
-  if (!std::isfinite(v)) return true;  // half has inf and NaN too
-  const double a = std::fabs(static_cast<double>(v));
-  if (a > 65504.0) return false;
-  if (a < std::ldexp(1.0, -14)) return std::ldexp(a, 24) == std::floor(std::ldexp(a, 24));
-  int e = 0;
-  const double m = std::frexp(a, &e);  // a = m 2^e, m in [0.5, 1)
-  return std::ldexp(m, 11) == std::floor(std::ldexp(m, 11));
-}
-
-// POV-Ray's canonical image is half data held as float (exporters/povray/runner.h);
-// the stored float EXR loses that mark, so provenance keeps it.
-std::vector<std::string> half_channels(const Image& image, SuiteBackend backend) {
-  std::vector<std::string> names;
-  if (backend != SuiteBackend::povray) return names;
-  for (int c = 0; c < image.channel_count(); ++c) {
-    bool all = true;
-    for (std::size_t i = static_cast<std::size_t>(c); i < image.pixels.size() && all;
-         i += image.channels.size())
-      all = is_half_value(image.pixels[i]);
-    if (all) names.push_back(image.channels[static_cast<std::size_t>(c)]);
-  }
-  return names;
-}
 
 Image read_golden(const std::string& path, const GoldenProvenance& provenance) {
   Image image = read_image(path);
@@ -208,19 +155,72 @@ void remove_leftover_temporaries(const fs::path& dir) {
 
 // ---- Check ------------------------------------------------------------------------
 
+// A case's fresh reference renders, made once per distinct compared scene.
 struct CaseRenders {
   Scene scene;
-  Image plain, tessellated;
+  std::map<std::string, Image> by_scene;  // keyed by the compared scene's content
+
+  const Image& of(const Backend& backend) {
+    const Scene compared = backend.reference_scene(scene);
+    std::string key;
+    for (const TorusObject& o : compared.objects)
+      key += o.tessellation ? std::to_string(o.tessellation->rings) + "x" + std::to_string(o.tessellation->sides) + ";"
+                            : "analytic;";
+    auto it = by_scene.find(key);
+    if (it == by_scene.end()) it = by_scene.emplace(key, render(compared)).first;
+    return it->second;
+  }
 };
 
-bool backend_selected(const std::vector<SuiteBackend>& list, SuiteBackend backend) {
-  return std::find(list.begin(), list.end(), backend) != list.end();
+// The backends of the selected specs, created once.
+class BackendCache {
+ public:
+  const Backend& get(const std::string& spec) {
+    auto it = backends_.find(spec);
+    if (it == backends_.end()) it = backends_.emplace(spec, suite_backends({spec}).front()).first;
+    return *it->second;
+  }
+
+ private:
+  std::map<std::string, std::shared_ptr<const Backend>> backends_;
+};
+
+bool backend_selected(const std::vector<std::string>& list, const std::string& backend) {
+  return list.empty() || std::find(list.begin(), list.end(), backend) != list.end();
 }
 
-GoldenCheckEntry check_one(const SuiteCase& c, const BackendCase& b, CaseRenders& renders,
-                           const Entries& entries, const std::string& images_dir) {
+// What a golden holds, as terms: a component whose channels are missing is one its
+// backend could not express.
+TermSupport golden_terms(const Image& golden) {
+  TermSupport terms;
+  for (Component c : all_components())
+    for (const std::string& channel : component_channels(c))
+      if (!golden.has_channel(channel)) terms[c] = Expressibility::not_expressible("absent from the golden");
+  return terms;
+}
+
+// Judges `image` (a golden or a fresh render) against the reference render under the
+// case's expectation and tolerance, comparing the terms the image holds.
+UnitResult judge_image(const BackendCase& b, const Image& reference, const Image& image, const std::string& name) {
+  CompareOptions compare;
+  compare.name_a = "reference";
+  compare.name_b = name;
+  UnitResult unit;
+  unit.expected = b.expected;
+  unit.terms = golden_terms(image);
+  compare.components.clear();
+  for (Component c : all_components())
+    if (unit.terms.renders(c)) compare.components.push_back(c);
+  unit.status = UnitStatus::compared;
+  unit.record = ComparisonRecord{};
+  unit.record->result = compare_images(reference, image, b.tolerances, compare);
+  judge_unit(unit, false);
+  return unit;
+}
+
+GoldenCheckEntry check_one(const SuiteCase& c, const BackendCase& b, const Backend& backend,
+                           CaseRenders& renders, const Entries& entries, const std::string& images_dir) {
   GoldenCheckEntry entry{c.name, b.backend, GoldenStatus::fail, ""};
-  const std::string backend = suite_backend_name(b.backend);
   const std::string path = golden_image_path(images_dir, c.name, b.backend);
   const bool exists = fs::exists(path);
   if (b.expected.kind == ExpectedKind::not_expressible) {
@@ -229,10 +229,10 @@ GoldenCheckEntry check_one(const SuiteCase& c, const BackendCase& b, CaseRenders
                            : "not expressible, as expected";
     return entry;
   }
-  const GoldenProvenance* p = find_entry(entries, backend);
+  const GoldenProvenance* p = find_entry(entries, b.backend);
   if (!exists || !p) {
     entry.status = GoldenStatus::missing;
-    entry.message = !exists ? "no golden " + path : "no provenance entry for " + backend;
+    entry.message = !exists ? "no golden " + path : "no provenance entry for " + b.backend;
     return entry;
   }
   if (p->scene_hash != renders.scene.content_hash) {
@@ -243,26 +243,18 @@ GoldenCheckEntry check_one(const SuiteCase& c, const BackendCase& b, CaseRenders
   }
   try {
     const Image golden = read_golden(path, *p);
-    if (b.backend == SuiteBackend::reference) {
-      const std::size_t n = differing_pixels(renders.plain, golden);
-      entry.status = n == 0 ? GoldenStatus::pass : GoldenStatus::fail;
-      entry.message = n == 0 ? "bit-identical" : std::to_string(n) + " pixels differ from a fresh reference render";
+    const Image& reference = renders.of(backend);
+    const std::size_t n = differing_pixels(reference, golden);
+    if (n == 0) {
+      entry.status = GoldenStatus::pass;
+      entry.message = "bit-identical to a fresh reference render";
       return entry;
     }
-    if (b.backend == SuiteBackend::blender && renders.tessellated.width == 0)
-      renders.tessellated = render(tessellated_scene(renders.scene, BlenderOptions{}));
-    const Image& reference = b.backend == SuiteBackend::blender ? renders.tessellated : renders.plain;
-    CompareOptions compare;
-    compare.name_a = "reference";
-    compare.name_b = backend + " golden";
-    UnitResult unit;
-    unit.expected = b.expected;
-    unit.status = UnitStatus::compared;
-    unit.record = ComparisonRecord{};
-    unit.record->result = compare_images(reference, golden, b.tolerances, compare);
-    judge_unit(unit, false);
+    const UnitResult unit = judge_image(b, reference, golden, b.backend + " golden");
     entry.status = unit.meets ? GoldenStatus::pass : GoldenStatus::fail;
     entry.message = unit.judgement;
+    if (!unit.meets && reference.channels == golden.channels)
+      entry.message += " (" + std::to_string(n) + " pixels differ from a fresh reference render)";
   } catch (const std::exception& e) {
     entry.status = GoldenStatus::fail;
     entry.message = e.what();
@@ -270,25 +262,33 @@ GoldenCheckEntry check_one(const SuiteCase& c, const BackendCase& b, CaseRenders
   return entry;
 }
 
-// Re-renders the external backends and marks goldens whose renderer version or image
+// Whether a fresh render of a backend is the golden: the same bits, or for a backend
+// whose bits depend on the CPU, within the case's tolerance. "" when it is.
+std::string rerender_differs(const UnitResult& unit, const Backend& backend, const BackendCase& b,
+                             const std::string& golden_path) {
+  const Image image = read_image(unit.record->path_b);
+  const Image golden = read_image(golden_path);
+  const std::size_t n = differing_pixels(image, golden);
+  if (n == 0) return "";
+  if (backend.reproducible_across_machines())
+    return "re-render differs from the golden in " + std::to_string(n) + " pixels (exporter changed?)";
+  const UnitResult judged = judge_image(b, golden, image, b.backend);
+  return judged.meets ? "" : "re-render does not meet the tolerance against the golden: " + judged.judgement;
+}
+
+// Re-renders the selected backends and marks goldens whose renderer version or image
 // changed as stale.
 void rerender_check(const std::vector<SuiteCase>& cases, const GoldenCheckOptions& options,
                     GoldenCheckResult& result) {
-  SuiteRunOptions run;
-  run.backends.clear();
-  for (SuiteBackend b : {SuiteBackend::povray, SuiteBackend::blender})
-    if (backend_selected(options.backends, b)) run.backends.push_back(b);
-  if (run.backends.empty()) return;
   if (options.scratch_dir.empty()) throw InputError("golden check --rerender: a scratch directory is required");
+  SuiteRunOptions run;
+  const std::vector<std::string> specs = options.backends.empty() ? case_backends(cases) : options.backends;
+  run.backends = suite_backends(specs);
   run.out_dir = options.scratch_dir;
   run.require_renderers = options.require_renderers;
-  run.povray_executable = options.povray_executable;
-  run.blender_executable = options.blender_executable;
   const SuiteResult fresh = run_suite(cases, run);
-  std::map<SuiteBackend, std::string> versions;
-  for (SuiteBackend b : run.backends)
-    versions[b] = renderer_version(b, b == SuiteBackend::povray ? options.povray_executable
-                                                                : options.blender_executable);
+  std::map<std::string, std::string> versions;
+  for (const auto& backend : run.backends) versions[backend->spec()] = backend->version();
   for (const UnitResult& unit : fresh.units)
     for (GoldenCheckEntry& entry : result.entries) {
       if (entry.case_name != unit.case_name || entry.backend != unit.backend) continue;
@@ -304,19 +304,21 @@ void rerender_check(const std::vector<SuiteCase>& cases, const GoldenCheckOption
         break;
       }
       const auto entries = read_provenance(golden_provenance_path(options.images_dir, entry.case_name));
-      const GoldenProvenance* p = find_entry(entries, suite_backend_name(entry.backend));
+      const GoldenProvenance* p = find_entry(entries, entry.backend);
       const std::string& now = versions[entry.backend];
       if (p && p->renderer_version != now) {
         entry.status = GoldenStatus::stale;
         entry.message = "renderer version changed: golden from '" + p->renderer_version + "', now '" + now + "'";
         break;
       }
-      const Image image = read_image(unit.record->path_b);
-      const Image golden = read_image(golden_image_path(options.images_dir, entry.case_name, entry.backend));
-      const std::size_t n = differing_pixels(image, golden);
-      if (n != 0) {
+      const auto backend = std::find_if(run.backends.begin(), run.backends.end(),
+                                        [&](const auto& x) { return x->spec() == entry.backend; });
+      const SuiteCase& c = *std::find_if(cases.begin(), cases.end(), [&](const SuiteCase& x) { return x.name == entry.case_name; });
+      const std::string why = rerender_differs(unit, **backend, *c.find(entry.backend),
+                                               golden_image_path(options.images_dir, entry.case_name, entry.backend));
+      if (!why.empty()) {
         entry.status = GoldenStatus::stale;
-        entry.message = "re-render differs from the golden in " + std::to_string(n) + " pixels (exporter changed?)";
+        entry.message = why;
       }
       break;
     }
@@ -325,8 +327,19 @@ void rerender_check(const std::vector<SuiteCase>& cases, const GoldenCheckOption
 }  // namespace
 
 std::string golden_image_path(const std::string& images_dir, const std::string& case_name,
-                              SuiteBackend backend) {
-  return (fs::path(images_dir) / case_name / (std::string(suite_backend_name(backend)) + ".exr")).string();
+                              const std::string& backend) {
+  return (fs::path(images_dir) / case_name / (backend_file_stem(backend) + ".exr")).string();
+}
+
+std::vector<std::string> case_backends(const std::vector<SuiteCase>& cases) {
+  std::vector<std::string> specs;
+  for (const SuiteCase& c : cases)
+    for (const BackendCase& b : c.backends)
+      if (std::find(specs.begin(), specs.end(), b.backend) == specs.end()) specs.push_back(b.backend);
+  std::stable_sort(specs.begin(), specs.end(), [](const std::string& a, const std::string& b) {
+    return std::make_pair(backend_order(a), a) < std::make_pair(backend_order(b), b);
+  });
+  return specs;
 }
 
 std::string golden_provenance_path(const std::string& images_dir, const std::string& case_name) {
@@ -348,7 +361,7 @@ Entries read_provenance(const std::string& path) {
     // Named references, not a structured binding: C++17 lambdas cannot capture those.
     const std::string& name = entry.key();
     const nlohmann::json& v = entry.value();
-    suite_backend_from_name(name, path + ": /backends");
+    if (!is_backend_spec(name)) throw InputError(path + ": /backends/" + name + ": unknown backend");
     const auto text = [&](const char* key) {
       if (!v.contains(key) || !v[key].is_string())
         throw InputError(path + ": /backends/" + name + "/" + key + ": expected a string");
@@ -376,12 +389,11 @@ Entries read_provenance(const std::string& path) {
         p.half_channels.push_back(c.get<std::string>());
       }
     }
+    if (v.contains("renderer_details")) p.renderer_details = text("renderer_details");
     entries.emplace_back(name, std::move(p));
   }
-  // The parser sorts keys alphabetically; the file keeps the suite's backend order.
-  std::stable_sort(entries.begin(), entries.end(), [&](const auto& a, const auto& b) {
-    return suite_backend_from_name(a.first, path) < suite_backend_from_name(b.first, path);
-  });
+  // The parser sorts keys alphabetically; the file keeps the registry's backend order.
+  sort_entries(entries);
   return entries;
 }
 
@@ -404,6 +416,7 @@ std::string provenance_json(const std::string& case_name, const Entries& entries
     e["scene_hash"] = p.scene_hash;
     e["compared_with"] = p.compared_with;
     e["half_channels"] = p.half_channels;
+    if (!p.renderer_details.empty()) e["renderer_details"] = p.renderer_details;
     j["backends"][name] = e;
   }
   return j.dump(2) + "\n";
@@ -441,10 +454,10 @@ bool images_identical(const Image& a, const Image& b) {
 GoldenCheckResult check_goldens(const std::vector<SuiteCase>& cases, const GoldenCheckOptions& options) {
   if (options.images_dir.empty()) throw InputError("golden check: an images directory is required");
   GoldenCheckResult result;
+  BackendCache backends;
   for (const SuiteCase& c : cases) {
     CaseRenders renders;
     renders.scene = load_scene(c.scene_path);  // a broken golden scene stops the check
-    renders.plain = render(renders.scene);
     Entries entries;
     std::string provenance_error;
     try {
@@ -458,7 +471,7 @@ GoldenCheckResult check_goldens(const std::vector<SuiteCase>& cases, const Golde
         result.entries.push_back({c.name, b.backend, GoldenStatus::fail, provenance_error});
         continue;
       }
-      result.entries.push_back(check_one(c, b, renders, entries, options.images_dir));
+      result.entries.push_back(check_one(c, b, backends.get(b.backend), renders, entries, options.images_dir));
     }
   }
   if (options.rerender) rerender_check(cases, options, result);
@@ -512,11 +525,11 @@ std::string stat_line(const std::string& name, const std::string& before, const 
   return line.str();
 }
 
-GoldenProvenance make_provenance(SuiteBackend backend, const Scene& scene, const Image& image,
+GoldenProvenance make_provenance(const Backend& backend, const UnitResult& unit, const Scene& scene,
                                  const std::string& version, const std::string& commit,
                                  const GoldenUpdateOptions& options) {
   GoldenProvenance p;
-  p.renderer = renderer_name(backend);
+  p.renderer = backend.renderer_name();
   p.renderer_version = version;
   p.exporter_version = ADSX_VERSION;
   p.command = options.command;
@@ -526,8 +539,9 @@ GoldenProvenance make_provenance(SuiteBackend backend, const Scene& scene, const
   p.platform = platform_name();
   p.date = utc_now();
   p.scene_hash = scene.content_hash;
-  p.compared_with = compared_with(backend);
-  p.half_channels = half_channels(image, backend);
+  p.compared_with = backend.compared_with();
+  p.half_channels = unit.half_channels;
+  p.renderer_details = backend.machine_details();
   return p;
 }
 
@@ -541,7 +555,7 @@ GoldenUpdateResult update_goldens(const std::vector<SuiteCase>& cases, const Gol
   GoldenUpdateResult result;
 
   // What to render: every selected case x backend, or only what check does not pass.
-  std::map<std::pair<std::string, SuiteBackend>, bool> wanted;
+  std::map<std::pair<std::string, std::string>, bool> wanted;
   std::vector<SuiteCase> to_run;
   if (options.only_failing) {
     GoldenCheckOptions check;
@@ -560,18 +574,18 @@ GoldenUpdateResult update_goldens(const std::vector<SuiteCase>& cases, const Gol
   if (to_run.empty()) return result;
 
   SuiteRunOptions run;
-  run.backends = options.backends;
+  run.backends = suite_backends(options.backends.empty() ? case_backends(to_run) : options.backends);
   run.out_dir = options.scratch_dir;
   run.require_renderers = options.require_renderers;
-  run.povray_executable = options.povray_executable;
-  run.blender_executable = options.blender_executable;
   const SuiteResult fresh = run_suite(to_run, run);
 
   const std::string commit = git_commit(options.git_dir);
-  std::map<SuiteBackend, std::string> versions;
-  for (SuiteBackend b : options.backends)
-    versions[b] = renderer_version(b, b == SuiteBackend::povray ? options.povray_executable
-                                                                : options.blender_executable);
+  std::map<std::string, std::string> versions;
+  std::map<std::string, const Backend*> by_spec;
+  for (const auto& backend : run.backends) {
+    versions[backend->spec()] = backend->version();
+    by_spec[backend->spec()] = backend.get();
+  }
   for (const SuiteCase& c : to_run) {
     const fs::path dir = fs::path(options.images_dir) / c.name;
     remove_leftover_temporaries(dir);
@@ -582,26 +596,22 @@ GoldenUpdateResult update_goldens(const std::vector<SuiteCase>& cases, const Gol
     for (const UnitResult& unit : fresh.units) {
       if (unit.case_name != c.name) continue;
       if (options.only_failing && !wanted.count({c.name, unit.backend})) continue;
-      const std::string label = c.name + " " + suite_backend_name(unit.backend);
+      const std::string label = c.name + " " + unit.backend;
       if (unit.status == UnitStatus::not_expressible && unit.meets) continue;  // nothing to store
       if (unit.status != UnitStatus::compared || !unit.meets) {
         result.not_updated.push_back(label + ": " + unit.judgement);
         if (!unit.skipped) ++result.not_updated_failures;
         continue;
       }
-      // The reference golden is the multi-threaded render (what check re-renders); the
-      // unit met `exact`, so it has the same bits as the one-thread render.
-      const std::string& source = unit.backend == SuiteBackend::reference ? unit.record->path_a
-                                                                         : unit.record->path_b;
-      const Image image = read_image(source);
+      const Image image = read_image(unit.record->path_b);
       const std::string path = golden_image_path(options.images_dir, c.name, unit.backend);
       const std::string before = fs::exists(path) ? read_text(path) : "";
       const bool wrote = store_image(image, path, options);
-      const GoldenProvenance* old = find_entry(entries, suite_backend_name(unit.backend));
+      const GoldenProvenance* old = find_entry(entries, unit.backend);
       const std::string& version = versions[unit.backend];
       if (wrote || !old || old->scene_hash != scene.content_hash || old->renderer_version != version)
-        set_entry(entries, suite_backend_name(unit.backend),
-                  make_provenance(unit.backend, scene, image, version, commit, options));
+        set_entry(entries, unit.backend,
+                  make_provenance(*by_spec[unit.backend], unit, scene, version, commit, options));
       if (wrote) {
         result.changed.push_back(path);
         result.diff_stat += stat_line(fs::relative(path, options.images_dir).string(), before,

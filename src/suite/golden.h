@@ -1,17 +1,19 @@
 #pragma once
 // The golden-image store (DESIGN.md, "Golden images"; docs/golden.md). Conventions:
-//   - Layout: <images_dir>/<case>/<backend>.exr (single-part float32 EXR, ZIP) and
-//     <images_dir>/<case>/provenance.json with one entry per stored backend.
-//   - What a golden is compared with: the reference golden with a fresh reference render
-//     of the scene, bit for bit; a povray golden with the fresh reference render under
-//     the case's povray tolerance set; a blender golden with the fresh reference render
-//     of the tessellated scene (default tessellation, as the suite uses) under the
-//     blender set. Outcomes are judged against suite.json's expectations (judge_unit).
-//   - POV-Ray writes half EXR; goldens are stored as float32 (the values are exact) and
-//     provenance lists the channels that held half data, so check compares them with
-//     the half-ULP rules of the tolerance set, as the suite does.
+//   - Layout: <images_dir>/<case>/<backend file stem>.exr (single-part float32 EXR,
+//     ZIP; the stem is the spec with ':' as '-', backend.h) and
+//     <images_dir>/<case>/provenance.json with one entry per stored backend spec.
+//   - What a golden is compared with: a fresh reference render of the scene, or of
+//     reference_scene(scene) for a backend that renders the tessellated scene, under the
+//     case's tolerance set; identical bits pass at once. Only the terms present in the
+//     golden are compared; outcomes are judged against suite.json (judge_unit).
+//   - A backend that delivers half data (POV-Ray): goldens are stored as float32 (the
+//     values are exact) and provenance lists the channels that held half data, so check
+//     compares them with the half-ULP rules of the tolerance set, as the suite does.
 //   - Stale: the scene file's content hash (or, with rerender, the renderer's version
-//     or its fresh image) differs from what the golden was made from.
+//     or its fresh image) differs from what the golden was made from. A backend whose
+//     bits depend on the CPU (reproducible_across_machines false) is stale only when its
+//     fresh image fails the case's tolerance against the golden.
 //   - update writes every file to a hidden temporary name in the same directory and
 //     renames it into place, so a killed update leaves the previous golden intact.
 //     It refuses (InputError) when the environment variable CI is set.
@@ -28,7 +30,7 @@ namespace adsx {
 
 // One backend's record in provenance.json (docs/golden.md lists the keys).
 struct GoldenProvenance {
-  std::string renderer;           // "adsx reference", "POV-Ray", "Blender"
+  std::string renderer;           // Backend::renderer_name(), e.g. "POV-Ray"
   std::string renderer_version;   // exact, e.g. "POV-Ray 3.7.0.10", "Blender 3.4.1"
   std::string exporter_version;   // the adsx version that wrote the scene for it
   std::string command;            // the command line that made the golden
@@ -40,10 +42,11 @@ struct GoldenProvenance {
   std::string scene_hash;         // Scene::content_hash of the scene file
   std::string compared_with;      // what check renders to compare it with
   std::vector<std::string> half_channels;  // channels that held half data
+  std::string renderer_details;   // Backend::machine_details(); empty for most backends
 };
 
 std::string golden_image_path(const std::string& images_dir, const std::string& case_name,
-                              SuiteBackend backend);
+                              const std::string& backend);
 std::string golden_provenance_path(const std::string& images_dir, const std::string& case_name);
 
 // provenance.json ⇄ entries by backend name. Reading throws InputError naming the file
@@ -63,26 +66,23 @@ const char* golden_status_name(GoldenStatus status);  // "pass", "FAIL", "STALE"
 
 struct GoldenCheckEntry {
   std::string case_name;
-  SuiteBackend backend = SuiteBackend::reference;
+  std::string backend;  // spec
   GoldenStatus status = GoldenStatus::fail;
   std::string message;  // one line: why
 };
 
 struct GoldenCheckOptions {
   std::string images_dir;  // required
-  std::vector<SuiteBackend> backends{SuiteBackend::reference, SuiteBackend::povray,
-                                     SuiteBackend::blender};
-  // Also re-render povray/blender (run_suite) and report goldens whose renderer version
-  // or image changed. Needs scratch_dir.
+  std::vector<std::string> backends;  // specs; empty: every backend the cases name
+  // Also re-render every selected backend (run_suite) and report goldens whose renderer
+  // version or image changed. Needs scratch_dir.
   bool rerender = false;
   std::string scratch_dir;
   bool require_renderers = false;
-  std::string povray_executable = "povray";
-  std::string blender_executable = "blender";
 };
 
 struct GoldenCheckResult {
-  std::vector<GoldenCheckEntry> entries;  // case order, then reference, povray, blender
+  std::vector<GoldenCheckEntry> entries;  // case order, then the case's backend order
   bool passed() const;  // every entry pass or not_expressible
   std::vector<const GoldenCheckEntry*> with_status(GoldenStatus status) const;
 };
@@ -92,12 +92,9 @@ GoldenCheckResult check_goldens(const std::vector<SuiteCase>& cases, const Golde
 struct GoldenUpdateOptions {
   std::string images_dir;   // required
   std::string scratch_dir;  // required: run_suite's output directory
-  std::vector<SuiteBackend> backends{SuiteBackend::reference, SuiteBackend::povray,
-                                     SuiteBackend::blender};
+  std::vector<std::string> backends;  // specs; empty: every backend the cases name
   bool only_failing = false;  // only what check_goldens does not pass
   bool require_renderers = false;
-  std::string povray_executable = "povray";
-  std::string blender_executable = "blender";
   std::string command;      // recorded in provenance
   std::string git_dir;      // where `git rev-parse HEAD` runs; "" → commit "unknown"
   // Tests only: called after a file is written under its temporary name, before the
@@ -119,5 +116,8 @@ GoldenUpdateResult update_goldens(const std::vector<SuiteCase>& cases, const Gol
 
 // True when both images have the same size, channel names and pixel bits.
 bool images_identical(const Image& a, const Image& b);
+
+// The backend specs named by the cases, in registry order (each once).
+std::vector<std::string> case_backends(const std::vector<SuiteCase>& cases);
 
 }  // namespace adsx

@@ -6,31 +6,31 @@
 //   - Every tolerance number in suite.json carries a "reason"; a bare number, a missing
 //     reason or an unknown key throws InputError naming the file and the JSON pointer.
 //   - Scene paths in suite.json are relative to the suite file's directory.
-//   - Backends: "reference" (a second reference render, one thread, against the first:
-//     the determinism check, tolerance `exact` unless the case says otherwise),
-//     "povray" (the scene vs its reference render), "blender" (the tessellated scene vs
-//     the reference render of that same tessellated scene).
+//   - Backends are specs of the registry (backends/registry.h): "name" or "name:mode".
+//     Each unit compares the backend's image with the reference render of the scene, or
+//     of reference_scene(scene) for a backend that renders the tessellated scene. The
+//     reference backend itself is a second render with one thread against the first
+//     (the determinism check). Nothing here names a backend.
+//   - Only the terms a backend can render are compared; the others are reported as not
+//     expressible, and suite.json says which terms of a case it expects to be absent.
 //   - A unit's outcome never throws: crashes, timeouts and missing renderers are
 //     recorded on the unit. Only a broken suite file or scene throws (InputError).
-//   - Results are in case order (sorted by name), backends in the order reference,
-//     povray, blender, whatever order the threads finish in.
+//   - Results are in case order (sorted by name), backends in registry order then by
+//     mode, whatever order the threads finish in.
 
 #include "compare/report.h"
 #include "compare/tolerances.h"
+#include "exporters/common/backend.h"
 #include "scene/scene.h"
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace adsx {
-
-enum class SuiteBackend { reference, povray, blender };
-const char* suite_backend_name(SuiteBackend backend);  // "reference", "povray", "blender"
-// Throws InputError naming `context` when `name` is not a backend.
-SuiteBackend suite_backend_from_name(const std::string& name, const std::string& context);
 
 enum class ExpectedKind { pass, not_expressible, known_disagreement };
 const char* expected_kind_name(ExpectedKind kind);  // "pass", "not expressible", "known disagreement"
@@ -40,10 +40,13 @@ struct Expectation {
   std::string reason;  // why not expressible / the explanation of the disagreement
   // known disagreement: the components expected to fail; the others must pass.
   std::vector<Component> components;
+  // Terms the backend is expected not to express, with why ("terms_not_expressible"):
+  // the others must be rendered, and these must be absent.
+  std::vector<std::pair<Component, std::string>> absent_terms;
 };
 
 struct BackendCase {
-  SuiteBackend backend = SuiteBackend::reference;
+  std::string backend;         // a registry spec, e.g. "povray", "opengl:fixed-function"
   std::string tolerance_name;  // the named set it uses, or "<case>/<backend>" when inline
   ToleranceSet tolerances;
   Expectation expected;
@@ -52,8 +55,8 @@ struct BackendCase {
 struct SuiteCase {
   std::string name;        // the scene's file stem, e.g. "blinn-phong"
   std::string scene_path;  // absolute or relative to the working directory
-  std::vector<BackendCase> backends;  // in the order reference, povray, blender
-  const BackendCase* find(SuiteBackend backend) const;
+  std::vector<BackendCase> backends;  // in registry order, then by mode
+  const BackendCase* find(const std::string& backend) const;
 };
 
 struct SuiteFile {
@@ -84,12 +87,14 @@ const char* unit_status_name(UnitStatus status);
 
 struct UnitResult {
   std::string case_name;
-  SuiteBackend backend = SuiteBackend::reference;
+  std::string backend;   // the spec
   Expectation expected;
   UnitStatus status = UnitStatus::run_failed;
   std::string outcome;   // the backend's RunOutcome text, e.g. "ok", "crash"
   std::string message;   // one line: why, for anything but a clean comparison
   std::optional<ComparisonRecord> record;  // when compared
+  TermSupport terms;     // what the backend said it can render
+  std::vector<std::string> half_channels;  // channels the backend delivered as half data
   double seconds = 0.0;  // backend render + comparison, wall clock
   bool skipped = false;  // renderer missing and not required
   bool meets = false;    // the outcome meets the expectation
@@ -100,20 +105,22 @@ struct UnitResult {
 // `require_renderers`: a missing renderer fails instead of skipping.
 void judge_unit(UnitResult& unit, bool require_renderers);
 
+// The suite's backends: each spec created through the registry with one thread, as the
+// suite runs units side by side. Throws InputError for an unknown spec.
+std::vector<std::shared_ptr<const Backend>> suite_backends(const std::vector<std::string>& specs);
+// Every registered backend, as suite_backends.
+std::vector<std::string> all_backend_specs();
+
 struct SuiteRunOptions {
-  std::vector<SuiteBackend> backends{SuiteBackend::reference, SuiteBackend::povray,
-                                     SuiteBackend::blender};
-  int jobs = 2;                 // POV-Ray runs at once
+  // Only the cases' entries for these run (matched by spec); see suite_backends.
+  std::vector<std::shared_ptr<const Backend>> backends;
+  int jobs = 2;                 // per-scene backend units (e.g. POV-Ray runs) at once
   std::string out_dir;          // required: images, logs, scratch
   bool require_renderers = false;
   bool write_images = true;     // EXRs and report thumbnails under out_dir/images
-  std::string povray_executable = "povray";
-  std::string blender_executable = "blender";
-  double povray_timeout_seconds = 300.0;
-  double blender_timeout_seconds = 120.0;  // per job
   // Negative controls (tests only): edits the scene a backend renders, after loading,
   // before expressibility; the reference side is never edited.
-  std::function<void(const std::string& case_name, SuiteBackend, Scene&)> edit_backend_scene;
+  std::function<void(const std::string& case_name, const std::string& backend, Scene&)> edit_backend_scene;
   // Called once per unit as it finishes (from any thread, serialised): progress lines.
   std::function<void(const UnitResult&, int done, int total)> on_unit;
 };

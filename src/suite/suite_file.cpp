@@ -2,6 +2,7 @@
 
 #include "suite/suite.h"
 
+#include "backends/registry.h"
 #include "core/error.h"
 
 #include <nlohmann/json.hpp>
@@ -128,13 +129,37 @@ Expectation parse_expectation(const json& entry, const std::string& file, const 
   return expected;
 }
 
-BackendCase parse_backend_case(const std::string& case_name, SuiteBackend backend, const json& entry,
+// "terms_not_expressible": {"combined": "why", ...} → the absent terms, in component order.
+std::vector<std::pair<Component, std::string>> parse_absent_terms(const json& entry, const std::string& file,
+                                                                  const std::string& pointer) {
+  std::vector<std::pair<Component, std::string>> absent;
+  if (!entry.is_object() || entry.empty())
+    fail_at(file, pointer, "must be an object from term name to the reason it is not expressible");
+  for (Component c : all_components()) {
+    auto it = entry.find(component_name(c));
+    if (it == entry.end()) continue;
+    if (c == Component::coverage) fail_at(file, pointer + "/coverage", "coverage is present whenever a term is");
+    if (!it->is_string() || it->get<std::string>().empty())
+      fail_at(file, pointer + "/" + component_name(c), "must be the reason (a non-empty string)");
+    absent.emplace_back(c, it->get<std::string>());
+  }
+  for (const auto& item : entry.items())
+    component_from_name(item.key(), file + ": " + pointer + "/" + token(item.key()));
+  return absent;
+}
+
+BackendCase parse_backend_case(const std::string& case_name, const std::string& backend, const json& entry,
                                const std::map<std::string, ToleranceSet>& sets,
                                const std::string& file, const std::string& pointer) {
-  check_keys(entry, {"tolerances", "expect", "reason", "components"}, file, pointer);
+  check_keys(entry, {"tolerances", "expect", "reason", "components", "terms_not_expressible"}, file, pointer);
   BackendCase result;
   result.backend = backend;
   result.expected = parse_expectation(entry, file, pointer);
+  if (auto absent = entry.find("terms_not_expressible"); absent != entry.end()) {
+    if (result.expected.kind == ExpectedKind::not_expressible)
+      fail_at(file, pointer + "/terms_not_expressible", "a case that is not expressible lists no terms");
+    result.expected.absent_terms = parse_absent_terms(*absent, file, pointer + "/terms_not_expressible");
+  }
   auto tolerances = entry.find("tolerances");
   if (tolerances == entry.end()) {
     if (result.expected.kind != ExpectedKind::not_expressible)
@@ -148,7 +173,7 @@ BackendCase parse_backend_case(const std::string& case_name, SuiteBackend backen
     result.tolerance_name = it->first;
     result.tolerances = it->second;
   } else {
-    result.tolerance_name = case_name + "/" + suite_backend_name(backend);
+    result.tolerance_name = case_name + "/" + backend;
     result.tolerances = parse_tolerance_set(result.tolerance_name, *tolerances, file, pointer + "/tolerances");
   }
   return result;
@@ -163,33 +188,22 @@ SuiteCase parse_case(const json& entry, const std::map<std::string, ToleranceSet
   result.scene_path = (base / scene).lexically_normal().string();
   result.name = std::filesystem::path(scene).stem().string();
   const json& backends = required(entry, "backends", file, pointer);
-  check_keys(backends, {"reference", "povray", "blender"}, file, pointer + "/backends");
-  for (SuiteBackend backend : {SuiteBackend::reference, SuiteBackend::povray, SuiteBackend::blender}) {
-    auto it = backends.find(suite_backend_name(backend));
-    if (it == backends.end()) continue;
-    result.backends.push_back(parse_backend_case(result.name, backend, *it, sets, file,
-                                                 pointer + "/backends/" + suite_backend_name(backend)));
+  if (!backends.is_object()) fail_at(file, pointer + "/backends", "must be an object");
+  for (const auto& item : backends.items()) {
+    const std::string at = pointer + "/backends/" + token(item.key());
+    if (!is_backend_spec(item.key()))
+      fail_at(file, at, "unknown backend (expected one of " + backend_name_list() + ", optionally with :mode)");
+    create_backend(item.key(), {}, file + ": " + at);  // an unknown mode is an error here
+    result.backends.push_back(parse_backend_case(result.name, item.key(), item.value(), sets, file, at));
   }
   if (result.backends.empty()) fail_at(file, pointer + "/backends", "names no backend");
+  std::stable_sort(result.backends.begin(), result.backends.end(), [](const BackendCase& a, const BackendCase& b) {
+    return std::make_pair(backend_order(a.backend), a.backend) < std::make_pair(backend_order(b.backend), b.backend);
+  });
   return result;
 }
 
 }  // namespace
-
-const char* suite_backend_name(SuiteBackend backend) {
-  switch (backend) {
-    case SuiteBackend::reference: return "reference";
-    case SuiteBackend::povray: return "povray";
-    case SuiteBackend::blender: return "blender";
-  }
-  return "?";
-}
-
-SuiteBackend suite_backend_from_name(const std::string& name, const std::string& context) {
-  for (SuiteBackend backend : {SuiteBackend::reference, SuiteBackend::povray, SuiteBackend::blender})
-    if (name == suite_backend_name(backend)) return backend;
-  throw InputError(context + ": unknown backend \"" + name + "\" (expected reference, povray or blender)");
-}
 
 const char* expected_kind_name(ExpectedKind kind) {
   switch (kind) {
@@ -200,7 +214,7 @@ const char* expected_kind_name(ExpectedKind kind) {
   return "?";
 }
 
-const BackendCase* SuiteCase::find(SuiteBackend backend) const {
+const BackendCase* SuiteCase::find(const std::string& backend) const {
   for (const BackendCase& b : backends)
     if (b.backend == backend) return &b;
   return nullptr;

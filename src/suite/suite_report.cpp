@@ -37,8 +37,9 @@ std::string cell(const UnitResult& unit, Component component, std::string& css) 
   }
   const ComponentResult* c = unit.record->result.find(component);
   if (!c) {
-    css = "skip";
-    return "-";
+    const bool absent = !unit.terms.renders(component);
+    css = absent ? "nx" : "skip";
+    return absent ? "not expressible" : "-";
   }
   css = verdict_name(c->verdict);
   return verdict_name(c->verdict);
@@ -55,7 +56,7 @@ std::string matrix_html(const SuiteResult& result) {
   for (Component c : all_components()) out << "<th>" << component_name(c) << "</th>";
   out << "<th>why</th></tr>\n";
   for (const UnitResult& unit : result.units) {
-    out << "<tr><td>" << xml_escape(unit.case_name) << "</td><td>" << suite_backend_name(unit.backend)
+    out << "<tr><td>" << xml_escape(unit.case_name) << "</td><td>" << unit.backend
         << "</td><td>" << expected_kind_name(unit.expected.kind) << "</td><td class=\""
         << (unit.skipped ? "skip" : unit.meets ? "pass" : "fail") << "\">" << unit_word(unit) << "</td>";
     for (Component c : all_components()) {
@@ -73,11 +74,12 @@ std::string matrix_html(const SuiteResult& result) {
 
 std::string progress_line(const UnitResult& unit, int done, int total) {
   std::string line = "[" + std::to_string(done) + "/" + std::to_string(total) + "] " + unit.case_name +
-                     " " + suite_backend_name(unit.backend) + " " + unit_word(unit) + " " +
+                     " " + unit.backend + " " + unit_word(unit) + " " +
                      fixed(unit.seconds, 1) + " s ";
   if (unit.status == UnitStatus::compared) {
     for (const ComponentResult& c : unit.record->result.components)
       line += std::string(" ") + component_name(c.component) + "=" + verdict_name(c.verdict);
+    for (Component c : unit.terms.absent()) line += std::string(" ") + component_name(c) + "=not-expressible";
     if (!unit.meets) line += "  (" + unit.judgement + ")";
   } else {
     line += " " + unit.judgement;
@@ -91,7 +93,7 @@ std::string suite_results_json(const SuiteResult& result, const std::string& com
   for (const UnitResult& unit : result.units) {
     json u;
     u["scene"] = unit.case_name;
-    u["backend"] = suite_backend_name(unit.backend);
+    u["backend"] = unit.backend;
     u["expected"] = expected_kind_name(unit.expected.kind);
     if (!unit.expected.reason.empty()) u["expected_reason"] = unit.expected.reason;
     u["status"] = unit_status_name(unit.status);
@@ -107,6 +109,9 @@ std::string suite_results_json(const SuiteResult& result, const std::string& com
       for (const ComponentResult& c : unit.record->result.components)
         verdicts[component_name(c.component)] = verdict_name(c.verdict);
       u["verdicts"] = verdicts;
+      json absent = json::object();
+      for (Component c : unit.terms.absent()) absent[component_name(c)] = unit.terms[c].reason;
+      if (!absent.empty()) u["terms_not_expressible"] = absent;
       records.push_back(*unit.record);
     } else {
       u["comparison"] = nullptr;
@@ -135,7 +140,7 @@ std::string suite_junit(const SuiteResult& result) {
       << "\" time=\"" << fixed(result.seconds, 3) << "\">\n  <testsuite name=\"adsx suite\" tests=\""
       << result.units.size() << "\" failures=\"" << failures << "\" skipped=\"" << result.skipped() << "\">\n";
   for (const UnitResult& unit : result.units) {
-    out << "    <testcase classname=\"suite." << suite_backend_name(unit.backend) << "\" name=\""
+    out << "    <testcase classname=\"suite." << unit.backend << "\" name=\""
         << xml_escape(unit.case_name) << "\" time=\"" << fixed(unit.seconds, 3) << "\">";
     if (unit.skipped) out << "<skipped message=\"" << xml_escape(unit.judgement) << "\"/>";
     else if (!unit.meets) out << "<failure message=\"" << xml_escape(unit.judgement) << "\"/>";

@@ -1,15 +1,15 @@
-// Running the suite: reference renders in this thread, POV-Ray in up to `jobs` worker
-// threads, Blender in one batch on its own thread; each unit is compared as soon as
-// both of its images exist (docs/suite.md, "How a run proceeds").
+// Running the suite: the reference renders (the images every unit is compared with) in
+// this thread; backends that take one scene at a time in up to `jobs` worker threads
+// (this thread joins them when its renders are done); each backend that takes a whole
+// batch in one thread of its own. Each unit is compared as soon as both of its images
+// exist (docs/suite.md, "How a run proceeds").
 
 #include "suite/suite.h"
 #include "core/stopwatch.h"
 
+#include "backends/registry.h"
 #include "compare/compare.h"
 #include "core/error.h"
-#include "exporters/blender/blender.h"
-#include "exporters/blender/runner.h"
-#include "exporters/povray/runner.h"
 #include "image/image.h"
 #include "render/renderer.h"
 #include "scene/load.h"
@@ -19,6 +19,7 @@
 #include <chrono>
 #include <filesystem>
 #include <future>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -30,16 +31,28 @@ namespace {
 struct Unit {
   const SuiteCase* suite_case = nullptr;
   const BackendCase* backend_case = nullptr;
+  std::shared_ptr<const Backend> backend;
   Scene backend_scene;                       // what the backend renders (maybe edited)
   std::shared_future<Image> reference;       // what it is compared with
   std::string dir;                           // out_dir/units/<case>.<backend>
 };
 
-// Reference renders of each case, made once: the scene and its tessellated copy.
+// Reference renders of each case, made once per distinct scene (the scene as written,
+// its tessellated copy).
 struct ReferenceJob {
   Scene scene;
   std::promise<Image> promise;
 };
+
+// Which reference render a backend's scene is compared with: the tessellation of every
+// object, "analytic" for the analytic ones.
+std::string reference_key(const Scene& scene) {
+  std::string key;
+  for (const TorusObject& o : scene.objects)
+    key += o.tessellation ? std::to_string(o.tessellation->rings) + "x" + std::to_string(o.tessellation->sides) + ";"
+                          : std::string("analytic;");
+  return key;
+}
 
 class Runner {
  public:
@@ -50,11 +63,9 @@ class Runner {
 
  private:
   void plan();
-  std::shared_future<Image> reference_of(const Scene& scene);
-  void finish(std::size_t index, UnitResult unit, const Image* backend_image, Clock::time_point start);
-  void run_reference_unit(std::size_t index);
-  void run_povray_unit(std::size_t index);
-  void run_blender_batch(std::vector<std::size_t> indices);
+  void finish(std::size_t index, UnitResult unit, const BackendRun* run, Clock::time_point start);
+  void run_units(const std::vector<std::size_t>& indices);
+  void work_queue(const std::vector<std::size_t>& queue, std::atomic<std::size_t>& next);
 
   const std::vector<SuiteCase>& cases_;
   const SuiteRunOptions& options_;
@@ -65,79 +76,103 @@ class Runner {
   int done_ = 0;
 };
 
-bool selected(const SuiteRunOptions& options, SuiteBackend backend) {
-  return std::find(options.backends.begin(), options.backends.end(), backend) != options.backends.end();
-}
-
-BlenderOptions blender_options() { return BlenderOptions{}; }  // shader-node mode, 96x48
-
-std::shared_future<Image> Runner::reference_of(const Scene& scene) {
-  auto job = std::make_unique<ReferenceJob>();
-  job->scene = scene;
-  std::shared_future<Image> future = job->promise.get_future().share();
-  references_.push_back(std::move(job));
-  return future;
-}
-
 void Runner::plan() {
   for (const SuiteCase& c : cases_) {
     const Scene scene = load_scene(c.scene_path);  // a broken golden scene stops the suite
-    std::shared_future<Image> plain, tessellated;
+    std::map<std::string, std::shared_future<Image>> references;
     for (const BackendCase& b : c.backends) {
-      if (!selected(options_, b.backend)) continue;
+      auto backend = std::find_if(options_.backends.begin(), options_.backends.end(),
+                                  [&](const auto& x) { return x->spec() == b.backend; });
+      if (backend == options_.backends.end()) continue;
       Unit unit;
       unit.suite_case = &c;
       unit.backend_case = &b;
+      unit.backend = *backend;
       unit.backend_scene = scene;
       if (options_.edit_backend_scene) options_.edit_backend_scene(c.name, b.backend, unit.backend_scene);
       unit.dir = (std::filesystem::path(options_.out_dir) / "units" /
-                  (c.name + "." + suite_backend_name(b.backend))).string();
-      if (b.backend == SuiteBackend::blender) {
-        if (!tessellated.valid()) tessellated = reference_of(tessellated_scene(scene, blender_options()));
-        unit.reference = tessellated;
-      } else {
-        if (!plain.valid()) plain = reference_of(scene);
-        unit.reference = plain;
+                  (c.name + "." + backend_file_stem(b.backend))).string();
+      const Scene compared = unit.backend->reference_scene(scene);
+      std::shared_future<Image>& reference = references[reference_key(compared)];
+      if (!reference.valid()) {
+        auto job = std::make_unique<ReferenceJob>();
+        job->scene = compared;
+        reference = job->promise.get_future().share();
+        references_.push_back(std::move(job));
       }
+      unit.reference = reference;
       units_.push_back(std::move(unit));
     }
   }
   result_.units.resize(units_.size());
 }
 
-// Compares (when there is an image), judges, records and reports one unit.
-void Runner::finish(std::size_t index, UnitResult unit, const Image* backend_image,
+// The names of the channels a backend delivered as half data.
+std::vector<std::string> half_channel_names(const Image& image) {
+  std::vector<std::string> names;
+  for (std::size_t c = 0; c < image.channels.size() && c < image.from_half.size(); ++c)
+    if (image.from_half[c]) names.push_back(image.channels[c]);
+  return names;
+}
+
+// The components a comparison looks at: coverage and every term the backend rendered.
+std::vector<Component> compared_components(const TermSupport& terms) {
+  std::vector<Component> components;
+  for (Component c : all_components())
+    if (c == Component::coverage || terms.renders(c)) components.push_back(c);
+  return components;
+}
+
+UnitStatus status_of(RunOutcome outcome) {
+  switch (outcome) {
+    case RunOutcome::ok: return UnitStatus::compared;
+    case RunOutcome::not_expressible: return UnitStatus::not_expressible;
+    case RunOutcome::renderer_missing: return UnitStatus::renderer_missing;
+    default: return UnitStatus::run_failed;
+  }
+}
+
+// Compares (when the run is ok), judges, records and reports one unit.
+void Runner::finish(std::size_t index, UnitResult unit, const BackendRun* run,
                     Clock::time_point start) {
   const Unit& u = units_[index];
   unit.case_name = u.suite_case->name;
   unit.backend = u.backend_case->backend;
   unit.expected = u.backend_case->expected;
-  if (backend_image) {
+  if (run) {
+    unit.outcome = to_string(run->outcome);
+    unit.status = status_of(run->outcome);
+    unit.message = run->message;
+    unit.terms = run->terms;
+  }
+  if (run && unit.status == UnitStatus::compared) {
     try {
       const Image reference = u.reference.get();
-      const std::string backend = suite_backend_name(unit.backend);
+      const Image& image = run->image;
+      const std::string file = backend_file_stem(unit.backend);
       CompareOptions compare;
       compare.name_a = "reference";
-      compare.name_b = backend;
+      compare.name_b = unit.backend;
+      compare.components = compared_components(run->terms);
       ComparisonRecord record;
       record.scene = unit.case_name;
-      record.backend_a = unit.backend == SuiteBackend::blender ? "reference (tessellated)" : "reference";
-      record.backend_b = unit.backend == SuiteBackend::reference ? "reference (1 thread)" : backend;
-      record.result = compare_images(reference, *backend_image, u.backend_case->tolerances, compare);
+      record.backend_a = u.backend->renders_tessellated() ? "reference (tessellated)" : "reference";
+      record.backend_b = u.backend->label();
+      record.result = compare_images(reference, image, u.backend_case->tolerances, compare);
+      unit.half_channels = half_channel_names(image);
       if (options_.write_images) {
         std::filesystem::create_directories(u.dir);
         record.path_a = u.dir + "/reference.exr";
-        record.path_b = u.dir + "/" + backend + ".exr";
+        record.path_b = u.dir + "/" + file + ".exr";
         write_exr(reference, record.path_a);
-        write_exr(*backend_image, record.path_b);
+        write_exr(image, record.path_b);
         const std::string tolerances = u.dir + "/tolerances.json";
         write_file_atomic(tolerances, tolerances_to_json(u.backend_case->tolerances));
         record.command = "adsx compare " + record.path_a + " " + record.path_b + " --tolerances " +
-                         tolerances + " --scene " + unit.case_name + " --backends reference," + backend;
-        write_report_images(reference, *backend_image, record, u.dir, "");
+                         tolerances + " --scene " + unit.case_name + " --backends reference," + unit.backend;
+        write_report_images(reference, image, record, u.dir, "");
       }
       unit.record = std::move(record);
-      unit.status = UnitStatus::compared;
     } catch (const std::exception& e) {
       unit.status = UnitStatus::run_failed;
       unit.message = std::string("comparison failed: ") + e.what();
@@ -151,141 +186,66 @@ void Runner::finish(std::size_t index, UnitResult unit, const Image* backend_ima
   if (options_.on_unit) options_.on_unit(result_.units[index], done_, static_cast<int>(units_.size()));
 }
 
-void Runner::run_reference_unit(std::size_t index) {
+// Renders the units' scenes in one call of their (one) backend, then finishes each.
+void Runner::run_units(const std::vector<std::size_t>& indices) {
   const Clock::time_point start = Clock::now();
-  UnitResult unit;
-  Image image;
-  try {
-    RenderOptions one_thread;
-    one_thread.threads = 1;  // against the multi-threaded reference: determinism
-    image = render(units_[index].backend_scene, one_thread);
-    unit.outcome = "ok";
-  } catch (const std::exception& e) {
-    unit.status = UnitStatus::run_failed;
-    unit.outcome = "crash";
-    unit.message = e.what();
-    finish(index, std::move(unit), nullptr, start);
-    return;
-  }
-  finish(index, std::move(unit), &image, start);
-}
-
-UnitStatus status_of(RunOutcome outcome) {
-  switch (outcome) {
-    case RunOutcome::ok: return UnitStatus::compared;
-    case RunOutcome::not_expressible: return UnitStatus::not_expressible;
-    case RunOutcome::renderer_missing: return UnitStatus::renderer_missing;
-    default: return UnitStatus::run_failed;
-  }
-}
-
-void Runner::run_povray_unit(std::size_t index) {
-  const Clock::time_point start = Clock::now();
-  const Unit& u = units_[index];
-  UnitResult unit;
-  try {
-    PovrayRunOptions run;
-    run.scratch_directory = u.dir + "/povray";
-    run.timeout_seconds = options_.povray_timeout_seconds;
-    run.executable = options_.povray_executable;
-    PovrayRunResult povray = run_povray(u.backend_scene, "", run);
-    unit.outcome = to_string(povray.outcome);
-    unit.status = status_of(povray.outcome);
-    unit.message = povray.message;
-    if (unit.status == UnitStatus::compared) {
-      finish(index, std::move(unit), &povray.image, start);
-      return;
-    }
-  } catch (const std::exception& e) {
-    unit.status = UnitStatus::run_failed;
-    unit.outcome = "crash";
-    unit.message = e.what();
-  }
-  finish(index, std::move(unit), nullptr, start);
-}
-
-void Runner::run_blender_batch(std::vector<std::size_t> indices) {
-  const Clock::time_point start = Clock::now();
-  std::vector<std::size_t> expressible;
+  const Backend& backend = *units_[indices.front()].backend;
   std::vector<Scene> scenes;
-  for (std::size_t index : indices) {
-    Expressibility x;
-    try {
-      x = blender_expressibility(units_[index].backend_scene, blender_options());
-    } catch (const std::exception& e) {
-      x = Expressibility::not_expressible(std::string("cannot be written for Blender: ") + e.what());
-    }
-    if (x.exact()) {
-      expressible.push_back(index);
-      scenes.push_back(units_[index].backend_scene);
-      continue;
-    }
-    UnitResult unit;
-    unit.status = UnitStatus::not_expressible;
-    unit.outcome = to_string(RunOutcome::not_expressible);
-    unit.message = x.reason;
-    finish(index, std::move(unit), nullptr, start);
-  }
-  if (scenes.empty()) return;
-  std::vector<BlenderResult> results;
+  for (std::size_t i : indices) scenes.push_back(units_[i].backend_scene);
+  const std::string work_dir = indices.size() == 1
+                                   ? units_[indices.front()].dir + "/" + backend_file_stem(backend.spec())
+                                   : options_.out_dir + "/" + backend_file_stem(backend.spec());
+  std::vector<BackendRun> runs;
   std::string failure;
   try {
-    BlenderRunOptions run;
-    run.executable = options_.blender_executable;
-    run.timeout_seconds = options_.blender_timeout_seconds;
-    run.work_dir = options_.out_dir + "/blender";
-    results = render_with_blender(scenes, blender_options(), run);
+    runs = backend.render(scenes, work_dir);
   } catch (const std::exception& e) {
     failure = e.what();
   }
-  for (std::size_t i = 0; i < expressible.size(); ++i) {
-    UnitResult unit;
-    if (i >= results.size()) {
-      unit.status = UnitStatus::run_failed;
-      unit.outcome = "crash";
-      unit.message = failure.empty() ? "blender: no result for this scene" : failure;
-      finish(expressible[i], std::move(unit), nullptr, start);
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    if (k < runs.size()) {
+      // A batch's wall time is shared; each unit reports it from the batch start.
+      finish(indices[k], UnitResult{}, &runs[k], start);
       continue;
     }
-    unit.outcome = to_string(results[i].outcome);
-    unit.status = status_of(results[i].outcome);
-    unit.message = results[i].message;
-    // The batch's wall time is shared; each unit reports it from the batch start.
-    const bool ok = unit.status == UnitStatus::compared;
-    finish(expressible[i], std::move(unit), ok ? &results[i].image : nullptr, start);
+    BackendRun lost;
+    lost.outcome = RunOutcome::crash;
+    lost.message = failure.empty() ? backend.spec() + ": no result for this scene" : failure;
+    finish(indices[k], UnitResult{}, &lost, start);
+  }
+}
+
+void Runner::work_queue(const std::vector<std::size_t>& queue, std::atomic<std::size_t>& next) {
+  for (std::size_t i = next++; i < queue.size(); i = next++) {
+    try {
+      run_units({queue[i]});
+    } catch (...) {  // reported by the sweep after join()
+    }
   }
 }
 
 SuiteResult Runner::run() {
   const Clock::time_point start = Clock::now();
   plan();
-  std::vector<std::size_t> povray, blender, reference;
+  // Per backend, its units; whole-batch backends get a thread each, the rest a queue.
+  std::vector<std::size_t> queue;
+  std::map<const Backend*, std::vector<std::size_t>> batches;
   for (std::size_t i = 0; i < units_.size(); ++i) {
-    switch (units_[i].backend_case->backend) {
-      case SuiteBackend::reference: reference.push_back(i); break;
-      case SuiteBackend::povray: povray.push_back(i); break;
-      case SuiteBackend::blender: blender.push_back(i); break;
-    }
+    if (units_[i].backend->batching() == Batching::whole_batch) batches[units_[i].backend.get()].push_back(i);
+    else queue.push_back(i);
   }
   std::vector<std::thread> threads;
-  if (!blender.empty()) threads.emplace_back([this, blender] {
+  for (const auto& [backend, indices] : batches)
+    threads.emplace_back([this, indices = indices] {
       try {
-        run_blender_batch(blender);
+        run_units(indices);
       } catch (...) {  // the sweep after join() reports every unit this left unfinished
       }
     });
   std::atomic<std::size_t> next{0};
-  const int workers = std::min<int>(std::max(1, options_.jobs), static_cast<int>(povray.size()));
-  for (int w = 0; w < workers; ++w)
-    threads.emplace_back([this, &povray, &next] {
-      for (std::size_t i = next++; i < povray.size(); i = next++) {
-        try {
-          run_povray_unit(povray[i]);
-        } catch (...) {  // reported by the sweep after join()
-        }
-      }
-    });
-  // Reference renders here, in case order, while the external renderers run.
+  const int workers = std::min<int>(std::max(1, options_.jobs), static_cast<int>(queue.size()));
+  for (int w = 0; w < workers; ++w) threads.emplace_back([this, &queue, &next] { work_queue(queue, next); });
+  // Reference renders here, in case order, while the backends run; then help the queue.
   for (auto& job : references_) {
     try {
       job->promise.set_value(render(job->scene));
@@ -293,22 +253,31 @@ SuiteResult Runner::run() {
       job->promise.set_exception(std::current_exception());
     }
   }
-  for (std::size_t index : reference) run_reference_unit(index);
+  work_queue(queue, next);
   for (std::thread& t : threads) t.join();
   // A unit that never finished (a bug, not a backend failure) must still fail visibly.
   for (std::size_t i = 0; i < units_.size(); ++i)
     if (result_.units[i].case_name.empty()) {
-      UnitResult unit;
-      unit.status = UnitStatus::run_failed;
-      unit.outcome = "crash";
-      unit.message = "the suite lost this unit (internal error)";
-      finish(i, std::move(unit), nullptr, start);
+      BackendRun lost;
+      lost.outcome = RunOutcome::crash;
+      lost.message = "the suite lost this unit (internal error)";
+      finish(i, UnitResult{}, &lost, start);
     }
   result_.seconds = seconds_since(start);
   return std::move(result_);
 }
 
 }  // namespace
+
+std::vector<std::shared_ptr<const Backend>> suite_backends(const std::vector<std::string>& specs) {
+  std::vector<std::shared_ptr<const Backend>> backends;
+  BackendSettings settings;
+  settings.threads = 1;  // the suite runs units side by side
+  for (const std::string& spec : specs) backends.push_back(create_backend(spec, settings, "--backends"));
+  return backends;
+}
+
+std::vector<std::string> all_backend_specs() { return backend_names(); }
 
 const char* unit_status_name(UnitStatus status) {
   switch (status) {
@@ -319,6 +288,27 @@ const char* unit_status_name(UnitStatus status) {
   }
   return "?";
 }
+
+namespace {
+
+// "" when the terms the backend left out are exactly those suite.json expects absent;
+// else one line naming the first difference.
+std::string absent_terms_mismatch(const UnitResult& unit) {
+  const auto& expected = unit.expected.absent_terms;
+  for (Component c : all_components()) {
+    const auto listed = std::find_if(expected.begin(), expected.end(), [c](const auto& e) { return e.first == c; });
+    const bool absent = !unit.terms.renders(c);
+    if (absent && listed == expected.end())
+      return std::string(component_name(c)) + " not expressible (" + unit.terms[c].reason +
+             ") but suite.json does not list it in terms_not_expressible";
+    if (!absent && listed != expected.end())
+      return std::string(component_name(c)) + " was rendered, but suite.json expects it not expressible (" +
+             listed->second + "): update suite.json";
+  }
+  return "";
+}
+
+}  // namespace
 
 void judge_unit(UnitResult& unit, bool require_renderers) {
   unit.skipped = false;
@@ -347,6 +337,11 @@ void judge_unit(UnitResult& unit, bool require_renderers) {
     unit.judgement = "expected not expressible (" + expected.reason + ") but the backend rendered it";
     return;
   }
+  if (const std::string mismatch = absent_terms_mismatch(unit); !mismatch.empty()) {
+    unit.meets = false;
+    unit.judgement = mismatch;
+    return;
+  }
   std::vector<Component> failing;
   std::string failing_names;
   for (const ComponentResult& c : unit.record->result.components)
@@ -355,9 +350,13 @@ void judge_unit(UnitResult& unit, bool require_renderers) {
       failing_names += std::string(failing_names.empty() ? "" : ", ") + component_name(c.component) +
                        " (" + c.reason + ")";
     }
+  std::string absent;  // "; combined not expressible, as expected"
+  for (const auto& [c, reason] : expected.absent_terms)
+    absent += std::string(absent.empty() ? "; " : ", ") + component_name(c);
+  if (!absent.empty()) absent += " not expressible, as expected";
   if (expected.kind == ExpectedKind::pass) {
     unit.meets = failing.empty();
-    unit.judgement = unit.meets ? "pass" : "fails: " + failing_names;
+    unit.judgement = (unit.meets ? "pass" : "fails: " + failing_names) + absent;
     return;
   }
   // Known disagreement: exactly the listed components may fail, and one must, so a
@@ -369,7 +368,7 @@ void judge_unit(UnitResult& unit, bool require_renderers) {
     (is_listed ? listed : unlisted) = true;
   }
   unit.meets = listed && !unlisted;
-  if (unit.meets) unit.judgement = "known disagreement, as expected: " + failing_names;
+  if (unit.meets) unit.judgement = "known disagreement, as expected: " + failing_names + absent;
   else if (unlisted) unit.judgement = "fails beyond the known disagreement: " + failing_names;
   else unit.judgement = "known disagreement no longer seen (every listed component passes): update suite.json";
 }

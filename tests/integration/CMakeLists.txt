@@ -47,18 +47,20 @@ math(EXPR suite_last "${suite_case_count} - 1")
 foreach(i RANGE ${suite_last})
   string(JSON suite_scene GET "${suite_json}" cases ${i} scene)
   get_filename_component(suite_name ${suite_scene} NAME_WE)
-  foreach(backend reference povray blender)
-    string(JSON suite_entry ERROR_VARIABLE suite_missing GET "${suite_json}" cases ${i} backends ${backend})
-    if(suite_missing)
-      continue()
-    endif()
+  # Every backend the case names (a registry spec, "name" or "name:mode"): no backend
+  # is named here.
+  string(JSON backend_count LENGTH "${suite_json}" cases ${i} backends)
+  math(EXPR backend_last "${backend_count} - 1")
+  foreach(k RANGE ${backend_last})
+    string(JSON backend MEMBER "${suite_json}" cases ${i} backends ${k})
+    string(REGEX REPLACE ":.*" "" backend_name "${backend}")
     add_test(NAME suite.${suite_name}.${backend}
              COMMAND ${adsx} suite --suite ${suite_file} --filter ${suite_name} --backends ${backend}
                      --out ${CMAKE_CURRENT_BINARY_DIR}/suite/${suite_name}.${backend})
     # Blender's start-up is ~1.3 s and POV-Ray's term renders a few seconds: 300 s is
     # a hung renderer, not a slow one.
     set_tests_properties(suite.${suite_name}.${backend} PROPERTIES
-                         LABELS "suite;${backend}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+                         LABELS "suite;${backend_name}" TIMEOUT 300 SKIP_RETURN_CODE 77)
   endforeach()
 endforeach()
 

@@ -4,7 +4,7 @@
 #include "blender_test_util.h"
 
 #include "exporters/blender/blender.h"
-#include "render/camera.h"
+#include "scene/camera.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 
 #include "exporters/blender/runner.h"
 #include "exporters/common/process.h"
-#include "render/camera.h"
+#include "scene/camera.h"
 #include "render/renderer.h"
 #include "scene/load.h"
 

@@ -98,7 +98,7 @@ Diff diff_images(const Image& ref, const Image& pov) {
       if (!interior) continue;
       ++d.interior_pixels;
       for (const std::string& c : canonical_channels()) {
-        if (c == "A") continue;
+        if (c == "A" || !pov.has_channel(c)) continue;  // a term POV-Ray cannot express
         const long ulp = std::labs(half_place(ref.at(x, y, ref.channel_index(c))) -
                                    half_place(pov.at(x, y, pov.channel_index(c))));
         if (ulp > max_interior_half_ulp) ++d.interior_over;
@@ -158,13 +158,19 @@ TEST(PovrayConformance, GoldenScenesPerTerm) {
   for (const auto& e : fs::directory_iterator(ADSX_SOURCE_DIR "/golden/scenes"))
     if (e.path().extension() == ".json") paths.push_back(e.path());
   std::sort(paths.begin(), paths.end());
-  int compared = 0;
+  int compared = 0, partial = 0;
   for (const fs::path& p : paths) {
     Scene scene = shrunk(load_scene(p.string()));
-    const Expressibility x = povray_expressibility(scene);
-    if (!x.exact()) {
-      std::cout << "[ note ] " << p.filename().string() << ": not expressible: " << x.reason << "\n";
+    const TermSupport x = povray_expressibility(scene);
+    if (!x.any()) {
+      std::cout << "[ note ] " << p.filename().string() << ": not expressible: " << x.first_problem().reason << "\n";
       continue;
+    }
+    // A term POV-Ray cannot express is left out; the others are compared.
+    for (Component c : x.absent()) {
+      std::cout << "[ note ] " << p.filename().string() << ": " << component_name(c)
+                << " not expressible: " << x[c].reason << "\n";
+      if (c != Component::coverage) ++partial;
     }
     std::string failure;
     Diff d = reference_vs_povray(scene, p.stem().string(), PovrayFault::none, failure);
@@ -186,6 +192,7 @@ TEST(PovrayConformance, GoldenScenesPerTerm) {
     EXPECT_LE(d.coverage_mismatch, max_coverage_mismatch * scene.image.width * scene.image.height) << p;
   }
   EXPECT_GE(compared, 3);
+  EXPECT_GE(partial, 2);  // two-lights-coloured and classic-materials: their exact terms only
 }
 
 // The control scene: asymmetric in x (so a mirror shows), Blinn (so roughness shows),

@@ -6,7 +6,7 @@
 #include "exporters/povray/mapping.h"
 #include "exporters/povray/writer.h"
 #include "povray_test_util.h"
-#include "render/camera.h"
+#include "scene/camera.h"
 
 #include <gtest/gtest.h>
 
@@ -207,38 +207,54 @@ TEST(PovrayWriter, UserTextNeverBecomesCode) {
 
 // --- expressibility ------------------------------------------------------------------
 
+// Per term: the components left out (each with a one-line reason naming `word`), the
+// others exact; a scene with nothing left cannot be written.
 TEST(PovrayExpressibility, Cases) {
-  const auto check = [](const std::string& json, bool exact, const std::string& word) {
-    const Expressibility x = povray_expressibility(scene_from_json(json));
-    EXPECT_EQ(x.exact(), exact) << json << "\n" << x.reason;
-    if (!exact) {
-      EXPECT_NE(x.reason.find(word), std::string::npos) << x.reason;
-      EXPECT_EQ(x.reason.find('\n'), std::string::npos);
-      EXPECT_THROW(write_povray(scene_from_json(json)), InputError);
+  using C = Component;
+  const auto check = [](const std::string& json, const std::vector<Component>& absent, const std::string& word) {
+    const Scene scene = scene_from_json(json);
+    const TermSupport x = povray_expressibility(scene);
+    EXPECT_EQ(x.absent(), absent) << json << "\n" << x.first_problem().reason;
+    for (Component c : all_components()) {
+      if (x.renders(c)) {
+        EXPECT_TRUE(x[c].exact()) << component_name(c) << ": " << x[c].reason;
+        continue;
+      }
+      EXPECT_NE(x[c].reason.find(word), std::string::npos) << component_name(c) << ": " << x[c].reason;
+      EXPECT_EQ(x[c].reason.find('\n'), std::string::npos);
     }
+    if (!x.any()) {
+      EXPECT_THROW(write_povray(scene), InputError);
+      return;
+    }
+    const PovrayFiles files = write_povray(scene);
+    for (Component c : absent)  // a left-out term is never rendered
+      for (int term = 0; term < 4; ++term)
+        if (povray_detail::term_component(static_cast<PovrayTerm>(term)) == c) EXPECT_FALSE(files.has_term[term]);
   };
-  check(basic_scene_json(8, 8), true, "");
+  check(basic_scene_json(8, 8), {}, "");
   check(basic_scene_json(8, 8, "", R"({ "type": "positional", "position": [3, 4, 5],
-      "attenuation": { "constant": 1, "linear": 0.1, "quadratic": 0.2 } })"), false, "linear and quadratic");
+      "attenuation": { "constant": 1, "linear": 0.1, "quadratic": 0.2 } })"),
+        {C::diffuse, C::specular, C::combined}, "linear and quadratic");
   check(basic_scene_json(8, 8, "", R"({ "type": "positional", "position": [3, 4, 5],
-      "attenuation": { "constant": 0.5, "linear": 0, "quadratic": 0.2 } })"), true, "");
+      "attenuation": { "constant": 0.5, "linear": 0, "quadratic": 0.2 } })"), {}, "");
   check(basic_scene_json(8, 8, "", R"({ "type": "spot", "position": [3, 4, 5], "direction": [-3, -4, -5],
-      "cutoff_deg": 20, "exponent": 4, "attenuation": { "constant": 2, "linear": 0.3, "quadratic": 0 } })"), true, "");
+      "cutoff_deg": 20, "exponent": 4, "attenuation": { "constant": 2, "linear": 0.3, "quadratic": 0 } })"), {}, "");
   std::string grid = basic_scene_json(8, 8);
   grid.replace(grid.find("\"height\": 8"), 11, R"("height": 8, "samples_per_pixel": 4)");
-  check(grid, false, "grid");
+  check(grid, all_components(), "grid");
   std::string zero_n = basic_scene_json(8, 8);
   zero_n.replace(zero_n.find("\"shininess\": 30"), 15, "\"shininess\": 0");
-  check(zero_n, false, "shininess 0");
+  check(zero_n, {C::specular, C::combined}, "shininess 0");
   check(basic_scene_json(8, 8, "", R"({ "type": "directional", "direction": [-1, -1, -1],
       "diffuse": [1, 0.5, 0.2], "specular": [1, 1, 1] },
       { "type": "directional", "direction": [1, -1, -1], "diffuse": [1, 1, 1], "specular": [1, 1, 1] })"),
-        false, "ratios");
+        {C::combined}, "ratios");
   // the same ratio for every light is fine
   check(basic_scene_json(8, 8, "", R"({ "type": "directional", "direction": [-1, -1, -1],
       "diffuse": [1, 0.5, 0.2], "specular": [2, 1, 0.4] },
       { "type": "directional", "direction": [1, -1, -1], "diffuse": [0.5, 0.25, 0.1], "specular": [1, 0.5, 0.2] })"),
-        true, "");
+        {}, "");
 }
 
 TEST(PovrayExpressibility, MaterialsNeedProportionalSpecular) {
@@ -255,10 +271,14 @@ TEST(PovrayExpressibility, MaterialsNeedProportionalSpecular) {
     j.replace(j.find("SPEC"), 4, spec);
     return povray_expressibility(scene_from_json(j));
   };
-  EXPECT_TRUE(with("[0.8, 0.4, 0.2]").exact());
-  const Expressibility x = with("[0.4, 0.4, 0.1]");
-  EXPECT_FALSE(x.exact());
-  EXPECT_NE(x.reason.find("multiples"), std::string::npos);
+  EXPECT_TRUE(with("[0.8, 0.4, 0.2]").absent().empty());
+  // Highlights of another colour: the specular term (and so the combined image) cannot
+  // be rendered; ambient and diffuse still can.
+  const TermSupport x = with("[0.4, 0.4, 0.1]");
+  EXPECT_EQ(x.absent(), (std::vector<Component>{Component::specular, Component::combined}));
+  EXPECT_NE(x[Component::specular].reason.find("multiples"), std::string::npos);
+  EXPECT_TRUE(x[Component::ambient].exact());
+  EXPECT_TRUE(x[Component::diffuse].exact());
 }
 
 // --- the mapping evaluated with POV-Ray's formulas -------------------------------------
@@ -285,8 +305,8 @@ TEST(PovrayMapping, TermsEqualTheModelAtRandomPoints) {
     }
     const Scene scene = scene_from_json(basic_scene_json(8, 8, "", lights.str()));
     povray_detail::Mapping map;
-    const Expressibility x = povray_detail::build_mapping(scene, map);
-    ASSERT_TRUE(x.exact()) << x.reason;
+    const TermSupport x = povray_detail::build_mapping(scene, map);
+    ASSERT_TRUE(x.absent().empty()) << x.first_problem().reason;
     const Material& mat = scene.materials[0];
     for (int sample = 0; sample < 5; ++sample) {
       const double nl[2] = {u01(rng), u01(rng)}, c[2] = {u01(rng), u01(rng)},

@@ -92,6 +92,7 @@ class GoldenStore : public ::testing::Test {
     c.name = "control";
     c.scene_path = (dir_ / "control.json").string();
     BackendCase b;
+    b.backend = "reference";
     b.tolerance_name = "exact";
     b.tolerances = tolerance_preset("exact");
     c.backends.push_back(b);
@@ -101,12 +102,12 @@ class GoldenStore : public ::testing::Test {
     GoldenUpdateOptions o;
     o.images_dir = images();
     o.scratch_dir = (dir_ / "scratch").string();
-    o.backends = {SuiteBackend::reference};
+    o.backends = {"reference"};
     o.command = "golden_test";
     return o;
   }
   std::string images() const { return (dir_ / "images").string(); }
-  std::string golden() const { return golden_image_path(images(), "control", SuiteBackend::reference); }
+  std::string golden() const { return golden_image_path(images(), "control", "reference"); }
 
   fs::path dir_;
 };
@@ -242,7 +243,7 @@ class CommittedCopy : public ::testing::Test {
     o.images_dir = (dir_ / "images").string();
     return o;
   }
-  const GoldenCheckEntry& entry(const GoldenCheckResult& r, SuiteBackend backend) const {
+  const GoldenCheckEntry& entry(const GoldenCheckResult& r, const std::string& backend) const {
     for (const GoldenCheckEntry& e : r.entries)
       if (e.case_name == case_name && e.backend == backend) return e;
     throw std::runtime_error("no entry");
@@ -260,14 +261,14 @@ TEST(CommittedGoldens, CheckPassesWithoutAnyRendererOnPath) {
   ::setenv("PATH", path.c_str(), 1);
   for (const GoldenCheckEntry& e : r.entries)
     EXPECT_TRUE(e.status == GoldenStatus::pass || e.status == GoldenStatus::not_expressible)
-        << e.case_name << " " << suite_backend_name(e.backend) << ": " << e.message;
+        << e.case_name << " " << e.backend << ": " << e.message;
   // Every case has at least its reference golden; povray and blender appear too.
   EXPECT_GE(r.with_status(GoldenStatus::pass).size(), committed_cases("").size() * 2);
 }
 
 TEST_F(CommittedCopy, CorruptedPovrayGoldenFailsNamingIt) {
   EXPECT_TRUE(check_goldens(committed_cases(case_name), options()).passed());  // the copy is good
-  const std::string path = golden_image_path(options().images_dir, case_name, SuiteBackend::povray);
+  const std::string path = golden_image_path(options().images_dir, case_name, "povray");
   Image image = read_image(path);
   // Brighten a 4x4 block in the middle of the torus by 10 %: far beyond half ULPs.
   const int c = image.channel_index("diffuse.G");
@@ -276,24 +277,24 @@ TEST_F(CommittedCopy, CorruptedPovrayGoldenFailsNamingIt) {
   write_exr(image, path);
   const GoldenCheckResult r = check_goldens(committed_cases(case_name), options());
   EXPECT_FALSE(r.passed());
-  EXPECT_EQ(entry(r, SuiteBackend::povray).status, GoldenStatus::fail);
-  EXPECT_NE(entry(r, SuiteBackend::povray).message.find("diffuse"), std::string::npos)
-      << entry(r, SuiteBackend::povray).message;
-  EXPECT_EQ(entry(r, SuiteBackend::reference).status, GoldenStatus::pass);
-  EXPECT_EQ(entry(r, SuiteBackend::blender).status, GoldenStatus::pass);
+  EXPECT_EQ(entry(r, "povray").status, GoldenStatus::fail);
+  EXPECT_NE(entry(r, "povray").message.find("diffuse"), std::string::npos)
+      << entry(r, "povray").message;
+  EXPECT_EQ(entry(r, "reference").status, GoldenStatus::pass);
+  EXPECT_EQ(entry(r, "blender").status, GoldenStatus::pass);
 }
 
 TEST_F(CommittedCopy, OneFlippedBitInTheReferenceGoldenFails) {
-  const std::string path = golden_image_path(options().images_dir, case_name, SuiteBackend::reference);
+  const std::string path = golden_image_path(options().images_dir, case_name, "reference");
   Image image = read_image(path);
   const int c = image.channel_index("specular.R");
   float& v = image.at(image.width / 2, image.height / 3, c);
   v = std::nextafter(v, 2.0f);  // one ULP: only an exact comparison sees it
   write_exr(image, path);
   const GoldenCheckResult r = check_goldens(committed_cases(case_name), options());
-  EXPECT_EQ(entry(r, SuiteBackend::reference).status, GoldenStatus::fail);
-  EXPECT_NE(entry(r, SuiteBackend::reference).message.find("1 pixels differ"), std::string::npos)
-      << entry(r, SuiteBackend::reference).message;
+  EXPECT_EQ(entry(r, "reference").status, GoldenStatus::fail);
+  EXPECT_NE(entry(r, "reference").message.find("1 pixels differ"), std::string::npos)
+      << entry(r, "reference").message;
 }
 
 TEST_F(CommittedCopy, SceneChangedWithoutUpdatingItsGoldenIsStale) {
@@ -310,7 +311,7 @@ TEST_F(CommittedCopy, SceneChangedWithoutUpdatingItsGoldenIsStale) {
   const GoldenCheckResult r = check_goldens(cases, options());
   EXPECT_FALSE(r.passed());
   EXPECT_EQ(r.with_status(GoldenStatus::stale).size(), 3u);
-  EXPECT_EQ(entry(r, SuiteBackend::povray).status, GoldenStatus::stale);
+  EXPECT_EQ(entry(r, "povray").status, GoldenStatus::stale);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 // shading.
 
 #include "core/transform.h"
-#include "render/camera.h"
+#include "scene/camera.h"
 #include "render/lane_variants.h"
 #include "render/ray_lanes.h"
 

@@ -6,7 +6,7 @@
 #include "common/scratch.h"
 #include "geometry/torus_mesh.h"
 #include "geometry/torus_packet.h"
-#include "render/camera.h"
+#include "scene/camera.h"
 #include "render/renderer.h"
 #include "scene/load.h"
 

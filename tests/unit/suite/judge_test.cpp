@@ -110,5 +110,32 @@ TEST(SuiteJudge, SuiteResultCounts) {
   EXPECT_EQ(result.skipped(), 2);
 }
 
+// A backend that left terms out: the unit meets its expectation only when suite.json
+// lists exactly those terms as not expressible.
+TEST(SuiteJudge, AbsentTermsMustBeTheListedOnes) {
+  UnitResult unit = compared({}, pass());
+  unit.terms[Component::combined] = Expressibility::not_expressible("two colour ratios");
+  unit.terms[Component::specular] = Expressibility::not_expressible("two colour ratios");
+  // Not listed at all: fails, naming the first absent term and the backend's reason.
+  judge_unit(unit, false);
+  EXPECT_FALSE(unit.meets);
+  EXPECT_NE(unit.judgement.find("specular not expressible (two colour ratios)"), std::string::npos) << unit.judgement;
+  // Listed exactly: meets, and the judgement says which terms were left out.
+  unit.expected.absent_terms = {{Component::specular, "why"}, {Component::combined, "why"}};
+  judge_unit(unit, false);
+  EXPECT_TRUE(unit.meets) << unit.judgement;
+  EXPECT_NE(unit.judgement.find("specular, combined not expressible, as expected"), std::string::npos) << unit.judgement;
+  // Listed but rendered after all: the expectation is stale.
+  unit.terms[Component::specular] = Expressibility::exactly();
+  judge_unit(unit, false);
+  EXPECT_FALSE(unit.meets);
+  EXPECT_NE(unit.judgement.find("specular was rendered"), std::string::npos) << unit.judgement;
+  // A failing present term still fails.
+  UnitResult failing = compared({{Component::diffuse, Verdict::fail}}, pass());
+  failing.terms[Component::combined] = Expressibility::not_expressible("x");
+  failing.expected.absent_terms = {{Component::combined, "why"}};
+  EXPECT_FALSE(meets(failing));
+}
+
 }  // namespace
 }  // namespace adsx

@@ -5,6 +5,7 @@
 
 #include "exporters/common/process.h"
 #include "scene/scene.h"
+#include "backends/registry.h"
 #include "suite/suite.h"
 
 #include <gtest/gtest.h>
@@ -47,7 +48,7 @@ class SuiteRun : public ::testing::Test {
     c.backends = std::move(backends);
     return c;
   }
-  static BackendCase backend(SuiteBackend which, Expectation expected = {}) {
+  static BackendCase backend(const std::string& which, Expectation expected = {}) {
     BackendCase b;
     b.backend = which;
     b.tolerance_name = "exact";
@@ -55,9 +56,9 @@ class SuiteRun : public ::testing::Test {
     b.expected = std::move(expected);
     return b;
   }
-  SuiteRunOptions options(std::vector<SuiteBackend> backends) const {
+  SuiteRunOptions options(const std::vector<std::string>& backends) const {
     SuiteRunOptions o;
-    o.backends = std::move(backends);
+    o.backends = suite_backends(backends);
     o.out_dir = (dir_ / "out").string();
     o.write_images = false;
     return o;
@@ -66,13 +67,13 @@ class SuiteRun : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
-void move_light(const std::string&, SuiteBackend, Scene& scene) {
+void move_light(const std::string&, const std::string&, Scene& scene) {
   scene.lights.at(0).direction = Vec3(1.0, -1.0, -1.0);  // from the upper right instead
 }
 
 TEST_F(SuiteRun, UnmodifiedReferencePassesWithEveryErrorZero) {
   const SuiteResult result =
-      run_suite({make_case("control", {backend(SuiteBackend::reference)})}, options({SuiteBackend::reference}));
+      run_suite({make_case("control", {backend("reference")})}, options({"reference"}));
   ASSERT_EQ(result.units.size(), 1u);
   const UnitResult& unit = result.units[0];
   ASSERT_EQ(unit.status, UnitStatus::compared) << unit.message;
@@ -87,9 +88,9 @@ TEST_F(SuiteRun, UnmodifiedReferencePassesWithEveryErrorZero) {
 }
 
 TEST_F(SuiteRun, MovedLightFailsOnDiffuseAndCombinedOnly) {
-  SuiteRunOptions o = options({SuiteBackend::reference});
+  SuiteRunOptions o = options({"reference"});
   o.edit_backend_scene = move_light;
-  const SuiteResult result = run_suite({make_case("control", {backend(SuiteBackend::reference)})}, o);
+  const SuiteResult result = run_suite({make_case("control", {backend("reference")})}, o);
   ASSERT_EQ(result.units.size(), 1u);
   const UnitResult& unit = result.units[0];
   ASSERT_EQ(unit.status, UnitStatus::compared) << unit.message;
@@ -106,7 +107,7 @@ TEST_F(SuiteRun, MovedLightFailsOnDiffuseAndCombinedOnly) {
 
   // The same failure, declared a known disagreement on those components, meets.
   const SuiteResult known = run_suite(
-      {make_case("control", {backend(SuiteBackend::reference,
+      {make_case("control", {backend("reference",
                                      {ExpectedKind::known_disagreement, "light moved on purpose",
                                       {Component::diffuse, Component::combined}})})},
       o);
@@ -114,15 +115,17 @@ TEST_F(SuiteRun, MovedLightFailsOnDiffuseAndCombinedOnly) {
 }
 
 TEST_F(SuiteRun, CrashingBackendFailsOnlyItsUnit) {
-  SuiteRunOptions o = options({SuiteBackend::reference, SuiteBackend::povray});
-  o.povray_executable = "/bin/false";  // exits 1 for every render
+  SuiteRunOptions o = options({"reference"});
+  BackendSettings failing;
+  failing.executable = "/bin/false";  // exits 1 for every render
+  o.backends.push_back(create_backend("povray", failing));
   const SuiteResult result = run_suite(
-      {make_case("a", {backend(SuiteBackend::reference), backend(SuiteBackend::povray)}),
-       make_case("b", {backend(SuiteBackend::reference), backend(SuiteBackend::povray)})},
+      {make_case("a", {backend("reference"), backend("povray")}),
+       make_case("b", {backend("reference"), backend("povray")})},
       o);
   ASSERT_EQ(result.units.size(), 4u);
   for (const UnitResult& unit : result.units) {
-    if (unit.backend == SuiteBackend::reference) {
+    if (unit.backend == "reference") {
       EXPECT_TRUE(unit.meets) << unit.case_name << ": " << unit.judgement;
     } else {
       EXPECT_EQ(unit.status, UnitStatus::run_failed) << unit.case_name << ": " << unit.outcome;
@@ -133,15 +136,18 @@ TEST_F(SuiteRun, CrashingBackendFailsOnlyItsUnit) {
 }
 
 TEST_F(SuiteRun, MissingRendererIsASkipUnlessRequired) {
-  SuiteRunOptions o = options({SuiteBackend::povray, SuiteBackend::blender});
-  o.povray_executable = (dir_ / "no-povray").string();
-  o.blender_executable = (dir_ / "no-blender").string();
+  SuiteRunOptions o = options({});
+  for (const char* name : {"povray", "blender"}) {
+    BackendSettings missing;
+    missing.executable = (dir_ / ("no-" + std::string(name))).string();
+    o.backends.push_back(create_backend(name, missing));
+  }
   const std::vector<SuiteCase> cases = {
-      make_case("a", {backend(SuiteBackend::povray), backend(SuiteBackend::blender)})};
+      make_case("a", {backend("povray"), backend("blender")})};
   const SuiteResult skipped = run_suite(cases, o);
   ASSERT_EQ(skipped.units.size(), 2u);
   for (const UnitResult& unit : skipped.units)
-    EXPECT_EQ(unit.status, UnitStatus::renderer_missing) << suite_backend_name(unit.backend) << ": " << unit.message;
+    EXPECT_EQ(unit.status, UnitStatus::renderer_missing) << unit.backend << ": " << unit.message;
   EXPECT_TRUE(skipped.all_skipped());
   o.require_renderers = true;
   const SuiteResult required = run_suite(cases, o);
@@ -150,9 +156,9 @@ TEST_F(SuiteRun, MissingRendererIsASkipUnlessRequired) {
 }
 
 TEST_F(SuiteRun, ReportsHoldEveryUnit) {
-  SuiteRunOptions o = options({SuiteBackend::reference});
+  SuiteRunOptions o = options({"reference"});
   o.edit_backend_scene = move_light;
-  const SuiteResult result = run_suite({make_case("control", {backend(SuiteBackend::reference)})}, o);
+  const SuiteResult result = run_suite({make_case("control", {backend("reference")})}, o);
   const std::string junit = suite_junit(result);
   EXPECT_NE(junit.find("classname=\"suite.reference\" name=\"control\""), std::string::npos);
   EXPECT_NE(junit.find("<failure"), std::string::npos);
@@ -169,14 +175,14 @@ TEST_F(SuiteRun, ReportsHoldEveryUnit) {
 // moved light fails it on diffuse. Skipped where POV-Ray is not installed.
 TEST_F(SuiteRun, PovrayNegativeControl) {
   if (find_executable("povray").empty()) GTEST_SKIP() << "povray not on PATH";
-  BackendCase povray = backend(SuiteBackend::povray);
+  BackendCase povray = backend("povray");
   povray.tolerances = tolerance_preset("half");
   const std::vector<SuiteCase> cases = {make_case("control", {povray})};
-  const SuiteResult good = run_suite(cases, options({SuiteBackend::povray}));
+  const SuiteResult good = run_suite(cases, options({"povray"}));
   ASSERT_EQ(good.units.size(), 1u);
   EXPECT_TRUE(good.units[0].meets) << good.units[0].judgement;
 
-  SuiteRunOptions o = options({SuiteBackend::povray});
+  SuiteRunOptions o = options({"povray"});
   o.edit_backend_scene = move_light;
   const SuiteResult bad = run_suite(cases, o);
   ASSERT_EQ(bad.units.size(), 1u);

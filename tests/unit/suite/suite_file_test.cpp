@@ -57,13 +57,13 @@ TEST(SuiteFile, ParsesCasesSortedWithTheirTolerancesAndExpectations) {
 
   const SuiteCase& alpha = suite.cases[0];
   ASSERT_EQ(alpha.backends.size(), 3u);
-  EXPECT_EQ(alpha.backends[0].backend, SuiteBackend::reference);
+  EXPECT_EQ(alpha.backends[0].backend, "reference");
   EXPECT_EQ(alpha.backends[0].tolerance_name, "alpha/reference");
   EXPECT_EQ(alpha.backends[0].tolerances[Component::diffuse].hard_max, 0.0);  // the exact preset
-  EXPECT_EQ(alpha.find(SuiteBackend::povray)->expected.kind, ExpectedKind::not_expressible);
-  EXPECT_EQ(alpha.find(SuiteBackend::povray)->expected.reason, "two colour ratios");
+  EXPECT_EQ(alpha.find("povray")->expected.kind, ExpectedKind::not_expressible);
+  EXPECT_EQ(alpha.find("povray")->expected.reason, "two colour ratios");
 
-  const BackendCase& blender = *alpha.find(SuiteBackend::blender);
+  const BackendCase& blender = *alpha.find("blender");
   EXPECT_EQ(blender.tolerance_name, "mesh-tight");
   EXPECT_EQ(blender.expected.kind, ExpectedKind::known_disagreement);
   EXPECT_EQ(blender.expected.components, (std::vector<Component>{Component::specular, Component::combined}));
@@ -177,6 +177,51 @@ TEST(SuiteFilter, GlobSelectsByName) {
   ASSERT_EQ(filter_cases(cases, "phong*").size(), 1u);
   EXPECT_EQ(filter_cases(cases, "phong*")[0].name, "phong-positional");
   EXPECT_TRUE(filter_cases(cases, "phong").empty());
+}
+
+// `text` with the first `from` replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  if (at == std::string::npos) throw std::logic_error("not in the text: " + from);
+  return text.replace(at, from.size(), to);
+}
+
+TEST(SuiteFile, TermsNotExpressibleAreParsedAndChecked) {
+  const std::string entry = R"("povray": { "tolerances": "mesh-tight", "expect": "pass",
+      "terms_not_expressible": ABSENT },)";
+  const auto with = [&](const std::string& absent) {
+    return replaced(suite_text(), R"("povray": { "expect": "not expressible", "reason": "two colour ratios" },)",
+                    replaced(entry, "ABSENT", absent));
+  };
+  const SuiteFile suite = parse_suite(with(R"({ "specular": "colours", "combined": "needs specular" })"), "dir/suite.json");
+  const BackendCase* povray = suite.cases.at(0).find("povray");
+  ASSERT_NE(povray, nullptr);
+  ASSERT_EQ(povray->expected.absent_terms.size(), 2u);
+  EXPECT_EQ(povray->expected.absent_terms[0].first, Component::specular);  // component order
+  EXPECT_EQ(povray->expected.absent_terms[1].second, "needs specular");
+  EXPECT_NE(error_of(with(R"({ "specullar": "x" })")).find("/cases/1/backends/povray/terms_not_expressible/specullar"),
+            std::string::npos) << error_of(with(R"({ "specullar": "x" })"));
+  EXPECT_NE(error_of(with(R"({ "coverage": "x" })")).find("coverage is present whenever a term is"), std::string::npos);
+  EXPECT_NE(error_of(with(R"({ "combined": "" })")).find("must be the reason"), std::string::npos);
+  EXPECT_NE(error_of(with("{}")).find("must be an object from term name"), std::string::npos);
+}
+
+TEST(SuiteFile, BackendsAreSpecsOfTheRegistryInItsOrder) {
+  const std::string blender = R"("blender": { "tolerances": "mesh-tight", "expect": "pass" })";
+  const std::string text = replaced(suite_text(), blender,
+                                    R"("blender:physical": { "tolerances": "mesh-tight", "expect": "pass" },
+                                       "blender": { "tolerances": "mesh-tight", "expect": "pass" },
+                                       "reference": { "tolerances": "mesh-tight", "expect": "pass" })");
+  const SuiteFile suite = parse_suite(text, "dir/suite.json");
+  const SuiteCase& zeta = suite.cases.at(1);
+  ASSERT_EQ(zeta.backends.size(), 3u);
+  EXPECT_EQ(zeta.backends[0].backend, "reference");
+  EXPECT_EQ(zeta.backends[1].backend, "blender");
+  EXPECT_EQ(zeta.backends[2].backend, "blender:physical");
+  const std::string unknown = replaced(suite_text(), blender, R"("mitsuba": { "tolerances": "mesh-tight", "expect": "pass" })");
+  EXPECT_NE(error_of(unknown).find("/cases/0/backends/mitsuba: unknown backend"), std::string::npos) << error_of(unknown);
+  const std::string bad_mode = replaced(suite_text(), blender, R"("blender:cartoon": { "tolerances": "mesh-tight", "expect": "pass" })");
+  EXPECT_NE(error_of(bad_mode).find("unknown mode 'cartoon'"), std::string::npos) << error_of(bad_mode);
 }
 
 }  // namespace

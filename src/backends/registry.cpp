@@ -1,0 +1,90 @@
+// The registry (registry.h): one line per backend.
+
+#include "backends/registry.h"
+
+#include "backends/reference_backend.h"
+#include "core/error.h"
+#include "exporters/blender/backend.h"
+#include "exporters/povray/backend.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace adsx {
+
+const std::vector<BackendEntry>& backend_registry() {
+  static const std::vector<BackendEntry> entries = {
+      {"reference", "adsx's own renderer (a second render, one thread: the determinism check)", make_reference_backend},
+      {"povray", "POV-Ray 3.7 on the scene as written", make_povray_backend},
+      {"blender", "Blender's Cycles on the tessellated scene", make_blender_backend},
+  };
+  return entries;
+}
+
+std::vector<std::string> backend_names() {
+  std::vector<std::string> names;
+  for (const BackendEntry& e : backend_registry()) names.push_back(e.name);
+  return names;
+}
+
+std::string backend_name_list() {
+  std::string list;
+  for (const BackendEntry& e : backend_registry()) list += (list.empty() ? "" : ", ") + std::string(e.name);
+  return list;
+}
+
+namespace {
+
+const BackendEntry* find_entry(const std::string& name) {
+  for (const BackendEntry& e : backend_registry())
+    if (name == e.name) return &e;
+  return nullptr;
+}
+
+}  // namespace
+
+std::unique_ptr<Backend> create_backend(const std::string& spec, BackendSettings settings,
+                                        const std::string& context) {
+  const auto [name, mode] = split_backend_spec(spec);
+  const BackendEntry* entry = find_entry(name);
+  if (!entry)
+    throw InputError(context + ": unknown backend '" + spec + "' (expected one of " +
+                     backend_name_list() + ")");
+  if (spec.find(':') != std::string::npos) {
+    if (mode.empty()) throw InputError(context + ": '" + spec + "': empty mode after ':'");
+    settings.mode = mode;
+  }
+  try {
+    return entry->create(settings);
+  } catch (const InputError& e) {
+    throw InputError(context + ": " + e.what());
+  }
+}
+
+bool is_backend_spec(const std::string& spec) { return find_entry(split_backend_spec(spec).first) != nullptr; }
+
+std::size_t backend_order(const std::string& spec) {
+  const std::string name = split_backend_spec(spec).first;
+  const auto& entries = backend_registry();
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    if (name == entries[i].name) return i;
+  return entries.size();
+}
+
+std::vector<std::string> parse_backend_list(const std::string& list, const std::string& context) {
+  std::vector<std::string> specs;
+  std::stringstream in(list);
+  std::string spec;
+  while (std::getline(in, spec, ',')) {
+    if (spec.empty()) continue;
+    create_backend(spec, {}, context);  // checks the name, mode and settings
+    if (std::find(specs.begin(), specs.end(), spec) != specs.end())
+      throw InputError(context + ": '" + spec + "' is listed twice");
+    specs.push_back(spec);
+  }
+  if (specs.empty())
+    throw InputError(context + ": expected a comma-separated list of backends (" + backend_name_list() + ")");
+  return specs;
+}
+
+}  // namespace adsx
