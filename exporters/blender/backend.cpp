@@ -58,6 +58,10 @@ class BlenderBackend final : public Backend {
 
   TermSupport expressibility(const Scene& scene) const override {
     TermSupport support = TermSupport::all(blender_expressibility(scene, options_));
+    if (scene.interpolation == Interpolation::gouraud)
+      lit_terms_not_expressible(support, scene,
+                                "Gouraud shading (lighting at the vertices, interpolated): Cycles shades every "
+                                "sample at its interpolated normal");
     if (options_.mode == BlenderMode::physical && scene.effects.ambient &&
         support.renders(Component::ambient)) {
       const Expressibility none = Expressibility::not_expressible(

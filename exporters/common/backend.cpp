@@ -62,6 +62,14 @@ bool Backend::refuse_if_inexpressible(const TermSupport& terms, BackendRun& run)
   return false;
 }
 
+void lit_terms_not_expressible(TermSupport& terms, const Scene& scene, const std::string& reason) {
+  const Expressibility x = Expressibility::not_expressible(reason);
+  if (scene.effects.diffuse && terms.renders(Component::diffuse)) terms[Component::diffuse] = x;
+  if (scene.effects.specular && terms.renders(Component::specular)) terms[Component::specular] = x;
+  if ((scene.effects.diffuse || scene.effects.specular) && terms.renders(Component::combined))
+    terms[Component::combined] = x;
+}
+
 void keep_rendered_terms(Image& image, const TermSupport& terms) {
   std::vector<std::string> drop;
   for (Component c : terms.absent())

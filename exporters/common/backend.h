@@ -150,6 +150,11 @@ class Backend {
   BackendSettings settings_;
 };
 
+// Marks the lit terms of the scene (diffuse, specular and so combined, as far as the
+// effect set has them) not expressible with `reason`; ambient and coverage stay. For a
+// backend that can draw the geometry but not light it the scene's way (Gouraud).
+void lit_terms_not_expressible(TermSupport& terms, const Scene& scene, const std::string& reason);
+
 // Removes the channels of every component `terms` cannot render (A is kept): what
 // render() does to an image made with all channels.
 void keep_rendered_terms(Image& image, const TermSupport& terms);

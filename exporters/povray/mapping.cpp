@@ -254,6 +254,10 @@ TermSupport build_mapping(const Scene& scene, Mapping& mapping) {
     return TermSupport::all(
         Expressibility::not_expressible("scene too large for POV-Ray's parallel lights"));
   const Effects& e = scene.effects;
+  if (scene.interpolation == Interpolation::gouraud)
+    lit_terms_not_expressible(support, scene,
+                              "Gouraud shading (lighting at the vertices, interpolated): POV-Ray lights every "
+                              "sample with its interpolated normal");
   // A problem of the lights (their fade) concerns every term they light.
   mapping.fades.resize(scene.lights.size());
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {

@@ -219,14 +219,14 @@ void sweep_specular_model(const Sweep& s) {
 }
 
 void sweep_gouraud(const Sweep& s) {
-  const RenderOptions per_pixel = s.render_options(s.options.knob_spp);
-  RenderOptions per_vertex = per_pixel;
-  per_vertex.gouraud = true;
+  const RenderOptions o = s.render_options(s.options.knob_spp);
   for (int rings : {16, 32, 64}) {
-    const Scene mesh = with_tessellation(s.base, rings, rings / 2);
+    Scene mesh = with_tessellation(s.base, rings, rings / 2);
     const std::string name = tessellation_name(rings, rings / 2);
-    s.add("gouraud", name + " per-pixel", mesh, per_pixel, true);
-    s.add("gouraud", name + " gouraud", mesh, per_vertex, false);
+    mesh.interpolation = Interpolation::per_pixel;
+    s.add("gouraud", name + " per-pixel", mesh, o, true);
+    mesh.interpolation = Interpolation::gouraud;
+    s.add("gouraud", name + " gouraud", mesh, o, false);
   }
 }
 

@@ -115,7 +115,7 @@ Prepared prepare(const Scene& scene, const RenderOptions& options) {
                                                                 : HighlightModel::blinn_phong;
   prep.extra_channels = options.extra_channels;
   prep.solver = options.solver;
-  prep.gouraud = options.gouraud;
+  prep.gouraud = scene.interpolation == Interpolation::gouraud;
   prep.coherent = options.coherent_primary_rays && options.solver == TorusSolver::robust;
   prep.skip_empty_tiles = options.skip_empty_tiles;
   prep.lane_shading = options.lane_shading;

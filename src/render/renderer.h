@@ -28,7 +28,6 @@ struct RenderOptions {
   bool extra_channels = false;    // also write N.X/Y/Z, Z and id
   // The accuracy/time study only (docs/accuracy.md); the defaults are the reference.
   TorusSolver solver = TorusSolver::robust;  // analytic tori, primary rays
-  bool gouraud = false;  // mesh tori: terms computed at the vertices and interpolated
   // Tests and benchmarks only: run the kernel of this effect set instead of the
   // scene's own. Specialisation must never change values (tests/unit/render).
   std::optional<Effects> force_effects;

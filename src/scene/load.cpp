@@ -694,6 +694,18 @@ void read_scene(const json& root, Scene& scene, Problems& p) {
       std::string model = "phong";
       read_optional(obj, "specular", model, p, choice_of({"phong", "blinn-phong"}));
       scene.specular_model = model == "phong" ? SpecularModel::phong : SpecularModel::blinn_phong;
+      std::string interpolation = "per-pixel";
+      read_optional(obj, "interpolation", interpolation, p, choice_of({"per-pixel", "gouraud"}));
+      if (interpolation == "gouraud") {
+        scene.interpolation = Interpolation::gouraud;
+        // Lighting at the vertices needs vertices: every object must be a mesh torus.
+        for (std::size_t i = 0; i < scene.objects.size(); ++i)
+          if (!scene.objects[i].tessellation) {
+            p.add(obj.at("interpolation"), "\"gouraud\" needs tessellated tori, but /objects/" + std::to_string(i) +
+                                               " is analytic (give it a \"tessellation\")");
+            break;
+          }
+      }
     });
   }
   if (const json* v = top.optional("effects")) scene.effects_requested = read_effects(*v, top.at("effects"), p);

@@ -84,6 +84,11 @@ struct ImageSettings {
 
 enum class SpecularModel { phong, blinn_phong };
 
+// Where the light loop runs (docs/model.md, "Gouraud"): at every shading point (per
+// pixel sample), or at the mesh's vertices, the terms then interpolated across each
+// triangle with the hit's barycentrics. Gouraud needs every object tessellated.
+enum class Interpolation { per_pixel, gouraud };
+
 // What the renderer simulates (DESIGN.md, "Effects"): derived from the content and
 // narrowed by the scene's "effects" list. A false flag means the term costs nothing.
 struct Effects {
@@ -117,6 +122,7 @@ struct Scene {
   std::vector<Material> materials;  // only those the objects use, plus any defined
   std::vector<TorusObject> objects;
   SpecularModel specular_model = SpecularModel::phong;
+  Interpolation interpolation = Interpolation::per_pixel;
   // The "effects" list exactly as written, if any (names: ambient, diffuse, specular,
   // shadows).
   std::optional<std::vector<std::string>> effects_requested;

@@ -94,6 +94,13 @@ V3 object_from_world_vector(const TorusObject& o, V3 d) {
   return object_from_world_point(o, d + t) - object_from_world_point(o, t);
 }
 
+V3 world_from_object_point(const TorusObject& o, V3 p) {
+  p = {p.x * o.transform.scale.x, p.y * o.transform.scale.y, p.z * o.transform.scale.z};
+  p = rotate_about(p, 0, o.transform.rotate_deg.x);
+  p = rotate_about(p, 1, o.transform.rotate_deg.y);
+  return rotate_about(p, 2, o.transform.rotate_deg.z) + from(o.transform.translate);
+}
+
 V3 world_from_object_normal(const TorusObject& o, V3 n) {
   // Inverse transpose of R·S is R·S⁻¹: scale by 1/s, then rotate x, y, z.
   n = {n.x / o.transform.scale.x, n.y / o.transform.scale.y, n.z / o.transform.scale.z};
@@ -164,6 +171,8 @@ LD scene_extent(const Scene& s) {
 struct MeshCrossing {
   LD t = -1;
   V3 normal;
+  V3 vertex[3], vertex_normal[3];  // the triangle's, in object space
+  LD weight[3] = {0, 0, 0};        // the hit's barycentrics
 };
 
 MeshCrossing first_mesh_crossing(const TorusObject& o, V3 origin, V3 dir, LD t_max) {
@@ -186,6 +195,12 @@ MeshCrossing first_mesh_crossing(const TorusObject& o, V3 origin, V3 dir, LD t_m
     best.t = t;
     best.normal = normalized((1 - u - v) * from(mesh.normals[tri[0]]) + u * from(mesh.normals[tri[1]]) +
                              v * from(mesh.normals[tri[2]]));
+    const LD w[3] = {1 - u - v, u, v};
+    for (int i = 0; i < 3; ++i) {
+      best.vertex[i] = from(mesh.positions[tri[i]]);
+      best.vertex_normal[i] = from(mesh.normals[tri[i]]);
+      best.weight[i] = w[i];
+    }
   }
   return best;
 }
@@ -196,51 +211,11 @@ struct IndependentShade {
   V3 ambient, diffuse, specular;
 };
 
-IndependentShade shade_by_hand(const Scene& s, LD px, LD py) {
-  IndependentShade out;
-  const IndependentRay ray = camera_ray(s, px, py);
-  const LD far = scene_extent(s);
-  int hit_object = -1;
-  LD t_hit = far;
-  V3 mesh_normal;
-  for (std::size_t k = 0; k < s.objects.size(); ++k) {
-    if (s.objects[k].tessellation) {
-      const MeshCrossing m = first_mesh_crossing(s.objects[k], ray.origin, ray.dir, t_hit);
-      if (m.t > 0) {
-        t_hit = m.t;
-        hit_object = static_cast<int>(k);
-        mesh_normal = m.normal;
-      }
-      continue;
-    }
-    const LD t = first_crossing(s.objects[k], ray.origin, ray.dir, 0.0L, t_hit);
-    if (t > 0) {
-      t_hit = t;
-      hit_object = static_cast<int>(k);
-    }
-  }
-  if (hit_object < 0) return out;
-  out.hit = true;
-  const TorusObject& o = s.objects[hit_object];
-  const Material& m = s.materials[o.material];
-  const V3 p = ray.origin + t_hit * ray.dir;
-  // Normal: the gradient of the implicit function, in object space, then to world.
-  const V3 q = object_from_world_point(o, p);
-  const LD R = o.major_radius, r = o.minor_radius;
-  const LD k = dot(q, q) + R * R - r * r;
-  const V3 grad = o.tessellation ? mesh_normal
-                                  : V3{4 * k * q.x - 8 * R * R * q.x, 4 * k * q.y,
-                                       4 * k * q.z - 8 * R * R * q.z};
-  V3 n = normalized(world_from_object_normal(o, grad));
-  const V3 v = (-1.0L) * ray.dir;
-  if (dot(n, v) < 0) n = (-1.0L) * n;
-  bool conditioned = dot(n, v) > 0.05L;
-
-  V3 ambient_light = from(s.global_ambient);
-  for (const Light& light : s.lights) ambient_light = ambient_light + from(light.ambient);
-  if (s.effects.ambient)
-    out.ambient = {ambient_light.x * m.ambient.x, ambient_light.y * m.ambient.y,
-                   ambient_light.z * m.ambient.z};
+// The light loop of the model at p (normal n facing the viewer, v towards the eye),
+// added into out.diffuse and out.specular; clears `conditioned` near a terminator or a
+// cone edge.
+void add_lights_by_hand(const Scene& s, const Material& m, V3 p, V3 n, V3 v, LD far, IndependentShade& out,
+                        bool& conditioned) {
   for (const Light& light : s.lights) {
     V3 l;
     LD d = far;
@@ -284,6 +259,69 @@ IndependentShade shade_by_hand(const Scene& s, LD px, LD py) {
       out.specular = out.specular + (f * std::pow(c, static_cast<LD>(m.shininess))) *
                                         V3{ls.x * ks.x, ls.y * ks.y, ls.z * ks.z};
     }
+  }
+}
+
+IndependentShade shade_by_hand(const Scene& s, LD px, LD py) {
+  IndependentShade out;
+  const IndependentRay ray = camera_ray(s, px, py);
+  const LD far = scene_extent(s);
+  int hit_object = -1;
+  LD t_hit = far;
+  MeshCrossing mesh;
+  for (std::size_t k = 0; k < s.objects.size(); ++k) {
+    if (s.objects[k].tessellation) {
+      const MeshCrossing m = first_mesh_crossing(s.objects[k], ray.origin, ray.dir, t_hit);
+      if (m.t > 0) {
+        t_hit = m.t;
+        hit_object = static_cast<int>(k);
+        mesh = m;
+      }
+      continue;
+    }
+    const LD t = first_crossing(s.objects[k], ray.origin, ray.dir, 0.0L, t_hit);
+    if (t > 0) {
+      t_hit = t;
+      hit_object = static_cast<int>(k);
+    }
+  }
+  if (hit_object < 0) return out;
+  out.hit = true;
+  const TorusObject& o = s.objects[hit_object];
+  const Material& m = s.materials[o.material];
+  const V3 p = ray.origin + t_hit * ray.dir;
+  // Normal: the gradient of the implicit function, in object space, then to world.
+  const V3 q = object_from_world_point(o, p);
+  const LD R = o.major_radius, r = o.minor_radius;
+  const LD k = dot(q, q) + R * R - r * r;
+  const V3 grad = o.tessellation ? mesh.normal
+                                  : V3{4 * k * q.x - 8 * R * R * q.x, 4 * k * q.y,
+                                       4 * k * q.z - 8 * R * R * q.z};
+  V3 n = normalized(world_from_object_normal(o, grad));
+  const V3 v = (-1.0L) * ray.dir;
+  if (dot(n, v) < 0) n = (-1.0L) * n;
+  bool conditioned = dot(n, v) > 0.05L;
+
+  V3 ambient_light = from(s.global_ambient);
+  for (const Light& light : s.lights) ambient_light = ambient_light + from(light.ambient);
+  if (s.effects.ambient)
+    out.ambient = {ambient_light.x * m.ambient.x, ambient_light.y * m.ambient.y,
+                   ambient_light.z * m.ambient.z};
+  if (s.interpolation == Interpolation::gouraud && o.tessellation) {
+    // The light loop at the triangle's vertices (each normal facing the eye from its
+    // vertex), mixed with the hit's barycentrics.
+    for (int i = 0; i < 3; ++i) {
+      const V3 pv = world_from_object_point(o, mesh.vertex[i]);
+      const V3 vv = normalized(ray.origin - pv);
+      V3 nv = normalized(world_from_object_normal(o, mesh.vertex_normal[i]));
+      if (dot(nv, vv) < 0) nv = (-1.0L) * nv;
+      IndependentShade at_vertex;
+      add_lights_by_hand(s, m, pv, nv, vv, far, at_vertex, conditioned);
+      out.diffuse = out.diffuse + mesh.weight[i] * at_vertex.diffuse;
+      out.specular = out.specular + mesh.weight[i] * at_vertex.specular;
+    }
+  } else {
+    add_lights_by_hand(s, m, p, n, v, far, out, conditioned);
   }
   out.well_conditioned = conditioned;
   return out;
