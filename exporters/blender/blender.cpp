@@ -219,10 +219,7 @@ Expressibility blender_expressibility(const Scene& scene, const BlenderOptions& 
 }
 
 Scene tessellated_scene(const Scene& scene, const BlenderOptions& options) {
-  Scene out = scene;
-  for (TorusObject& object : out.objects)
-    if (!object.tessellation) object.tessellation = options.default_tessellation;
-  return out;
+  return tessellated_scene(scene, options.default_tessellation);
 }
 
 namespace {

@@ -17,7 +17,7 @@
 
 #include "core/vec.h"
 #include "exporters/blender/script_value.h"
-#include "exporters/common/expressibility.h"
+#include "exporters/common/backend.h"
 #include "scene/scene.h"
 
 #include <array>
@@ -45,9 +45,8 @@ enum class BlenderFault {
 
 struct BlenderOptions {
   BlenderMode mode = BlenderMode::shader_nodes;
-  // Used for objects without their own tessellation. 96×48 keeps the faceting error of
-  // the silhouette below a pixel at 512² while building in ~0.1 s (9216 triangles).
-  Tessellation default_tessellation{96, 48};
+  // Used for objects without their own tessellation (backend.h explains the default).
+  Tessellation default_tessellation = default_mesh_tessellation;
   int threads = 1;  // Cycles threads; at 1 spp the image does not depend on it
   BlenderFault fault = BlenderFault::none;
 };

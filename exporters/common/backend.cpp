@@ -62,6 +62,13 @@ bool Backend::refuse_if_inexpressible(const TermSupport& terms, BackendRun& run)
   return false;
 }
 
+Scene tessellated_scene(const Scene& scene, const Tessellation& for_analytic) {
+  Scene out = scene;
+  for (TorusObject& object : out.objects)
+    if (!object.tessellation) object.tessellation = for_analytic;
+  return out;
+}
+
 void lit_terms_not_expressible(TermSupport& terms, const Scene& scene, const std::string& reason) {
   const Expressibility x = Expressibility::not_expressible(reason);
   if (scene.effects.diffuse && terms.renders(Component::diffuse)) terms[Component::diffuse] = x;

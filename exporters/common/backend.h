@@ -155,6 +155,15 @@ class Backend {
 // backend that can draw the geometry but not light it the scene's way (Gouraud).
 void lit_terms_not_expressible(TermSupport& terms, const Scene& scene, const std::string& reason);
 
+// The tessellation a mesh-only backend (Blender, OpenGL) gives an analytic torus: 96×48
+// keeps the faceting error of the silhouette below a pixel at 512² and builds in ~0.1 s
+// (9216 triangles).
+inline constexpr Tessellation default_mesh_tessellation{96, 48};
+
+// The scene with every analytic torus replaced by the mesh torus of `for_analytic`;
+// objects that have a tessellation keep it. What a mesh-only backend draws.
+Scene tessellated_scene(const Scene& scene, const Tessellation& for_analytic);
+
 // Removes the channels of every component `terms` cannot render (A is kept): what
 // render() does to an image made with all channels.
 void keep_rendered_terms(Image& image, const TermSupport& terms);

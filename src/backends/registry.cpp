@@ -5,6 +5,7 @@
 #include "backends/reference_backend.h"
 #include "core/error.h"
 #include "exporters/blender/backend.h"
+#include "exporters/opengl/backend.h"
 #include "exporters/povray/backend.h"
 
 #include <algorithm>
@@ -17,6 +18,7 @@ const std::vector<BackendEntry>& backend_registry() {
       {"reference", "adsx's own renderer (a second render, one thread: the determinism check)", make_reference_backend},
       {"povray", "POV-Ray 3.7 on the scene as written", make_povray_backend},
       {"blender", "Blender's Cycles on the tessellated scene", make_blender_backend},
+      {"opengl", "OpenGL 4.5 through Mesa's llvmpipe (headless) on the tessellated scene", make_opengl_backend},
   };
   return entries;
 }

@@ -1,0 +1,34 @@
+#pragma once
+// The GLSL 4.50 programs of the opengl backend (docs/exporters.md, "OpenGL"), written to
+// the textbook's conventions: attributes at location 0 (vertPos) and 1 (vertNormal);
+// uniforms mv_matrix, proj_matrix, norm_matrix, globalAmbient, material.ambient/diffuse/
+// specular/shininess and, for the several lights of a scene, lights[i] with the
+// textbook's light fields plus type, direction, attenuation, cos_cutoff and exponent.
+// Lighting is in eye space. Outputs: combined (location 0, A = 1 where covered),
+// ambient, diffuse, specular (locations 1–3).
+// Per-pixel: the vertex stage passes the eye-space position and normal on; the fragment
+// stage normalises the interpolated normal, turns it to face the eye and runs the light
+// loop. Gouraud: the vertex stage runs the light loop with the vertex's own V and
+// normal; the fragment stage writes the interpolated (perspective-correct) terms.
+// The scene's effect set, highlight model and light count are #defines at the top, so
+// a term the scene does not use is not computed.
+
+#include <string>
+
+namespace adsx {
+
+struct GlslOptions {
+  bool gouraud = false;
+  bool blinn = false;
+  bool ambient = true, diffuse = true, specular = true, attenuation = true, spot = true;
+  int lights = 1;  // the size of the lights[] array (at least 1)
+  // Negative controls (tests only): each is a mistake a student makes.
+  bool fault_no_renormalise = false;   // the interpolated normal used as it comes
+  bool fault_phong_blinn_vector = false;  // "Phong" computed with Blinn's half vector
+  bool fault_syntax_error = false;     // a fragment shader that does not compile
+};
+
+std::string glsl_vertex_shader(const GlslOptions& options);
+std::string glsl_fragment_shader(const GlslOptions& options);
+
+}  // namespace adsx
