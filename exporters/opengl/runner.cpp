@@ -132,7 +132,8 @@ std::vector<GlJobRun> run_gl_jobs(const std::vector<std::string>& job_paths, con
     ProcessOptions process;
     process.working_directory = work_dir;
     process.log_path = work_dir + "/adsx-gl-" + std::to_string(round) + ".log";
-    process.timeout_seconds = 30.0 + options.timeout_seconds * static_cast<double>(pending.size());
+    // Start-up (the context, the first JIT) gets one job's time.
+    process.timeout_seconds = options.timeout_seconds * static_cast<double>(pending.size() + 1);
     process.set_env = options.set_env;
     if (options.threads > 0) process.set_env.emplace_back("LP_NUM_THREADS", std::to_string(options.threads));
     process.set_env.emplace_back("MESA_SHADER_CACHE_DISABLE", "true");  // write nothing under $HOME

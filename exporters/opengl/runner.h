@@ -5,7 +5,8 @@
 //   the helper writes after its output. A job without a status when the child ended was
 //   the one it died on (crash, timeout): it gets that outcome, and the jobs after it run
 //   in a new child. So a driver crash costs one scene, never the batch, never adsx.
-// - The child's time limit is timeout_seconds per job it has left, plus 30 s of start-up.
+// - The child's time limit is timeout_seconds per job it has left, plus one more for its
+//   start-up (the context, llvmpipe's first JIT).
 // - A helper that cannot start (a missing library: the loader exits 127) or cannot get a
 //   context (exit 3) ends every job as `renderer missing`, with the cause in one line.
 // - Outputs are read, validated (magic, sizes, finite values) and turned into the

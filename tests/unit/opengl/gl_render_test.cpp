@@ -1,0 +1,206 @@
+// The opengl backend on Mesa's llvmpipe: conformance with the reference's render of the
+// same mesh, the negative controls, determinism, and broken GL environments as named
+// outcomes. Skipped when adsx-gl cannot get a context, unless ADSX_REQUIRE_RENDERERS=1.
+
+#include "backends/registry.h"
+#include "compare/compare.h"
+#include "gl_test_util.h"
+#include "common/scratch.h"
+#include "render/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+
+namespace adsx {
+namespace {
+
+using gltest::control_json;
+
+bool require_renderers() {
+  const char* v = std::getenv("ADSX_REQUIRE_RENDERERS");
+  return v && std::string(v) == "1";
+}
+
+bool gl_available() {
+  static const bool available = !create_backend("opengl")->version().empty();
+  return available;
+}
+
+#define ADSX_NEED_GL()                                                                    \
+  do {                                                                                    \
+    if (!gl_available()) {                                                                \
+      if (require_renderers()) FAIL() << "adsx-gl cannot get an OpenGL 4.5 context";      \
+      GTEST_SKIP() << "adsx-gl cannot get an OpenGL 4.5 context (libegl-mesa0, libgl1-mesa-dri?)"; \
+    }                                                                                     \
+  } while (0)
+
+// The suite's opengl-float set (golden/suite.json, which gives every number's reason).
+ToleranceSet opengl_float() {
+  ToleranceSet t = tolerance_preset("mesh");
+  t.name = "opengl-float";
+  for (Component c : all_components()) {
+    t[c].fail_percent = 0.05;
+    t[c].edge = EdgePolicy::ignore;
+  }
+  t.geometry.max_pixels = 16;
+  return t;
+}
+
+BackendRun render_one(const Scene& scene, const std::string& spec, const BackendSettings& settings = {}) {
+  const std::unique_ptr<Backend> b = create_backend(spec, settings);
+  std::vector<BackendRun> runs = b->render({scene}, adsx::testing::fresh_dir("render-" + spec + settings.fault));
+  return std::move(runs.at(0));
+}
+
+// The backend's image against the reference's render of the mesh it drew.
+ComparisonResult against_reference(const Scene& scene, const BackendRun& run, const std::string& spec) {
+  const Image reference = render(create_backend(spec)->reference_scene(scene));
+  CompareOptions o;
+  o.components.clear();
+  for (Component c : all_components())
+    if (run.terms.renders(c)) o.components.push_back(c);
+  return compare_images(reference, run.image, opengl_float(), o);
+}
+
+void expect_conforms(const Scene& scene, const std::string& spec, const std::string& what) {
+  const BackendRun run = render_one(scene, spec);
+  ASSERT_EQ(run.outcome, RunOutcome::ok) << what << ": " << run.message;
+  const ComparisonResult r = against_reference(scene, run, spec);
+  for (const ComponentResult& c : r.components) {
+    EXPECT_NE(c.verdict, Verdict::fail) << what << " " << component_name(c.component) << ": " << c.reason;
+    const ClassMetrics* interior = c.find("interior");
+    ASSERT_NE(interior, nullptr);
+    EXPECT_GT(interior->pixels, 500) << what;
+  }
+  EXPECT_EQ(r.geometry.disagreements, 0) << what;
+}
+
+TEST(GlRender, TheControlSceneConformsPerPixelGouraudAndFixedFunction) {
+  ADSX_NEED_GL();
+  expect_conforms(gltest::scene(control_json()), "opengl", "per-pixel Phong");
+  expect_conforms(gltest::scene(control_json(R"({ "specular": "blinn-phong" })")), "opengl", "per-pixel Blinn");
+  expect_conforms(gltest::scene(control_json(R"({ "specular": "phong", "interpolation": "gouraud" })")), "opengl",
+                  "Gouraud Phong");
+  const Scene classic = gltest::scene(control_json(R"({ "specular": "blinn-phong", "interpolation": "gouraud" })"));
+  expect_conforms(classic, "opengl", "Gouraud Blinn");
+  expect_conforms(classic, "opengl:fixed-function", "fixed function");
+  // Four samples: four passes, averaged (coverage becomes fractional at silhouettes).
+  expect_conforms(gltest::scene(control_json(R"({ "specular": "phong" })", 48, 24,
+                                             R"("effects": ["ambient", "diffuse", "specular"],)")),
+                  "opengl", "one sample");
+  Scene four = gltest::scene(control_json());
+  four.image.samples_per_pixel = 4;
+  expect_conforms(four, "opengl", "2x2 grid");
+  four.image.samples_per_pixel = 9;
+  four.image.sample_pattern = SamplePattern::grid_centre;
+  expect_conforms(four, "opengl", "grid+centre");
+}
+
+// Each mistake a student makes must fail, by far more than the tolerance allows: at least
+// 10x its 0.05 % of pixels, or errors at least 10x its 1e-4.
+TEST(GlRender, NegativeControlsFailByAWideMargin) {
+  ADSX_NEED_GL();
+  struct Control {
+    const char* fault;
+    std::string shading;
+    std::vector<Component> failing;
+  };
+  using C = Component;
+  const std::vector<Control> controls = {
+      {"no_renormalise", R"({ "specular": "phong" })", {C::diffuse, C::specular, C::combined}},
+      {"half_pixel", R"({ "specular": "phong" })", {C::diffuse, C::specular, C::combined}},
+      {"fov_horizontal", R"({ "specular": "phong" })", {C::diffuse, C::specular, C::combined}},
+      {"phong_blinn_vector", R"({ "specular": "phong" })", {C::specular, C::combined}},
+  };
+  for (const Control& c : controls) {
+    const Scene scene = gltest::scene(control_json(c.shading));
+    BackendSettings s;
+    s.fault = c.fault;
+    const BackendRun run = render_one(scene, "opengl", s);
+    ASSERT_EQ(run.outcome, RunOutcome::ok) << c.fault << ": " << run.message;
+    const ComparisonResult r = against_reference(scene, run, "opengl");
+    for (C component : c.failing) {
+      const ComponentResult* x = r.find(component);
+      ASSERT_NE(x, nullptr);
+      EXPECT_EQ(x->verdict, Verdict::fail) << c.fault << " " << component_name(component);
+      EXPECT_TRUE(x->judged.fail_percent >= 0.5 || x->judged.max.error >= 1e-3)
+          << c.fault << " " << component_name(component) << ": " << x->judged.fail_percent << " % over, max "
+          << x->judged.max.error;
+    }
+    if (std::string(c.fault) == "phong_blinn_vector") {
+      EXPECT_NE(r.find(C::diffuse)->verdict, Verdict::fail) << "only the highlight is wrong";
+    }
+  }
+}
+
+bool same_bits(const Image& a, const Image& b) {
+  return a.channels == b.channels && a.pixels.size() == b.pixels.size() &&
+         std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)) == 0;
+}
+
+TEST(GlRender, BitIdenticalAcrossRunsAndThreadCounts) {
+  ADSX_NEED_GL();
+  Scene scene = gltest::scene(control_json());
+  scene.image.samples_per_pixel = 4;
+  const BackendRun first = render_one(scene, "opengl");
+  ASSERT_EQ(first.outcome, RunOutcome::ok) << first.message;
+  EXPECT_TRUE(same_bits(first.image, render_one(scene, "opengl").image)) << "a second run";
+  for (int threads : {1, 2, 4}) {
+    BackendSettings s;
+    s.threads = threads;
+    const BackendRun run = render_one(scene, "opengl", s);
+    ASSERT_EQ(run.outcome, RunOutcome::ok) << run.message;
+    EXPECT_TRUE(same_bits(first.image, run.image)) << "LP_NUM_THREADS=" << threads;
+  }
+}
+
+TEST(GlRender, BrokenEnvironmentsAreNamedOutcomes) {
+  ADSX_NEED_GL();
+  const Scene scene = gltest::scene(control_json());
+  struct Broken {
+    const char* fault;
+    RunOutcome outcome;
+    const char* cause;
+  };
+  for (const Broken& b : {Broken{"library_missing", RunOutcome::renderer_missing, "libEGL.so.1"},
+                          Broken{"context_refused", RunOutcome::renderer_missing, "eglCreateContext(OpenGL 9.5 core)"},
+                          Broken{"shader_syntax_error", RunOutcome::crash, "fragment shader does not compile"}}) {
+    BackendSettings s;
+    s.fault = b.fault;
+    const BackendRun run = render_one(scene, "opengl", s);
+    EXPECT_EQ(run.outcome, b.outcome) << b.fault << ": " << run.message;
+    EXPECT_NE(run.message.find(b.cause), std::string::npos) << b.fault << ": " << run.message;
+    EXPECT_EQ(run.message.find('\n'), std::string::npos) << "one line";
+  }
+}
+
+TEST(GlRender, ValuesAboveOneAreReadBackUnclamped) {
+  ADSX_NEED_GL();
+  std::string json = control_json();
+  json.replace(json.find(R"("diffuse": [0.6, 0.7, 0.9])"), 26, R"("diffuse": [6.0, 7.0, 9.0])");
+  const Scene scene = gltest::scene(json);
+  const BackendRun run = render_one(scene, "opengl");
+  ASSERT_EQ(run.outcome, RunOutcome::ok) << run.message;
+  float brightest = 0.0f;
+  const int b = run.image.channel_index("diffuse.B");
+  for (int y = 0; y < run.image.height; ++y)
+    for (int x = 0; x < run.image.width; ++x) brightest = std::max(brightest, run.image.at(x, y, b));
+  EXPECT_GT(brightest, 1.5f);
+  for (const ComponentResult& c : against_reference(scene, run, "opengl").components)
+    EXPECT_NE(c.verdict, Verdict::fail) << component_name(c.component) << ": " << c.reason;
+}
+
+TEST(GlRender, TheVersionNamesMesaAndLlvmpipe) {
+  ADSX_NEED_GL();
+  const std::unique_ptr<Backend> b = create_backend("opengl");
+  const std::string v = b->version();
+  EXPECT_NE(v.find("llvmpipe"), std::string::npos) << v;
+  EXPECT_NE(v.find("Mesa"), std::string::npos) << v;
+  EXPECT_NE(b->machine_details().find("; "), std::string::npos) << b->machine_details();
+  EXPECT_FALSE(b->reproducible_across_machines());
+}
+
+}  // namespace
+}  // namespace adsx
