@@ -310,7 +310,8 @@ TEST_F(CommittedCopy, SceneChangedWithoutUpdatingItsGoldenIsStale) {
   cases[0].scene_path = edited;
   const GoldenCheckResult r = check_goldens(cases, options());
   EXPECT_FALSE(r.passed());
-  EXPECT_EQ(r.with_status(GoldenStatus::stale).size(), 3u);
+  EXPECT_EQ(r.with_status(GoldenStatus::stale).size(), r.entries.size()) << "every golden of the case";
+  EXPECT_GE(r.entries.size(), 4u);
   EXPECT_EQ(entry(r, "povray").status, GoldenStatus::stale);
 }
 
