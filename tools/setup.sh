@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   clang libclang-rt-14-dev
   povray blender
+  libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
   gnuplot-nox hyperfine chromium
 )
 

@@ -4,7 +4,7 @@
 // ViewLayer.adsx_ambient.R/G/B (and .A = coverage), and in the physical mode
 // ViewLayer.DiffDir.R/G/B, DiffCol, GlossDir, GlossCol. A render at n× the resolution
 // (n×n grid supersampling) is averaged over n×n blocks, which is exactly the grid
-// pattern of render/camera.h. Errors: ExternalError (message starts "bad output: ")
+// pattern of scene/camera.h. Errors: ExternalError (message starts "bad output: ")
 // for a missing channel, a wrong size or a non-finite value.
 
 #include "image/image.h"

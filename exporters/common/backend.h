@@ -1,5 +1,5 @@
 #pragma once
-// The one interface every backend implements (DESIGN.md "Backends", docs/architecture.md):
+// The one interface every backend implements (docs/architecture.md):
 // the reference renderer, POV-Ray, Blender, OpenGL. Backends are created by name through
 // the registry (src/backends/registry.h); nothing outside a backend's own folder names it.
 // Conventions:

@@ -1,5 +1,5 @@
 #pragma once
-// Whether a backend can render a scene as the model defines it (DESIGN.md, "Backends").
+// Whether a backend can render a scene as the model defines it (docs/architecture.md).
 // A backend never approximates silently: it says exact, approximate (with the reason)
 // or not expressible (with the reason), and the suite reports that instead of a diff.
 // Shared by the POV-Ray and Blender exporters: extend, do not change.

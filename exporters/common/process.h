@@ -1,6 +1,6 @@
 #pragma once
 // Running an external renderer (povray, blender) as a child process, and the one list
-// of outcomes every backend run ends in (DESIGN.md, "Backends"). Conventions:
+// of outcomes every backend run ends in (docs/architecture.md). Conventions:
 // - The child runs in its own process group; on timeout the whole group gets SIGKILL,
 //   so helper processes the renderer started die with it.
 // - stdout and stderr are merged into one log file (the caller names it).

@@ -1,6 +1,6 @@
 #pragma once
 // Running POV-Ray on a scene and normalising its output into one canonical image
-// (DESIGN.md, "Canonical image"). Conventions:
+// (docs/conventions.md, "Canonical image"). Conventions:
 // - Everything happens in a scratch directory the caller names (created if missing):
 //   scene.pov, scene.ini, one half EXR and one log per term, version.txt.
 // - POV-Ray runs isolated from user configuration: HOME is the scratch directory,

@@ -1,5 +1,5 @@
 #pragma once
-// The one list of backends (DESIGN.md "Backends"; docs/architecture.md). Everything that
+// The one list of backends (docs/architecture.md). Everything that
 // runs backends — the suite, the golden store, the CLI verbs, the accuracy study, the
 // CTest registration (through suite.json) — iterates this list or creates backends by
 // name through it, and names no backend itself. Adding a backend is one folder under

@@ -1,5 +1,5 @@
 // Outputs of the accuracy study: CSV, JSON (written by hand: nlohmann stays in the
-// modules DESIGN.md allows it in), gnuplot scripts and the markdown tables.
+// modules docs/architecture.md allows it in), gnuplot scripts and the markdown tables.
 
 #include "bench/accuracy.h"
 #include "bench/pareto.h"

@@ -1,6 +1,6 @@
 #pragma once
-// Per-component comparison of two canonical images (DESIGN.md "Comparison";
-// docs/comparing.md is the full description).
+// Per-component comparison of two canonical images (docs/comparing.md is the full
+// description).
 // Conventions:
 //   - Inputs are canonical images (image/image.h); channels are looked up by name.
 //     validate_inputs() runs first: same size, every needed channel (those of the

@@ -1,5 +1,5 @@
 #pragma once
-// The canonical image (DESIGN.md): one single-part OpenEXR file, 32-bit float, linear,
+// The canonical image (docs/conventions.md): one single-part OpenEXR file, 32-bit float, linear,
 // row 0 at the top, channels looked up by name, never by position.
 //   R G B                 combined = ambient + diffuse + specular
 //   A                     coverage: fraction of the pixel's samples that hit an object

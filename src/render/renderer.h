@@ -1,7 +1,7 @@
 #pragma once
-// The reference renderer: the normative ADS model (DESIGN.md) on analytic or mesh tori,
+// The reference renderer: the normative ADS model (docs/model.md) on analytic or mesh tori,
 // written to the canonical image (image/image.h). Conventions: world space right-handed,
-// +y up; camera and sampling as in render/camera.h; normals face the viewer; colours
+// +y up; camera and sampling as in scene/camera.h; normals face the viewer; colours
 // linear and unclamped, computed in double and rounded to float32 once per pixel.
 // Output is bit-identical for every thread count, every run and every instruction set:
 // each pixel is computed by one thread from the scene alone, samples are summed in a

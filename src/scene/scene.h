@@ -89,7 +89,7 @@ enum class SpecularModel { phong, blinn_phong };
 // triangle with the hit's barycentrics. Gouraud needs every object tessellated.
 enum class Interpolation { per_pixel, gouraud };
 
-// What the renderer simulates (DESIGN.md, "Effects"): derived from the content and
+// What the renderer simulates (docs/model.md, "Effects"): derived from the content and
 // narrowed by the scene's "effects" list. A false flag means the term costs nothing.
 struct Effects {
   bool ambient = false;
@@ -129,7 +129,7 @@ struct Scene {
   Effects effects;  // derived: see derive_effects
 };
 
-// The effect set of a scene: content first (DESIGN.md), then the "effects" list
+// The effect set of a scene: content first (docs/model.md), then the "effects" list
 // narrows the three terms and switches shadows on.
 Effects derive_effects(const Scene& scene);
 

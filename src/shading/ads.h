@@ -1,5 +1,5 @@
 #pragma once
-// The ADS terms of the normative model (DESIGN.md "The model", docs/model.md), as pure
+// The ADS terms of the normative model (docs/model.md), as pure
 // functions of core types. Conventions: every vector argument is unit length and points
 // away from the surface point: n the normal (already facing the viewer), l towards the
 // light, v towards the eye. Colours are linear RGB in double. Nothing here allocates,

@@ -1,5 +1,5 @@
 #pragma once
-// The golden-image store (DESIGN.md, "Golden images"; docs/golden.md). Conventions:
+// The golden-image store (docs/golden.md). Conventions:
 //   - Layout: <images_dir>/<case>/<backend file stem>.exr (single-part float32 EXR,
 //     ZIP; the stem is the spec with ':' as '-', backend.h) and
 //     <images_dir>/<case>/provenance.json with one entry per stored backend spec.

@@ -36,6 +36,22 @@ adsx_cli_test(usage_unknown_flag 2 "" ${adsx} render --no-such-flag)
 adsx_cli_test(usage_unknown_verb 2 "" ${adsx} frobnicate)
 adsx_cli_test(version 0 "OpenImageIO" ${adsx} version)
 
+# Backends by name (docs/exporters.md): an unknown one is named, a term a backend cannot
+# express is left out with one line, a scene with no expressible term is exit 3.
+set(export_out ${CMAKE_CURRENT_BINARY_DIR}/export-cli)
+adsx_cli_test(run_unknown_backend 3 "--backend: unknown backend 'mitsuba' (expected one of reference, povray, blender, opengl)"
+              ${adsx} run --backend mitsuba ${src}/golden/scenes/blinn-phong.json -o ${export_out}/x.exr)
+adsx_cli_test(run_unknown_mode 3 "unknown mode 'fast'"
+              ${adsx} run --backend opengl:fast ${src}/golden/scenes/blinn-phong.json -o ${export_out}/x.exr)
+adsx_cli_test(export_povray_partial 0 "classic-materials: specular not expressible, left out: materials 'gold' and 'silver'"
+              ${adsx} export --to povray ${src}/golden/scenes/classic-materials.json -o ${export_out}/povray)
+adsx_cli_test(export_opengl 0 "blinn-phong.frag"
+              ${adsx} export --to opengl ${src}/golden/scenes/blinn-phong.json -o ${export_out}/opengl)
+adsx_cli_test(export_opengl_fixed_function_partial 0 "gouraud-phong: specular not expressible, left out: fixed-function highlights are Blinn-Phong only"
+              ${adsx} export --to opengl:fixed-function ${src}/golden/scenes/gouraud-phong.json -o ${export_out}/ff)
+adsx_cli_test(export_blender_nothing_expressible 3 "aa-grid-centre: not expressible for blender"
+              ${adsx} export --to blender ${src}/golden/scenes/aa-grid-centre.json -o ${export_out}/blender)
+
 # Conformance suite (docs/suite.md): one test per case x backend of golden/suite.json.
 # `adsx suite` exits 77 when every selected unit was skipped for a missing renderer;
 # with ADSX_REQUIRE_RENDERERS=1 in the environment it exits 1 instead, and the test fails.

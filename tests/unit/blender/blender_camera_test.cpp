@@ -1,5 +1,5 @@
 // Blender's camera ray, reproduced from the emitted job data (matrix_world, angle,
-// sensor fit) the way Cycles builds it, against our camera's rays (render/camera.h).
+// sensor fit) the way Cycles builds it, against our camera's rays (scene/camera.h).
 
 #include "blender_test_util.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 // Synthetic canonical images for the compare tests: constant images, boxes, discs and a
-// torus seen along its axis (orthographic), shaded with the ADS model of DESIGN.md.
+// torus seen along its axis (orthographic), shaded with the ADS model of docs/model.md.
 // Pixel units: x right, y down, pixel (i, j) covers [i, i+1) x [j, j+1). World for
 // shading: x right, y up, z towards the viewer; V = (0, 0, 1). A pixel's value is the
 // mean over a 4x4 grid of samples (background samples contribute 0); A is the hit fraction.
@@ -47,7 +47,7 @@ struct Terms {
   Vec3 ambient{}, diffuse{}, specular{};
 };
 
-// The ADS terms at one surface point (Phong), DESIGN.md "The model".
+// The ADS terms at one surface point (Phong), docs/model.md.
 inline Terms shade(const TorusScene& s, Vec3 n) {
   Terms t;
   if (s.flip_normals) n = {-n[0], -n[1], -n[2]};

@@ -285,7 +285,7 @@ TEST(PovrayExpressibility, MaterialsNeedProportionalSpecular) {
 
 // POV-Ray (research A.3/A.4) at one surface point, per channel, in double:
 // ambient P⊙A_f⊙A_g + Σ_i [P·k_d·(N·L) + k_h·c^n] ⊙ C_i · fade_i(d),
-// fade = 2/(1+(d/fd)^p) when set. Compared with the model (DESIGN.md) evaluated directly.
+// fade = 2/(1+(d/fd)^p) when set. Compared with the model (docs/model.md) evaluated directly.
 TEST(PovrayMapping, TermsEqualTheModelAtRandomPoints) {
   std::mt19937 rng(77);
   std::uniform_real_distribution<double> u01(0.0, 1.0);

@@ -1,4 +1,4 @@
-// derive_effects (DESIGN.md "Effects"), Effects::to_string and the classic materials.
+// derive_effects (docs/model.md "Effects"), Effects::to_string and the classic materials.
 
 #include "scene_test_util.h"
 
