@@ -111,9 +111,7 @@ class BlenderBackend final : public Backend {
   }
 
  private:
-  std::string executable() const {
-    return settings().executable.empty() ? "blender" : settings().executable;
-  }
+  std::string executable() const { return executable_or("blender"); }
   BlenderOptions options_;
 };
 

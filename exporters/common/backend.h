@@ -142,6 +142,10 @@ class Backend {
   const BackendSettings& settings() const { return settings_; }
 
  protected:
+  // The executable setting, or `default_name` when it is empty.
+  std::string executable_or(const std::string& default_name) const {
+    return settings_.executable.empty() ? default_name : settings_.executable;
+  }
   // For render(): runs that stop before the renderer, one per scene, when no term of
   // the scene is expressible; returns false then.
   static bool refuse_if_inexpressible(const TermSupport& terms, BackendRun& run);

@@ -108,9 +108,7 @@ class PovrayBackend final : public Backend {
   }
 
  private:
-  std::string executable() const {
-    return settings().executable.empty() ? "povray" : settings().executable;
-  }
+  std::string executable() const { return executable_or("povray"); }
   PovrayWriterOptions writer_;
 };
 

@@ -195,6 +195,22 @@ void accumulate(const Job& job, std::vector<double>& sum, std::vector<float>& sc
   check_gl("reading the targets back");
 }
 
+// Every pass: `draw` it, then add its targets into `sum`; the two timed apart.
+template <class Draw>
+void run_passes(const Job& job, std::vector<double>& sum, DrawTimes& times, Draw draw) {
+  std::vector<float> scratch(static_cast<std::size_t>(job.width) * job.height * 4);
+  for (const Pass& pass : job.passes) {
+    Clock::time_point t = Clock::now();
+    draw(pass);
+    gl.Finish();
+    check_gl("drawing");
+    times.draw += since(t);
+    t = Clock::now();
+    accumulate(job, sum, scratch);
+    times.readback += since(t);
+  }
+}
+
 void set_state(const Job& job) {
   gl.Viewport(0, 0, job.width, job.height);
   gl.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
@@ -218,22 +234,14 @@ void draw_programmable(const Job& job, const UploadedMesh& mesh, std::vector<dou
   for (const Uniform& u : job.uniforms) program.set(u);
   check_gl("setting the uniforms");
   times.compile += since(t);
-  std::vector<float> scratch(static_cast<std::size_t>(job.width) * job.height * 4);
-  for (const Pass& pass : job.passes) {
-    t = Clock::now();
+  run_passes(job, sum, times, [&](const Pass& pass) {
     program.set(Uniform{"proj_matrix", "mat4", std::vector<float>(pass.proj_matrix.begin(), pass.proj_matrix.end())});
     Framebuffer::clear(static_cast<int>(job.outputs.size()));
     for (std::size_t i = 0; i < job.objects.size(); ++i) {
       for (const Uniform& u : job.objects[i].uniforms) program.set(u);
       gl.DrawArrays(GL_TRIANGLES, mesh.ranges[i].first, mesh.ranges[i].second);
     }
-    gl.Finish();
-    check_gl("drawing");
-    times.draw += since(t);
-    t = Clock::now();
-    accumulate(job, sum, scratch);
-    times.readback += since(t);
-  }
+  });
 }
 
 void apply_fixed_term(const FixedTerm& term) {
@@ -279,9 +287,7 @@ void draw_fixed(const Job& job, const UploadedMesh& mesh, const Framebuffer& fb,
   gl.MatrixMode(GL_MODELVIEW);
   gl.LoadMatrixf(identity);
   check_gl("setting the fixed-function state");
-  std::vector<float> scratch(static_cast<std::size_t>(job.width) * job.height * 4);
-  for (const Pass& pass : job.passes) {
-    Clock::time_point t = Clock::now();
+  run_passes(job, sum, times, [&](const Pass& pass) {
     gl.MatrixMode(GL_PROJECTION);
     gl.LoadMatrixf(pass.proj_matrix.data());
     gl.MatrixMode(GL_MODELVIEW);
@@ -294,13 +300,7 @@ void draw_fixed(const Job& job, const UploadedMesh& mesh, const Framebuffer& fb,
         gl.DrawArrays(GL_TRIANGLES, mesh.ranges[i].first, mesh.ranges[i].second);
       }
     }
-    gl.Finish();
-    check_gl("drawing (fixed function)");
-    times.draw += since(t);
-    t = Clock::now();
-    accumulate(job, sum, scratch);
-    times.readback += since(t);
-  }
+  });
 }
 
 }  // namespace

@@ -230,7 +230,9 @@ TEST(PovrayExpressibility, Cases) {
     const PovrayFiles files = write_povray(scene);
     for (Component c : absent)  // a left-out term is never rendered
       for (int term = 0; term < 4; ++term)
-        if (povray_detail::term_component(static_cast<PovrayTerm>(term)) == c) EXPECT_FALSE(files.has_term[term]);
+        if (povray_detail::term_component(static_cast<PovrayTerm>(term)) == c) {
+          EXPECT_FALSE(files.has_term[term]);
+        }
   };
   check(basic_scene_json(8, 8), {}, "");
   check(basic_scene_json(8, 8, "", R"({ "type": "positional", "position": [3, 4, 5],

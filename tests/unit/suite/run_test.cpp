@@ -109,7 +109,7 @@ TEST_F(SuiteRun, MovedLightFailsOnDiffuseAndCombinedOnly) {
   const SuiteResult known = run_suite(
       {make_case("control", {backend("reference",
                                      {ExpectedKind::known_disagreement, "light moved on purpose",
-                                      {Component::diffuse, Component::combined}})})},
+                                      {Component::diffuse, Component::combined}, {}})})},
       o);
   EXPECT_TRUE(known.units.at(0).meets) << known.units.at(0).judgement;
 }
