@@ -28,11 +28,21 @@ std::vector<Component> TermSupport::absent() const {
 }
 
 Expressibility TermSupport::first_problem() const {
+  const Expressibility* first = nullptr;
+  bool one_reason = true;  // every problem the same: it needs no component's name
+  Component where = Component::coverage;
   for (Component c : all_components()) {
     const Expressibility& x = (*this)[c];
-    if (!x.exact()) return {x.fidelity, std::string(component_name(c)) + ": " + x.reason};
+    if (x.exact()) continue;
+    if (!first) {
+      first = &x;
+      where = c;
+    } else if (x.reason != first->reason) {
+      one_reason = false;
+    }
   }
-  return Expressibility::exactly();
+  if (!first) return Expressibility::exactly();
+  return {first->fidelity, one_reason ? first->reason : std::string(component_name(where)) + ": " + first->reason};
 }
 
 std::string Backend::spec() const {

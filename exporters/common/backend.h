@@ -44,7 +44,8 @@ struct TermSupport {
   bool any() const;
   // The components that cannot be rendered, in all_components() order.
   std::vector<Component> absent() const;
-  // The first component that is not exact, as "<component>: <reason>"; exact when none.
+  // The first component that is not exact, as "<component>: <reason>" (just the reason
+  // when every problem has the same one); exact when there is none.
   Expressibility first_problem() const;
 };
 
