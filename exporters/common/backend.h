@@ -111,6 +111,8 @@ class Backend {
   virtual TermSupport expressibility(const Scene& scene) const = 0;
 
   // True when the backend draws the tessellated scene; then reference_scene gives it.
+  // reference_scene may only give analytic tori a tessellation (tessellated_scene):
+  // the suite renders one reference per distinct tessellation_key (scene/scene.h).
   virtual bool renders_tessellated() const { return false; }
   virtual Scene reference_scene(const Scene& scene) const { return scene; }
   // What a golden of this backend is compared with, in words (provenance).

@@ -139,4 +139,12 @@ std::vector<std::string> classic_material_names() {
   return names;
 }
 
+std::string tessellation_key(const Scene& scene) {
+  std::string key;
+  for (const TorusObject& o : scene.objects)
+    key += o.tessellation ? std::to_string(o.tessellation->rings) + "x" + std::to_string(o.tessellation->sides) + ";"
+                          : std::string("analytic;");
+  return key;
+}
+
 }  // namespace adsx

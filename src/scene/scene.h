@@ -133,6 +133,11 @@ struct Scene {
 // narrows the three terms and switches shadows on.
 Effects derive_effects(const Scene& scene);
 
+// One word per object, its tessellation ("96x48") or "analytic": which of a scene's
+// tessellated copies this is (backends compare against the reference render of the
+// mesh they drew, exporters/common/backend.h).
+std::string tessellation_key(const Scene& scene);
+
 // The classic OpenGL material table (gold, silver, bronze, copper, jade, pearl, ruby,
 // emerald, chrome, obsidian); nullopt for any other name.
 std::optional<Material> classic_material(const std::string& name);

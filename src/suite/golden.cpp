@@ -158,14 +158,11 @@ void remove_leftover_temporaries(const fs::path& dir) {
 // A case's fresh reference renders, made once per distinct compared scene.
 struct CaseRenders {
   Scene scene;
-  std::map<std::string, Image> by_scene;  // keyed by the compared scene's content
+  std::map<std::string, Image> by_scene;  // keyed by tessellation_key
 
   const Image& of(const Backend& backend) {
     const Scene compared = backend.reference_scene(scene);
-    std::string key;
-    for (const TorusObject& o : compared.objects)
-      key += o.tessellation ? std::to_string(o.tessellation->rings) + "x" + std::to_string(o.tessellation->sides) + ";"
-                            : "analytic;";
+    const std::string key = tessellation_key(compared);
     auto it = by_scene.find(key);
     if (it == by_scene.end()) it = by_scene.emplace(key, render(compared)).first;
     return it->second;

@@ -44,16 +44,6 @@ struct ReferenceJob {
   std::promise<Image> promise;
 };
 
-// Which reference render a backend's scene is compared with: the tessellation of every
-// object, "analytic" for the analytic ones.
-std::string reference_key(const Scene& scene) {
-  std::string key;
-  for (const TorusObject& o : scene.objects)
-    key += o.tessellation ? std::to_string(o.tessellation->rings) + "x" + std::to_string(o.tessellation->sides) + ";"
-                          : std::string("analytic;");
-  return key;
-}
-
 class Runner {
  public:
   Runner(const std::vector<SuiteCase>& cases, const SuiteRunOptions& options)
@@ -93,7 +83,7 @@ void Runner::plan() {
       unit.dir = (std::filesystem::path(options_.out_dir) / "units" /
                   (c.name + "." + backend_file_stem(b.backend))).string();
       const Scene compared = unit.backend->reference_scene(scene);
-      std::shared_future<Image>& reference = references[reference_key(compared)];
+      std::shared_future<Image>& reference = references[tessellation_key(compared)];
       if (!reference.valid()) {
         auto job = std::make_unique<ReferenceJob>();
         job->scene = compared;
