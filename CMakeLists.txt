@@ -90,6 +90,7 @@ function(adsx_add_unit_test name)
 endfunction()
 
 add_subdirectory(src/core)
+add_subdirectory(src/json)
 add_subdirectory(src/geometry)
 add_subdirectory(src/shading)
 add_subdirectory(src/scene)

@@ -6,6 +6,7 @@
 // SceneError (an InputError), including unreadable files and malformed JSON.
 
 #include "core/error.h"
+#include "json/strict.h"
 #include "scene/scene.h"
 
 #include <string>
@@ -13,23 +14,9 @@
 
 namespace adsx {
 
-struct SceneProblem {
-  std::string pointer;  // JSON pointer, e.g. "/objects/0/minor_radius"; "" for the file
-  std::string message;  // e.g. "must be > 0, got -1"
-};
-
-class SceneError : public InputError {
- public:
-  SceneError(std::string file, std::vector<SceneProblem> problems);
-  const std::string& file() const { return file_; }
-  const std::vector<SceneProblem>& problems() const { return problems_; }
-  // One line per problem: "<file>: <pointer>: <message>".
-  std::vector<std::string> lines() const;
-
- private:
-  std::string file_;
-  std::vector<SceneProblem> problems_;
-};
+// A scene file's problems, each with its pointer (json/strict.h).
+using SceneProblem = JsonProblem;
+using SceneError = JsonError;
 
 // Reads and validates a scene file. Throws SceneError.
 Scene load_scene(const std::string& path);

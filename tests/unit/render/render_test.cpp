@@ -9,6 +9,7 @@
 #include "scene/camera.h"
 #include "render/renderer.h"
 #include "scene/load.h"
+#include "scene/write.h"
 
 #include <gtest/gtest.h>
 
@@ -383,6 +384,21 @@ TEST_P(GoldenScene, TermsEqualIndependentComputation) {
 }
 
 // R, G, B are the sum of the terms to float rounding; every channel is finite.
+// The scene file adsx writes for a user's renderer is the same scene: written, read
+// back and written again it is the same text, and it renders the same bits.
+TEST_P(GoldenScene, WrittenSceneIsTheSameScene) {
+  const Scene scene = load_scene(GetParam());
+  const std::string text = write_scene_json(scene);
+  const Scene again = parse_scene(text, "written.json");
+  EXPECT_EQ(write_scene_json(again), text);
+  EXPECT_EQ(again.effects.to_string(), scene.effects.to_string());
+  RenderOptions small;
+  small.samples_per_pixel = 1;
+  const Image a = render(scene, small), b = render(again, small);
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)), 0);
+}
+
 TEST_P(GoldenScene, CombinedIsTheSumAndEverythingIsFinite) {
   const Scene scene = load_scene(GetParam());
   const Image image = render(scene);
