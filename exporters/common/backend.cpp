@@ -109,6 +109,7 @@ void keep_rendered_terms(Image& image, const TermSupport& terms) {
   for (std::size_t p = 0; p < pixels; ++p)
     for (std::size_t k = 0; k < to; ++k) out.pixels[p * to + k] = image.pixels[p * from + keep[k]];
   out.from_half = half;
+  out.quantisation = image.quantisation;
   image = std::move(out);
 }
 

@@ -1,5 +1,7 @@
 #include "compare/compare.h"
 
+#include "image/image.h"
+
 #include "compare/half_ulp.h"
 #include "compare/verdict.h"
 #include "core/error.h"
@@ -515,8 +517,107 @@ std::vector<std::uint8_t> classify_pixels(const Image& a, const Image& b,
   return cls;
 }
 
+namespace {
+
+// 8-bit code value of a linear value, as an 8-bit writer makes it.
+float code_value(float linear, bool srgb) {
+  const double v = std::clamp(static_cast<double>(linear), 0.0, 1.0);
+  return static_cast<float>(std::round(255.0 * (srgb ? srgb_encode(v) : v)));
+}
+
+// The two images and the tolerances a comparison works on, after the departures the
+// top of compare.h describes; `notes` says which were taken.
+struct Domain {
+  Image a, b;
+  ToleranceSet tolerances;
+  CompareOptions options;
+  std::string name = "linear";
+  std::vector<std::string> notes;
+};
+
+Domain comparison_domain(const Image& a, const Image& b, const ToleranceSet& tolerances,
+                         const CompareOptions& options) {
+  Domain d{a, b, tolerances, options, "linear", {}};
+  if (!b.has_channel("A") && a.has_channel("A")) {
+    Image with = b;
+    const int from = a.channel_index("A");
+    std::vector<std::string> names = b.channels;
+    names.push_back("A");
+    Image out(b.width, b.height, names);
+    const std::size_t nb = b.channels.size(), n = names.size();
+    for (std::size_t p = 0; p < static_cast<std::size_t>(b.width) * b.height; ++p) {
+      for (std::size_t k = 0; k < nb; ++k) out.pixels[p * n + k] = b.pixels[p * nb + k];
+      out.pixels[p * n + nb] = a.pixels[p * a.channels.size() + static_cast<std::size_t>(from)];
+    }
+    out.from_half = b.from_half;
+    out.from_half.push_back(false);
+    out.quantisation = b.quantisation;
+    d.b = std::move(out);
+    d.options.components.erase(std::remove(d.options.components.begin(), d.options.components.end(),
+                                           Component::coverage),
+                               d.options.components.end());
+    for (Component c : all_components()) d.tolerances[c].edge = EdgePolicy::ignore;
+    d.tolerances.geometry.max_pixels = std::numeric_limits<long>::max();
+    d.notes.push_back(options.name_b + " has no alpha: its coverage is taken from " + options.name_a +
+                      ", so coverage and edge pixels are not judged");
+  }
+  const std::string& q = d.b.quantisation;
+  if (q != "srgb8" && q != "linear8") return d;
+  const bool srgb = q == "srgb8";
+  const auto encode = [&](Image& image, bool from_linear) {
+    for (int c = 0; c < image.channel_count(); ++c) {
+      if (image.channels[static_cast<std::size_t>(c)] == "A") continue;
+      for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+          float& v = image.at(x, y, c);
+          v = from_linear ? code_value(v, srgb) : static_cast<float>(std::round(255.0 * v));
+        }
+    }
+    image.from_half.assign(image.channels.size(), false);
+  };
+  encode(d.a, true);
+  encode(d.b, false);
+  d.name = q;
+  for (Component c : all_components()) {
+    if (c == Component::coverage) continue;
+    Tolerance& t = d.tolerances[c];
+    t.fail = t.code_values;
+    t.fail_relative = 0.0;
+    t.warn = 0.0;
+    t.warn_relative = 0.0;
+    t.hard_max = std::numeric_limits<double>::infinity();
+    t.ulp_max.reset();
+  }
+  d.notes.push_back(std::string("compared in ") + (srgb ? "sRGB" : "linear") + " 8-bit code values, as " +
+                    options.name_b + " was stored: " + options.name_a +
+                    " clamped to [0, 1]" + (srgb ? ", sRGB-encoded" : "") +
+                    " and rounded; fail beyond " + format_number(tolerances[Component::combined].code_values) +
+                    " code value(s)");
+  return d;
+}
+
+ComparisonResult compare_in_domain(const Image& a, const Image& b, const ToleranceSet& tolerances,
+                                   const CompareOptions& options);
+
+}  // namespace
+
 ComparisonResult compare_images(const Image& a, const Image& b, const ToleranceSet& tolerances,
                                 const CompareOptions& options) {
+  if (a.width == b.width && a.height == b.height && a.width > 0 && a.height > 0 &&
+      (!b.has_channel("A") || !b.quantisation.empty())) {
+    const Domain d = comparison_domain(a, b, tolerances, options);
+    ComparisonResult r = compare_in_domain(d.a, d.b, d.tolerances, d.options);
+    r.domain = d.name;
+    r.notes = d.notes;
+    return r;
+  }
+  return compare_in_domain(a, b, tolerances, options);
+}
+
+namespace {
+
+ComparisonResult compare_in_domain(const Image& a, const Image& b, const ToleranceSet& tolerances,
+                                   const CompareOptions& options) {
   validate_inputs(a, b, options);
   if (options.masks.size() > 250) throw InputError("at most 250 pixel masks are supported");
   ComparisonResult result;
@@ -543,6 +644,8 @@ ComparisonResult compare_images(const Image& a, const Image& b, const ToleranceS
   }
   return result;
 }
+
+}  // namespace
 
 ComparisonResult compare_files(const std::string& path_a, const std::string& path_b,
                                const ToleranceSet& tolerances, CompareOptions options) {

@@ -21,6 +21,13 @@
 //     verdict looks at (see compare/verdict.h).
 //   - Deterministic: one thread, scan order y, x, channel; ties for a maximum keep the
 //     first value in scan order.
+//   - 8-bit images: when B's quantisation is "srgb8" or "linear8" (image.h), A is encoded
+//     the same way (clamped to [0, 1], the transfer function, ×255, rounded) and both are
+//     compared in code values: fail beyond Tolerance::code_values (default 1), warn at
+//     any difference; A itself (coverage) stays as it is. The result's notes say so.
+//   - B without A (a renderer that writes no alpha): B takes A's coverage, so pixel
+//     classes come from A alone; coverage is not compared and edge pixels are not judged.
+//     The notes say so.
 
 #include "compare/tolerances.h"
 #include "image/image.h"
@@ -119,6 +126,8 @@ struct ComparisonResult {
   std::vector<ComponentResult> components;
   GeometryResult geometry;
   Verdict verdict = Verdict::pass;  // the worst component verdict
+  std::string domain = "linear";    // what was compared: "linear", or "srgb8"/"linear8" code values
+  std::vector<std::string> notes;   // one line each: how the comparison departed from the plain one
   const ComponentResult* find(Component component) const;
 };
 

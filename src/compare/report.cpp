@@ -83,6 +83,8 @@ ojson record_json(const ComparisonRecord& r) {
   j["width"] = r.result.width;
   j["height"] = r.result.height;
   j["verdict"] = verdict_name(r.result.verdict);
+  j["domain"] = r.result.domain;
+  j["notes"] = r.result.notes;
   j["tolerances"] = ojson::parse(tolerances_to_json(r.result.tolerances));
   ojson listed = ojson::array();
   for (const CoverageDisagreement& d : r.result.geometry.listed)
@@ -156,6 +158,7 @@ std::string format_table(const ComparisonRecord& record) {
     out << (&d == &r.geometry.listed.front() ? ": " : ", ") << "(" << d.x << "," << d.y << ") "
         << d.a << " vs " << d.b;
   out << "\n";
+  for (const std::string& note : r.notes) out << "note: " << note << "\n";
   for (const ComponentResult& c : r.components)
     if (c.verdict != Verdict::pass)
       out << verdict_name(c.verdict) << " " << component_name(c.component) << ": " << c.reason

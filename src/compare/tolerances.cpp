@@ -115,6 +115,7 @@ void apply_tolerance(const json& j, Tolerance& t, const std::string& file,
     else if (key == "fail_relative") t.fail_relative = number_at(value, file, at, false);
     else if (key == "fail_percent") t.fail_percent = number_at(value, file, at, false);
     else if (key == "hard_max") t.hard_max = number_at(value, file, at, true);
+    else if (key == "code_values") t.code_values = number_at(value, file, at, false);
     else if (key == "ulp_max") {
       if (value.is_null()) t.ulp_max.reset();
       else if (value.is_number_unsigned()) t.ulp_max = value.get<long>();
@@ -231,6 +232,7 @@ std::string tolerances_to_json(const ToleranceSet& set) {
     j["hard_max"] = number_or_null(t.hard_max);
     j["ulp_max"] = t.ulp_max ? nlohmann::ordered_json(*t.ulp_max) : nlohmann::ordered_json(nullptr);
     j["edge"] = edge_policy_name(t.edge);
+    j["code_values"] = t.code_values;
     comps[component_name(c)] = j;
   }
   root["components"] = comps;

@@ -37,6 +37,9 @@ struct Tolerance {
   double hard_max = std::numeric_limits<double>::infinity();  // fail when any error exceeds
   std::optional<long> ulp_max;  // half ULPs; applied only when a side holds half data
   EdgePolicy edge = EdgePolicy::strict;
+  // 8-bit images (Image::quantisation): fail beyond this many code values; replaces
+  // warn/fail there (compare.h, "8-bit images").
+  double code_values = 1.0;
 };
 
 // Geometry: where the two images disagree on coverage (channel A), independently of shading.

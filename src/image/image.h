@@ -80,6 +80,12 @@ struct Image {
   PixelBuffer pixels;  // (y * width + x) * channels.size() + c; zeros when created
   // Per channel: true when the file it was read from stored the channel as half.
   std::vector<bool> from_half;
+  // How the colour values were quantised before adsx got them: "" (float data),
+  // "srgb8" (8-bit code values through the sRGB transfer function, read as code/255) or
+  // "linear8" (8-bit code values of linear values). The canonical EXR keeps it in its
+  // header ("adsx:quantisation"), and compare judges such an image in code values
+  // (docs/comparing.md, "8-bit images").
+  std::string quantisation;
 
   Image() = default;
   Image(int w, int h, std::vector<std::string> names);
@@ -104,8 +110,11 @@ struct Image {
 // than 16 M + 1024 per byte samples), before anything that size is allocated.
 Image read_image(const std::string& path);
 
-// The same for any format OpenImageIO reads (PNG screenshots in tests, previews).
-Image read_any_image(const std::string& path);
+// The same for any format OpenImageIO reads (PNG, TIFF, PFM, HDR, EXR of any layout), the
+// first subimage as float; its size and channel count are checked before anything is
+// allocated. `stored_8bit`, when given, is set to whether every channel was stored as
+// 8-bit unsigned integers (read as code/255).
+Image read_any_image(const std::string& path, bool* stored_8bit = nullptr);
 
 // rle is the fast choice for working images (a 1024² canonical image in ~0.05 s, about
 // 2× the size of zip); zip is for stored goldens (smallest, ~0.6 s at 1024²).

@@ -131,6 +131,9 @@ bool Image::any_half() const {
 
 namespace {
 
+// The canonical EXR's header attribute for Image::quantisation.
+const char* const quantisation_attribute = "adsx:quantisation";
+
 std::string one_line(std::string s) {
   std::replace(s.begin(), s.end(), '\n', ' ');
   while (!s.empty() && s.back() == ' ') s.pop_back();
@@ -416,6 +419,12 @@ Image read_image(const std::string& path) {
   }
   const auto [width, height] = check_exr_image(*in, path);
   Image img(width, height, ordered_channels(in->header().channels()));
+  if (const auto* q = in->header().findTypedAttribute<Imf::StringAttribute>(quantisation_attribute)) {
+    img.quantisation = q->value();
+    if (img.quantisation != "srgb8" && img.quantisation != "linear8")
+      throw InputError(path + ": header attribute " + quantisation_attribute + " is \"" + one_line(img.quantisation) +
+                       "\", expected \"srgb8\" or \"linear8\"");
+  }
   for (std::size_t c = 0; c < img.channels.size(); ++c)
     img.from_half[c] = in->header().channels().findChannel(img.channels[c])->type == Imf::HALF;
   const std::size_t n = img.channels.size();
@@ -434,16 +443,17 @@ Image read_image(const std::string& path) {
   return img;
 }
 
-Image read_any_image(const std::string& path) {
+Image read_any_image(const std::string& path, bool* stored_8bit) {
   check_readable_file(path);
   check_exr_header(path);
   struct Target {
     const std::string& path;
     Image image;
     std::string refused;  // why the size was refused
-  } target{path, {}, {}};
+    bool all_8bit = false;
+  } target{path, {}, {}, false};
   const auto allocate = [](void* context, int width, int height, int channels,
-                           const char* const* names, const int* is_half) -> float* {
+                           const char* const* names, const int* formats) -> float* {
     auto& t = *static_cast<Target*>(context);
     try {
       check_plausible(t.path, width, height, channels);
@@ -452,12 +462,17 @@ Image read_any_image(const std::string& path) {
       t.refused = e.what();
       return nullptr;
     }
-    for (int c = 0; c < channels; ++c) t.image.from_half[static_cast<std::size_t>(c)] = is_half[c] != 0;
+    t.all_8bit = channels > 0;
+    for (int c = 0; c < channels; ++c) {
+      t.image.from_half[static_cast<std::size_t>(c)] = formats[c] == ADSX_OIIO_HALF;
+      t.all_8bit = t.all_8bit && formats[c] == ADSX_OIIO_UINT8;
+    }
     return t.image.pixels.data();
   };
   const char* error = oiio_plugin().read_image(path.c_str(), allocate, &target);
   if (!target.refused.empty()) throw InputError(target.refused);
   if (error) throw InputError(path + ": cannot read image: " + one_line(error));
+  if (stored_8bit) *stored_8bit = target.all_8bit;
   return std::move(target.image);
 }
 
@@ -482,6 +497,7 @@ void encode_exr(const Image& image, std::ofstream& file, const std::string& name
   // Only what identifies the writer: no capture date, so the same image gives the same
   // bytes on every run.
   header.insert("Software", Imf::StringAttribute(std::string("adsx ") + ADSX_VERSION));
+  if (!image.quantisation.empty()) header.insert(quantisation_attribute, Imf::StringAttribute(image.quantisation));
   const std::size_t n = image.channels.size();
   Imf::FrameBuffer frame;
   for (std::size_t c = 0; c < n; ++c) {

@@ -45,13 +45,17 @@ const char* read_image(const char* path, AdsxOiioAllocate allocate, void* contex
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.deep) return fail("deep images are not supported");
     std::vector<const char*> names;
-    std::vector<int> is_half;
+    std::vector<int> formats;
     for (int c = 0; c < spec.nchannels; ++c) {
       names.push_back(spec.channelnames[static_cast<std::size_t>(c)].c_str());
-      is_half.push_back(spec.channelformat(c) == OIIO::TypeDesc::HALF ? 1 : 0);
+      const OIIO::TypeDesc f = spec.channelformat(c);
+      formats.push_back(f == OIIO::TypeDesc::FLOAT   ? ADSX_OIIO_FLOAT
+                        : f == OIIO::TypeDesc::HALF  ? ADSX_OIIO_HALF
+                        : f == OIIO::TypeDesc::UINT8 ? ADSX_OIIO_UINT8
+                                                     : ADSX_OIIO_OTHER);
     }
     float* pixels = allocate(context, spec.width, spec.height, spec.nchannels, names.data(),
-                             is_half.data());
+                             formats.data());
     if (!pixels) return fail("refused");
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels))
       return fail(in->geterror());

@@ -18,12 +18,16 @@
 extern "C" {
 #endif
 
-#define ADSX_OIIO_ABI 1
+#define ADSX_OIIO_ABI 2
 
-// Called by read_image with the image's size and channels; returns where to put the
-// float pixels (width * height * channels), or null to refuse.
+// How a channel is stored in the file read_image reads.
+enum AdsxOiioFormat { ADSX_OIIO_FLOAT = 0, ADSX_OIIO_HALF = 1, ADSX_OIIO_UINT8 = 2, ADSX_OIIO_OTHER = 3 };
+
+// Called by read_image with the image's size and channels (and each channel's
+// AdsxOiioFormat); returns where to put the float pixels (width * height * channels), or
+// null to refuse.
 typedef float* (*AdsxOiioAllocate)(void* context, int width, int height, int channels,
-                                   const char* const* names, const int* is_half);
+                                   const char* const* names, const int* formats);
 
 typedef struct AdsxOiioCompare {
   double mean, rms, max_error;

@@ -209,7 +209,7 @@ UnitResult judge_image(const BackendCase& b, const Image& reference, const Image
   for (Component c : all_components())
     if (unit.terms.renders(c)) compare.components.push_back(c);
   unit.status = UnitStatus::compared;
-  unit.record = ComparisonRecord{};
+  unit.record.emplace();
   unit.record->result = compare_images(reference, image, b.tolerances, compare);
   judge_unit(unit, false);
   return unit;
