@@ -1,6 +1,6 @@
 # Shared by every backend: the Backend interface (backend.h), exact number text,
 # running an external renderer with a timeout.
-add_library(adsx_exporters_common STATIC format.cpp process.cpp backend.cpp)
+add_library(adsx_exporters_common STATIC format.cpp process.cpp backend.cpp mesh_obj.cpp)
 target_include_directories(adsx_exporters_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(adsx_exporters_common PUBLIC adsx_core adsx_scene adsx_image adsx_config
+target_link_libraries(adsx_exporters_common PUBLIC adsx_core adsx_scene adsx_image adsx_geometry adsx_config
                       PRIVATE nlohmann_json::nlohmann_json)

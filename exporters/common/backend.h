@@ -59,6 +59,10 @@ struct BackendSettings {
   // Negative controls only (tests): the name of a deliberate mistake the backend makes,
   // so a test can show that the comparison sees it. Each backend lists its faults.
   std::string fault;
+  // From a backend file (registry.h): the backend's name instead of its registry name,
+  // and the opengl backend's user shaders (absolute paths; "" for adsx's own).
+  std::string name;
+  std::string vertex_shader, fragment_shader;
 };
 
 // One scene's render by a backend.

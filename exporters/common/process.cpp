@@ -25,6 +25,7 @@ const char* to_string(RunOutcome outcome) {
     case RunOutcome::timeout: return "timeout";
     case RunOutcome::crash: return "crash";
     case RunOutcome::no_output: return "no output";
+    case RunOutcome::invalid_input: return "invalid input";
     case RunOutcome::bad_output: return "bad output";
   }
   return "?";

@@ -22,10 +22,11 @@ enum class RunOutcome {
   crash,             // killed by a signal, non-zero exit status, or a fatal error in its log
   no_output,         // exited 0 but an expected image is missing
   bad_output,        // an image is unreadable or has the wrong size or channels
+  invalid_input,     // the renderer refused what the user gave it (a user's shader that does not compile)
 };
 
 // "ok", "not expressible", "renderer missing", "timeout", "crash", "no output",
-// "bad output".
+// "bad output", "invalid input".
 const char* to_string(RunOutcome outcome);
 
 // The absolute path of `name` found on `path_list` (a PATH-style list; "" uses the

@@ -3,7 +3,7 @@
 # built when the EGL and GL headers are there (libegl-dev, libgl-dev).
 add_library(adsx_opengl STATIC backend.cpp gl_job.cpp runner.cpp shaders.cpp)
 target_link_libraries(adsx_opengl PUBLIC adsx_exporters_common adsx_geometry adsx_image adsx_shading
-                      PRIVATE nlohmann_json::nlohmann_json)
+                      PRIVATE adsx_json nlohmann_json::nlohmann_json)
 set_property(GLOBAL APPEND PROPERTY ADSX_BACKEND_LIBRARIES adsx_opengl)
 
 find_package(OpenGL COMPONENTS EGL)

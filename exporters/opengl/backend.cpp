@@ -6,10 +6,13 @@
 #include "exporters/common/format.h"
 #include "exporters/opengl/gl_job.h"
 #include "exporters/opengl/runner.h"
+#include "json/strict.h"
 
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <functional>
 
 namespace adsx {
 
@@ -65,9 +68,15 @@ class OpenglBackend final : public Backend {
     if (settings.mode == "fixed-function") mode_ = GlMode::fixed_function;
     else if (!settings.mode.empty())
       throw InputError("opengl: unknown mode '" + settings.mode + "' (expected fixed-function, or none for GLSL)");
+    user_shaders_ = !settings.vertex_shader.empty() || !settings.fragment_shader.empty();
+    if (user_shaders_ && (settings.vertex_shader.empty() || settings.fragment_shader.empty()))
+      throw InputError("opengl: user shaders need both a vertex and a fragment shader");
+    if (user_shaders_ && mode_ == GlMode::fixed_function)
+      throw InputError("opengl: the fixed-function mode runs no shaders");
   }
 
-  std::string name() const override { return "opengl"; }
+  // A backend file's name for the user's shaders, else the registry's.
+  std::string name() const override { return settings().name.empty() ? "opengl" : settings().name; }
   std::string renderer_name() const override { return "OpenGL (Mesa llvmpipe)"; }
   bool renders_tessellated() const override { return true; }
   Scene reference_scene(const Scene& scene) const override {
@@ -80,7 +89,16 @@ class OpenglBackend final : public Backend {
   }
   Batching batching() const override { return Batching::whole_batch; }
   bool reproducible_across_machines() const override { return false; }
-  std::string version() const override { return gl_renderer_version(helper()); }
+  std::string version() const override {
+    std::string v = gl_renderer_version(helper());
+    if (!v.empty() && user_shaders_)
+      for (const std::string& path : {settings().vertex_shader, settings().fragment_shader}) {
+        std::ifstream in(path, std::ios::binary);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        v += "; " + fs::path(path).filename().string() + " " + strict::fnv1a_hex(text);
+      }
+    return v;
+  }
   std::string machine_details() const override { return gl_cpu_features(); }
 
   TermSupport expressibility(const Scene& scene) const override {
@@ -92,6 +110,7 @@ class OpenglBackend final : public Backend {
       lit_terms_not_expressible(t, scene, std::to_string(lights) + " lights: this backend's shaders take at most " +
                                               std::to_string(max_glsl_lights));
     if (mode_ == GlMode::fixed_function) fixed_function_limits(scene, t);
+    if (user_shaders_) textbook_limits(scene, t);
     return t;
   }
 
@@ -105,6 +124,7 @@ class OpenglBackend final : public Backend {
 
  private:
   void fixed_function_limits(const Scene& scene, TermSupport& t) const;
+  void textbook_limits(const Scene& scene, TermSupport& t) const;
   std::vector<std::string> write_job(const Scene& tessellated, const std::string& dir, const std::string& stem) const;
   std::string helper() const {
     return settings().executable.empty() ? default_helper() : find_executable(settings().executable, settings().path_list);
@@ -112,7 +132,22 @@ class OpenglBackend final : public Backend {
 
   Fault fault_;
   GlMode mode_ = GlMode::glsl;
+  bool user_shaders_ = false;
 };
+
+// What the textbook's shader convention carries: one positional light, no attenuation,
+// no spot cone. The ambient term needs no light, so it is always there.
+void OpenglBackend::textbook_limits(const Scene& scene, TermSupport& t) const {
+  const std::string convention = "the textbook's shader convention has one positional light (light.*)";
+  if (scene.lights.size() > 1)
+    lit_terms_not_expressible(t, scene, std::to_string(scene.lights.size()) + " lights: " + convention);
+  for (const Light& l : scene.lights) {
+    if (l.type == LightType::directional) lit_terms_not_expressible(t, scene, "a directional light: " + convention);
+    if (l.type == LightType::spot) lit_terms_not_expressible(t, scene, "a spot light: " + convention + ", no cone");
+  }
+  if (scene.effects.attenuation)
+    lit_terms_not_expressible(t, scene, "attenuation: " + convention + ", without attenuation");
+}
 
 void OpenglBackend::fixed_function_limits(const Scene& scene, TermSupport& t) const {
   const Effects& e = scene.effects;
@@ -138,12 +173,14 @@ void OpenglBackend::fixed_function_limits(const Scene& scene, TermSupport& t) co
 
 std::vector<std::string> OpenglBackend::write_job(const Scene& tessellated, const std::string& dir,
                                                   const std::string& stem) const {
-  const GlJobFiles files = gl_job_files(tessellated, mode_, fault_.gl, stem);
+  const GlJobFiles files = user_shaders_ ? gl_user_job_files(tessellated, settings().vertex_shader,
+                                                             settings().fragment_shader, fault_.gl, stem)
+                                        : gl_job_files(tessellated, mode_, fault_.gl, stem);
   const std::string base = (fs::absolute(dir) / stem).string();
   std::vector<std::string> written = {base + ".json", base + ".obj"};
   write_file_atomic(written[0], files.job);
   write_file_atomic(written[1], files.mesh);
-  if (mode_ == GlMode::glsl) {
+  if (mode_ == GlMode::glsl && !user_shaders_) {
     written.push_back(base + ".vert");
     written.push_back(base + ".frag");
     write_file_atomic(written[2], files.vertex);

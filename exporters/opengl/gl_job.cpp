@@ -4,7 +4,7 @@
 
 #include "core/error.h"
 #include "exporters/common/format.h"
-#include "geometry/torus_mesh.h"
+#include "exporters/common/mesh_obj.h"
 #include "scene/camera.h"
 #include "shading/ads.h"
 
@@ -39,50 +39,6 @@ struct EyeFrame {
     return Vec3(glm::dot(v, camera.right), glm::dot(v, camera.true_up), -glm::dot(v, camera.forward));
   }
 };
-
-struct EyeMesh {
-  std::string obj;
-  double nearest = 0.0;  // the smallest distance of a vertex from the eye
-};
-
-// Every object's mesh torus in eye space, one OBJ group "object<k>" each.
-EyeMesh eye_mesh(const Scene& scene, const EyeFrame& eye, GlMode mode) {
-  std::ostringstream obj;
-  obj << "# adsx opengl backend: the mesh of scene " << comment_text(scene.name)
-      << " in eye space (docs/exporters.md, \"OpenGL\")\n";
-  EyeMesh out;
-  out.nearest = INFINITY;
-  int first = 1;  // OBJ indices start at 1
-  const auto f = [](double v) { return format_number(static_cast<double>(static_cast<float>(v))); };
-  for (std::size_t k = 0; k < scene.objects.size(); ++k) {
-    const TorusObject& o = scene.objects[k];
-    if (!o.tessellation) throw InputError("opengl: object " + std::to_string(k) + " is analytic: tessellate first");
-    const TriangleMesh mesh =
-        make_torus_mesh(o.major_radius, o.minor_radius, o.tessellation->rings, o.tessellation->sides);
-    obj << "g object" << k << "\n";
-    std::vector<Vec3> points;
-    for (const Vec3& p : mesh.positions) {
-      const Vec3 e = eye.point(o.world_from_object.apply_point(p));
-      points.push_back(e);
-      out.nearest = std::min(out.nearest, glm::length(e));
-      obj << "v " << f(e.x) << " " << f(e.y) << " " << f(e.z) << "\n";
-    }
-    for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
-      Vec3 n = eye.vector(o.world_from_object.apply_normal(mesh.normals[i]));
-      if (mode == GlMode::fixed_function) {  // unit, facing the eye from this vertex
-        n = glm::normalize(n);
-        if (glm::dot(n, -points[i]) < 0.0) n = -n;
-      }
-      obj << "vn " << f(n.x) << " " << f(n.y) << " " << f(n.z) << "\n";
-    }
-    for (const auto& t : mesh.triangles)
-      obj << "f " << first + t[0] << "//" << first + t[0] << " " << first + t[1] << "//" << first + t[1] << " "
-          << first + t[2] << "//" << first + t[2] << "\n";
-    first += static_cast<int>(mesh.positions.size());
-  }
-  out.obj = obj.str();
-  return out;
-}
 
 // One pass per sample offset; column-major projections (gl_job.h).
 json passes(const Scene& scene, const EyeFrame& eye, double near, const GlFaults& faults) {
@@ -219,28 +175,115 @@ GlslOptions glsl_options(const Scene& scene, const GlFaults& faults) {
   return o;
 }
 
-}  // namespace
 
-GlJobFiles gl_job_files(const Scene& scene, GlMode mode, const GlFaults& faults, const std::string& stem) {
-  EyeFrame eye;
-  eye.camera = PinholeCamera(scene.camera, scene.image.width, scene.image.height);
-  const EyeMesh mesh = eye_mesh(scene, eye, mode);
-  // Near plane: far in front of every vertex (reversed float depth keeps its relative
-  // precision at any distance, so a small near plane costs nothing).
-  const double near = 1e-4 * mesh.nearest;
+// The distance of the vertex nearest the eye, over every object's mesh.
+double nearest_vertex(const Scene& scene, const EyeFrame& eye) {
+  ObjFrame frame;
+  frame.point = [&eye](const Vec3& p) { return eye.point(p); };
+  frame.vector = [&eye](const Vec3& v) { return eye.vector(v); };
+  return write_mesh_obj(scene, frame).nearest;
+}
+
+// Near plane: far in front of every vertex (reversed float depth keeps its relative
+// precision at any distance, so a small near plane costs nothing).
+double near_plane(const Scene& scene, double nearest) {
+  const double near = 1e-4 * nearest;
   if (!(near > 0.0) || !std::isfinite(near))
     throw InputError("opengl: scene " + comment_text(scene.name) + ": the eye lies on the mesh");
+  return near;
+}
+
+json job_header(const Scene& scene, const std::string& mode, const std::string& stem) {
   json job;
   job["adsx_gl_job"] = 1;
   job["name"] = scene.name;
   job["width"] = scene.image.width;
   job["height"] = scene.image.height;
-  job["mode"] = mode == GlMode::glsl ? "glsl" : "fixed-function";
+  job["mode"] = mode;
   job["mesh"] = stem + ".obj";
   job["outputs"] = {"combined", "ambient", "diffuse", "specular"};
+  return job;
+}
+
+// A column-major float mat4 of a double matrix.
+json mat4(const glm::dmat4& m) {
+  json a = json::array();
+  for (int col = 0; col < 4; ++col)
+    for (int row = 0; row < 4; ++row) a.push_back(number(m[col][row]));
+  return a;
+}
+
+}  // namespace
+
+GlJobFiles gl_user_job_files(const Scene& scene, const std::string& vertex_path, const std::string& fragment_path,
+                             const GlFaults& faults, const std::string& stem) {
+  EyeFrame eye;
+  eye.camera = PinholeCamera(scene.camera, scene.image.width, scene.image.height);
+  const double near = near_plane(scene, nearest_vertex(scene, eye));
+  ObjFrame frame;
+  frame.object_space = true;
+  json job = job_header(scene, "glsl", stem);
+  job["passes"] = passes(scene, eye, near, faults);
+  job["vertex_shader"] = vertex_path;
+  job["fragment_shader"] = fragment_path;
+  job["user_shaders"] = true;
+  job["coverage_pass"] = true;
+  const Effects& e = scene.effects;
+  const Rgb zero(0.0);
+  const Light none = [] {
+    Light l;
+    l.type = LightType::positional;
+    l.diffuse = l.specular = Rgb(0.0);
+    return l;
+  }();
+  const Light& light = scene.lights.empty() ? none : scene.lights.front();
+  const json g = rgb1(e.ambient ? ambient_light(scene) : zero);
+  const json d = rgb1(e.diffuse ? light.diffuse : zero), sp = rgb1(e.specular ? light.specular : zero);
+  job["uniforms"] = {uniform("globalAmbient", "vec4", g), uniform("light.ambient", "vec4", floats({0, 0, 0, 1})),
+                     uniform("light.diffuse", "vec4", d), uniform("light.specular", "vec4", sp),
+                     uniform("light.position", "vec3", vec3(eye.point(light.position)))};
+  // Each term alone: the others' light zeroed (ambient: no light colours; diffuse: no
+  // ambient light and no light specular; specular: no ambient and no light diffuse).
+  const json black = floats({0, 0, 0, 1});
+  job["output_uniforms"] = {json::array(),
+                            {uniform("light.diffuse", "vec4", black), uniform("light.specular", "vec4", black)},
+                            {uniform("globalAmbient", "vec4", black), uniform("light.specular", "vec4", black)},
+                            {uniform("globalAmbient", "vec4", black), uniform("light.diffuse", "vec4", black)}};
+  // Eye from world: the camera's basis in rows (gl_job.h).
+  const PinholeCamera& c = eye.camera;
+  glm::dmat4 view(1.0);
+  for (int k = 0; k < 3; ++k) {
+    view[k][0] = c.right[k];
+    view[k][1] = c.true_up[k];
+    view[k][2] = -c.forward[k];
+  }
+  view[3] = glm::dvec4(-glm::dot(c.right, c.eye), -glm::dot(c.true_up, c.eye), glm::dot(c.forward, c.eye), 1.0);
+  json objects = glsl_objects(scene);
+  for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+    const glm::dmat4 mv = view * scene.objects[k].world_from_object.matrix();
+    objects[k]["uniforms"].push_back(uniform("mv_matrix", "mat4", mat4(mv)));
+    objects[k]["uniforms"].push_back(uniform("norm_matrix", "mat4", mat4(glm::transpose(glm::inverse(mv)))));
+  }
+  job["objects"] = objects;
+  GlJobFiles files;
+  files.mesh = write_mesh_obj(scene, frame, "in object space (docs/own-renderer.md)").text;
+  files.job = job.dump(1) + "\n";
+  return files;
+}
+
+GlJobFiles gl_job_files(const Scene& scene, GlMode mode, const GlFaults& faults, const std::string& stem) {
+  EyeFrame eye;
+  eye.camera = PinholeCamera(scene.camera, scene.image.width, scene.image.height);
+  ObjFrame frame;
+  frame.point = [&eye](const Vec3& p) { return eye.point(p); };
+  frame.vector = [&eye](const Vec3& v) { return eye.vector(v); };
+  frame.unit_normals_facing_origin = mode == GlMode::fixed_function;
+  const MeshObj mesh = write_mesh_obj(scene, frame, "in eye space (docs/exporters.md, \"OpenGL\")");
+  const double near = near_plane(scene, mesh.nearest);
+  json job = job_header(scene, mode == GlMode::glsl ? "glsl" : "fixed-function", stem);
   job["passes"] = passes(scene, eye, near, faults);
   GlJobFiles files;
-  files.mesh = mesh.obj;
+  files.mesh = mesh.text;
   if (mode == GlMode::glsl) {
     const GlslOptions options = glsl_options(scene, faults);
     job["vertex_shader"] = stem + ".vert";

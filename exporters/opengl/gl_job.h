@@ -47,4 +47,17 @@ struct GlJobFiles {
 // job names the others by these names).
 GlJobFiles gl_job_files(const Scene& scene, GlMode mode, const GlFaults& faults, const std::string& stem);
 
+// The job of a user's shaders written to the textbook's conventions (docs/own-renderer.md):
+// the mesh in OBJECT space (attributes 0 position, 1 normal), per object mv_matrix (view ·
+// model, float) and norm_matrix (its inverse transpose), proj_matrix per pass; uniforms
+// globalAmbient (global + the lights' ambient), light.ambient (0), light.diffuse,
+// light.specular (vec4), light.position (vec3, eye space), material.ambient/diffuse/
+// specular (vec4) and material.shininess; one vec4 output, rendered four times with
+// uniforms zeroed so that each term comes alone (combined, ambient, diffuse, specular),
+// and a coverage pass of adsx's own. The shaders are named by their (absolute) paths;
+// `files.vertex` and `files.fragment` stay empty. The scene must have at most one
+// positional light (the backend's expressibility says so).
+GlJobFiles gl_user_job_files(const Scene& scene, const std::string& vertex_path, const std::string& fragment_path,
+                             const GlFaults& faults, const std::string& stem);
+
 }  // namespace adsx

@@ -5,6 +5,7 @@
 #include "backends/reference_backend.h"
 #include "core/error.h"
 #include "exporters/blender/backend.h"
+#include "exporters/command/backend.h"
 #include "exporters/opengl/backend.h"
 #include "exporters/povray/backend.h"
 
@@ -45,8 +46,33 @@ const BackendEntry* find_entry(const std::string& name) {
 
 }  // namespace
 
+namespace {
+
+bool is_registered_name(const std::string& name) {
+  for (const BackendEntry& e : backend_registry())
+    if (name == e.name) return true;
+  return false;
+}
+
+// A backend file: an outside command, or a built-in backend with the file's settings
+// (its user shaders), named by the file.
+std::unique_ptr<Backend> create_from_file(const std::string& path, BackendSettings settings) {
+  const CommandSpec spec = read_backend_file(path, is_registered_name);
+  if (spec.backend.empty()) return make_command_backend(spec, settings);
+  settings.vertex_shader = spec.vertex_shader;
+  settings.fragment_shader = spec.fragment_shader;
+  settings.name = spec.name;
+  if (settings.timeout_seconds <= 0.0) settings.timeout_seconds = spec.timeout_seconds;
+  for (const BackendEntry& e : backend_registry())
+    if (spec.backend == e.name) return e.create(settings);
+  throw InputError(path + ": /backend: no backend " + spec.backend);
+}
+
+}  // namespace
+
 std::unique_ptr<Backend> create_backend(const std::string& spec, BackendSettings settings,
                                         const std::string& context) {
+  if (is_backend_file(spec) && !is_registered_name(spec)) return create_from_file(spec, settings);
   const auto [name, mode] = split_backend_spec(spec);
   const BackendEntry* entry = find_entry(name);
   if (!entry)
@@ -63,7 +89,11 @@ std::unique_ptr<Backend> create_backend(const std::string& spec, BackendSettings
   }
 }
 
-bool is_backend_spec(const std::string& spec) { return find_entry(split_backend_spec(spec).first) != nullptr; }
+bool is_backend_file_spec(const std::string& spec) { return is_backend_file(spec) && !is_registered_name(spec); }
+
+bool is_backend_spec(const std::string& spec) {
+  return is_backend_file(spec) || find_entry(split_backend_spec(spec).first) != nullptr;
+}
 
 std::size_t backend_order(const std::string& spec) {
   const std::string name = split_backend_spec(spec).first;

@@ -5,8 +5,11 @@
 // name through it, and names no backend itself. Adding a backend is one folder under
 // exporters/ and one line in registry.cpp.
 // Conventions: a backend spec is "name" or "name:mode" (e.g. "opengl:fixed-function");
-// the mode is the backend's (BackendSettings::mode). Unknown names, modes and faults
-// throw InputError naming what was expected.
+// the mode is the backend's (BackendSettings::mode). A spec ending in ".json" is a backend
+// file (exporters/command/backend_file.h): a user's renderer, or a built-in backend with
+// the file's settings (the opengl backend with the user's shaders); the backend is then
+// named by the file's "name". Unknown names, modes and faults throw InputError naming
+// what was expected; a bad backend file throws JsonError naming every problem.
 
 #include "exporters/common/backend.h"
 
@@ -33,7 +36,10 @@ std::string backend_name_list();
 std::unique_ptr<Backend> create_backend(const std::string& spec, BackendSettings settings = {},
                                         const std::string& context = "backend");
 
-// Whether spec names a registered backend (its mode is not checked).
+// Whether spec is a backend file's path (it ends in ".json").
+bool is_backend_file_spec(const std::string& spec);
+
+// Whether spec names a registered backend or a backend file (not checked further).
 bool is_backend_spec(const std::string& spec);
 
 // Registry order of a spec's name (for sorting); registry size when unknown.

@@ -3,8 +3,9 @@
 // and writes OUT.exr.json next to it (backend, version, outcome, the terms rendered).
 // Prints "<scene>: <backend>: <outcome>: <message>", then one line per term the backend
 // cannot express, with why. Exit 0 when some term was rendered; 3 when no term of the
-// scene is expressible; 4 for every other outcome (renderer missing, timeout, crash, no
-// output, bad output).
+// scene is expressible or the renderer refused the user's input (a shader that does not
+// compile); 4 for every other outcome (renderer missing, timeout, crash, no output, bad
+// output).
 // With several scenes and --out-dir DIR, each goes to DIR/<name>.exr; a backend that
 // takes whole batches (Blender) renders them all in one process. The exit code is then
 // the worst of the scenes'. The backend's own files stay in <first output>.<backend>/.
@@ -37,9 +38,11 @@ struct RunVerbOptions {
 
 using Job = std::pair<Scene, std::string>;  // a scene and its output EXR
 
-// The exit code's order of outcomes: ok < not expressible < the renderer's failures.
+// The exit code's order of outcomes: ok < the input's fault (nothing expressible, a
+// user's shader that does not compile) < the renderer's failures.
 int severity(RunOutcome outcome) {
-  return outcome == RunOutcome::ok ? 0 : outcome == RunOutcome::not_expressible ? 1 : 2;
+  if (outcome == RunOutcome::ok) return 0;
+  return outcome == RunOutcome::not_expressible || outcome == RunOutcome::invalid_input ? 1 : 2;
 }
 
 int run(const RunVerbOptions& opt) {
@@ -91,7 +94,7 @@ int run(const RunVerbOptions& opt) {
   }
   if (worst == RunOutcome::ok) return exit_ok;
   if (jobs.size() > 1) worst_line = "run: some scenes failed; worst: " + worst_line;
-  if (worst == RunOutcome::not_expressible) throw InputError(worst_line);
+  if (severity(worst) == 1) throw InputError(worst_line);
   throw ExternalError(worst_line);
 }
 

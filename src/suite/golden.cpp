@@ -182,8 +182,16 @@ class BackendCache {
   std::map<std::string, std::shared_ptr<const Backend>> backends_;
 };
 
-bool backend_selected(const std::vector<std::string>& list, const std::string& backend) {
-  return list.empty() || std::find(list.begin(), list.end(), backend) != list.end();
+// Whether a case's backend is in a --backend list (empty: every one): by spec, or by
+// its backend file.
+bool backend_selected(const std::vector<std::string>& list, const BackendCase& b) {
+  if (list.empty()) return true;
+  for (const std::string& spec : list) {
+    if (spec == b.backend) return true;
+    std::error_code ec;
+    if (!b.file.empty() && is_backend_file_spec(spec) && fs::equivalent(spec, b.file, ec)) return true;
+  }
+  return false;
 }
 
 // What a golden holds, as terms: a component whose channels are missing is one its
@@ -331,8 +339,10 @@ std::string golden_image_path(const std::string& images_dir, const std::string& 
 std::vector<std::string> case_backends(const std::vector<SuiteCase>& cases) {
   std::vector<std::string> specs;
   for (const SuiteCase& c : cases)
-    for (const BackendCase& b : c.backends)
-      if (std::find(specs.begin(), specs.end(), b.backend) == specs.end()) specs.push_back(b.backend);
+    for (const BackendCase& b : c.backends) {
+      const std::string& spec = b.file.empty() ? b.backend : b.file;
+      if (std::find(specs.begin(), specs.end(), spec) == specs.end()) specs.push_back(spec);
+    }
   std::stable_sort(specs.begin(), specs.end(), [](const std::string& a, const std::string& b) {
     return std::make_pair(backend_order(a), a) < std::make_pair(backend_order(b), b);
   });
@@ -463,12 +473,13 @@ GoldenCheckResult check_goldens(const std::vector<SuiteCase>& cases, const Golde
       provenance_error = e.what();
     }
     for (const BackendCase& b : c.backends) {
-      if (!backend_selected(options.backends, b.backend)) continue;
+      if (!backend_selected(options.backends, b)) continue;
       if (!provenance_error.empty()) {
         result.entries.push_back({c.name, b.backend, GoldenStatus::fail, provenance_error});
         continue;
       }
-      result.entries.push_back(check_one(c, b, backends.get(b.backend), renders, entries, options.images_dir));
+      result.entries.push_back(
+          check_one(c, b, backends.get(b.file.empty() ? b.backend : b.file), renders, entries, options.images_dir));
     }
   }
   if (options.rerender) rerender_check(cases, options, result);

@@ -117,7 +117,8 @@ GoldenUpdateResult update_goldens(const std::vector<SuiteCase>& cases, const Gol
 // True when both images have the same size, channel names and pixel bits.
 bool images_identical(const Image& a, const Image& b);
 
-// The backend specs named by the cases, in registry order (each once).
+// The backend specs named by the cases (a backend file by its path), in registry order,
+// each once: what suite_backends creates.
 std::vector<std::string> case_backends(const std::vector<SuiteCase>& cases);
 
 }  // namespace adsx

@@ -46,7 +46,8 @@ struct Expectation {
 };
 
 struct BackendCase {
-  std::string backend;         // a registry spec, e.g. "povray", "opengl:fixed-function"
+  std::string backend;         // a registry spec, e.g. "povray", "opengl:fixed-function", or a backend file's name
+  std::string file;            // the backend file (absolute) when suite.json names one, else ""
   std::string tolerance_name;  // the named set it uses, or "<case>/<backend>" when inline
   ToleranceSet tolerances;
   Expectation expected;

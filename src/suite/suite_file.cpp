@@ -192,9 +192,14 @@ SuiteCase parse_case(const json& entry, const std::map<std::string, ToleranceSet
   for (const auto& item : backends.items()) {
     const std::string at = pointer + "/backends/" + token(item.key());
     if (!is_backend_spec(item.key()))
-      fail_at(file, at, "unknown backend (expected one of " + backend_name_list() + ", optionally with :mode)");
-    create_backend(item.key(), {}, file + ": " + at);  // an unknown mode is an error here
-    result.backends.push_back(parse_backend_case(result.name, item.key(), item.value(), sets, file, at));
+      fail_at(file, at, "unknown backend (expected one of " + backend_name_list() +
+                            ", optionally with :mode, or a backend file ending in .json)");
+    // A backend file is named relative to the suite file, and known by its name.
+    const bool from_file = is_backend_file_spec(item.key());
+    const std::string spec = from_file ? (base / item.key()).lexically_normal().string() : item.key();
+    const std::unique_ptr<Backend> backend = create_backend(spec, {}, file + ": " + at);  // checks modes, files
+    result.backends.push_back(parse_backend_case(result.name, backend->spec(), item.value(), sets, file, at));
+    if (from_file) result.backends.back().file = spec;
   }
   if (result.backends.empty()) fail_at(file, pointer + "/backends", "names no backend");
   std::stable_sort(result.backends.begin(), result.backends.end(), [](const BackendCase& a, const BackendCase& b) {

@@ -70,8 +70,15 @@ foreach(i RANGE ${suite_last})
   foreach(k RANGE ${backend_last})
     string(JSON backend MEMBER "${suite_json}" cases ${i} backends ${k})
     string(REGEX REPLACE ":.*" "" backend_name "${backend}")
+    set(backend_arg ${backend})
+    if(backend MATCHES "\\.json$")  # a backend file, relative to the suite file
+      get_filename_component(suite_dir ${suite_file} DIRECTORY)
+      set(backend_arg ${suite_dir}/${backend})
+      get_filename_component(backend ${backend} NAME_WE)
+      set(backend_name command)
+    endif()
     add_test(NAME suite.${suite_name}.${backend}
-             COMMAND ${adsx} suite --suite ${suite_file} --filter ${suite_name} --backends ${backend}
+             COMMAND ${adsx} suite --suite ${suite_file} --filter ${suite_name} --backends ${backend_arg}
                      --out ${CMAKE_CURRENT_BINARY_DIR}/suite/${suite_name}.${backend})
     # Blender's start-up is ~1.3 s and POV-Ray's term renders a few seconds: 300 s is
     # a hung renderer, not a slow one.

@@ -3,6 +3,7 @@
 #include "gl_api.h"
 
 #include <chrono>
+#include <memory>
 #include <cstdio>
 #include <string>
 
@@ -28,7 +29,17 @@ std::string first_line(const std::string& log) {
   return end == std::string::npos ? log : log.substr(0, end);
 }
 
-GLuint compile(GLenum kind, const std::string& source, const char* name) {
+// Mesa's "0:12(3): error: ..." as "<path>:12:3: error: ..."; other logs as "<path>: <log>".
+std::string located(const std::string& path, const std::string& log) {
+  const std::string line = first_line(log);
+  unsigned source = 0, row = 0, column = 0;
+  int used = 0;
+  if (std::sscanf(line.c_str(), "%u:%u(%u): %n", &source, &row, &column, &used) == 3 && used > 0)
+    return path + ":" + std::to_string(row) + ":" + std::to_string(column) + ": " + line.substr(static_cast<std::size_t>(used));
+  return path + ": " + line;
+}
+
+GLuint compile(GLenum kind, const std::string& source, const char* name, const std::string& path) {
   const GLuint shader = gl.CreateShader(kind);
   const char* text = source.c_str();
   gl.ShaderSource(shader, 1, &text, nullptr);
@@ -39,18 +50,19 @@ GLuint compile(GLenum kind, const std::string& source, const char* name) {
     char log[2048] = {0};
     gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
     gl.DeleteShader(shader);
-    throw DrawError(std::string(name) + " shader does not compile: " + first_line(log));
+    throw ShaderError(std::string(name) + " shader does not compile: " + located(path, log));
   }
   return shader;
 }
 
 class Program {
  public:
-  Program(const std::string& vertex, const std::string& fragment) {
-    const GLuint vs = compile(GL_VERTEX_SHADER, vertex, "vertex");
+  Program(const std::string& vertex, const std::string& fragment, const std::string& vertex_path = "adsx",
+          const std::string& fragment_path = "adsx") {
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertex, "vertex", vertex_path);
     GLuint fs = 0;
     try {
-      fs = compile(GL_FRAGMENT_SHADER, fragment, "fragment");
+      fs = compile(GL_FRAGMENT_SHADER, fragment, "fragment", fragment_path);
     } catch (...) {
       gl.DeleteShader(vs);
       throw;
@@ -67,7 +79,7 @@ class Program {
       char log[2048] = {0};
       gl.GetProgramInfoLog(id_, sizeof log, nullptr, log);
       gl.DeleteProgram(id_);
-      throw DrawError("shaders do not link: " + first_line(log));
+      throw ShaderError("shaders do not link: " + located(vertex_path + " + " + fragment_path, log));
     }
   }
   ~Program() { gl.DeleteProgram(id_); }
@@ -227,20 +239,71 @@ void set_state(const Job& job) {
   check_gl("setting the render state");
 }
 
-void draw_programmable(const Job& job, const UploadedMesh& mesh, std::vector<double>& sum, DrawTimes& times) {
+// adsx's own program for a coverage pass: where the user's mesh covers, A = 1.
+const char* coverage_vertex = R"(#version 450 core
+layout(location = 0) in vec3 vertPos;
+uniform mat4 mv_matrix;
+uniform mat4 proj_matrix;
+void main() { gl_Position = proj_matrix * mv_matrix * vec4(vertPos, 1.0); }
+)";
+const char* coverage_fragment = R"(#version 450 core
+layout(location = 0) out vec4 coverage;
+void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
+)";
+
+// Sets the uniforms the job's objects[i] gives, then draws its triangles.
+void draw_objects(const Job& job, const UploadedMesh& mesh, const Program& program) {
+  for (std::size_t i = 0; i < job.objects.size(); ++i) {
+    for (const Uniform& u : job.objects[i].uniforms) program.set(u);
+    gl.DrawArrays(GL_TRIANGLES, mesh.ranges[i].first, mesh.ranges[i].second);
+  }
+}
+
+// Target 0's A: 0, then 1 wherever a triangle covers the pixel centre (hidden or not).
+void coverage_pass(const Job& job, const UploadedMesh& mesh, const Framebuffer& fb, const Program& coverage,
+                   const Uniform& projection) {
+  fb.draw_only(0);
+  gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  const float zero[4] = {0, 0, 0, 0};
+  gl.ClearBufferfv(GL_COLOR, 0, zero);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.UseProgram(coverage.id());
+  coverage.set(projection);
+  draw_objects(job, mesh, coverage);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
+void draw_programmable(const Job& job, const UploadedMesh& mesh, const Framebuffer& fb, std::vector<double>& sum,
+                       DrawTimes& times) {
   Clock::time_point t = Clock::now();
-  const Program program(job.vertex_source, job.fragment_source);
+  const Program program(job.vertex_source, job.fragment_source, job.vertex_path, job.fragment_path);
+  std::unique_ptr<Program> coverage;
+  if (job.coverage_pass) coverage = std::make_unique<Program>(coverage_vertex, coverage_fragment);
   gl.UseProgram(program.id());
   for (const Uniform& u : job.uniforms) program.set(u);
   check_gl("setting the uniforms");
   times.compile += since(t);
   run_passes(job, sum, times, [&](const Pass& pass) {
-    program.set(Uniform{"proj_matrix", "mat4", std::vector<float>(pass.proj_matrix.begin(), pass.proj_matrix.end())});
-    Framebuffer::clear(static_cast<int>(job.outputs.size()));
-    for (std::size_t i = 0; i < job.objects.size(); ++i) {
-      for (const Uniform& u : job.objects[i].uniforms) program.set(u);
-      gl.DrawArrays(GL_TRIANGLES, mesh.ranges[i].first, mesh.ranges[i].second);
+    const Uniform projection{"proj_matrix", "mat4", std::vector<float>(pass.proj_matrix.begin(), pass.proj_matrix.end())};
+    if (job.output_uniforms.empty()) {  // every output of one draw, in its own target
+      program.set(projection);
+      Framebuffer::clear(static_cast<int>(job.outputs.size()));
+      draw_objects(job, mesh, program);
+    } else {  // one draw per output, the job's uniforms and then the output's
+      for (std::size_t k = 0; k < job.outputs.size(); ++k) {
+        fb.draw_only(static_cast<int>(k));
+        Framebuffer::clear(1);
+        gl.UseProgram(program.id());
+        for (const Uniform& u : job.uniforms) program.set(u);
+        for (const Uniform& u : job.output_uniforms[k]) program.set(u);
+        program.set(projection);
+        draw_objects(job, mesh, program);
+      }
+      fb.draw_all();
     }
+    if (coverage) coverage_pass(job, mesh, fb, *coverage, projection);
+    fb.draw_all();
   });
 }
 
@@ -314,7 +377,7 @@ std::vector<float> draw_job(const Job& job, const std::vector<MeshGroup>& mesh, 
   times.upload += since(t);
   std::vector<double> sum(job.outputs.size() * static_cast<std::size_t>(job.width) * job.height * 4, 0.0);
   if (job.fixed_function) draw_fixed(job, uploaded, fb, sum, times);
-  else draw_programmable(job, uploaded, sum, times);
+  else draw_programmable(job, uploaded, fb, sum, times);
   // The average, rounded to float once.
   std::vector<float> average(sum.size());
   const double passes = static_cast<double>(job.passes.size());

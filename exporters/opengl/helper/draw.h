@@ -22,6 +22,11 @@ struct DrawError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A shader that does not compile or link: "<file>:<line>:<column>: <the log's message>".
+struct ShaderError : DrawError {
+  using DrawError::DrawError;
+};
+
 struct DrawTimes {
   double compile = 0.0, upload = 0.0, draw = 0.0, readback = 0.0;  // seconds
 };

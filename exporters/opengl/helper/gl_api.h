@@ -25,6 +25,7 @@ using Fn = F*;
   X(Enable, Fn<void(GLenum)>)                                             \
   X(Disable, Fn<void(GLenum)>)                                           \
   X(DepthFunc, Fn<void(GLenum)>)                                       \
+  X(ColorMask, Fn<void(GLboolean, GLboolean, GLboolean, GLboolean)>)   \
   X(ClipControl, PFNGLCLIPCONTROLPROC)                                   \
   X(ClampColor, PFNGLCLAMPCOLORPROC)                                     \
   X(GenFramebuffers, PFNGLGENFRAMEBUFFERSPROC)                           \

@@ -173,9 +173,20 @@ Job read_job(const std::string& path) {
     for (const FixedTerm& t : job.fixed_terms)
       if (t.materials.size() != job.objects.size()) throw JobError(path + ": /fixed_function: one material per object");
   } else {
-    job.vertex_source = read_text(beside(path, r.text(j, "vertex_shader", "")));
-    job.fragment_source = read_text(beside(path, r.text(j, "fragment_shader", "")));
+    job.vertex_path = beside(path, r.text(j, "vertex_shader", ""));
+    job.fragment_path = beside(path, r.text(j, "fragment_shader", ""));
+    job.vertex_source = read_text(job.vertex_path);
+    job.fragment_source = read_text(job.fragment_path);
     job.uniforms = read_uniforms(r, r.at(j, "uniforms", ""), "/uniforms");
+    if (j.contains("output_uniforms")) {
+      const json& per = j["output_uniforms"];
+      if (!per.is_array() || per.size() != job.outputs.size())
+        throw JobError(path + ": /output_uniforms: one list per output");
+      for (std::size_t k = 0; k < per.size(); ++k)
+        job.output_uniforms.push_back(read_uniforms(r, per[k], "/output_uniforms/" + std::to_string(k)));
+    }
+    job.coverage_pass = j.value("coverage_pass", false);
+    job.user_shaders = j.value("user_shaders", false);
   }
   return job;
 }

@@ -64,6 +64,12 @@ struct Job {
   std::vector<std::string> outputs;            // target k holds outputs[k]
   std::vector<Pass> passes;
   std::vector<Uniform> uniforms;
+  // When not empty: one draw per output (its uniforms set over the job's), each into its
+  // own target, for shaders with a single output (a user's).
+  std::vector<std::vector<Uniform>> output_uniforms;
+  bool coverage_pass = false;  // A of target 0 from a pass of adsx's own: 1 where a triangle covers
+  bool user_shaders = false;   // shader errors are the user's (outcome "invalid input")
+  std::string vertex_path, fragment_path;  // for messages
   std::vector<DrawObject> objects;
   std::vector<FixedTerm> fixed_terms;  // fixed-function: one per output
 };

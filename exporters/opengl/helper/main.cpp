@@ -4,7 +4,8 @@
 //   adsx-gl --version          prints "renderer: ...", "version: ...", "glsl: ..." (core profile)
 //   adsx-gl MANIFEST.json      renders every job of the manifest (job.h), in order
 // For each job it writes the output (below) and then a status file
-//   {"outcome": "ok" | "crash" | "bad output", "message": "...", "seconds": {...}}
+//   {"outcome": "ok" | "crash" | "bad output" | "invalid input", "message": "...", "seconds": {...}}
+// ("invalid input": a user's shader that does not compile or link, with file and line).
 // through a temporary file and a rename, so a status on disk means the job finished.
 // Output: "ADSXGL01", then width, height and the number of targets as little-endian
 // uint32, then per target height rows (bottom first) × width × RGBA float32.
@@ -68,6 +69,15 @@ void write_output(const std::string& path, const Job& job, const std::vector<flo
   write_atomic(path, bytes);
 }
 
+// Whether the job runs a user's shaders (read again: the failed job is gone by now).
+bool user_shaders(const std::string& job_path) {
+  try {
+    return read_job(job_path).user_shaders;
+  } catch (const JobError&) {
+    return false;
+  }
+}
+
 void run_job(const ManifestEntry& entry, double context_seconds) {
   try {
     Clock::time_point t = Clock::now();
@@ -86,6 +96,9 @@ void run_job(const ManifestEntry& entry, double context_seconds) {
                                          std::to_string(job.outputs.size()) + " target(s)", seconds);
   } catch (const JobError& e) {
     write_status(entry.status, "bad output", std::string("job: ") + e.what());
+  } catch (const ShaderError& e) {
+    // A user's shaders are the user's input; adsx's own not compiling is a crash.
+    write_status(entry.status, user_shaders(entry.job) ? "invalid input" : "crash", e.what());
   } catch (const DrawError& e) {
     write_status(entry.status, "crash", e.what());
   }

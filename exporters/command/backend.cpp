@@ -1,0 +1,306 @@
+// A user's renderer as a backend (backend.h).
+
+#include "exporters/command/backend.h"
+
+#include "core/error.h"
+#include "exporters/common/format.h"
+#include "exporters/common/mesh_obj.h"
+#include "image/image.h"
+#include "json/strict.h"
+#include "scene/write.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace adsx {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The renders of one scene: the scene itself, then each isolated term.
+struct TermRun {
+  Component term;  // combined: the scene as it is
+  Scene scene;
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The last non-empty line of a log, for a one-line message.
+std::string last_line(const std::string& log_path) {
+  std::istringstream in(read_text(log_path));
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last.size() > 200 ? last.substr(0, 200) + "..." : last;
+}
+
+std::string replace_all(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+const char* extension(const std::string& output) {
+  return output == "tiff" ? "tif" : output.c_str();
+}
+
+class CommandBackend final : public Backend {
+ public:
+  CommandBackend(CommandSpec spec, const BackendSettings& settings) : Backend(settings), spec_(std::move(spec)) {
+    if (!settings.mode.empty()) throw InputError(spec_.name + ": a backend file has no modes");
+    if (!settings.fault.empty()) throw InputError(spec_.name + ": a backend file has no faults");
+  }
+
+  std::string name() const override { return spec_.name; }
+  std::string renderer_name() const override { return "outside renderer (" + spec_.file + ")"; }
+  bool renders_tessellated() const override { return spec_.obj_input; }
+  Scene reference_scene(const Scene& scene) const override {
+    return spec_.obj_input ? tessellated_scene(scene, spec_.tessellation) : scene;
+  }
+  std::vector<AccuracyVariant> accuracy_variants(const Scene&) const override { return {}; }
+
+  // What it is: the backend file's and the program's contents, hashed.
+  std::string version() const override {
+    const std::string program = spec_.command.empty() ? "" : spec_.command.front();
+    std::string v = spec_.name + ": backend file " + strict::fnv1a_hex(read_text(spec_.file));
+    if (fs::is_regular_file(program)) v += ", " + fs::path(program).filename().string() + " " + strict::fnv1a_hex(read_text(program));
+    return v;
+  }
+
+  TermSupport expressibility(const Scene&) const override {
+    TermSupport t;
+    if (!spec_.isolate_terms && !spec_.canonical_terms) {
+      const Expressibility x = Expressibility::not_expressible(
+          "the renderer writes its combined image only (\"isolate_terms\": true renders each term)");
+      t[Component::ambient] = t[Component::diffuse] = t[Component::specular] = x;
+    }
+    return t;
+  }
+
+  std::vector<std::string> export_scene(const Scene& scene, const std::string& dir) const override {
+    const std::string base = (fs::absolute(dir) / scene.name).string();
+    std::vector<std::string> written = {base + ".json"};
+    write_file_atomic(written[0], write_scene_json(scene));
+    if (spec_.obj_input) {
+      written.push_back(base + ".obj");
+      write_file_atomic(written[1], write_mesh_obj(reference_scene(scene), {}, "in world space").text);
+    }
+    std::string line;
+    for (const std::string& a : argv(scene, written[0], spec_.obj_input ? written[1] : "", base + "." + extension(spec_.output)))
+      line += (line.empty() ? "" : " ") + a;
+    written.push_back(base + ".command.txt");
+    write_file_atomic(written.back(), line + "\n");
+    return written;
+  }
+
+  std::vector<BackendRun> render(const std::vector<Scene>& scenes, const std::string& work_dir) const override {
+    std::vector<BackendRun> runs;
+    for (std::size_t i = 0; i < scenes.size(); ++i)
+      runs.push_back(render_scene(scenes[i], scenes.size() == 1 ? work_dir : work_dir + "/" + std::to_string(i)));
+    return runs;
+  }
+
+ private:
+  std::vector<std::string> argv(const Scene& scene, const std::string& scene_path, const std::string& mesh_path,
+                                const std::string& out_path) const {
+    std::vector<std::string> out;
+    for (std::string a : spec_.command) {
+      a = replace_all(a, "{scene}", scene_path);
+      a = replace_all(a, "{mesh}", mesh_path);
+      a = replace_all(a, "{out}", out_path);
+      a = replace_all(a, "{width}", std::to_string(scene.image.width));
+      a = replace_all(a, "{height}", std::to_string(scene.image.height));
+      a = replace_all(a, "{name}", scene.name);
+      out.push_back(a);
+    }
+    return out;
+  }
+
+  BackendRun render_scene(const Scene& scene, const std::string& dir) const;
+  bool run_once(const TermRun& run, const std::string& dir, BackendRun& result, Image& image) const;
+  Image canonical(const Scene& scene, const std::vector<TermRun>& plan, const std::vector<Image>& images,
+                  BackendRun& result) const;
+
+  CommandSpec spec_;
+};
+
+void fail(BackendRun& r, RunOutcome outcome, const std::string& message) {
+  r.outcome = outcome;
+  r.message = message;
+}
+
+// One run of the command on one scene (copy) in `dir`; false (the result filled in)
+// when it gave no image.
+bool CommandBackend::run_once(const TermRun& run, const std::string& dir, BackendRun& result, Image& image) const {
+  fs::create_directories(dir);
+  const std::string scene_path = dir + "/scene.json", mesh_path = dir + "/mesh.obj";
+  const std::string out = dir + "/out." + extension(spec_.output), log = dir + "/log.txt";
+  write_file_atomic(scene_path, write_scene_json(run.scene));
+  if (spec_.obj_input) write_file_atomic(mesh_path, write_mesh_obj(reference_scene(run.scene), {}, "in world space").text);
+  std::vector<std::string> args = argv(run.scene, scene_path, spec_.obj_input ? mesh_path : "", out);
+  const std::string program = args.front();
+  args.front() = find_executable(program, settings().path_list);
+  const std::string what = spec_.name + (run.term == Component::combined ? "" : std::string(" (") + component_name(run.term) + " alone)");
+  if (args.front().empty()) {
+    fail(result, RunOutcome::renderer_missing, what + ": '" + program + "' is not an executable file");
+    return false;
+  }
+  ProcessOptions process;
+  process.working_directory = dir;
+  process.log_path = log;
+  process.timeout_seconds = settings().timeout_seconds > 0.0 ? settings().timeout_seconds : spec_.timeout_seconds;
+  std::string line;
+  for (const std::string& a : args) line += (line.empty() ? "" : " ") + a;
+  result.command_lines.push_back(line);
+  result.log_paths.push_back(log);
+  const ProcessResult p = run_process(args, process);
+  result.seconds += p.seconds;
+  const std::string tail = last_line(log);
+  const std::string where = " (log " + log + (tail.empty() ? "" : ": " + tail) + ")";
+  if (p.timed_out) {
+    fail(result, RunOutcome::timeout, what + " timed out after " + format_number(process.timeout_seconds) + " s" + where);
+    return false;
+  }
+  if (p.signal != 0 || p.exit_status != 0) {
+    fail(result, RunOutcome::crash,
+         what + (p.signal != 0 ? " killed by signal " + std::to_string(p.signal)
+                               : " exited with status " + std::to_string(p.exit_status)) + where);
+    return false;
+  }
+  std::error_code ec;
+  if (!fs::exists(out)) {
+    fail(result, RunOutcome::no_output, what + " wrote no " + out + where);
+    return false;
+  }
+  if (fs::file_size(out, ec) == 0) {
+    fail(result, RunOutcome::bad_output, what + " wrote an empty " + out);
+    return false;
+  }
+  try {
+    bool stored_8bit = false;
+    image = read_any_image(out, &stored_8bit);
+    if (spec_.output == "png" && !stored_8bit) throw InputError(out + ": not an 8-bit image (the backend file says png)");
+    if (image.width != run.scene.image.width || image.height != run.scene.image.height)
+      throw InputError(out + ": " + std::to_string(image.width) + "x" + std::to_string(image.height) + ", the scene is " +
+                       std::to_string(run.scene.image.width) + "x" + std::to_string(run.scene.image.height));
+    for (float v : image.pixels)
+      if (!std::isfinite(v)) throw InputError(out + ": a value is not finite");
+  } catch (const std::exception& e) {
+    fail(result, RunOutcome::bad_output, what + ": " + e.what());
+    return false;
+  }
+  return true;
+}
+
+// The plan: the scene, then (isolate_terms) each term of its effect set alone.
+std::vector<TermRun> term_plan(const Scene& scene, bool isolate) {
+  std::vector<TermRun> plan = {{Component::combined, scene}};
+  if (!isolate) return plan;
+  const bool on[3] = {scene.effects.ambient, scene.effects.diffuse, scene.effects.specular};
+  const Component terms[3] = {Component::ambient, Component::diffuse, Component::specular};
+  for (int k = 0; k < 3; ++k)
+    if (on[k]) plan.push_back({terms[k], isolated_term_scene(scene, terms[k])});
+  return plan;
+}
+
+BackendRun CommandBackend::render_scene(const Scene& scene, const std::string& dir) const {
+  BackendRun result;
+  if (!refuse_if_inexpressible(expressibility(scene), result)) return result;
+  result.renderer_version = version();
+  const std::vector<TermRun> plan = term_plan(scene, spec_.isolate_terms);
+  std::vector<Image> images(plan.size());
+  for (std::size_t k = 0; k < plan.size(); ++k)
+    if (!run_once(plan[k], plan.size() == 1 ? dir : dir + "/" + component_name(plan[k].term), result, images[k]))
+      return result;
+  try {
+    result.image = canonical(scene, plan, images, result);
+  } catch (const InputError& e) {
+    fail(result, RunOutcome::bad_output, e.what());
+    return result;
+  }
+  result.message = std::to_string(plan.size()) + " run(s) of " + spec_.name + " in " +
+                   format_number(std::round(result.seconds * 1000.0) / 1000.0) + " s";
+  return result;
+}
+
+// Copies channels named `from` of `image` into the canonical channels `to`.
+void copy_channels(const Image& image, const std::vector<std::string>& from, Image& out,
+                   const std::vector<std::string>& to, const std::string& what) {
+  for (std::size_t k = 0; k < from.size(); ++k) {
+    const int c = image.channel_index(from[k]);
+    if (c < 0) throw InputError(what + ": no channel " + from[k]);
+    const int t = out.channel_index(to[k]);
+    for (int y = 0; y < out.height; ++y)
+      for (int x = 0; x < out.width; ++x) out.at(x, y, t) = image.at(x, y, c);
+  }
+}
+
+Image CommandBackend::canonical(const Scene& scene, const std::vector<TermRun>& plan, const std::vector<Image>& images,
+                                BackendRun& result) const {
+  const Image& combined = images.front();
+  Image out(scene.image.width, scene.image.height, canonical_channels());
+  if (spec_.canonical_terms) {
+    for (Component c : all_components()) {
+      const std::vector<std::string>& names = component_channels(c);
+      if (combined.has_channel(names.front())) copy_channels(combined, names, out, names, spec_.name);
+      else if (c != Component::combined)
+        result.terms[c] = Expressibility::not_expressible("the renderer's EXR has no " + names.front() + " channel");
+    }
+  } else {
+    copy_channels(combined, {"R", "G", "B"}, out, component_channels(Component::combined), spec_.name);
+    if (combined.has_channel("A")) copy_channels(combined, {"A"}, out, {"A"}, spec_.name);
+    for (std::size_t k = 1; k < plan.size(); ++k)
+      copy_channels(images[k], {"R", "G", "B"}, out, component_channels(plan[k].term),
+                    spec_.name + " (" + component_name(plan[k].term) + " alone)");
+  }
+  if (!combined.has_channel("A"))
+    result.terms[Component::coverage] =
+        Expressibility::not_expressible("the renderer's image has no alpha: coverage and edges are not judged");
+  if (spec_.output == "png") out.quantisation = spec_.srgb ? "srgb8" : "linear8";
+  keep_rendered_terms(out, result.terms);
+  if (!result.terms.renders(Component::coverage)) {  // keep_rendered_terms keeps A: drop it
+    std::vector<std::string> names;
+    for (const std::string& n : out.channels)
+      if (n != "A") names.push_back(n);
+    Image without(out.width, out.height, names);
+    for (int y = 0; y < out.height; ++y)
+      for (int x = 0; x < out.width; ++x)
+        for (std::size_t k = 0; k < names.size(); ++k)
+          without.at(x, y, static_cast<int>(k)) = out.at(x, y, out.channel_index(names[k]));
+    without.quantisation = out.quantisation;
+    return without;
+  }
+  return out;
+}
+
+}  // namespace
+
+Scene isolated_term_scene(const Scene& scene, Component term) {
+  Scene s = scene;
+  const Rgb zero(0.0);
+  if (term != Component::ambient) {
+    s.global_ambient = zero;
+    for (Light& l : s.lights) l.ambient = zero;
+  }
+  for (Light& l : s.lights) {
+    if (term != Component::diffuse) l.diffuse = zero;
+    if (term != Component::specular) l.specular = zero;
+  }
+  s.effects = derive_effects(s);
+  return s;
+}
+
+std::unique_ptr<Backend> make_command_backend(const CommandSpec& spec, const BackendSettings& settings) {
+  return std::make_unique<CommandBackend>(spec, settings);
+}
+
+}  // namespace adsx

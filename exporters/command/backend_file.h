@@ -1,0 +1,50 @@
+#pragma once
+// A backend file: a JSON file that declares an outside renderer, or a pair of GLSL
+// shaders for the opengl backend (docs/own-renderer.md). Read by the strict JSON reader
+// (json/strict.h): every problem with its pointer, unknown and duplicate keys refused.
+//   { "adsx_backend": 1, "name": "my-tracer",
+//     "command": ["./build/mytracer", "{scene}", "{out}"],
+//     "input": "adsx-json" | "obj",     "output": "exr" | "png" | "tiff" | "pfm" | "hdr",
+//     "encoding": "srgb" | "linear",    (png only; default srgb)
+//     "terms": "combined" | "canonical", "isolate_terms": true | false,
+//     "tessellation": {"rings": 96, "sides": 48}, "timeout_s": 60 }
+//   { "adsx_backend": 1, "name": "my-shaders", "backend": "opengl",
+//     "shaders": {"vertex": "phong.vert", "fragment": "phong.frag"} }
+// Placeholders in the command: {scene} {mesh} {out} {width} {height} {name}. Relative
+// paths (argv[0] with a '/', arguments starting with ./ or ../, the shaders) are resolved
+// against the backend file's folder. Throws JsonError (exit 3) naming every problem.
+
+#include "scene/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace adsx {
+
+struct CommandSpec {
+  std::string file;           // the backend file, absolute
+  std::string name;           // [A-Za-z0-9._-]+, not a registered backend's name
+  std::string backend;        // "" (an outside command) or "opengl" (user shaders)
+  // An outside command:
+  std::vector<std::string> command;  // argv, paths resolved, placeholders kept
+  bool obj_input = false;            // "input": "obj": {mesh} is written and the mesh compared
+  std::string output = "exr";        // the file type the renderer writes
+  bool srgb = true;                  // png: the 8-bit values are sRGB-encoded
+  bool canonical_terms = false;      // "terms": "canonical": it writes adsx's term channels
+  bool isolate_terms = false;        // run once per term on zeroed copies of the scene
+  Tessellation tessellation{96, 48}; // for "obj" input, for analytic tori
+  double timeout_seconds = 60.0;
+  // User shaders (backend "opengl"):
+  std::string vertex_shader, fragment_shader;  // absolute
+};
+
+// True when `spec` names a backend file rather than a registered backend.
+bool is_backend_file(const std::string& spec);
+
+// Reads and checks a backend file; `is_registered` tells whether a name is taken.
+CommandSpec read_backend_file(const std::string& path, bool (*is_registered)(const std::string& name));
+
+// The placeholders a command may use.
+const std::vector<std::string>& command_placeholders();
+
+}  // namespace adsx
