@@ -3,6 +3,8 @@
 // on request. Exit 0 pass or warn, 1 fail, 3 bad input (thrown as InputError).
 
 #include "cli/verbs.h"
+#include "scene/load.h"
+#include "suite/diagnose.h"
 #include "compare/compare.h"
 #include "compare/report.h"
 #include "core/error.h"
@@ -24,6 +26,7 @@ struct CompareArgs {
   std::string tolerances = "exact";
   std::string json, junit, html, diff_dir;
   std::string scene;
+  std::string scene_file;  // for the highlight check (suite/diagnose.h)
   std::string backend_a = "A", backend_b = "B";
   std::vector<std::string> components;
   int list_limit = 20;
@@ -34,6 +37,7 @@ struct CompareArgs {
 std::string reproduce(const CompareArgs& a) {
   std::string cmd = "adsx compare " + a.file_a + " " + a.file_b + " --tolerances " + a.tolerances;
   if (!a.scene.empty()) cmd += " --scene " + a.scene;
+  if (!a.scene_file.empty()) cmd += " --scene-file " + a.scene_file;
   if (a.backend_a != "A" || a.backend_b != "B") cmd += " --backends " + a.backend_a + "," + a.backend_b;
   for (const std::string& c : a.components) cmd += " --component " + c;
   if (!a.json.empty()) cmd += " --json " + a.json;
@@ -58,6 +62,15 @@ int run_compare(const CompareArgs& args) {
   auto reading_b = std::async(std::launch::async, [&] { return read_image(args.file_b); });
   const Image a = read_image(args.file_a);
   const Image b = reading_b.get();
+  std::vector<std::string> skipped;  // components B does not have (a backend left them out)
+  if (args.components.empty()) {
+    options.components.clear();
+    for (Component c : all_components()) {
+      const std::string& first = component_channels(c).front();
+      if (c == Component::coverage ? b.has_channel("A") : b.has_channel(first)) options.components.push_back(c);
+      else skipped.push_back(component_name(c));
+    }
+  }
   ComparisonRecord record;
   record.scene = args.scene.empty() ? std::filesystem::path(args.file_b).stem().string() : args.scene;
   record.backend_a = args.backend_a;
@@ -66,6 +79,13 @@ int run_compare(const CompareArgs& args) {
   record.path_b = args.file_b;
   record.command = reproduce(args);
   record.result = compare_images(a, b, tolerances, options);
+  for (const std::string& c : skipped)
+    if (c != "coverage" || b.has_channel("R"))  // no alpha is already noted
+      if (c != "coverage") record.result.notes.push_back(args.file_b + " has no " + c + " channels: not compared");
+  if (!args.scene_file.empty()) {
+    const HighlightCheck h = check_highlight(load_scene(args.scene_file), a, b, record.result.attribution);
+    if (h.present) record.result.notes.push_back(h.line);
+  }
   if (!args.quiet) std::cout << format_table(record);
   if (!args.diff_dir.empty()) write_difference_images(a, b, record.result, args.diff_dir);
   if (!args.html.empty()) {
@@ -96,6 +116,8 @@ void setup_compare(CLI::App& app, int& result) {
   sub->add_option("--html", args->html, "Write an HTML report here (images next to it)");
   sub->add_option("--diff-dir", args->diff_dir, "Write per-component difference EXRs and heat maps");
   sub->add_option("--scene", args->scene, "Scene name for the reports (default: B's file name)");
+  sub->add_option("--scene-file", args->scene_file,
+                  "The scene A was rendered from: also check which highlight form and exponent B's has");
   sub->add_option("--backends", *backends, "Names of the two sides, e.g. reference,povray");
   sub->add_option("--component", args->components,
                   "Compare only these components (repeatable; default all five)");

@@ -1,4 +1,5 @@
 add_library(adsx_compare STATIC
+  attribution.cpp
   compare.cpp
   half_ulp.cpp
   report.cpp

@@ -603,15 +603,26 @@ ComparisonResult compare_in_domain(const Image& a, const Image& b, const Toleran
 
 ComparisonResult compare_images(const Image& a, const Image& b, const ToleranceSet& tolerances,
                                 const CompareOptions& options) {
+  ComparisonResult r;
+  const Image* b_with_coverage = &b;
+  Domain d;
   if (a.width == b.width && a.height == b.height && a.width > 0 && a.height > 0 &&
       (!b.has_channel("A") || !b.quantisation.empty())) {
-    const Domain d = comparison_domain(a, b, tolerances, options);
-    ComparisonResult r = compare_in_domain(d.a, d.b, d.tolerances, d.options);
+    d = comparison_domain(a, b, tolerances, options);
+    r = compare_in_domain(d.a, d.b, d.tolerances, d.options);
     r.domain = d.name;
     r.notes = d.notes;
-    return r;
+    b_with_coverage = &d.b;  // its A is b's or a's; classification reads nothing else
+  } else {
+    r = compare_in_domain(a, b, tolerances, options);
   }
-  return compare_in_domain(a, b, tolerances, options);
+  // Attribution in linear values, over the pixels the comparison called interior.
+  if (b_with_coverage->has_channel("A")) {
+    std::vector<std::uint8_t> interior = classify_pixels(a, *b_with_coverage, {});
+    for (std::uint8_t& c : interior) c = c == 1;
+    r.attribution = attribute(a, b, interior);
+  }
+  return r;
 }
 
 namespace {

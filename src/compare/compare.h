@@ -29,6 +29,7 @@
 //     classes come from A alone; coverage is not compared and edge pixels are not judged.
 //     The notes say so.
 
+#include "compare/attribution.h"
 #include "compare/tolerances.h"
 #include "image/image.h"
 
@@ -127,6 +128,7 @@ struct ComparisonResult {
   GeometryResult geometry;
   Verdict verdict = Verdict::pass;  // the worst component verdict
   std::string domain = "linear";    // what was compared: "linear", or "srgb8"/"linear8" code values
+  Attribution attribution;          // B's combined image by the reference's terms (attribution.h)
   std::vector<std::string> notes;   // one line each: how the comparison departed from the plain one
   const ComponentResult* find(Component component) const;
 };

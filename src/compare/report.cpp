@@ -85,6 +85,13 @@ ojson record_json(const ComparisonRecord& r) {
   j["verdict"] = verdict_name(r.result.verdict);
   j["domain"] = r.result.domain;
   j["notes"] = r.result.notes;
+  if (r.result.attribution.present) {
+    const Attribution& at = r.result.attribution;
+    ojson gains = ojson::object();
+    const char* names[3] = {"ambient", "diffuse", "specular"};
+    for (int k = 0; k < 3; ++k) gains[names[k]] = at.fitted[k] ? ojson(at.gain[k]) : ojson(nullptr);
+    j["attribution"] = {{"gains", gains}, {"residual_rms", at.residual_rms}, {"pixels", at.pixels}, {"line", at.line()}};
+  }
   j["tolerances"] = ojson::parse(tolerances_to_json(r.result.tolerances));
   ojson listed = ojson::array();
   for (const CoverageDisagreement& d : r.result.geometry.listed)
@@ -159,6 +166,7 @@ std::string format_table(const ComparisonRecord& record) {
         << d.a << " vs " << d.b;
   out << "\n";
   for (const std::string& note : r.notes) out << "note: " << note << "\n";
+  if (r.attribution.present) out << r.attribution.line() << "\n";
   for (const ComponentResult& c : r.components)
     if (c.verdict != Verdict::pass)
       out << verdict_name(c.verdict) << " " << component_name(c.component) << ": " << c.reason

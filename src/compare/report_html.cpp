@@ -178,6 +178,8 @@ std::string row_group(const ComparisonRecord& r, const ComponentResult& c, const
   if (c.component == Component::coverage)
     s << "; " << r.result.geometry.disagreements << " coverage disagreements";
   for (const std::string& note : r.result.notes) s << "; " << xml_escape(note);
+  if (c.component == Component::combined && r.result.attribution.present)
+    s << "; " << xml_escape(r.result.attribution.line());
   s << classes_table(c) << "<div>files: <code>" << xml_escape(r.path_a) << "</code> vs <code>"
     << xml_escape(r.path_b) << "</code>; reproduce: <code>" << xml_escape(r.command)
     << "</code></div></td></tr>\n</tbody>\n";

@@ -133,8 +133,9 @@ void write_png_preview(const Image& image, const std::string& path, double expos
                        const std::string& red = "R", const std::string& green = "G",
                        const std::string& blue = "B");
 
-// The linear→sRGB transfer function (IEC 61966-2-1), for one value in [0,1].
+// The linear→sRGB transfer function (IEC 61966-2-1), for one value in [0,1], and back.
 double srgb_encode(double linear);
+double srgb_decode(double encoded);
 
 // Writes bytes to `path` through a temporary file and a rename (used for every golden).
 void write_file_atomic(const std::string& path, const std::string& bytes);

@@ -547,6 +547,10 @@ double srgb_encode(double linear) {
   return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
 }
 
+double srgb_decode(double encoded) {
+  return encoded <= 0.04045 ? encoded / 12.92 : std::pow((encoded + 0.055) / 1.055, 2.4);
+}
+
 void write_png_preview(const Image& image, const std::string& path, double exposure,
                        const std::string& red, const std::string& green,
                        const std::string& blue) {

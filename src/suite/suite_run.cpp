@@ -13,6 +13,7 @@
 #include "image/image.h"
 #include "render/renderer.h"
 #include "scene/load.h"
+#include "suite/diagnose.h"
 
 #include <algorithm>
 #include <atomic>
@@ -33,6 +34,7 @@ struct Unit {
   const BackendCase* backend_case = nullptr;
   std::shared_ptr<const Backend> backend;
   Scene backend_scene;                       // what the backend renders (maybe edited)
+  Scene compared_scene;                      // what the reference renders for it
   std::shared_future<Image> reference;       // what it is compared with
   std::string dir;                           // out_dir/units/<case>.<backend>
 };
@@ -83,6 +85,7 @@ void Runner::plan() {
       unit.dir = (std::filesystem::path(options_.out_dir) / "units" /
                   (c.name + "." + backend_file_stem(b.backend))).string();
       const Scene compared = unit.backend->reference_scene(scene);
+      unit.compared_scene = compared;
       std::shared_future<Image>& reference = references[tessellation_key(compared)];
       if (!reference.valid()) {
         auto job = std::make_unique<ReferenceJob>();
@@ -122,6 +125,16 @@ UnitStatus status_of(RunOutcome outcome) {
   }
 }
 
+// When the highlight fails: which form and exponent B's has (suite/diagnose.h), as a note.
+void diagnose(const Unit& u, const Image& reference, const Image& image, ComparisonResult& result) {
+  bool failing = false;
+  for (const ComponentResult& c : result.components)
+    failing = failing || (c.verdict == Verdict::fail && (c.component == Component::specular || c.component == Component::combined));
+  if (!failing || !u.compared_scene.effects.specular) return;
+  const HighlightCheck h = check_highlight(u.compared_scene, reference, image, result.attribution);
+  if (h.present) result.notes.push_back(h.line);
+}
+
 // Compares (when the run is ok), judges, records and reports one unit.
 void Runner::finish(std::size_t index, UnitResult unit, const BackendRun* run,
                     Clock::time_point start) {
@@ -149,6 +162,7 @@ void Runner::finish(std::size_t index, UnitResult unit, const BackendRun* run,
       record.backend_a = u.backend->renders_tessellated() ? "reference (tessellated)" : "reference";
       record.backend_b = u.backend->label();
       record.result = compare_images(reference, image, u.backend_case->tolerances, compare);
+      diagnose(u, reference, image, record.result);
       unit.half_channels = half_channel_names(image);
       if (options_.write_images) {
         std::filesystem::create_directories(u.dir);
@@ -344,9 +358,17 @@ void judge_unit(UnitResult& unit, bool require_renderers) {
   for (const auto& [c, reason] : expected.absent_terms)
     absent += std::string(absent.empty() ? "; " : ", ") + component_name(c);
   if (!absent.empty()) absent += " not expressible, as expected";
+  // For a failure: what the attribution and the highlight check say of it.
+  std::string diagnosis;
+  if (!failing.empty()) {
+    const ComparisonResult& r = unit.record->result;
+    if (r.attribution.present) diagnosis += "; " + r.attribution.line();
+    for (const std::string& note : r.notes)
+      if (note.rfind("highlight:", 0) == 0) diagnosis += "; " + note;
+  }
   if (expected.kind == ExpectedKind::pass) {
     unit.meets = failing.empty();
-    unit.judgement = (unit.meets ? "pass" : "fails: " + failing_names) + absent;
+    unit.judgement = (unit.meets ? "pass" : "fails: " + failing_names + diagnosis) + absent;
     return;
   }
   // Known disagreement: exactly the listed components may fail, and one must, so a
