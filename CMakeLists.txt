@@ -102,6 +102,8 @@ add_subdirectory(src/backends)
 add_subdirectory(src/suite)
 add_subdirectory(src/bench)
 add_subdirectory(src/cli)
+# The examples of a user's own renderer (docs/own-renderer.md), run by the tests.
+add_subdirectory(examples/tracer)
 if(ADSX_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

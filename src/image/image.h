@@ -110,8 +110,9 @@ struct Image {
 // than 16 M + 1024 per byte samples), before anything that size is allocated.
 Image read_image(const std::string& path);
 
-// The same for any format OpenImageIO reads (PNG, TIFF, PFM, HDR, EXR of any layout), the
-// first subimage as float; its size and channel count are checked before anything is
+// The same for the formats a user's renderer may write (PNG, TIFF, PFM, Radiance HDR, EXR
+// of any layout, told by their first bytes; anything else is an InputError), through
+// OpenImageIO, the first subimage as float; its size and channel count are checked before anything is
 // allocated. `stored_8bit`, when given, is set to whether every channel was stored as
 // 8-bit unsigned integers (read as code/255).
 Image read_any_image(const std::string& path, bool* stored_8bit = nullptr);

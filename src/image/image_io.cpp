@@ -358,6 +358,20 @@ bool has_exr_magic(const std::string& path) {
   return f && magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 && magic[3] == 0x01;
 }
 
+// The formats read_any_image reads, by their first bytes: PNG, TIFF, PFM, Radiance HDR,
+// OpenEXR. Anything else never reaches OpenImageIO, whose every other reader would be
+// open to whatever a renderer (or an attacker) writes.
+bool has_known_image_magic(const std::string& path) {
+  char head[10] = {};
+  std::ifstream f(path, std::ios::binary);
+  f.read(head, sizeof head);
+  const std::string h(head, static_cast<std::size_t>(f.gcount()));
+  const auto starts = [&h](const std::string& m) { return h.compare(0, m.size(), m) == 0; };
+  return starts("\x89PNG\r\n\x1a\n") || starts(std::string("II*\0", 4)) || starts(std::string("MM\0*", 4)) ||
+         starts("PF\n") || starts("Pf\n") || starts("PF\r") || starts("Pf\r") || starts("#?RADIANCE") ||
+         starts("#?RGBE") || starts("\x76\x2f\x31\x01");
+}
+
 void check_readable_file(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
@@ -445,6 +459,7 @@ Image read_image(const std::string& path) {
 
 Image read_any_image(const std::string& path, bool* stored_8bit) {
   check_readable_file(path);
+  if (!has_known_image_magic(path)) throw InputError(path + ": not a PNG, TIFF, PFM, HDR or OpenEXR file");
   check_exr_header(path);
   struct Target {
     const std::string& path;

@@ -138,7 +138,6 @@ std::vector<std::pair<Component, std::string>> parse_absent_terms(const json& en
   for (Component c : all_components()) {
     auto it = entry.find(component_name(c));
     if (it == entry.end()) continue;
-    if (c == Component::coverage) fail_at(file, pointer + "/coverage", "coverage is present whenever a term is");
     if (!it->is_string() || it->get<std::string>().empty())
       fail_at(file, pointer + "/" + component_name(c), "must be the reason (a non-empty string)");
     absent.emplace_back(c, it->get<std::string>());

@@ -18,3 +18,4 @@ endfunction()
 
 adsx_add_fuzzer(fuzz_scene_loader adsx_scene)
 adsx_add_fuzzer(fuzz_image_checks adsx_compare adsx_image)
+adsx_add_fuzzer(fuzz_any_image adsx_image)

@@ -74,7 +74,9 @@ foreach(i RANGE ${suite_last})
     if(backend MATCHES "\\.json$")  # a backend file, relative to the suite file
       get_filename_component(suite_dir ${suite_file} DIRECTORY)
       set(backend_arg ${suite_dir}/${backend})
-      get_filename_component(backend ${backend} NAME_WE)
+      string(REGEX REPLACE "^(\\.\\./)+" "" backend "${backend}")
+      string(REGEX REPLACE "\\.json$" "" backend "${backend}")
+      string(REPLACE "/" "-" backend "${backend}")
       set(backend_name command)
     endif()
     add_test(NAME suite.${suite_name}.${backend}

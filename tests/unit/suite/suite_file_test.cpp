@@ -201,7 +201,6 @@ TEST(SuiteFile, TermsNotExpressibleAreParsedAndChecked) {
   EXPECT_EQ(povray->expected.absent_terms[1].second, "needs specular");
   EXPECT_NE(error_of(with(R"({ "specullar": "x" })")).find("/cases/1/backends/povray/terms_not_expressible/specullar"),
             std::string::npos) << error_of(with(R"({ "specullar": "x" })"));
-  EXPECT_NE(error_of(with(R"({ "coverage": "x" })")).find("coverage is present whenever a term is"), std::string::npos);
   EXPECT_NE(error_of(with(R"({ "combined": "" })")).find("must be the reason"), std::string::npos);
   EXPECT_NE(error_of(with("{}")).find("must be an object from term name"), std::string::npos);
 }

@@ -1,0 +1,195 @@
+// Backend files (exporters/command/backend_file.h): the strict reader names every
+// problem by its pointer; and the outcomes of a user's renderer, with fake renderers
+// (executable scripts, run directly: adsx runs nothing through a shell).
+
+#include "backends/registry.h"
+#include "common/scratch.h"
+#include "exporters/command/backend.h"
+#include "exporters/command/backend_file.h"
+#include "image/image.h"
+#include "json/strict.h"
+#include "scene/load.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace adsx {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string write(const std::string& dir, const std::string& name, const std::string& text) {
+  fs::create_directories(dir);
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string good_file() {
+  return R"({ "adsx_backend": 1, "name": "mine", "command": ["./bin/tracer", "{scene}", "--size", "{width}x{height}", "{out}"],
+             "input": "obj", "output": "png", "encoding": "linear", "terms": "combined", "isolate_terms": true,
+             "tessellation": { "rings": 24, "sides": 12 }, "timeout_s": 5 })";
+}
+
+std::vector<std::string> problems_of(const std::string& text) {
+  const std::string path = write(adsx::testing::scratch_path("files"), "b.json", text);
+  try {
+    create_backend(path);
+  } catch (const JsonError& e) {
+    return e.lines();
+  } catch (const InputError& e) {
+    return {e.what()};
+  }
+  return {};
+}
+
+bool has(const std::vector<std::string>& lines, const std::string& text) {
+  for (const std::string& l : lines)
+    if (l.find(text) != std::string::npos) return true;
+  return false;
+}
+
+TEST(BackendFile, AGoodFileIsReadWithItsPathsResolved) {
+  const std::string dir = adsx::testing::fresh_dir("good");
+  const std::string path = write(dir, "mine.json", good_file());
+  const CommandSpec spec = read_backend_file(path, [](const std::string&) { return false; });
+  EXPECT_EQ(spec.name, "mine");
+  EXPECT_EQ(spec.command.front(), (fs::path(dir) / "bin/tracer").lexically_normal().string()) << "against the file's folder";
+  EXPECT_EQ(spec.command[3], "{width}x{height}") << "placeholders stay for each run";
+  EXPECT_TRUE(spec.obj_input);
+  EXPECT_FALSE(spec.srgb);
+  EXPECT_TRUE(spec.isolate_terms);
+  EXPECT_EQ(spec.tessellation.rings, 24);
+  EXPECT_EQ(spec.timeout_seconds, 5.0);
+  const std::unique_ptr<Backend> b = create_backend(path);
+  EXPECT_EQ(b->spec(), "mine");
+  EXPECT_TRUE(b->renders_tessellated());
+}
+
+TEST(BackendFile, EveryProblemIsNamedByItsPointer) {
+  std::string text = good_file();
+  text.replace(text.find("\"timeout_s\""), 11, "\"timeout\"");
+  EXPECT_TRUE(has(problems_of(text), "/timeout: unknown key (did you mean \"timeout_s\"?)"));
+  EXPECT_TRUE(has(problems_of(R"({ "adsx_backend": 1, "name": "a", "name": "b", "command": ["x"] })"), "/name: duplicate key"));
+  EXPECT_TRUE(has(problems_of(R"({ "adsx_backend": 1, "name": "a" })"), "/command: required key is missing"));
+  EXPECT_TRUE(has(problems_of(R"({ "adsx_backend": 1, "name": "a", "command": ["x", "{scenee}"] })"),
+                  "/command/1: unknown placeholder \"{scenee}\" (did you mean \"{scene}\"?)"));
+  EXPECT_TRUE(has(problems_of(R"({ "adsx_backend": 1, "name": "a", "command": [] })"), "/command: must name the program"));
+  EXPECT_TRUE(has(problems_of(R"({ "adsx_backend": 1, "name": "a", "command": ["x"], "output": "jpeg" })"), "/output: must be one of"));
+  EXPECT_TRUE(has(problems_of(R"({ "adsx_backend": 1, "name": "a", "command": ["x"], "encoding": "srgb" })"),
+                  "/encoding: only an 8-bit output"));
+  EXPECT_TRUE(has(problems_of(R"({ "adsx_backend": 1, "name": "a", "command": ["x"], "output": "png", "terms": "canonical" })"),
+                  "/terms: adsx's term channels need an EXR"));
+  EXPECT_TRUE(has(problems_of(R"({ "adsx_backend": 1, "name": "a/b", "command": ["x"] })"), "/name: must match"));
+  EXPECT_TRUE(has(problems_of(R"({ "adsx_backend": 1, "name": "povray", "command": ["x"] })"), "built-in backend's name"));
+  EXPECT_TRUE(has(problems_of(R"({ "adsx_backend": 2, "name": "a", "command": ["x"] })"), "/adsx_backend: must be an integer in [1, 1]"));
+  EXPECT_TRUE(has(problems_of(R"({ "adsx_backend": 1, "name": "a", "backend": "opengl",
+                                  "shaders": { "vertex": "nope.vert", "fragment": "nope.frag" } })"),
+                  "/shaders/vertex: no such file"));
+  EXPECT_TRUE(has(problems_of("{ not json"), "not valid JSON"));
+  EXPECT_TRUE(has(problems_of(""), "is empty"));
+  // Several problems: every one is reported, each on its own line.
+  EXPECT_GE(problems_of(R"({ "adsx_backend": 1, "name": "a/b", "command": ["x"], "output": "gif", "colour": 1 })").size(), 3u);
+}
+
+// A fake renderer: an executable script; `body` runs with $1 = the scene, $2 = the output.
+std::string fake(const std::string& name, const std::string& body, const std::string& output = "png",
+                 const std::string& extra = "") {
+  const std::string dir = adsx::testing::fresh_dir("fake-" + name);
+  const std::string script = write(dir, "render", "#!/bin/sh\n" + body + "\n");
+  fs::permissions(script, fs::perms::owner_all);
+  return write(dir, name + ".json",
+               R"({ "adsx_backend": 1, "name": ")" + name + R"(", "command": ["./render", "{scene}", "{out}"],
+                    "output": ")" + output + "\", \"timeout_s\": 2" + extra + " }");
+}
+
+BackendRun run_fake(const std::string& file, const Scene& scene) {
+  return create_backend(file)->render({scene}, adsx::testing::fresh_dir("work-" + fs::path(file).stem().string())).at(0);
+}
+
+Scene small_scene() {
+  Scene s = load_scene(std::string(ADSX_SOURCE_DIR) + "/golden/scenes/blinn-phong.json");
+  s.image.width = 8;
+  s.image.height = 6;
+  return s;
+}
+
+TEST(CommandBackend, EveryFailureIsANamedOutcomeInOneLine) {
+  const Scene scene = small_scene();
+  // A correct 8x6 PNG to copy, and a 4x4 one.
+  const std::string images = adsx::testing::fresh_dir("images");
+  Image right(8, 6, {"R", "G", "B", "A"}), wrong(4, 4, {"R", "G", "B", "A"});
+  write_png_preview(right, images + "/right.png");
+  write_png_preview(wrong, images + "/wrong.png");
+  struct Case {
+    const char* name;
+    std::string body;
+    RunOutcome outcome;
+    const char* words;
+  };
+  const std::vector<Case> cases = {
+      {"exits", "echo 'cannot open scene' >&2; exit 3", RunOutcome::crash, "exited with status 3"},
+      {"signal", "kill -SEGV $$", RunOutcome::crash, "killed by signal 11"},
+      {"hangs", "sleep 30", RunOutcome::timeout, "timed out after 2 s"},
+      {"silent", "exit 0", RunOutcome::no_output, "wrote no"},
+      {"empty", ": > \"$2\"", RunOutcome::bad_output, "wrote an empty"},
+      {"garbage", "echo junk > \"$2\"", RunOutcome::bad_output, "not a PNG, TIFF, PFM, HDR or OpenEXR file"},
+      {"wrong_size", "cp " + images + "/wrong.png \"$2\"", RunOutcome::bad_output, "4x4, the scene is 8x6"},
+      {"right", "cp " + images + "/right.png \"$2\"", RunOutcome::ok, ""},
+  };
+  for (const Case& c : cases) {
+    const BackendRun r = run_fake(fake(c.name, c.body), scene);
+    EXPECT_EQ(r.outcome, c.outcome) << c.name << ": " << r.message;
+    EXPECT_NE(r.message.find(c.words), std::string::npos) << c.name << ": " << r.message;
+    EXPECT_EQ(r.message.find('\n'), std::string::npos) << c.name;
+  }
+  const BackendRun exits = run_fake(fake("exits2", "echo 'cannot open scene' >&2; exit 3"), scene);
+  EXPECT_NE(exits.message.find("cannot open scene"), std::string::npos) << "the last line of its output";
+  // A missing program.
+  const std::string missing = write(adsx::testing::fresh_dir("missing"), "missing.json",
+                                    R"({ "adsx_backend": 1, "name": "missing", "command": ["./no-such-renderer", "{out}"] })");
+  EXPECT_EQ(run_fake(missing, scene).outcome, RunOutcome::renderer_missing);
+}
+
+// The placeholders reach the command as argv words: no shell, so a scene path with
+// spaces or quotes arrives intact.
+TEST(CommandBackend, PlaceholdersAreArgvWordsWithoutAShell) {
+  Scene scene = small_scene();
+  const std::string dir = adsx::testing::fresh_dir("argv");
+  const std::string script = write(dir, "render", "#!/bin/sh\nprintf '%s\\n' \"$@\" > \"$PWD/args.txt\"\nexit 1\n");
+  fs::permissions(script, fs::perms::owner_all);
+  const std::string file = write(dir, "argv.json",
+                                 R"({ "adsx_backend": 1, "name": "argv", "command": ["./render", "{width}", "{height}", "{name}", "a b;echo x", "{out}"] })");
+  const std::string work = adsx::testing::fresh_dir("argv work");
+  create_backend(file)->render({scene}, work);
+  std::ifstream in(work + "/args.txt");
+  std::vector<std::string> words;
+  for (std::string w; std::getline(in, w);) words.push_back(w);
+  ASSERT_EQ(words.size(), 5u);
+  EXPECT_EQ(words[0], "8");
+  EXPECT_EQ(words[1], "6");
+  EXPECT_EQ(words[2], "blinn-phong");
+  EXPECT_EQ(words[3], "a b;echo x");
+  EXPECT_EQ(words[4], work + "/out.exr");
+}
+
+TEST(CommandBackend, IsolatedScenesKeepOnlyTheirTerm) {
+  const Scene s = load_scene(std::string(ADSX_SOURCE_DIR) + "/golden/scenes/two-lights-coloured.json");
+  const Scene ambient = isolated_term_scene(s, Component::ambient);
+  EXPECT_TRUE(ambient.effects.ambient);
+  EXPECT_FALSE(ambient.effects.diffuse);
+  EXPECT_FALSE(ambient.effects.specular);
+  const Scene diffuse = isolated_term_scene(s, Component::diffuse);
+  EXPECT_FALSE(diffuse.effects.ambient);
+  EXPECT_TRUE(diffuse.effects.diffuse);
+  EXPECT_FALSE(diffuse.effects.specular);
+  EXPECT_EQ(diffuse.lights[0].diffuse, s.lights[0].diffuse);
+  const Scene specular = isolated_term_scene(s, Component::specular);
+  EXPECT_FALSE(specular.effects.ambient || specular.effects.diffuse);
+  EXPECT_TRUE(specular.effects.specular);
+}
+
+}  // namespace
+}  // namespace adsx

@@ -1,0 +1,203 @@
+// The examples of docs/own-renderer.md, run through adsx: the example ray tracer and the
+// textbook-convention shaders pass; their planted mistakes fail on the right term, and
+// the attribution and the highlight check say what is wrong.
+
+#include "backends/registry.h"
+#include "common/scratch.h"
+#include "compare/compare.h"
+#include "compare/report.h"
+#include "render/renderer.h"
+#include "scene/load.h"
+#include "suite/diagnose.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+namespace adsx {
+namespace {
+
+const std::string source = ADSX_SOURCE_DIR;
+
+// The suite's tolerance sets (golden/suite.json gives every number's reason).
+ToleranceSet float_set() {
+  ToleranceSet t = tolerance_preset("mesh");
+  for (Component c : all_components()) {
+    t[c].fail_percent = 0.05;
+    t[c].edge = EdgePolicy::ignore;
+  }
+  t.geometry.max_pixels = 16;
+  return t;
+}
+
+// The example tracer's backend file, pointing at this build's tracer.
+std::string tracer_file(const std::string& name, const std::string& bug = "", const std::string& output = "png",
+                        bool isolate = true) {
+  const std::string dir = adsx::testing::fresh_dir("tracer-" + name);
+  const std::string path = dir + "/" + name + ".json";
+  std::ofstream(path) << R"({ "adsx_backend": 1, "name": ")" << name << R"(", "command": [")" << ADSX_EXAMPLE_TRACER
+                      << R"(", "{scene}", "{mesh}", "{out}")" << (bug.empty() ? "" : R"(, "--bug", ")" + bug + "\"")
+                      << R"(], "input": "obj", "output": ")" << output << R"(", "terms": "combined", "isolate_terms": )"
+                      << (isolate ? "true" : "false") << " }";
+  return path;
+}
+
+struct Judged {
+  ComparisonResult result;
+  std::string table;  // what adsx compare prints
+};
+
+Judged judge(const std::string& backend_file, const std::string& scene_name, bool diagnose = true) {
+  const Scene scene = load_scene(source + "/golden/scenes/" + scene_name + ".json");
+  const std::unique_ptr<Backend> b = create_backend(backend_file);
+  const BackendRun run = b->render({scene}, adsx::testing::fresh_dir("run-" + b->name() + "-" + scene_name)).at(0);
+  EXPECT_EQ(run.outcome, RunOutcome::ok) << run.message;
+  const Scene compared = b->reference_scene(scene);
+  const Image reference = render(compared);
+  CompareOptions o;
+  o.components.clear();
+  for (Component c : all_components())
+    if (run.terms.renders(c)) o.components.push_back(c);
+  Judged j;
+  j.result = compare_images(reference, run.image, float_set(), o);
+  if (diagnose) {
+    const HighlightCheck h = check_highlight(compared, reference, run.image, j.result.attribution);
+    if (h.present) j.result.notes.push_back(h.line);
+  }
+  j.table = format_table({scene_name, "reference", b->name(), "", "", "", j.result, {}});
+  return j;
+}
+
+std::vector<Component> failing(const ComparisonResult& r) {
+  std::vector<Component> out;
+  for (const ComponentResult& c : r.components)
+    if (c.verdict == Verdict::fail) out.push_back(c.component);
+  return out;
+}
+
+using C = Component;
+
+TEST(ExampleTracer, PassesThroughAnEightBitPngWithIsolatedTerms) {
+  for (const char* scene : {"phong-positional", "spot-attenuation", "two-lights-coloured", "backlit"}) {
+    const Judged j = judge(tracer_file("tracer"), scene);
+    EXPECT_NE(j.result.verdict, Verdict::fail) << scene << "\n" << j.table;
+    EXPECT_EQ(j.result.domain, "srgb8") << "judged in its code values";
+    EXPECT_EQ(j.result.components.size(), 5u) << "every term, from the isolated runs";
+  }
+}
+
+// Each planted mistake fails on its term ("fail <term>: ..." in the table), and the
+// attribution says by how much.
+TEST(ExampleTracer, PlantedMistakesFailOnTheRightTerm) {
+  struct Bug {
+    const char* name;
+    const char* scene;
+    std::vector<Component> fails;
+    int term;  // the attribution's gain that shows it (-1: none), and its value
+    double gain;
+  };
+  const std::vector<Bug> bugs = {
+      {"no-ambient", "phong-positional", {C::ambient, C::combined}, 0, 0.0},
+      {"half-specular", "phong-positional", {C::specular, C::combined}, 2, 0.5},
+      {"diffuse-gain", "phong-positional", {C::diffuse, C::combined}, 1, 1.03},
+      {"blinn-for-phong", "phong-positional", {C::specular, C::combined}, -1, 0.0},
+      {"no-attenuation", "spot-attenuation", {C::diffuse, C::specular, C::combined}, -1, 0.0},
+      {"no-spot", "spot-attenuation", {C::diffuse, C::specular, C::combined}, -1, 0.0},
+  };
+  for (const Bug& bug : bugs) {
+    const Judged j = judge(tracer_file(std::string("tracer-") + bug.name, bug.name), bug.scene);
+    EXPECT_EQ(failing(j.result), bug.fails) << bug.name << "\n" << j.table;
+    for (C c : bug.fails)
+      EXPECT_NE(j.table.find(std::string("fail ") + component_name(c) + ": "), std::string::npos) << bug.name;
+    if (bug.term >= 0) {
+      ASSERT_TRUE(j.result.attribution.present) << bug.name;
+      EXPECT_NEAR(j.result.attribution.gain[bug.term], bug.gain, 0.02) << bug.name << ": " << j.result.attribution.line();
+    }
+  }
+  // The wrong highlight model is named by the highlight check.
+  const Judged blinn = judge(tracer_file("tracer-blinn", "blinn-for-phong"), "phong-positional");
+  EXPECT_NE(blinn.table.find("highlight: looks like Blinn–Phong with n ≈ 40"), std::string::npos) << blinn.table;
+}
+
+// One combined float image (a PFM, no alpha, no term channels): the attribution alone
+// finds a highlight at half strength.
+TEST(ExampleTracer, AttributionFromOneCombinedFloatImage) {
+  const Judged ok = judge(tracer_file("tracer-float", "", "pfm", false), "phong-positional");
+  EXPECT_NE(ok.result.verdict, Verdict::fail) << ok.table;
+  EXPECT_EQ(ok.result.find(C::coverage), nullptr) << "no alpha: coverage not judged";
+  const Judged half = judge(tracer_file("tracer-float-half", "half-specular", "pfm", false), "phong-positional");
+  ASSERT_TRUE(half.result.attribution.present) << half.table;
+  const Attribution& a = half.result.attribution;
+  EXPECT_NEAR(a.gain[2], 0.50, 0.05) << a.line();
+  EXPECT_NEAR(a.gain[0], 1.00, 0.02) << a.line();
+  EXPECT_NEAR(a.gain[1], 1.00, 0.02) << a.line();
+  EXPECT_NE(half.table.find("attribution: ambient ×1.00, diffuse ×1.00, specular ×0.50"), std::string::npos) << half.table;
+  EXPECT_EQ(failing(half.result), (std::vector<C>{C::combined}));
+}
+
+bool gl_available() {
+  static const bool available = !create_backend("opengl")->version().empty();
+  return available;
+}
+
+#define ADSX_NEED_GL()                                                                    \
+  do {                                                                                    \
+    if (!gl_available()) {                                                                \
+      const char* v = std::getenv("ADSX_REQUIRE_RENDERERS");                              \
+      if (v && std::string(v) == "1") FAIL() << "adsx-gl cannot get an OpenGL 4.5 context"; \
+      GTEST_SKIP() << "adsx-gl cannot get an OpenGL 4.5 context";                         \
+    }                                                                                     \
+  } while (0)
+
+TEST(TextbookShaders, ConformAtTheOpenglTolerance) {
+  ADSX_NEED_GL();
+  const std::string shaders = source + "/examples/shaders/";
+  for (const auto& [file, scene] : {std::pair{"phong.json", "phong-positional"}, std::pair{"phong.json", "backlit"},
+                                    std::pair{"blinn-phong.json", "blinn-phong"},
+                                    std::pair{"gouraud.json", "gouraud-textbook"}}) {
+    const Judged j = judge(shaders + file, scene);
+    EXPECT_NE(j.result.verdict, Verdict::fail) << file << " on " << scene << "\n" << j.table;
+  }
+}
+
+TEST(TextbookShaders, CommonMistakesFail) {
+  ADSX_NEED_GL();
+  const std::string mistakes = source + "/examples/shaders/mistakes/";
+  struct Mistake {
+    const char* file;
+    const char* scene;
+    std::vector<Component> fails;
+  };
+  for (const Mistake& m : {Mistake{"no-renormalise.json", "phong-positional", {C::diffuse, C::specular, C::combined}},
+                           Mistake{"reflect-sign.json", "phong-positional", {C::specular, C::combined}},
+                           Mistake{"ungated-specular.json", "backlit", {C::specular, C::combined}},
+                           Mistake{"viewer-at-infinity.json", "gouraud-textbook", {C::diffuse, C::specular, C::combined}}}) {
+    const Judged j = judge(mistakes + m.file, m.scene);
+    EXPECT_EQ(failing(j.result), m.fails) << m.file << "\n" << j.table;
+  }
+  // A shader that does not compile is the user's input: invalid input, with file and line.
+  const std::string dir = adsx::testing::fresh_dir("bad-shader");
+  std::ofstream(dir + "/bad.frag") << "#version 430\nout vec4 c;\nvoid main() { c = undeclared; }\n";
+  std::ofstream(dir + "/bad.json") << R"({ "adsx_backend": 1, "name": "bad", "backend": "opengl", "shaders": { "vertex": ")"
+                                   << source << R"(/examples/shaders/textbook.vert", "fragment": "bad.frag" } })";
+  const Scene scene = load_scene(source + "/golden/scenes/phong-positional.json");
+  const BackendRun run = create_backend(dir + "/bad.json")->render({scene}, adsx::testing::fresh_dir("bad-run")).at(0);
+  EXPECT_EQ(run.outcome, RunOutcome::invalid_input) << run.message;
+  EXPECT_NE(run.message.find(dir + "/bad.frag:3:"), std::string::npos) << run.message;
+  EXPECT_NE(run.message.find("undeclared"), std::string::npos) << run.message;
+}
+
+// What the textbook convention carries: one positional light; the rest is named.
+TEST(TextbookShaders, ScenesBeyondTheConventionAreNotExpressible) {
+  const std::unique_ptr<Backend> b = create_backend(source + "/examples/shaders/phong.json");
+  const TermSupport spot = b->expressibility(load_scene(source + "/golden/scenes/spot-attenuation.json"));
+  EXPECT_EQ(spot.absent(), (std::vector<C>{C::diffuse, C::specular, C::combined}));
+  EXPECT_NE(spot[C::diffuse].reason.find("a spot light"), std::string::npos) << spot[C::diffuse].reason;
+  const TermSupport two = b->expressibility(load_scene(source + "/golden/scenes/two-lights-coloured.json"));
+  EXPECT_NE(two[C::specular].reason.find("2 lights"), std::string::npos) << two[C::specular].reason;
+  EXPECT_TRUE(b->expressibility(load_scene(source + "/golden/scenes/phong-positional.json")).absent().empty());
+}
+
+}  // namespace
+}  // namespace adsx
