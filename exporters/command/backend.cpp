@@ -61,7 +61,9 @@ class CommandBackend final : public Backend {
   }
 
   std::string name() const override { return spec_.name; }
-  std::string renderer_name() const override { return "outside renderer (" + spec_.file + ")"; }
+  std::string renderer_name() const override {
+    return "outside renderer (backend file " + fs::path(spec_.file).filename().string() + ")";
+  }
   bool renders_tessellated() const override { return spec_.obj_input; }
   Scene reference_scene(const Scene& scene) const override {
     return spec_.obj_input ? tessellated_scene(scene, spec_.tessellation) : scene;

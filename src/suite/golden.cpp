@@ -368,7 +368,11 @@ Entries read_provenance(const std::string& path) {
     // Named references, not a structured binding: C++17 lambdas cannot capture those.
     const std::string& name = entry.key();
     const nlohmann::json& v = entry.value();
-    if (!is_backend_spec(name)) throw InputError(path + ": /backends/" + name + ": unknown backend");
+    // A registry spec or a backend file's name ([A-Za-z0-9._-]+, ':' before a mode).
+    const bool valid = !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '_' || ch == '-' || ch == ':';
+    });
+    if (!valid) throw InputError(path + ": /backends/" + name + ": not a backend name");
     const auto text = [&](const char* key) {
       if (!v.contains(key) || !v[key].is_string())
         throw InputError(path + ": /backends/" + name + "/" + key + ": expected a string");
