@@ -36,6 +36,7 @@ BlenderFault fault_from_name(const std::string& name) {
 class BlenderBackend final : public Backend {
  public:
   explicit BlenderBackend(const BackendSettings& settings) : Backend(settings) {
+    refuse_shaders(settings, "blender");
     if (settings.mode == "physical") options_.mode = BlenderMode::physical;
     else if (!settings.mode.empty())
       throw InputError("blender: unknown mode '" + settings.mode + "' (expected physical, or none)");

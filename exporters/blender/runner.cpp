@@ -144,6 +144,8 @@ void finish_scene(BlenderResult& result, std::vector<Job*> jobs, const BlenderOp
                        ? canonical_from_blender_shader(images.front(), s.width, s.height, n)
                        : canonical_from_blender_physical(images, s.width, s.height, n);
     result.outcome = RunOutcome::ok;
+    result.message = std::to_string(jobs.size()) + " render(s) in blender process " +
+                     std::to_string(result.process_index);
   } catch (const ExternalError& e) {
     result.outcome = RunOutcome::bad_output;
     result.message = e.what();

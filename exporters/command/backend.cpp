@@ -58,6 +58,7 @@ class CommandBackend final : public Backend {
   CommandBackend(CommandSpec spec, const BackendSettings& settings) : Backend(settings), spec_(std::move(spec)) {
     if (!settings.mode.empty()) throw InputError(spec_.name + ": a backend file has no modes");
     if (!settings.fault.empty()) throw InputError(spec_.name + ": a backend file has no faults");
+    refuse_shaders(settings, spec_.name);
   }
 
   std::string name() const override { return spec_.name; }
@@ -104,7 +105,9 @@ class CommandBackend final : public Backend {
     return written;
   }
 
-  std::vector<BackendRun> render(const std::vector<Scene>& scenes, const std::string& work_dir) const override {
+  std::vector<BackendRun> render(const std::vector<Scene>& scenes, const std::string& work_dir_arg) const override {
+    // The renderer runs in a scratch directory: the paths it is given must not depend on our cwd.
+    const std::string work_dir = fs::absolute(work_dir_arg).string();
     std::vector<BackendRun> runs;
     for (std::size_t i = 0; i < scenes.size(); ++i)
       runs.push_back(render_scene(scenes[i], scenes.size() == 1 ? work_dir : work_dir + "/" + std::to_string(i)));

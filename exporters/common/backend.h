@@ -17,6 +17,7 @@
 // - A backend that renders the tessellated scene (renders_tessellated) is compared with
 //   the reference's render of reference_scene(scene): the very triangles it drew.
 
+#include "core/error.h"
 #include "exporters/common/expressibility.h"
 #include "exporters/common/process.h"
 #include "image/components.h"
@@ -152,6 +153,11 @@ class Backend {
   // The executable setting, or `default_name` when it is empty.
   std::string executable_or(const std::string& default_name) const {
     return settings_.executable.empty() ? default_name : settings_.executable;
+  }
+  // For constructors of backends that run no user shaders: InputError when given some.
+  static void refuse_shaders(const BackendSettings& settings, const std::string& name) {
+    if (!settings.vertex_shader.empty() || !settings.fragment_shader.empty())
+      throw InputError(name + ": runs no user shaders (only the opengl backend does)");
   }
   // For render(): runs that stop before the renderer, one per scene, when no term of
   // the scene is expressible; returns false then.

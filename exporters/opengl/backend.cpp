@@ -189,7 +189,9 @@ std::vector<std::string> OpenglBackend::write_job(const Scene& tessellated, cons
   return written;
 }
 
-std::vector<BackendRun> OpenglBackend::render(const std::vector<Scene>& scenes, const std::string& work_dir) const {
+std::vector<BackendRun> OpenglBackend::render(const std::vector<Scene>& scenes, const std::string& work_dir_arg) const {
+  // adsx-gl runs inside the work directory: every path it is given must not depend on our cwd.
+  const std::string work_dir = fs::absolute(work_dir_arg).string();
   std::vector<BackendRun> runs(scenes.size());
   std::vector<std::string> jobs;
   std::vector<std::size_t> rendered;  // indices of the scenes with a job

@@ -44,6 +44,7 @@ double trace_seconds(const std::string& log_path) {
 class PovrayBackend final : public Backend {
  public:
   explicit PovrayBackend(const BackendSettings& settings) : Backend(settings) {
+    refuse_shaders(settings, "povray");
     if (!settings.mode.empty() && settings.mode != "sturm")
       throw InputError("povray: unknown mode '" + settings.mode + "' (expected sturm, or none)");
     writer_.fault = fault_from_name(settings.fault);

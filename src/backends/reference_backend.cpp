@@ -15,6 +15,7 @@ namespace {
 class ReferenceBackend final : public Backend {
  public:
   explicit ReferenceBackend(const BackendSettings& settings) : Backend(settings) {
+    refuse_shaders(settings, "reference");
     if (!settings.mode.empty()) throw InputError("reference: unknown mode '" + settings.mode + "' (it has none)");
     if (!settings.fault.empty()) throw InputError("reference: unknown fault '" + settings.fault + "' (it has none)");
   }

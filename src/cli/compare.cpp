@@ -31,11 +31,13 @@ struct CompareArgs {
   std::vector<std::string> components;
   int list_limit = 20;
   bool quiet = false;
+  std::string encoding = "srgb";  // of B when it is an 8-bit picture
 };
 
 // The command line that reproduces this comparison, rebuilt from the parsed options.
 std::string reproduce(const CompareArgs& a) {
   std::string cmd = "adsx compare " + a.file_a + " " + a.file_b + " --tolerances " + a.tolerances;
+  if (a.encoding != "srgb") cmd += " --encoding " + a.encoding;
   if (!a.scene.empty()) cmd += " --scene " + a.scene;
   if (!a.scene_file.empty()) cmd += " --scene-file " + a.scene_file;
   if (a.backend_a != "A" || a.backend_b != "B") cmd += " --backends " + a.backend_a + "," + a.backend_b;
@@ -59,7 +61,8 @@ int run_compare(const CompareArgs& args) {
       options.components.push_back(component_from_name(c, "--component"));
   }
   // Read both files at once (decompression dominates); a read error surfaces from get().
-  auto reading_b = std::async(std::launch::async, [&] { return read_image(args.file_b); });
+  auto reading_b = std::async(std::launch::async,
+                              [&] { return read_comparable_image(args.file_b, args.encoding == "srgb"); });
   const Image a = read_image(args.file_a);
   const Image b = reading_b.get();
   std::vector<std::string> skipped;  // components B does not have (a backend left them out)
@@ -79,9 +82,8 @@ int run_compare(const CompareArgs& args) {
   record.path_b = args.file_b;
   record.command = reproduce(args);
   record.result = compare_images(a, b, tolerances, options);
-  for (const std::string& c : skipped)
-    if (c != "coverage" || b.has_channel("R"))  // no alpha is already noted
-      if (c != "coverage") record.result.notes.push_back(args.file_b + " has no " + c + " channels: not compared");
+  for (const std::string& c : skipped)  // no alpha is noted by compare_images
+    if (c != "coverage") record.result.notes.push_back(args.file_b + " has no " + c + " channels: not compared");
   if (!args.scene_file.empty()) {
     const HighlightCheck h = check_highlight(load_scene(args.scene_file), a, b, record.result.attribution);
     if (h.present) record.result.notes.push_back(h.line);
@@ -107,7 +109,13 @@ void setup_compare(CLI::App& app, int& result) {
   auto backends = std::make_shared<std::string>();
   auto* sub = app.add_subcommand("compare", "Compare two canonical images per lighting component");
   sub->add_option("a", args->file_a, "First image (e.g. the reference), canonical EXR")->required();
-  sub->add_option("b", args->file_b, "Second image, canonical EXR")->required();
+  sub->add_option("b", args->file_b,
+                  "Second image: a canonical EXR, or a renderer's picture (PNG, TIFF, PFM, HDR, RGB(A) EXR): "
+                  "its RGB the combined term, its alpha the coverage")
+      ->required();
+  sub->add_option("--encoding", args->encoding, "B's transfer function when it is stored in 8 bits")
+      ->check(CLI::IsMember({"srgb", "linear"}))
+      ->capture_default_str();
   sub->add_option("-t,--tolerances", args->tolerances,
                   "Preset (exact, float, half, mesh, cross) or tolerance JSON file")
       ->capture_default_str();
@@ -120,7 +128,7 @@ void setup_compare(CLI::App& app, int& result) {
                   "The scene A was rendered from: also check which highlight form and exponent B's has");
   sub->add_option("--backends", *backends, "Names of the two sides, e.g. reference,povray");
   sub->add_option("--component", args->components,
-                  "Compare only these components (repeatable; default all five)");
+                  "Compare only these components (repeatable; default: every component B has)");
   sub->add_option("--list", args->list_limit, "Coverage disagreements to list")->capture_default_str();
   sub->add_flag("-q,--quiet", args->quiet, "Do not print the table");
   sub->callback([args, backends, &result] {

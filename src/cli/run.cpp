@@ -1,7 +1,7 @@
-// adsx run --backend BACKEND SCENE -o OUT.exr [--timeout S] [--threads N]: renders one
-// scene with one backend of the registry into the canonical image (docs/exporters.md),
-// and writes OUT.exr.json next to it (backend, version, outcome, the terms rendered).
-// Prints "<scene>: <backend>: <outcome>: <message>", then one line per term the backend
+// adsx run --backend BACKEND SCENE -o OUT.exr [--timeout S] [--threads N] [--shaders VERT FRAG]
+// [--reference]: renders one scene with one backend of the registry into the canonical
+// image (docs/exporters.md), and writes OUT.exr.json next to it (backend, version,
+// outcome, the terms rendered). Prints "<scene>: <backend>: <outcome>: <message>", then one line per term the backend
 // cannot express, with why. Exit 0 when some term was rendered; 3 when no term of the
 // scene is expressible or the renderer refused the user's input (a shader that does not
 // compile); 4 for every other outcome (renderer missing, timeout, crash, no output, bad
@@ -9,6 +9,8 @@
 // With several scenes and --out-dir DIR, each goes to DIR/<name>.exr; a backend that
 // takes whole batches (Blender) renders them all in one process. The exit code is then
 // the worst of the scenes'. The backend's own files stay in <first output>.<backend>/.
+// --reference also writes OUT.reference.exr, the reference's render of the scene this
+// backend is compared with (the tessellated one for opengl, Blender, an "obj" backend file).
 
 #include "backends/registry.h"
 #include "cli/verbs.h"
@@ -34,9 +36,17 @@ struct RunVerbOptions {
   std::string out_dir;  // several scenes
   double timeout_seconds = 0.0;  // 0: the backend's default
   int threads = 0;               // 0: the backend's default
+  std::vector<std::string> shaders;  // VERT FRAG: a user's GLSL (the opengl backend)
+  bool with_reference = false;       // also write OUT.reference.exr
 };
 
 using Job = std::pair<Scene, std::string>;  // a scene and its output EXR
+
+// OUT.exr -> OUT.reference.exr
+std::string reference_path(const std::string& output) {
+  const std::filesystem::path p(output);
+  return (p.parent_path() / (p.stem().string() + ".reference" + p.extension().string())).string();
+}
 
 // The exit code's order of outcomes: ok < the input's fault (nothing expressible, a
 // user's shader that does not compile) < the renderer's failures.
@@ -45,12 +55,30 @@ int severity(RunOutcome outcome) {
   return outcome == RunOutcome::not_expressible || outcome == RunOutcome::invalid_input ? 1 : 2;
 }
 
+// OUT.reference.exr: the reference's render of what this backend is compared with (the
+// very mesh, for a backend that draws the tessellated scene), for `adsx compare`.
+void write_reference(const Backend& backend, const Job& job) {
+  const std::unique_ptr<Backend> reference = create_backend("reference", BackendSettings{}, "--reference");
+  const std::string path = reference_path(job.second);
+  const BackendRun run = reference->render({backend.reference_scene(job.first)}, "").front();  // it writes no files
+  if (run.outcome != RunOutcome::ok) throw ExternalError(job.first.name + ": reference: " + run.message);
+  write_exr(run.image, path);
+  std::cout << job.first.name << ": reference: " << path << " (" << backend.compared_with() << ")\n";
+}
+
 int run(const RunVerbOptions& opt) {
   if (opt.timeout_seconds < 0.0) throw InputError("--timeout: must be > 0 seconds");
   if (opt.threads < 0) throw InputError("--threads: must be >= 0");
   BackendSettings settings;
   settings.timeout_seconds = opt.timeout_seconds;
   settings.threads = opt.threads;
+  if (!opt.shaders.empty()) {
+    if (opt.shaders.size() != 2) throw InputError("--shaders: expected VERT FRAG, two files");
+    for (const std::string& f : opt.shaders)
+      if (!std::filesystem::is_regular_file(f)) throw InputError("--shaders: " + f + ": no such file");
+    settings.vertex_shader = std::filesystem::absolute(opt.shaders[0]).string();
+    settings.fragment_shader = std::filesystem::absolute(opt.shaders[1]).string();
+  }
   const std::unique_ptr<Backend> backend = create_backend(opt.backend, settings, "--backend");
   if (opt.scenes.size() > 1 && opt.out_dir.empty())
     throw InputError("run: several scenes need --out-dir DIR");
@@ -87,6 +115,7 @@ int run(const RunVerbOptions& opt) {
       std::cerr << line << "\n";
     }
     write_file_atomic(jobs[i].second + ".json", backend_run_json(*backend, jobs[i].first, r));
+    if (opt.with_reference && r.outcome == RunOutcome::ok) write_reference(*backend, jobs[i]);
     if (severity(r.outcome) > severity(worst)) {
       worst = r.outcome;
       worst_line = line;
@@ -111,6 +140,11 @@ void setup_run(CLI::App& app, int& result) {
   sub->add_option("--timeout", opt->timeout_seconds,
                   "Time limit for an external renderer, seconds (default: the backend's own)");
   sub->add_option("--threads", opt->threads, "Threads the renderer may use (default: the backend's own)");
+  sub->add_option("--shaders", opt->shaders, "VERT FRAG: your GLSL in the textbook's conventions (opengl; docs/own-renderer.md)")
+      ->expected(2)
+      ->allow_extra_args(false);  // a vector option would otherwise swallow the scenes after it
+  sub->add_flag("--reference", opt->with_reference,
+                "Also write OUT.reference.exr: the reference's render of what this backend is compared with");
   sub->callback([opt, &result] { result = run(*opt); });
 }
 

@@ -105,9 +105,10 @@ struct Image {
 };
 
 // Reads an OpenEXR file (first part) as float, whatever its name; any other format is an
-// InputError. Channels come in canonical order (canonical_channels, then the optional
-// ones), then the others sorted by name. So is a header claiming more pixels than the file's size can hold (more
-// than 16 M + 1024 per byte samples), before anything that size is allocated.
+// InputError, and so is a header claiming more pixels than the file's size can hold (more
+// than 16 M + 1024 per byte samples), before anything that size is allocated. Channels
+// come in canonical order (canonical_channels, then the optional ones), then the others
+// sorted by name.
 Image read_image(const std::string& path);
 
 // The same for the formats a user's renderer may write (PNG, TIFF, PFM, Radiance HDR, EXR
@@ -116,6 +117,13 @@ Image read_image(const std::string& path);
 // allocated. `stored_8bit`, when given, is set to whether every channel was stored as
 // 8-bit unsigned integers (read as code/255).
 Image read_any_image(const std::string& path, bool* stored_8bit = nullptr);
+
+// What compare takes as B: an OpenEXR as read_image reads it; any other format that
+// read_any_image reads is a renderer's picture: its R G B the combined term, its A (when it
+// has one) the coverage, other channels dropped. A picture stored in 8 bits records its
+// quantisation, sRGB-encoded unless `srgb_8bit` is false. Non-finite values are an
+// InputError.
+Image read_comparable_image(const std::string& path, bool srgb_8bit = true);
 
 // rle is the fast choice for working images (a 1024² canonical image in ~0.05 s, about
 // 2× the size of zip); zip is for stored goldens (smallest, ~0.6 s at 1024²).

@@ -491,6 +491,29 @@ Image read_any_image(const std::string& path, bool* stored_8bit) {
   return std::move(target.image);
 }
 
+Image read_comparable_image(const std::string& path, bool srgb_8bit) {
+  check_readable_file(path);
+  if (has_exr_magic(path)) return read_image(path);
+  bool stored_8bit = false;
+  const Image picture = read_any_image(path, &stored_8bit);
+  for (const char* c : {"R", "G", "B"})
+    if (!picture.has_channel(c)) throw InputError(path + ": has no " + c + " channel (a picture needs R, G and B)");
+  std::vector<std::string> names = {"R", "G", "B"};
+  if (picture.has_channel("A")) names.emplace_back("A");
+  Image out(picture.width, picture.height, names);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const int from = picture.channel_index(names[k]);
+    for (int y = 0; y < out.height; ++y)
+      for (int x = 0; x < out.width; ++x) {
+        const float v = picture.at(x, y, from);
+        if (!std::isfinite(v)) throw InputError(path + ": a value of " + names[k] + " is not finite");
+        out.at(x, y, static_cast<int>(k)) = v;
+      }
+  }
+  if (stored_8bit) out.quantisation = srgb_8bit ? "srgb8" : "linear8";
+  return out;
+}
+
 namespace {
 
 Imf::Compression exr_compression(ExrCompression compression) {

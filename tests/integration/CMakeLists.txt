@@ -43,6 +43,16 @@ adsx_cli_test(run_unknown_backend 3 "--backend: unknown backend 'mitsuba' (expec
               ${adsx} run --backend mitsuba ${src}/golden/scenes/blinn-phong.json -o ${export_out}/x.exr)
 adsx_cli_test(run_unknown_mode 3 "unknown mode 'fast'"
               ${adsx} run --backend opengl:fast ${src}/golden/scenes/blinn-phong.json -o ${export_out}/x.exr)
+set(shaders ${src}/examples/shaders)
+adsx_cli_test(run_shaders_not_opengl 3 "--backend: povray: runs no user shaders (only the opengl backend does)"
+              ${adsx} run --backend povray --shaders ${shaders}/textbook.vert ${shaders}/phong.frag
+              ${src}/golden/scenes/blinn-phong.json -o ${export_out}/x.exr)
+adsx_cli_test(run_shaders_fixed_function 3 "the fixed-function mode runs no shaders"
+              ${adsx} run --backend opengl:fixed-function --shaders ${shaders}/textbook.vert ${shaders}/phong.frag
+              ${src}/golden/scenes/blinn-phong.json -o ${export_out}/x.exr)
+adsx_cli_test(run_shaders_missing_file 3 "--shaders: /nonexistent/phong.frag: no such file"
+              ${adsx} run --backend opengl --shaders ${shaders}/textbook.vert /nonexistent/phong.frag
+              ${src}/golden/scenes/blinn-phong.json -o ${export_out}/x.exr)
 adsx_cli_test(export_povray_partial 0 "classic-materials: specular not expressible, left out: materials 'gold' and 'silver'"
               ${adsx} export --to povray ${src}/golden/scenes/classic-materials.json -o ${export_out}/povray)
 adsx_cli_test(export_opengl 0 "blinn-phong.frag"
@@ -125,4 +135,10 @@ set_tests_properties(cli.golden_check_without_renderers PROPERTIES LABELS "integ
 add_test(NAME cli.report_screenshot
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_screenshot.sh $<TARGET_FILE:adsx>)
 set_tests_properties(cli.report_screenshot PROPERTIES LABELS "integration;cli;report" TIMEOUT 300
+                     SKIP_RETURN_CODE 77)
+# docs/own-renderer.md's steps as a user types them: the example tracer and shaders pass,
+# planted mistakes fail on the right term. The shader half needs OpenGL (77 without it).
+add_test(NAME cli.own_renderer_steps
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/own_renderer.sh ${adsx} ${src} $<TARGET_FILE:adsx-tracer>)
+set_tests_properties(cli.own_renderer_steps PROPERTIES LABELS "integration;cli;examples" TIMEOUT 300
                      SKIP_RETURN_CODE 77)

@@ -86,6 +86,32 @@ TEST(ImageIo, OnlyOpenExrIsReadWhateverTheName) {
   EXPECT_EQ(back.at(1, 1, 1), 0.0f);
 }
 
+TEST(ImageIo, ComparableImageIsACanonicalExrOrARenderersPicture) {
+  // A canonical EXR comes back as it is, with every term.
+  Image canonical(2, 2, canonical_channels());
+  canonical.at(1, 0, canonical.channel_index("specular.G")) = 0.25f;
+  const std::string exr = temp_path("canonical.exr");
+  write_exr(canonical, exr, ExrCompression::zip);
+  const Image same = read_comparable_image(exr);
+  EXPECT_EQ(same.channels, canonical.channels);
+  EXPECT_EQ(same.at(1, 0, same.channel_index("specular.G")), 0.25f);
+  EXPECT_EQ(same.quantisation, "");
+  // An 8-bit PNG is the combined term in code values, its transfer function recorded.
+  Image img(3, 2, {"R", "G", "B"});
+  img.at(2, 1, 1) = 0.5f;
+  const std::string png = temp_path("picture.png");
+  write_png_preview(img, png, 1.0, "R", "G", "B");
+  const Image srgb = read_comparable_image(png);
+  EXPECT_EQ(srgb.channels, (std::vector<std::string>{"R", "G", "B", "A"}));  // the preview writes alpha
+  EXPECT_EQ(srgb.quantisation, "srgb8");
+  EXPECT_FLOAT_EQ(srgb.at(2, 1, 1), 188.0f / 255.0f);  // sRGB(0.5) = 0.7354 -> code 188
+  EXPECT_EQ(read_comparable_image(png, false).quantisation, "linear8");
+  // A picture without colour is named, not misread.
+  const std::string text = temp_path("not-an-image.png");
+  std::ofstream(text) << "P5 not a picture";
+  EXPECT_THROW(read_comparable_image(text), InputError);
+}
+
 // Rewrites both windows of an EXR header in place to (0,0)-(w-1,h-1).
 void patch_windows(const std::string& path, int w, int h) {
   std::fstream f(path, std::ios::binary | std::ios::in | std::ios::out);
