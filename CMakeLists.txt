@@ -2,8 +2,8 @@ cmake_minimum_required(VERSION 3.25)
 project(adsx VERSION 0.1.0 LANGUAGES CXX)
 
 # adsx: cross-validation harness for the ambient/diffuse/specular lighting model.
-# One target per module; the dependency arrows of DESIGN.md ("Layout") are the
-# target_link_libraries below, so a forbidden include fails to link.
+# One target per module; the dependency arrows of docs/architecture.md are the
+# target_link_libraries of each module's CMakeLists.txt.
 
 option(ADSX_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(ADSX_BUILD_TESTS "Build the GoogleTest unit tests" ON)

@@ -162,7 +162,7 @@ def build_ads_material(job, material):
     attribute.attribute_type = "GEOMETRY"
     attribute.attribute_name = NORMAL_ATTRIBUTE
     n_raw = g.vec("NORMALIZE", attribute.outputs["Vector"])
-    # The model's normal faces the viewer: flipped when N.V < 0 (DESIGN.md).
+    # The model's normal faces the viewer: flipped when N.V < 0 (docs/model.md).
     flip = g.math("SUBTRACT", 1.0,
                   g.math("MULTIPLY", 2.0, g.math("LESS_THAN", g.vec("DOT_PRODUCT", n_raw, V), 0.0)))
     if job.get("fault") == "no_normal_flip":

@@ -8,4 +8,4 @@ add_library(adsx_compare STATIC
   tolerances.cpp
   verdict.cpp)
 target_link_libraries(adsx_compare PUBLIC adsx_core adsx_image Threads::Threads
-                      PRIVATE nlohmann_json::nlohmann_json)
+                      PRIVATE adsx_json nlohmann_json::nlohmann_json)

@@ -1,12 +1,12 @@
 #include "compare/tolerances.h"
 
 #include "core/error.h"
+#include "json/strict.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <filesystem>
 
 namespace adsx {
 
@@ -24,6 +24,8 @@ const char* edge_policy_name(EdgePolicy policy) {
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
+// Tolerance files are a few hundred bytes; anything near this is not one.
+constexpr std::uintmax_t max_tolerance_file_bytes = 1 << 20;
 
 // Numeric anchors of the presets (docs/comparing.md explains each).
 constexpr double float_eps = 1.1920928955078125e-7;  // 2^-23, one float ULP at 1.0
@@ -163,15 +165,7 @@ const std::vector<std::string>& tolerance_preset_names() {
 ToleranceSet tolerance_preset(const std::string& name) { return make_preset(name); }
 
 ToleranceSet parse_tolerances(const std::string& json_text, const std::string& file) {
-  json root;
-  try {
-    root = json::parse(json_text);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    for (char& c : what)
-      if (c == '\n') c = ' ';
-    throw InputError(file + ": not valid JSON: " + what);
-  }
+  const json root = strict::parse_document(json_text, file, max_tolerance_file_bytes, "tolerance file");
   if (!root.is_object()) throw InputError(file + ": expected a JSON object");
   ToleranceSet set;
   if (root.contains("base")) {
@@ -204,16 +198,12 @@ ToleranceSet parse_tolerances(const std::string& json_text, const std::string& f
 ToleranceSet load_tolerances(const std::string& preset_or_path) {
   for (const std::string& n : tolerance_preset_names())
     if (n == preset_or_path) return make_preset(n);
-  std::ifstream f(preset_or_path, std::ios::binary);
-  if (!f) {
-    if (preset_or_path.find('.') == std::string::npos &&
-        preset_or_path.find('/') == std::string::npos)
-      make_preset(preset_or_path);  // throws the "unknown preset" message
-    throw InputError(preset_or_path + ": cannot open tolerance file");
-  }
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parse_tolerances(ss.str(), preset_or_path);
+  // A word that names no file and looks like no path was meant as a preset.
+  if (!std::filesystem::exists(preset_or_path) && preset_or_path.find('.') == std::string::npos &&
+      preset_or_path.find('/') == std::string::npos)
+    make_preset(preset_or_path);  // throws the "unknown preset" message
+  return parse_tolerances(strict::read_file_limited(preset_or_path, max_tolerance_file_bytes, "tolerance file"),
+                          preset_or_path);
 }
 
 std::string tolerances_to_json(const ToleranceSet& set) {

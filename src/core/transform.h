@@ -35,7 +35,7 @@ class Transform {
   glm::dmat4 m_inv_{1.0};
 };
 
-// world_from_object = translate · Rz · Ry · Rx · scale (SCENE-FORMAT.md): x rotation is
+// world_from_object = translate · Rz · Ry · Rx · scale (docs/scene-format.md): x rotation is
 // applied first, right-hand rule, angles in degrees. The inverse is built exactly from
 // the inverted factors rather than by a general matrix inverse.
 Transform make_world_from_object(const Vec3& scale, const Vec3& rotate_deg, const Vec3& translate);

@@ -287,12 +287,11 @@ std::string without_id(const std::string& what) {
   return close == std::string::npos ? what : what.substr(close + 2);
 }
 
-// --- parsing, with duplicate keys found on the way ----------------------------------
-
 // nlohmann keeps the last of two equal keys without a word. This SAX pass, run before
 // the DOM parse, keeps the path to the value being parsed and reports the second
-// occurrence of a key, and any syntax error with the place it happened. (A separate pass rather than a parser callback: the callback
-// parser trips a false -Warray-bounds in g++ 12 with JSON_DIAGNOSTICS.)
+// occurrence of a key, and any syntax error with the place it happened. (A separate
+// pass rather than a parser callback: the callback parser trips a false -Warray-bounds
+// in g++ 12 with JSON_DIAGNOSTICS.)
 class SyntaxPass : public nlohmann::json_sax<json> {
  public:
   explicit SyntaxPass(Problems& p) : problems_(p) {}
@@ -396,6 +395,19 @@ std::optional<json> parse_strict(const std::string& text, std::uintmax_t max_byt
     p.add("", "not valid JSON: " + without_id(e.what()));
     return std::nullopt;
   }
+}
+
+json parse_document(const std::string& text, const std::string& file, std::uintmax_t max_bytes,
+                    const std::string& kind) {
+  Problems p;
+  std::optional<json> parsed = parse_strict(text, max_bytes, kind, p);
+  // A duplicate key leaves a document (with the last value) and a problem: refused too.
+  if (!parsed || !p.empty()) throw JsonError(file, p.take());
+  return std::move(*parsed);
+}
+
+json load_document(const std::string& path, std::uintmax_t max_bytes, const std::string& kind) {
+  return parse_document(read_file_limited(path, max_bytes, kind), path, max_bytes, kind);
 }
 
 std::string read_file_limited(const std::string& path, std::uintmax_t max_bytes, const std::string& kind) {

@@ -1,5 +1,6 @@
 #pragma once
-// The strict JSON reader every adsx input file goes through (scenes, backend files):
+// The strict JSON reader every adsx input file goes through (scenes, backend files,
+// tolerance files, golden/suite.json, provenance, suite results for merge):
 // an explicit walk over the document in the style of pbrt's ReportUnused and Mitsuba's
 // "unreferenced properties". Conventions:
 // - Every problem is collected with the JSON pointer (RFC 6901) of the value at fault and
@@ -161,11 +162,20 @@ void with_object(const Json& v, const std::string& pointer, Problems& p, Body bo
 }
 
 // The document of `text`, after a first pass that reports duplicate keys, numbers too
-// large for a double and syntax errors into `p` (then it returns nullopt). `kind` names
+// large for a double and syntax errors into `p`; nullopt after a syntax error, the
+// document (last value wins) after a duplicate key, so that a reader can go on and report
+// the rest. `kind` names
 // the format in messages ("scene file"): an empty text or one over max_bytes is a
 // problem of the file.
 std::optional<Json> parse_strict(const std::string& text, std::uintmax_t max_bytes, const std::string& kind,
                                  Problems& p);
+// parse_strict for a whole file's text: the document, or a JsonError that lists every
+// problem of `file` (a duplicate key with its pointer among them).
+Json parse_document(const std::string& text, const std::string& file, std::uintmax_t max_bytes,
+                    const std::string& kind);
+// read_file_limited, then parse_document.
+Json load_document(const std::string& path, std::uintmax_t max_bytes, const std::string& kind);
+
 // The bytes of a file of at most max_bytes; a missing file, a directory, an unreadable or
 // oversized one throws JsonError naming it.
 std::string read_file_limited(const std::string& path, std::uintmax_t max_bytes, const std::string& kind);

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "exporters/common/process.h"
 #include "image/image.h"
+#include "json/strict.h"
 #include "render/renderer.h"
 #include "scene/load.h"
 
@@ -31,6 +32,9 @@ namespace fs = std::filesystem;
 using Entries = std::vector<std::pair<std::string, GoldenProvenance>>;
 
 namespace {
+
+// A provenance file is a few kilobytes per case.
+constexpr std::uintmax_t max_provenance_bytes = 1 << 20;
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -356,12 +360,7 @@ std::string golden_provenance_path(const std::string& images_dir, const std::str
 Entries read_provenance(const std::string& path) {
   Entries entries;
   if (!fs::exists(path)) return entries;
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_text(path));
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path + ": not valid JSON (" + e.what() + ")");
-  }
+  const nlohmann::json j = strict::load_document(path, max_provenance_bytes, "provenance file");
   if (!j.is_object() || !j.contains("backends") || !j["backends"].is_object())
     throw InputError(path + ": expected an object with \"backends\"");
   for (const auto& entry : j["backends"].items()) {

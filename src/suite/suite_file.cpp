@@ -4,6 +4,7 @@
 
 #include "backends/registry.h"
 #include "core/error.h"
+#include "json/strict.h"
 
 #include <nlohmann/json.hpp>
 
@@ -20,6 +21,9 @@ namespace adsx {
 namespace {
 
 using nlohmann::json;
+
+// golden/suite.json is tens of kilobytes; a file near this is not one.
+constexpr std::uintmax_t max_suite_file_bytes = 16 << 20;
 
 [[noreturn]] void fail_at(const std::string& file, const std::string& pointer,
                           const std::string& what) {
@@ -225,12 +229,7 @@ const BackendCase* SuiteCase::find(const std::string& backend) const {
 }
 
 SuiteFile parse_suite(const std::string& json_text, const std::string& file) {
-  json root;
-  try {
-    root = json::parse(json_text);
-  } catch (const json::parse_error& e) {
-    throw InputError(file + ": malformed JSON at byte " + std::to_string(e.byte));
-  }
+  const json root = strict::parse_document(json_text, file, max_suite_file_bytes, "suite file");
   check_keys(root, {"adsx_suite", "description", "tolerance_sets", "cases"}, file, "");
   const json& version = required(root, "adsx_suite", file, "");
   if (version != 1) fail_at(file, "/adsx_suite", "must be 1");
@@ -258,11 +257,7 @@ SuiteFile parse_suite(const std::string& json_text, const std::string& file) {
 }
 
 SuiteFile load_suite(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path)) throw InputError(path + ": cannot read the suite file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_suite(text.str(), path);
+  return parse_suite(strict::read_file_limited(path, max_suite_file_bytes, "suite file"), path);
 }
 
 std::vector<SuiteCase> filter_cases(const std::vector<SuiteCase>& cases, const std::string& glob) {

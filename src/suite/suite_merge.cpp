@@ -6,6 +6,7 @@
 
 #include "compare/report.h"
 #include "core/error.h"
+#include "json/strict.h"
 #include "suite/suite_merge.h"
 
 #include <nlohmann/json.hpp>
@@ -26,14 +27,10 @@ using nlohmann::json;
 
 json read_shard(const std::string& dir) {
   const std::string path = (fs::path(dir) / "results.json").string();
-  std::ifstream f(path);
-  if (!f) throw InputError(path + ": cannot read (is " + dir + " an adsx suite --out directory?)");
-  json j;
-  try {
-    j = json::parse(f);
-  } catch (const json::exception& e) {
-    throw InputError(path + ": not valid JSON: " + e.what());
-  }
+  if (!fs::is_regular_file(path)) throw InputError(path + ": cannot read (is " + dir + " an adsx suite --out directory?)");
+  // A suite's results are a few megabytes; a shard of a much larger suite still fits.
+  constexpr std::uintmax_t max_results_bytes = 1ull << 30;
+  const json j = strict::load_document(path, max_results_bytes, "suite results file");
   if (!j.is_object() || !j.contains("results") || !j["results"].is_array())
     throw InputError(path + ": /results: missing, expected the array of units");
   for (const json& unit : j["results"])

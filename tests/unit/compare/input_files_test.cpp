@@ -147,5 +147,17 @@ TEST(Tolerances, BadFilesNameTheKey) {
             "t.json: /default/edge: expected \"strict\", \"ignore\" or \"position_tolerance\"");
 }
 
+// nlohmann keeps the last of two equal keys: a file that says "fail" twice must not
+// quietly judge with the second.
+TEST(Tolerances, ADuplicateKeyIsRefusedWithItsPointer) {
+  try {
+    parse_tolerances(R"({"components": {"diffuse": {"fail": 0.1, "fail": 0.5}}})", "t.json");
+    FAIL() << "accepted a duplicate key";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "t.json: /components/diffuse/fail: duplicate key (only the last one would be used)")
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace adsx

@@ -4,6 +4,7 @@
 // on the committed goldens with no renderer on PATH, and fails (naming the case and
 // backend) for a corrupted golden or a scene changed without its golden.
 
+#include "core/error.h"
 #include "image/image.h"
 #include "render/renderer.h"
 #include "scene/load.h"
@@ -131,6 +132,27 @@ TEST_F(GoldenStore, UpdateWritesNewGoldenWithProvenance) {
   EXPECT_EQ(entries[0].second.command, "golden_test");
   EXPECT_EQ(entries[0].second.adsx_commit, "unknown");  // no git_dir given
   EXPECT_TRUE(entries[0].second.half_channels.empty());  // the reference writes float
+}
+
+TEST_F(GoldenStore, AProvenanceFileWithADuplicateKeyIsRefused) {
+  update_goldens(cases(), update_options());
+  const std::string provenance = golden_provenance_path(images(), "control");
+  std::ifstream in(provenance);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string twice = text.str();
+  const std::size_t at = twice.find("\"scene_hash\"");
+  ASSERT_NE(at, std::string::npos) << twice;
+  twice.insert(at, "\"scene_hash\": \"0\", ");
+  std::ofstream(provenance, std::ios::trunc) << twice;
+  try {
+    read_provenance(provenance);
+    FAIL() << "accepted a duplicate key";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("provenance.json: /backends/reference/scene_hash: duplicate key"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(GoldenStore, UnchangedGoldenIsNotRewritten) {

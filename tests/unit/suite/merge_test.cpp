@@ -76,5 +76,16 @@ TEST(SuiteMerge, MissingOrMalformedResultsAreErrors) {
   EXPECT_THROW(merge_suite_results({}, shard("out_h", "")), InputError);
 }
 
+TEST(SuiteMerge, ADuplicateKeyInAShardIsRefusedWithItsPointer) {
+  const std::string twice = shard("dup", unit("x", "povray", true, false).insert(1, "\"meets\": false, "));
+  try {
+    merge_suite_results({twice}, shard("out_dup", ""));
+    FAIL() << "accepted a duplicate key";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("results.json: /results/0/meets: duplicate key"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace adsx

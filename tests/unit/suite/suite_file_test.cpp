@@ -116,7 +116,14 @@ TEST(SuiteFile, CaseErrorsNameTheirPointer) {
   EXPECT_NE(error_of(bad_component).find("/cases/1/backends/blender/components/1"), std::string::npos);
 
   EXPECT_NE(error_of("{ \"adsx_suite\": 2, \"cases\": [] }").find("/adsx_suite: must be 1"), std::string::npos);
-  EXPECT_NE(error_of("{ \"cases\": [").find("malformed JSON"), std::string::npos);
+  EXPECT_NE(error_of("{ \"cases\": [").find("not valid JSON"), std::string::npos);
+}
+
+TEST(SuiteFile, ADuplicateKeyIsRefusedWithItsPointer) {
+  std::string twice = suite_text();
+  twice.replace(twice.find(R"("expect": "pass")"), 16, R"("expect": "pass", "expect": "pass")");
+  EXPECT_NE(error_of(twice).find("dir/suite.json: /cases/0/backends/blender/expect: duplicate key"), std::string::npos)
+      << error_of(twice);
 }
 
 TEST(SuiteFile, TheGoldenSuiteLoadsAndNamesExistingScenes) {
