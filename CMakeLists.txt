@@ -51,6 +51,21 @@ if(ADSX_SANITIZE)
   target_link_options(adsx_config INTERFACE -fsanitize=address,undefined)
 endif()
 
+# adsx_module_headers(target prefix): `target` exports its own folder and nothing else,
+# as "<prefix>/x.h" ("geometry/torus.h", "exporters/povray/writer.h"). The folder is
+# linked into build/include/<target>/<prefix> and that directory is the target's include
+# path, which travels with target_link_libraries: a module sees the headers of the
+# modules it links and no others, so a forbidden include does not compile
+# (tests/arrows/).
+function(adsx_module_headers target prefix)
+  set(root ${CMAKE_BINARY_DIR}/include/${target})
+  get_filename_component(parent ${root}/${prefix} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  file(REMOVE ${root}/${prefix})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${root}/${prefix} SYMBOLIC)
+  target_include_directories(${target} PUBLIC ${root})
+endfunction()
+
 if(ADSX_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

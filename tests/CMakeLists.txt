@@ -4,6 +4,8 @@ foreach(module core geometry shading scene image render compare exporters blende
     add_subdirectory(unit/${module})
   endif()
 endforeach()
+# The module arrows, enforced (tests/arrows/).
+add_subdirectory(arrows)
 foreach(dir integration stability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -2,6 +2,7 @@
 # the helper adsx-gl, the child process that owns every GL call, links libEGL only and is
 # built when the EGL and GL headers are there (libegl-dev, libgl-dev).
 add_library(adsx_opengl STATIC backend.cpp gl_job.cpp runner.cpp shaders.cpp)
+adsx_module_headers(adsx_opengl exporters/opengl)
 target_link_libraries(adsx_opengl PUBLIC adsx_exporters_common adsx_geometry adsx_image adsx_shading
                       PRIVATE adsx_json nlohmann_json::nlohmann_json)
 set_property(GLOBAL APPEND PROPERTY ADSX_BACKEND_LIBRARIES adsx_opengl)

@@ -2,7 +2,7 @@
 # Each exporters/<backend>/ folder appends its library to the global property
 # ADSX_BACKEND_LIBRARIES, so adding a backend changes nothing here.
 add_library(adsx_backends STATIC registry.cpp reference_backend.cpp)
+adsx_module_headers(adsx_backends backends)
 get_property(backend_libraries GLOBAL PROPERTY ADSX_BACKEND_LIBRARIES)
-target_include_directories(adsx_backends PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(adsx_backends PUBLIC adsx_exporters_common ${backend_libraries}
                       PRIVATE adsx_render adsx_config)

@@ -2,6 +2,7 @@
 # ADSX_VERB_<NAME> definitions tell main.cpp which ones to register.
 file(GLOB verb_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(adsx ${verb_sources})
+adsx_module_headers(adsx cli)
 foreach(src IN LISTS verb_sources)
   get_filename_component(verb ${src} NAME_WE)
   string(TOUPPER ${verb} VERB)

@@ -7,5 +7,6 @@ add_library(adsx_compare STATIC
   report_images.cpp
   tolerances.cpp
   verdict.cpp)
+adsx_module_headers(adsx_compare compare)
 target_link_libraries(adsx_compare PUBLIC adsx_core adsx_image Threads::Threads
                       PRIVATE adsx_json nlohmann_json::nlohmann_json)

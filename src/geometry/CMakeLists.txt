@@ -1,5 +1,6 @@
 add_library(adsx_geometry STATIC torus.cpp torus_mesh.cpp mesh_accel.cpp
   torus_packet.cpp torus_packet_sse2.cpp)
+adsx_module_headers(adsx_geometry geometry)
 target_link_libraries(adsx_geometry PUBLIC adsx_core)
 # The torus packet in wider instruction sets, each in its own file with its own flags;
 # torus_packet.cpp picks one at run time from what the CPU reports. No -mfma: the

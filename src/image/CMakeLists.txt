@@ -1,10 +1,11 @@
 # Canonical images through OpenEXR, previews through libpng, linked directly.
 add_library(adsx_image STATIC image_io.cpp components.cpp oiio_plugin_loader.cpp)
+adsx_module_headers(adsx_image image)
 target_link_libraries(adsx_image PUBLIC adsx_core
                       PRIVATE OpenEXR::OpenEXR PNG::PNG ${CMAKE_DL_LIBS})
 # OpenImageIO as a plugin, loaded on first use (oiio_plugin.h), next to the adsx binary.
 add_library(adsx_oiio MODULE oiio_plugin.cpp)
-target_include_directories(adsx_oiio PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(adsx_oiio PRIVATE ${CMAKE_BINARY_DIR}/include/adsx_image)
 target_link_libraries(adsx_oiio PRIVATE adsx_config OpenImageIO::OpenImageIO)
 set_target_properties(adsx_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
                       CXX_VISIBILITY_PRESET hidden)
