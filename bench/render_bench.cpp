@@ -3,6 +3,7 @@
 // --benchmark_report_aggregates_only=true
 
 #include "render/renderer.h"
+#include "render/tuning.h"
 #include "scene/load.h"
 
 #include <benchmark/benchmark.h>
@@ -27,7 +28,7 @@ adsx::Scene default_scene() { return scene_at_1024("phong-positional.json"); }
 void run(benchmark::State& state, const adsx::Effects& effects, bool coherent = true,
          const char* packet_variant = "", bool reuse_pixels = true,
          const adsx::Scene& scene = default_scene()) {
-  adsx::RenderOptions options;
+  adsx::TunedRenderOptions options;
   options.threads = static_cast<int>(state.range(0));
   options.force_effects = effects;
   options.coherent_primary_rays = coherent;

@@ -1,5 +1,5 @@
 // The cost of the shading edge cases of docs/model.md against an ordinary pixel: each
-// must stay within 2× (docs/performance.md, "Shading edge cases"). One "pixel" is the
+// must stay within 2× (docs/performance-log.md, "Shading edge cases"). One "pixel" is the
 // light loop's work for one light: N·L, the highlight cosine, c^n and the attenuation.
 
 #include "shading/ads.h"

@@ -137,7 +137,7 @@ std::vector<GlJobRun> run_gl_jobs(const std::vector<std::string>& job_paths, con
     process.set_env = options.set_env;
     if (options.threads > 0) process.set_env.emplace_back("LP_NUM_THREADS", std::to_string(options.threads));
     // Mesa's shader cache in the work directory, never under $HOME: jobs of a batch that
-    // share a program skip llvmpipe's JIT (the suite's 23 scenes: 1.6 s instead of 2.6 s).
+    // share a program skip llvmpipe's JIT (docs/performance-log.md).
     process.set_env.emplace_back("MESA_SHADER_CACHE_DIR", fs::absolute(work_dir).string() + "/mesa-shader-cache");
     const ProcessResult p = run_process({options.helper, manifest}, process);
     std::vector<Entry> left;

@@ -4,7 +4,7 @@
 // into --out. Exit 0 when the study ran (skipped peers are notes), 3 for bad input.
 
 #include "backends/registry.h"
-#include "bench/accuracy.h"
+#include "accuracy/accuracy.h"
 #include "cli/verbs.h"
 #include "core/error.h"
 #include "scene/load.h"

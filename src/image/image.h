@@ -11,6 +11,8 @@
 // 260 shared libraries cost ~0.2 s to load, is a plugin loaded only by what needs it
 // (image/oiio_plugin.h). This header exposes none of them.
 
+#include "core/atomic_file.h"
+
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
@@ -24,9 +26,8 @@ namespace adsx {
 // A fixed-size float array that starts as zeros. Large buffers (>= 2 MiB) are their own
 // anonymous mapping marked for transparent huge pages: the kernel zeroes pages only when
 // first touched, so the render threads fault in their own tiles, and one 2 MiB fault
-// replaces 512 small ones. On the project's VM (2026-12-15) a small-page fault cost
-// ~15 µs: zeroing 54 MB (a 1024² canonical image) took 200 ms with 4 KiB pages, 4.5 ms
-// with 2 MiB pages (docs/performance.md). Small buffers come from calloc.
+// replaces 512 small ones (docs/performance.md has what that saves). Small buffers come
+// from calloc.
 // The mapping of the last large buffer released (up to 128 MiB) is kept, not returned
 // to the kernel, for the next for_overwrite of the same size.
 class PixelBuffer {
@@ -105,8 +106,8 @@ struct Image {
 };
 
 // Reads an OpenEXR file (first part) as float, whatever its name; any other format is an
-// InputError, and so is a header claiming more pixels than the file's size can hold (more
-// than 16 M + 1024 per byte samples), before anything that size is allocated. Channels
+// InputError, and so is a header claiming more samples than a file of its size can hold
+// (16 M, plus 1024 per byte of file), before anything that size is allocated. Channels
 // come in canonical order (canonical_channels, then the optional ones), then the others
 // sorted by name.
 Image read_image(const std::string& path);
@@ -129,11 +130,11 @@ Image read_comparable_image(const std::string& path, bool srgb_8bit = true);
 // 2× the size of zip); zip is for stored goldens (smallest, ~0.6 s at 1024²).
 enum class ExrCompression { none, zip, piz, rle };
 
-// Writes a single-part float32 EXR. The file is written to a temporary name in the same
-// directory and renamed into place, so a reader never sees half a file and a killed
-// writer leaves the old file intact. Throws InputError when the path is unwritable.
+// Writes a single-part float32 EXR, atomically (core/atomic_file.h): a reader never sees
+// half a file and a killed writer leaves the old file intact. Throws InputError when the
+// path is unwritable.
 void write_exr(const Image& image, const std::string& path,
-               ExrCompression compression = ExrCompression::zip);
+               ExrCompression compression = ExrCompression::zip, const BeforeRename& before_rename = nullptr);
 
 // An 8-bit sRGB PNG of three channels (default R,G,B), multiplied by `exposure`,
 // clamped to [0,1], encoded with the exact sRGB transfer function. Pixels with zero
@@ -146,8 +147,9 @@ void write_png_preview(const Image& image, const std::string& path, double expos
 double srgb_encode(double linear);
 double srgb_decode(double encoded);
 
-// Writes bytes to `path` through a temporary file and a rename (used for every golden).
-void write_file_atomic(const std::string& path, const std::string& bytes);
+// Writes bytes to `path` atomically (core/atomic_file.h).
+void write_file_atomic(const std::string& path, const std::string& bytes,
+                       const BeforeRename& before_rename = nullptr);
 
 // Versions of the image libraries: OpenEXR reads and writes canonical images, e.g.
 // "3.1.5"; OpenImageIO (loaded on first use, see image/oiio_plugin.h) does the rest, e.g.

@@ -26,7 +26,6 @@
 #include <system_error>
 #include <sys/mman.h>
 #include <thread>
-#include <unistd.h>
 
 namespace adsx {
 
@@ -140,15 +139,6 @@ std::string one_line(std::string s) {
   return s;
 }
 
-// A temporary name next to `path`, unique per process, keeping the extension so that
-// tools that look at it still know the format.
-std::string temporary_name(const std::string& path) {
-  const fs::path p(path);
-  return (p.parent_path() / ("." + p.stem().string() + ".tmp" + std::to_string(::getpid()) +
-                             p.extension().string()))
-      .string();
-}
-
 void check_output_directory(const std::string& path) {
   const fs::path p(path);
   if (path.empty()) throw InputError("output path is empty");
@@ -157,15 +147,6 @@ void check_output_directory(const std::string& path) {
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
   if (!fs::is_directory(dir, ec))
     throw InputError(path + ": directory " + dir.string() + " does not exist");
-}
-
-void rename_into_place(const std::string& tmp, const std::string& path) {
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(path + ": cannot write: " + ec.message());
-  }
 }
 
 // The most samples a file of `file_size` bytes can plausibly decode to. No compression
@@ -553,16 +534,16 @@ void encode_exr(const Image& image, std::ofstream& file, const std::string& name
 
 }  // namespace
 
-void write_exr(const Image& image, const std::string& path, ExrCompression compression) {
+void write_exr(const Image& image, const std::string& path, ExrCompression compression,
+               const BeforeRename& before_rename) {
   check_output_directory(path);
   if (image.width <= 0 || image.height <= 0 || image.channels.empty())
     throw InputError(path + ": cannot write an image without pixels");
   use_exr_threads();
-  const std::string tmp = temporary_name(path);
-  std::string error;
-  {
+  write_atomically(path, [&](const std::string& tmp) {
     std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
     if (!file) throw InputError(path + ": cannot write: cannot create " + tmp);
+    std::string error;
     try {
       encode_exr(image, file, tmp, compression);
     } catch (const std::exception& e) {
@@ -570,13 +551,8 @@ void write_exr(const Image& image, const std::string& path, ExrCompression compr
     }
     file.flush();
     if (error.empty() && !file) error = "write failed";
-  }
-  if (!error.empty()) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw InputError(path + ": cannot write: " + error);
-  }
-  rename_into_place(tmp, path);
+    if (!error.empty()) throw InputError(path + ": cannot write: " + error);
+  }, before_rename);
 }
 
 double srgb_encode(double linear) {
@@ -616,32 +592,24 @@ void write_png_preview(const Image& image, const std::string& path, double expos
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGBA;
-  const std::string tmp = temporary_name(path);
-  if (!png_image_write_to_file(&png, tmp.c_str(), 0, bytes.data(), 0, nullptr)) {
-    const std::string message = png.message;
-    png_image_free(&png);
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw InputError(path + ": cannot write: " + one_line(message));
-  }
-  rename_into_place(tmp, path);
+  write_atomically(path, [&](const std::string& tmp) {
+    if (!png_image_write_to_file(&png, tmp.c_str(), 0, bytes.data(), 0, nullptr)) {
+      const std::string message = png.message;
+      png_image_free(&png);
+      throw InputError(path + ": cannot write: " + one_line(message));
+    }
+  });
 }
 
-void write_file_atomic(const std::string& path, const std::string& bytes) {
+void write_file_atomic(const std::string& path, const std::string& bytes, const BeforeRename& before_rename) {
   check_output_directory(path);
-  const std::string tmp = temporary_name(path);
-  {
+  write_atomically(path, [&](const std::string& tmp) {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) throw InputError(path + ": cannot write");
     f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     f.flush();
-    if (!f) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError(path + ": cannot write");
-    }
-  }
-  rename_into_place(tmp, path);
+    if (!f) throw InputError(path + ": cannot write");
+  }, before_rename);
 }
 
 std::string openexr_version() { return OPENEXR_VERSION_STRING; }

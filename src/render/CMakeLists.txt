@@ -1,4 +1,5 @@
-add_library(adsx_render STATIC renderer.cpp lane_variants.cpp lanes_baseline.cpp)
+add_library(adsx_render STATIC renderer.cpp prepare.cpp sample_path.cpp lane_path.cpp film.cpp
+  lane_variants.cpp lanes_baseline.cpp)
 adsx_module_headers(adsx_render render)
 target_link_libraries(adsx_render PUBLIC adsx_core adsx_geometry adsx_shading adsx_scene adsx_image
                       PRIVATE Threads::Threads)

@@ -28,25 +28,9 @@ struct RenderOptions {
   bool extra_channels = false;    // also write N.X/Y/Z, Z and id
   // The accuracy/time study only (docs/accuracy.md); the defaults are the reference.
   TorusSolver solver = TorusSolver::robust;  // analytic tori, primary rays
-  // Tests and benchmarks only: run the kernel of this effect set instead of the
-  // scene's own. Specialisation must never change values (tests/unit/render).
-  std::optional<Effects> force_effects;
-  // Tests and benchmarks only: false sends every primary ray through the robust solver
-  // instead of starting from the neighbouring sample's hit (intersect_torus_near).
-  bool coherent_primary_rays = true;
-  // Tests and benchmarks only: false shades every hit one by one instead of 8 hits of
-  // an analytic torus at a time in SIMD lanes (the same bits).
-  bool lane_shading = true;
-  // Tests and benchmarks only: false traces tiles that no object can reach too.
-  bool skip_empty_tiles = true;
-  // Benchmarks only: false never takes a released image's pixels (image.h,
-  // PixelBuffer::for_overwrite): fresh zeros, as the one render of a new process gets.
-  bool reuse_released_pixels = true;
-  // Benchmarks only: the packet variant of geometry/torus_packet.h the coherent path
-  // and the shadow rays use ("avx512", "avx2", "sse2", "scalar"); empty, or one this CPU
-  // cannot run, means the widest it can. Every variant gives the same bits.
-  std::string packet_variant;
 };
+// (The knobs that switch one optimisation off, for tests and benchmarks, are in
+// render/tuning.h.)
 
 struct RenderStats {
   Effects effects;                 // the kernel that ran

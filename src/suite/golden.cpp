@@ -130,31 +130,13 @@ std::size_t differing_pixels(const Image& a, const Image& b) {
   return count;
 }
 
-// ---- Atomic writes ----------------------------------------------------------------
-
-// Hidden, so nothing globbing *.exr or provenance.json ever sees a half-written file.
-std::string temporary_name(const std::string& final_path) {
-  const fs::path p(final_path);
-  return (p.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + p.filename().string())).string();
-}
-
-void rename_into_place(const std::string& temporary, const std::string& final_path,
-                       const GoldenUpdateOptions& options) {
-  try {
-    if (options.before_rename) options.before_rename(temporary, final_path);
-    fs::rename(temporary, final_path);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(temporary, ec);
-    throw;
-  }
-}
+// ---- Leftovers of killed writers ---------------------------------------------------
 
 void remove_leftover_temporaries(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return;
   for (const auto& f : fs::directory_iterator(dir, ec))
-    if (f.path().filename().string().rfind(".tmp-", 0) == 0) fs::remove(f.path(), ec);
+    if (is_temporary_name(f.path().filename().string())) fs::remove(f.path(), ec);
 }
 
 // ---- Check ------------------------------------------------------------------------
@@ -500,17 +482,13 @@ bool store_image(const Image& image, const std::string& path, const GoldenUpdate
     }
   }
   fs::create_directories(fs::path(path).parent_path());
-  const std::string temporary = temporary_name(path);
-  write_exr(image, temporary, ExrCompression::zip);
-  rename_into_place(temporary, path, options);
+  write_exr(image, path, ExrCompression::zip, options.before_rename);
   return true;
 }
 
 bool store_text(const std::string& text, const std::string& path, const GoldenUpdateOptions& options) {
   if (fs::exists(path) && read_text(path) == text) return false;
-  const std::string temporary = temporary_name(path);
-  write_file_atomic(temporary, text);
-  rename_into_place(temporary, path, options);
+  write_file_atomic(path, text, options.before_rename);
   return true;
 }
 

@@ -20,6 +20,7 @@
 //   - Bad provenance or an unreadable golden is reported on its entry; only a broken
 //     suite or scene file throws (InputError).
 
+#include "core/atomic_file.h"
 #include "suite/suite.h"
 
 #include <functional>
@@ -99,7 +100,7 @@ struct GoldenUpdateOptions {
   std::string git_dir;      // where `git rev-parse HEAD` runs; "" → commit "unknown"
   // Tests only: called after a file is written under its temporary name, before the
   // rename (a crash injected here must leave the old golden intact).
-  std::function<void(const std::string& temporary, const std::string& final_path)> before_rename;
+  BeforeRename before_rename;
 };
 
 struct GoldenUpdateResult {

@@ -13,7 +13,7 @@ ours=$(mktemp) && theirs=$(mktemp) || exit 1
 trap 'rm -f "$ours" "$theirs"' EXIT
 "$adsx" trace "$rays" >"$ours" || { echo "adsx trace failed"; exit 1; }
 "$adsx" trace "$rays" --backend povray "$@" >"$theirs" || { echo "adsx trace --backend povray failed"; exit 1; }
-# POV-Ray's closed form is accurate to ~1e-12·(R+r) on ordinary rays (research notes);
+# POV-Ray's closed form is accurate to ~1e-12·(R+r) on ordinary rays (docs/numerics.md);
 # 1e-7 leaves room for its 1e-10 snapping thresholds yet catches any wrong root (≥ 1e-3).
 grep -v '^[[:space:]]*\(#\|$\)' "$rays" | paste -d' ' - "$ours" "$theirs" | awk '
   function abs(x) { return x < 0 ? -x : x }

@@ -97,8 +97,8 @@ Conformance compare_interior(const Image& reference, const Image& blender) {
 }
 
 // Per channel and term, the normative tolerance of the Blender shader-node mode: Cycles
-// evaluates the node math in float32 at float32 hit points; the research measured
-// ≤ 3e-5 at 64², so 5e-5 leaves margin for other scenes without hiding a real error
+// evaluates the node math in float32 at float32 hit points; a 64² render measured
+// ≤ 3e-5, so 5e-5 leaves margin for other scenes without hiding a real error
 // (a wrong axis, fov or sample position is 1e-2 or more).
 constexpr double kShaderTolerance = 5e-5;
 

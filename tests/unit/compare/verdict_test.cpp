@@ -1,5 +1,5 @@
 // The verdict order (compare/verdict.h), and cases where idiff's order says PASS but
-// adsx says FAIL. idiff's order is re-stated here from its source (research note §2),
+// adsx says FAIL. idiff's order is re-stated here from its source (idiff.cpp of OpenImageIO 2.4),
 // and one case is also run through the installed idiff binary when it exists.
 
 #include "compare/compare.h"

@@ -8,6 +8,7 @@
 #include "geometry/torus_packet.h"
 #include "scene/camera.h"
 #include "render/renderer.h"
+#include "render/tuning.h"
 #include "scene/load.h"
 #include "scene/write.h"
 
@@ -526,7 +527,7 @@ TEST(Render, ReusedPixelsNeverShowThrough) {
   Scene other_size = later;
   other_size.image.width = 300;
   for (const char* mode : {"plain", "extra channels", "4 spp"}) {
-    RenderOptions options;
+    TunedRenderOptions options;
     options.extra_channels = std::string(mode) == "extra channels";
     if (std::string(mode) == "4 spp") options.samples_per_pixel = 4;
     render(other_size, options);  // leaves a spare of another size: the next is fresh
@@ -548,7 +549,7 @@ TEST(Render, ReusedPixelsNeverShowThrough) {
 // within one float ULP in every channel.
 TEST_P(GoldenScene, CoherentPrimaryRaysAgreeWithTheRobustSolver) {
   const Scene scene = load_scene(GetParam());
-  RenderOptions coherent, robust;
+  TunedRenderOptions coherent, robust;
   coherent.extra_channels = robust.extra_channels = true;  // the depth channel too
   robust.coherent_primary_rays = false;
   RenderStats with, without;
@@ -578,13 +579,13 @@ TEST_P(GoldenScene, CoherentPrimaryRaysAgreeWithTheRobustSolver) {
 // and with 1.
 TEST_P(GoldenScene, EveryPacketVariantRendersTheSameBits) {
   const Scene scene = load_scene(GetParam());
-  RenderOptions reference_options;
+  TunedRenderOptions reference_options;
   reference_options.extra_channels = true;
   reference_options.packet_variant = "scalar";
   reference_options.threads = 1;
   const Image reference = render(scene, reference_options);
   for (const std::string& variant : torus_packet_variants()) {
-    RenderOptions options = reference_options;
+    TunedRenderOptions options = reference_options;
     options.packet_variant = variant;
     options.threads = 2;
     const Image image = render(scene, options);
@@ -601,7 +602,7 @@ TEST_P(GoldenScene, LaneShadingEqualsScalarShading) {
   Effects everything = scene.effects;
   everything.attenuation = everything.spot = everything.shadows = true;
   for (const Effects& effects : {scene.effects, everything}) {
-    RenderOptions lanes, one_by_one;
+    TunedRenderOptions lanes, one_by_one;
     lanes.extra_channels = one_by_one.extra_channels = true;
     lanes.force_effects = one_by_one.force_effects = effects;
     one_by_one.lane_shading = false;
@@ -684,7 +685,7 @@ TEST(Render, LanePowersKeepTheDoubleBitsAtEveryShininess) {
 // would change nothing. Most golden scenes have such tiles, so this is not vacuous.
 TEST_P(GoldenScene, SkippingEmptyTilesChangesNothing) {
   const Scene scene = load_scene(GetParam());
-  RenderOptions skip, trace_all;
+  TunedRenderOptions skip, trace_all;
   skip.extra_channels = trace_all.extra_channels = true;
   trace_all.skip_empty_tiles = false;
   RenderStats skipped, traced;
@@ -720,7 +721,7 @@ TEST_P(GoldenScene, SpecialisedKernelEqualsGeneralKernel) {
   general.attenuation = true;
   general.spot = true;
   if (!scene.effects_requested) general.ambient = general.diffuse = general.specular = true;
-  RenderOptions o;
+  TunedRenderOptions o;
   o.force_effects = general;
   const Image forced = render(scene, o);
   const Image specialised = render(scene);

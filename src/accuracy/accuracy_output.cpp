@@ -1,8 +1,8 @@
 // Outputs of the accuracy study: CSV, JSON (written by hand: nlohmann stays in the
 // modules docs/architecture.md allows it in), gnuplot scripts and the markdown tables.
 
-#include "bench/accuracy.h"
-#include "bench/pareto.h"
+#include "accuracy/accuracy.h"
+#include "accuracy/pareto.h"
 #include "core/error.h"
 #include "exporters/common/process.h"
 

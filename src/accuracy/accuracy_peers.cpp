@@ -7,7 +7,7 @@
 // backend reports per term (POV-Ray's own trace time) become <name>-term points.
 
 #include "backends/registry.h"
-#include "bench/accuracy_internal.h"
+#include "accuracy/accuracy_internal.h"
 #include "core/error.h"
 #include "core/stopwatch.h"
 #include "render/renderer.h"

@@ -1,4 +1,4 @@
-#include "bench/pareto.h"
+#include "accuracy/pareto.h"
 
 #include <cmath>
 #include <cstddef>

@@ -1,8 +1,8 @@
 // The reference-renderer knobs of the accuracy study: each point is rendered `repeats`
 // times with the same options, timed as a whole, and compared once with the ground truth.
 
-#include "bench/accuracy.h"
-#include "bench/accuracy_internal.h"
+#include "accuracy/accuracy.h"
+#include "accuracy/accuracy_internal.h"
 #include "compare/compare.h"
 #include "core/error.h"
 #include "core/stopwatch.h"

@@ -1,5 +1,5 @@
 // The POV-Ray writer without running POV-Ray: exact numbers, the camera convention
-// recomputed the way POV-Ray's Parse_Camera/CreateCameraRay do (research A.6),
+// recomputed the way POV-Ray's Parse_Camera/CreateCameraRay do (POV-Ray 3.7.0.10),
 // injection, expressibility, and the term mapping evaluated with POV-Ray's formulas.
 
 #include "exporters/common/format.h"
@@ -64,8 +64,8 @@ Vec3 from_numbers(const std::vector<double>& v) {
   return v.size() == 3 ? Vec3(v[0], v[1], v[2]) : Vec3(0.0);
 }
 
-// POV-Ray 3.7's perspective camera from the emitted keywords, as research A.6 states
-// it: angle sets |D| = |R|/(2 tan(angle/2)); look_at keeps the lengths, rebuilds
+// POV-Ray 3.7's perspective camera from the emitted keywords, as its parser and
+// CreateCameraRay compute it: angle sets |D| = |R|/(2 tan(angle/2)); look_at keeps the lengths, rebuilds
 // D̂ = normalize(look_at − location), R̂ = normalize(sky × D̂), Û = D̂ × R̂, and flips
 // R when (up × direction)·right < 0 (user vectors). Pixel (i, j): u = (i+½)/W − ½,
 // v = ½ − (j+½)/H, dir = normalize(D + uR + vU).
@@ -285,7 +285,7 @@ TEST(PovrayExpressibility, MaterialsNeedProportionalSpecular) {
 
 // --- the mapping evaluated with POV-Ray's formulas -------------------------------------
 
-// POV-Ray (research A.3/A.4) at one surface point, per channel, in double:
+// POV-Ray 3.7 (its trace.cpp and point.cpp) at one surface point, per channel, in double:
 // ambient P⊙A_f⊙A_g + Σ_i [P·k_d·(N·L) + k_h·c^n] ⊙ C_i · fade_i(d),
 // fade = 2/(1+(d/fd)^p) when set. Compared with the model (docs/model.md) evaluated directly.
 TEST(PovrayMapping, TermsEqualTheModelAtRandomPoints) {

@@ -2,8 +2,8 @@
 // points, the sweep on a tiny scene (rows, exact zeros, tessellation convergence) and
 // the well-formedness of its CSV and JSON. Nothing here asserts a time.
 
-#include "bench/accuracy.h"
-#include "bench/pareto.h"
+#include "accuracy/accuracy.h"
+#include "accuracy/pareto.h"
 #include "core/error.h"
 #include "scene/load.h"
 

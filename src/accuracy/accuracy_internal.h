@@ -2,7 +2,7 @@
 // Shared by the accuracy-study sources only (not a public header): error rows from the
 // compare module, and the peer runs. Same conventions as bench/accuracy.h.
 
-#include "bench/accuracy.h"
+#include "accuracy/accuracy.h"
 #include "compare/tolerances.h"
 #include "image/image.h"
 

@@ -1,0 +1,49 @@
+// Files that appear whole or not at all (atomic_file.h).
+
+#include "core/atomic_file.h"
+
+#include "core/error.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <system_error>
+
+namespace adsx {
+
+namespace fs = std::filesystem;
+
+namespace {
+const std::string prefix = ".tmp-";
+}  // namespace
+
+std::string temporary_name(const std::string& final_path) {
+  const fs::path p(final_path);
+  return (p.parent_path() / (prefix + std::to_string(::getpid()) + "-" + p.filename().string())).string();
+}
+
+bool is_temporary_name(const std::string& file_name) { return file_name.rfind(prefix, 0) == 0; }
+
+void write_atomically(const std::string& final_path, const std::function<void(const std::string& temporary)>& write,
+                      const BeforeRename& before_rename) {
+  const std::string temporary = temporary_name(final_path);
+  const auto remove_temporary = [&] {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+  };
+  try {
+    write(temporary);
+    if (before_rename) before_rename(temporary, final_path);
+  } catch (...) {
+    remove_temporary();
+    throw;
+  }
+  std::error_code ec;
+  fs::rename(temporary, final_path, ec);
+  if (ec) {
+    remove_temporary();
+    throw InputError(final_path + ": cannot write: " + ec.message());
+  }
+}
+
+}  // namespace adsx

@@ -1,0 +1,27 @@
+#pragma once
+// Files that appear whole or not at all. A file is written under a hidden temporary name
+// in its own folder, ".tmp-<pid>-<name>" (hidden: no glob of *.exr or *.json sees it;
+// the pid keeps two processes apart), then renamed over the final path, which is
+// atomic within one file system: a reader sees the old file or the new one, and a
+// killed writer leaves the old one intact. Errors are InputError naming the final path.
+
+#include <functional>
+#include <string>
+
+namespace adsx {
+
+// ".tmp-<pid>-<name>" next to final_path.
+std::string temporary_name(const std::string& final_path);
+// Whether a file name is one temporary_name makes (a leftover of a killed writer).
+bool is_temporary_name(const std::string& file_name);
+
+// Called between the write and the rename (tests inject a crash there).
+using BeforeRename = std::function<void(const std::string& temporary, const std::string& final_path)>;
+
+// write(temporary) writes the whole file (throwing on failure); then before_rename, if
+// set, and the rename. Whatever fails removes the temporary and rethrows; a failed
+// rename is an InputError "<final_path>: cannot write: <reason>".
+void write_atomically(const std::string& final_path, const std::function<void(const std::string& temporary)>& write,
+                      const BeforeRename& before_rename = nullptr);
+
+}  // namespace adsx

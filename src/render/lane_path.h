@@ -1,0 +1,127 @@
+#pragma once
+// The sample path in lanes, the same bits as sample_path.h: camera rays 16 at a time,
+// the coherent path's packets of primary rays (intersect_samples), and the shading of up
+// to 8 hits on one analytic torus at a time (shade_batch), their shadow rays cast as
+// torus packets. Internal to src/render.
+
+#include "render/sample_path.h"
+#include "render/shade_lanes.h"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace adsx::render_detail {
+
+// The answered samples a group takes its coherent-path starts from: for lane i,
+// nearest[i · lane_stride], and `rows` - 1 more behind it, each row_stride further back.
+struct Neighbours {
+  const SampleHit* nearest;
+  std::size_t lane_stride, row_stride;
+  int rows;  // 1 to 3
+};
+
+// Up to 16 camera samples at once (all from the eye), hinted from `from`: the answers
+// of intersect_sample, bit for bit, with each analytic torus culled, moved to object
+// space (ray_lanes.h) and solved as one SIMD packet (geometry/torus_packet.h). Only
+// for the coherent path. Returns how many samples the coherent path answered.
+int intersect_samples(const Prepared& prep, const Ray* rays, const Neighbours& from, int n,
+                      SampleHit* hits);
+
+// The camera rays of one tile row, 16 at a time (ray_lanes.h): ray_through's bits.
+void camera_row(const Prepared& prep, int x0, int x1, int y, Ray* rays);
+
+// The shadow rays of a batch in lanes: LaneShading::occluded for the hits `batch`
+// indexes, each ray cast as occluded() casts it, the analytic tori's 8 at a time.
+struct BatchShadows {
+  const Prepared& prep;
+  const PreparedObject& obj;
+  const Ray* rays;
+  const SampleHit* hits;
+  const std::size_t* batch;
+  int n;  // lanes from n on are spare: they cast nothing
+  std::int64_t& shadow_rays;
+};
+static_assert(shade_lanes_count <= torus_packet_lanes, "a batch's shadow rays fit one packet");
+
+// LaneShading::occluded for a BatchShadows context.
+unsigned batch_occluded(void* context, unsigned lanes, const LaneShadowRays& in);
+
+// shade_sample for up to 8 hits on one analytic torus (`batch` indexes them), in lanes
+// (shade_lanes.h): the same bits.
+template <unsigned F>
+void shade_batch(const Prepared& prep, const Ray* rays, const SampleHit* hits,
+                 const std::size_t* batch, int n, ShadedSample* shaded,
+                 std::int64_t& shadow_rays) {
+  const PreparedObject& obj = prep.objects[hits[batch[0]].object];
+  const PreparedMaterial& mat = prep.materials[obj.material];
+  LaneShading shading;
+  shading.torus = obj.torus;
+  shading.object_from_world = &obj.object_from_world.matrix()[0][0];
+  shading.eye = prep.camera.eye;
+  shading.forward = prep.camera.forward;
+  shading.lights = mat.lane_lights.data();
+  shading.light_count = static_cast<int>(mat.lane_lights.size());
+  shading.shininess = mat.shininess;
+  shading.diffuse = (F & k_diffuse) != 0;
+  shading.specular = (F & k_specular) != 0;
+  shading.attenuation = (F & k_attenuation) != 0;
+  shading.spot = (F & k_spot) != 0;
+  shading.blinn = (F & k_blinn) != 0;
+  shading.lights_needed = (F & (k_diffuse | k_specular)) != 0;
+  BatchShadows shadows{prep, obj, rays, hits, batch, n, shadow_rays};
+  if constexpr ((F & k_shadows) != 0) {
+    shading.occluded = &batch_occluded;
+    shading.occlusion_context = &shadows;
+  }
+  LaneHits in;
+  for (int i = 0; i < shade_lanes_count; ++i) {
+    const std::size_t k = batch[i < n ? i : 0];  // spare lanes repeat a real hit
+    for (int axis = 0; axis < 3; ++axis) {
+      in.dir[axis][i] = rays[k].dir[axis];
+      in.p_object[axis][i] = hits[k].p_object[axis];
+    }
+    in.t[i] = hits[k].t;
+  }
+  LaneShaded out;
+  shade_lanes(shading, in, out);
+  for (int i = 0; i < n; ++i) {
+    ShadedSample& s = shaded[batch[i]];
+    s.terms = AdsTerms{};
+    if constexpr ((F & k_ambient) != 0) s.terms.ambient = mat.ambient;
+    s.terms.diffuse = Rgb(out.diffuse[0][i], out.diffuse[1][i], out.diffuse[2][i]);
+    s.terms.specular = Rgb(out.specular[0][i], out.specular[1][i], out.specular[2][i]);
+    s.normal = Vec3(out.normal[0][i], out.normal[1][i], out.normal[2][i]);
+    s.depth = out.depth[i];
+  }
+}
+
+// Shades every hit of a tile: runs of hits on one analytic torus 8 at a time in lanes,
+// the rest (meshes, spindles) one by one.
+template <unsigned F>
+void shade_tile(const Prepared& prep, const Ray* rays, const SampleHit* hits, std::size_t count,
+                ShadedSample* shaded, std::int64_t& shadow_rays) {
+  const bool normals_needed = (F & (k_diffuse | k_specular)) != 0 || prep.extra_channels;
+  const bool use_lanes = normals_needed && prep.lane_shading;
+  std::size_t batch[shade_lanes_count];
+  int n = 0;
+  const auto flush = [&] {
+    if (n > 0) shade_batch<F>(prep, rays, hits, batch, n, shaded, shadow_rays);
+    n = 0;
+  };
+  for (std::size_t k = 0; k < count; ++k) {
+    const int object = hits[k].object;
+    if (object < 0) continue;
+    const PreparedObject& obj = prep.objects[object];
+    const bool in_lanes = use_lanes && !obj.mesh && obj.torus.minor_radius <= obj.torus.major_radius;
+    if (!in_lanes) {
+      shade_sample<F>(prep, rays[k], hits[k], shaded[k], shadow_rays);
+      continue;
+    }
+    if (n > 0 && hits[batch[0]].object != object) flush();
+    batch[n++] = k;
+    if (n == shade_lanes_count) flush();
+  }
+  flush();
+}
+
+}  // namespace adsx::render_detail

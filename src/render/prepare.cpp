@@ -1,0 +1,114 @@
+// The scene, prepared once (prepared.h).
+
+#include "render/prepared.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace adsx::render_detail {
+
+namespace {
+
+// An upper bound of |M v| / |v| for the linear part of m: the largest column length
+// when the columns are orthogonal (every translate · rotate · scale), else the
+// Frobenius norm. It sizes the world-space bounding sphere, so it must never be low.
+double largest_stretch(const Transform& m) {
+  const glm::dmat4& a = m.matrix();
+  const Vec3 c0(a[0]), c1(a[1]), c2(a[2]);
+  const double l0 = glm::length(c0), l1 = glm::length(c1), l2 = glm::length(c2);
+  const double tolerance = 1e-12 * (l0 * l1 + l1 * l2 + l0 * l2);
+  const bool orthogonal = std::fabs(glm::dot(c0, c1)) <= tolerance &&
+                          std::fabs(glm::dot(c1, c2)) <= tolerance &&
+                          std::fabs(glm::dot(c0, c2)) <= tolerance;
+  return orthogonal ? std::max({l0, l1, l2}) * (1.0 + 1e-12)
+                    : std::sqrt(l0 * l0 + l1 * l1 + l2 * l2);
+}
+
+}  // namespace
+
+Prepared prepare(const Scene& scene, const TunedRenderOptions& options) {
+  Prepared prep;
+  prep.camera = PinholeCamera(scene.camera, scene.image.width, scene.image.height);
+  const int spp = options.samples_per_pixel > 0 ? options.samples_per_pixel
+                                                : scene.image.samples_per_pixel;
+  prep.offsets = sample_offsets(spp, scene.image.sample_pattern);
+  prep.highlight = scene.specular_model == SpecularModel::phong ? HighlightModel::phong
+                                                                : HighlightModel::blinn_phong;
+  prep.extra_channels = options.extra_channels;
+  prep.solver = options.solver;
+  prep.gouraud = scene.interpolation == Interpolation::gouraud;
+  prep.coherent = options.coherent_primary_rays && options.solver == TorusSolver::robust;
+  prep.skip_empty_tiles = options.skip_empty_tiles;
+  prep.lane_shading = options.lane_shading;
+  prep.packet = torus_packet_function(options.packet_variant);
+  if (!prep.packet) prep.packet = &intersect_torus_near_packet;
+  prep.occludes_packet = torus_occludes_packet_function(options.packet_variant);
+  if (!prep.occludes_packet) prep.occludes_packet = &torus_occludes_packet;
+
+  for (const TorusObject& obj : scene.objects) {
+    PreparedObject p;
+    p.world_from_object = obj.world_from_object;
+    p.object_from_world = obj.world_from_object.inverse();
+    p.torus = Torus{obj.major_radius, obj.minor_radius};
+    if (obj.tessellation)
+      p.mesh = std::make_shared<const MeshAccel>(make_torus_mesh(
+          obj.major_radius, obj.minor_radius, obj.tessellation->rings, obj.tessellation->sides));
+    p.material = obj.material;
+    p.world_size = torus_bounding_radius(p.torus) * largest_stretch(p.world_from_object);
+    p.world_centre = p.world_from_object.apply_point(Vec3(0.0));
+    const double cull_radius = p.world_size * (1.0 + 1e-9);
+    p.cull_radius_squared = cull_radius * cull_radius;
+    p.eye_to_centre = p.world_centre - prep.camera.eye;
+    const double distance = glm::length(p.eye_to_centre);
+    const double radius = std::sqrt(p.cull_radius_squared);
+    p.eye_near_cull = !(distance > radius * (1.0 + 1e-6));
+    if (!p.eye_near_cull) p.cull_angle = std::asin(radius / distance);
+    prep.objects.push_back(std::move(p));
+  }
+
+  Rgb ambient_light = scene.global_ambient;
+  for (const Light& light : scene.lights) {
+    ambient_light += light.ambient;
+    PreparedLight p;
+    p.type = light.type;
+    if (light.type == LightType::directional) p.to_light = -glm::normalize(light.direction);
+    p.position = light.position;
+    if (light.type == LightType::spot) {
+      p.spot_axis = glm::normalize(light.direction);
+      p.cos_cutoff = spot_cos_cutoff(light.cutoff_deg);
+      p.exponent = light.exponent;
+    }
+    p.attenuation = light.attenuation;
+    prep.lights.push_back(p);
+  }
+  for (const Material& m : scene.materials) {
+    PreparedMaterial p;
+    p.ambient = mul(ambient_light, m.ambient);
+    for (const Light& light : scene.lights) {
+      p.diffuse_by_light.push_back(mul(light.diffuse, m.diffuse));
+      p.specular_by_light.push_back(mul(light.specular, m.specular));
+    }
+    p.shininess = m.shininess;
+    for (std::size_t i = 0; i < prep.lights.size(); ++i) {
+      const PreparedLight& light = prep.lights[i];
+      LaneLight lane;
+      lane.directional = light.type == LightType::directional;
+      lane.spot = light.type == LightType::spot;
+      lane.to_light = light.to_light;
+      lane.position = light.position;
+      lane.spot_axis = light.spot_axis;
+      lane.cos_cutoff = light.cos_cutoff;
+      lane.exponent = light.exponent;
+      lane.constant = light.attenuation.constant;
+      lane.linear = light.attenuation.linear;
+      lane.quadratic = light.attenuation.quadratic;
+      lane.diffuse = p.diffuse_by_light[i];
+      lane.specular = p.specular_by_light[i];
+      p.lane_lights.push_back(lane);
+    }
+    prep.materials.push_back(std::move(p));
+  }
+  return prep;
+}
+
+}  // namespace adsx::render_detail

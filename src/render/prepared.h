@@ -1,0 +1,79 @@
+#pragma once
+// The scene as the reference renderer uses it, prepared once per render (prepare.cpp):
+// transforms inverted, lights normalised, every light × material colour product the
+// kernels need multiplied out. Internal to src/render; world units, radians, the
+// conventions of render/renderer.h.
+
+#include "core/transform.h"
+#include "geometry/mesh_accel.h"
+#include "geometry/torus.h"
+#include "geometry/torus_packet.h"
+#include "render/renderer.h"
+#include "render/tuning.h"
+#include "render/shade_lanes.h"
+#include "scene/camera.h"
+#include "scene/scene.h"
+#include "shading/ads.h"
+
+#include <memory>
+#include <vector>
+
+namespace adsx::render_detail {
+
+struct PreparedObject {
+  Transform world_from_object;
+  Transform object_from_world;
+  Torus torus;
+  std::shared_ptr<const MeshAccel> mesh;  // null: the analytic torus
+  int material = 0;
+  double world_size = 0.0;  // bounding radius in world units, for offsets
+  Vec3 world_centre{0.0};   // centre of the bounding sphere in world space
+  // Squared radius of a world-space sphere that contains the object with a margin of
+  // 1e-9 of its size: the torus touches its bounding sphere along the outer equator,
+  // so the cull must never reject a ray that grazes the surface there.
+  double cull_radius_squared = 0.0;
+  // The cull sphere seen from the eye, for tile_misses_everything: the direction to its
+  // centre and its angular radius; eye_near_cull when the eye is (nearly) inside it.
+  Vec3 eye_to_centre{0.0};
+  double cull_angle = 0.0;
+  bool eye_near_cull = true;
+};
+
+struct PreparedLight {
+  LightType type = LightType::directional;
+  Vec3 to_light{0.0};    // directional: unit vector towards the light
+  Vec3 position{0.0};    // positional and spot
+  Vec3 spot_axis{0.0};   // unit, the direction the spot points
+  double cos_cutoff = 0.0;
+  double exponent = 0.0;
+  Attenuation attenuation;
+};
+
+struct PreparedMaterial {
+  Rgb ambient{0.0};                  // (global_ambient + Σ La) ⊙ Ka
+  std::vector<Rgb> diffuse_by_light;   // Ld ⊙ Kd per light
+  std::vector<Rgb> specular_by_light;  // Ls ⊙ Ks per light
+  double shininess = 0.0;
+  std::vector<LaneLight> lane_lights;  // the lights with these colours, for shade_lanes
+};
+
+struct Prepared {
+  PinholeCamera camera;
+  std::vector<PreparedObject> objects;
+  std::vector<PreparedLight> lights;
+  std::vector<PreparedMaterial> materials;
+  std::vector<SampleOffset> offsets;
+  HighlightModel highlight = HighlightModel::phong;
+  bool extra_channels = false;
+  TorusSolver solver = TorusSolver::robust;
+  bool gouraud = false;
+  bool coherent = true;  // neighbouring hits start the robust solver's coherent path
+  TorusPacketFunction packet = nullptr;  // the coherent path, 16 samples at a time
+  TorusOccludesPacketFunction occludes_packet = nullptr;  // shadow rays, 8 at a time
+  bool skip_empty_tiles = true;
+  bool lane_shading = true;
+};
+
+Prepared prepare(const Scene& scene, const TunedRenderOptions& options);
+
+}  // namespace adsx::render_detail
