@@ -3,6 +3,7 @@
 #include "exporters/blender/runner.h"
 
 #include "core/error.h"
+#include "core/files.h"
 #include "exporters/blender/normalise.h"
 
 #include <unistd.h>
@@ -27,13 +28,6 @@ struct Job {
   std::optional<std::pair<RunOutcome, std::string>> failure;
   int process_index = -1;
 };
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The last non-empty line of a Python traceback: "RuntimeError: ...".
 std::string last_line(const std::string& text) {
@@ -88,7 +82,7 @@ void run_batches(std::vector<Job>& jobs, const std::string& exe, const std::stri
       job.process_index = process;
       std::error_code ec;
       if (fs::exists(job.paths.status, ec)) {
-        const std::string status = read_text(job.paths.status);
+        const std::string status = read_text_file(job.paths.status);
         if (status.rfind("ok\n", 0) != 0)
           job.failure = {{RunOutcome::crash, "Python exception in the Blender script: " + last_line(status)}};
         continue;

@@ -3,6 +3,7 @@
 #include "exporters/command/backend.h"
 
 #include "core/error.h"
+#include "core/files.h"
 #include "exporters/common/format.h"
 #include "exporters/common/mesh_obj.h"
 #include "image/image.h"
@@ -27,16 +28,9 @@ struct TermRun {
   Scene scene;
 };
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The last non-empty line of a log, for a one-line message.
 std::string last_line(const std::string& log_path) {
-  std::istringstream in(read_text(log_path));
+  std::istringstream in(read_text_file(log_path));
   std::string line, last;
   while (std::getline(in, line))
     if (!line.empty()) last = line;
@@ -74,8 +68,8 @@ class CommandBackend final : public Backend {
   // What it is: the backend file's and the program's contents, hashed.
   std::string version() const override {
     const std::string program = spec_.command.empty() ? "" : spec_.command.front();
-    std::string v = spec_.name + ": backend file " + strict::fnv1a_hex(read_text(spec_.file));
-    if (fs::is_regular_file(program)) v += ", " + fs::path(program).filename().string() + " " + strict::fnv1a_hex(read_text(program));
+    std::string v = spec_.name + ": backend file " + strict::fnv1a_hex(read_text_file(spec_.file));
+    if (fs::is_regular_file(program)) v += ", " + fs::path(program).filename().string() + " " + strict::fnv1a_hex(read_text_file(program));
     return v;
   }
 

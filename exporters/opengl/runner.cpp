@@ -3,6 +3,7 @@
 #include "exporters/opengl/runner.h"
 
 #include "core/error.h"
+#include "core/files.h"
 
 #include <nlohmann/json.hpp>
 
@@ -19,17 +20,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The loader's complaint ("error while loading shared libraries: libEGL.so.1: ..."), or
 // the last non-empty line of a log.
 std::string log_cause(const std::string& log_path) {
-  std::istringstream in(read_text(log_path));
+  std::istringstream in(read_text_file(log_path));
   std::string line, last;
   while (std::getline(in, line)) {
     if (line.find("error while loading shared libraries") != std::string::npos) {
@@ -68,7 +62,7 @@ GlJobRun finished_job(const Entry& e, int width, int height) {
   GlJobRun run;
   nlohmann::json status;
   try {
-    status = nlohmann::json::parse(read_text(e.status));
+    status = nlohmann::json::parse(read_text_file(e.status));
     run.outcome = outcome_from_name(status.at("outcome").get<std::string>());
     run.message = status.at("message").get<std::string>();
     const auto seconds = status.find("seconds");
@@ -119,7 +113,7 @@ std::vector<GlJobRun> run_gl_jobs(const std::vector<std::string>& job_paths, con
   std::vector<int> widths(job_paths.size()), heights(job_paths.size());
   std::vector<Entry> pending;
   for (std::size_t i = 0; i < job_paths.size(); ++i) {
-    const nlohmann::json job = nlohmann::json::parse(read_text(job_paths[i]));
+    const nlohmann::json job = nlohmann::json::parse(read_text_file(job_paths[i]));
     widths[i] = job.at("width").get<int>();
     heights[i] = job.at("height").get<int>();
     const std::string base = (fs::path(job_paths[i]).parent_path() / fs::path(job_paths[i]).stem()).string();
@@ -164,7 +158,7 @@ std::vector<GlJobRun> run_gl_jobs(const std::vector<std::string>& job_paths, con
 }
 
 Image read_gl_output(const std::string& path, int width, int height) {
-  const std::string bytes = read_text(path);
+  const std::string bytes = read_text_file(path);
   const auto bad = [&](const std::string& why) { return ExternalError("bad output: " + path + ": " + why); };
   std::uint32_t header[3] = {0, 0, 0};
   if (bytes.size() < 8 + sizeof header || bytes.compare(0, 8, "ADSXGL01") != 0) throw bad("not an adsx-gl output");
@@ -205,7 +199,7 @@ std::string gl_renderer_version(const std::string& helper) {
   process.set_env.emplace_back("MESA_SHADER_CACHE_DISABLE", "true");
   const ProcessResult p = run_process({helper, "--version"}, process);
   std::string renderer, version;
-  std::istringstream in(read_text(process.log_path));
+  std::istringstream in(read_text_file(process.log_path));
   for (std::string line; std::getline(in, line);) {
     if (line.rfind("renderer: ", 0) == 0) renderer = line.substr(10);
     if (line.rfind("version: ", 0) == 0) version = line.substr(9);
@@ -217,7 +211,7 @@ std::string gl_renderer_version(const std::string& helper) {
 }
 
 std::string gl_cpu_features() {
-  std::istringstream in(read_text("/proc/cpuinfo"));
+  std::istringstream in(read_text_file("/proc/cpuinfo"));
   std::string model, flags;
   for (std::string line; std::getline(in, line);) {
     if (model.empty() && line.rfind("model name", 0) == 0) model = line.substr(line.find(':') + 2);

@@ -3,6 +3,7 @@
 #include "exporters/povray/runner.h"
 
 #include "core/error.h"
+#include "core/files.h"
 #include "exporters/common/format.h"
 
 #include <stdlib.h>
@@ -69,13 +70,6 @@ std::string povray_log_error(const std::string& log_text) {
 
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 void fail(PovrayRunResult& result, RunOutcome outcome, const std::string& message) {
   result.outcome = outcome;
   result.message = message;
@@ -117,7 +111,7 @@ bool render_term(PovrayTerm term, const std::string& exe, const std::string& scr
   }
   // POV-Ray 3.7 now and then reports a parse error, renders what it parsed anyway and
   // exits 0 (seen once in CI, under load); the log decides.
-  if (const std::string error = povray_log_error(read_text(options.log_path)); !error.empty()) {
+  if (const std::string error = povray_log_error(read_text_file(options.log_path)); !error.empty()) {
     fail(result, RunOutcome::crash, "povray exited 0 after an error: " + error + where);
     return false;
   }

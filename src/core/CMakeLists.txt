@@ -1,3 +1,3 @@
-add_library(adsx_core STATIC transform.cpp atomic_file.cpp)
+add_library(adsx_core STATIC transform.cpp files.cpp)
 adsx_module_headers(adsx_core core)
 target_link_libraries(adsx_core PUBLIC glm::glm adsx_config)

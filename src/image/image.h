@@ -11,7 +11,7 @@
 // 260 shared libraries cost ~0.2 s to load, is a plugin loaded only by what needs it
 // (image/oiio_plugin.h). This header exposes none of them.
 
-#include "core/atomic_file.h"
+#include "core/files.h"
 
 #include <cstddef>
 #include <cstdlib>
@@ -130,7 +130,7 @@ Image read_comparable_image(const std::string& path, bool srgb_8bit = true);
 // 2× the size of zip); zip is for stored goldens (smallest, ~0.6 s at 1024²).
 enum class ExrCompression { none, zip, piz, rle };
 
-// Writes a single-part float32 EXR, atomically (core/atomic_file.h): a reader never sees
+// Writes a single-part float32 EXR, atomically (core/files.h): a reader never sees
 // half a file and a killed writer leaves the old file intact. Throws InputError when the
 // path is unwritable.
 void write_exr(const Image& image, const std::string& path,
@@ -147,7 +147,7 @@ void write_png_preview(const Image& image, const std::string& path, double expos
 double srgb_encode(double linear);
 double srgb_decode(double encoded);
 
-// Writes bytes to `path` atomically (core/atomic_file.h).
+// Writes bytes to `path` atomically (core/files.h).
 void write_file_atomic(const std::string& path, const std::string& bytes,
                        const BeforeRename& before_rename = nullptr);
 

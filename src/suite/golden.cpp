@@ -5,6 +5,7 @@
 #include "backends/registry.h"
 #include "compare/compare.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "exporters/common/process.h"
 #include "image/image.h"
 #include "json/strict.h"
@@ -35,13 +36,6 @@ namespace {
 
 // A provenance file is a few kilobytes per case.
 constexpr std::uintmax_t max_provenance_bytes = 1 << 20;
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void sort_entries(Entries& entries) {
   std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
@@ -95,7 +89,7 @@ std::vector<std::string> output_lines(const std::vector<std::string>& argv) {
   args[0] = exe;
   std::vector<std::string> lines;
   if (run_process(args, options).succeeded()) {
-    std::istringstream in(read_text(log.string()));
+    std::istringstream in(read_text_file(log.string()));
     for (std::string line; std::getline(in, line);)
       if (!line.empty()) lines.push_back(line);
   }
@@ -487,7 +481,7 @@ bool store_image(const Image& image, const std::string& path, const GoldenUpdate
 }
 
 bool store_text(const std::string& text, const std::string& path, const GoldenUpdateOptions& options) {
-  if (fs::exists(path) && read_text(path) == text) return false;
+  if (fs::exists(path) && read_text_file(path) == text) return false;
   write_file_atomic(path, text, options.before_rename);
   return true;
 }
@@ -580,7 +574,7 @@ GoldenUpdateResult update_goldens(const std::vector<SuiteCase>& cases, const Gol
     remove_leftover_temporaries(dir);
     const Scene scene = load_scene(c.scene_path);
     const std::string provenance_path = golden_provenance_path(options.images_dir, c.name);
-    const std::string provenance_before = fs::exists(provenance_path) ? read_text(provenance_path) : "";
+    const std::string provenance_before = fs::exists(provenance_path) ? read_text_file(provenance_path) : "";
     Entries entries = read_provenance(provenance_path);
     for (const UnitResult& unit : fresh.units) {
       if (unit.case_name != c.name) continue;
@@ -594,7 +588,7 @@ GoldenUpdateResult update_goldens(const std::vector<SuiteCase>& cases, const Gol
       }
       const Image image = read_image(unit.record->path_b);
       const std::string path = golden_image_path(options.images_dir, c.name, unit.backend);
-      const std::string before = fs::exists(path) ? read_text(path) : "";
+      const std::string before = fs::exists(path) ? read_text_file(path) : "";
       const bool wrote = store_image(image, path, options);
       const GoldenProvenance* old = find_entry(entries, unit.backend);
       const std::string& version = versions[unit.backend];
@@ -604,7 +598,7 @@ GoldenUpdateResult update_goldens(const std::vector<SuiteCase>& cases, const Gol
       if (wrote) {
         result.changed.push_back(path);
         result.diff_stat += stat_line(fs::relative(path, options.images_dir).string(), before,
-                                      read_text(path), true) + "\n";
+                                      read_text_file(path), true) + "\n";
       } else {
         result.unchanged.push_back(path);
       }

@@ -20,7 +20,7 @@
 //   - Bad provenance or an unreadable golden is reported on its entry; only a broken
 //     suite or scene file throws (InputError).
 
-#include "core/atomic_file.h"
+#include "core/files.h"
 #include "suite/suite.h"
 
 #include <functional>

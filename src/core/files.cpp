@@ -1,12 +1,14 @@
-// Files that appear whole or not at all (atomic_file.h).
+// Reading and writing files whole (files.h).
 
-#include "core/atomic_file.h"
+#include "core/files.h"
 
 #include "core/error.h"
 
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <system_error>
 
 namespace adsx {
@@ -20,6 +22,13 @@ const std::string prefix = ".tmp-";
 std::string temporary_name(const std::string& final_path) {
   const fs::path p(final_path);
   return (p.parent_path() / (prefix + std::to_string(::getpid()) + "-" + p.filename().string())).string();
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 bool is_temporary_name(const std::string& file_name) { return file_name.rfind(prefix, 0) == 0; }

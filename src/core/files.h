@@ -1,5 +1,7 @@
 #pragma once
-// Files that appear whole or not at all. A file is written under a hidden temporary name
+// Reading a file whole, and writing files that appear whole or not at all.
+//
+// Writing: A file is written under a hidden temporary name
 // in its own folder, ".tmp-<pid>-<name>" (hidden: no glob of *.exr or *.json sees it;
 // the pid keeps two processes apart), then renamed over the final path, which is
 // atomic within one file system: a reader sees the old file or the new one, and a
@@ -9,6 +11,11 @@
 #include <string>
 
 namespace adsx {
+
+// The bytes of a file, or "" when it cannot be read (a log that a crashed process never
+// wrote). An input whose absence or size is an error goes through json/strict.h's
+// read_file_limited instead.
+std::string read_text_file(const std::string& path);
 
 // ".tmp-<pid>-<name>" next to final_path.
 std::string temporary_name(const std::string& final_path);
