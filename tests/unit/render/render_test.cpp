@@ -56,6 +56,18 @@ std::vector<std::string> golden_scene_paths() {
   return paths;
 }
 
+// The golden scenes whose objects are all analytic tori (no tessellation).
+std::vector<std::string> analytic_golden_scene_paths() {
+  std::vector<std::string> paths;
+  for (const std::string& path : golden_scene_paths()) {
+    const Scene scene = load_scene(path);
+    if (std::none_of(scene.objects.begin(), scene.objects.end(),
+                     [](const TorusObject& o) { return o.tessellation.has_value(); }))
+      paths.push_back(path);
+  }
+  return paths;
+}
+
 // --- the independent camera: RTOW-style, written out again ------------------------
 
 struct IndependentRay {
@@ -345,6 +357,8 @@ int float_ulps(float stored, LD expected) {
 }
 
 class GoldenScene : public ::testing::TestWithParam<std::string> {};
+// The golden scenes of analytic tori only, for the checks against the analytic surface.
+class AnalyticGoldenScene : public ::testing::TestWithParam<std::string> {};
 
 // At 16 well-conditioned covered pixels of every golden scene, each term equals the
 // independent computation within 1e-9 relative in double and 1 float ULP in the image.
@@ -444,10 +458,8 @@ LD ray_ring_distance(const TorusObject& o, V3 origin, V3 dir, LD far) {
   return std::min(best, dist(0.5L * (lo + hi)));
 }
 
-TEST_P(GoldenScene, CoverageMatchesAnalyticSilhouette) {
+TEST_P(AnalyticGoldenScene, CoverageMatchesAnalyticSilhouette) {
   Scene scene = load_scene(GetParam());
-  for (const TorusObject& o : scene.objects)
-    if (o.tessellation) GTEST_SKIP() << "mesh torus: its silhouette is the triangles'";
   scene.image.samples_per_pixel = 1;
   const Image image = render(scene);
   const int a = image.channel_index("A");
@@ -782,13 +794,15 @@ TEST(Camera, SampleOffsetsFollowTheFormula) {
   EXPECT_DOUBLE_EQ(c[4].dy, 0.25);
 }
 
-INSTANTIATE_TEST_SUITE_P(Golden, GoldenScene, ::testing::ValuesIn(golden_scene_paths()),
-                         [](const ::testing::TestParamInfo<std::string>& param_info) {
-                           std::string name =
-                               std::filesystem::path(param_info.param).stem().string();
-                           std::replace(name.begin(), name.end(), '-', '_');
-                           return name;
-                         });
+std::string scene_test_name(const ::testing::TestParamInfo<std::string>& param_info) {
+  std::string name = std::filesystem::path(param_info.param).stem().string();
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Golden, GoldenScene, ::testing::ValuesIn(golden_scene_paths()), scene_test_name);
+INSTANTIATE_TEST_SUITE_P(Golden, AnalyticGoldenScene, ::testing::ValuesIn(analytic_golden_scene_paths()),
+                         scene_test_name);
 
 }  // namespace
 }  // namespace adsx
