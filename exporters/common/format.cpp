@@ -3,6 +3,7 @@
 #include "core/error.h"
 
 #include <charconv>
+#include <cstdlib>
 #include <cmath>
 #include <system_error>
 
@@ -19,6 +20,12 @@ std::string format_number(double value) {
 
 std::string format_vec3(const Vec3& v, const std::string& separator) {
   return format_number(v.x) + separator + format_number(v.y) + separator + format_number(v.z);
+}
+
+bool parse_finite_number(const std::string& token, double& value) {
+  char* end = nullptr;
+  value = std::strtod(token.c_str(), &end);
+  return end != token.c_str() && *end == '\0' && std::isfinite(value);
 }
 
 std::string comment_text(const std::string& text, std::size_t max_length) {

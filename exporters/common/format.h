@@ -19,6 +19,9 @@ namespace adsx {
 // Shortest round-trip decimal of a finite double. Throws InputError if not finite.
 std::string format_number(double value);
 
+// Whether `token` is one whole finite number (strtod's syntax); it is stored in value.
+bool parse_finite_number(const std::string& token, double& value);
+
 // "x<sep>y<sep>z" with format_number; e.g. format_vec3(v, ", ") → "1, 0.5, -2".
 std::string format_vec3(const Vec3& v, const std::string& separator = ", ");
 

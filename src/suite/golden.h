@@ -36,8 +36,8 @@ struct GoldenProvenance {
   std::string exporter_version;   // the adsx version that wrote the scene for it
   std::string command;            // the command line that made the golden
   std::string adsx_commit;        // `git rev-parse HEAD` at update time, or "unknown"
-  std::string oiio_version;       // OpenImageIO adsx was built with
-  std::string openexr_version;    // OpenEXR that wrote the EXR; empty in older goldens
+  std::string oiio_version;       // OpenImageIO of adsx's plugin (it reads users' pictures; it writes no golden)
+  std::string openexr_version;    // OpenEXR, which wrote the EXR
   std::string platform;           // uname: system, release, machine
   std::string date;               // UTC, ISO 8601
   std::string scene_hash;         // Scene::content_hash of the scene file
