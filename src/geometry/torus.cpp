@@ -370,36 +370,12 @@ int solve_robust(const Frame& fr, ClosedForm& cf, double t_min, double t_max, in
   return finish_roots(fr, s, n, t_min, t_max, roots);
 }
 
-// True when the cubic with Bernstein coefficients beta on an interval is <= −gamma on
-// all of it: every coefficient is (their hull contains the curve), or both halves are.
-bool bernstein_below(const double beta[4], double gamma, int splits) {
-  if (beta[0] > -gamma || beta[3] > -gamma) return false;  // the ends are values of g
-  if (std::max(beta[1], beta[2]) <= -gamma) return true;
-  if (splits == 0) return false;
-  // de Casteljau at w = 1/2.
-  const double m01 = 0.5 * (beta[0] + beta[1]), m12 = 0.5 * (beta[1] + beta[2]),
-               m23 = 0.5 * (beta[2] + beta[3]);
-  const double m012 = 0.5 * (m01 + m12), m123 = 0.5 * (m12 + m23);
-  const double mid = 0.5 * (m012 + m123);
-  const double left[4] = {beta[0], m01, m012, mid}, right[4] = {mid, m123, m23, beta[3]};
-  return bernstein_below(left, gamma, splits - 1) && bernstein_below(right, gamma, splits - 1);
+bool bernstein_above(const double beta[5], double margin, int splits) {
+  return torus_detail::bernstein_above<double, bool, ScalarLanes>(beta, margin, splits);
 }
 
-// True when the quartic with Bernstein coefficients beta on an interval exceeds margin
-// on all of it: the ends are values, the hull bounds the rest; else both halves.
-bool bernstein_above(const double beta[5], double margin, int splits) {
-  if (!(beta[0] > margin && beta[4] > margin)) return false;
-  if (beta[1] > margin && beta[2] > margin && beta[3] > margin) return true;
-  if (splits == 0) return false;
-  // de Casteljau at w = 1/2.
-  double level[5] = {beta[0], beta[1], beta[2], beta[3], beta[4]};
-  double left[5], right[5];
-  for (int k = 0; k < 5; ++k) {
-    left[k] = level[0];
-    right[4 - k] = level[4 - k];
-    for (int i = 0; i + k < 4; ++i) level[i] = 0.5 * (level[i] + level[i + 1]);
-  }
-  return bernstein_above(left, margin, splits - 1) && bernstein_above(right, margin, splits - 1);
+bool bernstein_below(const double beta[4], double gamma, int splits) {
+  return torus_detail::bernstein_below<double, bool, ScalarLanes>(beta, gamma, splits);
 }
 
 // No root solve_robust could return: f > miss_margin on the search interval widened by

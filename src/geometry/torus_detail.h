@@ -147,6 +147,55 @@ inline Mask quartic_changes_sign(T p, T q, T c0, T a, T b) {
   }
   return above & below;
 }
+
+// The Bernstein certificates, one source for the scalar solver and the packet path:
+// T is double with Mask bool (Lanes = ScalarLanes), or a packet's vector with its lane
+// mask (torus_packet_impl.h's PacketLanes). Lanes supplies not_(mask), any(mask) and
+// max(a, b). Both halves of a split are decided for every lane, and the split runs
+// while any lane still needs it, so the answer per lane is the scalar one.
+struct ScalarLanes {
+  static bool not_(bool m) { return !m; }
+  static bool any(bool m) { return m; }
+  static double max(double a, double b) { return a < b ? b : a; }
+};
+
+// True where the quartic with Bernstein coefficients beta (degree 4) on an interval
+// exceeds margin on all of it: the ends are values, the hull bounds the rest; else both
+// halves (de Casteljau at w = 1/2), up to `splits` times.
+template <typename T, typename Mask, typename Lanes>
+inline Mask bernstein_above(const T beta[5], double margin, int splits) {
+  const Mask ends = static_cast<Mask>(beta[0] > margin) & static_cast<Mask>(beta[4] > margin);
+  const Mask hull = static_cast<Mask>(beta[1] > margin) & static_cast<Mask>(beta[2] > margin) &
+                    static_cast<Mask>(beta[3] > margin);
+  if (splits == 0 || !Lanes::any(ends & Lanes::not_(hull))) return ends & hull;
+  T level[5] = {beta[0], beta[1], beta[2], beta[3], beta[4]};
+  T left[5], right[5];
+  for (int k = 0; k < 5; ++k) {
+    left[k] = level[0];
+    right[4 - k] = level[4 - k];
+    for (int i = 0; i + k < 4; ++i) level[i] = 0.5 * (level[i] + level[i + 1]);
+  }
+  return ends & (hull | (bernstein_above<T, Mask, Lanes>(left, margin, splits - 1) &
+                         bernstein_above<T, Mask, Lanes>(right, margin, splits - 1)));
+}
+
+// True where the cubic with Bernstein coefficients beta on an interval is <= −gamma on
+// all of it: every coefficient is (their hull contains the curve), or both halves are.
+template <typename T, typename Mask, typename Lanes>
+inline Mask bernstein_below(const T beta[4], T gamma, int splits) {
+  const T neg_gamma = -gamma;
+  // The ends are values of the cubic.
+  const Mask ends = Lanes::not_(static_cast<Mask>(beta[0] > neg_gamma)) &
+                    Lanes::not_(static_cast<Mask>(beta[3] > neg_gamma));
+  const Mask hull = static_cast<Mask>(Lanes::max(beta[1], beta[2]) <= neg_gamma);
+  if (splits == 0 || !Lanes::any(ends & Lanes::not_(hull))) return ends & hull;
+  const T m01 = 0.5 * (beta[0] + beta[1]), m12 = 0.5 * (beta[1] + beta[2]), m23 = 0.5 * (beta[2] + beta[3]);
+  const T m012 = 0.5 * (m01 + m12), m123 = 0.5 * (m12 + m23);
+  const T mid = 0.5 * (m012 + m123);
+  const T left[4] = {beta[0], m01, m012, mid}, right[4] = {mid, m123, m23, beta[3]};
+  return ends & (hull | (bernstein_below<T, Mask, Lanes>(left, gamma, splits - 1) &
+                         bernstein_below<T, Mask, Lanes>(right, gamma, splits - 1)));
+}
 }  // namespace
 
 // What one packet variant decides (torus_packet_impl.h); torus_packet.cpp answers the

@@ -5,8 +5,10 @@
 //   ADSX_PACKET_WIDTH      doubles per vector (8, 4 or 2).
 // Every function mirrors one of torus.cpp's (named in its comment) operation for
 // operation: the same expressions in the same order, a branch replaced by computing
-// both sides and selecting per lane. Keep the two in step; the packet unit tests
-// compare them bit for bit.
+// both sides and selecting per lane. What can be one source already is, templated on
+// the lane type in torus_detail.h (the exact products, the Bernstein forms and
+// certificates, the hit certificate's samples); keep the rest in step: the packet unit
+// tests compare the two bit for bit.
 // This file calls no inline function shared with other translation units (no glm, no
 // std::optional): such a function could be emitted here with this variant's
 // instruction set and chosen by the linker for the whole program.
@@ -206,19 +208,15 @@ void polish_roots(const TorusScalars& k, VectorState v[N], vm running[N], vm con
   }
 }
 
-// bernstein_below, for all lanes at once: the subdivision runs while any lane needs it.
+// The lane operations of torus_detail.h's Bernstein certificates.
+struct PacketLanes {
+  static vm not_(vm m) { return ~m; }
+  static bool any(vm m) { return adsx::ADSX_PACKET_NAMESPACE::any(m); }
+  static vd max(vd a, vd b) { return vmax(a, b); }
+};
+
 vm bernstein_below(const vd beta[4], vd gamma, int splits) {
-  const vd neg_gamma = -gamma;
-  const vm ends = ~ADSX_CMP(beta[0] > neg_gamma) & ~ADSX_CMP(beta[3] > neg_gamma);
-  const vm hull = ADSX_CMP(vmax(beta[1], beta[2]) <= neg_gamma);
-  if (splits == 0 || !any(ends & ~hull)) return ends & hull;
-  const vd m01 = 0.5 * (beta[0] + beta[1]), m12 = 0.5 * (beta[1] + beta[2]),
-           m23 = 0.5 * (beta[2] + beta[3]);
-  const vd m012 = 0.5 * (m01 + m12), m123 = 0.5 * (m12 + m23);
-  const vd mid = 0.5 * (m012 + m123);
-  const vd left[4] = {beta[0], m01, m012, mid}, right[4] = {mid, m123, m23, beta[3]};
-  return ends & (hull | (bernstein_below(left, gamma, splits - 1) &
-                         bernstein_below(right, gamma, splits - 1)));
+  return torus_detail::bernstein_below<vd, vm, PacketLanes>(beta, gamma, splits);
 }
 
 // first_root_certified.
@@ -231,23 +229,8 @@ vm first_root_certified(const FrameW& fr, vd s) {
   return bernstein_below(signed_beta, gamma, certificate_splits);
 }
 
-// True where the quartic with Bernstein coefficients beta (degree 4) exceeds margin on
-// all of its interval: the ends are values, the hull bounds the rest; else both halves.
 vm bernstein_above(const vd beta[5], double margin, int splits) {
-  const vm ends = ADSX_CMP(beta[0] > margin) & ADSX_CMP(beta[4] > margin);
-  const vm hull = ADSX_CMP(beta[1] > margin) & ADSX_CMP(beta[2] > margin) &
-                  ADSX_CMP(beta[3] > margin);
-  if (splits == 0 || !any(ends & ~hull)) return ends & hull;
-  // de Casteljau at w = 1/2.
-  vd level[5] = {beta[0], beta[1], beta[2], beta[3], beta[4]};
-  vd left[5], right[5];
-  for (int k = 0; k < 5; ++k) {
-    left[k] = level[0];
-    right[4 - k] = level[4 - k];
-    for (int i = 0; i + k < 4; ++i) level[i] = 0.5 * (level[i] + level[i + 1]);
-  }
-  return ends & (hull | (bernstein_above(left, margin, splits - 1) &
-                         bernstein_above(right, margin, splits - 1)));
+  return torus_detail::bernstein_above<vd, vm, PacketLanes>(beta, margin, splits);
 }
 
 // certified_miss: f > miss_margin on [lo − range_margin, hi + range_margin], from the
