@@ -9,6 +9,4 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   target_sources(adsx_geometry PRIVATE torus_packet_avx2.cpp torus_packet_avx512.cpp)
   set_source_files_properties(torus_packet_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
   set_source_files_properties(torus_packet_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
-  set_source_files_properties(torus_packet.cpp PROPERTIES
-    COMPILE_DEFINITIONS "ADSX_PACKET_AVX2;ADSX_PACKET_AVX512")
 endif()

@@ -1,22 +1,23 @@
-// Dispatch of the torus packet to the widest variant this build and CPU can run, and
+// Dispatch of the torus packet to the widest variant this build and CPU can run (the
+// instruction sets of core/isa.h), and
 // the scalar answer for the lanes a variant leaves undecided.
 
 #include "geometry/torus_packet.h"
 
+#include "core/isa.h"
 #include "geometry/torus_detail.h"
 
 #include <cmath>
+#include <vector>
 
 namespace adsx {
 
 // Each variant's entry point (torus_packet_<isa>.cpp).
-#ifdef ADSX_PACKET_AVX512
+#ifdef ADSX_BUILD_AVX_VARIANTS
 namespace packet_avx512 {
 void certify_packet(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
 void certify_any_hit(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
 }
-#endif
-#ifdef ADSX_PACKET_AVX2
 namespace packet_avx2 {
 void certify_packet(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
 void certify_any_hit(const Torus&, const TorusRayPacket&, double, torus_detail::PacketCertificate&);
@@ -102,62 +103,72 @@ unsigned occludes_scalar(const Torus& torus, const TorusRayPacket& packet, doubl
   return blocked;
 }
 
+// One entry per instruction set of core/isa.h built here, widest first; then the
+// scalar reference, which runs everywhere.
 struct Variant {
   const char* name;
   TorusPacketFunction function;
   TorusOccludesPacketFunction occludes;
-  bool (*runs_here)();
+  bool runs_here;
 };
 
-bool always() { return true; }
-#if defined(__x86_64__) || defined(__i386__)
-bool has_avx512() { return __builtin_cpu_supports("avx512f"); }
-bool has_avx2() { return __builtin_cpu_supports("avx2"); }
+std::vector<Variant> make_variants() {
+  std::vector<Variant> variants;
+  for (const Isa isa : all_isas) {
+    Variant v{isa_name(isa), nullptr, nullptr, isa_runs_here(isa)};
+    switch (isa) {
+#ifdef ADSX_BUILD_AVX_VARIANTS
+      case Isa::avx512:
+        v.function = &packet_with_fallback<packet_avx512::certify_packet>;
+        v.occludes = &occludes_with_fallback<packet_avx512::certify_any_hit>;
+        break;
+      case Isa::avx2:
+        v.function = &packet_with_fallback<packet_avx2::certify_packet>;
+        v.occludes = &occludes_with_fallback<packet_avx2::certify_any_hit>;
+        break;
 #endif
+      case Isa::baseline:
+        v.function = &packet_with_fallback<packet_sse2::certify_packet>;
+        v.occludes = &occludes_with_fallback<packet_sse2::certify_any_hit>;
+        break;
+      default:
+        continue;  // not built into this binary
+    }
+    variants.push_back(v);
+  }
+  variants.push_back({"scalar", &packet_scalar, &occludes_scalar, true});
+  return variants;
+}
 
-constexpr Variant variants[] = {
-#ifdef ADSX_PACKET_AVX512
-    {"avx512", &packet_with_fallback<packet_avx512::certify_packet>,
-     &occludes_with_fallback<packet_avx512::certify_any_hit>, has_avx512},
-#endif
-#ifdef ADSX_PACKET_AVX2
-    {"avx2", &packet_with_fallback<packet_avx2::certify_packet>,
-     &occludes_with_fallback<packet_avx2::certify_any_hit>, has_avx2},
-#endif
-#if defined(__SSE2__)
-    {"sse2", &packet_with_fallback<packet_sse2::certify_packet>,
-     &occludes_with_fallback<packet_sse2::certify_any_hit>, always},
-#else
-    {"generic", &packet_with_fallback<packet_sse2::certify_packet>,
-     &occludes_with_fallback<packet_sse2::certify_any_hit>, always},
-#endif
-    {"scalar", &packet_scalar, &occludes_scalar, always},
-};
+const std::vector<Variant>& variants() {
+  static const std::vector<Variant> list = make_variants();
+  return list;
+}
 
 const Variant& widest() {
-  for (const Variant& v : variants)
-    if (v.runs_here()) return v;
-  return variants[sizeof variants / sizeof variants[0] - 1];  // scalar runs everywhere
+  for (const Variant& v : variants())
+    if (v.runs_here) return v;
+  return variants().back();  // scalar runs everywhere
 }
 
 }  // namespace
 
 std::vector<std::string> torus_packet_variants() {
   std::vector<std::string> names;
-  for (const Variant& v : variants)
-    if (v.runs_here()) names.emplace_back(v.name);
+  for (const Variant& v : variants())
+    if (v.runs_here) names.emplace_back(v.name);
   return names;
 }
 
 TorusPacketFunction torus_packet_function(const std::string& variant) {
-  for (const Variant& v : variants)
-    if (variant == v.name && v.runs_here()) return v.function;
+  for (const Variant& v : variants())
+    if (variant == v.name && v.runs_here) return v.function;
   return nullptr;
 }
 
 TorusOccludesPacketFunction torus_occludes_packet_function(const std::string& variant) {
-  for (const Variant& v : variants)
-    if (variant == v.name && v.runs_here()) return v.occludes;
+  for (const Variant& v : variants())
+    if (variant == v.name && v.runs_here) return v.occludes;
   return nullptr;
 }
 

@@ -1,5 +1,5 @@
 // The avx512 variant of the torus packet (8 doubles per vector); CMake compiles this
 // file with that instruction set, and torus_packet.cpp calls it only on a CPU that has it.
 #define ADSX_PACKET_NAMESPACE packet_avx512
-#define ADSX_PACKET_WIDTH 8
+#define ADSX_SIMD_WIDTH 8
 #include "geometry/torus_packet_impl.h"

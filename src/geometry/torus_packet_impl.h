@@ -2,7 +2,7 @@
 // Included once per variant by torus_packet_<isa>.cpp, which defines
 //   ADSX_PACKET_NAMESPACE  the variant's namespace (each is compiled with other flags,
 //                          so nothing here may be shared between them: no ODR clash),
-//   ADSX_PACKET_WIDTH      doubles per vector (8, 4 or 2).
+//   ADSX_SIMD_WIDTH        doubles per vector (8, 4 or 2), for core/simd.h.
 // Every function mirrors one of torus.cpp's (named in its comment) operation for
 // operation: the same expressions in the same order, a branch replaced by computing
 // both sides and selecting per lane. What can be one source already is, templated on
@@ -13,10 +13,9 @@
 // std::optional): such a function could be emitted here with this variant's
 // instruction set and chosen by the linker for the whole program.
 
+#include "core/simd.h"
 #include "geometry/torus_detail.h"
 #include "geometry/torus_packet.h"
-
-#include <immintrin.h>
 
 #include <cmath>
 #include <cstring>
@@ -26,56 +25,7 @@ namespace {
 
 using namespace torus_detail;
 
-constexpr int W = ADSX_PACKET_WIDTH;
-typedef double vd __attribute__((vector_size(8 * W)));
-typedef long long vm __attribute__((vector_size(8 * W)));  // per lane: 0 or all ones
-
-inline vd splat(double x) { return vd{} + x; }
-// Comparisons give a signed 64-bit lane vector whose exact type differs between
-// compilers; ADSX_CMP casts it to vm.
-#define ADSX_CMP(expr) ((vm)(expr))
-inline vd sel(vm m, vd a, vd b) { return (vd)(((vm)a & m) | ((vm)b & ~m)); }
-inline vd vabs(vd x) { return (vd)((vm)x & (vm{} + 0x7fffffffffffffffLL)); }
-// std::max and std::min exactly: max(a, b) = a < b ? b : a, min(a, b) = b < a ? b : a.
-inline vd vmax(vd a, vd b) { return sel(ADSX_CMP(a < b), b, a); }
-inline vd vmin(vd a, vd b) { return sel(ADSX_CMP(b < a), b, a); }
-// Bit i set where lane i of m is set (masks are 0 or all ones), by the instruction
-// set's mask move rather than W lane extractions.
-inline unsigned lane_bits(vm m) {
-#if ADSX_PACKET_WIDTH == 8 && defined(__AVX512F__)
-  return _mm512_cmplt_epi64_mask((__m512i)m, _mm512_setzero_si512());
-#elif ADSX_PACKET_WIDTH == 4 && defined(__AVX__)
-  return static_cast<unsigned>(_mm256_movemask_pd((__m256d)m));
-#elif ADSX_PACKET_WIDTH == 2 && defined(__SSE2__)
-  return static_cast<unsigned>(_mm_movemask_pd((__m128d)m));
-#else
-  unsigned bits = 0;
-  for (int i = 0; i < W; ++i) bits |= static_cast<unsigned>(m[i] & 1) << i;
-  return bits;
-#endif
-}
-inline bool any(vm m) { return lane_bits(m) != 0; }
-// The lanes whose bit is set in `bits`, as a mask.
-inline vm mask_from_bits(unsigned bits) {
-  vm lane_bit;
-  for (int i = 0; i < W; ++i) lane_bit[i] = 1LL << i;
-  return ADSX_CMP(((vm{} + static_cast<long long>(bits)) & lane_bit) != 0);
-}
-// Correctly rounded, as std::sqrt.
-inline vd vsqrt(vd x) {
-#if ADSX_PACKET_WIDTH == 8 && defined(__AVX512F__)
-  // The masked form: GCC 12's _mm512_sqrt_pd trips -Wuninitialized in its own header.
-  return (vd)_mm512_mask_sqrt_pd((__m512d)x, 0xFF, (__m512d)x);
-#elif ADSX_PACKET_WIDTH == 4 && defined(__AVX__)
-  return (vd)_mm256_sqrt_pd((__m256d)x);
-#elif ADSX_PACKET_WIDTH == 2 && defined(__SSE2__)
-  return (vd)_mm_sqrt_pd((__m128d)x);
-#else
-  vd r;
-  for (int i = 0; i < W; ++i) r[i] = std::sqrt(x[i]);
-  return r;
-#endif
-}
+constexpr int W = simd_width;
 
 // The per-torus scalars of torus.cpp's Frame, computed by the same expressions.
 struct TorusScalars {
@@ -86,49 +36,49 @@ struct TorusScalars {
 
 // make_frame's per-lane state (Frame), for W lanes.
 struct FrameW {
-  vd pcx, pcy, pcz, ux, uy, uz;
-  vd t_c, t_per_s, lo, hi, p, q, c0;
+  vdouble pcx, pcy, pcz, ux, uy, uz;
+  vdouble t_c, t_per_s, lo, hi, p, q, c0;
 };
 
 // geometric_f.
-inline vd geometric_f(const TorusScalars& k, const FrameW& fr, vd s) {
-  const vd px = fr.pcx + s * fr.ux, py = fr.pcy + s * fr.uy, pz = fr.pcz + s * fr.uz;
-  const vd rho = vsqrt(px * px + pz * pz);
-  const vd y2 = py * py;
-  const vd c = y2 + k.R2_minus_r2;
-  const vd near_axis = (rho * (rho - k.two_R) + c) * (rho * (rho + k.two_R) + c);
-  const vd a = rho - k.R, b = rho + k.R;
-  const vd tube = (a * a + y2 - k.r2) * (b * b + y2 - k.r2);
-  return sel(ADSX_CMP(rho < 0.5 * k.R), near_axis, tube);
+inline vdouble geometric_f(const TorusScalars& k, const FrameW& fr, vdouble s) {
+  const vdouble px = fr.pcx + s * fr.ux, py = fr.pcy + s * fr.uy, pz = fr.pcz + s * fr.uz;
+  const vdouble rho = vsqrt(px * px + pz * pz);
+  const vdouble y2 = py * py;
+  const vdouble c = y2 + k.R2_minus_r2;
+  const vdouble near_axis = (rho * (rho - k.two_R) + c) * (rho * (rho + k.two_R) + c);
+  const vdouble a = rho - k.R, b = rho + k.R;
+  const vdouble tube = (a * a + y2 - k.r2) * (b * b + y2 - k.r2);
+  return select(ADSX_CMP(rho < 0.5 * k.R), near_axis, tube);
 }
 
-inline vd poly_df(const FrameW& fr, vd s) { return (4.0 * s * s + 2.0 * fr.p) * s + fr.q; }
+inline vdouble poly_df(const FrameW& fr, vdouble s) { return (4.0 * s * s + 2.0 * fr.p) * s + fr.q; }
 
 // make_frame for W lanes; returns the lanes it keeps (the others cannot have a root).
 // Always inline: both certify variants call it, and out of line its many vector
 // arguments and results would go through memory.
-__attribute__((always_inline)) inline vm make_frame(const TorusScalars& k, const vd o[3],
-                                                   const vd d[3], double t_min, vd t_max,
+__attribute__((always_inline)) inline vmask make_frame(const TorusScalars& k, const vdouble o[3],
+                                                   const vdouble d[3], double t_min, vdouble t_max,
                                                    FrameW& fr) {
-  const vd d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-  vm keep = ADSX_CMP(d2 > 0.0);
+  const vdouble d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  vmask keep = ADSX_CMP(d2 > 0.0);
   fr.t_c = -(o[0] * d[0] + o[1] * d[1] + o[2] * d[2]) / d2;
   {
-    const vd px = o[0] + fr.t_c * d[0], py = o[1] + fr.t_c * d[1], pz = o[2] + fr.t_c * d[2];
-    const vd m_plain = px * px + py * py + pz * pz;
-    const vd oo = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
-    const vd margin = 1e-14 * vsqrt(oo * m_plain) + k.sphere_pad;
+    const vdouble px = o[0] + fr.t_c * d[0], py = o[1] + fr.t_c * d[1], pz = o[2] + fr.t_c * d[2];
+    const vdouble m_plain = px * px + py * py + pz * pz;
+    const vdouble oo = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
+    const vdouble margin = 1e-14 * vsqrt(oo * m_plain) + k.sphere_pad;
     keep &= ADSX_CMP(m_plain - k.S * k.S <= margin);
   }
-  vd pc[3];
+  vdouble pc[3];
   for (int i = 0; i < 3; ++i) {
-    vd hi, lo, sum, err;
+    vdouble hi, lo, sum, err;
     two_prod(fr.t_c, d[i], hi, lo);
     two_sum(o[i], hi, sum, err);
     pc[i] = sum + (err + lo);
   }
-  const vd len = vsqrt(d2);
-  const vd inv_len = 1.0 / len;
+  const vdouble len = vsqrt(d2);
+  const vdouble inv_len = 1.0 / len;
   fr.ux = d[0] * inv_len;
   fr.uy = d[1] * inv_len;
   fr.uz = d[2] * inv_len;
@@ -137,29 +87,29 @@ __attribute__((always_inline)) inline vm make_frame(const TorusScalars& k, const
   fr.pcz = pc[2] * k.inv_S;
   fr.t_per_s = k.S / len;
 
-  const vd m = fr.pcx * fr.pcx + fr.pcy * fr.pcy + fr.pcz * fr.pcz;
-  const vd h2 = k.B * k.B - m;
+  const vdouble m = fr.pcx * fr.pcx + fr.pcy * fr.pcy + fr.pcz * fr.pcz;
+  const vdouble h2 = k.B * k.B - m;
   keep &= ADSX_CMP(h2 > -bound_pad);
-  const vd h = vsqrt(vmax(h2, splat(0.0)));
-  vd lo = -h - bound_pad, hi = h + bound_pad;
+  const vdouble h = vsqrt(vmax(h2, splat(0.0)));
+  vdouble lo = -h - bound_pad, hi = h + bound_pad;
   // Slab |y| <= r.
-  const vm slanted = ADSX_CMP(fr.uy != 0.0);
+  const vmask slanted = ADSX_CMP(fr.uy != 0.0);
   {
-    const vd inv_uy = 1.0 / fr.uy;
-    const vd a = (-k.r - fr.pcy) * inv_uy, b = (k.r - fr.pcy) * inv_uy;
-    const vm swap = ADSX_CMP(a > b);
-    const vd first = sel(swap, b, a), second = sel(swap, a, b);
-    lo = sel(slanted, vmax(lo, first - bound_pad), lo);
-    hi = sel(slanted, vmin(hi, second + bound_pad), hi);
+    const vdouble inv_uy = 1.0 / fr.uy;
+    const vdouble a = (-k.r - fr.pcy) * inv_uy, b = (k.r - fr.pcy) * inv_uy;
+    const vmask swap = ADSX_CMP(a > b);
+    const vdouble first = select(swap, b, a), second = select(swap, a, b);
+    lo = select(slanted, vmax(lo, first - bound_pad), lo);
+    hi = select(slanted, vmin(hi, second + bound_pad), hi);
     keep &= slanted | ~ADSX_CMP(vabs(fr.pcy) > k.slab_limit);
   }
-  const vd s_per_t = len * k.inv_S;
+  const vdouble s_per_t = len * k.inv_S;
   lo = vmax(lo, (t_min - fr.t_c) * s_per_t);
   hi = vmin(hi, (t_max - fr.t_c) * s_per_t);
   keep &= ADSX_CMP(lo < hi);
   if (k.has_hole) {
-    const vd ax = fr.pcx + lo * fr.ux, az = fr.pcz + lo * fr.uz;
-    const vd bx = fr.pcx + hi * fr.ux, bz = fr.pcz + hi * fr.uz;
+    const vdouble ax = fr.pcx + lo * fr.ux, az = fr.pcz + lo * fr.uz;
+    const vdouble bx = fr.pcx + hi * fr.ux, bz = fr.pcz + hi * fr.uz;
     keep &= ~(ADSX_CMP(ax * ax + az * az < k.hole2) & ADSX_CMP(bx * bx + bz * bz < k.hole2));
   }
   fr.lo = lo;
@@ -175,9 +125,9 @@ constexpr int N = torus_packet_lanes / W;  // vectors per packet
 // One vector of a packet (lanes W·h … W·h + W − 1) between its frame and its answer.
 struct VectorState {
   FrameW fr;
-  vm framed, hinted;  // lanes asked whose frame may hold a root; those with a hint
-  vd s;               // the Newton iterate
-  vd t;               // its depth
+  vmask framed, hinted;  // lanes asked whose frame may hold a root; those with a hint
+  vdouble s;               // the Newton iterate
+  vdouble t;               // its depth
 };
 
 // polish_root with hint_newton_steps: Newton on the geometric f until a step is below
@@ -185,23 +135,23 @@ struct VectorState {
 // dependent square roots and divisions overlap (one vector's chain alone leaves the
 // units idle). Returns in converged the lanes that converged; s moves only while a lane
 // runs, so the extra rounds a lane sits out while others run change nothing.
-void polish_roots(const TorusScalars& k, VectorState v[N], vm running[N], vm converged[N]) {
-  for (int h = 0; h < N; ++h) converged[h] = vm{};
+void polish_roots(const TorusScalars& k, VectorState v[N], vmask running[N], vmask converged[N]) {
+  for (int h = 0; h < N; ++h) converged[h] = vmask{};
   for (int it = 0; it < hint_newton_steps; ++it) {
-    vm still = vm{};
+    vmask still = vmask{};
     for (int h = 0; h < N; ++h) still |= running[h];
     if (!any(still)) return;
     for (int h = 0; h < N; ++h) {
       if (!any(running[h])) continue;
-      const vd fs = geometric_f(k, v[h].fr, v[h].s);
-      const vm zero_f = running[h] & ADSX_CMP(fs == 0.0);
+      const vdouble fs = geometric_f(k, v[h].fr, v[h].s);
+      const vmask zero_f = running[h] & ADSX_CMP(fs == 0.0);
       converged[h] |= zero_f;
       running[h] &= ~zero_f;
-      const vd df = poly_df(v[h].fr, v[h].s);
+      const vdouble df = poly_df(v[h].fr, v[h].s);
       running[h] &= ~ADSX_CMP(df == 0.0);  // a flat f: the scalar code gives up
-      const vd step = fs / df;
-      v[h].s = sel(running[h], v[h].s - step, v[h].s);
-      const vm small = running[h] & ADSX_CMP(vabs(step) <= trusted_last_step);
+      const vdouble step = fs / df;
+      v[h].s = select(running[h], v[h].s - step, v[h].s);
+      const vmask small = running[h] & ADSX_CMP(vabs(step) <= trusted_last_step);
       converged[h] |= small;
       running[h] &= ~small;
     }
@@ -210,42 +160,42 @@ void polish_roots(const TorusScalars& k, VectorState v[N], vm running[N], vm con
 
 // The lane operations of torus_detail.h's Bernstein certificates.
 struct PacketLanes {
-  static vm not_(vm m) { return ~m; }
-  static bool any(vm m) { return adsx::ADSX_PACKET_NAMESPACE::any(m); }
-  static vd max(vd a, vd b) { return vmax(a, b); }
+  static vmask not_(vmask m) { return ~m; }
+  static bool any(vmask m) { return adsx::any(m); }
+  static vdouble max(vdouble a, vdouble b) { return vmax(a, b); }
 };
 
-vm bernstein_below(const vd beta[4], vd gamma, int splits) {
-  return torus_detail::bernstein_below<vd, vm, PacketLanes>(beta, gamma, splits);
+vmask bernstein_below(const vdouble beta[4], vdouble gamma, int splits) {
+  return torus_detail::bernstein_below<vdouble, vmask, PacketLanes>(beta, gamma, splits);
 }
 
 // first_root_certified.
-vm first_root_certified(const FrameW& fr, vd s) {
-  vd beta[4], gamma;
-  deflated_bernstein(fr.p, fr.q, fr.c0, fr.lo, s, [](vd x) { return vabs(x); }, beta, gamma);
-  const vm entering = ADSX_CMP(beta[0] < 0.0);
-  const vd signed_beta[4] = {sel(entering, beta[0], -beta[0]), sel(entering, beta[1], -beta[1]),
-                             sel(entering, beta[2], -beta[2]), sel(entering, beta[3], -beta[3])};
+vmask first_root_certified(const FrameW& fr, vdouble s) {
+  vdouble beta[4], gamma;
+  deflated_bernstein(fr.p, fr.q, fr.c0, fr.lo, s, [](vdouble x) { return vabs(x); }, beta, gamma);
+  const vmask entering = ADSX_CMP(beta[0] < 0.0);
+  const vdouble signed_beta[4] = {select(entering, beta[0], -beta[0]), select(entering, beta[1], -beta[1]),
+                             select(entering, beta[2], -beta[2]), select(entering, beta[3], -beta[3])};
   return bernstein_below(signed_beta, gamma, certificate_splits);
 }
 
-vm bernstein_above(const vd beta[5], double margin, int splits) {
-  return torus_detail::bernstein_above<vd, vm, PacketLanes>(beta, margin, splits);
+vmask bernstein_above(const vdouble beta[5], double margin, int splits) {
+  return torus_detail::bernstein_above<vdouble, vmask, PacketLanes>(beta, margin, splits);
 }
 
 // certified_miss: f > miss_margin on [lo − range_margin, hi + range_margin], from the
 // Bernstein form of s⁴ + p s² + q s + c0 on that interval.
-vm certified_miss(const FrameW& fr) {
-  const vd a = fr.lo - range_margin, h = (fr.hi + range_margin) - a;
-  vd beta[5];
+vmask certified_miss(const FrameW& fr) {
+  const vdouble a = fr.lo - range_margin, h = (fr.hi + range_margin) - a;
+  vdouble beta[5];
   quartic_bernstein(fr.p, fr.q, fr.c0, a, h, beta);
   return bernstein_above(beta, miss_margin, miss_splits);
 }
 
 // certified_hit: f changes sign between two points hit_guard inside [lo, hi].
-vm certified_hit(const FrameW& fr) {
-  const vd a = fr.lo + hit_guard, b = fr.hi - hit_guard;
-  return ADSX_CMP(a < b) & quartic_changes_sign<vd, vm>(fr.p, fr.q, fr.c0, a, b);
+vmask certified_hit(const FrameW& fr) {
+  const vdouble a = fr.lo + hit_guard, b = fr.hi - hit_guard;
+  return ADSX_CMP(a < b) & quartic_changes_sign<vdouble, vmask>(fr.p, fr.q, fr.c0, a, b);
 }
 
 TorusScalars torus_scalars(const Torus& torus) {
@@ -269,8 +219,8 @@ TorusScalars torus_scalars(const Torus& torus) {
   return k;
 }
 
-vd load(const double* lanes) {
-  vd v;
+vdouble load(const double* lanes) {
+  vdouble v;
   std::memcpy(&v, lanes, sizeof v);
   return v;
 }
@@ -280,31 +230,31 @@ vd load(const double* lanes) {
 template <bool Hinted>
 void frame_vector(const TorusScalars& k, const TorusRayPacket& packet, int first, double t_min,
                   VectorState& v) {
-  vd o[3], d[3];
+  vdouble o[3], d[3];
   for (int axis = 0; axis < 3; ++axis) {
     o[axis] = load(packet.origin[axis] + first);
     d[axis] = load(packet.dir[axis] + first);
   }
-  const vd t_max = load(packet.t_max + first);
-  const vm asked = mask_from_bits(packet.active >> first);
+  const vdouble t_max = load(packet.t_max + first);
+  const vmask asked = mask_from_bits(packet.active >> first);
   v.framed = asked & make_frame(k, o, d, t_min, t_max, v.fr);
   if (!Hinted) {
-    v.hinted = vm{};
-    v.s = vd{};
+    v.hinted = vmask{};
+    v.s = vdouble{};
     return;
   }
   // hinted_first_root, then intersect_torus_near's range check.
-  const vd s_hint = (load(packet.t_hint + first) - v.fr.t_c) / v.fr.t_per_s;
+  const vdouble s_hint = (load(packet.t_hint + first) - v.fr.t_c) / v.fr.t_per_s;
   v.hinted = v.framed & ADSX_CMP(s_hint == s_hint);  // not NaN
   v.s = vmin(vmax(s_hint, v.fr.lo), v.fr.hi);
 }
 
 // After Newton, where the root is certified: in range, first (first_root_certified)
 // and with t in (t_min, t_max). Sets v.t.
-vm certified_roots(const TorusRayPacket& packet, int first, double t_min, VectorState& v,
-                   vm certified) {
+vmask certified_roots(const TorusRayPacket& packet, int first, double t_min, VectorState& v,
+                   vmask certified) {
   const FrameW& fr = v.fr;
-  const vd t_max = load(packet.t_max + first);
+  const vdouble t_max = load(packet.t_max + first);
   certified &= ADSX_CMP(v.s > fr.lo) & ADSX_CMP(v.s < fr.hi);
   if (any(certified)) certified &= first_root_certified(fr, v.s);
   v.t = fr.t_c + v.s * fr.t_per_s;
@@ -315,11 +265,11 @@ vm certified_roots(const TorusRayPacket& packet, int first, double t_min, Vector
 // root are done; in the any-hit form (no Hinted), so are those the hit certificate
 // shows blocked. The rest are undecided.
 template <bool Hinted>
-void settle_vector(int first, const VectorState& v, vm certified, PacketCertificate& out) {
-  vm undecided = v.framed & ~certified;
+void settle_vector(int first, const VectorState& v, vmask certified, PacketCertificate& out) {
+  vmask undecided = v.framed & ~certified;
   if (any(undecided)) undecided &= ~certified_miss(v.fr);
   if (!Hinted && any(undecided)) {
-    const vm blocked = undecided & certified_hit(v.fr);
+    const vmask blocked = undecided & certified_hit(v.fr);
     out.blocked |= lane_bits(blocked) << first;
     undecided &= ~blocked;
   }
@@ -345,7 +295,7 @@ void certify(const Torus& torus, const TorusRayPacket& packet, double t_min,
   if (!(R + r > 0.0) || !(r >= 0.0) || !(R >= 0.0)) return;  // make_frame's torus check
   const TorusScalars k = torus_scalars(torus);
   VectorState v[N];
-  vm running[N], converged[N];
+  vmask running[N], converged[N];
   for (int h = 0; h < N; ++h) {
     if (packet.active & (((1u << W) - 1u) << (W * h))) {
       frame_vector<Hinted>(k, packet, W * h, t_min, v[h]);
@@ -356,11 +306,11 @@ void certify(const Torus& torus, const TorusRayPacket& packet, double t_min,
   }
   if (Hinted) polish_roots(k, v, running, converged);
   // Each step for every vector before the next, as in polish_roots.
-  vm certified[N];
+  vmask certified[N];
   for (int h = 0; h < N; ++h)
     certified[h] = Hinted && any(v[h].framed)
                        ? certified_roots(packet, W * h, t_min, v[h], converged[h])
-                       : vm{};
+                       : vmask{};
   for (int h = 0; h < N; ++h)
     if (any(v[h].framed)) settle_vector<Hinted>(W * h, v[h], certified[h], out);
 }

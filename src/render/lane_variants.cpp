@@ -1,7 +1,9 @@
-// The lane variants of this build, and the entry points of ray_lanes.h and
-// shade_lanes.h, which use the widest variant the CPU runs.
+// The lane variants of this build (the instruction sets of core/isa.h), and the entry
+// points of ray_lanes.h and shade_lanes.h, which use the widest variant the CPU runs.
 
 #include "render/lane_variants.h"
+
+#include "core/isa.h"
 
 namespace adsx {
 
@@ -16,7 +18,7 @@ namespace adsx {
   void apply_point_lanes(const double*, const double[3][ray_lanes], double[3][ray_lanes]);    \
   void shade_lanes(const LaneShading&, const LaneHits&, LaneShaded&);                         \
   }
-#ifdef ADSX_LANES_X86
+#ifdef ADSX_BUILD_AVX_VARIANTS
 ADSX_DECLARE_LANES(lanes_avx512)
 ADSX_DECLARE_LANES(lanes_avx2)
 #endif
@@ -40,11 +42,17 @@ const LaneVariant& widest() {
 
 std::vector<LaneVariant> lane_variants() {
   std::vector<LaneVariant> variants;
-#ifdef ADSX_LANES_X86
-  if (__builtin_cpu_supports("avx512f")) variants.push_back(ADSX_LANE_VARIANT("avx512", lanes_avx512));
-  if (__builtin_cpu_supports("avx2")) variants.push_back(ADSX_LANE_VARIANT("avx2", lanes_avx2));
+  for (const Isa isa : all_isas) {
+    if (!isa_runs_here(isa)) continue;
+    switch (isa) {
+#ifdef ADSX_BUILD_AVX_VARIANTS
+      case Isa::avx512: variants.push_back(ADSX_LANE_VARIANT(isa_name(isa), lanes_avx512)); break;
+      case Isa::avx2: variants.push_back(ADSX_LANE_VARIANT(isa_name(isa), lanes_avx2)); break;
 #endif
-  variants.push_back(ADSX_LANE_VARIANT("baseline", lanes_baseline));
+      case Isa::baseline: variants.push_back(ADSX_LANE_VARIANT(isa_name(isa), lanes_baseline)); break;
+      default: break;  // not built into this binary
+    }
+  }
   return variants;
 }
 

@@ -13,7 +13,7 @@
 namespace adsx {
 
 struct LaneVariant {
-  const char* name;  // "avx512", "avx2" or "baseline"
+  const char* name;  // isa_name (core/isa.h): "avx512", "avx2" or "sse2"
   void (*camera_directions)(const PinholeCamera&, const double[ray_lanes], const double[ray_lanes],
                             double[3][ray_lanes]);
   unsigned (*reaching_lanes)(const double[3], double, const double[3][ray_lanes],

@@ -2,6 +2,6 @@
 // instruction set: 2 doubles per vector (SSE2 on x86-64). CMake compiles this file with
 // that set's flags; lane_variants.cpp calls it on any CPU.
 #define ADSX_LANES_NAMESPACE lanes_baseline
-#define ADSX_LANE_WIDTH 2
+#define ADSX_SIMD_WIDTH 2
 #include "render/ray_lanes_impl.h"
 #include "render/shade_lanes_impl.h"
