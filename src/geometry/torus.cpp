@@ -370,40 +370,20 @@ int solve_robust(const Frame& fr, ClosedForm& cf, double t_min, double t_max, in
   return finish_roots(fr, s, n, t_min, t_max, roots);
 }
 
-bool bernstein_above(const double beta[5], double margin, int splits) {
-  return torus_detail::bernstein_above<double, bool, ScalarLanes>(beta, margin, splits);
-}
-
-bool bernstein_below(const double beta[4], double gamma, int splits) {
-  return torus_detail::bernstein_below<double, bool, ScalarLanes>(beta, gamma, splits);
-}
-
-// No root solve_robust could return: f > miss_margin on the search interval widened by
-// range_margin (torus_detail.h has why that suffices), from the Bernstein form of the
-// quartic. The packet path's certified_miss, lane by lane.
+// No root solve_robust could return (torus_detail.h). The packet path's certified_miss,
+// lane by lane.
 bool certified_miss(const Frame& fr) {
-  const double a = fr.lo - range_margin, h = (fr.hi + range_margin) - a;
-  double beta[5];
-  quartic_bernstein(fr.p, fr.q, fr.c0, a, h, beta);
-  return bernstein_above(beta, miss_margin, miss_splits);
+  return certified_miss_on<double, bool, ScalarLanes>(fr.p, fr.q, fr.c0, fr.lo, fr.hi);
 }
 
-// A root solve_robust must return: f changes sign between two points hit_guard inside
-// the search interval (torus_detail.h). The packet path's certified_hit, lane by lane.
-bool certified_hit(const Frame& fr) {
-  const double a = fr.lo + hit_guard, b = fr.hi - hit_guard;
-  return a < b && quartic_changes_sign<double, bool>(fr.p, fr.q, fr.c0, a, b);
-}
+// A root solve_robust must return (torus_detail.h). The packet path's certified_hit.
+bool certified_hit(const Frame& fr) { return certified_hit_on<double, bool>(fr.p, fr.q, fr.c0, fr.lo, fr.hi); }
 
 // Is s a root of f with no root of f in [fr.lo, s)? f = (x − s)·g + rem with g the
 // deflated cubic; g < 0 on [lo, s] means f > 0 before s and f changes sign at s (the
 // ray enters the tube), g > 0 that f < 0 before s (it starts inside and leaves).
 bool first_root_certified(const Frame& fr, double s) {
-  double beta[4], gamma;
-  deflated_bernstein(fr.p, fr.q, fr.c0, fr.lo, s, [](double x) { return std::abs(x); }, beta, gamma);
-  if (beta[0] < 0.0) return bernstein_below(beta, gamma, certificate_splits);
-  const double negated[4] = {-beta[0], -beta[1], -beta[2], -beta[3]};
-  return bernstein_below(negated, gamma, certificate_splits);
+  return first_root_certified_on<double, bool, ScalarLanes>(fr.p, fr.q, fr.c0, fr.lo, s);
 }
 
 // The coherent path: Newton from s_hint to a root, certified to be the first in

@@ -5,6 +5,8 @@
 
 #include "geometry/torus_packet.h"
 
+#include <cmath>
+
 namespace adsx::torus_detail {
 
 // Slack added to the sphere/slab search interval (scaled units). The torus lies inside
@@ -151,12 +153,15 @@ inline Mask quartic_changes_sign(T p, T q, T c0, T a, T b) {
 // The Bernstein certificates, one source for the scalar solver and the packet path:
 // T is double with Mask bool (Lanes = ScalarLanes), or a packet's vector with its lane
 // mask (torus_packet_impl.h's PacketLanes). Lanes supplies not_(mask), any(mask) and
-// max(a, b). Both halves of a split are decided for every lane, and the split runs
-// while any lane still needs it, so the answer per lane is the scalar one.
+// max(a, b), abs(x) and select(mask, a, b). Both halves of a split are decided for
+// every lane, and the split runs while any lane still needs it, so the answer per lane
+// is the scalar one.
 struct ScalarLanes {
   static bool not_(bool m) { return !m; }
   static bool any(bool m) { return m; }
   static double max(double a, double b) { return a < b ? b : a; }
+  static double abs(double x) { return std::fabs(x); }
+  static double select(bool m, double a, double b) { return m ? a : b; }
 };
 
 // True where the quartic with Bernstein coefficients beta (degree 4) on an interval
@@ -195,6 +200,39 @@ inline Mask bernstein_below(const T beta[4], T gamma, int splits) {
   const T left[4] = {beta[0], m01, m012, mid}, right[4] = {mid, m123, m23, beta[3]};
   return ends & (hull | (bernstein_below<T, Mask, Lanes>(left, gamma, splits - 1) &
                          bernstein_below<T, Mask, Lanes>(right, gamma, splits - 1)));
+}
+
+// The three certificates on a frame's quartic s⁴ + p s² + q s + c0 and its search
+// interval [lo, hi] (scaled units), for the scalar Frame and the packets' FrameW alike.
+
+// The miss certificate: f > miss_margin on [lo − range_margin, hi + range_margin], so no
+// root the robust solver could return.
+template <typename T, typename Mask, typename Lanes>
+inline Mask certified_miss_on(T p, T q, T c0, T lo, T hi) {
+  const T a = lo - range_margin, h = (hi + range_margin) - a;
+  T beta[5];
+  quartic_bernstein(p, q, c0, a, h, beta);
+  return bernstein_above<T, Mask, Lanes>(beta, miss_margin, miss_splits);
+}
+
+// The hit certificate: f changes sign between two points hit_guard inside [lo, hi].
+template <typename T, typename Mask>
+inline Mask certified_hit_on(T p, T q, T c0, T lo, T hi) {
+  const T a = lo + hit_guard, b = hi - hit_guard;
+  return static_cast<Mask>(a < b) & quartic_changes_sign<T, Mask>(p, q, c0, a, b);
+}
+
+// The coherent path's certificate that s is the first root in [lo, s]: with f = (x − s)·g
+// + rem, g <= −gamma on [lo, s] after its sign is set by its value at lo (g < 0 there:
+// the ray enters the tube; g > 0: it starts inside and leaves).
+template <typename T, typename Mask, typename Lanes>
+inline Mask first_root_certified_on(T p, T q, T c0, T lo, T s) {
+  T beta[4], gamma;
+  deflated_bernstein(p, q, c0, lo, s, [](T x) { return Lanes::abs(x); }, beta, gamma);
+  const Mask entering = static_cast<Mask>(beta[0] < 0.0);
+  const T signed_beta[4] = {Lanes::select(entering, beta[0], -beta[0]), Lanes::select(entering, beta[1], -beta[1]),
+                            Lanes::select(entering, beta[2], -beta[2]), Lanes::select(entering, beta[3], -beta[3])};
+  return bernstein_below<T, Mask, Lanes>(signed_beta, gamma, certificate_splits);
 }
 }  // namespace
 

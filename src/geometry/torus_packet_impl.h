@@ -163,40 +163,22 @@ struct PacketLanes {
   static vmask not_(vmask m) { return ~m; }
   static bool any(vmask m) { return adsx::any(m); }
   static vdouble max(vdouble a, vdouble b) { return vmax(a, b); }
+  static vdouble abs(vdouble x) { return vabs(x); }
+  static vdouble select(vmask m, vdouble a, vdouble b) { return adsx::select(m, a, b); }
 };
-
-vmask bernstein_below(const vdouble beta[4], vdouble gamma, int splits) {
-  return torus_detail::bernstein_below<vdouble, vmask, PacketLanes>(beta, gamma, splits);
-}
 
 // first_root_certified.
 vmask first_root_certified(const FrameW& fr, vdouble s) {
-  vdouble beta[4], gamma;
-  deflated_bernstein(fr.p, fr.q, fr.c0, fr.lo, s, [](vdouble x) { return vabs(x); }, beta, gamma);
-  const vmask entering = ADSX_CMP(beta[0] < 0.0);
-  const vdouble signed_beta[4] = {select(entering, beta[0], -beta[0]), select(entering, beta[1], -beta[1]),
-                             select(entering, beta[2], -beta[2]), select(entering, beta[3], -beta[3])};
-  return bernstein_below(signed_beta, gamma, certificate_splits);
+  return first_root_certified_on<vdouble, vmask, PacketLanes>(fr.p, fr.q, fr.c0, fr.lo, s);
 }
 
-vmask bernstein_above(const vdouble beta[5], double margin, int splits) {
-  return torus_detail::bernstein_above<vdouble, vmask, PacketLanes>(beta, margin, splits);
-}
-
-// certified_miss: f > miss_margin on [lo − range_margin, hi + range_margin], from the
-// Bernstein form of s⁴ + p s² + q s + c0 on that interval.
+// certified_miss.
 vmask certified_miss(const FrameW& fr) {
-  const vdouble a = fr.lo - range_margin, h = (fr.hi + range_margin) - a;
-  vdouble beta[5];
-  quartic_bernstein(fr.p, fr.q, fr.c0, a, h, beta);
-  return bernstein_above(beta, miss_margin, miss_splits);
+  return certified_miss_on<vdouble, vmask, PacketLanes>(fr.p, fr.q, fr.c0, fr.lo, fr.hi);
 }
 
-// certified_hit: f changes sign between two points hit_guard inside [lo, hi].
-vmask certified_hit(const FrameW& fr) {
-  const vdouble a = fr.lo + hit_guard, b = fr.hi - hit_guard;
-  return ADSX_CMP(a < b) & quartic_changes_sign<vdouble, vmask>(fr.p, fr.q, fr.c0, a, b);
-}
+// certified_hit.
+vmask certified_hit(const FrameW& fr) { return certified_hit_on<vdouble, vmask>(fr.p, fr.q, fr.c0, fr.lo, fr.hi); }
 
 TorusScalars torus_scalars(const Torus& torus) {
   TorusScalars k;
