@@ -3,8 +3,8 @@
 #include "core/error.h"
 
 #include <charconv>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <system_error>
 
 namespace adsx {

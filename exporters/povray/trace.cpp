@@ -110,7 +110,6 @@ void run_povray(const std::string& exe, const std::string& scratch, double timeo
                         where);
 }
 
-
 }  // namespace
 
 std::vector<TorusRayHit> povray_first_hits(const std::vector<TorusRayQuery>& queries,

@@ -42,7 +42,6 @@ struct TraceArgs {
 struct TraceQuery : TorusRayQuery {
   int line = 0;  // 1-based line number in the input
 };
-using TraceHit = TorusRayHit;
 
 const char* const ray_syntax = "'R r ox oy oz dx dy dz [tmin]'";
 
@@ -107,12 +106,12 @@ TorusSolver solver_from_name(const std::string& name) {
   return TorusSolver::robust;  // CLI11 has already restricted the name
 }
 
-std::string hit_line(const TraceHit& h) {
+std::string hit_line(const TorusRayHit& h) {
   if (!h.hit) return "miss";
   return "hit " + g17(h.t) + " " + g17(h.normal.x) + " " + g17(h.normal.y) + " " + g17(h.normal.z);
 }
 
-TraceHit adsx_first_hit(const TraceQuery& q, TorusSolver solver) {
+TorusRayHit adsx_first_hit(const TraceQuery& q, TorusSolver solver) {
   const std::optional<double> t = intersect_torus(q.torus, q.ray, q.t_min, infinity, solver);
   if (!t) return {};
   return {true, *t, torus_normal(q.torus, q.ray.at(*t))};
@@ -135,7 +134,7 @@ int run_trace(const TraceArgs& args) {
     if (args.all) throw InputError("--all: POV-Ray's trace() gives only the first hit; use --backend adsx");
     const std::vector<TorusRayQuery> rays(queries.begin(), queries.end());
     const PovrayTraceOptions options{args.povray_sturm, args.timeout_seconds, args.scratch};
-    for (const TraceHit& h : povray_first_hits(rays, options)) output += hit_line(h) + "\n";
+    for (const TorusRayHit& h : povray_first_hits(rays, options)) output += hit_line(h) + "\n";
   } else {
     for (const TraceQuery& q : queries)
       output += (args.all ? adsx_roots_line(q, solver) : hit_line(adsx_first_hit(q, solver))) + "\n";

@@ -16,13 +16,8 @@ namespace adsx {
 namespace fs = std::filesystem;
 
 namespace {
-const std::string prefix = ".tmp-";
+constexpr char prefix[] = ".tmp-";
 }  // namespace
-
-std::string temporary_name(const std::string& final_path) {
-  const fs::path p(final_path);
-  return (p.parent_path() / (prefix + std::to_string(::getpid()) + "-" + p.filename().string())).string();
-}
 
 std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -31,9 +26,15 @@ std::string read_text_file(const std::string& path) {
   return text.str();
 }
 
+std::string temporary_name(const std::string& final_path) {
+  const fs::path p(final_path);
+  return (p.parent_path() / (prefix + std::to_string(::getpid()) + "-" + p.filename().string())).string();
+}
+
 bool is_temporary_name(const std::string& file_name) { return file_name.rfind(prefix, 0) == 0; }
 
-void write_atomically(const std::string& final_path, const std::function<void(const std::string& temporary)>& write,
+void write_atomically(const std::string& final_path,
+                      const std::function<void(const std::string& temporary)>& write,
                       const BeforeRename& before_rename) {
   const std::string temporary = temporary_name(final_path);
   const auto remove_temporary = [&] {

@@ -28,7 +28,8 @@ using BeforeRename = std::function<void(const std::string& temporary, const std:
 // write(temporary) writes the whole file (throwing on failure); then before_rename, if
 // set, and the rename. Whatever fails removes the temporary and rethrows; a failed
 // rename is an InputError "<final_path>: cannot write: <reason>".
-void write_atomically(const std::string& final_path, const std::function<void(const std::string& temporary)>& write,
+void write_atomically(const std::string& final_path,
+                      const std::function<void(const std::string& temporary)>& write,
                       const BeforeRename& before_rename = nullptr);
 
 }  // namespace adsx

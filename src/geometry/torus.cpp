@@ -377,7 +377,9 @@ bool certified_miss(const Frame& fr) {
 }
 
 // A root solve_robust must return (torus_detail.h). The packet path's certified_hit.
-bool certified_hit(const Frame& fr) { return certified_hit_on<double, bool>(fr.p, fr.q, fr.c0, fr.lo, fr.hi); }
+bool certified_hit(const Frame& fr) {
+  return certified_hit_on<double, bool>(fr.p, fr.q, fr.c0, fr.lo, fr.hi);
+}
 
 // Is s a root of f with no root of f in [fr.lo, s)? f = (x − s)·g + rem with g the
 // deflated cubic; g < 0 on [lo, s] means f > 0 before s and f changes sign at s (the

@@ -230,8 +230,8 @@ inline Mask first_root_certified_on(T p, T q, T c0, T lo, T s) {
   T beta[4], gamma;
   deflated_bernstein(p, q, c0, lo, s, [](T x) { return Lanes::abs(x); }, beta, gamma);
   const Mask entering = static_cast<Mask>(beta[0] < 0.0);
-  const T signed_beta[4] = {Lanes::select(entering, beta[0], -beta[0]), Lanes::select(entering, beta[1], -beta[1]),
-                            Lanes::select(entering, beta[2], -beta[2]), Lanes::select(entering, beta[3], -beta[3])};
+  T signed_beta[4];
+  for (int k = 0; k < 4; ++k) signed_beta[k] = Lanes::select(entering, beta[k], -beta[k]);
   return bernstein_below<T, Mask, Lanes>(signed_beta, gamma, certificate_splits);
 }
 }  // namespace

@@ -1,6 +1,6 @@
 #pragma once
-// The mesh torus of docs/scene-format.md ("tessellation"), the one source of triangles for the reference
-// renderer, the POV-Ray mesh2 and the Blender mesh.
+// The mesh torus of docs/scene-format.md ("tessellation"), the one source of triangles
+// for the reference renderer, the POV-Ray mesh2 and the Blender mesh.
 // Ring index i = 0..rings−1 at angle 2πi/rings around +y, side index j = 0..sides−1 at
 // angle 2πj/sides around the tube, j = 0 on the outer equator, j increasing towards +y
 // first. Vertex index = i·sides + j. Vertex normals are the analytic normals. Each

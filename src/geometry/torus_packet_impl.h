@@ -18,7 +18,6 @@
 #include "geometry/torus_packet.h"
 
 #include <cmath>
-#include <cstring>
 
 namespace adsx::ADSX_PACKET_NAMESPACE {
 namespace {
@@ -57,9 +56,8 @@ inline vdouble poly_df(const FrameW& fr, vdouble s) { return (4.0 * s * s + 2.0 
 // make_frame for W lanes; returns the lanes it keeps (the others cannot have a root).
 // Always inline: both certify variants call it, and out of line its many vector
 // arguments and results would go through memory.
-__attribute__((always_inline)) inline vmask make_frame(const TorusScalars& k, const vdouble o[3],
-                                                   const vdouble d[3], double t_min, vdouble t_max,
-                                                   FrameW& fr) {
+ADSX_SIMD_INLINE vmask make_frame(const TorusScalars& k, const vdouble o[3], const vdouble d[3],
+                                  double t_min, vdouble t_max, FrameW& fr) {
   const vdouble d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
   vmask keep = ADSX_CMP(d2 > 0.0);
   fr.t_c = -(o[0] * d[0] + o[1] * d[1] + o[2] * d[2]) / d2;
@@ -126,8 +124,8 @@ constexpr int N = torus_packet_lanes / W;  // vectors per packet
 struct VectorState {
   FrameW fr;
   vmask framed, hinted;  // lanes asked whose frame may hold a root; those with a hint
-  vdouble s;               // the Newton iterate
-  vdouble t;               // its depth
+  vdouble s;             // the Newton iterate
+  vdouble t;             // its depth
 };
 
 // polish_root with hint_newton_steps: Newton on the geometric f until a step is below
@@ -178,7 +176,9 @@ vmask certified_miss(const FrameW& fr) {
 }
 
 // certified_hit.
-vmask certified_hit(const FrameW& fr) { return certified_hit_on<vdouble, vmask>(fr.p, fr.q, fr.c0, fr.lo, fr.hi); }
+vmask certified_hit(const FrameW& fr) {
+  return certified_hit_on<vdouble, vmask>(fr.p, fr.q, fr.c0, fr.lo, fr.hi);
+}
 
 TorusScalars torus_scalars(const Torus& torus) {
   TorusScalars k;
@@ -199,12 +199,6 @@ TorusScalars torus_scalars(const Torus& torus) {
   k.p_R2_4 = 4.0 * k.R2;
   k.q_R2_8 = 8.0 * k.R2;
   return k;
-}
-
-vdouble load(const double* lanes) {
-  vdouble v;
-  std::memcpy(&v, lanes, sizeof v);
-  return v;
 }
 
 // make_frame for one vector, then hinted_first_root's start (its Newton rounds run for
@@ -234,7 +228,7 @@ void frame_vector(const TorusScalars& k, const TorusRayPacket& packet, int first
 // After Newton, where the root is certified: in range, first (first_root_certified)
 // and with t in (t_min, t_max). Sets v.t.
 vmask certified_roots(const TorusRayPacket& packet, int first, double t_min, VectorState& v,
-                   vmask certified) {
+                      vmask certified) {
   const FrameW& fr = v.fr;
   const vdouble t_max = load(packet.t_max + first);
   certified &= ADSX_CMP(v.s > fr.lo) & ADSX_CMP(v.s < fr.hi);

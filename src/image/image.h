@@ -26,7 +26,7 @@ namespace adsx {
 // A fixed-size float array that starts as zeros. Large buffers (>= 2 MiB) are their own
 // anonymous mapping marked for transparent huge pages: the kernel zeroes pages only when
 // first touched, so the render threads fault in their own tiles, and one 2 MiB fault
-// replaces 512 small ones (docs/performance.md has what that saves). Small buffers come
+// replaces 512 small ones (docs/performance-log.md has what that saves). Small buffers come
 // from calloc.
 // The mapping of the last large buffer released (up to 128 MiB) is kept, not returned
 // to the kernel, for the next for_overwrite of the same size.

@@ -162,8 +162,8 @@ void check_channel_layout(const Image& image, bool extra) {
       image.channel_index("ambient.R") == channel::ambient &&
       image.channel_index("diffuse.R") == channel::diffuse &&
       image.channel_index("specular.R") == channel::specular &&
-      (!extra || (image.channel_index("N.X") == channel::normal && image.channel_index("Z") == channel::depth &&
-                  image.channel_index("id") == channel::id));
+      (!extra || (image.channel_index("N.X") == channel::normal &&
+                  image.channel_index("Z") == channel::depth && image.channel_index("id") == channel::id));
   if (!layout_holds) throw std::logic_error("render: the canonical channels moved; update `channel`");
 }
 

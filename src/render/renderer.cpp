@@ -235,7 +235,7 @@ Image render(const Scene& scene, const TunedRenderOptions& options, RenderStats*
   const double setup_seconds = seconds_since(start);
 
   // Pixels from the last image released, when it had this size: every tile then stores
-  // every row, and the kernel zeroes no fresh pages (docs/performance.md).
+  // every row, and the kernel zeroes no fresh pages (docs/performance-log.md).
   std::vector<std::string> channels = output_channels(options.extra_channels);
   const std::size_t floats =
       static_cast<std::size_t>(scene.image.width) * scene.image.height * channels.size();

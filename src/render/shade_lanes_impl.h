@@ -139,8 +139,8 @@ ADSX_SIMD_INLINE vdouble light_factor(const LaneShading& s, const LaneLight& lig
   }
   if (s.spot && light.spot) {
     const V3& l = sight.l;
-    const vdouble cos_theta = -dot(l, V3{vdouble{} + light.spot_axis.x, vdouble{} + light.spot_axis.y,
-                                      vdouble{} + light.spot_axis.z});
+    const vdouble cos_theta =
+        -dot(l, V3{splat(light.spot_axis.x), splat(light.spot_axis.y), splat(light.spot_axis.z)});
     for (int i = 0; i < simd_width; ++i)
       if (sight.lit[i]) factor[i] *= spot_factor(cos_theta[i], light.cos_cutoff, light.exponent);
     sight.lit &= ~(vmask)(factor == 0.0);

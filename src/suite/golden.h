@@ -36,7 +36,7 @@ struct GoldenProvenance {
   std::string exporter_version;   // the adsx version that wrote the scene for it
   std::string command;            // the command line that made the golden
   std::string adsx_commit;        // `git rev-parse HEAD` at update time, or "unknown"
-  std::string oiio_version;       // OpenImageIO of adsx's plugin (it reads users' pictures; it writes no golden)
+  std::string oiio_version;       // OpenImageIO of adsx's plugin (users' pictures; writes no golden)
   std::string openexr_version;    // OpenEXR, which wrote the EXR
   std::string platform;           // uname: system, release, machine
   std::string date;               // UTC, ISO 8601
