@@ -59,14 +59,10 @@ void shade_batch(const Prepared& prep, const Ray* rays, const SampleHit* hits,
   shading.object_from_world = &obj.object_from_world.matrix()[0][0];
   shading.eye = prep.camera.eye;
   shading.forward = prep.camera.forward;
-  shading.lights = mat.lane_lights.data();
-  shading.light_count = static_cast<int>(mat.lane_lights.size());
+  shading.lights = mat.lights.data();
+  shading.light_count = static_cast<int>(mat.lights.size());
   shading.shininess = mat.shininess;
-  shading.diffuse = (F & k_diffuse) != 0;
-  shading.specular = (F & k_specular) != 0;
-  shading.attenuation = (F & k_attenuation) != 0;
-  shading.spot = (F & k_spot) != 0;
-  shading.blinn = (F & k_blinn) != 0;
+  shading.effects = light_effects(F);
   shading.lights_needed = (F & (k_diffuse | k_specular)) != 0;
   BatchShadows shadows{prep, obj, rays, hits, batch, n, shadow_rays};
   if constexpr ((F & k_shadows) != 0) {

@@ -24,6 +24,26 @@ double largest_stretch(const Transform& m) {
                     : std::sqrt(l0 * l0 + l1 * l1 + l2 * l2);
 }
 
+// The light as the light loop reads it, its colours multiplied by the material's.
+ShadingLight shading_light(const Light& light, const Material& m) {
+  ShadingLight s;
+  s.directional = light.type == LightType::directional;
+  s.spot = light.type == LightType::spot;
+  if (s.directional) s.to_light = -glm::normalize(light.direction);
+  s.position = light.position;
+  if (s.spot) {
+    s.spot_axis = glm::normalize(light.direction);
+    s.cos_cutoff = spot_cos_cutoff(light.cutoff_deg);
+    s.exponent = light.exponent;
+  }
+  s.constant = light.attenuation.constant;
+  s.linear = light.attenuation.linear;
+  s.quadratic = light.attenuation.quadratic;
+  s.diffuse = mul(light.diffuse, m.diffuse);
+  s.specular = mul(light.specular, m.specular);
+  return s;
+}
+
 }  // namespace
 
 Prepared prepare(const Scene& scene, const TunedRenderOptions& options) {
@@ -67,45 +87,12 @@ Prepared prepare(const Scene& scene, const TunedRenderOptions& options) {
   }
 
   Rgb ambient_light = scene.global_ambient;
-  for (const Light& light : scene.lights) {
-    ambient_light += light.ambient;
-    PreparedLight p;
-    p.type = light.type;
-    if (light.type == LightType::directional) p.to_light = -glm::normalize(light.direction);
-    p.position = light.position;
-    if (light.type == LightType::spot) {
-      p.spot_axis = glm::normalize(light.direction);
-      p.cos_cutoff = spot_cos_cutoff(light.cutoff_deg);
-      p.exponent = light.exponent;
-    }
-    p.attenuation = light.attenuation;
-    prep.lights.push_back(p);
-  }
+  for (const Light& light : scene.lights) ambient_light += light.ambient;
   for (const Material& m : scene.materials) {
     PreparedMaterial p;
     p.ambient = mul(ambient_light, m.ambient);
-    for (const Light& light : scene.lights) {
-      p.diffuse_by_light.push_back(mul(light.diffuse, m.diffuse));
-      p.specular_by_light.push_back(mul(light.specular, m.specular));
-    }
     p.shininess = m.shininess;
-    for (std::size_t i = 0; i < prep.lights.size(); ++i) {
-      const PreparedLight& light = prep.lights[i];
-      LaneLight lane;
-      lane.directional = light.type == LightType::directional;
-      lane.spot = light.type == LightType::spot;
-      lane.to_light = light.to_light;
-      lane.position = light.position;
-      lane.spot_axis = light.spot_axis;
-      lane.cos_cutoff = light.cos_cutoff;
-      lane.exponent = light.exponent;
-      lane.constant = light.attenuation.constant;
-      lane.linear = light.attenuation.linear;
-      lane.quadratic = light.attenuation.quadratic;
-      lane.diffuse = p.diffuse_by_light[i];
-      lane.specular = p.specular_by_light[i];
-      p.lane_lights.push_back(lane);
-    }
+    for (const Light& light : scene.lights) p.lights.push_back(shading_light(light, m));
     prep.materials.push_back(std::move(p));
   }
   return prep;

@@ -8,6 +8,7 @@
 #include "geometry/mesh_accel.h"
 #include "geometry/torus.h"
 #include "geometry/torus_packet.h"
+#include "render/light_loop.h"
 #include "render/renderer.h"
 #include "render/tuning.h"
 #include "render/shade_lanes.h"
@@ -39,28 +40,15 @@ struct PreparedObject {
   bool eye_near_cull = true;
 };
 
-struct PreparedLight {
-  LightType type = LightType::directional;
-  Vec3 to_light{0.0};    // directional: unit vector towards the light
-  Vec3 position{0.0};    // positional and spot
-  Vec3 spot_axis{0.0};   // unit, the direction the spot points
-  double cos_cutoff = 0.0;
-  double exponent = 0.0;
-  Attenuation attenuation;
-};
-
 struct PreparedMaterial {
   Rgb ambient{0.0};                  // (global_ambient + Σ La) ⊙ Ka
-  std::vector<Rgb> diffuse_by_light;   // Ld ⊙ Kd per light
-  std::vector<Rgb> specular_by_light;  // Ls ⊙ Ks per light
+  std::vector<ShadingLight> lights;  // the scene's lights with these colours multiplied in
   double shininess = 0.0;
-  std::vector<LaneLight> lane_lights;  // the lights with these colours, for shade_lanes
 };
 
 struct Prepared {
   PinholeCamera camera;
   std::vector<PreparedObject> objects;
-  std::vector<PreparedLight> lights;
   std::vector<PreparedMaterial> materials;
   std::vector<SampleOffset> offsets;
   HighlightModel highlight = HighlightModel::phong;

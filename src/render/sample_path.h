@@ -5,6 +5,7 @@
 // docs/model.md, specialised at compile time on the effect set F (KernelFlag).
 // lane_path.h is the same path in lanes and gives the same bits. Internal to src/render.
 
+#include "render/light_loop.h"
 #include "render/prepared.h"
 
 #include <array>
@@ -71,46 +72,37 @@ inline double shadow_offset(const PreparedObject& obj, const Ray& ray, const Sam
   return 1e-9 * obj.world_size + 64.0 * DBL_EPSILON * (glm::length(ray.origin) + hit.t);
 }
 
-// The light loop of the model at one point p with facing normal n, seen from direction
-// v; adds into terms.diffuse and terms.specular.
+constexpr LightEffects light_effects(unsigned flags) {
+  LightEffects e;
+  e.diffuse = (flags & k_diffuse) != 0;
+  e.specular = (flags & k_specular) != 0;
+  e.attenuation = (flags & k_attenuation) != 0;
+  e.spot = (flags & k_spot) != 0;
+  e.blinn = (flags & k_blinn) != 0;
+  return e;
+}
+
+// The light loop of the model (light_loop.h) at one point p with facing normal n, seen
+// from direction v; adds into terms.diffuse and terms.specular.
 template <unsigned F>
 void add_lights(const Prepared& prep, const PreparedMaterial& mat, const Vec3& p, const Vec3& n,
                 const Vec3& v, double offset, AdsTerms& terms, std::int64_t& shadow_rays) {
-  for (std::size_t i = 0; i < prep.lights.size(); ++i) {
-    const PreparedLight& light = prep.lights[i];
-    Vec3 l = light.to_light;
-    double distance = infinity;
-    double factor = 1.0;  // f = attenuation · spot · visibility
-    if (light.type != LightType::directional) {
-      const Vec3 to_light = light.position - p;
-      distance = glm::length(to_light);
-      if (!(distance > 0.0)) continue;  // light at the point: no direction, no light
-      l = to_light / distance;
-    }
-    const double n_dot_l = glm::dot(n, l);
-    if (!(n_dot_l > 0.0)) continue;
-    if constexpr ((F & k_attenuation) != 0) {
-      if (light.type != LightType::directional)
-        factor = distance_attenuation(light.attenuation.constant, light.attenuation.linear,
-                                      light.attenuation.quadratic, distance);
-    }
-    if constexpr ((F & k_spot) != 0) {
-      if (light.type == LightType::spot) {
-        factor *= spot_factor(-glm::dot(l, light.spot_axis), light.cos_cutoff, light.exponent);
-        if (factor == 0.0) continue;
-      }
-    }
+  using namespace light_loop;
+  using L = ScalarShadingLane;
+  constexpr LightEffects effects = light_effects(F);
+  const V3<double> p3 = v3(p), n3 = v3(n), v3_eye = v3(v);
+  V3<double> diffuse = v3(terms.diffuse), specular = v3(terms.specular);
+  for (const ShadingLight& light : mat.lights) {
+    LightSight<L> sight = light_sight<L>(light, p3, n3);
+    const double factor = light_factor<L>(effects, light, sight);
     if constexpr ((F & k_shadows) != 0) {
-      if (occluded(prep, p, n, l, distance, offset, shadow_rays)) continue;
+      if (sight.lit && occluded(prep, p, n, vec3(sight.l), sight.distance, offset, shadow_rays))
+        continue;
     }
-    if constexpr ((F & k_diffuse) != 0) terms.diffuse += (factor * n_dot_l) * mat.diffuse_by_light[i];
-    if constexpr ((F & k_specular) != 0) {
-      constexpr HighlightModel model =
-          (F & k_blinn) != 0 ? HighlightModel::blinn_phong : HighlightModel::phong;
-      const double c = highlight_cosine(model, n, l, v);
-      terms.specular += (factor * highlight_power(c, mat.shininess)) * mat.specular_by_light[i];
-    }
+    add_light<L>(effects, mat.shininess, light, sight, factor, n3, v3_eye, diffuse, specular);
   }
+  terms.diffuse = vec3(diffuse);
+  terms.specular = vec3(specular);
 }
 
 // Gouraud shading of a mesh hit: the light loop at the triangle's three vertices (each

@@ -1,10 +1,10 @@
 #pragma once
 // Private to src/render: shade_sample of renderer.cpp for 8 hits on one analytic torus
 // at once, in structure-of-arrays lanes. Every step repeats the scalar code it names
-// (torus_normal, Transform::apply_normal, glm::normalize, the light loop, the ADS
-// functions of shading/ads.h) operation for operation without FMA contraction, so each
-// lane holds the scalar code's bits; highlight_power is shading/unit_power.h's algorithm
-// on lanes, and spot_factor runs lane by lane. Shadow rays are the caller's
+// (torus_normal, Transform::apply_normal, glm::normalize) operation for operation
+// without FMA contraction, so each lane holds the scalar code's bits; the light loop is
+// the scalar path's own source (light_loop.h, on VectorLane), highlight_power is
+// shading/unit_power.h's algorithm on lanes, and spot_factor runs lane by lane. Shadow rays are the caller's
 // (LaneShading::occluded), all lanes of a light at once. Tori with r > R (the spindle's
 // lemon) stay scalar.
 // Built for AVX-512, AVX2 and the baseline; the widest the CPU runs is used
@@ -12,24 +12,11 @@
 
 #include "core/vec.h"
 #include "geometry/torus.h"
+#include "render/light_loop.h"
 
 namespace adsx {
 
 constexpr int shade_lanes_count = 8;
-
-// One light with its colours already multiplied by the material's (renderer.cpp's
-// PreparedLight and PreparedMaterial).
-struct LaneLight {
-  bool directional = true;
-  bool spot = false;
-  Vec3 to_light{0.0};   // directional: unit vector towards the light
-  Vec3 position{0.0};
-  Vec3 spot_axis{0.0};
-  double cos_cutoff = 0.0, exponent = 0.0;
-  double constant = 1.0, linear = 0.0, quadratic = 0.0;  // attenuation
-  Rgb diffuse{0.0};   // Ld ⊙ Kd
-  Rgb specular{0.0};  // Ls ⊙ Ks
-};
 
 // The shadow rays of one light, for shade_lanes_count lanes (set where the light
 // reaches). Plain arrays, not Vec3: the lanes' translation units call no inline function
@@ -47,10 +34,10 @@ struct LaneShading {
   // layout); its transpose turns object normals to world.
   const double* object_from_world = nullptr;
   Vec3 eye{0.0}, forward{0.0};          // the camera, for depth
-  const LaneLight* lights = nullptr;
+  const ShadingLight* lights = nullptr;
   int light_count = 0;
   double shininess = 0.0;
-  bool diffuse = false, specular = false, attenuation = false, spot = false, blinn = false;
+  LightEffects effects;
   bool lights_needed = false;  // diffuse or specular
   // Shadows (null: none). Asked once per light with the lanes it reaches (bit i: lane i
   // has n · l > 0 and a spot factor above 0) and their shadow rays; returns the lanes

@@ -16,10 +16,7 @@ namespace {
 
 static_assert(shade_lanes_count % simd_width == 0);
 
-struct V3 {
-  vdouble x, y, z;
-};
-ADSX_SIMD_INLINE vdouble dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+using V3 = adsx::V3<vdouble>;
 ADSX_SIMD_INLINE V3 scaled(vdouble s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
 
 // torus_normal for r <= R (no lemon).
@@ -83,70 +80,34 @@ ADSX_SIMD_INLINE vdouble highlight_power_lanes(vdouble c, double n, vmask lit) {
   return select(lit, p, vdouble{} + 0.0);
 }
 
-// highlight_cosine: phong_cosine or blinn_cosine.
-ADSX_SIMD_INLINE vdouble highlight_cosine_lanes(bool blinn, const V3& n, const V3& l, const V3& v) {
-  vdouble c;
-  if (!blinn) {
-    const vdouble s = 2.0 * dot(n, l);
-    const V3 r{s * n.x - l.x, s * n.y - l.y, s * n.z - l.z};
-    c = dot(r, v);
-  } else {
-    const V3 h{l.x + v.x, l.y + v.y, l.z + v.z};
-    const vdouble length = vsqrt(dot(h, h));
-    c = select((vmask)(length > 0.0), dot(n, h) / length, vdouble{} + 0.0);
+// The lane type of shading/ads_lanes.h and render/light_loop.h on vdouble; spot_factor
+// runs lane by lane.
+struct VectorLane {
+  using D = vdouble;
+  using M = vmask;
+  template <class C>
+  static ADSX_SIMD_INLINE M mask(C c) { return (vmask)c; }
+  static ADSX_SIMD_INLINE bool any(M m) { return adsx::any(m); }
+  static ADSX_SIMD_INLINE M both(M a, M b) { return a & b; }
+  static ADSX_SIMD_INLINE M and_not(M a, M b) { return a & ~b; }
+  static ADSX_SIMD_INLINE D select(M m, D a, D b) { return adsx::select(m, a, b); }
+  static ADSX_SIMD_INLINE D sqrt(D x) { return vsqrt(x); }
+  static ADSX_SIMD_INLINE D spot_factor(D cos_theta, double cos_cutoff, double exponent, M lit) {
+    D f = D{} + 1.0;
+    for (int i = 0; i < simd_width; ++i)
+      if (lit[i]) f[i] = adsx::spot_factor(cos_theta[i], cos_cutoff, exponent);
+    return f;
   }
-  // std::clamp(c, 0, 1): c < 0 ? 0 : (1 < c ? 1 : c).
-  return select((vmask)(c < 0.0), vdouble{} + 0.0, select((vmask)(1.0 < c), vdouble{} + 1.0, c));
-}
-
-// The direction to one light from p, where it is lit (n · l > 0): the first part of
-// add_lights' loop for one light.
-struct LightSight {
-  V3 l;
-  vdouble distance, n_dot_l;
-  vmask lit;
+  static ADSX_SIMD_INLINE D highlight_power(D c, double shininess, M lit) {
+    return highlight_power_lanes(c, shininess, lit);
+  }
 };
-ADSX_SIMD_INLINE LightSight light_sight(const LaneLight& light, const V3& p, const V3& n) {
-  V3 l{vdouble{} + light.to_light.x, vdouble{} + light.to_light.y, vdouble{} + light.to_light.z};
-  vdouble distance = vdouble{} + INFINITY;
-  vmask lit = (vmask)(vdouble{} == 0.0);  // all lanes
-  if (!light.directional) {
-    const V3 to_light{light.position.x - p.x, light.position.y - p.y, light.position.z - p.z};
-    distance = vsqrt(dot(to_light, to_light));
-    lit &= (vmask)(distance > 0.0);  // light at the point: no direction, no light
-    l = {to_light.x / distance, to_light.y / distance, to_light.z / distance};
-  }
-  const vdouble n_dot_l = dot(n, l);
-  lit &= (vmask)(n_dot_l > 0.0);
-  return {l, distance, n_dot_l, lit};
-}
+using LightSight = light_loop::LightSight<VectorLane>;
 
 // The hit point and facing normal of simd_width lanes (surface_vector).
 struct Surface {
   V3 p, n, v;  // world point, facing normal, towards the eye
 };
-
-// The attenuation and spot factor of one light where it reaches (add_lights' loop
-// after n · l); lanes where the spot factor is 0 leave sight.lit.
-ADSX_SIMD_INLINE vdouble light_factor(const LaneShading& s, const LaneLight& light,
-                                    LightSight& sight) {
-  vdouble factor = vdouble{} + 1.0;
-  if (!any(sight.lit)) return factor;
-  if (s.attenuation && !light.directional) {
-    const vdouble distance = sight.distance;
-    const vdouble denominator = light.constant + light.linear * distance + light.quadratic * distance * distance;
-    factor = 1.0 / select((vmask)(denominator < DBL_MIN), vdouble{} + DBL_MIN, denominator);
-  }
-  if (s.spot && light.spot) {
-    const V3& l = sight.l;
-    const vdouble cos_theta =
-        -dot(l, V3{splat(light.spot_axis.x), splat(light.spot_axis.y), splat(light.spot_axis.z)});
-    for (int i = 0; i < simd_width; ++i)
-      if (sight.lit[i]) factor[i] *= spot_factor(cos_theta[i], light.cos_cutoff, light.exponent);
-    sight.lit &= ~(vmask)(factor == 0.0);
-  }
-  return factor;
-}
 
 // The shadow rays of lanes first … first + simd_width − 1 into rays.
 ADSX_SIMD_INLINE void put_shadow_rays(const Surface& at, const LightSight& sight, int first,
@@ -161,27 +122,6 @@ ADSX_SIMD_INLINE void put_shadow_rays(const Surface& at, const LightSight& sight
   store(rays.l[1] + first, sight.l.y);
   store(rays.l[2] + first, sight.l.z);
   store(rays.distance + first, sight.distance);
-}
-
-// The terms of one light where it reaches; adds into diffuse and specular.
-ADSX_SIMD_INLINE void add_light_lanes(const LaneShading& s, const LaneLight& light,
-                                      const LightSight& sight, vdouble factor, const V3& n,
-                                      const V3& v, V3& diffuse, V3& specular) {
-  const vmask lit = sight.lit;
-  if (!any(lit)) return;
-  if (s.diffuse) {
-    const vdouble k = factor * sight.n_dot_l;
-    diffuse.x = select(lit, diffuse.x + k * light.diffuse.x, diffuse.x);
-    diffuse.y = select(lit, diffuse.y + k * light.diffuse.y, diffuse.y);
-    diffuse.z = select(lit, diffuse.z + k * light.diffuse.z, diffuse.z);
-  }
-  if (s.specular) {
-    const vdouble c = highlight_cosine_lanes(s.blinn, n, sight.l, v);
-    const vdouble k = factor * highlight_power_lanes(c, s.shininess, lit);
-    specular.x = select(lit, specular.x + k * light.specular.x, specular.x);
-    specular.y = select(lit, specular.y + k * light.specular.y, specular.y);
-    specular.z = select(lit, specular.z + k * light.specular.z, specular.z);
-  }
 }
 
 // The hit point and the facing normal of the lanes k … k + simd_width − 1; stores
@@ -246,21 +186,17 @@ void shade_lanes(const LaneShading& s, const LaneHits& hits, LaneShaded& out) {
   for (int h = 0; h < parts; ++h) diffuse[h] = specular[h] = zero;
   if (s.lights_needed)
     for (int i = 0; i < s.light_count; ++i) {
-      const LaneLight& light = s.lights[i];
+      using namespace light_loop;
+      const ShadingLight& light = s.lights[i];
       LightSight sight[parts];
-      for (int h = 0; h < parts; ++h) sight[h] = light_sight(light, at[h].p, at[h].n);
-      if (!s.occluded) {
-        for (int h = 0; h < parts; ++h)
-          add_light_lanes(s, light, sight[h], light_factor(s, light, sight[h]), at[h].n, at[h].v,
-                          diffuse[h], specular[h]);
-        continue;
-      }
-      // With shadows, every lane's factor first: one light's shadow rays go out together.
+      for (int h = 0; h < parts; ++h) sight[h] = light_sight<VectorLane>(light, at[h].p, at[h].n);
+      // Every lane's factor first: with shadows, one light's shadow rays go out together.
       vdouble factor[parts];
-      for (int h = 0; h < parts; ++h) factor[h] = light_factor(s, light, sight[h]);
-      cast_shadow_rays(s, at, sight);
+      for (int h = 0; h < parts; ++h) factor[h] = light_factor(s.effects, light, sight[h]);
+      if (s.occluded) cast_shadow_rays(s, at, sight);
       for (int h = 0; h < parts; ++h)
-        add_light_lanes(s, light, sight[h], factor[h], at[h].n, at[h].v, diffuse[h], specular[h]);
+        add_light(s.effects, s.shininess, light, sight[h], factor[h], at[h].n, at[h].v,
+                  diffuse[h], specular[h]);
     }
   for (int h = 0; h < parts; ++h) store_terms(diffuse[h], specular[h], out, h * simd_width);
 }

@@ -1,5 +1,6 @@
 #include "shading/ads.h"
 
+#include "shading/ads_lanes.h"
 #include "shading/unit_power.h"
 
 #include <algorithm>
@@ -30,16 +31,11 @@ struct ScalarPowerOps {
 }  // namespace
 
 double phong_cosine(const Vec3& n, const Vec3& l, const Vec3& v) {
-  const Vec3 r = (2.0 * glm::dot(n, l)) * n - l;
-  // R is unit only to rounding; clamp so that c^n never sees 1 + ε.
-  return std::clamp(glm::dot(r, v), 0.0, 1.0);
+  return phong_cosine_on<ScalarLane>(v3(n), v3(l), v3(v));
 }
 
 double blinn_cosine(const Vec3& n, const Vec3& l, const Vec3& v) {
-  const Vec3 h = l + v;
-  const double length = glm::length(h);
-  if (!(length > 0.0)) return 0.0;  // L = −V: no halfway vector, no highlight
-  return std::clamp(glm::dot(n, h) / length, 0.0, 1.0);
+  return blinn_cosine_on<ScalarLane>(v3(n), v3(l), v3(v));
 }
 
 double highlight_power(double c, double shininess) {
@@ -66,8 +62,8 @@ double highlight_power(double c, double shininess) {
 }
 
 double distance_attenuation(double kc, double kl, double kq, double d) {
-  const double denominator = kc + kl * d + kq * d * d;
-  return 1.0 / std::max(denominator, DBL_MIN);
+  // The denominator kept >= DBL_MIN (ads.h).
+  return distance_attenuation_on<ScalarLane>(kc, kl, kq, d);
 }
 
 double spot_factor(double cos_theta, double cos_cutoff, double exponent) {

@@ -115,7 +115,7 @@ TEST_P(Lanes, ShadingHasTheDefaultVariantsBits) {
   const LaneVariant reference = lane_variants().front();
   int lit = 0;
   for (int n = 0; n < 500; ++n) {
-    LaneLight lights[3];
+    ShadingLight lights[3];
     for (int k = 0; k < 3; ++k) {
       lights[k].directional = k == 0;
       lights[k].spot = k == 2;
@@ -139,10 +139,10 @@ TEST_P(Lanes, ShadingHasTheDefaultVariantsBits) {
     shading.lights = lights;
     shading.light_count = 3;
     shading.shininess = uniform(0.0, 200.0);
-    shading.diffuse = shading.specular = shading.lights_needed = true;
-    shading.attenuation = n % 2 == 0;
-    shading.spot = n % 3 != 0;
-    shading.blinn = n % 4 < 2;
+    shading.effects.diffuse = shading.effects.specular = shading.lights_needed = true;
+    shading.effects.attenuation = n % 2 == 0;
+    shading.effects.spot = n % 3 != 0;
+    shading.effects.blinn = n % 4 < 2;
     LaneHits hits;
     for (int i = 0; i < shade_lanes_count; ++i) {
       // A point on the tube, and the eye ray towards it.

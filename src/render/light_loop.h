@@ -1,0 +1,125 @@
+#pragma once
+// The light loop of docs/model.md, one light at a time, written once for the scalar
+// sample path (sample_path.h: one point, ScalarLane) and the lanes (shade_lanes_impl.h:
+// simd_width points, VectorLane), so that the two cannot drift. Per light, its caller
+// runs: light_sight (direction, distance, n · l > 0), light_factor (attenuation, spot),
+// its shadow test on the lanes still lit, then add_light (the diffuse and specular
+// terms). A lane type is shading/ads_lanes.h's, plus
+//   spot_factor(cos_theta, cos_cutoff, exponent, lit)   spot_factor in the lit lanes
+//   highlight_power(c, shininess, lit)                  highlight_power in the lit lanes
+// (the out-of-line functions of shading/ads.cpp, or their lane forms).
+// Internal linkage, as ads_lanes.h. Internal to src/render.
+
+#include "core/vec.h"
+#include "shading/ads.h"
+#include "shading/ads_lanes.h"
+
+#include <cmath>
+
+namespace adsx {
+
+// One light with its colours multiplied by one material's: what the loop reads
+// (render/prepare.cpp makes them).
+struct ShadingLight {
+  bool directional = true;
+  bool spot = false;
+  Vec3 to_light{0.0};   // directional: unit vector towards the light
+  Vec3 position{0.0};   // positional and spot
+  Vec3 spot_axis{0.0};  // spot: unit, the direction it points
+  double cos_cutoff = 0.0, exponent = 0.0;
+  double constant = 1.0, linear = 0.0, quadratic = 0.0;  // attenuation
+  Rgb diffuse{0.0};   // Ld ⊙ Kd
+  Rgb specular{0.0};  // Ls ⊙ Ks
+};
+
+// Which parts of the loop run (the kernel's effect set).
+struct LightEffects {
+  bool diffuse = false, specular = false, attenuation = false, spot = false, blinn = false;
+};
+
+namespace {
+namespace light_loop {
+
+// One light seen from the lanes' points; lit: n · l > 0 (and, after light_factor, a
+// spot factor above 0; after the caller's shadow test, not blocked).
+template <class L>
+struct LightSight {
+  V3<typename L::D> l;  // unit, towards the light
+  typename L::D distance, n_dot_l;
+  typename L::M lit;
+};
+
+template <class L>
+inline LightSight<L> light_sight(const ShadingLight& light, const V3<typename L::D>& p,
+                                 const V3<typename L::D>& n) {
+  using D = typename L::D;
+  V3<D> l{D{} + light.to_light.x, D{} + light.to_light.y, D{} + light.to_light.z};
+  D distance = D{} + INFINITY;
+  typename L::M lit = L::mask(D{} == 0.0);  // every lane
+  if (!light.directional) {
+    const V3<D> to_light{light.position.x - p.x, light.position.y - p.y, light.position.z - p.z};
+    distance = L::sqrt(dot(to_light, to_light));
+    lit = L::both(lit, L::mask(distance > 0.0));  // light at the point: no direction, no light
+    l = {to_light.x / distance, to_light.y / distance, to_light.z / distance};
+  }
+  const D n_dot_l = dot(n, l);
+  return {l, distance, n_dot_l, L::both(lit, L::mask(n_dot_l > 0.0))};
+}
+
+// f = attenuation · spot where the light reaches; lanes whose spot factor is 0 leave
+// sight.lit.
+template <class L>
+inline typename L::D light_factor(const LightEffects& effects, const ShadingLight& light,
+                                  LightSight<L>& sight) {
+  using D = typename L::D;
+  D factor = D{} + 1.0;
+  if (!L::any(sight.lit)) return factor;
+  if (effects.attenuation && !light.directional)
+    factor = distance_attenuation_on<L>(light.constant, light.linear, light.quadratic,
+                                        sight.distance);
+  if (effects.spot && light.spot) {
+    const V3<D> axis{D{} + light.spot_axis.x, D{} + light.spot_axis.y, D{} + light.spot_axis.z};
+    factor = factor * L::spot_factor(-dot(sight.l, axis), light.cos_cutoff, light.exponent,
+                                     sight.lit);
+    sight.lit = L::and_not(sight.lit, L::mask(factor == 0.0));
+  }
+  return factor;
+}
+
+// The terms of one light in the lanes it reaches, added into diffuse and specular.
+template <class L>
+inline void add_light(const LightEffects& effects, double shininess, const ShadingLight& light,
+                      const LightSight<L>& sight, typename L::D factor,
+                      const V3<typename L::D>& n, const V3<typename L::D>& v,
+                      V3<typename L::D>& diffuse, V3<typename L::D>& specular) {
+  using D = typename L::D;
+  const typename L::M lit = sight.lit;
+  if (!L::any(lit)) return;
+  if (effects.diffuse) {
+    const D k = factor * sight.n_dot_l;
+    diffuse.x = L::select(lit, diffuse.x + k * light.diffuse.x, diffuse.x);
+    diffuse.y = L::select(lit, diffuse.y + k * light.diffuse.y, diffuse.y);
+    diffuse.z = L::select(lit, diffuse.z + k * light.diffuse.z, diffuse.z);
+  }
+  if (effects.specular) {
+    const D c = highlight_cosine_on<L>(effects.blinn, n, sight.l, v);
+    const D k = factor * L::highlight_power(c, shininess, lit);
+    specular.x = L::select(lit, specular.x + k * light.specular.x, specular.x);
+    specular.y = L::select(lit, specular.y + k * light.specular.y, specular.y);
+    specular.z = L::select(lit, specular.z + k * light.specular.z, specular.z);
+  }
+}
+
+// ScalarLane with the out-of-line functions of shading/ads.cpp.
+struct ScalarShadingLane : ScalarLane {
+  static double spot_factor(double cos_theta, double cos_cutoff, double exponent, bool) {
+    return adsx::spot_factor(cos_theta, cos_cutoff, exponent);
+  }
+  static double highlight_power(double c, double shininess, bool) {
+    return adsx::highlight_power(c, shininess);
+  }
+};
+
+}  // namespace light_loop
+}  // namespace
+}  // namespace adsx
