@@ -6,6 +6,8 @@ foreach(module core geometry shading scene image render compare povray blender o
 endforeach()
 # The module arrows, enforced (tests/arrows/).
 add_subdirectory(arrows)
+# The negative controls of docs/numerics.md (tests/mutants/).
+add_subdirectory(mutants)
 foreach(dir integration stability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
