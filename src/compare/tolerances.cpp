@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -105,6 +106,15 @@ double number_at(const json& j, const std::string& file, const std::string& poin
   return v;
 }
 
+// The keys of a tolerance object and of /geometry, for "did you mean".
+const std::vector<std::string> tolerance_keys = {
+    "warn", "warn_relative", "warn_percent", "fail", "fail_relative", "fail_percent",
+    "hard_max", "code_values", "ulp_max", "edge"};
+const std::vector<std::string> geometry_keys = {"coverage_threshold", "max_pixels",
+                                                "position_tolerance"};
+const std::vector<std::string> top_level_keys = {"base", "name", "default", "components",
+                                                 "geometry"};
+
 void apply_tolerance(const json& j, Tolerance& t, const std::string& file,
                      const std::string& pointer) {
   if (!j.is_object()) throw InputError(file + ": " + pointer + ": expected an object");
@@ -129,7 +139,7 @@ void apply_tolerance(const json& j, Tolerance& t, const std::string& file,
       else if (s == "position_tolerance") t.edge = EdgePolicy::position_tolerance;
       else throw InputError(file + ": " + at + ": expected \"strict\", \"ignore\" or \"position_tolerance\"");
     } else {
-      throw InputError(file + ": " + at + ": unknown key");
+      throw InputError(file + ": " + at + ": unknown key" + strict::suggestion(key, tolerance_keys));
     }
   }
 }
@@ -148,7 +158,7 @@ void apply_geometry(const json& j, GeometryTolerance& g, const std::string& file
       if (!value.is_boolean()) throw InputError(file + ": " + at + ": expected true or false");
       g.position_tolerance = value.get<bool>();
     } else {
-      throw InputError(file + ": " + at + ": unknown key");
+      throw InputError(file + ": " + at + ": unknown key" + strict::suggestion(key, geometry_keys));
     }
   }
 }
@@ -174,9 +184,8 @@ ToleranceSet parse_tolerances(const std::string& json_text, const std::string& f
   }
   set.name = file;
   for (const auto& [key, value] : root.items())
-    if (key != "base" && key != "name" && key != "default" && key != "components" &&
-        key != "geometry")
-      throw InputError(file + ": /" + key + ": unknown key");
+    if (std::find(top_level_keys.begin(), top_level_keys.end(), key) == top_level_keys.end())
+      throw InputError(file + ": /" + key + ": unknown key" + strict::suggestion(key, top_level_keys));
   if (root.contains("name")) {
     if (!root["name"].is_string()) throw InputError(file + ": /name: expected a string");
     set.name = root["name"].get<std::string>();

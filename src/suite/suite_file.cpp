@@ -45,7 +45,9 @@ void check_keys(const json& object, const std::set<std::string>& allowed, const 
                 const std::string& pointer) {
   if (!object.is_object()) fail_at(file, pointer.empty() ? "/" : pointer, "must be an object");
   for (const auto& item : object.items())
-    if (!allowed.count(item.key())) fail_at(file, pointer + "/" + token(item.key()), "unknown key");
+    if (!allowed.count(item.key()))
+      fail_at(file, pointer + "/" + token(item.key()),
+              "unknown key" + strict::suggestion(item.key(), {allowed.begin(), allowed.end()}));
 }
 
 const json& required(const json& object, const std::string& key, const std::string& file,

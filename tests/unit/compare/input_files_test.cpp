@@ -138,7 +138,11 @@ TEST(Tolerances, BadFilesNameTheKey) {
     return std::string();
   };
   EXPECT_EQ(message(R"({"components": {"diffuse": {"fial": 1}}})"),
-            "t.json: /components/diffuse/fial: unknown key");
+            "t.json: /components/diffuse/fial: unknown key (did you mean \"fail\"?)");
+  EXPECT_EQ(message(R"({"geometry": {"max_pixel": 3}})"),
+            "t.json: /geometry/max_pixel: unknown key (did you mean \"max_pixels\"?)");
+  EXPECT_EQ(message(R"({"defualt": {}})"), "t.json: /defualt: unknown key (did you mean \"default\"?)");
+  EXPECT_EQ(message(R"({"zzz": {}})"), "t.json: /zzz: unknown key");
   EXPECT_EQ(message(R"({"default": {"fail": "big"}})"), "t.json: /default/fail: expected a number");
   EXPECT_EQ(message(R"({"default": {"fail": -1}})"), "t.json: /default/fail: must be >= 0");
   EXPECT_NE(message(R"({"components": {"glossy": {}}})").find("unknown component"), std::string::npos);

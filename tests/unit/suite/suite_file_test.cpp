@@ -107,6 +107,12 @@ TEST(SuiteFile, CaseErrorsNameTheirPointer) {
   no_reason.replace(no_reason.find(R"("reason": "two colour ratios")"), 29, R"("x": 0                       )");
   EXPECT_NE(error_of(no_reason).find("/cases/1/backends/povray/x: unknown key"), std::string::npos);
 
+  std::string typo = suite_text();
+  typo.replace(typo.find(R"("reason": "two colour ratios")"), 29, R"("reasno": "two colour ratios")");
+  EXPECT_NE(error_of(typo).find("/cases/1/backends/povray/reasno: unknown key (did you mean \"reason\"?)"),
+            std::string::npos)
+      << error_of(typo);
+
   std::string bad_kind = suite_text();
   bad_kind.replace(bad_kind.find(R"("expect": "pass" } } })"), 16, R"("expect": "fine")");
   EXPECT_NE(error_of(bad_kind).find("/cases/0/backends/blender/expect: must be"), std::string::npos);
