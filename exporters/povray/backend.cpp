@@ -25,22 +25,6 @@ PovrayFault fault_from_name(const std::string& name) {
                    "' (expected roughness_not_inverted, fov_not_converted or handedness_not_flipped)");
 }
 
-// "Trace Time:  0 hours  0 minutes  0 seconds (0.030 seconds)" → 0.030; -1 if absent.
-double trace_seconds(const std::string& log_path) {
-  std::ifstream in(log_path);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.find("Trace Time:") == std::string::npos) continue;
-    const std::size_t open = line.rfind('(');
-    if (open == std::string::npos) return -1.0;
-    std::istringstream number(line.substr(open + 1));
-    double seconds = -1.0;
-    number >> seconds;
-    return number ? seconds : -1.0;
-  }
-  return -1.0;
-}
-
 class PovrayBackend final : public Backend {
  public:
   explicit PovrayBackend(const BackendSettings& settings) : Backend(settings) {
@@ -101,8 +85,7 @@ class PovrayBackend final : public Backend {
       run.seconds = r.seconds;
       run.command_lines = r.command_lines;
       run.log_paths = r.log_paths;
-      for (const std::string& log : r.log_paths)
-        run.phases.emplace_back(fs::path(log).stem().string(), trace_seconds(log));  // the term's name
+      run.phases = r.trace_seconds;  // POV-Ray's trace time per term
       runs.push_back(std::move(run));
     }
     return runs;

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 namespace adsx {
 namespace {
@@ -75,55 +76,148 @@ void fail(PovrayRunResult& result, RunOutcome outcome, const std::string& messag
   result.message = message;
 }
 
-// One render; false (with the result filled in) when it did not produce an image.
-bool render_term(PovrayTerm term, const std::string& exe, const std::string& scratch,
-                 double deadline_seconds, ProcessOptions options, PovrayRunResult& result,
-                 Image& image) {
-  const std::string name = to_string(term);
-  const std::string out = scratch + "/" + name + ".exr";
-  std::error_code ignored;
-  fs::remove(out, ignored);
-  const std::vector<std::string> argv = {exe,
-                                         scratch + "/scene.ini",
-                                         "+I" + scratch + "/scene.pov",
-                                         "+O" + out,
-                                         "Declare=ADSX_TERM=" + std::to_string(static_cast<int>(term)),
-                                         "-D",
-                                         "-P"};
-  options.log_path = scratch + "/" + name + ".log";
-  // The time limit is for the whole run; 1 ms is the least a render is given.
-  options.timeout_seconds =
-      deadline_seconds > 0.0 ? std::max(deadline_seconds - result.seconds, 1e-3) : 0.0;
-  result.command_lines.push_back(quote_for_log(argv));
-  result.log_paths.push_back(options.log_path);
-  const ProcessResult p = run_process(argv, options);
-  result.seconds += p.seconds;
-  const std::string where = " (" + name + " render, log " + options.log_path + ")";
+// "Persistence of Vision(tm) Ray Tracer Version 3.7.0.10.unofficial (g++ @" in a
+// render's log → "POV-Ray 3.7.0.10.unofficial", the line `povray --version` prints;
+// "" when the log has no such line.
+std::string version_from_log(const std::string& log_text) {
+  const std::string banner = "Ray Tracer Version ";
+  const std::size_t at = log_text.find(banner);
+  if (at == std::string::npos) return "";
+  std::istringstream rest(log_text.substr(at + banner.size()));
+  std::string version;
+  rest >> version;
+  return version.empty() ? "" : "POV-Ray " + version;
+}
+
+// Every "Trace Time: ... (0.030 seconds)" of a log, in order (one per frame).
+std::vector<double> trace_times(const std::string& log_text) {
+  std::vector<double> times;
+  std::istringstream lines(log_text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.find("Trace Time:") == std::string::npos) continue;
+    const std::size_t open = line.rfind('(');
+    double seconds = -1.0;
+    if (open != std::string::npos) std::istringstream(line.substr(open + 1)) >> seconds;
+    times.push_back(seconds);
+  }
+  return times;
+}
+
+// " (diffuse render, frame 3 of 4, log <path>)".
+std::string frame_place(const std::vector<PovrayTerm>& terms, int k, int n, const std::string& log) {
+  return std::string(" (") + to_string(terms[k]) + " render, frame " + std::to_string(k + 1) +
+         " of " + std::to_string(n) + ", log " + log + ")";
+}
+
+// One POV-Ray process of a run: frames first … last (0-based) of the scene's terms.
+struct FrameGroup {
+  int first = 0, last = 0;
+  std::vector<std::string> argv;
+  ProcessOptions options;
+  ProcessResult process;
+  std::string log;
+};
+
+// The outcome of one group: true when it ended well and wrote all its frames, else the
+// result holds the outcome and names the first frame it did not write.
+template <class FrameFile>
+bool frames_written(const FrameGroup& run, const std::vector<PovrayTerm>& terms, int n,
+                    const FrameFile& frame_file, PovrayRunResult& result) {
+  int missing = run.first;  // the first frame of the group without an image
+  while (missing <= run.last && fs::exists(frame_file(missing))) ++missing;
+  const std::string where = frame_place(terms, std::min(missing, run.last), n, run.options.log_path);
+  const ProcessResult& p = run.process;
   if (p.timed_out) {
     fail(result, RunOutcome::timeout, "povray timed out after " + format_number(p.seconds) + " s" + where);
     return false;
   }
   if (p.signal != 0 || p.exit_status != 0) {
     fail(result, RunOutcome::crash,
-         p.signal != 0 ? "povray killed by signal " + std::to_string(p.signal) + where
-                       : "povray exited with status " + std::to_string(p.exit_status) + where);
+         (p.signal != 0 ? "povray killed by signal " + std::to_string(p.signal)
+                        : "povray exited with status " + std::to_string(p.exit_status)) +
+             where);
     return false;
   }
   // POV-Ray 3.7 now and then reports a parse error, renders what it parsed anyway and
   // exits 0 (seen once in CI, under load); the log decides.
-  if (const std::string error = povray_log_error(read_text_file(options.log_path)); !error.empty()) {
+  if (const std::string error = povray_log_error(run.log); !error.empty()) {
     fail(result, RunOutcome::crash, "povray exited 0 after an error: " + error + where);
     return false;
   }
-  if (!fs::exists(out)) {
-    fail(result, RunOutcome::no_output, "povray wrote no image " + out + where);
+  if (missing <= run.last) {
+    fail(result, RunOutcome::no_output, "povray wrote no image " + frame_file(missing) + where);
     return false;
   }
-  try {
-    image = read_image(out);
-  } catch (const InputError& e) {
-    fail(result, RunOutcome::bad_output, std::string("unreadable povray output: ") + e.what());
-    return false;
+  return true;
+}
+
+// The scene's terms as frames (the .pov's ADSX_TERM_BY_FRAME): frame k (from 1) renders
+// terms[k − 1] into render<k>.exr, and a single term is a plain render into render.exr.
+// The frames are split into `processes` contiguous groups, each one POV-Ray process
+// (+KFI1 +KFFn with the subset +SFa +EFb), run side by side: POV-Ray spends most of a
+// frame waiting on its own 50 ms polling (about 0.25 s a frame), not computing, so
+// processes side by side finish in little more than the time of one. A frame's output is byte-identical to the term
+// rendered alone. False (with the result filled in) when a frame did not produce an
+// image; the message names the first such frame and its log.
+bool render_frames(const std::vector<PovrayTerm>& terms, const std::string& exe,
+                   const std::string& scratch, double timeout_seconds, int processes,
+                   const ProcessOptions& base, PovrayRunResult& result, Image renders[4]) {
+  const int n = static_cast<int>(terms.size());
+  const std::string stem = scratch + "/render";
+  auto frame_file = [&](int k) {
+    return n == 1 ? stem + ".exr" : stem + std::to_string(k + 1) + ".exr";
+  };
+  std::error_code ignored;
+  for (int k = 0; k < n; ++k) fs::remove(frame_file(k), ignored);
+
+  const int groups = std::clamp(processes, 1, n);
+  std::vector<FrameGroup> runs(groups);
+  for (int g = 0; g < groups; ++g) {
+    FrameGroup& run = runs[g];
+    run.first = g * n / groups;
+    run.last = (g + 1) * n / groups - 1;
+    run.argv = {exe, scratch + "/scene.ini", "+I" + scratch + "/scene.pov", "+O" + stem + ".exr"};
+    if (n == 1) {
+      run.argv.push_back("Declare=ADSX_TERM=" + std::to_string(static_cast<int>(terms[0])));
+    } else {
+      run.argv.insert(run.argv.end(), {"Declare=ADSX_TERM_BY_FRAME=1", "+KFI1",
+                                       "+KFF" + std::to_string(n), "+SF" + std::to_string(run.first + 1),
+                                       "+EF" + std::to_string(run.last + 1)});
+    }
+    run.argv.insert(run.argv.end(), {"-D", "-P"});
+    run.options = base;
+    run.options.log_path =
+        scratch + (groups == 1 ? "/render.log" : "/render-" + std::to_string(g + 1) + ".log");
+    run.options.timeout_seconds = timeout_seconds;
+    result.command_lines.push_back(quote_for_log(run.argv));
+    result.log_paths.push_back(run.options.log_path);
+  }
+  {
+    std::vector<std::thread> threads;
+    for (FrameGroup& run : runs)
+      threads.emplace_back([&run] { run.process = run_process(run.argv, run.options); });
+    for (std::thread& t : threads) t.join();
+  }
+  for (FrameGroup& run : runs) {
+    run.log = read_text_file(run.options.log_path);
+    result.seconds = std::max(result.seconds, run.process.seconds);
+    if (result.renderer_version.empty()) result.renderer_version = version_from_log(run.log);
+    const std::vector<double> times = trace_times(run.log);
+    for (int k = run.first; k <= run.last && k - run.first < static_cast<int>(times.size()); ++k)
+      result.trace_seconds.emplace_back(to_string(terms[k]), times[k - run.first]);
+  }
+  for (const FrameGroup& run : runs)
+    if (!frames_written(run, terms, n, frame_file, result)) return false;
+  for (int k = 0; k < n; ++k) {
+    try {
+      renders[static_cast<int>(terms[k])] = read_image(frame_file(k));
+    } catch (const InputError& e) {
+      const FrameGroup& run = runs[k * groups / n];
+      fail(result, RunOutcome::bad_output, std::string("unreadable povray output: ") + e.what() +
+                                               frame_place(terms, k, n, run.options.log_path));
+      return false;
+    }
   }
   return true;
 }
@@ -206,15 +300,16 @@ PovrayRunResult run_povray(const Scene& scene, const std::string& output_exr,
   ProcessOptions process;
   process.working_directory = scratch;
   process.set_env = {{"HOME", scratch}, {"POVINI", scratch + "/empty.ini"}};
-  result.renderer_version = read_version(exe, scratch, process);
 
+  std::vector<PovrayTerm> terms;
+  for (int term = 0; term < 4; ++term)
+    if (files.has_term[term]) terms.push_back(static_cast<PovrayTerm>(term));
   Image renders[4];
-  for (int term = 0; term < 4; ++term) {
-    if (!files.has_term[term]) continue;
-    if (!render_term(static_cast<PovrayTerm>(term), exe, scratch, options.timeout_seconds,
-                     process, result, renders[term]))
-      return result;
-  }
+  const bool rendered = render_frames(terms, exe, scratch, options.timeout_seconds,
+                                      options.processes, process, result, renders);
+  // The render's log names the version; `povray --version` only when it does not.
+  if (result.renderer_version.empty()) result.renderer_version = read_version(exe, scratch, process);
+  if (!rendered) return result;
   try {
     result.image = povray_canonical_image(renders, scene.image.width, scene.image.height, files.terms);
   } catch (const ExternalError& e) {
@@ -222,7 +317,7 @@ PovrayRunResult run_povray(const Scene& scene, const std::string& output_exr,
     return result;
   }
   if (!output_exr.empty()) write_exr(result.image, output_exr);
-  result.message = std::to_string(result.command_lines.size()) + " povray render(s) in " +
+  result.message = std::to_string(terms.size()) + " povray frame(s) in " +
                    format_number(std::round(result.seconds * 1000.0) / 1000.0) + " s";
   return result;
 }

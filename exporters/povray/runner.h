@@ -2,7 +2,11 @@
 // Running POV-Ray on a scene and normalising its output into one canonical image
 // (docs/conventions.md, "Canonical image"). Conventions:
 // - Everything happens in a scratch directory the caller names (created if missing):
-//   scene.pov, scene.ini, one half EXR and one log per term, version.txt.
+//   scene.pov, scene.ini, the logs and one half EXR per term. The terms are frames of
+//   an animation (render1.exr, render2.exr, ...; a single term is render.exr) split
+//   over `processes` POV-Ray runs side by side (render-1.log, render-2.log; one run:
+//   render.log): the start-up is paid once per run, and each frame is byte for byte
+//   the term rendered alone.
 // - POV-Ray runs isolated from user configuration: HOME is the scratch directory,
 //   POVINI names an empty file there (so neither ~/.povray nor the system povray.ini
 //   changes an option), the working directory is the scratch directory (POV-Ray's
@@ -22,25 +26,32 @@
 #include "scene/scene.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace adsx {
 
 struct PovrayRunOptions {
   std::string scratch_directory;       // required
-  double timeout_seconds = 600.0;      // for the whole run, all renders together
+  double timeout_seconds = 600.0;      // for the whole run, all frames together
   std::string executable = "povray";   // a name looked up on PATH, or a path
   std::string path_list;               // PATH to search; "" = this process's PATH
   PovrayWriterOptions writer;          // faults, for negative-control tests only
+  // The terms' frames are split over this many POV-Ray processes run side by side
+  // (runner.cpp, render_frames: POV-Ray mostly waits on its own polling). 4: one per
+  // term, the fastest here (docs/performance.md); 1: every term a frame of one run.
+  int processes = 4;
 };
 
 struct PovrayRunResult {
   RunOutcome outcome = RunOutcome::ok;
   std::string message;           // one line: what happened, with the log to read
   std::string renderer_version;  // first line of `povray --version`, e.g. "POV-Ray 3.7.0.10"
-  std::vector<std::string> command_lines;  // one per render, as run
-  std::vector<std::string> log_paths;      // one per render
-  double seconds = 0.0;          // wall clock of the renders
+  std::vector<std::string> command_lines;  // the one POV-Ray run, as run
+  std::vector<std::string> log_paths;      // its log
+  double seconds = 0.0;          // wall clock of the run
+  // POV-Ray's own trace time of each frame, by term name, in frame order.
+  std::vector<std::pair<std::string, double>> trace_seconds;
   TermSupport terms;             // per component: what POV-Ray can render of the scene
   Image image;                   // the canonical image when outcome is ok: A and the
                                  // channels of every expressible term

@@ -93,7 +93,21 @@ void write_header(std::ostringstream& out, const Scene& scene, const Mapping& ma
       << "// scene: " << comment_text(scene.name) << "\n"
       << "// ADSX_TERM selects the render: 0 combined, 1 ambient, 2 diffuse, 3 specular\n"
       << "// (default " << first << "), e.g. povray scene.ini Declare=ADSX_TERM=2 +Oscene.diffuse.exr\n";
+  // The runner renders every term as one frame of one POV-Ray run (+KFI1 +KFFn):
+  // frame k is the k-th term this scene renders.
+  std::string frame_terms;
+  int frames = 0;
+  for (int term = 0; term < 4; ++term)
+    if (mapping.terms[term].rendered) {
+      frame_terms += (frames++ ? ", " : "") + std::to_string(term);
+    }
+  out << "// ADSX_TERM_BY_FRAME: frame k (from 1) renders the k-th of the terms " << frame_terms
+      << ",\n// e.g. povray scene.ini Declare=ADSX_TERM_BY_FRAME=1 +KFI1 +KFF" << frames << "\n";
   out << "#version 3.7;\n"
+      << "#ifdef (ADSX_TERM_BY_FRAME)\n"
+      << "  #declare ADSX_FRAME_TERMS = array[" << frames << "] {" << frame_terms << "};\n"
+      << "  #declare ADSX_TERM = ADSX_FRAME_TERMS[max(frame_number, 1) - 1];\n"
+      << "#end\n"
       << "#ifndef (ADSX_TERM) #declare ADSX_TERM = " << first << "; #end\n";
 }
 

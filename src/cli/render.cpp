@@ -105,12 +105,7 @@ void setup_render(CLI::App& app, int& result) {
   sub->add_option("--spp", opt->spp, "Samples per pixel, 1 or n*n (overrides the scene)");
   sub->add_flag("--stats", opt->stats, "Print the effect set, rays, time per phase, rays/s");
   sub->add_flag("--extra-channels", opt->extra_channels, "Also write N.X/Y/Z, Z and id");
-  const std::map<std::string, ExrCompression> compressions = {
-      {"none", ExrCompression::none}, {"rle", ExrCompression::rle},
-      {"zip", ExrCompression::zip}, {"piz", ExrCompression::piz}};
-  sub->add_option("--compression", opt->compression, "EXR compression: rle (fast), zip (small), piz, none")
-      ->transform(CLI::CheckedTransformer(compressions, CLI::ignore_case))
-      ->capture_default_str();
+  add_compression_option(sub, opt->compression);
   sub->callback([opt, &result] {
     run(*opt);
     result = exit_ok;

@@ -38,6 +38,7 @@ struct RunVerbOptions {
   int threads = 0;               // 0: the backend's default
   std::vector<std::string> shaders;  // VERT FRAG: a user's GLSL (the opengl backend)
   bool with_reference = false;       // also write OUT.reference.exr
+  ExrCompression compression = ExrCompression::rle;  // of the canonical EXRs written
 };
 
 using Job = std::pair<Scene, std::string>;  // a scene and its output EXR
@@ -57,12 +58,12 @@ int severity(RunOutcome outcome) {
 
 // OUT.reference.exr: the reference's render of what this backend is compared with (the
 // very mesh, for a backend that draws the tessellated scene), for `adsx compare`.
-void write_reference(const Backend& backend, const Job& job) {
+void write_reference(const Backend& backend, const Job& job, ExrCompression compression) {
   const std::unique_ptr<Backend> reference = create_backend("reference", BackendSettings{}, "--reference");
   const std::string path = reference_path(job.second);
   const BackendRun run = reference->render({backend.reference_scene(job.first)}, "").front();  // it writes no files
   if (run.outcome != RunOutcome::ok) throw ExternalError(job.first.name + ": reference: " + run.message);
-  write_exr(run.image, path);
+  write_exr(run.image, path, compression);
   std::cout << job.first.name << ": reference: " << path << " (" << backend.compared_with() << ")\n";
 }
 
@@ -106,7 +107,7 @@ int run(const RunVerbOptions& opt) {
     std::string line = name + ": " + backend->spec() + ": " + to_string(r.outcome) + ": " + r.message;
     if (r.outcome == RunOutcome::ok && !r.renderer_version.empty()) line += " [" + r.renderer_version + "]";
     if (r.outcome == RunOutcome::ok) {
-      write_exr(r.image, jobs[i].second);
+      write_exr(r.image, jobs[i].second, opt.compression);
       std::cout << line << "\n";
       for (Component c : r.terms.absent())
         std::cout << name << ": " << backend->spec() << ": " << component_name(c)
@@ -115,7 +116,7 @@ int run(const RunVerbOptions& opt) {
       std::cerr << line << "\n";
     }
     write_file_atomic(jobs[i].second + ".json", backend_run_json(*backend, jobs[i].first, r));
-    if (opt.with_reference && r.outcome == RunOutcome::ok) write_reference(*backend, jobs[i]);
+    if (opt.with_reference && r.outcome == RunOutcome::ok) write_reference(*backend, jobs[i], opt.compression);
     if (severity(r.outcome) > severity(worst)) {
       worst = r.outcome;
       worst_line = line;
@@ -137,6 +138,7 @@ void setup_run(CLI::App& app, int& result) {
   sub->add_option("scenes", opt->scenes, "Scene files (JSON)")->required();
   sub->add_option("-o,--output", opt->output, "Canonical EXR to write (one scene)");
   sub->add_option("--out-dir", opt->out_dir, "Directory for <name>.exr per scene (several scenes)");
+  add_compression_option(sub, opt->compression);
   sub->add_option("--timeout", opt->timeout_seconds,
                   "Time limit for an external renderer, seconds (default: the backend's own)");
   sub->add_option("--threads", opt->threads, "Threads the renderer may use (default: the backend's own)");

@@ -6,7 +6,12 @@
 //   anything else → 5 (internal error); CLI11 parse errors → 2 (usage).
 // Messages go to stderr as one line: "adsx: error: <what>".
 
+#include "image/image.h"
+
 #include <CLI/CLI.hpp>
+
+#include <map>
+#include <string>
 
 namespace adsx::cli {
 
@@ -18,6 +23,16 @@ enum ExitCode : int {
   exit_external_failure = 4,
   exit_internal_error = 5,
 };
+
+// --compression for a verb that writes canonical EXRs: rle (fast, the default), zip, piz, none.
+inline void add_compression_option(CLI::App* sub, ExrCompression& compression) {
+  const std::map<std::string, ExrCompression> compressions = {
+      {"none", ExrCompression::none}, {"rle", ExrCompression::rle},
+      {"zip", ExrCompression::zip}, {"piz", ExrCompression::piz}};
+  sub->add_option("--compression", compression, "EXR compression: rle (fast), zip (small), piz, none")
+      ->transform(CLI::CheckedTransformer(compressions, CLI::ignore_case))
+      ->capture_default_str();
+}
 
 void setup_render(CLI::App& app, int& result);
 void setup_validate(CLI::App& app, int& result);

@@ -64,7 +64,13 @@ TEST(PovrayRun, SmallSceneIsOkAndCanonical) {
   const PovrayRunResult r = run_povray(scene, "", options_in("ok"));
   ASSERT_EQ(r.outcome, RunOutcome::ok) << r.message;
   EXPECT_EQ(r.renderer_version.rfind("POV-Ray 3.7", 0), 0u) << r.renderer_version;
-  EXPECT_EQ(r.command_lines.size(), 4u);  // combined + three terms
+  // Combined and three terms as frames, one process each by default.
+  EXPECT_EQ(r.command_lines.size(), 4u);
+  EXPECT_EQ(r.log_paths.size(), 4u);
+  ASSERT_EQ(r.trace_seconds.size(), 4u);
+  EXPECT_EQ(r.trace_seconds[0].first, "combined");
+  EXPECT_EQ(r.trace_seconds[3].first, "specular");
+  for (const auto& [term, seconds] : r.trace_seconds) EXPECT_GE(seconds, 0.0) << term;
   ASSERT_EQ(r.image.width, 48);
   ASSERT_EQ(r.image.height, 32);
   for (const std::string& c : canonical_channels()) EXPECT_TRUE(r.image.has_channel(c)) << c;
@@ -81,6 +87,49 @@ TEST(PovrayRun, SmallSceneIsOkAndCanonical) {
     }
   EXPECT_GT(covered, 100);
   EXPECT_LT(covered, 48 * 32);
+}
+
+// The frames of a run, split over 1, 2 or 4 processes, are the terms rendered one
+// process each, pixel for pixel, each in its place: a frame given the wrong term, or a
+// frame that differs, fails.
+TEST(PovrayRun, FramesEqualTermsRenderedAlone) {
+  ADSX_NEED_POVRAY();
+  const Scene scene = test::scene_from_json(test::basic_scene_json(40, 24));
+  const std::string dir = scratch("alone");
+  fs::create_directories(dir);
+  write_povray_files(write_povray(scene), dir, "scene");
+  std::ofstream(dir + "/empty.ini").flush();
+  Image alone[4];
+  for (int term = 0; term < 4; ++term) {
+    const std::string out = dir + "/alone" + std::to_string(term) + ".exr";
+    ProcessOptions p;
+    p.working_directory = dir;
+    p.log_path = dir + "/alone.log";
+    p.set_env = {{"HOME", dir}, {"POVINI", dir + "/empty.ini"}};
+    const ProcessResult pr =
+        run_process({find_executable("povray"), dir + "/scene.ini", "+I" + dir + "/scene.pov",
+                     "+O" + out, "Declare=ADSX_TERM=" + std::to_string(term), "-D", "-P"},
+                    p);
+    ASSERT_TRUE(pr.succeeded()) << term;
+    alone[term] = read_image(out);
+  }
+  const Image expected = povray_canonical_image(alone, 40, 24);
+  for (int processes : {1, 2, 4}) {
+    PovrayRunOptions o = options_in("frames" + std::to_string(processes));
+    o.processes = processes;
+    const PovrayRunResult r = run_povray(scene, "", o);
+    ASSERT_EQ(r.outcome, RunOutcome::ok) << r.message;
+    EXPECT_EQ(r.command_lines.size(), static_cast<std::size_t>(processes));
+    ASSERT_EQ(expected.channels, r.image.channels);
+    ASSERT_EQ(expected.pixels.size(), r.image.pixels.size());
+    int lit = 0, differ = 0;
+    for (std::size_t i = 0; i < expected.pixels.size(); ++i) {
+      differ += expected.pixels[i] != r.image.pixels[i];
+      lit += expected.pixels[i] > 0.0f;
+    }
+    EXPECT_EQ(differ, 0) << processes << " process(es)";
+    EXPECT_GT(lit, 500);  // the comparison saw real pixels
+  }
 }
 
 TEST(PovrayRun, TinyTimeoutIsTimeout) {
@@ -155,14 +204,26 @@ TEST(PovrayRun, FailureClassesFromFakeRenderers) {
        "echo \"File 'scene.pov' line 3: Parse Error: Expected 'object', '}' found instead\"; "
        "for a in \"$@\"; do case $a in +O*) echo junk > \"${a#+O}\";; esac; done; exit 0",
        RunOutcome::crash},
-      {"garbage", "for a in \"$@\"; do case $a in +O*) echo junk > \"${a#+O}\";; esac; done",
+      // Every frame's file (render1.exr ... render4.exr), each of junk.
+      {"garbage",
+       "for a in \"$@\"; do case $a in +O*) o=\"${a#+O}\"; for k in 1 2 3 4; do "
+       "echo junk > \"${o%.exr}$k.exr\"; done;; esac; done",
        RunOutcome::bad_output},
+      // The first frames written, the last missing: no output, naming that frame.
+      {"frames_missing",
+       "for a in \"$@\"; do case $a in +O*) o=\"${a#+O}\"; for k in 1 2 3; do "
+       "echo junk > \"${o%.exr}$k.exr\"; done;; esac; done",
+       RunOutcome::no_output},
   };
   for (const Case& c : cases) {
     PovrayRunOptions o = options_in(std::string("fake_") + c.name);
     o.executable = fake_renderer(c.name, c.body);
     const PovrayRunResult r = run_povray(scene, "", o);
     EXPECT_EQ(r.outcome, c.want) << c.name << ": " << r.message;
+    if (std::string(c.name) == "frames_missing") {
+      EXPECT_NE(r.message.find("render4.exr (specular render, frame 4 of 4"), std::string::npos)
+          << r.message;
+    }
   }
 }
 
