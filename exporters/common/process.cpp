@@ -9,6 +9,7 @@
 #include <thread>
 
 #include <fcntl.h>
+#include <spawn.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/types.h>
@@ -55,21 +56,37 @@ std::string find_executable(const std::string& name, const std::string& path_lis
 
 namespace {
 
-// In the child, between fork and exec: only async-signal-safe calls, then _exit.
-[[noreturn]] void exec_child(char* const* args, const ProcessOptions& options, int log_fd) {
-  setpgid(0, 0);
-  if (!options.working_directory.empty() && chdir(options.working_directory.c_str()) != 0)
-    _exit(126);
-  const int null_fd = open("/dev/null", O_RDONLY);
-  if (null_fd >= 0) dup2(null_fd, 0);
-  const int out_fd = log_fd >= 0 ? log_fd : open("/dev/null", O_WRONLY);
-  if (out_fd >= 0) {
-    dup2(out_fd, 1);
-    dup2(out_fd, 2);
+// The child's set-up as posix_spawn actions: its own process group, the working
+// directory, stdin from /dev/null, stdout and stderr to the log (or /dev/null).
+// posix_spawn starts the child without copying this process's page tables (glibc
+// clones with CLONE_VM | CLONE_VFORK), which fork does: with the suite's images in
+// memory that copy, and its undoing at exec, cost more than many a render.
+struct SpawnSetup {
+  posix_spawn_file_actions_t actions;
+  posix_spawnattr_t attributes;
+  SpawnSetup(const ProcessOptions& options, int log_fd) {
+    posix_spawn_file_actions_init(&actions);
+    posix_spawnattr_init(&attributes);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attributes, 0);
+    if (!options.working_directory.empty())
+      posix_spawn_file_actions_addchdir_np(&actions, options.working_directory.c_str());
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    if (log_fd >= 0) {
+      posix_spawn_file_actions_adddup2(&actions, log_fd, 1);  // dup2 drops O_CLOEXEC
+      posix_spawn_file_actions_adddup2(&actions, log_fd, 2);
+    } else {
+      posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+      posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    }
   }
-  execv(args[0], args);
-  _exit(127);
-}
+  ~SpawnSetup() {
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attributes);
+  }
+  SpawnSetup(const SpawnSetup&) = delete;
+  SpawnSetup& operator=(const SpawnSetup&) = delete;
+};
 
 }  // namespace
 
@@ -81,8 +98,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
     if (log_fd < 0)
       throw ExternalError("cannot create log file " + options.log_path + ": " + std::strerror(errno));
   }
-  // The environment is changed in the parent copy that the child inherits; the
-  // strings are prepared before fork so the child allocates nothing.
+  // The child's environment: this process's, with the overrides.
   std::vector<std::string> env_strings;
   for (char** e = environ; *e; ++e) {
     std::string entry = *e;
@@ -102,17 +118,22 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
   args.push_back(nullptr);
 
   const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid < 0) {
-    if (log_fd >= 0) close(log_fd);
-    throw ExternalError(std::string("cannot start ") + argv[0] + ": " + std::strerror(errno));
+  pid_t pid = -1;
+  int spawn_error = 0;
+  {
+    const SpawnSetup setup(options, log_fd);
+    spawn_error = posix_spawn(&pid, args[0], &setup.actions, &setup.attributes, args.data(),
+                              env_pointers.data());
   }
-  if (pid == 0) {
-    environ = env_pointers.data();
-    exec_child(args.data(), options, log_fd >= 0 ? dup(log_fd) : -1);  // dup drops O_CLOEXEC
-  }
-  setpgid(pid, pid);  // also in the parent, so the group exists before any kill
   if (log_fd >= 0) close(log_fd);
+  if (spawn_error != 0) {
+    // The child could not change directory or exec (glibc reports both here): the
+    // statuses a shell gives, 126 for a directory or permission, 127 for a missing file.
+    ProcessResult failed;
+    failed.exit_status = access(args[0], X_OK) != 0 ? 127 : 126;
+    return failed;
+  }
+  setpgid(pid, pid);  // the group exists before any kill (harmless if the child did it)
 
   ProcessResult result;
   int status = 0;
