@@ -24,12 +24,14 @@ enum ExitCode : int {
   exit_internal_error = 5,
 };
 
-// --compression for a verb that writes canonical EXRs: rle (fast, the default), zip, piz, none.
+// --compression for a verb that writes canonical EXRs: rle (fast, the default), zip,
+// zip-fast, piz, none.
 inline void add_compression_option(CLI::App* sub, ExrCompression& compression) {
   const std::map<std::string, ExrCompression> compressions = {
       {"none", ExrCompression::none}, {"rle", ExrCompression::rle},
-      {"zip", ExrCompression::zip}, {"piz", ExrCompression::piz}};
-  sub->add_option("--compression", compression, "EXR compression: rle (fast), zip (small), piz, none")
+      {"zip", ExrCompression::zip}, {"zip-fast", ExrCompression::zip_fast},
+      {"piz", ExrCompression::piz}};
+  sub->add_option("--compression", compression, "EXR compression: rle (fast), zip (small), zip-fast (zlib level 1), piz, none")
       ->transform(CLI::CheckedTransformer(compressions, CLI::ignore_case))
       ->capture_default_str();
 }

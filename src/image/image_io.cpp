@@ -503,6 +503,7 @@ Imf::Compression exr_compression(ExrCompression compression) {
     case ExrCompression::zip: return Imf::ZIP_COMPRESSION;
     case ExrCompression::piz: return Imf::PIZ_COMPRESSION;
     case ExrCompression::rle: return Imf::RLE_COMPRESSION;
+    case ExrCompression::zip_fast: return Imf::ZIP_COMPRESSION;
   }
   return Imf::ZIP_COMPRESSION;
 }
@@ -513,6 +514,7 @@ void encode_exr(const Image& image, std::ofstream& file, const std::string& name
                 ExrCompression compression) {
   Imf::Header header(image.width, image.height);
   header.compression() = exr_compression(compression);
+  if (compression == ExrCompression::zip_fast) header.zipCompressionLevel() = 1;
   // Only what identifies the writer: no capture date, so the same image gives the same
   // bytes on every run.
   header.insert("Software", Imf::StringAttribute(std::string("adsx ") + ADSX_VERSION));

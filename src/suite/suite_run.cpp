@@ -28,6 +28,8 @@ namespace adsx {
 
 namespace {
 
+struct ReferenceJob;
+
 // One case x backend to run, with everything its thread needs.
 struct Unit {
   const SuiteCase* suite_case = nullptr;
@@ -36,6 +38,7 @@ struct Unit {
   Scene backend_scene;                       // what the backend renders (maybe edited)
   Scene compared_scene;                      // what the reference renders for it
   std::shared_future<Image> reference;       // what it is compared with
+  ReferenceJob* reference_job = nullptr;     // the render behind it
   std::string dir;                           // out_dir/units/<case>.<backend>
 };
 
@@ -44,7 +47,27 @@ struct Unit {
 struct ReferenceJob {
   Scene scene;
   std::promise<Image> promise;
+  std::once_flag written;  // its EXR, written by the first unit that needs it
+  std::string path;        // there; the other units link to it
 };
+
+// The suite's unit images are working files: zip at zlib level 1 (readers see plain
+// zip), faster to write than the goldens' zip at a few per cent more bytes.
+constexpr ExrCompression unit_image_compression = ExrCompression::zip_fast;
+
+// The unit's reference.exr: written once per reference render, then hard-linked into
+// every other unit compared with it (the same bytes; a copy where links fail).
+void write_reference_exr(ReferenceJob& job, const Image& reference, const std::string& path) {
+  std::call_once(job.written, [&] {
+    write_exr(reference, path, unit_image_compression);
+    job.path = path;
+  });
+  if (job.path == path) return;
+  std::error_code ec;
+  std::filesystem::remove(path, ec);
+  std::filesystem::create_hard_link(job.path, path, ec);
+  if (ec) write_exr(reference, path, unit_image_compression);
+}
 
 class Runner {
  public:
@@ -71,7 +94,7 @@ class Runner {
 void Runner::plan() {
   for (const SuiteCase& c : cases_) {
     const Scene scene = load_scene(c.scene_path);  // a broken golden scene stops the suite
-    std::map<std::string, std::shared_future<Image>> references;
+    std::map<std::string, std::pair<std::shared_future<Image>, ReferenceJob*>> references;
     for (const BackendCase& b : c.backends) {
       auto backend = std::find_if(options_.backends.begin(), options_.backends.end(),
                                   [&](const auto& x) { return x->spec() == b.backend; });
@@ -86,14 +109,16 @@ void Runner::plan() {
                   (c.name + "." + backend_file_stem(b.backend))).string();
       const Scene compared = unit.backend->reference_scene(scene);
       unit.compared_scene = compared;
-      std::shared_future<Image>& reference = references[tessellation_key(compared)];
+      auto& [reference, reference_job] = references[tessellation_key(compared)];
       if (!reference.valid()) {
         auto job = std::make_unique<ReferenceJob>();
         job->scene = compared;
         reference = job->promise.get_future().share();
+        reference_job = job.get();
         references_.push_back(std::move(job));
       }
       unit.reference = reference;
+      unit.reference_job = reference_job;
       units_.push_back(std::move(unit));
     }
   }
@@ -168,8 +193,8 @@ void Runner::finish(std::size_t index, UnitResult unit, const BackendRun* run,
         std::filesystem::create_directories(u.dir);
         record.path_a = u.dir + "/reference.exr";
         record.path_b = u.dir + "/" + file + ".exr";
-        write_exr(reference, record.path_a);
-        write_exr(image, record.path_b);
+        write_reference_exr(*u.reference_job, reference, record.path_a);
+        write_exr(image, record.path_b, unit_image_compression);
         const std::string tolerances = u.dir + "/tolerances.json";
         write_file_atomic(tolerances, tolerances_to_json(u.backend_case->tolerances));
         record.command = "adsx compare " + record.path_a + " " + record.path_b + " --tolerances " +
