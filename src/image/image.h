@@ -128,8 +128,8 @@ Image read_comparable_image(const std::string& path, bool srgb_8bit = true);
 
 // rle is the fast choice for working images (a 1024² canonical image in ~0.05 s, about
 // 2× the size of zip); zip is for stored goldens (smallest, ~0.6 s at 1024²); zip_fast
-// is zip at zlib level 1, for the suite's unit images (about 3× faster than zip, files
-// ~10% larger; readers see plain zip).
+// is zip at zlib level 1, for the suite's unit images (its compression ~1.4× faster than
+// zip's at 1024², files ~2% larger; readers see plain zip).
 enum class ExrCompression { none, zip, piz, rle, zip_fast };
 
 // Writes a single-part float32 EXR, atomically (core/files.h): a reader never sees
