@@ -43,11 +43,6 @@ std::vector<float> max_abs(const Image& a, const Image& b, Component component, 
   return out;
 }
 
-// Inverse of srgb_encode, so that write_png_preview reproduces the colour map's bytes.
-double srgb_decode(double encoded) {
-  return encoded <= 0.04045 ? encoded / 12.92 : std::pow((encoded + 0.055) / 1.055, 2.4);
-}
-
 // Writes the heat map of `component`; returns its scale (the error mapped to 1).
 double write_heat_map(const Image& a, const Image& b, Component component,
                       const std::string& path) {
@@ -59,8 +54,7 @@ double write_heat_map(const Image& a, const Image& b, Component component,
   if (const char* error =
           oiio_plugin().colour_map(normalised.data(), a.width, a.height, "inferno", heat.pixels.data()))
     throw InputError(path + ": colour map failed: " + error);
-  for (float& v : heat.pixels) v = static_cast<float>(srgb_decode(std::clamp(v, 0.0f, 1.0f)));
-  write_png_preview(heat, path);
+  write_png_encoded(heat, path);  // the colour map's values are sRGB already
   return scale;
 }
 

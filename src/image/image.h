@@ -145,9 +145,16 @@ void write_png_preview(const Image& image, const std::string& path, double expos
                        const std::string& red = "R", const std::string& green = "G",
                        const std::string& blue = "B");
 
+// An 8-bit PNG of R, G, B whose values are already sRGB-encoded in [0,1] (clamped),
+// each written as round(255 · v): a colour map's own bytes, with no trip through linear.
+void write_png_encoded(const Image& image, const std::string& path);
+
 // The linear→sRGB transfer function (IEC 61966-2-1), for one value in [0,1], and back.
 double srgb_encode(double linear);
 double srgb_decode(double encoded);
+// lround(255 · srgb_encode(linear)) exactly, without a pow: a search of the 255 code
+// thresholds, found once by bisection on that very expression.
+unsigned char srgb_code(double linear);
 
 // Writes bytes to `path` atomically (core/files.h).
 void write_file_atomic(const std::string& path, const std::string& bytes,

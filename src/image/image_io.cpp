@@ -16,9 +16,11 @@
 #include <png.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -567,32 +569,40 @@ double srgb_decode(double encoded) {
   return encoded <= 0.04045 ? encoded / 12.92 : std::pow((encoded + 0.055) / 1.055, 2.4);
 }
 
-void write_png_preview(const Image& image, const std::string& path, double exposure,
-                       const std::string& red, const std::string& green,
-                       const std::string& blue) {
-  check_output_directory(path);
-  const int cr = image.channel_index(red), cg = image.channel_index(green),
-            cb = image.channel_index(blue), ca = image.channel_index("A");
-  if (cr < 0 || cg < 0 || cb < 0)
-    throw InputError(path + ": image lacks channel " + (cr < 0 ? red : cg < 0 ? green : blue));
-  std::vector<unsigned char> bytes(static_cast<std::size_t>(image.width) * image.height * 4);
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      unsigned char* px = &bytes[(static_cast<std::size_t>(y) * image.width + x) * 4];
-      const int src[3] = {cr, cg, cb};
-      for (int k = 0; k < 3; ++k)
-        px[k] = static_cast<unsigned char>(
-            std::lround(255.0 * srgb_encode(exposure * image.at(x, y, src[k]))));
-      const double a = ca >= 0 ? std::clamp(static_cast<double>(image.at(x, y, ca)), 0.0, 1.0) : 1.0;
-      px[3] = static_cast<unsigned char>(std::lround(255.0 * a));
+unsigned char srgb_code(double linear) {
+  // lower[c]: the smallest double whose code is >= c. The code is non-decreasing in the
+  // value, so bisection on the ordered bit patterns of [0, 1] finds each exactly.
+  static const std::array<double, 256> lower = [] {
+    auto code = [](double v) { return std::lround(255.0 * srgb_encode(v)); };
+    auto bits = [](double v) { std::uint64_t u; std::memcpy(&u, &v, sizeof u); return u; };
+    auto value = [](std::uint64_t u) { double v; std::memcpy(&v, &u, sizeof v); return v; };
+    std::array<double, 256> t{};
+    t[0] = 0.0;
+    for (int c = 1; c < 256; ++c) {
+      std::uint64_t below = bits(0.0), at = bits(1.0);  // code(below) < c <= code(at)
+      while (at - below > 1) {
+        const std::uint64_t mid = below + (at - below) / 2;
+        (code(value(mid)) >= c ? at : below) = mid;
+      }
+      t[c] = value(at);
     }
-  }
-  // libpng's simplified writer: 8-bit RGBA with an sRGB chunk and nothing that varies
-  // between runs.
+    return t;
+  }();
+  if (!(linear > 0.0)) return 0;  // srgb_encode's 0 for NaN and values <= 0
+  return static_cast<unsigned char>(std::upper_bound(lower.begin() + 1, lower.end(), linear) -
+                                    (lower.begin() + 1));
+}
+
+namespace {
+
+// libpng's simplified writer: 8-bit RGBA with an sRGB chunk and nothing that varies
+// between runs.
+void write_rgba_png(const std::vector<unsigned char>& bytes, int width, int height,
+                    const std::string& path) {
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
-  png.width = static_cast<png_uint_32>(image.width);
-  png.height = static_cast<png_uint_32>(image.height);
+  png.width = static_cast<png_uint_32>(width);
+  png.height = static_cast<png_uint_32>(height);
   png.format = PNG_FORMAT_RGBA;
   write_atomically(path, [&](const std::string& tmp) {
     if (!png_image_write_to_file(&png, tmp.c_str(), 0, bytes.data(), 0, nullptr)) {
@@ -601,6 +611,46 @@ void write_png_preview(const Image& image, const std::string& path, double expos
       throw InputError(path + ": cannot write: " + one_line(message));
     }
   });
+}
+
+// The RGBA bytes of three channels and A (opaque without one); `code` turns a value
+// into its byte.
+template <class Code>
+std::vector<unsigned char> rgba_bytes(const Image& image, const int src[3], Code code) {
+  const int ca = image.channel_index("A");
+  std::vector<unsigned char> bytes(static_cast<std::size_t>(image.width) * image.height * 4);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      unsigned char* px = &bytes[(static_cast<std::size_t>(y) * image.width + x) * 4];
+      for (int k = 0; k < 3; ++k) px[k] = code(image.at(x, y, src[k]));
+      const double a = ca >= 0 ? std::clamp(static_cast<double>(image.at(x, y, ca)), 0.0, 1.0) : 1.0;
+      px[3] = static_cast<unsigned char>(std::lround(255.0 * a));
+    }
+  }
+  return bytes;
+}
+
+}  // namespace
+
+void write_png_preview(const Image& image, const std::string& path, double exposure,
+                       const std::string& red, const std::string& green,
+                       const std::string& blue) {
+  check_output_directory(path);
+  const int src[3] = {image.channel_index(red), image.channel_index(green), image.channel_index(blue)};
+  if (src[0] < 0 || src[1] < 0 || src[2] < 0)
+    throw InputError(path + ": image lacks channel " + (src[0] < 0 ? red : src[1] < 0 ? green : blue));
+  write_rgba_png(rgba_bytes(image, src, [exposure](float v) { return srgb_code(exposure * v); }),
+                 image.width, image.height, path);
+}
+
+void write_png_encoded(const Image& image, const std::string& path) {
+  check_output_directory(path);
+  const int src[3] = {image.channel_index("R"), image.channel_index("G"), image.channel_index("B")};
+  if (src[0] < 0 || src[1] < 0 || src[2] < 0) throw InputError(path + ": image lacks R, G or B");
+  auto code = [](float v) {
+    return static_cast<unsigned char>(std::lround(255.0 * std::clamp(static_cast<double>(v), 0.0, 1.0)));
+  };
+  write_rgba_png(rgba_bytes(image, src, code), image.width, image.height, path);
 }
 
 void write_file_atomic(const std::string& path, const std::string& bytes, const BeforeRename& before_rename) {

@@ -11,7 +11,9 @@
 #include <OpenEXR/ImfTiledOutputFile.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
+#include <random>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -353,6 +355,32 @@ TEST(Srgb, TransferFunction) {
   EXPECT_NEAR(srgb_encode(0.5), 0.735356983, 1e-9);
   EXPECT_EQ(srgb_encode(-1.0), 0.0);
   EXPECT_EQ(srgb_encode(7.0), 1.0);
+}
+
+// The table's code is the rounded encoding itself: on seeded values over the whole
+// range and on the 200 doubles either side of every code's boundary, where a threshold
+// one ulp off would show.
+TEST(Srgb, CodeIsTheRoundedEncodingExactly) {
+  auto direct = [](double v) { return static_cast<int>(std::lround(255.0 * srgb_encode(v))); };
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> uniform(-0.1, 1.1);
+  int checked = 0;
+  for (int i = 0; i < 200000; ++i, ++checked) {
+    const double v = uniform(rng);
+    ASSERT_EQ(srgb_code(v), direct(v)) << v;
+  }
+  for (int c = 1; c < 256; ++c) {
+    double v = srgb_decode((c - 0.5) / 255.0);
+    for (int k = 0; k < 100; ++k) v = std::nextafter(v, 0.0);
+    for (int k = 0; k < 200; ++k, ++checked, v = std::nextafter(v, 2.0))
+      ASSERT_EQ(srgb_code(v), direct(v)) << "near code " << c << ": " << v;
+  }
+  EXPECT_EQ(srgb_code(std::nan("")), 0);
+  EXPECT_EQ(srgb_code(-1.0), 0);
+  EXPECT_EQ(srgb_code(1.0), 255);
+  EXPECT_EQ(srgb_code(INFINITY), 255);
+  EXPECT_EQ(srgb_code(srgb_decode(128.0 / 255.0)), 128);
+  EXPECT_GT(checked, 250000);
 }
 
 }  // namespace
