@@ -57,6 +57,7 @@ struct BackendSettings {
   double timeout_seconds = 0.0;  // 0: the backend's default (each says what it limits)
   std::string mode;             // "": the default mode; each backend lists its modes
   int threads = 0;              // threads the renderer may use; 0: its default
+  int processes = 0;            // processes one scene's render may run side by side; 0: its default
   // Negative controls only (tests): the name of a deliberate mistake the backend makes,
   // so a test can show that the comparison sees it. Each backend lists its faults.
   std::string fault;

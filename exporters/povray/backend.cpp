@@ -75,6 +75,7 @@ class PovrayBackend final : public Backend {
       o.executable = executable();
       o.path_list = settings().path_list;
       o.writer = writer_;
+      if (settings().processes > 0) o.processes = settings().processes;
       PovrayRunResult r = run_povray(scenes[i], "", o);
       BackendRun run;
       run.outcome = r.outcome;

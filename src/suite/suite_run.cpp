@@ -301,7 +301,10 @@ SuiteResult Runner::run() {
 std::vector<std::shared_ptr<const Backend>> suite_backends(const std::vector<std::string>& specs) {
   std::vector<std::shared_ptr<const Backend>> backends;
   BackendSettings settings;
-  settings.threads = 1;  // the suite runs units side by side
+  // The suite runs units side by side: each renders with one thread and one process
+  // (POV-Ray: a scene's terms as frames of one run).
+  settings.threads = 1;
+  settings.processes = 1;
   for (const std::string& spec : specs) backends.push_back(create_backend(spec, settings, "--backends"));
   return backends;
 }
