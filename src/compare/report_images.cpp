@@ -60,8 +60,9 @@ double write_heat_map(const Image& a, const Image& b, Component component,
 
 void write_thumbnail(const Image& image, Component component, const std::string& path) {
   const std::vector<std::string>& ch = component_channels(component);
-  if (ch.size() == 1) write_png_preview(image, path, 1.0, ch[0], ch[0], ch[0]);
-  else write_png_preview(image, path, 1.0, ch[0], ch[1], ch[2]);
+  // A report's working images: written fast.
+  if (ch.size() == 1) write_png_preview(image, path, 1.0, ch[0], ch[0], ch[0], true);
+  else write_png_preview(image, path, 1.0, ch[0], ch[1], ch[2], true);
 }
 
 void make_directory(const std::string& dir) {

@@ -141,12 +141,15 @@ void write_exr(const Image& image, const std::string& path,
 // An 8-bit sRGB PNG of three channels (default R,G,B), multiplied by `exposure`,
 // clamped to [0,1], encoded with the exact sRGB transfer function. Pixels with zero
 // coverage (A) are written transparent when the image has an A channel.
+// `fast` trades size for speed (libpng's PNG_IMAGE_FLAG_FAST: ~25% larger files, a
+// fraction of the compression time), for working images such as a report's.
 void write_png_preview(const Image& image, const std::string& path, double exposure = 1.0,
                        const std::string& red = "R", const std::string& green = "G",
-                       const std::string& blue = "B");
+                       const std::string& blue = "B", bool fast = false);
 
 // An 8-bit PNG of R, G, B whose values are already sRGB-encoded in [0,1] (clamped),
 // each written as round(255 · v): a colour map's own bytes, with no trip through linear.
+// Written fast (a working image, see write_png_preview).
 void write_png_encoded(const Image& image, const std::string& path);
 
 // The linear→sRGB transfer function (IEC 61966-2-1), for one value in [0,1], and back.

@@ -598,9 +598,10 @@ namespace {
 // libpng's simplified writer: 8-bit RGBA with an sRGB chunk and nothing that varies
 // between runs.
 void write_rgba_png(const std::vector<unsigned char>& bytes, int width, int height,
-                    const std::string& path) {
+                    const std::string& path, bool fast) {
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
+  if (fast) png.flags |= PNG_IMAGE_FLAG_FAST;
   png.width = static_cast<png_uint_32>(width);
   png.height = static_cast<png_uint_32>(height);
   png.format = PNG_FORMAT_RGBA;
@@ -634,13 +635,13 @@ std::vector<unsigned char> rgba_bytes(const Image& image, const int src[3], Code
 
 void write_png_preview(const Image& image, const std::string& path, double exposure,
                        const std::string& red, const std::string& green,
-                       const std::string& blue) {
+                       const std::string& blue, bool fast) {
   check_output_directory(path);
   const int src[3] = {image.channel_index(red), image.channel_index(green), image.channel_index(blue)};
   if (src[0] < 0 || src[1] < 0 || src[2] < 0)
     throw InputError(path + ": image lacks channel " + (src[0] < 0 ? red : src[1] < 0 ? green : blue));
   write_rgba_png(rgba_bytes(image, src, [exposure](float v) { return srgb_code(exposure * v); }),
-                 image.width, image.height, path);
+                 image.width, image.height, path, fast);
 }
 
 void write_png_encoded(const Image& image, const std::string& path) {
@@ -650,7 +651,7 @@ void write_png_encoded(const Image& image, const std::string& path) {
   auto code = [](float v) {
     return static_cast<unsigned char>(std::lround(255.0 * std::clamp(static_cast<double>(v), 0.0, 1.0)));
   };
-  write_rgba_png(rgba_bytes(image, src, code), image.width, image.height, path);
+  write_rgba_png(rgba_bytes(image, src, code), image.width, image.height, path, true);
 }
 
 void write_file_atomic(const std::string& path, const std::string& bytes, const BeforeRename& before_rename) {
