@@ -39,19 +39,24 @@ json read_shard(const std::string& dir) {
   return j;
 }
 
+// The JUnit file of one run's shape (suite_report.cpp, suite_junit): a test case per
+// unit, classname "suite.<backend>", name the scene, so that a CI dashboard shows the
+// merged shards exactly as it shows one run.
 std::string junit(const json& units) {
   int failures = 0, skipped = 0;
   for (const json& u : units) {
     failures += !u["meets"].get<bool>();
     skipped += u["skipped"].get<bool>();
   }
+  const std::string counts = "tests=\"" + std::to_string(units.size()) + "\" failures=\"" +
+                             std::to_string(failures) + "\" skipped=\"" + std::to_string(skipped) + "\"";
   std::ostringstream out;
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"adsx suite (merged)\" tests=\""
-      << units.size() << "\" failures=\"" << failures << "\" skipped=\"" << skipped << "\">\n";
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"adsx suite\" " << counts
+      << ">\n  <testsuite name=\"adsx suite (merged)\" " << counts << ">\n";
   for (const json& u : units) {
-    out << "  <testcase classname=\"" << xml_escape(u["scene"].get<std::string>()) << "\" name=\""
-        << xml_escape(u["backend"].get<std::string>()) << "\" time=\"" << u.value("seconds", 0.0)
-        << "\">";
+    out << "    <testcase classname=\"suite." << xml_escape(u["backend"].get<std::string>())
+        << "\" name=\"" << xml_escape(u["scene"].get<std::string>()) << "\" time=\""
+        << u.value("seconds", 0.0) << "\">";
     const std::string why = xml_escape(u["judgement"].get<std::string>());
     if (u["skipped"].get<bool>())
       out << "<skipped message=\"" << why << "\"/>";
@@ -59,7 +64,7 @@ std::string junit(const json& units) {
       out << "<failure message=\"" << why << "\"/>";
     out << "</testcase>\n";
   }
-  out << "</testsuite>\n";
+  out << "  </testsuite>\n</testsuites>\n";
   return out.str();
 }
 

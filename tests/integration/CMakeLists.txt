@@ -108,6 +108,10 @@ adsx_cli_test(suite_missing_file 3 "cannot read" ${adsx} suite --suite /nonexist
 adsx_cli_test(suite_missing_reason 3 "/tolerance_sets/loose/default/fail/reason: missing reason"
               ${adsx} suite --suite ${src}/tests/unit/suite/data/missing-reason.json --out ${suite_out})
 
+# N shards merged equal one run (docs/ci.md): the reference backend, three shards.
+add_test(NAME cli.suite_shards_merged COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shard_merge.sh ${adsx} 3)
+set_tests_properties(cli.suite_shards_merged PROPERTIES LABELS "integration;cli;suite" TIMEOUT 300)
+
 # adsx trace (docs/numerics.md, "adsx trace"): analytic answers on the R = 1, r = 0.25
 # torus. The ring-plane ray from (5,0,0) along -x crosses the tube at x = 1.25, 0.75,
 # -0.75, -1.25, i.e. t = 3.75, 4.25, 5.75, 6.25, with outward normal +x at the first.
