@@ -110,6 +110,9 @@ std::string frame_place(const std::vector<PovrayTerm>& terms, int k, int n, cons
          " of " + std::to_string(n) + ", log " + log + ")";
 }
 
+// What POV-Ray 3.7 logs when its render thread did not start in time (render_frames).
+constexpr const char* worker_startup_timeout = "Timed out waiting for worker thread startup";
+
 // One POV-Ray process of a run: frames first … last (0-based) of the scene's terms.
 struct FrameGroup {
   int first = 0, last = 0;
@@ -201,6 +204,20 @@ bool render_frames(const std::vector<PovrayTerm>& terms, const std::string& exe,
   }
   for (FrameGroup& run : runs) {
     run.log = read_text_file(run.options.log_path);
+    // POV-Ray 3.7 gives up when its render thread has not started within its own
+    // limit, which a loaded machine can exceed: "Timed out waiting for worker thread
+    // startup", exit 1, nothing rendered. That is its start-up, not the scene: run the
+    // group again, up to twice, within the same time limit.
+    for (int retry = 0; retry < 2 && !run.process.succeeded() && !run.process.timed_out &&
+                        run.log.find(worker_startup_timeout) != std::string::npos;
+         ++retry) {
+      run.options.timeout_seconds =
+          timeout_seconds > 0.0 ? std::max(timeout_seconds - run.process.seconds, 1e-3) : 0.0;
+      const double before = run.process.seconds;
+      run.process = run_process(run.argv, run.options);
+      run.process.seconds += before;
+      run.log = read_text_file(run.options.log_path);
+    }
     result.seconds = std::max(result.seconds, run.process.seconds);
     if (result.renderer_version.empty()) result.renderer_version = version_from_log(run.log);
     const std::vector<double> times = trace_times(run.log);

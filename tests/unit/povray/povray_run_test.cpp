@@ -227,6 +227,28 @@ TEST(PovrayRun, FailureClassesFromFakeRenderers) {
   }
 }
 
+// POV-Ray's "Timed out waiting for worker thread startup" (its start-up on a loaded
+// machine) is run again, twice at most; any other failure is not.
+TEST(PovrayRun, WorkerStartupTimeoutIsRetriedTwice) {
+  const Scene scene = test::scene_from_json(test::basic_scene_json(8, 8));
+  for (const bool startup : {true, false}) {
+    const std::string name = startup ? "startup" : "other";
+    const std::string calls = scratch("calls_" + name);
+    PovrayRunOptions o = options_in("retry_" + name);
+    o.processes = 1;
+    o.executable = fake_renderer(
+        "retry_" + name, "[ \"$1\" = --version ] && exit 0; echo call >> " + calls + "; echo '" +
+                             (startup ? "Timed out waiting for worker thread startup" : "Some other error") +
+                             "'; exit 1");
+    const PovrayRunResult r = run_povray(scene, "", o);
+    EXPECT_EQ(r.outcome, RunOutcome::crash) << r.message;
+    std::ifstream in(calls);
+    int n = 0;
+    for (std::string line; std::getline(in, line);) n += line == "call";
+    EXPECT_EQ(n, startup ? 3 : 1) << name;
+  }
+}
+
 TEST(PovrayCanonical, WrongSizeOrChannelsIsRejected) {
   Image renders[4];
   renders[0] = Image(4, 4, {"R", "G", "B", "A"});
