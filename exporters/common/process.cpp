@@ -126,13 +126,16 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
                               env_pointers.data());
   }
   if (log_fd >= 0) close(log_fd);
-  if (spawn_error != 0) {
-    // The child could not change directory or exec (glibc reports both here): the
-    // statuses a shell gives, 126 for a directory or permission, 127 for a missing file.
+  if (spawn_error == ENOENT || spawn_error == EACCES || spawn_error == ENOEXEC ||
+      spawn_error == ENOTDIR) {
+    // The child could not change directory or exec (glibc reports both here): a failed
+    // run with the statuses a shell gives, 127 for a missing program, else 126.
     ProcessResult failed;
     failed.exit_status = access(args[0], X_OK) != 0 ? 127 : 126;
     return failed;
   }
+  if (spawn_error != 0)  // no child at all (no memory, no processes left)
+    throw ExternalError(std::string("cannot start ") + argv[0] + ": " + std::strerror(spawn_error));
   setpgid(pid, pid);  // the group exists before any kill (harmless if the child did it)
 
   ProcessResult result;

@@ -5,7 +5,7 @@
 //   so helper processes the renderer started die with it.
 // - stdout and stderr are merged into one log file (the caller names it).
 // - Nothing here throws for a failing child: the result says what happened. Only an
-//   impossible set-up (cannot create the log file, fork fails) throws ExternalError.
+//   impossible set-up (cannot create the log file, no process can be started) throws ExternalError.
 // Shared by the POV-Ray and Blender runners: extend, do not change.
 
 #include <string>

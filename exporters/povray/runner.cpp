@@ -159,10 +159,10 @@ bool frames_written(const FrameGroup& run, const std::vector<PovrayTerm>& terms,
 // terms[k − 1] into render<k>.exr, and a single term is a plain render into render.exr.
 // The frames are split into `processes` contiguous groups, each one POV-Ray process
 // (+KFI1 +KFFn with the subset +SFa +EFb), run side by side: POV-Ray spends most of a
-// frame waiting on its own 50 ms polling (about 0.25 s a frame), not computing, so
-// processes side by side finish in little more than the time of one. A frame's output is byte-identical to the term
-// rendered alone. False (with the result filled in) when a frame did not produce an
-// image; the message names the first such frame and its log.
+// frame (about 0.25 s) waiting on its own polling, not computing, so processes side by
+// side finish in little more than the time of one. A frame's output is byte-identical
+// to the term rendered alone. False (with the result filled in) when a frame did not
+// produce an image; the message names the first such frame and its log.
 bool render_frames(const std::vector<PovrayTerm>& terms, const std::string& exe,
                    const std::string& scratch, double timeout_seconds, int processes,
                    const ProcessOptions& base, PovrayRunResult& result, Image renders[4]) {

@@ -47,9 +47,9 @@ struct PovrayRunResult {
   RunOutcome outcome = RunOutcome::ok;
   std::string message;           // one line: what happened, with the log to read
   std::string renderer_version;  // first line of `povray --version`, e.g. "POV-Ray 3.7.0.10"
-  std::vector<std::string> command_lines;  // the one POV-Ray run, as run
-  std::vector<std::string> log_paths;      // its log
-  double seconds = 0.0;          // wall clock of the run
+  std::vector<std::string> command_lines;  // one per POV-Ray process, as run
+  std::vector<std::string> log_paths;      // one per POV-Ray process
+  double seconds = 0.0;          // wall clock of the run (its processes side by side)
   // POV-Ray's own trace time of each frame, by term name, in frame order.
   std::vector<std::pair<std::string, double>> trace_seconds;
   TermSupport terms;             // per component: what POV-Ray can render of the scene

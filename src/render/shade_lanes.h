@@ -4,9 +4,9 @@
 // (torus_normal, Transform::apply_normal, glm::normalize) operation for operation
 // without FMA contraction, so each lane holds the scalar code's bits; the light loop is
 // the scalar path's own source (light_loop.h, on VectorLane), highlight_power is
-// shading/unit_power.h's algorithm on lanes, and spot_factor runs lane by lane. Shadow rays are the caller's
-// (LaneShading::occluded), all lanes of a light at once. Tori with r > R (the spindle's
-// lemon) stay scalar.
+// shading/unit_power.h's algorithm on lanes, and spot_factor runs lane by lane. Shadow
+// rays are the caller's (LaneShading::occluded), all lanes of a light at once. Tori with
+// r > R (the spindle's lemon) stay scalar.
 // Built for AVX-512, AVX2 and the baseline; the widest the CPU runs is used
 // (lane_variants.h).
 

@@ -28,7 +28,15 @@ namespace adsx {
 
 namespace {
 
-struct ReferenceJob;
+// Reference renders of each case, made once per distinct scene (the scene as written,
+// its tessellated copy), and the EXR of each, written once.
+struct ReferenceJob {
+  Scene scene;
+  std::promise<Image> promise;
+  std::shared_future<Image> image;  // the promise's, for every unit compared with it
+  std::once_flag written;  // its EXR, written by the first unit that needs it
+  std::string path;        // there; the other units link to it
+};
 
 // One case x backend to run, with everything its thread needs.
 struct Unit {
@@ -37,18 +45,8 @@ struct Unit {
   std::shared_ptr<const Backend> backend;
   Scene backend_scene;                       // what the backend renders (maybe edited)
   Scene compared_scene;                      // what the reference renders for it
-  std::shared_future<Image> reference;       // what it is compared with
-  ReferenceJob* reference_job = nullptr;     // the render behind it
+  ReferenceJob* reference = nullptr;         // what it is compared with
   std::string dir;                           // out_dir/units/<case>.<backend>
-};
-
-// Reference renders of each case, made once per distinct scene (the scene as written,
-// its tessellated copy).
-struct ReferenceJob {
-  Scene scene;
-  std::promise<Image> promise;
-  std::once_flag written;  // its EXR, written by the first unit that needs it
-  std::string path;        // there; the other units link to it
 };
 
 // The suite's unit images are working files: zip at zlib level 1 (readers see plain
@@ -94,7 +92,7 @@ class Runner {
 void Runner::plan() {
   for (const SuiteCase& c : cases_) {
     const Scene scene = load_scene(c.scene_path);  // a broken golden scene stops the suite
-    std::map<std::string, std::pair<std::shared_future<Image>, ReferenceJob*>> references;
+    std::map<std::string, ReferenceJob*> references;
     for (const BackendCase& b : c.backends) {
       auto backend = std::find_if(options_.backends.begin(), options_.backends.end(),
                                   [&](const auto& x) { return x->spec() == b.backend; });
@@ -109,16 +107,15 @@ void Runner::plan() {
                   (c.name + "." + backend_file_stem(b.backend))).string();
       const Scene compared = unit.backend->reference_scene(scene);
       unit.compared_scene = compared;
-      auto& [reference, reference_job] = references[tessellation_key(compared)];
-      if (!reference.valid()) {
+      ReferenceJob*& reference = references[tessellation_key(compared)];
+      if (!reference) {
         auto job = std::make_unique<ReferenceJob>();
         job->scene = compared;
-        reference = job->promise.get_future().share();
-        reference_job = job.get();
+        job->image = job->promise.get_future().share();
+        reference = job.get();
         references_.push_back(std::move(job));
       }
       unit.reference = reference;
-      unit.reference_job = reference_job;
       units_.push_back(std::move(unit));
     }
   }
@@ -175,7 +172,7 @@ void Runner::finish(std::size_t index, UnitResult unit, const BackendRun* run,
   }
   if (run && unit.status == UnitStatus::compared) {
     try {
-      const Image reference = u.reference.get();
+      const Image reference = u.reference->image.get();
       const Image& image = run->image;
       const std::string file = backend_file_stem(unit.backend);
       CompareOptions compare;
@@ -193,7 +190,7 @@ void Runner::finish(std::size_t index, UnitResult unit, const BackendRun* run,
         std::filesystem::create_directories(u.dir);
         record.path_a = u.dir + "/reference.exr";
         record.path_b = u.dir + "/" + file + ".exr";
-        write_reference_exr(*u.reference_job, reference, record.path_a);
+        write_reference_exr(*u.reference, reference, record.path_a);
         write_exr(image, record.path_b, unit_image_compression);
         const std::string tolerances = u.dir + "/tolerances.json";
         write_file_atomic(tolerances, tolerances_to_json(u.backend_case->tolerances));
