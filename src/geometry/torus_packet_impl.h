@@ -243,12 +243,12 @@ vmask certified_roots(const TorusRayPacket& packet, int first, double t_min, Vec
 template <bool Hinted>
 void settle_vector(int first, const VectorState& v, vmask certified, PacketCertificate& out) {
   vmask undecided = v.framed & ~certified;
-  if (any(undecided)) undecided &= ~certified_miss(v.fr);
   if (!Hinted && any(undecided)) {
     const vmask blocked = undecided & certified_hit(v.fr);
     out.blocked |= lane_bits(blocked) << first;
     undecided &= ~blocked;
   }
+  if (any(undecided)) undecided &= ~certified_miss(v.fr);
   out.undecided |= lane_bits(undecided) << first;
   const unsigned certified_bits = lane_bits(certified);
   out.certified |= certified_bits << first;

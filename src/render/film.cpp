@@ -54,6 +54,20 @@ void extra_channels(const SampleHit& hit, const ShadedSample& shaded, float* pix
   pixel[channel::id] = static_cast<float>(hit.object + 1);
 }
 
+// The 13 canonical floats of a pixel from the sums of its `covered` samples' terms.
+void pixel_from_sums(const AdsTerms& sum, int covered, double inv_spp, float* pixel) {
+  const Rgb ambient = sum.ambient * inv_spp, diffuse = sum.diffuse * inv_spp,
+            specular = sum.specular * inv_spp;
+  const Rgb combined = ambient + diffuse + specular;
+  for (int c = 0; c < 3; ++c) {
+    pixel[channel::r + c] = to_float(combined[c]);
+    pixel[channel::ambient + c] = to_float(ambient[c]);
+    pixel[channel::diffuse + c] = to_float(diffuse[c]);
+    pixel[channel::specular + c] = to_float(specular[c]);
+  }
+  pixel[channel::a] = static_cast<float>(covered * inv_spp);
+}
+
 #if defined(__SSE2__)
 // The 13 floats of a pixel that its one sample covers, from the sample's terms in
 // memory, two doubles at a time: the same sums as write_tile_rows' loop (0 + each term,
@@ -127,16 +141,7 @@ void write_tile_rows(const Prepared& prep, const SampleHit* hits, const ShadedSa
       }
       if (covered == 0) continue;
       any_covered = true;
-      const Rgb ambient = sum.ambient * inv_spp, diffuse = sum.diffuse * inv_spp,
-                specular = sum.specular * inv_spp;
-      const Rgb combined = ambient + diffuse + specular;
-      for (int c = 0; c < 3; ++c) {
-        pixel[channel::r + c] = to_float(combined[c]);
-        pixel[channel::ambient + c] = to_float(ambient[c]);
-        pixel[channel::diffuse + c] = to_float(diffuse[c]);
-        pixel[channel::specular + c] = to_float(specular[c]);
-      }
-      pixel[channel::a] = static_cast<float>(covered * inv_spp);
+      pixel_from_sums(sum, covered, inv_spp, pixel);
       if (extra) extra_channels(hits[first], shaded[first], pixel);
     }
     if (any_covered || !target.zeroed) store_floats(&target.image.at(x0, y, 0), row, row_floats);
@@ -147,6 +152,39 @@ template void write_tile_rows<true>(const Prepared&, const SampleHit*, const Sha
                                     int, const Target&);
 template void write_tile_rows<false>(const Prepared&, const SampleHit*, const ShadedSample*, int, int,
                                      int, int, const Target&);
+
+std::vector<float> coverage_pixels(const Prepared& prep, const Rgb& ambient) {
+  const std::size_t spp = prep.offsets.size();
+  const double inv_spp = 1.0 / static_cast<double>(spp);
+  std::vector<float> pixels((spp + 1) * channel::count, 0.0f);
+  AdsTerms sum;  // write_tile_rows' sums: each covered sample's terms added in turn
+  for (std::size_t covered = 1; covered <= spp; ++covered) {
+    sum.ambient += ambient;
+    sum.diffuse += Rgb(0.0);
+    sum.specular += Rgb(0.0);
+    pixel_from_sums(sum, static_cast<int>(covered), inv_spp, &pixels[covered * channel::count]);
+  }
+  return pixels;
+}
+
+void write_coverage_rows(const Prepared& prep, const SampleHit* hits, int x0, int y0, int x1,
+                         int y1, const Target& target) {
+  const std::size_t spp = prep.offsets.size();
+  const std::size_t row_floats = static_cast<std::size_t>(x1 - x0) * channel::count;
+  alignas(64) float row[tile_size * channel::count];
+  std::size_t s = 0;
+  for (int y = y0; y < y1; ++y) {
+    bool any_covered = false;
+    for (float* pixel = row; pixel < row + row_floats; pixel += channel::count) {
+      std::size_t covered = 0;
+      for (std::size_t k = 0; k < spp; ++k, ++s) covered += hits[s].object >= 0;
+      any_covered = any_covered || covered > 0;
+      std::memcpy(pixel, &prep.coverage_pixels[covered * channel::count],
+                  channel::count * sizeof(float));
+    }
+    if (any_covered || !target.zeroed) store_floats(&target.image.at(x0, y, 0), row, row_floats);
+  }
+}
 
 std::vector<std::string> output_channels(bool extra) {
   std::vector<std::string> names = canonical_channels();

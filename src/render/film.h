@@ -41,6 +41,16 @@ template <bool OneSample>
 void write_tile_rows(const Prepared& prep, const SampleHit* hits, const ShadedSample* shaded,
                      int x0, int y0, int x1, int y1, const Target& target);
 
+// A coverage-only image's pixel for each count of covered samples, 0 to spp
+// (channel::count floats each): write_tile_rows' sums and rounding for samples whose
+// terms are (ambient, 0, 0).
+std::vector<float> coverage_pixels(const Prepared& prep, const Rgb& ambient);
+
+// write_tile_rows for a coverage-only image (Prepared::coverage_only): each pixel is
+// Prepared::coverage_pixels' entry for its count of covered samples.
+void write_coverage_rows(const Prepared& prep, const SampleHit* hits, int x0, int y0, int x1,
+                         int y1, const Target& target);
+
 // Ends a render thread's streaming stores into the image (they are weakly ordered): each
 // thread calls it when it is done, before the join.
 void store_fence();

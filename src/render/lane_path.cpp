@@ -85,20 +85,69 @@ int intersect_samples(const Prepared& prep, const Ray* rays, const Neighbours& f
   return static_cast<int>((coherent + (coherent >> 8)) & 0x1Fu);
 }
 
-void camera_row(const Prepared& prep, int x0, int x1, int y, Ray* rays) {
-  const std::size_t spp = prep.offsets.size();
-  const std::size_t count = static_cast<std::size_t>(x1 - x0) * spp;
-  for (std::size_t j = 0; j < count; j += ray_lanes) {
-    double px[ray_lanes], py[ray_lanes], dir[3][ray_lanes];
-    for (int i = 0; i < ray_lanes; ++i) {
-      const std::size_t sample = std::min(j + i, count - 1);  // spare lanes repeat one
-      // One sample per pixel: no integer divisions by spp, two per lane otherwise.
-      const std::size_t pixel = spp == 1 ? sample : sample / spp;
-      const SampleOffset& o = prep.offsets[spp == 1 ? 0 : sample % spp];
-      px[i] = x0 + static_cast<int>(pixel) + 0.5 + o.dx;
-      py[i] = y + 0.5 + o.dy;
+void cover_samples(const Prepared& prep, const double dir[3][ray_lanes], int n, SampleHit* hits) {
+  double unbounded[ray_lanes];
+  for (int i = 0; i < ray_lanes; ++i) {
+    unbounded[i] = infinity;
+    if (i < n) {
+      hits[i].object = -1;
+      hits[i].t = infinity;
     }
-    camera_directions(prep.camera, px, py, dir);
+  }
+  const Vec3& eye = prep.camera.eye;
+  unsigned open = (1u << n) - 1u;  // lanes no object covers yet
+  for (std::size_t k = 0; k < prep.objects.size() && open != 0; ++k) {
+    const PreparedObject& obj = prep.objects[k];
+    unsigned covered = 0;
+    if (obj.mesh) {
+      for (unsigned bits = open; bits != 0; bits &= bits - 1) {
+        const int i = __builtin_ctz(bits);
+        const Ray ray{eye, Vec3(dir[0][i], dir[1][i], dir[2][i])};  // camera_row's ray
+        if (!culled(obj, ray, infinity) &&
+            obj.mesh->occluded(obj.object_from_world.apply(ray), 0.0, infinity))
+          covered |= 1u << i;
+      }
+    } else {
+      const Vec3 oc = eye - obj.world_centre;
+      TorusRayPacket packet;
+      packet.active = open & reaching_lanes(&oc.x, glm::dot(oc, oc) - obj.cull_radius_squared,
+                                            dir, unbounded);
+      if (packet.active == 0) continue;
+      apply_vector_lanes(obj.object_from_world.matrix(), dir, packet.dir);
+      const Vec3 origin = obj.object_from_world.apply_point(eye);
+      for (int i = 0; i < ray_lanes; ++i) {
+        for (int axis = 0; axis < 3; ++axis) packet.origin[axis][i] = origin[axis];
+        packet.t_max[i] = infinity;
+        packet.t_hint[i] = 0.0;  // not read
+      }
+      covered = prep.occludes_packet(obj.torus, packet, 0.0);
+    }
+    for (unsigned bits = covered; bits != 0; bits &= bits - 1)
+      hits[__builtin_ctz(bits)].object = static_cast<int>(k);
+    open &= ~covered;
+  }
+}
+
+void camera_lanes(const Prepared& prep, int x0, int y, std::size_t first, std::size_t count,
+                  double dir[3][ray_lanes]) {
+  const std::size_t spp = prep.offsets.size();
+  double px[ray_lanes], py[ray_lanes];
+  for (int i = 0; i < ray_lanes; ++i) {
+    const std::size_t sample = std::min(first + i, count - 1);  // spare lanes repeat one
+    // One sample per pixel: no integer divisions by spp, two per lane otherwise.
+    const std::size_t pixel = spp == 1 ? sample : sample / spp;
+    const SampleOffset& o = prep.offsets[spp == 1 ? 0 : sample % spp];
+    px[i] = x0 + static_cast<int>(pixel) + 0.5 + o.dx;
+    py[i] = y + 0.5 + o.dy;
+  }
+  camera_directions(prep.camera, px, py, dir);
+}
+
+void camera_row(const Prepared& prep, int x0, int x1, int y, Ray* rays) {
+  const std::size_t count = static_cast<std::size_t>(x1 - x0) * prep.offsets.size();
+  for (std::size_t j = 0; j < count; j += ray_lanes) {
+    double dir[3][ray_lanes];
+    camera_lanes(prep, x0, y, j, count, dir);
     for (std::size_t i = 0; i < ray_lanes && j + i < count; ++i)
       rays[j + i] = Ray{prep.camera.eye, Vec3(dir[0][i], dir[1][i], dir[2][i])};
   }

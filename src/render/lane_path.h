@@ -4,6 +4,7 @@
 // to 8 hits on one analytic torus at a time (shade_batch), their shadow rays cast as
 // torus packets. Internal to src/render.
 
+#include "render/ray_lanes.h"
 #include "render/sample_path.h"
 #include "render/shade_lanes.h"
 
@@ -26,6 +27,19 @@ struct Neighbours {
 // for the coherent path. Returns how many samples the coherent path answered.
 int intersect_samples(const Prepared& prep, const Ray* rays, const Neighbours& from, int n,
                       SampleHit* hits);
+
+// Up to 16 camera samples at once, their directions in lanes (camera_lanes), asked only
+// whether they meet an object (Prepared::coverage_only): each analytic torus's any-hit
+// packet (torus_occludes_packet, t in (0, ∞)), each mesh's occluded(). hits[i].object
+// is the first object in scene order that covers lane i, or -1; hits[i].t is ∞ (no
+// depth is asked). The same hit set as intersect_sample's: a first root exists exactly
+// when a root does, and a nearer object only shortens the search of the ones after it.
+void cover_samples(const Prepared& prep, const double dir[3][ray_lanes], int n, SampleHit* hits);
+
+// The unit directions of the camera samples first .. first + 15 of a tile row that
+// starts at pixel x0 and holds `count` samples (spare lanes repeat the last).
+void camera_lanes(const Prepared& prep, int x0, int y, std::size_t first, std::size_t count,
+                  double dir[3][ray_lanes]);
 
 // The camera rays of one tile row, 16 at a time (ray_lanes.h): ray_through's bits.
 void camera_row(const Prepared& prep, int x0, int x1, int y, Ray* rays);

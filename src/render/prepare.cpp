@@ -2,6 +2,8 @@
 
 #include "render/prepared.h"
 
+#include "render/film.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -42,6 +44,19 @@ ShadingLight shading_light(const Light& light, const Material& m) {
   s.diffuse = mul(light.diffuse, m.diffuse);
   s.specular = mul(light.specular, m.specular);
   return s;
+}
+
+// Prepared::coverage_only's conditions.
+bool coverage_only(const Scene& scene, const TunedRenderOptions& options, const Prepared& prep) {
+  const Effects effects = options.force_effects.value_or(scene.effects);
+  if (!options.coverage_primary_rays || options.extra_channels || effects.diffuse ||
+      effects.specular || options.solver != TorusSolver::robust || prep.objects.empty())
+    return false;
+  if (!effects.ambient) return true;  // every term is 0: which object is met cannot matter
+  const Rgb& first = prep.materials[prep.objects.front().material].ambient;
+  for (const PreparedObject& obj : prep.objects)
+    if (prep.materials[obj.material].ambient != first) return false;
+  return true;
 }
 
 }  // namespace
@@ -94,6 +109,12 @@ Prepared prepare(const Scene& scene, const TunedRenderOptions& options) {
     p.shininess = m.shininess;
     for (const Light& light : scene.lights) p.lights.push_back(shading_light(light, m));
     prep.materials.push_back(std::move(p));
+  }
+  prep.coverage_only = coverage_only(scene, options, prep);
+  if (prep.coverage_only) {
+    const bool ambient = options.force_effects.value_or(scene.effects).ambient;
+    prep.coverage_pixels = coverage_pixels(
+        prep, ambient ? prep.materials[prep.objects.front().material].ambient : Rgb(0.0));
   }
   return prep;
 }

@@ -59,6 +59,11 @@ struct Prepared {
   TorusPacketFunction packet = nullptr;  // the coherent path, 16 samples at a time
   TorusOccludesPacketFunction occludes_packet = nullptr;  // shadow rays, 8 at a time
   bool skip_empty_tiles = true;
+  // Only coverage is asked of the primary rays (cover_samples): no diffuse or specular
+  // term, no extra channel, the robust solver, and one ambient colour for every
+  // object, so that which object a sample meets does not change its value.
+  bool coverage_only = false;
+  std::vector<float> coverage_pixels;  // film.h's coverage_pixels, when coverage_only
   bool lane_shading = true;
 };
 

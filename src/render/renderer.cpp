@@ -67,6 +67,33 @@ bool tile_misses_everything(const Prepared& prep, int x0, int y0, int x1, int y1
   return true;
 }
 
+// The first roots of one tile row's samples [row_start, row_end): every one through the
+// robust solver without the coherent path (another solver, or switched off); else its
+// packets, each sample hinted from the ones above it in the tile, up to `rows_above`
+// rows of row_length samples. In the tile's first row the first sample has no hint and
+// the others share the sample just before their group (first_row_group).
+void intersect_row(const Prepared& prep, std::size_t row_start, std::size_t row_end,
+                   std::size_t row_length, bool first_row, int rows_above,
+                   std::vector<SampleHit>& hits, const std::vector<Ray>& rays,
+                   ThreadTotals& totals) {
+  if (!prep.coherent) {
+    for (std::size_t j = row_start; j < row_end; ++j) intersect_sample(prep, rays[j], nullptr, hits[j]);
+    return;
+  }
+  std::size_t j = row_start;
+  if (first_row) {
+    totals.coherent += intersect_sample(prep, rays[j], nullptr, hits[j]);
+    ++j;
+  }
+  const std::size_t group = first_row ? first_row_group : torus_packet_lanes;
+  for (; j < row_end; j += group) {
+    const int n = static_cast<int>(std::min(group, row_end - j));
+    const Neighbours from = first_row ? Neighbours{&hits[j - 1], 0, 0, 1}
+                                      : Neighbours{&hits[j - row_length], 1, row_length, rows_above};
+    totals.coherent += intersect_samples(prep, &rays[j], from, n, &hits[j]);
+  }
+}
+
 template <unsigned F>
 void render_tile(const Prepared& prep, int x0, int y0, const Target& target,
                  std::vector<SampleHit>& hits, std::vector<ShadedSample>& shaded,
@@ -86,32 +113,23 @@ void render_tile(const Prepared& prep, int x0, int y0, const Target& target,
   rays.resize(count);
 
   auto start = Clock::now();
-  // A sample's neighbours are the ones above it in the tile, up to three. In the tile's
-  // first row the first sample has none and the others share the sample just before
-  // their group (first_row_group). All lie inside the tile, so the answers do not depend
-  // on the thread count.
-  // Without the coherent path (another solver, or switched off) there are no hints.
+  // A sample's neighbours (intersect_row's hints) lie inside the tile, so the answers do
+  // not depend on the thread count.
   const std::size_t row = static_cast<std::size_t>(x1 - x0) * spp;
   std::size_t s = 0;
   for (int y = y0; y < y1; ++y) {
     const std::size_t row_start = s;
-    camera_row(prep, x0, x1, y, &rays[s]);
     s += row;
-    if (!prep.coherent) {
-      for (std::size_t j = row_start; j < s; ++j) intersect_sample(prep, rays[j], nullptr, hits[j]);
+    if (prep.coverage_only) {
+      for (std::size_t j = 0; j < row; j += torus_packet_lanes) {
+        double dir[3][torus_packet_lanes];
+        camera_lanes(prep, x0, y, j, row, dir);
+        cover_samples(prep, dir, static_cast<int>(std::min<std::size_t>(torus_packet_lanes, row - j)),
+                      &hits[row_start + j]);
+      }
     } else {
-      std::size_t j = row_start;
-      if (y == y0) {
-        totals.coherent += intersect_sample(prep, rays[j], nullptr, hits[j]);
-        ++j;
-      }
-      const std::size_t group = y == y0 ? first_row_group : torus_packet_lanes;
-      for (; j < s; j += group) {
-        const int n = static_cast<int>(std::min(group, s - j));
-        const Neighbours from = y == y0 ? Neighbours{&hits[j - 1], 0, 0, 1}
-                                        : Neighbours{&hits[j - row], 1, row, std::min(y - y0, 3)};
-        totals.coherent += intersect_samples(prep, &rays[j], from, n, &hits[j]);
-      }
+      camera_row(prep, x0, x1, y, &rays[row_start]);
+      intersect_row(prep, row_start, s, row, y == y0, std::min(y - y0, 3), hits, rays, totals);
     }
     for (std::size_t j = row_start; j < s; ++j) totals.hits += hits[j].object >= 0;
   }
@@ -119,6 +137,11 @@ void render_tile(const Prepared& prep, int x0, int y0, const Target& target,
   totals.intersect += seconds_since(start);
 
   start = Clock::now();
+  if (prep.coverage_only) {  // each pixel's value follows from its count of covered samples
+    write_coverage_rows(prep, hits.data(), x0, y0, x1, y1, target);
+    totals.output += seconds_since(start);
+    return;
+  }
   shade_tile<F>(prep, rays.data(), hits.data(), count, shaded.data(), totals.shadow_rays);
   totals.shade += seconds_since(start);
 
@@ -274,6 +297,7 @@ Image render(const Scene& scene, const TunedRenderOptions& options, RenderStats*
     stats->effects = effects;
     stats->threads = threads;
     stats->reused_pixels = !zeroed;
+    stats->coverage_only = prep.coverage_only;
     for (const ThreadTotals& t : totals) {
       stats->primary_rays += t.primary_rays;
       stats->hits += t.hits;

@@ -41,6 +41,9 @@ struct RenderStats {
   std::int64_t shadow_rays = 0;
   std::int64_t coherent_solves = 0;  // primary rays answered by intersect_torus_near's fast path
   std::int64_t rays_in_empty_tiles = 0;  // of primary_rays: in tiles no object can reach, not traced
+  // Only coverage was asked of the primary rays (no diffuse or specular term, one
+  // ambient colour): each ray's any-hit answer, no first root, no normal, no shading.
+  bool coverage_only = false;
   // Wall-clock phases of the whole render: setup (preparing the scene, building mesh
   // BVHs), and, summed over threads then divided by the thread count, intersection,
   // shading and output.

@@ -18,6 +18,10 @@ struct TunedRenderOptions : RenderOptions {
   // false: every primary ray through the robust solver, instead of starting from the
   // neighbouring sample's hit (intersect_torus_near).
   bool coherent_primary_rays = true;
+  // false: the primary rays of an image that needs only coverage (ambient alone, one
+  // ambient colour) are solved for their first root too, instead of asked whether they
+  // meet anything (the any-hit packets).
+  bool coverage_primary_rays = true;
   // false: every hit shaded one by one, instead of 8 hits of an analytic torus at a
   // time in SIMD lanes.
   bool lane_shading = true;

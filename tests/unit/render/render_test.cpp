@@ -712,6 +712,76 @@ TEST_P(GoldenScene, SkippingEmptyTilesChangesNothing) {
               static_cast<long long>(skipped.primary_rays));
 }
 
+// An image of the ambient term alone asks the primary rays only whether they meet
+// anything (any-hit packets, no root, no shading) when one ambient colour is shared:
+// the same bits as solving every first root, at 1 and 4 samples per pixel. Where the
+// objects' ambient colours differ, the first root decides and the full path runs.
+TEST_P(GoldenScene, CoverageOnlyEqualsTheFirstRootPath) {
+  Scene scene = load_scene(GetParam());
+  Effects ambient_only;
+  ambient_only.ambient = true;
+  ambient_only.diffuse = ambient_only.specular = false;
+  std::vector<Rgb> ambients;
+  for (const TorusObject& obj : scene.objects) ambients.push_back(scene.materials[obj.material].ambient);
+  const bool one_colour = std::all_of(ambients.begin(), ambients.end(),
+                                      [&](const Rgb& a) { return a == ambients.front(); });
+  for (const bool ambient : {true, false})
+    for (const int spp : {1, 4}) {
+      TunedRenderOptions coverage, first_root;
+      coverage.force_effects = first_root.force_effects = ambient_only;
+      coverage.force_effects->ambient = first_root.force_effects->ambient = ambient;
+      coverage.samples_per_pixel = first_root.samples_per_pixel = spp;
+      first_root.coverage_primary_rays = false;
+      RenderStats with, without;
+      const Image a = render(scene, coverage, &with);
+      const Image b = render(scene, first_root, &without);
+      const std::string what = std::to_string(spp) + " spp, ambient " + (ambient ? "on" : "off");
+      if (one_colour || !ambient) {
+        EXPECT_TRUE(with.coverage_only) << what;
+      }
+      EXPECT_FALSE(without.coverage_only) << what;
+      if (with.coverage_only) {
+        EXPECT_EQ(with.coherent_solves, 0) << what;
+      }
+      EXPECT_EQ(with.hits, without.hits) << what;
+      EXPECT_GT(with.hits, 0) << what;
+      EXPECT_TRUE(same_bits(a, b)) << what;
+    }
+}
+
+// Two interlocked tori of different ambient colours: which one a ray meets first
+// decides its value, so the coverage-only path must not run.
+TEST(Render, AmbientColoursThatDifferNeedTheFirstRoot) {
+  Scene scene = load_scene(ADSX_SOURCE_DIR "/golden/scenes/interlocked-shadows.json");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  scene.materials.resize(2, scene.materials.front());
+  scene.materials[0].ambient = Rgb(0.5, 0.0, 0.0);
+  scene.materials[1].ambient = Rgb(0.0, 0.0, 0.5);
+  scene.objects[0].material = 0;
+  scene.objects[1].material = 1;
+  scene.global_ambient = Rgb(1.0);
+  Effects ambient_only;
+  ambient_only.ambient = true;
+  TunedRenderOptions options;
+  options.force_effects = ambient_only;
+  RenderStats stats;
+  const Image image = render(scene, options, &stats);
+  EXPECT_FALSE(stats.coverage_only);
+  int red = 0, blue = 0;
+  const int ch = image.channel_index("ambient.R");
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      red += image.at(x, y, ch) > 0.0f;
+      blue += image.at(x, y, ch + 2) > 0.0f;
+    }
+  EXPECT_GT(red, 100);
+  EXPECT_GT(blue, 100);
+  // The same scene with one colour takes the coverage-only path.
+  scene.materials[1].ambient = scene.materials[0].ambient;
+  render(scene, options, &stats);
+  EXPECT_TRUE(stats.coverage_only);
+}
+
 TEST(Render, MostGoldenScenesHaveEmptyTiles) {
   int with_empty_tiles = 0, scenes = 0;
   for (const auto& entry : std::filesystem::directory_iterator(ADSX_SOURCE_DIR "/golden/scenes")) {
