@@ -16,6 +16,9 @@ scene = json.load(open("golden/scenes/phong-positional.json"))
 scene["name"] = "bench-1024"
 scene["image"] = {"width": 1024, "height": 1024}
 json.dump(scene, open(sys.argv[1] + "/bench-1024.json", "w"), indent=1)
+scene["name"] = "bench-1024-ambient"
+scene["effects"] = ["ambient"]
+json.dump(scene, open(sys.argv[1] + "/bench-1024-ambient.json", "w"), indent=1)
 PY
 build/adsx export --to povray "$work/bench-1024.json" -o "$work/pov" > /dev/null
 # Only the combined image, the one render `adsx render` is compared with.
@@ -39,3 +42,16 @@ done | python3 -c '
 import re, sys, statistics
 rates = [float(m.group(1)) for m in (re.search(r"([0-9.]+) Mrays/s", l) for l in sys.stdin) if m]
 print(f"median {statistics.median(rates):.1f} Mrays/s over {len(rates)} runs (min {min(rates):.1f}, max {max(rates):.1f})")'
+
+echo "== ambient only against full ADS (adsx render --stats, render() total), $runs rounds =="
+for i in $(seq "$runs"); do
+  build/adsx render "$work/bench-1024.json" -o "$work/ref.exr" --stats
+  build/adsx render "$work/bench-1024-ambient.json" -o "$work/amb.exr" --stats
+done | python3 -c '
+import re, sys, statistics
+t = {"full": [], "ambient": []}
+for l in sys.stdin:
+    m = re.search(r"total ([0-9.]+) s", l)
+    if m: t["ambient" if l.startswith("bench-1024-ambient:") else "full"].append(float(m.group(1)))
+f, a = statistics.median(t["full"]), statistics.median(t["ambient"])
+print(f"median render() full ADS {f*1e3:.1f} ms, ambient only {a*1e3:.1f} ms: {f/a:.2f}x faster")'

@@ -378,7 +378,7 @@ bool certified_miss(const Frame& fr) {
 
 // A root solve_robust must return (torus_detail.h). The packet path's certified_hit.
 bool certified_hit(const Frame& fr) {
-  return certified_hit_on<double, bool>(fr.p, fr.q, fr.c0, fr.lo, fr.hi);
+  return certified_hit_on<double, bool, ScalarLanes>(fr.p, fr.q, fr.c0, fr.lo, fr.hi, true);
 }
 
 // Is s a root of f with no root of f in [fr.lo, s)? f = (x − s)·g + rem with g the

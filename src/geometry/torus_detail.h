@@ -135,9 +135,11 @@ inline void quartic_bernstein(T p, T q, T c0, T a, T h, T beta[5]) {
 // The hit certificate's test on [a, b] (a < b): true where one of the hit_samples
 // values of s⁴ + p s² + q s + c0 exceeds miss_margin and another is below −miss_margin.
 // Shared by the scalar any-hit query and the packet path; Mask is bool there, the
-// lane mask here (a comparison of T, cast).
-template <typename T, typename Mask>
-inline Mask quartic_changes_sign(T p, T q, T c0, T a, T b) {
+// lane mask here (a comparison of T, cast). The samples stop once every lane of `need`
+// has both signs: a lane's answer can only turn true, so the lanes of `need` get the
+// answer of all the samples (the others are the caller's to ignore).
+template <typename T, typename Mask, typename Lanes>
+inline Mask quartic_changes_sign(T p, T q, T c0, T a, T b, Mask need) {
   Mask above{}, below{};
   const T step = (b - a) / double(hit_samples - 1);
   for (int k = 0; k < hit_samples; ++k) {
@@ -146,6 +148,7 @@ inline Mask quartic_changes_sign(T p, T q, T c0, T a, T b) {
     const T f = (s2 + p) * s2 + q * s + c0;
     above |= static_cast<Mask>(f > miss_margin);
     below |= static_cast<Mask>(f < -miss_margin);
+    if (!Lanes::any(need & Lanes::not_(above & below))) break;
   }
   return above & below;
 }
@@ -216,10 +219,12 @@ inline Mask certified_miss_on(T p, T q, T c0, T lo, T hi) {
 }
 
 // The hit certificate: f changes sign between two points hit_guard inside [lo, hi].
-template <typename T, typename Mask>
-inline Mask certified_hit_on(T p, T q, T c0, T lo, T hi) {
+// Lanes outside `need` may answer false (quartic_changes_sign).
+template <typename T, typename Mask, typename Lanes>
+inline Mask certified_hit_on(T p, T q, T c0, T lo, T hi, Mask need) {
   const T a = lo + hit_guard, b = hi - hit_guard;
-  return static_cast<Mask>(a < b) & quartic_changes_sign<T, Mask>(p, q, c0, a, b);
+  const Mask ordered = static_cast<Mask>(a < b);
+  return ordered & quartic_changes_sign<T, Mask, Lanes>(p, q, c0, a, b, need & ordered);
 }
 
 // The coherent path's certificate that s is the first root in [lo, s]: with f = (x − s)·g

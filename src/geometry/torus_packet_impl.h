@@ -175,9 +175,9 @@ vmask certified_miss(const FrameW& fr) {
   return certified_miss_on<vdouble, vmask, PacketLanes>(fr.p, fr.q, fr.c0, fr.lo, fr.hi);
 }
 
-// certified_hit.
-vmask certified_hit(const FrameW& fr) {
-  return certified_hit_on<vdouble, vmask>(fr.p, fr.q, fr.c0, fr.lo, fr.hi);
+// certified_hit, for the lanes of `need` (the others may answer false).
+vmask certified_hit(const FrameW& fr, vmask need) {
+  return certified_hit_on<vdouble, vmask, PacketLanes>(fr.p, fr.q, fr.c0, fr.lo, fr.hi, need);
 }
 
 TorusScalars torus_scalars(const Torus& torus) {
@@ -244,7 +244,7 @@ template <bool Hinted>
 void settle_vector(int first, const VectorState& v, vmask certified, PacketCertificate& out) {
   vmask undecided = v.framed & ~certified;
   if (!Hinted && any(undecided)) {
-    const vmask blocked = undecided & certified_hit(v.fr);
+    const vmask blocked = undecided & certified_hit(v.fr, undecided);
     out.blocked |= lane_bits(blocked) << first;
     undecided &= ~blocked;
   }

@@ -167,8 +167,8 @@ std::vector<float> coverage_pixels(const Prepared& prep, const Rgb& ambient) {
   return pixels;
 }
 
-void write_coverage_rows(const Prepared& prep, const SampleHit* hits, int x0, int y0, int x1,
-                         int y1, const Target& target) {
+void write_coverage_rows(const Prepared& prep, const std::uint8_t* covered_samples, int x0,
+                         int y0, int x1, int y1, const Target& target) {
   const std::size_t spp = prep.offsets.size();
   const std::size_t row_floats = static_cast<std::size_t>(x1 - x0) * channel::count;
   alignas(64) float row[tile_size * channel::count];
@@ -177,7 +177,7 @@ void write_coverage_rows(const Prepared& prep, const SampleHit* hits, int x0, in
     bool any_covered = false;
     for (float* pixel = row; pixel < row + row_floats; pixel += channel::count) {
       std::size_t covered = 0;
-      for (std::size_t k = 0; k < spp; ++k, ++s) covered += hits[s].object >= 0;
+      for (std::size_t k = 0; k < spp; ++k, ++s) covered += covered_samples[s];
       any_covered = any_covered || covered > 0;
       std::memcpy(pixel, &prep.coverage_pixels[covered * channel::count],
                   channel::count * sizeof(float));

@@ -7,6 +7,7 @@
 #include "image/image.h"
 #include "render/sample_path.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -46,10 +47,11 @@ void write_tile_rows(const Prepared& prep, const SampleHit* hits, const ShadedSa
 // terms are (ambient, 0, 0).
 std::vector<float> coverage_pixels(const Prepared& prep, const Rgb& ambient);
 
-// write_tile_rows for a coverage-only image (Prepared::coverage_only): each pixel is
-// Prepared::coverage_pixels' entry for its count of covered samples.
-void write_coverage_rows(const Prepared& prep, const SampleHit* hits, int x0, int y0, int x1,
-                         int y1, const Target& target);
+// write_tile_rows for a coverage-only image (Prepared::coverage_only), from one 0 or 1
+// per sample in the tile's order: each pixel is Prepared::coverage_pixels' entry for
+// its count of covered samples.
+void write_coverage_rows(const Prepared& prep, const std::uint8_t* covered_samples, int x0,
+                         int y0, int x1, int y1, const Target& target);
 
 // Ends a render thread's streaming stores into the image (they are weakly ordered): each
 // thread calls it when it is done, before the join.

@@ -76,29 +76,18 @@ int intersect_samples(const Prepared& prep, const Ray* rays, const Neighbours& f
       }
   }
   for (int i = 0; i < n; ++i) hits[i].t = nearest[i];
-  // The 16 bits counted in place: the baseline x86-64 build has no POPCNT, and
-  // __builtin_popcount became a libgcc call.
-  static_assert(torus_packet_lanes <= 16, "counts 16 bits");
-  coherent = coherent - ((coherent >> 1) & 0x5555u);
-  coherent = (coherent & 0x3333u) + ((coherent >> 2) & 0x3333u);
-  coherent = (coherent + (coherent >> 4)) & 0x0F0Fu;
-  return static_cast<int>((coherent + (coherent >> 8)) & 0x1Fu);
+  return count_lanes(coherent);
 }
 
-void cover_samples(const Prepared& prep, const double dir[3][ray_lanes], int n, SampleHit* hits) {
+unsigned cover_samples(const Prepared& prep, const double dir[3][ray_lanes], int n) {
   double unbounded[ray_lanes];
-  for (int i = 0; i < ray_lanes; ++i) {
-    unbounded[i] = infinity;
-    if (i < n) {
-      hits[i].object = -1;
-      hits[i].t = infinity;
-    }
-  }
+  std::fill(unbounded, unbounded + ray_lanes, infinity);
   const Vec3& eye = prep.camera.eye;
-  unsigned open = (1u << n) - 1u;  // lanes no object covers yet
-  for (std::size_t k = 0; k < prep.objects.size() && open != 0; ++k) {
+  const unsigned lanes = (1u << n) - 1u;
+  unsigned covered = 0;
+  for (std::size_t k = 0; k < prep.objects.size() && covered != lanes; ++k) {
     const PreparedObject& obj = prep.objects[k];
-    unsigned covered = 0;
+    const unsigned open = lanes & ~covered;
     if (obj.mesh) {
       for (unsigned bits = open; bits != 0; bits &= bits - 1) {
         const int i = __builtin_ctz(bits);
@@ -107,25 +96,23 @@ void cover_samples(const Prepared& prep, const double dir[3][ray_lanes], int n, 
             obj.mesh->occluded(obj.object_from_world.apply(ray), 0.0, infinity))
           covered |= 1u << i;
       }
-    } else {
-      const Vec3 oc = eye - obj.world_centre;
-      TorusRayPacket packet;
-      packet.active = open & reaching_lanes(&oc.x, glm::dot(oc, oc) - obj.cull_radius_squared,
-                                            dir, unbounded);
-      if (packet.active == 0) continue;
-      apply_vector_lanes(obj.object_from_world.matrix(), dir, packet.dir);
-      const Vec3 origin = obj.object_from_world.apply_point(eye);
-      for (int i = 0; i < ray_lanes; ++i) {
-        for (int axis = 0; axis < 3; ++axis) packet.origin[axis][i] = origin[axis];
-        packet.t_max[i] = infinity;
-        packet.t_hint[i] = 0.0;  // not read
-      }
-      covered = prep.occludes_packet(obj.torus, packet, 0.0);
+      continue;
     }
-    for (unsigned bits = covered; bits != 0; bits &= bits - 1)
-      hits[__builtin_ctz(bits)].object = static_cast<int>(k);
-    open &= ~covered;
+    const Vec3 oc = eye - obj.world_centre;
+    TorusRayPacket packet;
+    packet.active = open & reaching_lanes(&oc.x, glm::dot(oc, oc) - obj.cull_radius_squared,
+                                          dir, unbounded);
+    if (packet.active == 0) continue;
+    apply_vector_lanes(obj.object_from_world.matrix(), dir, packet.dir);
+    const Vec3 origin = obj.object_from_world.apply_point(eye);
+    for (int i = 0; i < ray_lanes; ++i) {
+      for (int axis = 0; axis < 3; ++axis) packet.origin[axis][i] = origin[axis];
+      packet.t_max[i] = infinity;
+      packet.t_hint[i] = 0.0;  // not read
+    }
+    covered |= prep.occludes_packet(obj.torus, packet, 0.0);
   }
+  return covered;
 }
 
 void camera_lanes(const Prepared& prep, int x0, int y, std::size_t first, std::size_t count,

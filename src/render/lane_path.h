@@ -13,6 +13,16 @@
 
 namespace adsx::render_detail {
 
+// The set bits of a 16-lane mask, counted in place: the baseline x86-64 build has no
+// POPCNT, and __builtin_popcount became a libgcc call.
+inline int count_lanes(unsigned bits) {
+  static_assert(torus_packet_lanes <= 16, "counts 16 bits");
+  bits = bits - ((bits >> 1) & 0x5555u);
+  bits = (bits & 0x3333u) + ((bits >> 2) & 0x3333u);
+  bits = (bits + (bits >> 4)) & 0x0F0Fu;
+  return static_cast<int>((bits + (bits >> 8)) & 0x1Fu);
+}
+
 // The answered samples a group takes its coherent-path starts from: for lane i,
 // nearest[i · lane_stride], and `rows` - 1 more behind it, each row_stride further back.
 struct Neighbours {
@@ -28,13 +38,13 @@ struct Neighbours {
 int intersect_samples(const Prepared& prep, const Ray* rays, const Neighbours& from, int n,
                       SampleHit* hits);
 
-// Up to 16 camera samples at once, their directions in lanes (camera_lanes), asked only
-// whether they meet an object (Prepared::coverage_only): each analytic torus's any-hit
-// packet (torus_occludes_packet, t in (0, ∞)), each mesh's occluded(). hits[i].object
-// is the first object in scene order that covers lane i, or -1; hits[i].t is ∞ (no
-// depth is asked). The same hit set as intersect_sample's: a first root exists exactly
-// when a root does, and a nearer object only shortens the search of the ones after it.
-void cover_samples(const Prepared& prep, const double dir[3][ray_lanes], int n, SampleHit* hits);
+// Up to n <= 16 camera samples at once, their directions in lanes (camera_lanes), asked
+// only whether they meet an object (Prepared::coverage_only): each analytic torus's
+// any-hit packet (torus_occludes_packet, t in (0, ∞)), each mesh's occluded(). Bit i is
+// set when sample i is covered. The same hit set as intersect_sample's: a first root
+// exists exactly when a root does, and a nearer object only shortens the search of the
+// objects after it.
+unsigned cover_samples(const Prepared& prep, const double dir[3][ray_lanes], int n);
 
 // The unit directions of the camera samples first .. first + 15 of a tile row that
 // starts at pixel x0 and holds `count` samples (spare lanes repeat the last).

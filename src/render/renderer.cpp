@@ -94,68 +94,97 @@ void intersect_row(const Prepared& prep, std::size_t row_start, std::size_t row_
   }
 }
 
-template <unsigned F>
-void render_tile(const Prepared& prep, int x0, int y0, const Target& target,
-                 std::vector<SampleHit>& hits, std::vector<ShadedSample>& shaded,
-                 std::vector<Ray>& rays, ThreadTotals& totals) {
+// A render thread's buffers, reused from tile to tile.
+struct TileScratch {
+  std::vector<SampleHit> hits;
+  std::vector<ShadedSample> shaded;
+  std::vector<Ray> rays;
+  std::vector<std::uint8_t> covered;  // the coverage-only path's answers, 1 per sample
+};
+
+// The tile's rectangle, clipped to the image; true when render_tile has nothing to trace
+// (no object can reach it: the tile keeps or gets zeros, its rays counted).
+bool empty_tile(const Prepared& prep, int x0, int y0, int x1, int y1, const Target& target,
+                ThreadTotals& totals) {
+  if (!prep.skip_empty_tiles || !tile_misses_everything(prep, x0, y0, x1, y1)) return false;
+  const auto count = static_cast<std::int64_t>(x1 - x0) * (y1 - y0) *
+                     static_cast<std::int64_t>(prep.offsets.size());
+  totals.primary_rays += count;
+  totals.in_empty_tiles += count;
+  if (!target.zeroed) store_zero_rows(x0, y0, x1, y1, target.image);
+  return true;
+}
+
+// A tile of a coverage-only image (Prepared::coverage_only): each sample asked whether
+// it meets anything, each pixel looked up from its count of covered samples.
+void render_coverage_tile(const Prepared& prep, int x0, int y0, const Target& target,
+                          TileScratch& scratch, ThreadTotals& totals) {
   const int x1 = std::min(x0 + tile_size, target.image.width);
   const int y1 = std::min(y0 + tile_size, target.image.height);
+  if (empty_tile(prep, x0, y0, x1, y1, target, totals)) return;
+  const std::size_t row = static_cast<std::size_t>(x1 - x0) * prep.offsets.size();
+  scratch.covered.resize(row * (y1 - y0));
+  auto start = Clock::now();
+  std::uint8_t* covered = scratch.covered.data();
+  for (int y = y0; y < y1; ++y, covered += row)
+    for (std::size_t j = 0; j < row; j += torus_packet_lanes) {
+      const int n = static_cast<int>(std::min<std::size_t>(torus_packet_lanes, row - j));
+      double dir[3][torus_packet_lanes];
+      camera_lanes(prep, x0, y, j, row, dir);
+      const unsigned bits = cover_samples(prep, dir, n);
+      for (int i = 0; i < n; ++i) covered[j + i] = (bits >> i) & 1u;
+      totals.hits += count_lanes(bits);
+    }
+  totals.primary_rays += static_cast<std::int64_t>(scratch.covered.size());
+  totals.intersect += seconds_since(start);
+
+  start = Clock::now();
+  write_coverage_rows(prep, scratch.covered.data(), x0, y0, x1, y1, target);
+  totals.output += seconds_since(start);
+}
+
+template <unsigned F>
+void render_tile(const Prepared& prep, int x0, int y0, const Target& target,
+                 TileScratch& scratch, ThreadTotals& totals) {
+  const int x1 = std::min(x0 + tile_size, target.image.width);
+  const int y1 = std::min(y0 + tile_size, target.image.height);
+  if (empty_tile(prep, x0, y0, x1, y1, target, totals)) return;
   const std::size_t spp = prep.offsets.size();
   const std::size_t count = static_cast<std::size_t>(x1 - x0) * (y1 - y0) * spp;
-  if (prep.skip_empty_tiles && tile_misses_everything(prep, x0, y0, x1, y1)) {
-    totals.primary_rays += static_cast<std::int64_t>(count);
-    totals.in_empty_tiles += static_cast<std::int64_t>(count);
-    if (!target.zeroed) store_zero_rows(x0, y0, x1, y1, target.image);
-    return;
-  }
+  std::vector<SampleHit>& hits = scratch.hits;
   hits.resize(count);
-  shaded.resize(count);
-  rays.resize(count);
+  scratch.shaded.resize(count);
+  scratch.rays.resize(count);
 
   auto start = Clock::now();
   // A sample's neighbours (intersect_row's hints) lie inside the tile, so the answers do
   // not depend on the thread count.
   const std::size_t row = static_cast<std::size_t>(x1 - x0) * spp;
-  std::size_t s = 0;
   for (int y = y0; y < y1; ++y) {
-    const std::size_t row_start = s;
-    s += row;
-    if (prep.coverage_only) {
-      for (std::size_t j = 0; j < row; j += torus_packet_lanes) {
-        double dir[3][torus_packet_lanes];
-        camera_lanes(prep, x0, y, j, row, dir);
-        cover_samples(prep, dir, static_cast<int>(std::min<std::size_t>(torus_packet_lanes, row - j)),
-                      &hits[row_start + j]);
-      }
-    } else {
-      camera_row(prep, x0, x1, y, &rays[row_start]);
-      intersect_row(prep, row_start, s, row, y == y0, std::min(y - y0, 3), hits, rays, totals);
-    }
-    for (std::size_t j = row_start; j < s; ++j) totals.hits += hits[j].object >= 0;
+    const std::size_t row_start = static_cast<std::size_t>(y - y0) * row;
+    camera_row(prep, x0, x1, y, &scratch.rays[row_start]);
+    intersect_row(prep, row_start, row_start + row, row, y == y0, std::min(y - y0, 3), hits,
+                  scratch.rays, totals);
   }
+  for (const SampleHit& hit : hits) totals.hits += hit.object >= 0;
   totals.primary_rays += static_cast<std::int64_t>(count);
   totals.intersect += seconds_since(start);
 
   start = Clock::now();
-  if (prep.coverage_only) {  // each pixel's value follows from its count of covered samples
-    write_coverage_rows(prep, hits.data(), x0, y0, x1, y1, target);
-    totals.output += seconds_since(start);
-    return;
-  }
-  shade_tile<F>(prep, rays.data(), hits.data(), count, shaded.data(), totals.shadow_rays);
+  shade_tile<F>(prep, scratch.rays.data(), hits.data(), count, scratch.shaded.data(),
+                totals.shadow_rays);
   totals.shade += seconds_since(start);
 
   start = Clock::now();
   if (spp == 1)
-    write_tile_rows<true>(prep, hits.data(), shaded.data(), x0, y0, x1, y1, target);
+    write_tile_rows<true>(prep, hits.data(), scratch.shaded.data(), x0, y0, x1, y1, target);
   else
-    write_tile_rows<false>(prep, hits.data(), shaded.data(), x0, y0, x1, y1, target);
+    write_tile_rows<false>(prep, hits.data(), scratch.shaded.data(), x0, y0, x1, y1, target);
   totals.output += seconds_since(start);
 }
 
-using TileFunction = void (*)(const Prepared&, int, int, const Target&,
-                              std::vector<SampleHit>&, std::vector<ShadedSample>&,
-                              std::vector<Ray>&, ThreadTotals&);
+using TileFunction = void (*)(const Prepared&, int, int, const Target&, TileScratch&,
+                              ThreadTotals&);
 
 template <std::size_t... I>
 constexpr auto make_kernel_table(std::index_sequence<I...>) {
@@ -254,7 +283,9 @@ Image render(const Scene& scene, const TunedRenderOptions& options, RenderStats*
     throw InputError(scene.name + ": nothing to render");
   const Prepared prep = prepare(scene, options);
   const Effects effects = options.force_effects.value_or(scene.effects);
-  const TileFunction kernel = select_kernel(kernel_flags(effects, prep.highlight));
+  const TileFunction kernel = prep.coverage_only
+                                  ? &render_coverage_tile
+                                  : select_kernel(kernel_flags(effects, prep.highlight));
   const double setup_seconds = seconds_since(start);
 
   // Pixels from the last image released, when it had this size: every tile then stores
@@ -279,12 +310,10 @@ Image render(const Scene& scene, const TunedRenderOptions& options, RenderStats*
   std::atomic<int> next_tile{0};
   std::vector<ThreadTotals> totals(threads);
   auto worker = [&](int index) {
-    std::vector<SampleHit> hits;
-    std::vector<ShadedSample> shaded;
-    std::vector<Ray> rays;
+    TileScratch scratch;
     for (int tile = next_tile++; tile < tile_count; tile = next_tile++)
-      kernel(prep, (tile % tiles_x) * tile_size, (tile / tiles_x) * tile_size, target, hits,
-             shaded, rays, totals[index]);
+      kernel(prep, (tile % tiles_x) * tile_size, (tile / tiles_x) * tile_size, target, scratch,
+             totals[index]);
     store_fence();  // this thread's streaming stores into the image, before the join
   };
   std::vector<std::thread> pool;
