@@ -52,16 +52,16 @@ ScriptValue ScriptValue::dict() {
 }
 
 ScriptValue ScriptValue::numbers(const std::vector<double>& values) {
-  ScriptValue v = list();
-  v.items_.reserve(values.size());
-  for (double d : values) v.items_.push_back(number(d));
+  ScriptValue v;
+  v.kind_ = Kind::numbers;
+  v.numbers_ = values;
   return v;
 }
 
 ScriptValue ScriptValue::integers(const std::vector<std::int64_t>& values) {
-  ScriptValue v = list();
-  v.items_.reserve(values.size());
-  for (std::int64_t i : values) v.items_.push_back(integer(i));
+  ScriptValue v;
+  v.kind_ = Kind::integers;
+  v.integers_ = values;
   return v;
 }
 
@@ -96,6 +96,16 @@ double ScriptValue::as_number() const {
   if (kind_ == Kind::integer) return static_cast<double>(int_);
   if (kind_ != Kind::number) throw InputError("blender script data: expected a number");
   return number_;
+}
+
+const std::vector<double>& ScriptValue::as_numbers() const {
+  if (kind_ != Kind::numbers) throw InputError("blender script data: expected a list of numbers");
+  return numbers_;
+}
+
+const std::vector<std::int64_t>& ScriptValue::as_integers() const {
+  if (kind_ != Kind::integers) throw InputError("blender script data: expected a list of integers");
+  return integers_;
 }
 
 std::int64_t ScriptValue::as_integer() const {
@@ -137,6 +147,24 @@ void ScriptValue::write(std::string& out, bool python, const std::string& key) c
       for (std::size_t i = 0; i < items_.size(); ++i) {
         if (i) out += ',';
         items_[i].write(out, python, key + "/" + std::to_string(i));
+      }
+      out += ']';
+      return;
+    case Kind::numbers:
+      out += '[';
+      for (std::size_t i = 0; i < numbers_.size(); ++i) {
+        if (i) out += ',';
+        // The element's key only when it is needed: for the error of a non-finite value.
+        out += std::isfinite(numbers_[i]) ? format_script_number(numbers_[i], key)
+                                          : format_script_number(numbers_[i], key + "/" + std::to_string(i));
+      }
+      out += ']';
+      return;
+    case Kind::integers:
+      out += '[';
+      for (std::size_t i = 0; i < integers_.size(); ++i) {
+        if (i) out += ',';
+        out += std::to_string(integers_[i]);
       }
       out += ']';
       return;

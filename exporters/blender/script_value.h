@@ -18,7 +18,9 @@ namespace adsx {
 
 class ScriptValue {
  public:
-  enum class Kind { null, boolean, integer, number, string, list, dict };
+  // numbers and integers are lists held packed (mesh data: one double per entry, not
+  // one ScriptValue); they are written as any list is.
+  enum class Kind { null, boolean, integer, number, string, list, dict, numbers, integers };
 
   ScriptValue() = default;  // null
   static ScriptValue boolean(bool b);
@@ -43,7 +45,9 @@ class ScriptValue {
   std::int64_t as_integer() const;
   const std::string& as_string() const;
   bool as_boolean() const;
-  const std::vector<ScriptValue>& items() const { return items_; }
+  const std::vector<ScriptValue>& items() const { return items_; }  // a list's (not packed)
+  const std::vector<double>& as_numbers() const;        // numbers(...)'s values
+  const std::vector<std::int64_t>& as_integers() const;  // integers(...)'s values
   const std::vector<std::pair<std::string, ScriptValue>>& entries() const { return entries_; }
 
   std::string to_python() const;
@@ -58,6 +62,8 @@ class ScriptValue {
   double number_ = 0.0;
   std::string string_;
   std::vector<ScriptValue> items_;
+  std::vector<double> numbers_;
+  std::vector<std::int64_t> integers_;
   std::vector<std::pair<std::string, ScriptValue>> entries_;
 };
 

@@ -572,25 +572,38 @@ double srgb_decode(double encoded) {
 unsigned char srgb_code(double linear) {
   // lower[c]: the smallest double whose code is >= c. The code is non-decreasing in the
   // value, so bisection on the ordered bit patterns of [0, 1] finds each exactly.
-  static const std::array<double, 256> lower = [] {
+  // first[b]: the code at b / buckets, the least of every value v in bucket b =
+  // floor(v · buckets) (exact: buckets is a power of two); a step up the thresholds
+  // then reaches v's code (the steepest part, the linear segment near 0, has
+  // 255 · 12.92 / 4096 = 0.8 codes per bucket).
+  constexpr int buckets = 4096;
+  static_assert((buckets & (buckets - 1)) == 0, "v · buckets must be exact");
+  struct Tables {
+    std::array<double, 256> lower{};
+    std::array<unsigned char, buckets> first{};
+  };
+  static const Tables t = [] {
     auto code = [](double v) { return std::lround(255.0 * srgb_encode(v)); };
     auto bits = [](double v) { std::uint64_t u; std::memcpy(&u, &v, sizeof u); return u; };
     auto value = [](std::uint64_t u) { double v; std::memcpy(&v, &u, sizeof v); return v; };
-    std::array<double, 256> t{};
-    t[0] = 0.0;
+    Tables out;
     for (int c = 1; c < 256; ++c) {
       std::uint64_t below = bits(0.0), at = bits(1.0);  // code(below) < c <= code(at)
       while (at - below > 1) {
         const std::uint64_t mid = below + (at - below) / 2;
         (code(value(mid)) >= c ? at : below) = mid;
       }
-      t[c] = value(at);
+      out.lower[c] = value(at);
     }
-    return t;
+    for (int b = 0; b < buckets; ++b)
+      out.first[b] = static_cast<unsigned char>(code(static_cast<double>(b) / buckets));
+    return out;
   }();
   if (!(linear > 0.0)) return 0;  // srgb_encode's 0 for NaN and values <= 0
-  return static_cast<unsigned char>(std::upper_bound(lower.begin() + 1, lower.end(), linear) -
-                                    (lower.begin() + 1));
+  if (linear >= t.lower[255]) return 255;
+  int c = t.first[static_cast<int>(linear * buckets)];  // linear < lower[255] <= 1
+  while (linear >= t.lower[c + 1]) ++c;
+  return static_cast<unsigned char>(c);
 }
 
 namespace {

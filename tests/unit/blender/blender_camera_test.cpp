@@ -31,12 +31,12 @@ Ray blender_ray(const ScriptValue& job, const BlenderFrame& frame, int i, int j)
   const double ndc_x = (i + 0.5) / w * 2.0 - 1.0;
   const double ndc_y = 1.0 - (j + 0.5) / h * 2.0;
   const Vec3 d_cam(ndc_x * sx, ndc_y * sy, -1.0);
-  const auto& m = cam.at("matrix_world").items();
+  const auto& m = cam.at("matrix_world").as_numbers();
   Vec3 d, o;
   for (int r = 0; r < 3; ++r) {
-    d[r] = m[r * 4 + 0].as_number() * d_cam.x + m[r * 4 + 1].as_number() * d_cam.y +
-           m[r * 4 + 2].as_number() * d_cam.z;
-    o[r] = m[r * 4 + 3].as_number();
+    d[r] = m[r * 4 + 0] * d_cam.x + m[r * 4 + 1] * d_cam.y +
+           m[r * 4 + 2] * d_cam.z;
+    o[r] = m[r * 4 + 3];
   }
   return Ray{frame.world_point(o), glm::normalize(frame.world_vector(d))};
 }
@@ -82,11 +82,11 @@ TEST(BlenderCamera, MatrixIsExactInFloatAndTheObjectsAreNearTheOrigin) {
   scene.camera.eye = Vec3(0.0, 5250.0, 13000.0);  // golden far-camera
   scene.objects[0].world_from_object = make_world_from_object(Vec3(1.0), Vec3(0.0), Vec3(0.3, -0.2, 0.1));
   const ScriptValue job = blender_job(scene, BlenderOptions{}, {"/o.exr", "/o.status"});
-  const auto& m = job.at("camera").at("matrix_world").items();
+  const auto& m = job.at("camera").at("matrix_world").as_numbers();
   // The identity rotation: Blender's float Euler angles store it exactly.
   const double expected[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
   for (int k = 0; k < 16; ++k) {
-    const double v = m[static_cast<std::size_t>(k)].as_number();
+    const double v = m[static_cast<std::size_t>(k)];
     if (k == 11) {
       EXPECT_NEAR(v, glm::length(scene.camera.eye - Vec3(0.3, -0.2, 0.1)), 0.02);
       EXPECT_EQ(static_cast<double>(static_cast<float>(v)), v);
@@ -117,9 +117,9 @@ TEST(BlenderCamera, ClipPlanesNeverCutTheTorus) {
   const PinholeCamera cam(scene.camera, 16, 16);
   double nearest = 1e300, farthest = 0.0;
   const BlenderFrame frame = blender_frame(scene);
-  const auto& v = job.at("objects").items()[0].at("vertices").items();
+  const auto& v = job.at("objects").items()[0].at("vertices").as_numbers();
   for (std::size_t i = 0; i < v.size(); i += 3) {
-    const Vec3 p = frame.world_point(Vec3(v[i].as_number(), v[i + 1].as_number(), v[i + 2].as_number()));
+    const Vec3 p = frame.world_point(Vec3(v[i], v[i + 1], v[i + 2]));
     nearest = std::min(nearest, cam.depth_of(p));
     farthest = std::max(farthest, cam.depth_of(p));
   }

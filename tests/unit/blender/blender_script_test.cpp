@@ -101,6 +101,28 @@ TEST(BlenderScriptValue, RejectsInvalidUtf8AndNonFiniteNumbers) {
   EXPECT_THROW(ScriptValue::number(INFINITY).to_python(), InputError);
 }
 
+// Packed lists (mesh data) are written as the list of their values would be, and a
+// non-finite entry is refused with its index in the key.
+TEST(BlenderScriptValue, PackedListsAreWrittenAsLists) {
+  const std::vector<double> values = {0.1, -3.0, 1e-300, 2.5e17};
+  std::vector<ScriptValue> one_by_one;
+  for (double v : values) one_by_one.push_back(ScriptValue::number(v));
+  EXPECT_EQ(ScriptValue::numbers(values).to_json(), ScriptValue::list(one_by_one).to_json());
+  EXPECT_EQ(ScriptValue::numbers(values).to_python(), "[0.1,-3.0,1e-300,2.5e+17]");
+  EXPECT_EQ(ScriptValue::integers({4, -7, 0}).to_python(), "[4,-7,0]");
+  EXPECT_EQ(ScriptValue::numbers(values).as_numbers(), values);
+  EXPECT_THROW(ScriptValue::numbers(values).items().at(0), std::out_of_range);
+  EXPECT_THROW(ScriptValue::integers({1}).as_numbers(), InputError);
+  ScriptValue job = ScriptValue::dict();
+  job.set("vertices", ScriptValue::numbers({1.0, 2.0, std::nan("")}));
+  try {
+    (void)job.to_json();
+    ADD_FAILURE() << "a NaN vertex was written";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/vertices/2"), std::string::npos) << e.what();
+  }
+}
+
 TEST(BlenderScriptValue, NumbersReadBackExactlyAndAsFloats) {
   std::mt19937_64 rng(20240611);
   std::uniform_int_distribution<std::uint32_t> bits;
@@ -184,23 +206,23 @@ TEST(BlenderJob, MeshIsTheGeneratorsTrianglesInTheBlenderFrame) {
   const BlenderFrame frame = blender_frame(scene);
   const ScriptValue& object = job.at("objects").items().at(0);
   const TriangleMesh mesh = make_torus_mesh(1.0, 0.4, 12, 6);
-  const auto& vertices = object.at("vertices").items();
-  const auto& normals = object.at("normals").items();
-  const auto& triangles = object.at("triangles").items();
+  const auto& vertices = object.at("vertices").as_numbers();
+  const auto& normals = object.at("normals").as_numbers();
+  const auto& triangles = object.at("triangles").as_integers();
   ASSERT_EQ(vertices.size(), mesh.positions.size() * 3);
   ASSERT_EQ(triangles.size(), mesh.triangles.size() * 3);
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     const Vec3 p = frame.point(mesh.positions[i]);
     const Vec3 n = frame.vector(mesh.normals[i]);
     for (int k = 0; k < 3; ++k) {
-      EXPECT_EQ(vertices[3 * i + k].as_number(), p[k]);  // written exactly (round-trip text)
-      EXPECT_EQ(normals[3 * i + k].as_number(), n[k]);
+      EXPECT_EQ(vertices[3 * i + k], p[k]);  // written exactly (round-trip text)
+      EXPECT_EQ(normals[3 * i + k], n[k]);
     }
     // A rigid motion: lengths survive, and the frame undoes to the generator's vertex.
     EXPECT_NEAR(glm::length(frame.world_point(p) - mesh.positions[i]), 0.0, 1e-14);
   }
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) EXPECT_EQ(triangles[3 * t + k].as_integer(), mesh.triangles[t][k]);
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(triangles[3 * t + k], mesh.triangles[t][k]);
 }
 
 TEST(BlenderJob, TransformedMeshAndLightsAreConvertedAsPointsAndDirections) {
@@ -209,18 +231,18 @@ TEST(BlenderJob, TransformedMeshAndLightsAreConvertedAsPointsAndDirections) {
   const ScriptValue job = blender_job(scene, BlenderOptions{}, {"/o.exr", "/o.status"});
   const TriangleMesh mesh = make_torus_mesh(1.0, 0.4, 8, 4);
   const BlenderFrame frame = blender_frame(scene);
-  const auto& vertices = job.at("objects").items()[0].at("vertices").items();
+  const auto& vertices = job.at("objects").items()[0].at("vertices").as_numbers();
   const Vec3 expected = frame.point(scene.objects[0].world_from_object.apply_point(mesh.positions[5]));
-  for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(vertices[15 + k].as_number(), expected[k]);
+  for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(vertices[15 + k], expected[k]);
   const auto& lights = job.at("lights").items();
   const Vec3 to_light = frame.vector(-glm::normalize(scene.lights[2].direction));
-  for (int k = 0; k < 3; ++k) EXPECT_EQ(lights[2].at("to_light").items()[k].as_number(), to_light[k]);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(lights[2].at("to_light").as_numbers()[k], to_light[k]);
   const Vec3 pos = frame.point(scene.lights[0].position);
-  for (int k = 0; k < 3; ++k) EXPECT_EQ(lights[0].at("position").items()[k].as_number(), pos[k]);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(lights[0].at("position").as_numbers()[k], pos[k]);
   EXPECT_NEAR(lights[1].at("spot").at("cos_cutoff").as_number(), std::cos(radians(30.0)), 1e-15);
   // The ambient term is (global + Σ La) ⊙ Ka, computed once.
   const double ambient_r = (0.1 + 0.05) * 0.25;
-  EXPECT_DOUBLE_EQ(job.at("materials").items()[0].at("ambient_term").items()[0].as_number(), ambient_r);
+  EXPECT_DOUBLE_EQ(job.at("materials").items()[0].at("ambient_term").as_numbers()[0], ambient_r);
 }
 
 TEST(BlenderJob, AnalyticTorusNeedsTessellationFirst) {

@@ -375,6 +375,13 @@ TEST(Srgb, CodeIsTheRoundedEncodingExactly) {
     for (int k = 0; k < 200; ++k, ++checked, v = std::nextafter(v, 2.0))
       ASSERT_EQ(srgb_code(v), direct(v)) << "near code " << c << ": " << v;
   }
+  // Either side of each of the lookup's 4096 bucket edges b / 4096.
+  for (int b = 1; b < 4096; ++b) {
+    double v = b / 4096.0;
+    for (int k = 0; k < 3; ++k) v = std::nextafter(v, 0.0);
+    for (int k = 0; k < 7; ++k, ++checked, v = std::nextafter(v, 2.0))
+      ASSERT_EQ(srgb_code(v), direct(v)) << "near bucket " << b << ": " << v;
+  }
   EXPECT_EQ(srgb_code(std::nan("")), 0);
   EXPECT_EQ(srgb_code(-1.0), 0);
   EXPECT_EQ(srgb_code(1.0), 255);
