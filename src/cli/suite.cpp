@@ -10,11 +10,13 @@
 #include "suite/suite.h"
 #include "suite/suite_merge.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace adsx::cli {
@@ -27,7 +29,9 @@ constexpr int exit_all_skipped = 77;  // automake's and CTest's conventional "sk
 struct SuiteArgs {
   std::string backends;  // "": every backend the selected cases name
   std::string filter;
-  int jobs = 2;
+  // POV-Ray's runs, most of the queue, wait more than they compute (its own polling
+  // between frames): twice the hardware threads keeps the cores busy (docs/suite.md).
+  int jobs = 2 * static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string shard;
   std::string out = "suite-out";
   std::string suite = std::string(ADSX_SOURCE_DIR) + "/golden/suite.json";
@@ -76,7 +80,7 @@ void setup_suite(CLI::App& app, int& result) {
   sub->add_option("--backends", args->backends,
                   "Comma-separated backends (" + backend_name_list() + ", name:mode); default: every backend the cases name");
   sub->add_option("--filter", args->filter, "Only cases whose scene name matches this glob");
-  sub->add_option("--jobs", args->jobs, "Backend renders of one scene at a time (e.g. POV-Ray) run at once")
+  sub->add_option("--jobs", args->jobs, "Backend renders of one scene at a time (e.g. POV-Ray) run at once; default twice the hardware threads")
       ->capture_default_str();
   sub->add_option("--shard", args->shard, "K/N: only cases with index mod N == K-1");
   sub->add_option("--out", args->out, "Output directory (results.json, junit.xml, index.html)")
