@@ -24,7 +24,7 @@ started=$(date +%s)
 for scene in "${scenes[@]}"; do
   echo "accuracy: $scene" >&2
   "$build/adsx" bench accuracy "$root/golden/scenes/$scene.json" --out "$out/$scene" \
-    --repeats "$repeats" --width "$size" --height "$size" --peers "$peers" \
+    --repeats "$repeats" --size "$size" --peers "$peers" \
     --plot-prefix "accuracy/$scene-" >&2
 done
 elapsed=$(( $(date +%s) - started ))
@@ -56,7 +56,12 @@ component and pixel class (interior: covered, all 8 neighbours covered in both i
 edge: the other covered pixels; all: every pixel). The raw numbers are in each run's
 results.csv / results.json (\`adsx bench accuracy SCENE --out DIR\`); the plots are drawn
 by gnuplot from the CSV, log-log, with the Pareto front (time and combined RMS over all
-pixels, both minimised) as a dashed step line and ringed points.
+pixels, both minimised) as a dashed step line and ringed points. Each point's time is
+also split into start-up and render ("start-up / render ms"; CSV columns startup_s and
+render_s): the reference renders in the process, so all of its time is render; POV-Ray's
+render is its own trace time of the term renders (its log), the GL child's its phases
+without the context creation, Blender's the cost of one more scene in a batch; the rest
+of one run per scene is the start-up a process pays.
 
 Knobs and what is held fixed:
 

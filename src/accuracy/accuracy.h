@@ -16,14 +16,15 @@
 
 #include "scene/scene.h"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
 namespace adsx {
 
 struct AccuracyOptions {
-  int width = 128;   // 0: the scene's
-  int height = 128;  // 0: the scene's
+  int width = 512;   // 0: the scene's (at 128² a peer's start-up is nearly all its time)
+  int height = 512;  // 0: the scene's
   int repeats = 5;       // timed renders per point, >= 1
   int peer_repeats = 3;  // timed runs per peer point (an external run costs seconds)
   int threads = 0;       // reference renderer threads; 0: one per hardware thread
@@ -64,9 +65,16 @@ struct AccuracyPoint {
   TimingStats time;
   std::vector<ErrorRow> errors;
   std::string note;  // e.g. what a peer's time includes
+  // The renderer's own time of the image, median over the runs, when it reports one
+  // (the reference: the render itself; POV-Ray: its trace time summed over the term
+  // renders; the GL child: its phases without the context creation; Blender: its share
+  // of a batch); NaN when not known. time.median_s − render_s is the start-up a process
+  // per image pays (startup_s()).
+  double render_s = NAN;
   bool default_setting = false;  // what adsx (or the peer) does unless told otherwise
   bool table_only = false;  // shown in report.md's tables, not plotted (per-term times, second references)
   const ErrorRow* find(const std::string& component, const std::string& pixel_class) const;
+  double startup_s() const { return time.median_s - render_s; }  // NaN when render_s is
 };
 
 struct AccuracyReport {
@@ -95,7 +103,8 @@ std::vector<bool> knob_pareto_front(const AccuracyReport& report, const std::str
 std::vector<std::string> report_knobs(const AccuracyReport& report);
 
 // Outputs. CSV: a header line, then one line per point × error row, columns
-//   knob,setting,spp,reference,median_s,min_s,max_s,runs,component,class,pixels,rms,max,pareto
+//   knob,setting,spp,reference,median_s,min_s,max_s,runs,component,class,pixels,rms,max,pareto,
+//   startup_s,render_s (empty when the renderer reports no time of its own)
 // JSON: {"scene":…, …, "points":[{…, "errors":[…]}], "notes":[…]}.
 std::string accuracy_csv(const AccuracyReport& report);
 std::string accuracy_json(const AccuracyReport& report);

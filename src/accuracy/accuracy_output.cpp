@@ -122,7 +122,7 @@ std::string accuracy_csv(const AccuracyReport& report) {
   }
   std::ostringstream out;
   out << "knob,setting,spp,reference,median_s,min_s,max_s,runs,component,class,pixels,rms,max,"
-         "pareto\n";
+         "pareto,startup_s,render_s\n";
   for (std::size_t i = 0; i < report.points.size(); ++i) {
     const AccuracyPoint& p = report.points[i];
     for (const ErrorRow& e : p.errors)
@@ -130,7 +130,9 @@ std::string accuracy_csv(const AccuracyReport& report) {
           << csv_field(p.reference) << ',' << number(p.time.median_s) << ','
           << number(p.time.min_s) << ',' << number(p.time.max_s) << ',' << p.time.runs << ','
           << e.component << ',' << e.pixel_class << ',' << e.pixels << ',' << number(e.rms)
-          << ',' << number(e.max) << ',' << (front[i] ? 1 : 0) << '\n';
+          << ',' << number(e.max) << ',' << (front[i] ? 1 : 0) << ','
+          << (std::isnan(p.render_s) ? "" : number(p.startup_s())) << ','
+          << (std::isnan(p.render_s) ? "" : number(p.render_s)) << '\n';
   }
   return out.str();
 }
@@ -153,6 +155,8 @@ std::string accuracy_json(const AccuracyReport& report) {
         << ", \"median_s\": " << json_number(p.time.median_s)
         << ", \"min_s\": " << json_number(p.time.min_s)
         << ", \"max_s\": " << json_number(p.time.max_s) << ", \"runs\": " << p.time.runs
+        << ", \"startup_s\": " << (std::isnan(p.render_s) ? "null" : json_number(p.startup_s()))
+        << ", \"render_s\": " << (std::isnan(p.render_s) ? "null" : json_number(p.render_s))
         << ", \"note\": " << json_string(p.note) << ",\n     \"errors\": [";
     for (std::size_t k = 0; k < p.errors.size(); ++k) {
       const ErrorRow& e = p.errors[k];
@@ -291,9 +295,9 @@ std::string accuracy_markdown(const AccuracyReport& report, const std::string& p
       if (p.knob == knob && p.default_setting && def == nullptr) def = &p;
     md << "#### " << knob << "\n\n";
     if (!knob_table_only(report, knob)) md << "![" << knob << "](" << plot_prefix << knob << ".png)\n\n";
-    md << "| setting | spp | reference | median ms (min–max) | time ×default | RMS all | "
-          "×default | RMS interior | RMS edge | max all | coverage RMS | Pareto |\n"
-          "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    md << "| setting | spp | reference | median ms (min–max) | start-up / render ms | time ×default | "
+          "RMS all | ×default | RMS interior | RMS edge | max all | coverage RMS | Pareto |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (std::size_t i = 0; i < report.points.size(); ++i) {
       const AccuracyPoint& p = report.points[i];
       if (p.knob != knob) continue;
@@ -308,7 +312,9 @@ std::string accuracy_markdown(const AccuracyReport& report, const std::string& p
          << p.samples_per_pixel << " | " << p.reference << " | "
          << milliseconds(p.time.median_s) << " (" << milliseconds(p.time.min_s) << "–"
          << milliseconds(p.time.max_s) << ") | "
-         << (def != nullptr ? ratio(p.time.median_s, def->time.median_s) : "–") << " | "
+         << (std::isnan(p.render_s) ? "–"
+                                    : milliseconds(p.startup_s()) + " / " + milliseconds(p.render_s))
+         << " | " << (def != nullptr ? ratio(p.time.median_s, def->time.median_s) : "–") << " | "
          << (all ? error_text(all->rms) : "–") << " | "
          << (all && def_rms ? ratio(all->rms, *def_rms) : "–") << " | "
          << (interior ? error_text(interior->rms) : "–") << " | "

@@ -13,6 +13,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <utility>
 
@@ -27,9 +28,20 @@ bool wanted(const AccuracyOptions& options, const std::string& peer) {
 // One variant's runs: the median time, the last run (its image) and per-term phases.
 struct Measured {
   std::vector<double> seconds;
+  std::vector<double> own_seconds;  // per run: the renderer's phases but its context (a batch's mean)
   std::map<std::string, std::vector<double>> phases;
   BackendRun last;
 };
+
+// The renderer's own time of a run's image: its phases summed (POV-Ray's trace time of
+// each term render; the GL child's read, compile, draw and read-back), without the GL
+// context's creation, which a process pays once. NaN when it reports none.
+double own_seconds(const BackendRun& run) {
+  if (run.phases.empty()) return NAN;
+  double sum = 0.0;
+  for (const auto& [phase, s] : run.phases) sum += phase == "context" ? 0.0 : s;
+  return sum;
+}
 
 // Renders `copies` copies of the scene per run, `repeats` times; false (with a note)
 // when a run is not ok.
@@ -46,6 +58,9 @@ bool measure(const Backend& backend, const Scene& scene, int copies, int repeats
         return false;
       }
     for (const auto& [term, s] : runs.front().phases) m.phases[term].push_back(s);
+    double own = 0.0;  // a batch's mean, as its wall time is shared out
+    for (const BackendRun& run : runs) own += own_seconds(run) / static_cast<double>(runs.size());
+    m.own_seconds.push_back(own);
     m.last = std::move(runs.front());
   }
   return true;
@@ -66,6 +81,8 @@ AccuracyPoint point(const std::string& knob, const AccuracyVariant& v, const Mea
   p.samples_per_pixel = v.samples_per_pixel;
   p.reference = reference;
   p.time = timing_stats(m.seconds);
+  if (!m.own_seconds.empty() && !std::isnan(m.own_seconds.front()))
+    p.render_s = timing_stats(m.own_seconds).median_s;
   p.errors = error_rows(truth, m.last.image, rendered_components(m.last.terms));
   p.note = note + "; " + m.last.renderer_version;
   p.default_setting = v.is_default;
@@ -115,15 +132,29 @@ void run_peer(const BackendEntry& entry, const Scene& base, const Image& truth,
       analytic.table_only = true;
       report.points.push_back(analytic);
       if (backend->batching() == Batching::whole_batch && v.is_default) {
+        const int copies = std::max(3, options.peer_repeats);
         Measured batched;
-        if (!measure(*backend, v.scene, options.peer_repeats, 1, dir + "-batch", name + " batched", batched, report))
+        if (!measure(*backend, v.scene, copies, 1, dir + "-batch", name + " batched", batched, report))
           continue;
-        const std::string note = std::to_string(options.peer_repeats) + " scenes in one run, wall clock / scenes";
+        const std::string note = std::to_string(copies) + " scenes in one run, wall clock / scenes";
         AccuracyVariant b = shown;
         b.setting = "batched";
         b.is_default = false;
-        report.points.push_back(point(name, b, batched, mesh_truth, mesh, note));
+        AccuracyPoint batch_point = point(name, b, batched, mesh_truth, mesh, note);
+        // A renderer without a time of its own (Blender): each scene after the first of a
+        // batch costs (copies · per-scene share − one run) / (copies − 1), its render;
+        // the rest of one run per scene is its start-up.
+        const double one_run = timing_stats(m.seconds).median_s;
+        const double marginal = (copies * batch_point.time.median_s - one_run) / (copies - 1);
+        if (std::isnan(batch_point.render_s) && marginal > 0.0) {
+          batch_point.render_s = std::min(marginal, batch_point.time.median_s);
+          for (AccuracyPoint& earlier : report.points)
+            if (earlier.knob.rfind(name, 0) == 0 && earlier.setting == shown.setting && std::isnan(earlier.render_s))
+              earlier.render_s = batch_point.render_s;
+        }
+        report.points.push_back(batch_point);
         AccuracyPoint b_analytic = point(name + "-vs-analytic", b, batched, truth, "ground_truth", note);
+        b_analytic.render_s = batch_point.render_s;
         b_analytic.table_only = true;
         report.points.push_back(b_analytic);
       }
@@ -141,6 +172,7 @@ void run_peer(const BackendEntry& entry, const Scene& base, const Image& truth,
       t.is_default = false;
       AccuracyPoint p = point(name + "-term", t, m, truth, "ground_truth", "");
       p.time = timing_stats(times);
+      p.render_s = NAN;  // the time is the renderer's own already: nothing to split
       p.errors = error_rows(truth, m.last.image, {c});
       p.note = backend->renderer_name() + "'s own time of the " + term + " render (its log)";
       p.table_only = true;

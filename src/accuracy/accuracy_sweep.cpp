@@ -98,8 +98,7 @@ Measured measure(const Scene& scene, const RenderOptions& options, int repeats) 
   for (int r = 0; r < repeats; ++r) {
     const auto start = Clock::now();
     m.image = render(scene, options);
-    seconds.push_back(
-        seconds_since(start));
+    seconds.push_back(seconds_since(start));
   }
   m.time = timing_stats(std::move(seconds));
   return m;
@@ -127,6 +126,7 @@ struct Sweep {
     p.setting = setting;
     p.samples_per_pixel = o.samples_per_pixel;
     p.time = m.time;
+    p.render_s = m.time.median_s;  // render() in this process: no start-up to pay
     p.errors = error_rows(truth, m.image, all_components());
     p.default_setting = is_default;
     report.points.push_back(std::move(p));

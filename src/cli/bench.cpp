@@ -25,6 +25,7 @@ struct BenchArgs {
   std::string peers = "all";
   std::string knobs;
   std::string plot_prefix;
+  int size = 512;  // both sides, unless --width or --height says otherwise
   AccuracyOptions options;
 };
 
@@ -83,9 +84,11 @@ void setup_bench(CLI::App& app, int& result) {
       ->capture_default_str();
   accuracy->add_option("--knobs", args->knobs, "Knobs to sweep (default all): samples,"
                        "tessellation,solver,solver-isolated,specular-model,gouraud");
-  accuracy->add_option("--width", o.width, "Image width (0: the scene's)")->capture_default_str();
-  accuracy->add_option("--height", o.height, "Image height (0: the scene's)")
+  // 512² by default: at 128² a peer's start-up is nearly all of its time.
+  accuracy->add_option("--size", args->size, "Image width and height (0: the scene's)")
       ->capture_default_str();
+  accuracy->add_option("--width", o.width, "Image width, instead of --size (0: the scene's)");
+  accuracy->add_option("--height", o.height, "Image height, instead of --size (0: the scene's)");
   accuracy->add_option("--threads", o.threads, "Reference threads (0: all)")->capture_default_str();
   accuracy->add_option("--ground-truth-spp", o.ground_truth_spp, "Ground-truth samples per pixel")
       ->capture_default_str();
@@ -93,7 +96,11 @@ void setup_bench(CLI::App& app, int& result) {
       ->capture_default_str();
   accuracy->add_option("--plot-prefix", args->plot_prefix,
                        "Path prefix of the plots as report.md links them");
-  accuracy->callback([args, &result] { result = run_bench_accuracy(*args); });
+  accuracy->callback([args, accuracy, &result] {
+    if (accuracy->count("--width") == 0) args->options.width = args->size;
+    if (accuracy->count("--height") == 0) args->options.height = args->size;
+    result = run_bench_accuracy(*args);
+  });
 }
 
 }  // namespace adsx::cli

@@ -4,13 +4,16 @@
 
 #include "accuracy/accuracy.h"
 #include "accuracy/pareto.h"
+#include "common/scratch.h"
 #include "core/error.h"
+#include "exporters/common/process.h"
 #include "scene/load.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 #include <string>
@@ -204,16 +207,74 @@ TEST(AccuracyOutput, CsvHasOneWellFormedLinePerRow) {
   ASSERT_EQ(lines.size(), rows + 1);
   EXPECT_EQ(lines[0],
             "knob,setting,spp,reference,median_s,min_s,max_s,runs,component,class,pixels,rms,max,"
-            "pareto");
+            "pareto,startup_s,render_s");
   for (const std::string& line : lines) {
-    const std::vector<std::string> fields = split(line, ',');
-    ASSERT_EQ(fields.size(), 14u) << line;
+    std::vector<std::string> fields = split(line, ',');
+    if (line.back() == ',') fields.emplace_back();  // getline drops a last empty field
+    ASSERT_EQ(fields.size(), 16u) << line;
   }
   // Row order follows the points: the first row is the first point's first error.
   const std::vector<std::string> first = split(lines[1], ',');
   EXPECT_EQ(first[0], r.points[0].knob);
   EXPECT_EQ(first[8], r.points[0].errors[0].component);
   EXPECT_EQ(std::stod(first[11]), r.points[0].errors[0].rms);
+  // A reference point renders in this process: no start-up, its render is its time.
+  EXPECT_EQ(std::stod(first[14]), 0.0);
+  EXPECT_EQ(std::stod(first[15]), r.points[0].time.median_s);
+}
+
+// A point whose renderer reports no time of its own leaves start-up and render empty
+// (CSV) and null (JSON); one that does reports both, start-up = median − render.
+TEST(AccuracyOutput, StartupAndRenderAreSplitWhereKnown) {
+  AccuracyReport r;
+  r.scene_name = "split";
+  AccuracyPoint known, unknown;
+  known.knob = unknown.knob = "peer";
+  known.setting = "known";
+  unknown.setting = "unknown";
+  known.time = unknown.time = {0.75, 0.5, 1.0, 3};
+  known.render_s = 0.25;
+  known.errors = unknown.errors = {{"combined", "all", 10, 0.1, 0.2}};
+  r.points = {known, unknown};
+  EXPECT_EQ(known.startup_s(), 0.5);
+  const std::vector<std::string> lines = split(accuracy_csv(r), '\n');
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[1].substr(lines[1].size() - 9), ",0.5,0.25") << lines[1];
+  EXPECT_EQ(lines[2].substr(lines[2].size() - 2), ",,") << lines[2];
+  const nlohmann::json j = nlohmann::json::parse(accuracy_json(r));
+  EXPECT_EQ(j.at("points").at(0).at("startup_s").get<double>(), 0.5);
+  EXPECT_EQ(j.at("points").at(0).at("render_s").get<double>(), 0.25);
+  EXPECT_TRUE(j.at("points").at(1).at("render_s").is_null());
+  EXPECT_NE(accuracy_markdown(r, "").find("| 500.0 / 250.0 |"), std::string::npos);
+}
+
+// POV-Ray as a peer: its own trace time (the term renders summed) is the render, the
+// rest of the whole run its start-up; both positive, and they add up to the median.
+TEST(AccuracyPeers, PovrayTimeSplitsIntoStartupAndRender) {
+  if (find_executable("povray").empty()) {
+    const char* v = std::getenv("ADSX_REQUIRE_RENDERERS");
+    if (v && std::string(v) == "1") FAIL() << "povray not found on PATH";
+    GTEST_SKIP() << "povray not found on PATH";
+  }
+  AccuracyOptions o = tiny_options();
+  o.knobs = {"samples"};
+  o.peers = {"povray"};
+  o.peer_repeats = 1;
+  o.scratch_directory = adsx::testing::scratch_path("accuracy-povray-split");
+  const AccuracyReport r = run_accuracy_study(tiny_scene(), o);
+  int povray_points = 0;
+  for (const AccuracyPoint& p : r.points) {
+    if (p.knob == "samples") {
+      EXPECT_EQ(p.startup_s(), 0.0) << p.setting;
+    }
+    if (p.knob != "povray") continue;
+    ++povray_points;
+    ASSERT_FALSE(std::isnan(p.render_s)) << p.setting;
+    EXPECT_GT(p.render_s, 0.0) << p.setting;
+    EXPECT_GT(p.startup_s(), 0.0) << p.setting;
+    EXPECT_DOUBLE_EQ(p.startup_s() + p.render_s, p.time.median_s) << p.setting;
+  }
+  EXPECT_GT(povray_points, 0);
 }
 
 TEST(AccuracyOutput, JsonParsesAndMatchesThePoints) {
