@@ -3,14 +3,14 @@
 # `adsx bench accuracy` on two golden scenes (reference knobs and peers), copies the
 # plots and writes the markdown with the tables. About 3-4 minutes on 2 cores.
 # Environment: ADSX_BUILD_DIR (default build), ACCURACY_REPEATS (default 5),
-# ACCURACY_SIZE (default 128), ACCURACY_PEERS (default povray,blender; "none" for none).
+# ACCURACY_SIZE (default 128), ACCURACY_PEERS (default povray,blender,opengl; "none" for none).
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${ADSX_BUILD_DIR:-$root/build}
 repeats=${ACCURACY_REPEATS:-5}
 size=${ACCURACY_SIZE:-128}
-peers=${ACCURACY_PEERS:-povray,blender}
+peers=${ACCURACY_PEERS:-povray,blender,opengl}
 scenes=(phong-positional spot-attenuation)
 out=$(mktemp -d "${TMPDIR:-/tmp}/adsx-accuracy.XXXXXX")
 trap 'rm -rf "$out"' EXIT
@@ -80,8 +80,8 @@ Knobs and what is held fixed:
 - **gouraud**: per-vertex (Gouraud) against per-pixel shading on the mesh at 16×8, 32×16,
   64×32. The default rows are per-pixel; ×default is against the first of them.
 - **povray**: POV-Ray 3.7 at 1 spp and anti-aliasing method 1 with n = 2, 3 (grid+centre,
-  n²+1 samples, \`+A0.0 +AM1 +Rn -J\`); the time is the whole run, one process per term
-  (combined, ambient, diffuse, specular), dominated by POV-Ray's start-up;
+  n²+1 samples, \`+A0.0 +AM1 +Rn -J\`); the time is the whole run, the four terms as
+  frames of one process, dominated by POV-Ray's start-up and its waits between frames;
   **povray-term** gives POV-Ray's own Trace Time of each term's render, with that
   term's error. The "1 spp sturm" rows use POV-Ray's Sturm root finder (\`sturm\` in the
   torus) instead of its closed form.
@@ -89,6 +89,11 @@ Knobs and what is held fixed:
   scenes in one process (time per scene); errors against the reference render of the
   very mesh Blender rendered (96×48, 256 spp); **blender-vs-analytic** is the same
   renders against the analytic ground truth.
+- **opengl**: the GL child (Mesa llvmpipe), GLSL, from its default (1 pass, the 96×48
+  mesh, the scene's interpolation): 4, 9 and 16 sample passes on the grid; meshes 24×12,
+  48×24, 192×96; the other interpolation (Gouraud or per-pixel); the fixed-function
+  pipeline. Each against the reference's render of the mesh it drew (256 spp) and, as
+  **opengl-vs-analytic**, against the analytic ground truth; the default also as a batch.
 - Intersection in float vs double: not measured (the reference has no float path).
 
 MD

@@ -114,6 +114,39 @@ class OpenglBackend final : public Backend {
     return t;
   }
 
+  // The rasteriser's own knobs, each from the default (1 pass, the default mesh, the
+  // scene's interpolation, GLSL): sample passes 4, 9, 16 on the grid; coarser and finer
+  // meshes; the other interpolation; the fixed-function pipeline. Each is compared with
+  // the reference's render of the mesh it drew and with the analytic ground truth
+  // (accuracy_peers.cpp). A user's shaders keep the one default setting.
+  std::vector<AccuracyVariant> accuracy_variants(const Scene& base) const override {
+    if (user_shaders_) return Backend::accuracy_variants(base);
+    const Tessellation& mesh = default_mesh_tessellation;
+    const auto variant = [&](const std::string& setting, int passes, Tessellation tess) {
+      AccuracyVariant v;
+      v.setting = setting;
+      v.scene = base;
+      v.scene.image.samples_per_pixel = passes;
+      v.scene.image.sample_pattern = SamplePattern::grid;
+      for (TorusObject& o : v.scene.objects) o.tessellation = tess;
+      v.samples_per_pixel = passes;
+      return v;
+    };
+    const auto mesh_name = [](Tessellation t) { return std::to_string(t.rings) + "x" + std::to_string(t.sides); };
+    std::vector<AccuracyVariant> variants;
+    variants.push_back(variant("1 pass", 1, mesh));
+    variants.back().is_default = true;
+    for (int passes : {4, 9, 16}) variants.push_back(variant(std::to_string(passes) + " passes", passes, mesh));
+    for (Tessellation t : {Tessellation{24, 12}, Tessellation{48, 24}, Tessellation{192, 96}})
+      variants.push_back(variant("mesh " + mesh_name(t), 1, t));
+    const bool gouraud = base.interpolation == Interpolation::gouraud;
+    variants.push_back(variant(gouraud ? "per-pixel" : "gouraud", 1, mesh));
+    variants.back().scene.interpolation = gouraud ? Interpolation::per_pixel : Interpolation::gouraud;
+    variants.push_back(variant("fixed function", 1, mesh));
+    variants.back().mode = "fixed-function";
+    return variants;
+  }
+
   std::vector<std::string> export_scene(const Scene& scene, const std::string& dir) const override {
     const TermSupport t = expressibility(scene);
     if (!t.any()) throw InputError(scene.name + ": not expressible for " + spec() + ": " + t.first_problem().reason);

@@ -303,5 +303,44 @@ TEST(GlRunner, ExitingWithoutFinishingIsNamed) {
   EXPECT_EQ(runs[2].outcome, RunOutcome::no_output) << runs[2].message;
 }
 
+// The accuracy study's settings of the rasteriser: passes, meshes, the other
+// interpolation and the fixed-function pipeline, each changing one thing from the
+// default; a user's shaders keep the one default setting.
+TEST(GlAccuracy, VariantsChangeOneKnobEach) {
+  const Scene base = gltest::scene(control_json(R"({ "specular": "phong" })", 12, 6));
+  const std::vector<AccuracyVariant> variants = create_backend("opengl")->accuracy_variants(base);
+  ASSERT_EQ(variants.size(), 9u);
+  int defaults = 0;
+  for (const AccuracyVariant& v : variants) {
+    defaults += v.is_default;
+    ASSERT_FALSE(v.scene.objects.empty());
+    EXPECT_EQ(v.scene.image.samples_per_pixel, v.samples_per_pixel) << v.setting;
+    EXPECT_EQ(v.scene.objects[0].tessellation.has_value(), true) << v.setting;
+  }
+  EXPECT_EQ(defaults, 1);
+  const auto find = [&](const std::string& setting) -> const AccuracyVariant& {
+    for (const AccuracyVariant& v : variants)
+      if (v.setting == setting) return v;
+    ADD_FAILURE() << "no setting " << setting;
+    return variants.front();
+  };
+  EXPECT_TRUE(find("1 pass").is_default);
+  EXPECT_EQ(find("1 pass").scene.objects[0].tessellation->rings, default_mesh_tessellation.rings);
+  EXPECT_EQ(find("16 passes").samples_per_pixel, 16);
+  EXPECT_EQ(find("mesh 24x12").scene.objects[0].tessellation->sides, 12);
+  EXPECT_EQ(find("mesh 24x12").samples_per_pixel, 1);
+  const Interpolation other = base.interpolation == Interpolation::gouraud ? Interpolation::per_pixel
+                                                                          : Interpolation::gouraud;
+  EXPECT_EQ(find(other == Interpolation::gouraud ? "gouraud" : "per-pixel").scene.interpolation, other);
+  EXPECT_EQ(find("fixed function").mode, "fixed-function");
+  EXPECT_EQ(find("1 pass").mode, "");
+  // Each variant's backend takes its mode (the study creates one per variant).
+  for (const AccuracyVariant& v : variants) {
+    BackendSettings settings;
+    settings.mode = v.mode;
+    EXPECT_NO_THROW(create_backend("opengl", settings)) << v.setting;
+  }
+}
+
 }  // namespace
 }  // namespace adsx
