@@ -94,7 +94,13 @@ Knobs and what is held fixed:
   48×24, 192×96; the other interpolation (Gouraud or per-pixel); the fixed-function
   pipeline. Each against the reference's render of the mesh it drew (256 spp) and, as
   **opengl-vs-analytic**, against the analytic ground truth; the default also as a batch.
-- Intersection in float vs double: not measured (the reference has no float path).
+- **precision**: the intersection in double (the reference) against float
+  (\`adsx render --precision float\`): each analytic torus's rays moved to object space
+  and solved in float by the same frame and closed form, Newton-polished, without the
+  double solver's certificates; shadow rays start 1e-5 of the object's size off the
+  surface (float's root accuracy, ten times over). Meshes, the camera ray and the
+  shading stay double. Float runs the scalar path, so its time is not what a float SIMD
+  path would cost; the note counts the pixels whose coverage float and double disagree on.
 
 MD
   for scene in "${scenes[@]}"; do

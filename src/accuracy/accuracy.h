@@ -37,7 +37,7 @@ struct AccuracyOptions {
   std::string scratch_directory;   // required when peers are run
 };
 
-// samples, tessellation, solver, solver-isolated, specular-model, gouraud.
+// samples, tessellation, solver, solver-isolated, precision, specular-model, gouraud.
 const std::vector<std::string>& accuracy_knob_names();
 
 struct TimingStats {

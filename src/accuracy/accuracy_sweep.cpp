@@ -16,9 +16,9 @@
 namespace adsx {
 
 const std::vector<std::string>& accuracy_knob_names() {
-  static const std::vector<std::string> names = {"samples",         "tessellation",
-                                                 "solver",          "solver-isolated",
-                                                 "specular-model",  "gouraud"};
+  static const std::vector<std::string> names = {"samples",        "tessellation", "solver",
+                                                 "solver-isolated", "precision",    "specular-model",
+                                                 "gouraud"};
   return names;
 }
 
@@ -190,6 +190,32 @@ void sweep_solver(const Sweep& s, bool against_truth, bool isolated) {
   }
 }
 
+// The intersection in double (the reference) and in float (render.h, Precision), at the
+// knob sampling; a note counts the pixels whose coverage the two disagree on, the rays
+// float loses or invents.
+void sweep_precision(const Sweep& s) {
+  RenderOptions o = s.render_options(s.options.knob_spp);
+  const Image d = s.add("precision", "double", s.base, o, true);
+  o.precision = Precision::float32;
+  const Image f = s.add("precision", "float", s.base, o, false);
+  const int a = d.channel_index("A");
+  long lost = 0, invented = 0, partial = 0;
+  for (int y = 0; y < d.height; ++y)
+    for (int x = 0; x < d.width; ++x) {
+      const float ad = d.at(x, y, a), af = f.at(x, y, a);
+      if (ad == af) continue;
+      if (af == 0.0f) ++lost;
+      else if (ad == 0.0f) ++invented;
+      else ++partial;
+    }
+  s.report.notes.push_back("precision: float's coverage differs from double's on " +
+                           std::to_string(lost + invented + partial) + " pixels (" + std::to_string(lost) +
+                           " covered only in double, " + std::to_string(invented) + " only in float, " +
+                           std::to_string(partial) + " partly) at " + std::to_string(s.options.knob_spp) +
+                           " spp; float solves the tori without certificates (geometry/torus_float.h), on the "
+                           "scalar path (no packets, no coherent path), so its time is not a float SIMD path's");
+}
+
 // Blinn–Phong with exponent 4n matches Phong with exponent n near the highlight centre:
 // in the plane of incidence the half-vector angle is half the reflection angle, and
 // cos^(4n)(θ/2) ≈ exp(−nθ²/2) ≈ cos^n(θ).
@@ -241,9 +267,11 @@ void check_options(const AccuracyOptions& o) {
   for (const std::string& knob : o.knobs)
     if (std::find(accuracy_knob_names().begin(), accuracy_knob_names().end(), knob) ==
         accuracy_knob_names().end())
-      throw InputError("bench accuracy: unknown knob '" + knob +
-                       "' (samples, tessellation, solver, solver-isolated, specular-model, "
-                       "gouraud)");
+    {
+      std::string names;
+      for (const std::string& n : accuracy_knob_names()) names += (names.empty() ? "" : ", ") + n;
+      throw InputError("bench accuracy: unknown knob '" + knob + "' (" + names + ")");
+    }
 }
 
 }  // namespace
@@ -275,11 +303,9 @@ AccuracyReport run_accuracy_study(const Scene& scene, const AccuracyOptions& opt
   if (wanted("tessellation")) sweep_tessellation(sweep);
   if (wanted("solver") || wanted("solver-isolated"))
     sweep_solver(sweep, wanted("solver"), wanted("solver-isolated"));
+  if (wanted("precision")) sweep_precision(sweep);
   if (wanted("specular-model")) sweep_specular_model(sweep);
   if (wanted("gouraud")) sweep_gouraud(sweep);
-  report.notes.push_back(
-      "float vs double intersection: not measured (no float solver variant exists; the "
-      "reference intersects in double only)");
   bench_detail::run_peers(base, truth.image, options, report);
   return report;
 }

@@ -83,7 +83,7 @@ void setup_bench(CLI::App& app, int& result) {
   accuracy->add_option("--peers", args->peers, "Backends to time: all, none, or names (" + backend_name_list() + ")")
       ->capture_default_str();
   accuracy->add_option("--knobs", args->knobs, "Knobs to sweep (default all): samples,"
-                       "tessellation,solver,solver-isolated,specular-model,gouraud");
+                       "tessellation,solver,solver-isolated,precision,specular-model,gouraud");
   // 512² by default: at 128² a peer's start-up is nearly all of its time.
   accuracy->add_option("--size", args->size, "Image width and height (0: the scene's)")
       ->capture_default_str();

@@ -29,6 +29,7 @@ struct RenderVerbOptions {
   bool stats = false;
   bool extra_channels = false;
   ExrCompression compression = ExrCompression::rle;
+  Precision precision = Precision::float64;
 };
 
 void print_stats(const Scene& scene, const RenderStats& s) {
@@ -61,6 +62,7 @@ void render_one(const RenderVerbOptions& opt, const Scene& scene, const std::str
   ro.threads = opt.threads;
   ro.samples_per_pixel = opt.spp;
   ro.extra_channels = opt.extra_channels;
+  ro.precision = opt.precision;
   RenderStats stats;
   const Image image = render(scene, ro, &stats);
   write_exr(image, exr_path, opt.compression);
@@ -107,6 +109,11 @@ void setup_render(CLI::App& app, int& result) {
   sub->add_flag("--stats", opt->stats, "Print the effect set, rays, time per phase, rays/s");
   sub->add_flag("--extra-channels", opt->extra_channels, "Also write N.X/Y/Z, Z and id");
   add_compression_option(sub, opt->compression);
+  const std::map<std::string, Precision> precisions = {{"double", Precision::float64},
+                                                       {"float", Precision::float32}};
+  sub->add_option("--precision", opt->precision,
+                  "Intersection arithmetic: double (the reference) or float (the accuracy study's knob)")
+      ->transform(CLI::CheckedTransformer(precisions, CLI::ignore_case));
   sub->callback([opt, &result] {
     run(*opt);
     result = exit_ok;

@@ -1,4 +1,4 @@
-add_library(adsx_geometry STATIC torus.cpp torus_mesh.cpp mesh_accel.cpp
+add_library(adsx_geometry STATIC torus.cpp torus_float.cpp torus_mesh.cpp mesh_accel.cpp
   torus_packet.cpp torus_packet_sse2.cpp)
 adsx_module_headers(adsx_geometry geometry)
 target_link_libraries(adsx_geometry PUBLIC adsx_core)

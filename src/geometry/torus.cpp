@@ -16,6 +16,7 @@
 //  far more accurate than the expanded polynomial (thin tori need it).
 
 #include "geometry/torus.h"
+#include "geometry/quartic_closed_form.h"
 #include "geometry/torus_detail.h"
 
 #include <algorithm>
@@ -144,121 +145,21 @@ bool make_frame(const Torus& torus, const Ray& ray, double t_min, double t_max, 
   return true;
 }
 
-// Real roots of x³ + a x² + b x + c (1 or 3), Newton-polished once each.
-int solve_cubic(double a, double b, double c, double x[3]) {
-  const double Q = (a * a - 3.0 * b) / 9.0;
-  const double Rc = (2.0 * a * a * a - 9.0 * a * b + 27.0 * c) / 54.0;
-  const double Q3 = Q * Q * Q;
-  const double shift = a / 3.0;
-  int n;
-  if (Rc * Rc < Q3) {
-    const double sq = std::sqrt(Q);
-    const double theta = std::acos(std::clamp(Rc / (sq * Q), -1.0, 1.0));
-    const double ct = std::cos(theta / 3.0), st = std::sin(theta / 3.0);
-    const double half_sqrt3 = 0.86602540378443864676;
-    // cos((θ ± 2π)/3) from cos(θ/3), sin(θ/3).
-    x[0] = -2.0 * sq * ct - shift;
-    x[1] = -2.0 * sq * (-0.5 * ct - half_sqrt3 * st) - shift;
-    x[2] = -2.0 * sq * (-0.5 * ct + half_sqrt3 * st) - shift;
-    n = 3;
-  } else {
-    const double A = -std::copysign(std::cbrt(std::abs(Rc) + std::sqrt(Rc * Rc - Q3)), Rc);
-    const double B = A != 0.0 ? Q / A : 0.0;
-    x[0] = A + B - shift;
-    n = 1;
-  }
-  for (int i = 0; i < n; ++i) {
-    const double v = ((x[i] + a) * x[i] + b) * x[i] + c;
-    const double dv = (3.0 * x[i] + 2.0 * a) * x[i] + b;
-    if (dv != 0.0) {
-      const double xn = x[i] - v / dv;
-      const double vn = ((xn + a) * xn + b) * xn + c;
-      if (std::abs(vn) < std::abs(v)) x[i] = xn;
-    }
-  }
-  return n;
-}
-
-// Largest real root of x³ + a x² + b x + c, polished by one more Newton step (two in
-// all): the trusted-path checks and the root polish absorb what remains.
-double largest_cubic_root(double a, double b, double c) {
-  double x[3];
-  const int n = solve_cubic(a, b, c, x);
-  double z = x[0];
-  for (int i = 1; i < n; ++i) z = std::max(z, x[i]);
-  for (int it = 0; it < 1; ++it) {
-    const double v = ((z + a) * z + b) * z + c;
-    const double dv = (3.0 * z + 2.0 * a) * z + b;
-    if (dv == 0.0) break;
-    const double zn = z - v / dv;
-    const double vn = ((zn + a) * zn + b) * zn + c;
-    if (!(std::abs(vn) < std::abs(v))) break;
-    z = zn;
-  }
-  return z;
-}
-
-// Roots of x² + b x + c appended to out; returns the discriminant b² − 4c.
-double solve_monic_quadratic(double b, double c, double* out, int& n) {
-  const double disc = b * b - 4.0 * c;
-  if (disc >= 0.0) {
-    const double qq = -0.5 * (b + std::copysign(std::sqrt(disc), b));
-    if (qq != 0.0) {
-      out[n++] = qq;
-      out[n++] = c / qq;
-    } else {
-      out[n++] = 0.0;
-      out[n++] = 0.0;
-    }
-  }
-  return disc;
-}
-
 struct ClosedForm {
   double roots[4];
   int count = 0;
   bool trusted = false;  // no nearly double pair and an accurate factorisation
 };
 
-// Descartes: s⁴ + p s² + q s + c0 = (s² + k s + u1)(s² − k s + u2), k² = z the largest
-// root of the resolvent z³ + 2p z² + (p² − 4c0) z − q².
+// quartic_closed_form.h's Descartes factorisation, trusted when both discriminants
+// stand clear of a double root and the factors reproduce the quartic.
 ClosedForm closed_form_quartic(double p, double q, double c0) {
+  const QuarticClosedForm<double> f = quartic_closed_form(p, q, c0);
   ClosedForm cf;
-  double z = largest_cubic_root(2.0 * p, p * p - 4.0 * c0, -q * q);
-  if (z <= 0.0 && q != 0.0 && p * p - 4.0 * c0 > 0.0) {
-    // The resolvent is negative at 0, so its largest root is positive; restart from
-    // the first-order estimate when the closed form rounded it away.
-    z = q * q / (p * p - 4.0 * c0);
-    for (int it = 0; it < 3; ++it) {
-      const double v = ((z + 2.0 * p) * z + p * p - 4.0 * c0) * z - q * q;
-      const double dv = (3.0 * z + 4.0 * p) * z + p * p - 4.0 * c0;
-      if (dv == 0.0) break;
-      z -= v / dv;
-    }
-  }
-  z = std::max(z, 0.0);
-  double k = std::sqrt(z), u1, u2;
-  if (k > 0.0) {
-    const double w = q / k;
-    u1 = 0.5 * (p + z - w);
-    u2 = 0.5 * (p + z + w);
-  } else {
-    const double disc = std::max(p * p - 4.0 * c0, 0.0);
-    u1 = 0.5 * (p + std::copysign(std::sqrt(disc), p));
-    u2 = 0.0;
-  }
-  // The smaller constant term from the product u1·u2 = c0 avoids its cancellation.
-  if (std::abs(u1) >= std::abs(u2)) {
-    if (u1 != 0.0) u2 = c0 / u1;
-  } else {
-    u1 = c0 / u2;
-  }
-  const double disc1 = solve_monic_quadratic(k, u1, cf.roots, cf.count);
-  const double disc2 = solve_monic_quadratic(-k, u2, cf.roots, cf.count);
-  const double residual = std::max({std::abs(u1 + u2 - z - p), std::abs(k * (u2 - u1) - q),
-                                    std::abs(u1 * u2 - c0)});
-  cf.trusted = std::abs(disc1) >= trusted_discriminant &&
-               std::abs(disc2) >= trusted_discriminant && residual <= trusted_factor_residual;
+  std::copy(f.roots, f.roots + f.count, cf.roots);
+  cf.count = f.count;
+  cf.trusted = std::abs(f.disc1) >= trusted_discriminant && std::abs(f.disc2) >= trusted_discriminant &&
+               f.residual <= trusted_factor_residual;
   return cf;
 }
 

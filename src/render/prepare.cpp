@@ -49,7 +49,7 @@ ShadingLight shading_light(const Light& light, const Material& m) {
 // Prepared::coverage_only's conditions.
 bool coverage_only(const Scene& scene, const TunedRenderOptions& options, const Prepared& prep) {
   const Effects effects = options.force_effects.value_or(scene.effects);
-  if (!options.coverage_primary_rays || options.extra_channels || effects.diffuse ||
+  if (!options.coverage_primary_rays || options.extra_channels || prep.float32 || effects.diffuse ||
       effects.specular || options.solver != TorusSolver::robust || prep.objects.empty())
     return false;
   if (!effects.ambient) return true;  // every term is 0: which object is met cannot matter
@@ -72,9 +72,11 @@ Prepared prepare(const Scene& scene, const TunedRenderOptions& options) {
   prep.extra_channels = options.extra_channels;
   prep.solver = options.solver;
   prep.gouraud = scene.interpolation == Interpolation::gouraud;
-  prep.coherent = options.coherent_primary_rays && options.solver == TorusSolver::robust;
+  prep.float32 = options.precision == Precision::float32;
+  // The coherent path and the lanes are double's; in float every ray takes the scalar path.
+  prep.coherent = options.coherent_primary_rays && options.solver == TorusSolver::robust && !prep.float32;
   prep.skip_empty_tiles = options.skip_empty_tiles;
-  prep.lane_shading = options.lane_shading;
+  prep.lane_shading = options.lane_shading && !prep.float32;
   prep.packet = torus_packet_function(options.packet_variant);
   if (!prep.packet) prep.packet = &intersect_torus_near_packet;
   prep.occludes_packet = torus_occludes_packet_function(options.packet_variant);
@@ -84,6 +86,7 @@ Prepared prepare(const Scene& scene, const TunedRenderOptions& options) {
     PreparedObject p;
     p.world_from_object = obj.world_from_object;
     p.object_from_world = obj.world_from_object.inverse();
+    p.object_from_world_f = glm::mat4(p.object_from_world.matrix());
     p.torus = Torus{obj.major_radius, obj.minor_radius};
     if (obj.tessellation)
       p.mesh = std::make_shared<const MeshAccel>(make_torus_mesh(

@@ -16,6 +16,8 @@
 #include "scene/scene.h"
 #include "shading/ads.h"
 
+#include <glm/mat4x4.hpp>
+
 #include <memory>
 #include <vector>
 
@@ -24,6 +26,7 @@ namespace adsx::render_detail {
 struct PreparedObject {
   Transform world_from_object;
   Transform object_from_world;
+  glm::mat4 object_from_world_f{1.0f};  // Precision::float32: object_from_world in float
   Torus torus;
   std::shared_ptr<const MeshAccel> mesh;  // null: the analytic torus
   int material = 0;
@@ -56,6 +59,7 @@ struct Prepared {
   TorusSolver solver = TorusSolver::robust;
   bool gouraud = false;
   bool coherent = true;  // neighbouring hits start the robust solver's coherent path
+  bool float32 = false;  // Precision::float32: the tori's rays solved in float
   TorusPacketFunction packet = nullptr;  // the coherent path, 16 samples at a time
   TorusOccludesPacketFunction occludes_packet = nullptr;  // shadow rays, 8 at a time
   bool skip_empty_tiles = true;

@@ -22,12 +22,19 @@
 
 namespace adsx {
 
+// The arithmetic of the intersection (docs/accuracy.md, "precision"). float64 is the
+// reference. float32: each analytic torus's rays (primary and shadow) are moved to
+// object space and solved in float (geometry/torus_float.h); meshes, the camera ray and
+// the shading stay double, the shading starting from the float hit.
+enum class Precision { float64, float32 };
+
 struct RenderOptions {
   int threads = 0;                // 0: one per hardware thread
   int samples_per_pixel = 0;      // 0: the scene's; else 1 or n*n, overriding it
   bool extra_channels = false;    // also write N.X/Y/Z, Z and id
   // The accuracy/time study only (docs/accuracy.md); the defaults are the reference.
   TorusSolver solver = TorusSolver::robust;  // analytic tori, primary rays
+  Precision precision = Precision::float64;
 };
 // (The knobs that switch one optimisation off, for tests and benchmarks, are in
 // render/tuning.h.)

@@ -27,6 +27,12 @@ void intersect_mesh(const PreparedObject& obj, int k, const Ray& local, double& 
   }
 }
 
+RayF float_ray(const PreparedObject& obj, const Ray& world) {
+  const glm::vec4 o = obj.object_from_world_f * glm::vec4(glm::vec3(world.origin), 1.0f);
+  const glm::vec4 d = obj.object_from_world_f * glm::vec4(glm::vec3(world.dir), 0.0f);
+  return RayF{glm::vec3(o), glm::vec3(d)};
+}
+
 bool intersect_sample(const Prepared& prep, const Ray& ray, const SampleHit* near, SampleHit& hit) {
   hit.object = -1;
   bool coherent = false;
@@ -38,6 +44,14 @@ bool intersect_sample(const Prepared& prep, const Ray& ray, const SampleHit* nea
     const Ray local = obj.object_from_world.apply(ray);
     if (obj.mesh) {
       intersect_mesh(obj, static_cast<int>(k), local, nearest, hit);
+    } else if (prep.float32) {
+      const RayF local_f = float_ray(obj, ray);
+      if (const std::optional<float> t =
+              intersect_torus_float(obj.torus, local_f, 0.0f, static_cast<float>(nearest))) {
+        nearest = *t;
+        hit.object = static_cast<int>(k);
+        hit.p_object = Vec3(local_f.origin + *t * local_f.dir);
+      }
     } else {
       const bool hinted = prep.coherent && near && near->object == static_cast<int>(k);
       TorusSolveInfo info;
@@ -61,6 +75,11 @@ bool occluded(const Prepared& prep, const Vec3& p, const Vec3& n, const Vec3& l,
   ++shadow_rays;
   const Ray ray{p + offset * n, l};
   for (const PreparedObject& obj : prep.objects) {
+    if (prep.float32 && !obj.mesh) {
+      if (intersect_torus_float(obj.torus, float_ray(obj, ray), 0.0f, static_cast<float>(t_max)))
+        return true;
+      continue;
+    }
     const Ray local = obj.object_from_world.apply(ray);
     if (obj.mesh ? obj.mesh->occluded(local, 0.0, t_max)
                  : torus_occludes(obj.torus, local, 0.0, t_max))

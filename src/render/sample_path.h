@@ -6,6 +6,7 @@
 // lane_path.h is the same path in lanes and gives the same bits. Internal to src/render.
 
 #include "render/light_loop.h"
+#include "geometry/torus_float.h"
 #include "render/prepared.h"
 
 #include <array>
@@ -33,6 +34,10 @@ void intersect_mesh(const PreparedObject& obj, int k, const Ray& local, double& 
 // depth starts the coherent path of intersect_torus_near. Returns whether that path
 // answered, for the statistics.
 bool intersect_sample(const Prepared& prep, const Ray& ray, const SampleHit* near, SampleHit& hit);
+
+// Precision::float32: the world ray rounded to float and moved to the object's space in
+// float (object_from_world_f).
+RayF float_ray(const PreparedObject& obj, const Ray& world);
 
 enum KernelFlag : unsigned {
   k_ambient = 1u << 0,
@@ -70,6 +75,13 @@ bool occluded(const Prepared& prep, const Vec3& p, const Vec3& n, const Vec3& l,
 // cameras, whose coordinates are large compared with the object.
 inline double shadow_offset(const PreparedObject& obj, const Ray& ray, const SampleHit& hit) {
   return 1e-9 * obj.world_size + 64.0 * DBL_EPSILON * (glm::length(ray.origin) + hit.t);
+}
+
+// The same for Precision::float32, at float's scale: the float solver's roots are good
+// to ~1e-6 of the object's size (torus_float.h: no certificate polishes them further),
+// 1e-5 covers that ten times; the float point's rounding is FLT_EPSILON-sized.
+inline double float_shadow_offset(const PreparedObject& obj, const Ray& ray, const SampleHit& hit) {
+  return 1e-5 * obj.world_size + 64.0 * FLT_EPSILON * (glm::length(ray.origin) + hit.t);
 }
 
 constexpr LightEffects light_effects(unsigned flags) {
@@ -146,7 +158,8 @@ void shade_sample(const Prepared& prep, const Ray& ray, const SampleHit& hit, Sh
   out.normal = n;
   if constexpr (!needs_lights) return;
 
-  const double offset = shadow_offset(obj, ray, hit);
+  const double offset = prep.float32 && !obj.mesh ? float_shadow_offset(obj, ray, hit)
+                                                  : shadow_offset(obj, ray, hit);
   if (prep.gouraud && obj.mesh)
     add_lights_gouraud<F>(prep, obj, mat, ray, hit.mesh_hit, offset, out.terms, shadow_rays);
   else

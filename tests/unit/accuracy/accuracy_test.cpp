@@ -123,8 +123,16 @@ TEST(AccuracySweep, ProducesTheExpectedRows) {
   }
   const std::map<std::string, int> expected = {{"samples", 5},        {"tessellation", 8},
                                                {"solver", 3},         {"solver-isolated", 3},
-                                               {"specular-model", 3}, {"gouraud", 6}};
+                                               {"precision", 2},      {"specular-model", 3},
+                                               {"gouraud", 6}};
   EXPECT_EQ(per_knob, expected);
+  // Float's point is its own render: close to double's, not the same.
+  const AccuracyPoint* d = find_point(r, "precision", "double");
+  const AccuracyPoint* f = find_point(r, "precision", "float");
+  ASSERT_TRUE(d && f);
+  EXPECT_TRUE(d->default_setting);
+  EXPECT_NE(d->find("combined", "all")->rms, f->find("combined", "all")->rms);
+  EXPECT_NEAR(f->find("combined", "all")->rms, d->find("combined", "all")->rms, 1e-3);
   EXPECT_EQ(r.width, 32);
   ASSERT_NE(find_point(r, "tessellation", "512x256"), nullptr);
   ASSERT_NE(find_point(r, "samples", "64 spp"), nullptr);

@@ -782,6 +782,41 @@ TEST(Render, AmbientColoursThatDifferNeedTheFirstRoot) {
   EXPECT_TRUE(stats.coverage_only);
 }
 
+// Precision::float32 solves the tori in float: close to the double image (coverage on
+// all but a few silhouette pixels, terms to ~1e-3 on the pixels both cover), and not the
+// same image where a lit term shows the float hit (so the knob really switches).
+TEST_P(AnalyticGoldenScene, FloatPrecisionIsCloseToDoubleButNotTheSame) {
+  const Scene scene = load_scene(GetParam());
+  RenderOptions single;
+  single.precision = Precision::float32;
+  RenderStats stats;
+  const Image d = render(scene);
+  const Image f = render(scene, single, &stats);
+  EXPECT_EQ(stats.coherent_solves, 0);
+  const int a = d.channel_index("A");
+  long covered = 0, coverage_differs = 0, compared = 0;
+  double sum_error = 0.0;
+  for (int y = 0; y < d.height; ++y)
+    for (int x = 0; x < d.width; ++x) {
+      const bool in_d = d.at(x, y, a) > 0.0f, in_f = f.at(x, y, a) > 0.0f;
+      covered += in_d;
+      if (d.at(x, y, a) != f.at(x, y, a)) ++coverage_differs;
+      if (!(in_d && in_f) || d.at(x, y, a) != 1.0f || f.at(x, y, a) != 1.0f) continue;
+      for (const char* c : {"R", "G", "B"}) {
+        sum_error += std::abs(d.at(x, y, d.channel_index(c)) - f.at(x, y, f.channel_index(c)));
+        ++compared;
+      }
+    }
+  ASSERT_GT(covered, 0);
+  EXPECT_LE(coverage_differs, std::max(4L, covered / 100)) << "of " << covered;
+  EXPECT_LT(sum_error / std::max(1L, compared), 1e-3);
+  if (scene.effects.diffuse || scene.effects.specular) {
+    EXPECT_FALSE(same_bits(d, f));
+  }
+  std::printf("%s: float coverage differs on %ld of %ld pixels, mean |combined| error %.3g\n",
+              scene.name.c_str(), coverage_differs, covered, sum_error / std::max(1L, compared));
+}
+
 TEST(Render, MostGoldenScenesHaveEmptyTiles) {
   int with_empty_tiles = 0, scenes = 0;
   for (const auto& entry : std::filesystem::directory_iterator(ADSX_SOURCE_DIR "/golden/scenes")) {
