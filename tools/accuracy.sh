@@ -1,24 +1,27 @@
 #!/usr/bin/env bash
 # Regenerates docs/accuracy.md and docs/accuracy/*.png: builds adsx if needed, runs
-# `adsx bench accuracy` on two golden scenes (reference knobs and peers), copies the
-# plots and writes the markdown with the tables. About 3-4 minutes on 2 cores.
+# `adsx bench accuracy` on four golden scenes (an ordinary one, a spot light with
+# attenuation, shadows, a thin grazing torus: reference knobs and peers), runs the
+# stability corpus for the float path's failures, copies the plots and writes the
+# markdown with the tables.
 # Environment: ADSX_BUILD_DIR (default build), ACCURACY_REPEATS (default 5),
-# ACCURACY_SIZE (default 128), ACCURACY_PEERS (default povray,blender,opengl; "none" for none).
+# ACCURACY_SIZE (default 512: at 128² a peer's start-up is nearly all its time),
+# ACCURACY_PEERS (default povray,blender,opengl; "none" for none).
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${ADSX_BUILD_DIR:-$root/build}
 repeats=${ACCURACY_REPEATS:-5}
-size=${ACCURACY_SIZE:-128}
+size=${ACCURACY_SIZE:-512}
 peers=${ACCURACY_PEERS:-povray,blender,opengl}
-scenes=(phong-positional spot-attenuation)
+scenes=(phong-positional spot-attenuation interlocked-shadows thin-grazing)
 out=$(mktemp -d "${TMPDIR:-/tmp}/adsx-accuracy.XXXXXX")
 trap 'rm -rf "$out"' EXIT
 
 if [[ ! -f $build/build.ninja && ! -f $build/Makefile ]]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi
-cmake --build "$build" --target adsx -j2 >/dev/null
+cmake --build "$build" --target adsx adsx-gl adsx_stability_tests -j2 >/dev/null
 
 started=$(date +%s)
 for scene in "${scenes[@]}"; do
@@ -27,6 +30,8 @@ for scene in "${scenes[@]}"; do
     --repeats "$repeats" --size "$size" --peers "$peers" \
     --plot-prefix "accuracy/$scene-" >&2
 done
+echo "accuracy: the stability corpus (float against double)" >&2
+"$build/adsx_stability_tests" --gtest_brief=1 >"$out/stability.txt" 2>&1 || true
 elapsed=$(( $(date +%s) - started ))
 
 docs=$root/docs
@@ -106,5 +111,31 @@ MD
   for scene in "${scenes[@]}"; do
     cat "$out/$scene/report.md"
   done
+  cat <<MD
+## The float path on the hard families
+
+The stability corpus (\`build/adsx_stability_tests\`, 10⁵ seeded rays per family against
+a __float128 oracle; docs/numerics.md) answered by the double solver and by the float
+hit test on the same rays rounded to float. Misses: the oracle has a first root and the
+solver none; false: the reverse; wrong: the first root off by more than the bar, 1e-9 of
+R + r for double (the corpus's acceptance bar), 1e-5 for float (its root accuracy, ten
+times over). Shadow rays start on the surface at t > 0: without an offset at float's
+scale (the renderer's, 1e-5 of the size) float finds the surface itself.
+
+| family | rays | double: misses / false / wrong | float: misses / false / wrong |
+|---|---|---|---|
+MD
+  python3 - "$out/stability.txt" <<'PY'
+import re, sys
+rows = {}
+for line in open(sys.argv[1]):
+    m = re.match(r"(family|float) (.+?): rays (\d+), misses (\d+), false (\d+), wrong (\d+)", line)
+    if m:
+        rows.setdefault(m.group(2), {})[m.group(1)] = m.groups()[2:]
+for name, r in rows.items():
+    if "family" in r and "float" in r:
+        d, f = r["family"], r["float"]
+        print(f"| {name} | {int(d[0]):,} | {d[1]} / {d[2]} / {d[3]} | {f[1]} / {f[2]} / {f[3]} |")
+PY
 } >"$docs/accuracy.md"
 echo "accuracy: wrote $docs/accuracy.md and $(ls "$docs"/accuracy/*.png | wc -l) plots in ${elapsed} s" >&2

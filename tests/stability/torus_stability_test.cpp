@@ -8,6 +8,7 @@
 // uniform mapping, so the corpus is the same on every platform.
 
 #include "geometry/torus.h"
+#include "geometry/torus_float.h"
 #include "geometry/torus_packet.h"
 #include "oracle.h"
 
@@ -90,7 +91,28 @@ struct Stats {
   long rays = 0, misses = 0, false_hits = 0, wrong = 0, fallbacks = 0;
   long hinted = 0, hint_certified = 0;  // intersect_torus_near queries, coherent answers
   double max_error = 0.0;  // max |dt|·|dir| / S over matched roots
+  // The float hit test (geometry/torus_float.h) on the ray rounded to float, measured,
+  // not held: its first root against the oracle's, wrong beyond float_depth_tolerance.
+  long float_misses = 0, float_false_hits = 0, float_wrong = 0;
 };
+
+// Float's depth bar (scaled units): float's root accuracy, ~1e-6·S, ten times over; the
+// double bar (depth_tolerance, 1e-9) would count nearly every float root.
+constexpr double float_depth_tolerance = 1e-5;
+
+// The float hit test on the same ray, classified against the oracle's first root.
+void check_float(const Torus& torus, const Ray& ray, double t_min, double t_max,
+                 const oracle::quad* expected, int n_exp, Stats& st) {
+  const RayF ray_f{glm::vec3(ray.origin), glm::vec3(ray.dir)};
+  const std::optional<float> t =
+      intersect_torus_float(torus, ray_f, static_cast<float>(t_min), static_cast<float>(t_max));
+  if (n_exp > 0 && !t) ++st.float_misses;
+  if (n_exp == 0 && t) ++st.float_false_hits;
+  if (n_exp == 0 || !t) return;
+  const double scale = std::sqrt(glm::dot(ray.dir, ray.dir)) / torus_bounding_radius(torus);
+  if (!(double(oracle::qabs(oracle::quad(double(*t)) - expected[0])) * scale <= float_depth_tolerance))
+    ++st.float_wrong;
+}
 
 // intersect_torus_near from several hints: the first root itself (what a neighbouring
 // pixel gives), one slightly behind it, the last root, and the ray's closest approach
@@ -183,6 +205,7 @@ void check_ray(const Torus& torus, const Ray& ray, double t_min, double t_max, S
     return;
   }
   check_hints(torus, ray, t_min, t_max, expected, n_exp, got, n_got, st);
+  check_float(torus, ray, t_min, t_max, expected, n_exp, st);
   if (n_exp > 0 && n_got == 0) {
     ++st.misses;
     return;
@@ -219,6 +242,8 @@ void report(const std::string& name, const Stats& st) {
               name.c_str(), st.rays, st.misses, st.false_hits, st.wrong, st.max_error,
               100.0 * double(st.fallbacks) / double(std::max(st.rays, 1L)), st.hinted,
               100.0 * double(st.hint_certified) / double(std::max(st.hinted, 1L)));
+  std::printf("float %s: rays %ld, misses %ld, false %ld, wrong %ld (|dt| > %.0e S)\n", name.c_str(), st.rays,
+              st.float_misses, st.float_false_hits, st.float_wrong, float_depth_tolerance);
   EXPECT_EQ(st.misses, 0);
   EXPECT_EQ(st.false_hits, 0);
   EXPECT_EQ(st.wrong, 0);
