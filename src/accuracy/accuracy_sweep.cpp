@@ -256,6 +256,36 @@ void sweep_gouraud(const Sweep& s) {
   }
 }
 
+// Every renderer on one chart (knob "renderers"): each one's default and its
+// anti-aliasing settings, all against the analytic ground truth, timed per image as a
+// user waits for one (a process per image for the peers): the reference's samples,
+// POV-Ray's anti-aliasing (its own root finder), Blender's one run per scene, the GL
+// child's sample passes on its default mesh.
+void add_renderers_chart(AccuracyReport& report) {
+  const auto wanted = [](const AccuracyPoint& p) -> std::string {
+    if (p.knob == "samples") return "reference";
+    if (p.knob == "povray" && p.setting.find("sturm") == std::string::npos) return "povray";
+    if (p.knob == "blender-vs-analytic" && p.setting == "per process") return "blender";
+    if (p.knob == "opengl-vs-analytic" &&
+        (p.setting == "per process" || p.setting.find(" passes") != std::string::npos))
+      return "opengl";
+    return "";
+  };
+  std::vector<AccuracyPoint> chart;
+  bool peers = false;  // the chart needs a renderer besides the reference
+  for (const AccuracyPoint& p : report.points) {
+    const std::string renderer = wanted(p);
+    if (renderer.empty()) continue;
+    peers = peers || renderer != "reference";
+    AccuracyPoint c = p;
+    c.knob = "renderers";
+    c.setting = renderer + " " + (p.setting == "per process" ? "default" : p.setting);
+    c.table_only = false;
+    chart.push_back(std::move(c));
+  }
+  if (peers) report.points.insert(report.points.end(), chart.begin(), chart.end());
+}
+
 void check_options(const AccuracyOptions& o) {
   if (o.repeats < 1 || o.peer_repeats < 1)
     throw InputError("bench accuracy: --repeats must be >= 1, got " + std::to_string(o.repeats));
@@ -307,6 +337,7 @@ AccuracyReport run_accuracy_study(const Scene& scene, const AccuracyOptions& opt
   if (wanted("specular-model")) sweep_specular_model(sweep);
   if (wanted("gouraud")) sweep_gouraud(sweep);
   bench_detail::run_peers(base, truth.image, options, report);
+  add_renderers_chart(report);
   return report;
 }
 

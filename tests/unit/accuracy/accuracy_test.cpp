@@ -283,6 +283,17 @@ TEST(AccuracyPeers, PovrayTimeSplitsIntoStartupAndRender) {
     EXPECT_DOUBLE_EQ(p.startup_s() + p.render_s, p.time.median_s) << p.setting;
   }
   EXPECT_GT(povray_points, 0);
+  // One chart with every renderer: the reference's samples and POV-Ray's anti-aliasing,
+  // the same measurements under the knob "renderers".
+  int reference = 0, povray = 0;
+  for (const AccuracyPoint& p : r.points) {
+    if (p.knob != "renderers") continue;
+    reference += p.setting.rfind("reference ", 0) == 0;
+    povray += p.setting.rfind("povray ", 0) == 0;
+    EXPECT_EQ(p.setting.find("sturm"), std::string::npos);
+  }
+  EXPECT_EQ(reference, 5);
+  EXPECT_EQ(povray, 3);  // 1 spp, AA1 n=2, n=3
 }
 
 TEST(AccuracyOutput, JsonParsesAndMatchesThePoints) {
