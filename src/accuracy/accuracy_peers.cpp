@@ -102,6 +102,9 @@ void run_peer(const BackendEntry& entry, const Scene& base, const Image& truth,
   for (const AccuracyVariant& v : variants) {
     BackendSettings settings;
     settings.mode = v.mode;
+    // One process per scene (POV-Ray's terms as frames of one run, not four runs side by
+    // side): the renderer's own times then add up within the run's wall time.
+    settings.processes = 1;
     const std::unique_ptr<Backend> backend = create_backend(name, settings);
     const std::string label = name + " " + v.setting;
     if (!backend->expressibility(v.scene).any()) {

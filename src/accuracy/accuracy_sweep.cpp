@@ -329,11 +329,20 @@ AccuracyReport run_accuracy_study(const Scene& scene, const AccuracyOptions& opt
            std::find(options.knobs.begin(), options.knobs.end(), knob) != options.knobs.end();
   };
   const Sweep sweep{base, options, truth.image, report};
+  const bool analytic = std::any_of(base.objects.begin(), base.objects.end(),
+                                    [](const TorusObject& o) { return !o.tessellation; });
+  const auto applies = [&](const std::string& knob) {
+    if (!wanted(knob)) return false;
+    if (analytic) return true;
+    report.notes.push_back(knob + ": every object is a mesh, and the knob varies how analytic tori are "
+                                  "solved; not measured");
+    return false;
+  };
   if (wanted("samples")) sweep_samples(sweep);
   if (wanted("tessellation")) sweep_tessellation(sweep);
-  if (wanted("solver") || wanted("solver-isolated"))
-    sweep_solver(sweep, wanted("solver"), wanted("solver-isolated"));
-  if (wanted("precision")) sweep_precision(sweep);
+  const bool solver = applies("solver"), isolated = applies("solver-isolated");
+  if (solver || isolated) sweep_solver(sweep, solver, isolated);
+  if (applies("precision")) sweep_precision(sweep);
   if (wanted("specular-model")) sweep_specular_model(sweep);
   if (wanted("gouraud")) sweep_gouraud(sweep);
   bench_detail::run_peers(base, truth.image, options, report);

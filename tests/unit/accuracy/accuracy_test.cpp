@@ -187,6 +187,19 @@ TEST(AccuracySweep, MatchedBlinnIsCloserThanUnmatched) {
             find_point(r, "specular-model", "blinn n (unmatched)")->find("specular", "all")->rms);
 }
 
+// A scene of meshes only: the knobs of the analytic solver do not apply and say so.
+TEST(AccuracySweep, KnobsThatDoNotApplyAreSkippedWithTheReason) {
+  Scene meshes = tiny_scene();
+  for (TorusObject& o : meshes.objects) o.tessellation = Tessellation{16, 8};
+  AccuracyOptions o = tiny_options();
+  o.knobs = {"samples", "solver", "precision"};
+  const AccuracyReport r = run_accuracy_study(meshes, o);
+  for (const AccuracyPoint& p : r.points) EXPECT_EQ(p.knob, "samples");
+  int skipped = 0;
+  for (const std::string& note : r.notes) skipped += note.find("every object is a mesh") != std::string::npos;
+  EXPECT_EQ(skipped, 2);
+}
+
 TEST(AccuracySweep, BadOptionsAreInputErrors) {
   AccuracyOptions o = tiny_options();
   o.knobs = {"no-such-knob"};
