@@ -146,3 +146,8 @@ add_test(NAME cli.own_renderer_steps
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/own_renderer.sh ${adsx} ${src} $<TARGET_FILE:adsx-tracer>)
 set_tests_properties(cli.own_renderer_steps PROPERTIES LABELS "integration;cli;examples" TIMEOUT 300
                      SKIP_RETURN_CODE 77)
+
+# adsx bench accuracy on a scene no golden scene resembles (docs/accuracy.md): every
+# knob and every installed peer has rows with a time, an error and a front.
+add_test(NAME cli.accuracy_unseen_scene COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/accuracy_unseen_scene.sh ${adsx})
+set_tests_properties(cli.accuracy_unseen_scene PROPERTIES LABELS "integration;cli;accuracy" TIMEOUT 600)
