@@ -103,9 +103,10 @@ Knobs and what is held fixed:
   (\`adsx render --precision float\`): each analytic torus's rays moved to object space
   and solved in float by the same frame and closed form, Newton-polished, without the
   double solver's certificates; shadow rays start 1e-5 of the object's size off the
-  surface (float's root accuracy, ten times over). Meshes, the camera ray and the
-  shading stay double. Float runs the scalar path, so its time is not what a float SIMD
-  path would cost; the note counts the pixels whose coverage float and double disagree on.
+  surface (float's root accuracy, ten times over); the light loop at the hits runs in
+  float too. Meshes and the camera ray stay double. Float runs the scalar path, so its
+  time is not what a float SIMD path would cost; the note counts the pixels whose
+  coverage float and double disagree on.
 
 MD
   for scene in "${scenes[@]}"; do

@@ -1,7 +1,7 @@
 #pragma once
 // The torus hit test in single precision: what the reference's intersection costs and
 // loses in float, for the accuracy study's precision knob and `adsx render --precision
-// float` (never the default). Conventions as geometry/torus.h (object space, the torus
+// float` (never the default; render/float_lane.h is the shading's half). Conventions as geometry/torus.h (object space, the torus
 // around +y, t along the ray as given), in float throughout: the same frame (origin
 // moved to the point closest to the centre, lengths divided by R + r; here with plain
 // float products), the same depressed quartic and the same closed form

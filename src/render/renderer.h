@@ -22,10 +22,10 @@
 
 namespace adsx {
 
-// The arithmetic of the intersection (docs/accuracy.md, "precision"). float64 is the
+// The arithmetic of the reference (docs/accuracy.md, "precision"). float64 is the
 // reference. float32: each analytic torus's rays (primary and shadow) are moved to
-// object space and solved in float (geometry/torus_float.h); meshes, the camera ray and
-// the shading stay double, the shading starting from the float hit.
+// object space and solved in float (geometry/torus_float.h), and the light loop at its
+// hits runs in float (render/float_lane.h); meshes and the camera ray stay double.
 enum class Precision { float64, float32 };
 
 struct RenderOptions {

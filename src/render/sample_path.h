@@ -5,6 +5,7 @@
 // docs/model.md, specialised at compile time on the effect set F (KernelFlag).
 // lane_path.h is the same path in lanes and gives the same bits. Internal to src/render.
 
+#include "render/float_lane.h"
 #include "render/light_loop.h"
 #include "geometry/torus_float.h"
 #include "render/prepared.h"
@@ -96,25 +97,29 @@ constexpr LightEffects light_effects(unsigned flags) {
 
 // The light loop of the model (light_loop.h) at one point p with facing normal n, seen
 // from direction v; adds into terms.diffuse and terms.specular.
-template <unsigned F>
+// L: the double lane (ScalarShadingLane), or Precision::float32's (float_lane.h).
+template <unsigned F, class L = light_loop::ScalarShadingLane>
 void add_lights(const Prepared& prep, const PreparedMaterial& mat, const Vec3& p, const Vec3& n,
                 const Vec3& v, double offset, AdsTerms& terms, std::int64_t& shadow_rays) {
   using namespace light_loop;
-  using L = ScalarShadingLane;
+  using D = typename L::D;
   constexpr LightEffects effects = light_effects(F);
-  const V3<double> p3 = v3(p), n3 = v3(n), v3_eye = v3(v);
-  V3<double> diffuse = v3(terms.diffuse), specular = v3(terms.specular);
+  const auto in = [](const Vec3& a) { return V3<D>{D(a.x), D(a.y), D(a.z)}; };
+  const auto out = [](const V3<D>& a) { return Vec3(double(a.x), double(a.y), double(a.z)); };
+  const V3<D> p3 = in(p), n3 = in(n), v3_eye = in(v);
+  V3<D> diffuse = in(terms.diffuse), specular = in(terms.specular);
   for (const ShadingLight& light : mat.lights) {
     LightSight<L> sight = light_sight<L>(light, p3, n3);
-    const double factor = light_factor<L>(effects, light, sight);
+    const D factor = light_factor<L>(effects, light, sight);
     if constexpr ((F & k_shadows) != 0) {
-      if (sight.lit && occluded(prep, p, n, vec3(sight.l), sight.distance, offset, shadow_rays))
+      if (sight.lit &&
+          occluded(prep, p, n, out(sight.l), double(sight.distance), offset, shadow_rays))
         continue;
     }
     add_light<L>(effects, mat.shininess, light, sight, factor, n3, v3_eye, diffuse, specular);
   }
-  terms.diffuse = vec3(diffuse);
-  terms.specular = vec3(specular);
+  terms.diffuse = out(diffuse);
+  terms.specular = out(specular);
 }
 
 // Gouraud shading of a mesh hit: the light loop at the triangle's three vertices (each
@@ -162,6 +167,9 @@ void shade_sample(const Prepared& prep, const Ray& ray, const SampleHit& hit, Sh
                                                   : shadow_offset(obj, ray, hit);
   if (prep.gouraud && obj.mesh)
     add_lights_gouraud<F>(prep, obj, mat, ray, hit.mesh_hit, offset, out.terms, shadow_rays);
+  else if (prep.float32 && !obj.mesh)  // the light loop in float from the float hit
+    add_lights<F, light_loop::FloatShadingLane>(prep, mat, ray.at(hit.t), n, v, offset, out.terms,
+                                                shadow_rays);
   else
     add_lights<F>(prep, mat, ray.at(hit.t), n, v, offset, out.terms, shadow_rays);
 }
