@@ -273,9 +273,14 @@ void add_renderers_chart(AccuracyReport& report) {
   };
   std::vector<AccuracyPoint> chart;
   bool peers = false;  // the chart needs a renderer besides the reference
+  std::vector<std::string> partial;  // renderers that leave a term out: no combined error
   for (const AccuracyPoint& p : report.points) {
     const std::string renderer = wanted(p);
     if (renderer.empty()) continue;
+    if (p.find("combined", "all") == nullptr) {
+      if (std::find(partial.begin(), partial.end(), renderer) == partial.end()) partial.push_back(renderer);
+      continue;
+    }
     peers = peers || renderer != "reference";
     AccuracyPoint c = p;
     c.knob = "renderers";
@@ -283,6 +288,9 @@ void add_renderers_chart(AccuracyReport& report) {
     c.table_only = false;
     chart.push_back(std::move(c));
   }
+  for (const std::string& renderer : partial)
+    report.notes.push_back("renderers: " + renderer + " renders only some terms of this scene (no combined "
+                           "error), so it is not on the chart");
   if (peers) report.points.insert(report.points.end(), chart.begin(), chart.end());
 }
 

@@ -4,6 +4,7 @@
 
 #include "accuracy/accuracy.h"
 #include "accuracy/pareto.h"
+#include "backends/registry.h"
 #include "common/scratch.h"
 #include "core/error.h"
 #include "exporters/common/process.h"
@@ -340,6 +341,34 @@ TEST(AccuracyOutput, GnuplotScriptDrawsTheFrontInTimeOrder) {
   const std::string gp = accuracy_gnuplot_script(r, "k", "r.csv", "k.png");
   EXPECT_NE(gp.find("$front << EOD\n1,0.1\n4,0.001\nEOD\n"), std::string::npos) << gp;
   EXPECT_NE(gp.find("set logscale xy"), std::string::npos);
+}
+
+// A renderer that leaves terms out (OpenGL has no shadows) has no combined error: it
+// stays off the renderers chart, with a note, while the reference is on it.
+TEST(AccuracyPeers, ARendererThatLeavesTermsOutIsNotOnTheChart) {
+  if (create_backend("opengl")->version().empty()) {
+    const char* v = std::getenv("ADSX_REQUIRE_RENDERERS");
+    if (v && std::string(v) == "1") FAIL() << "no OpenGL (adsx-gl and Mesa)";
+    GTEST_SKIP() << "no OpenGL (adsx-gl and Mesa)";
+  }
+  Scene scene = tiny_scene("shadowed");
+  scene.effects.shadows = true;
+  AccuracyOptions o = tiny_options();
+  o.knobs = {"samples"};
+  o.peers = {"opengl"};
+  o.peer_repeats = 1;
+  o.scratch_directory = adsx::testing::scratch_path("accuracy-partial");
+  const AccuracyReport r = run_accuracy_study(scene, o);
+  int on_chart = 0;
+  for (const AccuracyPoint& p : r.points)
+    if (p.knob == "renderers") {
+      EXPECT_EQ(p.setting.rfind("opengl", 0), std::string::npos) << p.setting;
+      ++on_chart;
+    }
+  int notes = 0;
+  for (const std::string& note : r.notes) notes += note.find("renderers: opengl") != std::string::npos;
+  EXPECT_EQ(notes, 1);
+  EXPECT_EQ(on_chart, 0);  // the reference alone makes no chart
 }
 
 }  // namespace
