@@ -159,9 +159,7 @@ std::vector<float> coverage_pixels(const Prepared& prep, const Rgb& ambient) {
   std::vector<float> pixels((spp + 1) * channel::count, 0.0f);
   AdsTerms sum;  // write_tile_rows' sums: each covered sample's terms added in turn
   for (std::size_t covered = 1; covered <= spp; ++covered) {
-    sum.ambient += ambient;
-    sum.diffuse += Rgb(0.0);
-    sum.specular += Rgb(0.0);
+    sum.ambient += ambient;  // diffuse and specular stay 0, as 0 + 0 in write_tile_rows
     pixel_from_sums(sum, static_cast<int>(covered), inv_spp, &pixels[covered * channel::count]);
   }
   return pixels;

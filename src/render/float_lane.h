@@ -36,14 +36,7 @@ inline bool operator>=(F32 a, F32 b) { return a.v >= b.v; }
 inline bool operator==(F32 a, F32 b) { return a.v == b.v; }
 
 // The lane type of light_loop.h for one point in float.
-struct FloatShadingLane {
-  using D = F32;
-  using M = bool;
-  static M mask(bool c) { return c; }
-  static bool any(M m) { return m; }
-  static M both(M a, M b) { return a && b; }
-  static M and_not(M a, M b) { return a && !b; }
-  static D select(M m, D a, D b) { return m ? a : b; }
+struct FloatShadingLane : OnePointLane<F32> {
   static D sqrt(D x) { return F32::of(std::sqrt(x.v)); }
   // highlight_power: c^n, 0 for c = 0 and n > 0.
   static D highlight_power(D c, double shininess, bool) {

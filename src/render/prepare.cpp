@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace adsx::render_detail {
 
@@ -46,17 +47,19 @@ ShadingLight shading_light(const Light& light, const Material& m) {
   return s;
 }
 
-// Prepared::coverage_only's conditions.
-bool coverage_only(const Scene& scene, const TunedRenderOptions& options, const Prepared& prep) {
+// Prepared::coverage_only's conditions: when they hold, the one ambient term every
+// covered sample has; else nothing.
+std::optional<Rgb> coverage_ambient(const Scene& scene, const TunedRenderOptions& options,
+                                    const Prepared& prep) {
   const Effects effects = options.force_effects.value_or(scene.effects);
   if (!options.coverage_primary_rays || options.extra_channels || prep.float32 || effects.diffuse ||
       effects.specular || options.solver != TorusSolver::robust || prep.objects.empty())
-    return false;
-  if (!effects.ambient) return true;  // every term is 0: which object is met cannot matter
+    return std::nullopt;
+  if (!effects.ambient) return Rgb(0.0);  // every term is 0: which object is met cannot matter
   const Rgb& first = prep.materials[prep.objects.front().material].ambient;
   for (const PreparedObject& obj : prep.objects)
-    if (prep.materials[obj.material].ambient != first) return false;
-  return true;
+    if (prep.materials[obj.material].ambient != first) return std::nullopt;
+  return first;
 }
 
 }  // namespace
@@ -113,11 +116,9 @@ Prepared prepare(const Scene& scene, const TunedRenderOptions& options) {
     for (const Light& light : scene.lights) p.lights.push_back(shading_light(light, m));
     prep.materials.push_back(std::move(p));
   }
-  prep.coverage_only = coverage_only(scene, options, prep);
-  if (prep.coverage_only) {
-    const bool ambient = options.force_effects.value_or(scene.effects).ambient;
-    prep.coverage_pixels = coverage_pixels(
-        prep, ambient ? prep.materials[prep.objects.front().material].ambient : Rgb(0.0));
+  if (const std::optional<Rgb> ambient = coverage_ambient(scene, options, prep)) {
+    prep.coverage_only = true;
+    prep.coverage_pixels = coverage_pixels(prep, *ambient);
   }
   return prep;
 }

@@ -102,8 +102,8 @@ struct TileScratch {
   std::vector<std::uint8_t> covered;  // the coverage-only path's answers, 1 per sample
 };
 
-// The tile's rectangle, clipped to the image; true when render_tile has nothing to trace
-// (no object can reach it: the tile keeps or gets zeros, its rays counted).
+// True when the tile [x0, x1) × [y0, y1) has nothing to trace (no object can reach it):
+// it keeps or gets zeros, its rays counted.
 bool empty_tile(const Prepared& prep, int x0, int y0, int x1, int y1, const Target& target,
                 ThreadTotals& totals) {
   if (!prep.skip_empty_tiles || !tile_misses_everything(prep, x0, y0, x1, y1)) return false;

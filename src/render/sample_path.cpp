@@ -41,10 +41,7 @@ bool intersect_sample(const Prepared& prep, const Ray& ray, const SampleHit* nea
     const PreparedObject& obj = prep.objects[k];
     if (culled(obj, ray, nearest)) continue;
     // The object-space ray keeps t: dir is transformed without renormalising.
-    const Ray local = obj.object_from_world.apply(ray);
-    if (obj.mesh) {
-      intersect_mesh(obj, static_cast<int>(k), local, nearest, hit);
-    } else if (prep.float32) {
+    if (prep.float32 && !obj.mesh) {  // Precision::float32: the ray moved and solved in float
       const RayF local_f = float_ray(obj, ray);
       if (const std::optional<float> t =
               intersect_torus_float(obj.torus, local_f, 0.0f, static_cast<float>(nearest))) {
@@ -52,6 +49,11 @@ bool intersect_sample(const Prepared& prep, const Ray& ray, const SampleHit* nea
         hit.object = static_cast<int>(k);
         hit.p_object = Vec3(local_f.origin + *t * local_f.dir);
       }
+      continue;
+    }
+    const Ray local = obj.object_from_world.apply(ray);
+    if (obj.mesh) {
+      intersect_mesh(obj, static_cast<int>(k), local, nearest, hit);
     } else {
       const bool hinted = prep.coherent && near && near->object == static_cast<int>(k);
       TorusSolveInfo info;

@@ -33,14 +33,20 @@ inline D dot(const V3<D>& a, const V3<D>& b) {
 inline V3<double> v3(const Vec3& a) { return {a.x, a.y, a.z}; }
 inline Vec3 vec3(const V3<double>& a) { return {a.x, a.y, a.z}; }
 
-struct ScalarLane {
-  using D = double;
+// The lane operations of one point whose values are T (a bool mask); the lane type adds
+// sqrt. ScalarLane is the double one; render/float_lane.h has a float one.
+template <class T>
+struct OnePointLane {
+  using D = T;
   using M = bool;
   static M mask(bool c) { return c; }
   static bool any(M m) { return m; }
   static M both(M a, M b) { return a && b; }
   static M and_not(M a, M b) { return a && !b; }
   static D select(M m, D a, D b) { return m ? a : b; }
+};
+
+struct ScalarLane : OnePointLane<double> {
   static D sqrt(D x) { return std::sqrt(x); }
 };
 
