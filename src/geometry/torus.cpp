@@ -33,116 +33,27 @@ inline void sort_small(double* v, int n) {
     for (int j = i; j > 0 && v[j] < v[j - 1]; --j) std::swap(v[j], v[j - 1]);
 }
 
-struct Frame {
-  Vec3 pc;                  // closest point to the centre, divided by S
-  Vec3 u;                   // unit direction
-  double R = 0, r = 0;      // radii divided by S
-  double R2_minus_r2 = 0;   // (R − r)(R + r), exact for a horn torus
-  double t_c = 0;           // ray parameter of pc
-  double t_per_s = 0;       // ray-parameter units per scaled unit, S / |dir|
-  double lo = 0, hi = 0;    // search interval in s
-  double p = 0, q = 0, c0 = 0;  // depressed quartic s^4 + p s^2 + q s + c0
+// The scalar frame: torus_detail.h's make_frame for one double, with its torus.
+struct Frame : FrameLanes<double> {
+  TorusScalars k;
 };
 
-// f from the point p(s) in the factored form F1·F2, F1 = (ρ−R)² + y² − r² (the tube),
-// F2 = (ρ+R)² + y² − r² (positive unless the torus is a spindle). Near the tube F1 has
-// absolute error ~1e-16·r·S instead of the polynomial's ~1e-16·S⁴. Near the axis
-// (horn and spindle cusps) (ρ∓R)² − r² would cancel; there the equivalent
-// ρ(ρ ∓ 2R) + y² + (R−r)(R+r) keeps every term small.
 inline double geometric_f(const Frame& fr, double s) {
-  const Vec3 p = fr.pc + s * fr.u;
-  const double rho = std::sqrt(p.x * p.x + p.z * p.z);
-  const double y2 = p.y * p.y;
-  if (rho < 0.5 * fr.R) {
-    const double c = y2 + fr.R2_minus_r2;
-    return (rho * (rho - 2.0 * fr.R) + c) * (rho * (rho + 2.0 * fr.R) + c);
-  }
-  const double r2 = fr.r * fr.r;
-  const double a = rho - fr.R, b = rho + fr.R;
-  return (a * a + y2 - r2) * (b * b + y2 - r2);
+  return torus_detail::geometric_f<double, bool, ScalarLanes>(fr.k, fr, s);
 }
 
 inline double poly_f(const Frame& fr, double s) {
   const double s2 = s * s;
   return (s2 + fr.p) * s2 + fr.q * s + fr.c0;
 }
-inline double poly_df(const Frame& fr, double s) { return (4.0 * s * s + 2.0 * fr.p) * s + fr.q; }
 
 // Builds the local frame; false when no root can lie in (t_min, t_max).
 bool make_frame(const Torus& torus, const Ray& ray, double t_min, double t_max, Frame& fr) {
-  const double R = torus.major_radius, r = torus.minor_radius;
-  const double S = R + r;
-  const Vec3& o = ray.origin;
-  const Vec3& d = ray.dir;
-  const double d2 = glm::dot(d, d);
-  if (!(d2 > 0.0) || !(S > 0.0) || !(r >= 0.0) || !(R >= 0.0)) return false;
-
-  fr.t_c = -glm::dot(o, d) / d2;
-  // Cheap sphere rejection with the plainly rounded pc, whose error is at most ~4ε|o|
-  // per component; the margin 1e-14·|o|·|pc| covers the resulting error in |pc|².
-  {
-    const Vec3 pc_plain = o + fr.t_c * d;
-    const double m_plain = glm::dot(pc_plain, pc_plain);
-    const double margin = 1e-14 * std::sqrt(glm::dot(o, o) * m_plain) + bound_pad * S * S;
-    if (!(m_plain - S * S <= margin)) return false;  // also rejects NaN
-  }
-  Vec3 pc;
-  for (int i = 0; i < 3; ++i) {
-    double hi, lo, sum, err;
-    two_prod(fr.t_c, d[i], hi, lo);
-    two_sum(o[i], hi, sum, err);
-    pc[i] = sum + (err + lo);
-  }
-  const double len = std::sqrt(d2);
-  const double inv_S = 1.0 / S;
-  const double inv_len = 1.0 / len;
-  fr.u = d * inv_len;
-  fr.pc = pc * inv_S;
-  fr.R = R * inv_S;
-  fr.r = r * inv_S;
-  fr.t_per_s = S / len;
-  fr.R2_minus_r2 = (fr.R - fr.r) * (fr.R + fr.r);
-
-  // Bounding sphere of radius R + r (= 1 up to rounding).
-  const double B = fr.R + fr.r;
-  const double m = glm::dot(fr.pc, fr.pc);
-  const double h2 = B * B - m;
-  if (!(h2 > -bound_pad)) return false;  // also rejects NaN
-  const double h = std::sqrt(std::max(h2, 0.0));
-  double lo = -h - bound_pad, hi = h + bound_pad;
-  // Slab |y| <= r.
-  const double uy = fr.u.y, py = fr.pc.y;
-  if (uy != 0.0) {
-    const double inv_uy = 1.0 / uy;
-    double a = (-fr.r - py) * inv_uy, b = (fr.r - py) * inv_uy;
-    if (a > b) std::swap(a, b);
-    lo = std::max(lo, a - bound_pad);
-    hi = std::min(hi, b + bound_pad);
-  } else if (std::abs(py) > fr.r + bound_pad) {
-    return false;
-  }
-  // The caller's range; (t − t_c) is exact enough: its rounding is ~1e-16·t.
-  const double s_per_t = len * inv_S;
-  lo = std::max(lo, (t_min - fr.t_c) * s_per_t);
-  hi = std::min(hi, (t_max - fr.t_c) * s_per_t);
-  if (!(lo < hi)) return false;
-  // Hole: ρ² is convex along the ray, so both ends inside ρ < R − r means the whole
-  // segment is. The margin 1e-12 is far above the ~1e-16 rounding of ρ².
-  if (fr.R > fr.r) {
-    const double hole2 = (fr.R - fr.r) * (fr.R - fr.r) - bound_pad;
-    const Vec3 a = fr.pc + lo * fr.u, b = fr.pc + hi * fr.u;
-    if (a.x * a.x + a.z * a.z < hole2 && b.x * b.x + b.z * b.z < hole2) return false;
-  }
-  fr.lo = lo;
-  fr.hi = hi;
-
-  // Depressed quartic (pc·u = 0): p = 2(m − R² − r²) + 4R²u_y², q = 8R² y_c u_y,
-  // c0 = f(pc) in the factored form.
-  const double R2 = fr.R * fr.R, r2 = fr.r * fr.r;
-  fr.p = 2.0 * (m - R2 - r2) + 4.0 * R2 * uy * uy;
-  fr.q = 8.0 * R2 * py * uy;
-  fr.c0 = geometric_f(fr, 0.0);
-  return true;
+  if (!solvable(torus)) return false;
+  fr.k = torus_scalars(torus);
+  const double o[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
+  const double d[3] = {ray.dir.x, ray.dir.y, ray.dir.z};
+  return torus_detail::make_frame<double, bool, ScalarLanes>(fr.k, o, d, t_min, t_max, fr);
 }
 
 struct ClosedForm {

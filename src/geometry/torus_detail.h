@@ -7,6 +7,10 @@
 
 #include <cmath>
 
+// The frame's functions are inlined into every caller: each packet variant's copy keeps
+// its own instruction set, and a packet's vectors stay in registers.
+#define ADSX_FRAME_INLINE __attribute__((always_inline)) inline
+
 namespace adsx::torus_detail {
 
 // Slack added to the sphere/slab search interval (scaled units). The torus lies inside
@@ -94,6 +98,182 @@ inline void two_sum(T a, T b, T& s, T& e) {
   e = (a - (s - bb)) + (b - bb);
 }
 
+// The per-torus scalars of the frame, for the scalar solver and every packet alike.
+struct TorusScalars {
+  double S, inv_S, R, r, R2_minus_r2, B, hole2, sphere_pad, slab_limit;
+  double two_R, r2, R2, p_R2_4, q_R2_8;
+  bool has_hole;
+};
+
+// False for a torus no ray can hit (the radii negative, both zero or NaN).
+inline bool solvable(const Torus& torus) {
+  const double R = torus.major_radius, r = torus.minor_radius;
+  return R + r > 0.0 && r >= 0.0 && R >= 0.0;
+}
+
+inline TorusScalars torus_scalars(const Torus& torus) {
+  TorusScalars k;
+  const double R = torus.major_radius, r = torus.minor_radius;
+  k.S = R + r;
+  k.inv_S = 1.0 / k.S;
+  k.R = R * k.inv_S;
+  k.r = r * k.inv_S;
+  k.R2_minus_r2 = (k.R - k.r) * (k.R + k.r);  // exact for a horn torus
+  k.B = k.R + k.r;                             // bounding sphere radius (1 up to rounding)
+  k.has_hole = k.R > k.r;
+  // The margin 1e-12 is far above the ~1e-16 rounding of ρ² (the hole test).
+  k.hole2 = (k.R - k.r) * (k.R - k.r) - bound_pad;
+  k.sphere_pad = bound_pad * k.S * k.S;
+  k.slab_limit = k.r + bound_pad;
+  k.two_R = 2.0 * k.R;
+  k.r2 = k.r * k.r;
+  k.R2 = k.R * k.R;
+  k.p_R2_4 = 4.0 * k.R2;
+  k.q_R2_8 = 8.0 * k.R2;
+  return k;
+}
+
+// A ray's local frame (T = double, or one vector of a packet's lanes): origin moved to
+// pc, the point closest to the torus centre, lengths divided by S, so the quartic is
+// already depressed.
+template <typename T>
+struct FrameLanes {
+  T pcx, pcy, pcz;  // closest point to the centre, divided by S
+  T ux, uy, uz;     // unit direction
+  T t_c;            // ray parameter of pc
+  T t_per_s;        // ray-parameter units per scaled unit, S / |dir|
+  T lo, hi;         // search interval in s
+  T p, q, c0;       // depressed quartic s^4 + p s^2 + q s + c0
+};
+
+// The lane operations the frame and the certificates need. Lanes supplies not_(mask),
+// any(mask), max, min, abs, sqrt and select(mask, a, b), and `scalar`: true for one
+// double, where a branch is cheaper than computing both sides and where a rejected ray
+// returns at once (a packet's lanes all run to the end). Both forms give each lane the
+// same value bit for bit.
+struct ScalarLanes {
+  static constexpr bool scalar = true;
+  static bool not_(bool m) { return !m; }
+  static bool any(bool m) { return m; }
+  static double max(double a, double b) { return a < b ? b : a; }
+  static double min(double a, double b) { return b < a ? b : a; }
+  static double abs(double x) { return std::fabs(x); }
+  static double sqrt(double x) { return std::sqrt(x); }
+  static double select(bool m, double a, double b) { return m ? a : b; }
+};
+
+// f at s from the point p(s) in the factored form F1·F2, F1 = (ρ−R)² + y² − r² (the
+// tube), F2 = (ρ+R)² + y² − r² (positive unless the torus is a spindle). Near the tube
+// F1 has absolute error ~1e-16·r·S instead of the polynomial's ~1e-16·S⁴. Near the axis
+// (horn and spindle cusps) (ρ∓R)² − r² would cancel; there the equivalent
+// ρ(ρ ∓ 2R) + y² + (R−r)(R+r) keeps every term small.
+template <typename T, typename Mask, typename Lanes>
+ADSX_FRAME_INLINE T geometric_f(const TorusScalars& k, const FrameLanes<T>& fr, T s) {
+  const T px = fr.pcx + s * fr.ux, py = fr.pcy + s * fr.uy, pz = fr.pcz + s * fr.uz;
+  const T rho = Lanes::sqrt(px * px + pz * pz);
+  const T y2 = py * py;
+  const auto near_axis = [&]() __attribute__((always_inline)) {
+    const T c = y2 + k.R2_minus_r2;
+    return (rho * (rho - k.two_R) + c) * (rho * (rho + k.two_R) + c);
+  };
+  const auto tube = [&]() __attribute__((always_inline)) {
+    const T a = rho - k.R, b = rho + k.R;
+    return (a * a + y2 - k.r2) * (b * b + y2 - k.r2);
+  };
+  const Mask axis = static_cast<Mask>(rho < 0.5 * k.R);
+  if constexpr (Lanes::scalar) {
+    return axis ? near_axis() : tube();
+  } else {
+    return Lanes::select(axis, near_axis(), tube());
+  }
+}
+
+template <typename T>
+ADSX_FRAME_INLINE T poly_df(const FrameLanes<T>& fr, T s) {
+  return (4.0 * s * s + 2.0 * fr.p) * s + fr.q;
+}
+
+// Builds the local frame of the ray o + t·d; the lanes it keeps, the others cannot have
+// a root in (t_min, t_max). The torus must be solvable(). pc comes from error-free
+// products so that it stays on the double ray even for far cameras. Bounds: the sphere
+// of radius R + r, the slab |y| <= r and the hole cylinder. Always inline: out of line a
+// packet's many vector arguments and results would go through memory.
+template <typename T, typename Mask, typename Lanes>
+ADSX_FRAME_INLINE Mask make_frame(const TorusScalars& k, const T o[3], const T d[3], double t_min,
+                                  T t_max, FrameLanes<T>& fr) {
+  const T d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  Mask keep = static_cast<Mask>(d2 > 0.0);
+  if constexpr (Lanes::scalar) if (!keep) return keep;
+  fr.t_c = -(o[0] * d[0] + o[1] * d[1] + o[2] * d[2]) / d2;
+  // Cheap sphere rejection with the plainly rounded pc, whose error is at most ~4ε|o|
+  // per component; the margin 1e-14·|o|·|pc| covers the resulting error in |pc|².
+  {
+    const T px = o[0] + fr.t_c * d[0], py = o[1] + fr.t_c * d[1], pz = o[2] + fr.t_c * d[2];
+    const T m_plain = px * px + py * py + pz * pz;
+    const T oo = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
+    const T margin = 1e-14 * Lanes::sqrt(oo * m_plain) + k.sphere_pad;
+    keep &= static_cast<Mask>(m_plain - k.S * k.S <= margin);  // also rejects NaN
+    if constexpr (Lanes::scalar) if (!keep) return keep;
+  }
+  T pc[3];
+  for (int i = 0; i < 3; ++i) {
+    T hi, lo, sum, err;
+    two_prod(fr.t_c, d[i], hi, lo);
+    two_sum(o[i], hi, sum, err);
+    pc[i] = sum + (err + lo);
+  }
+  const T len = Lanes::sqrt(d2);
+  const T inv_len = 1.0 / len;
+  fr.ux = d[0] * inv_len;
+  fr.uy = d[1] * inv_len;
+  fr.uz = d[2] * inv_len;
+  fr.pcx = pc[0] * k.inv_S;
+  fr.pcy = pc[1] * k.inv_S;
+  fr.pcz = pc[2] * k.inv_S;
+  fr.t_per_s = k.S / len;
+
+  // Bounding sphere.
+  const T m = fr.pcx * fr.pcx + fr.pcy * fr.pcy + fr.pcz * fr.pcz;
+  const T h2 = k.B * k.B - m;
+  keep &= static_cast<Mask>(h2 > -bound_pad);  // also rejects NaN
+  if constexpr (Lanes::scalar) if (!keep) return keep;
+  const T h = Lanes::sqrt(Lanes::max(h2, T{} + 0.0));
+  T lo = -h - bound_pad, hi = h + bound_pad;
+  // Slab |y| <= r; a direction in the plane y = 0 keeps the sphere's interval or misses.
+  {
+    const Mask slanted = static_cast<Mask>(fr.uy != 0.0);
+    const T inv_uy = 1.0 / fr.uy;
+    const T a = (-k.r - fr.pcy) * inv_uy, b = (k.r - fr.pcy) * inv_uy;
+    const Mask swap = static_cast<Mask>(a > b);
+    const T first = Lanes::select(swap, b, a), second = Lanes::select(swap, a, b);
+    lo = Lanes::select(slanted, Lanes::max(lo, first - bound_pad), lo);
+    hi = Lanes::select(slanted, Lanes::min(hi, second + bound_pad), hi);
+    keep &= slanted | Lanes::not_(static_cast<Mask>(Lanes::abs(fr.pcy) > k.slab_limit));
+  }
+  // The caller's range; (t − t_c) is exact enough: its rounding is ~1e-16·t.
+  const T s_per_t = len * k.inv_S;
+  lo = Lanes::max(lo, (t_min - fr.t_c) * s_per_t);
+  hi = Lanes::min(hi, (t_max - fr.t_c) * s_per_t);
+  keep &= static_cast<Mask>(lo < hi);
+  if constexpr (Lanes::scalar) if (!keep) return keep;
+  // Hole: ρ² is convex along the ray, so both ends inside ρ < R − r means the whole
+  // segment is.
+  if (k.has_hole) {
+    const T ax = fr.pcx + lo * fr.ux, az = fr.pcz + lo * fr.uz;
+    const T bx = fr.pcx + hi * fr.ux, bz = fr.pcz + hi * fr.uz;
+    keep &= Lanes::not_(static_cast<Mask>(ax * ax + az * az < k.hole2) &
+                        static_cast<Mask>(bx * bx + bz * bz < k.hole2));
+  }
+  fr.lo = lo;
+  fr.hi = hi;
+  // Depressed quartic (pc·u = 0): p = 2(m − R² − r²) + 4R²u_y², q = 8R² y_c u_y,
+  // c0 = f(pc) in the factored form.
+  fr.p = 2.0 * (m - k.R2 - k.r2) + k.p_R2_4 * fr.uy * fr.uy;
+  fr.q = k.q_R2_8 * fr.pcy * fr.uy;
+  fr.c0 = geometric_f<T, Mask, Lanes>(k, fr, T{} + 0.0);
+  return keep;
+}
+
 // The coherent path's certificate data for a root s of s⁴ + p s² + q s + c0 searched
 // from lo: f = (x − s)·g + rem with g = x³ + b2 x² + b1 x + b0, g on [lo, s] in the
 // Bernstein basis (beta), and the bound gamma that g must keep from 0. abs is |·| for T.
@@ -155,17 +335,9 @@ inline Mask quartic_changes_sign(T p, T q, T c0, T a, T b, Mask need) {
 
 // The Bernstein certificates, one source for the scalar solver and the packet path:
 // T is double with Mask bool (Lanes = ScalarLanes), or a packet's vector with its lane
-// mask (torus_packet_impl.h's PacketLanes). Lanes supplies not_(mask), any(mask) and
-// max(a, b), abs(x) and select(mask, a, b). Both halves of a split are decided for
+// mask (torus_packet_impl.h's PacketLanes). Both halves of a split are decided for
 // every lane, and the split runs while any lane still needs it, so the answer per lane
 // is the scalar one.
-struct ScalarLanes {
-  static bool not_(bool m) { return !m; }
-  static bool any(bool m) { return m; }
-  static double max(double a, double b) { return a < b ? b : a; }
-  static double abs(double x) { return std::fabs(x); }
-  static double select(bool m, double a, double b) { return m ? a : b; }
-};
 
 // True where the quartic with Bernstein coefficients beta (degree 4) on an interval
 // exceeds margin on all of it: the ends are values, the hull bounds the rest; else both

@@ -3,12 +3,12 @@
 //   ADSX_PACKET_NAMESPACE  the variant's namespace (each is compiled with other flags,
 //                          so nothing here may be shared between them: no ODR clash),
 //   ADSX_SIMD_WIDTH        doubles per vector (8, 4 or 2), for core/simd.h.
-// Every function mirrors one of torus.cpp's (named in its comment) operation for
-// operation: the same expressions in the same order, a branch replaced by computing
-// both sides and selecting per lane. What can be one source already is, templated on
-// the lane type in torus_detail.h (the exact products, the Bernstein forms and
-// certificates, the hit certificate's samples); keep the rest in step: the packet unit
-// tests compare the two bit for bit.
+// The frame (make_frame, geometric_f) and the certificates are torus.cpp's own source,
+// templated on the lane type in torus_detail.h; what is left here is the packet's
+// schedule: the hinted Newton rounds of polish_root for all vectors in lockstep, the
+// range checks, and sorting lanes into answers. Those mirror torus.cpp's functions
+// (named in each comment) operation for operation, a branch replaced by computing both
+// sides and selecting per lane; the packet unit tests compare the two bit for bit.
 // This file calls no inline function shared with other translation units (no glm, no
 // std::optional): such a function could be emitted here with this variant's
 // instruction set and chosen by the linker for the whole program.
@@ -26,96 +26,22 @@ using namespace torus_detail;
 
 constexpr int W = simd_width;
 
-// The per-torus scalars of torus.cpp's Frame, computed by the same expressions.
-struct TorusScalars {
-  double S, inv_S, R, r, R2_minus_r2, B, hole2, sphere_pad, slab_limit;
-  double two_R, r2, R2, p_R2_4, q_R2_8;
-  bool has_hole;
+// The lane operations of torus_detail.h's frame and certificates, for W lanes.
+struct PacketLanes {
+  static constexpr bool scalar = false;
+  static vmask not_(vmask m) { return ~m; }
+  static bool any(vmask m) { return adsx::any(m); }
+  static vdouble max(vdouble a, vdouble b) { return vmax(a, b); }
+  static vdouble min(vdouble a, vdouble b) { return vmin(a, b); }
+  static vdouble abs(vdouble x) { return vabs(x); }
+  static vdouble sqrt(vdouble x) { return vsqrt(x); }
+  static vdouble select(vmask m, vdouble a, vdouble b) { return adsx::select(m, a, b); }
 };
 
-// make_frame's per-lane state (Frame), for W lanes.
-struct FrameW {
-  vdouble pcx, pcy, pcz, ux, uy, uz;
-  vdouble t_c, t_per_s, lo, hi, p, q, c0;
-};
+using FrameW = FrameLanes<vdouble>;
 
-// geometric_f.
 inline vdouble geometric_f(const TorusScalars& k, const FrameW& fr, vdouble s) {
-  const vdouble px = fr.pcx + s * fr.ux, py = fr.pcy + s * fr.uy, pz = fr.pcz + s * fr.uz;
-  const vdouble rho = vsqrt(px * px + pz * pz);
-  const vdouble y2 = py * py;
-  const vdouble c = y2 + k.R2_minus_r2;
-  const vdouble near_axis = (rho * (rho - k.two_R) + c) * (rho * (rho + k.two_R) + c);
-  const vdouble a = rho - k.R, b = rho + k.R;
-  const vdouble tube = (a * a + y2 - k.r2) * (b * b + y2 - k.r2);
-  return select(ADSX_CMP(rho < 0.5 * k.R), near_axis, tube);
-}
-
-inline vdouble poly_df(const FrameW& fr, vdouble s) { return (4.0 * s * s + 2.0 * fr.p) * s + fr.q; }
-
-// make_frame for W lanes; returns the lanes it keeps (the others cannot have a root).
-// Always inline: both certify variants call it, and out of line its many vector
-// arguments and results would go through memory.
-ADSX_SIMD_INLINE vmask make_frame(const TorusScalars& k, const vdouble o[3], const vdouble d[3],
-                                  double t_min, vdouble t_max, FrameW& fr) {
-  const vdouble d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-  vmask keep = ADSX_CMP(d2 > 0.0);
-  fr.t_c = -(o[0] * d[0] + o[1] * d[1] + o[2] * d[2]) / d2;
-  {
-    const vdouble px = o[0] + fr.t_c * d[0], py = o[1] + fr.t_c * d[1], pz = o[2] + fr.t_c * d[2];
-    const vdouble m_plain = px * px + py * py + pz * pz;
-    const vdouble oo = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
-    const vdouble margin = 1e-14 * vsqrt(oo * m_plain) + k.sphere_pad;
-    keep &= ADSX_CMP(m_plain - k.S * k.S <= margin);
-  }
-  vdouble pc[3];
-  for (int i = 0; i < 3; ++i) {
-    vdouble hi, lo, sum, err;
-    two_prod(fr.t_c, d[i], hi, lo);
-    two_sum(o[i], hi, sum, err);
-    pc[i] = sum + (err + lo);
-  }
-  const vdouble len = vsqrt(d2);
-  const vdouble inv_len = 1.0 / len;
-  fr.ux = d[0] * inv_len;
-  fr.uy = d[1] * inv_len;
-  fr.uz = d[2] * inv_len;
-  fr.pcx = pc[0] * k.inv_S;
-  fr.pcy = pc[1] * k.inv_S;
-  fr.pcz = pc[2] * k.inv_S;
-  fr.t_per_s = k.S / len;
-
-  const vdouble m = fr.pcx * fr.pcx + fr.pcy * fr.pcy + fr.pcz * fr.pcz;
-  const vdouble h2 = k.B * k.B - m;
-  keep &= ADSX_CMP(h2 > -bound_pad);
-  const vdouble h = vsqrt(vmax(h2, splat(0.0)));
-  vdouble lo = -h - bound_pad, hi = h + bound_pad;
-  // Slab |y| <= r.
-  const vmask slanted = ADSX_CMP(fr.uy != 0.0);
-  {
-    const vdouble inv_uy = 1.0 / fr.uy;
-    const vdouble a = (-k.r - fr.pcy) * inv_uy, b = (k.r - fr.pcy) * inv_uy;
-    const vmask swap = ADSX_CMP(a > b);
-    const vdouble first = select(swap, b, a), second = select(swap, a, b);
-    lo = select(slanted, vmax(lo, first - bound_pad), lo);
-    hi = select(slanted, vmin(hi, second + bound_pad), hi);
-    keep &= slanted | ~ADSX_CMP(vabs(fr.pcy) > k.slab_limit);
-  }
-  const vdouble s_per_t = len * k.inv_S;
-  lo = vmax(lo, (t_min - fr.t_c) * s_per_t);
-  hi = vmin(hi, (t_max - fr.t_c) * s_per_t);
-  keep &= ADSX_CMP(lo < hi);
-  if (k.has_hole) {
-    const vdouble ax = fr.pcx + lo * fr.ux, az = fr.pcz + lo * fr.uz;
-    const vdouble bx = fr.pcx + hi * fr.ux, bz = fr.pcz + hi * fr.uz;
-    keep &= ~(ADSX_CMP(ax * ax + az * az < k.hole2) & ADSX_CMP(bx * bx + bz * bz < k.hole2));
-  }
-  fr.lo = lo;
-  fr.hi = hi;
-  fr.p = 2.0 * (m - k.R2 - k.r2) + k.p_R2_4 * fr.uy * fr.uy;
-  fr.q = k.q_R2_8 * fr.pcy * fr.uy;
-  fr.c0 = geometric_f(k, fr, splat(0.0));
-  return keep;
+  return torus_detail::geometric_f<vdouble, vmask, PacketLanes>(k, fr, s);
 }
 
 constexpr int N = torus_packet_lanes / W;  // vectors per packet
@@ -156,15 +82,6 @@ void polish_roots(const TorusScalars& k, VectorState v[N], vmask running[N], vma
   }
 }
 
-// The lane operations of torus_detail.h's Bernstein certificates.
-struct PacketLanes {
-  static vmask not_(vmask m) { return ~m; }
-  static bool any(vmask m) { return adsx::any(m); }
-  static vdouble max(vdouble a, vdouble b) { return vmax(a, b); }
-  static vdouble abs(vdouble x) { return vabs(x); }
-  static vdouble select(vmask m, vdouble a, vdouble b) { return adsx::select(m, a, b); }
-};
-
 // first_root_certified.
 vmask first_root_certified(const FrameW& fr, vdouble s) {
   return first_root_certified_on<vdouble, vmask, PacketLanes>(fr.p, fr.q, fr.c0, fr.lo, s);
@@ -180,27 +97,6 @@ vmask certified_hit(const FrameW& fr, vmask need) {
   return certified_hit_on<vdouble, vmask, PacketLanes>(fr.p, fr.q, fr.c0, fr.lo, fr.hi, need);
 }
 
-TorusScalars torus_scalars(const Torus& torus) {
-  TorusScalars k;
-  const double R = torus.major_radius, r = torus.minor_radius;
-  k.S = R + r;
-  k.inv_S = 1.0 / k.S;
-  k.R = R * k.inv_S;
-  k.r = r * k.inv_S;
-  k.R2_minus_r2 = (k.R - k.r) * (k.R + k.r);
-  k.B = k.R + k.r;
-  k.has_hole = k.R > k.r;
-  k.hole2 = (k.R - k.r) * (k.R - k.r) - bound_pad;
-  k.sphere_pad = bound_pad * k.S * k.S;
-  k.slab_limit = k.r + bound_pad;
-  k.two_R = 2.0 * k.R;
-  k.r2 = k.r * k.r;
-  k.R2 = k.R * k.R;
-  k.p_R2_4 = 4.0 * k.R2;
-  k.q_R2_8 = 8.0 * k.R2;
-  return k;
-}
-
 // make_frame for one vector, then hinted_first_root's start (its Newton rounds run for
 // all vectors at once, in polish_roots). Without Hinted, no lane has a hint.
 template <bool Hinted>
@@ -213,7 +109,7 @@ void frame_vector(const TorusScalars& k, const TorusRayPacket& packet, int first
   }
   const vdouble t_max = load(packet.t_max + first);
   const vmask asked = mask_from_bits(packet.active >> first);
-  v.framed = asked & make_frame(k, o, d, t_min, t_max, v.fr);
+  v.framed = asked & torus_detail::make_frame<vdouble, vmask, PacketLanes>(k, o, d, t_min, t_max, v.fr);
   if (!Hinted) {
     v.hinted = vmask{};
     v.s = vdouble{};
@@ -267,8 +163,7 @@ void certify(const Torus& torus, const TorusRayPacket& packet, double t_min,
   out.undecided = 0;
   out.certified = 0;
   out.blocked = 0;
-  const double R = torus.major_radius, r = torus.minor_radius;
-  if (!(R + r > 0.0) || !(r >= 0.0) || !(R >= 0.0)) return;  // make_frame's torus check
+  if (!solvable(torus)) return;
   const TorusScalars k = torus_scalars(torus);
   VectorState v[N];
   vmask running[N], converged[N];

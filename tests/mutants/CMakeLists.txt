@@ -57,8 +57,8 @@ endfunction()
 
 # The packet's own code: the bit-for-bit comparison with the scalar query must catch a
 # change at the level of one rounding.
-adsx_mutant(NAME packet_p_rounding HEADER geometry/torus_packet_impl.h
-  FROM "fr.p = 2.0 * (m - k.R2 - k.r2)" TO "fr.p = 2.0 * (m - (k.R2 + k.r2))"
+adsx_mutant(NAME packet_t_rounding HEADER geometry/torus_packet_impl.h
+  FROM "v.t = fr.t_c + v.s * fr.t_per_s;" TO "v.t = fr.t_c + v.s / (1.0 / fr.t_per_s);"
   FAILS "TorusPacket.EveryVariantAnswersBitForBitAsTheScalarQuery")
 adsx_mutant(NAME packet_first_root_unchecked HEADER geometry/torus_packet_impl.h
   FROM "if (any(certified)) certified &= first_root_certified(fr, v.s);" TO ""
@@ -67,8 +67,13 @@ adsx_mutant(NAME packet_undecided_as_miss HEADER geometry/torus_packet_impl.h
   FROM "if (any(undecided)) undecided &= ~certified_miss(v.fr);" TO "undecided = vmask{};"
   FAILS "TorusPacket.EveryVariantAnswersBitForBitAsTheScalarQuery")
 
-# The certificates shared by the scalar solver and the packets (geometry/torus_detail.h):
-# the comparison with the scalar query cannot see these, the solver's own tests must.
+# The frame and the certificates shared by the scalar solver and the packets
+# (geometry/torus_detail.h): the comparison with the scalar query cannot see these, the
+# solver's own tests must.
+adsx_mutant(NAME frame_hole_too_wide HEADER geometry/torus_detail.h
+  FROM "k.hole2 = (k.R - k.r) * (k.R - k.r) - bound_pad;"
+  TO "k.hole2 = (k.R - k.r) * (k.R - k.r) + 0.05;"
+  FAILS "Torus.*")
 adsx_mutant(NAME miss_margin_negative HEADER geometry/torus_detail.h
   FROM "constexpr double miss_margin = 1e-12;" TO "constexpr double miss_margin = -1e-3;"
   FAILS "Torus.MissCertificateNeverHidesARoot")
