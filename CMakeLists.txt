@@ -119,6 +119,8 @@ add_subdirectory(src/accuracy)
 add_subdirectory(src/cli)
 # The examples of a user's own renderer (docs/own-renderer.md), run by the tests.
 add_subdirectory(examples/tracer)
+# cmake --install and the Debian package (docs/install.md).
+include(cmake/install.cmake)
 if(ADSX_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

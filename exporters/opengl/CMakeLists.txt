@@ -12,7 +12,6 @@ find_path(ADSX_GL_HEADERS GL/glext.h)
 if(OpenGL_EGL_FOUND AND ADSX_GL_HEADERS)
   add_executable(adsx-gl helper/main.cpp helper/egl.cpp helper/gl_api.cpp helper/job.cpp helper/draw.cpp)
   target_link_libraries(adsx-gl PRIVATE OpenGL::EGL nlohmann_json::nlohmann_json adsx_config)
-  target_compile_definitions(adsx_opengl PRIVATE ADSX_GL_HELPER_PATH="$<TARGET_FILE:adsx-gl>")
   # Whatever uses the backend may run the helper: build it first.
   add_dependencies(adsx_opengl adsx-gl)
 else()

@@ -3,6 +3,7 @@
 #include "exporters/opengl/backend.h"
 
 #include "core/error.h"
+#include "core/own_files.h"
 #include "exporters/common/format.h"
 #include "exporters/opengl/gl_job.h"
 #include "exporters/opengl/runner.h"
@@ -48,18 +49,10 @@ Fault fault_from_name(const std::string& name) {
   return f;
 }
 
-// The helper: the one next to the running program (an installed adsx), else this build's.
+// The helper adsx-gl: beside the program (the build tree) or in PREFIX/lib/adsx.
 std::string default_helper() {
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path beside = self.parent_path() / "adsx-gl";
-    if (::access(beside.c_str(), X_OK) == 0) return beside.string();
-  }
-#ifdef ADSX_GL_HELPER_PATH
-  if (::access(ADSX_GL_HELPER_PATH, X_OK) == 0) return ADSX_GL_HELPER_PATH;
-#endif
-  return "";
+  const std::string path = own_helper("adsx-gl");
+  return !path.empty() && ::access(path.c_str(), X_OK) == 0 ? path : "";
 }
 
 class OpenglBackend final : public Backend {

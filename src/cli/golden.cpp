@@ -22,7 +22,7 @@ namespace adsx::cli {
 namespace {
 
 struct GoldenArgs {
-  std::string suite = std::string(ADSX_SOURCE_DIR) + "/golden/suite.json";
+  std::string suite;   // --suite as given, then the file locate_suite found
   std::string images;  // "" → <suite dir>/images
   std::string filter;
   std::string backend;  // "" → all
@@ -31,9 +31,29 @@ struct GoldenArgs {
   bool only_failing = false;
 };
 
+// The suite file in use, said on the first line of the output.
+void locate(GoldenArgs& a) {
+  const SuiteLocation where = locate_suite(a.suite, std::filesystem::current_path().string());
+  std::cout << "suite: " << where.path << " (" << where.how << ")" << std::endl;
+  a.suite = where.path;
+}
+
 std::string images_dir(const GoldenArgs& a) {
   if (!a.images.empty()) return a.images;
   return (std::filesystem::path(a.suite).parent_path() / "images").string();
+}
+
+// An update writes only inside the suite's own folder: another project's goldens, or
+// adsx's own, are never touched by a run meant for this suite.
+std::string images_dir_to_write(const GoldenArgs& a) {
+  namespace fs = std::filesystem;
+  const fs::path suite_dir = fs::weakly_canonical(fs::path(a.suite).parent_path());
+  const fs::path images = fs::weakly_canonical(fs::absolute(images_dir(a)));
+  const fs::path inside = images.lexically_relative(suite_dir);
+  if (inside.empty() || *inside.begin() == "..")
+    throw InputError("--images: " + images.string() + " is outside the suite's folder " + suite_dir.string() +
+                     " (golden update writes only there)");
+  return images.string();
 }
 
 std::vector<std::string> backends(const GoldenArgs& a) {
@@ -75,7 +95,8 @@ bool require_renderers() {
   return require && std::string(require) == "1";
 }
 
-int run_check(const GoldenArgs& a) {
+int run_check(GoldenArgs a) {
+  locate(a);
   GoldenCheckOptions options;
   options.images_dir = images_dir(a);
   options.backends = backends(a);
@@ -110,12 +131,13 @@ std::string update_command(const GoldenArgs& a) {
   return cmd;
 }
 
-int run_update(const GoldenArgs& a) {
+int run_update(GoldenArgs a) {
   if (std::getenv("CI"))  // before any rendering; update_goldens checks it too
     throw InputError("golden update: refused because CI is set (goldens are updated by a person, then reviewed)");
-  const Scratch scratch(a.scratch);
+  locate(a);
   GoldenUpdateOptions options;
-  options.images_dir = images_dir(a);
+  options.images_dir = images_dir_to_write(a);
+  const Scratch scratch(a.scratch);
   options.scratch_dir = scratch.path();
   options.backends = backends(a);
   options.only_failing = a.only_failing;
@@ -132,8 +154,8 @@ int run_update(const GoldenArgs& a) {
 }
 
 void add_common(CLI::App* sub, GoldenArgs& a) {
-  sub->add_option("--suite", a.suite, "The suite file")->capture_default_str();
-  sub->add_option("--images", a.images, "The golden store (default: <suite dir>/images)");
+  sub->add_option("--suite", a.suite, suite_option_help);
+  sub->add_option("--images", a.images, "The golden store (default: <suite dir>/images; update: inside the suite's folder)");
   sub->add_option("--filter", a.filter, "Only cases whose scene name matches this glob");
   sub->add_option("--backend", a.backend, "Only these backends (comma-separated: " + backend_name_list() + ", name:mode)");
   sub->add_option("--scratch", a.scratch, "Directory for renders (default: a temporary one)");
@@ -143,7 +165,7 @@ void add_common(CLI::App* sub, GoldenArgs& a) {
 
 void setup_golden(CLI::App& app, int& result) {
   auto args = std::make_shared<GoldenArgs>();
-  auto* golden = app.add_subcommand("golden", "Check or update the golden images (golden/images)");
+  auto* golden = app.add_subcommand("golden", "Check or update the golden images (golden/images beside the suite file)");
   golden->require_subcommand(1);
   auto* check = golden->add_subcommand("check", "Compare fresh reference renders with every stored golden");
   add_common(check, *args);

@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   CLI::App app{"adsx: cross-validation harness for the ambient/diffuse/specular lighting model"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print help for every verb");
+  app.set_version_flag("--version", std::string("adsx ") + ADSX_VERSION,
+                       "Print the adsx version (adsx version: also its libraries')");
   int result = exit_ok;
 #ifdef ADSX_VERB_RENDER
   setup_render(app, result);
@@ -57,11 +59,19 @@ int main(int argc, char** argv) {
 #ifdef ADSX_VERB_BENCH
   setup_bench(app, result);
 #endif
+#ifdef ADSX_VERB_INIT
+  setup_init(app, result);
+#endif
+#ifdef ADSX_VERB_COMPLETION
+  setup_completion(app, result);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);  // prints CLI11's message

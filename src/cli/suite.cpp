@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -34,7 +35,7 @@ struct SuiteArgs {
   int jobs = 2 * static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string shard;
   std::string out = "suite-out";
-  std::string suite = std::string(ADSX_SOURCE_DIR) + "/golden/suite.json";
+  std::string suite;  // --suite as given: "", "builtin" or a file (locate_suite)
 };
 
 std::string command_line(const SuiteArgs& a) {
@@ -45,7 +46,10 @@ std::string command_line(const SuiteArgs& a) {
   return cmd;
 }
 
-int run_suite_verb(const SuiteArgs& args) {
+int run_suite_verb(SuiteArgs args) {
+  const SuiteLocation where = locate_suite(args.suite, std::filesystem::current_path().string());
+  std::cerr << "suite: " << where.path << " (" << where.how << ")" << std::endl;
+  args.suite = where.path;
   SuiteRunOptions options;
   const std::vector<std::string> specs =
       args.backends.empty() ? std::vector<std::string>{} : parse_backend_list(args.backends, "--backends");
@@ -76,7 +80,7 @@ int run_suite_verb(const SuiteArgs& args) {
 
 void setup_suite(CLI::App& app, int& result) {
   auto args = std::make_shared<SuiteArgs>();
-  auto* sub = app.add_subcommand("suite", "Run the conformance suite (golden/suite.json)");
+  auto* sub = app.add_subcommand("suite", "Run the conformance suite (the nearest golden/suite.json)");
   sub->add_option("--backends", args->backends,
                   "Comma-separated backends (" + backend_name_list() + ", name:mode); default: every backend the cases name");
   sub->add_option("--filter", args->filter, "Only cases whose scene name matches this glob");
@@ -85,7 +89,7 @@ void setup_suite(CLI::App& app, int& result) {
   sub->add_option("--shard", args->shard, "K/N: only cases with index mod N == K-1");
   sub->add_option("--out", args->out, "Output directory (results.json, junit.xml, index.html)")
       ->capture_default_str();
-  sub->add_option("--suite", args->suite, "The suite file")->capture_default_str();
+  sub->add_option("--suite", args->suite, suite_option_help);
 
   // adsx suite merge --out DIR SHARD_DIR...: one report from the shards' --out dirs.
   auto shards = std::make_shared<std::vector<std::string>>();

@@ -36,6 +36,11 @@ inline void add_compression_option(CLI::App* sub, ExrCompression& compression) {
       ->capture_default_str();
 }
 
+// --suite of the verbs that read a suite file (suite/suite.h, locate_suite).
+constexpr const char* suite_option_help =
+    "The suite file; default: the nearest golden/suite.json in the current folder or above it; "
+    "'builtin': adsx's own suite";
+
 void setup_render(CLI::App& app, int& result);
 void setup_validate(CLI::App& app, int& result);
 void setup_version(CLI::App& app, int& result);
@@ -46,5 +51,7 @@ void setup_trace(CLI::App& app, int& result);
 void setup_suite(CLI::App& app, int& result);
 void setup_golden(CLI::App& app, int& result);
 void setup_bench(CLI::App& app, int& result);
+void setup_init(CLI::App& app, int& result);
+void setup_completion(CLI::App& app, int& result);
 
 }  // namespace adsx::cli

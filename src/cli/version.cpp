@@ -13,7 +13,7 @@ void setup_version(CLI::App& app, int& result) {
   sub->callback([&result] {
     std::cout << "adsx " << ADSX_VERSION << "\n"
               << "OpenEXR " << openexr_version() << "\n"
-              << "OpenImageIO " << oiio_version() << " (plugin)\n"
+              << "OpenImageIO " << oiio_version() << " (plugin " << oiio_plugin_path() << ")\n"
               << "GLM " << GLM_VERSION_MAJOR << "." << GLM_VERSION_MINOR << "."
               << GLM_VERSION_PATCH << "." << GLM_VERSION_REVISION << "\n";
     result = exit_ok;

@@ -3,13 +3,13 @@ add_library(adsx_image STATIC image_io.cpp components.cpp oiio_plugin_loader.cpp
 adsx_module_headers(adsx_image image)
 target_link_libraries(adsx_image PUBLIC adsx_core
                       PRIVATE OpenEXR::OpenEXR PNG::PNG ${CMAKE_DL_LIBS})
-# OpenImageIO as a plugin, loaded on first use (oiio_plugin.h), next to the adsx binary.
+# OpenImageIO as a plugin, loaded on first use (oiio_plugin.h), next to the adsx binary
+# (installed: PREFIX/lib/adsx).
 add_library(adsx_oiio MODULE oiio_plugin.cpp)
 target_include_directories(adsx_oiio PRIVATE ${CMAKE_BINARY_DIR}/include/adsx_image)
 target_link_libraries(adsx_oiio PRIVATE adsx_config OpenImageIO::OpenImageIO)
 set_target_properties(adsx_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
                       CXX_VISIBILITY_PRESET hidden)
-target_compile_definitions(adsx_image PRIVATE ADSX_OIIO_PLUGIN_PATH="$<TARGET_FILE:adsx_oiio>")
 # Whatever links adsx_image may load the plugin: build it first.
 add_dependencies(adsx_image adsx_oiio)
 # The ASan build only: OpenImageIO and its ~100 dependencies load at start-up, as a

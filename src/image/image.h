@@ -168,5 +168,7 @@ void write_file_atomic(const std::string& path, const std::string& bytes,
 // "2.4.7".
 std::string openexr_version();
 std::string oiio_version();
+// The file the OpenImageIO plugin was loaded from (loading it if need be).
+std::string oiio_plugin_path();
 
 }  // namespace adsx

@@ -1,6 +1,7 @@
 // Finds and loads libadsx_oiio.so (image/oiio_plugin.h).
 
 #include "core/error.h"
+#include "core/own_files.h"
 #include "image/oiio_plugin.h"
 
 #include <dlfcn.h>
@@ -22,10 +23,12 @@ constexpr const char* plugin_file = "libadsx_oiio.so";
 std::vector<std::string> candidates() {
   std::vector<std::string> paths;
   if (const char* env = std::getenv("ADSX_OIIO_PLUGIN"); env && *env) paths.emplace_back(env);
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) paths.push_back((exe.parent_path() / plugin_file).string());
-  paths.emplace_back(ADSX_OIIO_PLUGIN_PATH);  // the build tree
+  // Beside the program (the build tree) or in PREFIX/lib/adsx (installed).
+  const std::string dir = program_dir();
+  if (!dir.empty()) {
+    paths.push_back((fs::path(dir) / plugin_file).string());
+    paths.push_back((fs::path(dir) / ".." / "lib" / "adsx" / plugin_file).lexically_normal().string());
+  }
   return paths;
 }
 
@@ -60,6 +63,14 @@ const AdsxOiioApi& load_oiio_plugin(const std::vector<std::string>& paths) {
 const AdsxOiioApi& oiio_plugin() {
   static const AdsxOiioApi& api = load_oiio_plugin(candidates());  // a throw: tried again
   return api;
+}
+
+std::string oiio_plugin_path() {
+  Dl_info info{};
+  if (dladdr(&oiio_plugin(), &info) == 0 || !info.dli_fname) return "";
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(info.dli_fname, ec);
+  return ec ? info.dli_fname : canonical.string();
 }
 
 }  // namespace adsx

@@ -69,6 +69,18 @@ struct SuiteFile {
 SuiteFile parse_suite(const std::string& json_text, const std::string& file);
 SuiteFile load_suite(const std::string& path);
 
+// Which suite file a verb uses, from its --suite option (suite_file.cpp):
+//   ""         the nearest golden/suite.json in `cwd` or a folder above it, as git finds
+//              its repository (a user's project, never adsx's own by surprise);
+//   "builtin"  adsx's own suite (core/own_files.h: the source tree or PREFIX/share/adsx);
+//   else       that file.
+// InputError when there is none, saying how to make or name one.
+struct SuiteLocation {
+  std::string path;  // absolute, lexically normal
+  std::string how;   // "found in …", "builtin", "--suite": for the verb's first line
+};
+SuiteLocation locate_suite(const std::string& option, const std::string& cwd);
+
 // Cases whose name matches the glob (`*`, `?`, `[...]` as in fnmatch); "" keeps all.
 std::vector<SuiteCase> filter_cases(const std::vector<SuiteCase>& cases, const std::string& glob);
 // Shard k of n (1-based): the cases with index mod n == k - 1 in name order. Throws

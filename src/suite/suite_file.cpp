@@ -2,6 +2,8 @@
 
 #include "suite/suite.h"
 
+#include "core/own_files.h"
+
 #include "backends/registry.h"
 #include "core/error.h"
 #include "json/strict.h"
@@ -294,6 +296,28 @@ std::pair<int, int> parse_shard(const std::string& text) {
   } catch (const std::exception&) {
     throw InputError("--shard: expected K/N with 1 <= K <= N, got \"" + text + "\"");
   }
+}
+
+SuiteLocation locate_suite(const std::string& option, const std::string& cwd) {
+  namespace fs = std::filesystem;
+  if (option == "builtin") {
+    const std::string data = own_data_dir();
+    if (data.empty())
+      throw InputError("--suite builtin: adsx's own suite is not installed beside this program (looked in " +
+                       (fs::path(program_dir()) / ".." / "share" / "adsx").lexically_normal().string() + ")");
+    return {(fs::path(data) / "golden" / "suite.json").string(), "builtin"};
+  }
+  if (!option.empty()) return {fs::absolute(option).lexically_normal().string(), "--suite"};
+  const fs::path start = fs::absolute(cwd).lexically_normal();
+  for (fs::path dir = start;; dir = dir.parent_path()) {
+    const fs::path candidate = dir / "golden" / "suite.json";
+    std::error_code ec;
+    if (fs::is_regular_file(candidate, ec)) return {candidate.string(), "the nearest golden/suite.json"};
+    if (dir == dir.root_path() || dir.parent_path() == dir) break;
+  }
+  throw InputError("no golden/suite.json in " + start.string() +
+                   " or any folder above it: make a project with `adsx init DIR`, name a file with "
+                   "--suite FILE, or run adsx's own suite with --suite builtin");
 }
 
 }  // namespace adsx

@@ -101,9 +101,14 @@ endforeach()
 
 # `adsx suite` input errors exit 3 and name what is wrong (docs/suite.md, "Exit codes").
 set(suite_out ${CMAKE_CURRENT_BINARY_DIR}/suite-cli)
-adsx_cli_test(suite_bad_shard 3 "--shard" ${adsx} suite --shard 3/2 --out ${suite_out})
-adsx_cli_test(suite_bad_backend 3 "unknown backend" ${adsx} suite --backends reference,mitsuba --out ${suite_out})
-adsx_cli_test(suite_no_match 3 "no case" ${adsx} suite --filter no-such-scene --out ${suite_out})
+adsx_cli_test(suite_bad_shard 3 "--shard" ${adsx} suite --suite builtin --shard 3/2 --out ${suite_out})
+adsx_cli_test(suite_bad_backend 3 "unknown backend" ${adsx} suite --suite builtin --backends reference,mitsuba --out ${suite_out})
+adsx_cli_test(suite_no_match 3 "no case" ${adsx} suite --suite ${suite_file} --filter no-such-scene --out ${suite_out})
+adsx_cli_test(suite_builtin_named 0 "suite: ${src}/golden/suite.json (builtin)"
+              ${adsx} suite --suite builtin --backends reference --filter blinn-phong --out ${suite_out})
+adsx_cli_test(init_into_file 3 "exists and is not a folder" ${adsx} init ${src}/README.md)
+adsx_cli_test(version_flag 0 "adsx ${PROJECT_VERSION}" ${adsx} --version)
+adsx_cli_test(completion_unknown_shell 2 "" ${adsx} completion fish)
 adsx_cli_test(suite_missing_file 3 "cannot read" ${adsx} suite --suite /nonexistent/suite.json --out ${suite_out})
 adsx_cli_test(suite_missing_reason 3 "/tolerance_sets/loose/default/fail/reason: missing reason"
               ${adsx} suite --suite ${src}/tests/unit/suite/data/missing-reason.json --out ${suite_out})
@@ -133,7 +138,7 @@ set_tests_properties(cli.trace_povray_agrees cli.trace_povray_sturm_agrees PROPE
 
 # adsx golden check needs no external renderer (docs/golden.md): PATH names nothing.
 add_test(NAME cli.golden_check_without_renderers
-         COMMAND env PATH=/nonexistent $<TARGET_FILE:adsx> golden check)
+         COMMAND env PATH=/nonexistent $<TARGET_FILE:adsx> golden check --suite builtin)
 set_tests_properties(cli.golden_check_without_renderers PROPERTIES LABELS "integration;cli;golden" TIMEOUT 300)
 # The suite's HTML report in headless chromium: not blank, matrix and images present.
 add_test(NAME cli.report_screenshot
@@ -151,3 +156,10 @@ set_tests_properties(cli.own_renderer_steps PROPERTIES LABELS "integration;cli;e
 # knob and every installed peer has rows with a time, an error and a front.
 add_test(NAME cli.accuracy_unseen_scene COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/accuracy_unseen_scene.sh ${adsx})
 set_tests_properties(cli.accuracy_unseen_scene PROPERTIES LABELS "integration;cli;accuracy" TIMEOUT 600)
+
+# Suite files follow the current folder; golden commands write only in theirs.
+add_test(NAME cli.suite_folders COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/suite_folders.sh ${adsx} ${src})
+set_tests_properties(cli.suite_folders PROPERTIES LABELS "integration;cli;golden" TIMEOUT 300)
+# cmake --install and the Debian package work without the build tree (docs/install.md).
+add_test(NAME package.install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(package.install PROPERTIES LABELS "integration;package" TIMEOUT 600 RESOURCE_LOCK build_tree)

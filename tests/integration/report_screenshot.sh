@@ -15,7 +15,7 @@ fi
 out=$(mktemp -d)
 profile=$(mktemp -d)
 trap 'rm -rf "$out" "$profile"' EXIT
-"$adsx" suite --backends reference --filter 'blinn-phong' --out "$out" >/dev/null 2>&1
+"$adsx" suite --suite builtin --backends reference --filter 'blinn-phong' --out "$out" >/dev/null 2>&1
 rc=$?
 [ $rc -eq 0 ] || { echo "adsx suite exited $rc" >&2; exit 1; }
 html=$out/index.html

@@ -10,10 +10,10 @@ dir=$(mktemp -d) || exit 1
 trap 'rm -rf "$dir"' EXIT
 fail() { echo "FAILED: $*"; exit 1; }
 
-"$adsx" suite --backends reference --out "$dir/one" > "$dir/one.log" 2>&1 || fail "one run: $(tail -1 "$dir/one.log")"
+"$adsx" suite --suite builtin --backends reference --out "$dir/one" > "$dir/one.log" 2>&1 || fail "one run: $(tail -1 "$dir/one.log")"
 all=() some=()
 for k in $(seq "$shards"); do
-  "$adsx" suite --backends reference --shard "$k/$shards" --out "$dir/shard$k" > "$dir/shard$k.log" 2>&1 ||
+  "$adsx" suite --suite builtin --backends reference --shard "$k/$shards" --out "$dir/shard$k" > "$dir/shard$k.log" 2>&1 ||
     fail "shard $k/$shards: $(tail -1 "$dir/shard$k.log")"
   all+=("$dir/shard$k")
   [ "$k" -lt "$shards" ] && some+=("$dir/shard$k")

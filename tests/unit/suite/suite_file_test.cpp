@@ -1,5 +1,6 @@
 // suite.json parsing, its errors (each naming the JSON pointer), filtering and sharding.
 
+#include "common/scratch.h"
 #include "core/error.h"
 #include "scene/load.h"
 #include "suite/suite.h"
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <set>
 
@@ -234,6 +236,58 @@ TEST(SuiteFile, BackendsAreSpecsOfTheRegistryInItsOrder) {
   EXPECT_NE(error_of(unknown).find("/cases/0/backends/mitsuba: unknown backend"), std::string::npos) << error_of(unknown);
   const std::string bad_mode = replaced(suite_text(), blender, R"("blender:cartoon": { "tolerances": "mesh-tight", "expect": "pass" })");
   EXPECT_NE(error_of(bad_mode).find("unknown mode 'cartoon'"), std::string::npos) << error_of(bad_mode);
+}
+
+// locate_suite: the nearest golden/suite.json at or above the current folder, as git
+// finds its repository; "builtin" is adsx's own; a named file is taken as it is.
+class LocateSuite : public ::testing::Test {
+ protected:
+  void SetUp() override { root_ = testing::fresh_dir("locate-suite"); }
+  std::string make_suite(const std::filesystem::path& project) {
+    std::filesystem::create_directories(project / "golden");
+    const std::string path = (project / "golden" / "suite.json").string();
+    std::ofstream(path) << "{}";
+    return path;
+  }
+  std::filesystem::path root_;
+};
+
+TEST_F(LocateSuite, FindsTheNearestSuiteWalkingUp) {
+  const std::string outer = make_suite(root_ / "outer");
+  const std::string inner = make_suite(root_ / "outer" / "inner");
+  std::filesystem::create_directories(root_ / "outer" / "inner" / "a" / "b");
+  std::filesystem::create_directories(root_ / "outer" / "side");
+  EXPECT_EQ(locate_suite("", (root_ / "outer" / "inner" / "a" / "b").string()).path, inner);
+  EXPECT_EQ(locate_suite("", (root_ / "outer" / "inner").string()).path, inner);
+  EXPECT_EQ(locate_suite("", (root_ / "outer" / "side").string()).path, outer);
+  EXPECT_EQ(locate_suite("", (root_ / "outer" / "golden").string()).path, outer);
+  EXPECT_EQ(locate_suite("", (root_ / "outer" / "side").string()).how, "the nearest golden/suite.json");
+}
+
+TEST_F(LocateSuite, NoSuiteAboveIsAnErrorNamingTheFolder) {
+  std::filesystem::create_directories(root_ / "empty");
+  const std::string start = (root_ / "empty").string();
+  try {
+    const SuiteLocation found = locate_suite("", start);
+    // Only when a folder above the temporary one has a suite of its own.
+    EXPECT_EQ(found.path.find(root_.string()), std::string::npos) << found.path;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no golden/suite.json in " + start + " or any folder above it"),
+              std::string::npos) << e.what();
+  }
+}
+
+TEST_F(LocateSuite, ANamedFileIsTakenAsGivenAndBuiltinIsAdsxsOwn) {
+  const std::string inner = make_suite(root_ / "p");
+  const SuiteLocation named = locate_suite("other/suite.json", (root_ / "p").string());
+  EXPECT_EQ(named.how, "--suite");
+  EXPECT_EQ(named.path, (std::filesystem::current_path() / "other" / "suite.json").lexically_normal().string());
+  // A test binary runs from the build tree, so "builtin" is the source tree's suite
+  // whatever folder it is asked from.
+  const SuiteLocation builtin = locate_suite("builtin", (root_ / "p").string());
+  EXPECT_EQ(builtin.how, "builtin");
+  EXPECT_EQ(builtin.path, std::string(ADSX_SOURCE_DIR) + "/golden/suite.json");
+  EXPECT_NE(builtin.path, inner);
 }
 
 }  // namespace

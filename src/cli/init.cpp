@@ -1,0 +1,103 @@
+// adsx init DIR: a new conformance project for a user's renderer, ready for `adsx suite`.
+// Copies adsx's project template (templates/project: the suite file, two backend files,
+// a README), two golden scenes and the textbook shaders into DIR; the renderer's backend
+// file runs adsx's example tracer until the user names their own command. Built in a
+// temporary folder beside DIR and renamed onto it, so DIR appears whole or not at all.
+// Exit 0, or 3 when DIR exists and is not empty or adsx's data folder is missing.
+
+#include "cli/verbs.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "image/image.h"
+#include "core/own_files.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <system_error>
+
+namespace adsx::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// What the project holds besides the template: (from, under adsx's data folder; to).
+struct Copied {
+  const char* from;
+  const char* to;
+};
+constexpr Copied copied[] = {
+    {"golden/scenes/phong-positional.json", "golden/scenes/phong-positional.json"},
+    {"golden/scenes/blinn-phong.json", "golden/scenes/blinn-phong.json"},
+    {"examples/shaders/textbook.vert", "shaders/textbook.vert"},
+    {"examples/shaders/phong.frag", "shaders/phong.frag"},
+};
+constexpr const char* tracer_placeholder = "@ADSX_TRACER@";
+
+void copy_into(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::create_directories(to.parent_path(), ec);
+  if (!ec) fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
+  if (ec) throw InputError(to.string() + ": cannot write: " + ec.message());
+}
+
+// The renderer's backend file with the example tracer's path filled in.
+void fill_in_tracer(const fs::path& file, const std::string& tracer) {
+  std::string text = read_text_file(file.string());
+  const std::size_t at = text.find(tracer_placeholder);
+  if (at == std::string::npos) return;
+  text.replace(at, std::string(tracer_placeholder).size(), tracer);
+  write_file_atomic(file.string(), text);
+}
+
+void check_target(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return;
+  if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": exists and is not a folder");
+  if (!fs::is_empty(dir, ec)) throw InputError(dir.string() + ": exists and is not empty (adsx init makes a new project)");
+}
+
+int run_init(const std::string& target) {
+  const fs::path dir = fs::absolute(target).lexically_normal();
+  check_target(dir);
+  const std::string data = own_data_dir();
+  if (data.empty() || !fs::is_directory(fs::path(data) / "templates" / "project"))
+    throw InputError("adsx init: adsx's project template is not installed beside this program (looked in " +
+                     (fs::path(program_dir()) / ".." / "share" / "adsx").lexically_normal().string() + ")");
+  const std::string tracer = own_helper("adsx-tracer");
+  const fs::path staging = dir.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + dir.filename().string());
+  std::error_code ec;
+  fs::remove_all(staging, ec);
+  try {
+    fs::create_directories(dir.parent_path(), ec);
+    fs::copy(fs::path(data) / "templates" / "project", staging, fs::copy_options::recursive, ec);
+    if (ec) throw InputError(staging.string() + ": cannot write: " + ec.message());
+    for (const Copied& c : copied) copy_into(fs::path(data) / c.from, staging / c.to);
+    fill_in_tracer(staging / "backends" / "my-renderer.json", tracer.empty() ? "/path/to/your/renderer" : tracer);
+    fs::rename(staging, dir, ec);  // onto a missing or empty folder
+    if (ec) throw InputError(dir.string() + ": cannot write: " + ec.message());
+  } catch (...) {
+    fs::remove_all(staging, ec);
+    throw;
+  }
+  std::cout << "adsx init: made " << dir.string() << ": 2 scenes, the suite golden/suite.json, backends/my-renderer.json ("
+            << (tracer.empty() ? "name your renderer's command in it" : "runs adsx's example tracer until you name your command")
+            << "), backends/my-shaders.json (shaders/*.vert, *.frag)\n"
+            << "next: cd " << target << " && adsx suite\n";
+  return exit_ok;
+}
+
+}  // namespace
+
+void setup_init(CLI::App& app, int& result) {
+  auto target = std::make_shared<std::string>();
+  auto* sub = app.add_subcommand("init", "Make a conformance project for your renderer in DIR (then: cd DIR && adsx suite)");
+  sub->add_option("dir", *target, "The new project's folder (missing or empty)")->required();
+  sub->callback([target, &result] { result = run_init(*target); });
+}
+
+}  // namespace adsx::cli
