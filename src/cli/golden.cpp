@@ -154,7 +154,7 @@ int run_update(GoldenArgs a) {
 }
 
 void add_common(CLI::App* sub, GoldenArgs& a) {
-  sub->add_option("--suite", a.suite, suite_option_help);
+  sub->add_option("--suite", a.suite, suite_option_help());
   sub->add_option("--images", a.images, "The golden store (default: <suite dir>/images; update: inside the suite's folder)");
   sub->add_option("--filter", a.filter, "Only cases whose scene name matches this glob");
   sub->add_option("--backend", a.backend, "Only these backends (comma-separated: " + backend_name_list() + ", name:mode)");

@@ -2,7 +2,8 @@
 // Copies adsx's project template (templates/project: the suite file, two backend files,
 // a README), two golden scenes and the textbook shaders into DIR; the renderer's backend
 // file runs adsx's example tracer until the user names their own command. Built in a
-// temporary folder beside DIR and renamed onto it, so DIR appears whole or not at all.
+// temporary folder beside DIR and renamed onto it, so DIR appears whole or not at all
+// (an existing empty DIR gets the finished files moved in).
 // Exit 0, or 3 when DIR exists and is not empty or adsx's data folder is missing.
 
 #include "cli/verbs.h"
@@ -61,8 +62,26 @@ void check_target(const fs::path& dir) {
   if (!fs::is_empty(dir, ec)) throw InputError(dir.string() + ": exists and is not empty (adsx init makes a new project)");
 }
 
+// Moves the finished project onto DIR: a rename of the whole folder when DIR is missing,
+// else entry by entry into the empty DIR (which may be the user's current folder, so it
+// must stay the same folder).
+void move_into_place(const fs::path& staging, const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) {
+    fs::rename(staging, dir, ec);
+  } else {
+    for (const fs::directory_entry& entry : fs::directory_iterator(staging, ec)) {
+      fs::rename(entry.path(), dir / entry.path().filename(), ec);
+      if (ec) break;
+    }
+    if (!ec) fs::remove(staging, ec);
+  }
+  if (ec) throw InputError(dir.string() + ": cannot write: " + ec.message());
+}
+
 int run_init(const std::string& target) {
-  const fs::path dir = fs::absolute(target).lexically_normal();
+  fs::path dir = fs::absolute(target).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();  // "demo/" or "."
   check_target(dir);
   const std::string data = own_data_dir();
   if (data.empty() || !fs::is_directory(fs::path(data) / "templates" / "project"))
@@ -78,8 +97,7 @@ int run_init(const std::string& target) {
     if (ec) throw InputError(staging.string() + ": cannot write: " + ec.message());
     for (const Copied& c : copied) copy_into(fs::path(data) / c.from, staging / c.to);
     fill_in_tracer(staging / "backends" / "my-renderer.json", tracer.empty() ? "/path/to/your/renderer" : tracer);
-    fs::rename(staging, dir, ec);  // onto a missing or empty folder
-    if (ec) throw InputError(dir.string() + ": cannot write: " + ec.message());
+    move_into_place(staging, dir);
   } catch (...) {
     fs::remove_all(staging, ec);
     throw;

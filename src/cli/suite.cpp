@@ -78,6 +78,17 @@ int run_suite_verb(SuiteArgs args) {
 
 }  // namespace
 
+std::string suite_option_help() {
+  std::string here;
+  try {
+    here = locate_suite("", std::filesystem::current_path().string()).path;
+  } catch (const std::exception&) {
+    here = "none";
+  }
+  return "The suite file; default: the nearest golden/suite.json in the current folder or above it (here: " + here +
+         "); 'builtin': adsx's own suite";
+}
+
 void setup_suite(CLI::App& app, int& result) {
   auto args = std::make_shared<SuiteArgs>();
   auto* sub = app.add_subcommand("suite", "Run the conformance suite (the nearest golden/suite.json)");
@@ -89,7 +100,7 @@ void setup_suite(CLI::App& app, int& result) {
   sub->add_option("--shard", args->shard, "K/N: only cases with index mod N == K-1");
   sub->add_option("--out", args->out, "Output directory (results.json, junit.xml, index.html)")
       ->capture_default_str();
-  sub->add_option("--suite", args->suite, suite_option_help);
+  sub->add_option("--suite", args->suite, suite_option_help());
 
   // adsx suite merge --out DIR SHARD_DIR...: one report from the shards' --out dirs.
   auto shards = std::make_shared<std::vector<std::string>>();

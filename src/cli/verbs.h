@@ -36,10 +36,9 @@ inline void add_compression_option(CLI::App* sub, ExrCompression& compression) {
       ->capture_default_str();
 }
 
-// --suite of the verbs that read a suite file (suite/suite.h, locate_suite).
-constexpr const char* suite_option_help =
-    "The suite file; default: the nearest golden/suite.json in the current folder or above it; "
-    "'builtin': adsx's own suite";
+// --suite's help for the verbs that read a suite file (suite/suite.h, locate_suite): the
+// rule, and the file it picks from the current folder.
+std::string suite_option_help();
 
 void setup_render(CLI::App& app, int& result);
 void setup_validate(CLI::App& app, int& result);

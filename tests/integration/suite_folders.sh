@@ -47,5 +47,11 @@ if ! grep -q "^suite: " "$dir/none.log"; then
   [ $rc -eq 3 ] && grep -q "no golden/suite.json in $dir/none or any folder above it" "$dir/none.log" ||
     fail "no suite: exit $rc: $(cat "$dir/none.log")"
 fi
+# adsx init . into the empty current folder: the project lands in it.
+mkdir -p "$dir/here" && cd "$dir/here"
+"$adsx" init . > "$dir/here.log" 2>&1 || fail "init .: $(cat "$dir/here.log")"
+[ -f "$dir/here/golden/suite.json" ] && [ -f "$dir/here/backends/my-renderer.json" ] || fail "init . left no project in the folder"
+[ -z "$(ls -A "$dir" | grep '^\.tmp-')" ] || fail "init left a temporary folder: $(ls -A "$dir")"
+"$adsx" suite --backends reference --out "$dir/here-out" > /dev/null 2>&1 || fail "suite in the project made by init ."
 rm -rf "$dir"
 echo "suite_folders: ok"
