@@ -74,21 +74,13 @@ ClosedForm closed_form_quartic(double p, double q, double c0) {
   return cf;
 }
 
-// Newton steps on the geometric f (derivative from the polynomial, whose relative error
-// only slows convergence). True when the iteration converged within max_steps.
+// Newton steps (torus_detail.h's newton_step) from s. True when the iteration converged
+// within max_steps.
 bool polish_root(const Frame& fr, double& s, int max_steps) {
-  for (int it = 0; it < max_steps; ++it) {
-    const double fs = geometric_f(fr, s);
-    if (fs == 0.0) return true;
-    const double df = poly_df(fr, s);
-    if (df == 0.0) return false;
-    const double step = fs / df;
-    s -= step;
-    // Newton converges quadratically at a simple root: after a step this small the
-    // remaining error is ~step², far below newton_tolerance.
-    if (std::abs(step) <= trusted_last_step) return true;
-  }
-  return false;
+  bool running = true, converged = false;
+  for (int it = 0; it < max_steps && running; ++it)
+    torus_detail::newton_step<double, bool, ScalarLanes>(fr.k, fr, s, running, converged);
+  return converged;
 }
 
 // The unique root of f in (a, b), where f(a) and f(b) differ in sign and f is monotone:

@@ -193,6 +193,28 @@ ADSX_FRAME_INLINE T poly_df(const FrameLanes<T>& fr, T s) {
   return (4.0 * s * s + 2.0 * fr.p) * s + fr.q;
 }
 
+// One Newton step on the geometric f (the derivative from the polynomial, whose relative
+// error only slows convergence) for the lanes still `running`: a lane whose f is 0, or
+// whose step is below trusted_last_step, moves to `converged`; one on a flat f (f' = 0)
+// stops unconverged. s changes only in the lanes that step.
+template <typename T, typename Mask, typename Lanes>
+ADSX_FRAME_INLINE void newton_step(const TorusScalars& k, const FrameLanes<T>& fr, T& s, Mask& running,
+                                   Mask& converged) {
+  const T fs = geometric_f<T, Mask, Lanes>(k, fr, s);
+  const Mask zero_f = running & static_cast<Mask>(fs == 0.0);
+  converged |= zero_f;
+  running &= Lanes::not_(zero_f);
+  const T df = poly_df(fr, s);
+  running &= Lanes::not_(static_cast<Mask>(df == 0.0));
+  const T step = fs / df;
+  s = Lanes::select(running, s - step, s);
+  // Newton converges quadratically at a simple root: after a step this small the
+  // remaining error is ~step², far below newton_tolerance.
+  const Mask small = running & static_cast<Mask>(Lanes::abs(step) <= trusted_last_step);
+  converged |= small;
+  running &= Lanes::not_(small);
+}
+
 // Builds the local frame of the ray o + t·d; the lanes it keeps, the others cannot have
 // a root in (t_min, t_max). The torus must be solvable(). pc comes from error-free
 // products so that it stays on the double ray even for far cameras. Bounds: the sphere

@@ -40,10 +40,6 @@ struct PacketLanes {
 
 using FrameW = FrameLanes<vdouble>;
 
-inline vdouble geometric_f(const TorusScalars& k, const FrameW& fr, vdouble s) {
-  return torus_detail::geometric_f<vdouble, vmask, PacketLanes>(k, fr, s);
-}
-
 constexpr int N = torus_packet_lanes / W;  // vectors per packet
 
 // One vector of a packet (lanes W·h … W·h + W − 1) between its frame and its answer.
@@ -54,7 +50,7 @@ struct VectorState {
   vdouble t;             // its depth
 };
 
-// polish_root with hint_newton_steps: Newton on the geometric f until a step is below
+// polish_root with hint_newton_steps: torus_detail.h's newton_step until a step is below
 // trusted_last_step, for the N vectors of a packet in lockstep, so that their chains of
 // dependent square roots and divisions overlap (one vector's chain alone leaves the
 // units idle). Returns in converged the lanes that converged; s moves only while a lane
@@ -67,17 +63,7 @@ void polish_roots(const TorusScalars& k, VectorState v[N], vmask running[N], vma
     if (!any(still)) return;
     for (int h = 0; h < N; ++h) {
       if (!any(running[h])) continue;
-      const vdouble fs = geometric_f(k, v[h].fr, v[h].s);
-      const vmask zero_f = running[h] & ADSX_CMP(fs == 0.0);
-      converged[h] |= zero_f;
-      running[h] &= ~zero_f;
-      const vdouble df = poly_df(v[h].fr, v[h].s);
-      running[h] &= ~ADSX_CMP(df == 0.0);  // a flat f: the scalar code gives up
-      const vdouble step = fs / df;
-      v[h].s = select(running[h], v[h].s - step, v[h].s);
-      const vmask small = running[h] & ADSX_CMP(vabs(step) <= trusted_last_step);
-      converged[h] |= small;
-      running[h] &= ~small;
+      torus_detail::newton_step<vdouble, vmask, PacketLanes>(k, v[h].fr, v[h].s, running[h], converged[h]);
     }
   }
 }
