@@ -59,6 +59,8 @@ class BlenderBackend final : public Backend {
 
   TermSupport expressibility(const Scene& scene) const override {
     TermSupport support = TermSupport::all(blender_expressibility(scene, options_));
+    undrawn_light_types_not_expressible(support, scene,
+                                        {LightType::directional, LightType::positional, LightType::spot}, "Blender");
     if (scene.interpolation == Interpolation::gouraud)
       lit_terms_not_expressible(support, scene,
                                 "Gouraud shading (lighting at the vertices, interpolated): Cycles shades every "

@@ -87,6 +87,17 @@ void lit_terms_not_expressible(TermSupport& terms, const Scene& scene, const std
     terms[Component::combined] = x;
 }
 
+void undrawn_light_types_not_expressible(TermSupport& terms, const Scene& scene,
+                                         std::initializer_list<LightType> drawn, const std::string& backend) {
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const LightType type = scene.lights[i].type;
+    if (std::find(drawn.begin(), drawn.end(), type) != drawn.end()) continue;
+    lit_terms_not_expressible(terms, scene, "light " + std::to_string(i) + ": " + backend +
+                                                " does not draw a light of type " + light_type_name(type) + " (" +
+                                                std::to_string(static_cast<int>(type)) + ")");
+  }
+}
+
 void keep_rendered_terms(Image& image, const TermSupport& terms) {
   std::vector<std::string> drop;
   for (Component c : terms.absent())

@@ -25,6 +25,7 @@
 #include "scene/scene.h"
 
 #include <array>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <utility>
@@ -172,6 +173,13 @@ class Backend {
 // effect set has them) not expressible with `reason`; ambient and coverage stay. For a
 // backend that can draw the geometry but not light it the scene's way (Gouraud).
 void lit_terms_not_expressible(TermSupport& terms, const Scene& scene, const std::string& reason);
+
+// The light types a backend draws: a light of any other type makes the terms it lights
+// (diffuse, specular; its ambient colour is type-free) not expressible, naming the type.
+// A light type adsx learns is thus left out of a backend until that backend is taught it,
+// never drawn as another type (docs/architecture.md, "Adding a light type").
+void undrawn_light_types_not_expressible(TermSupport& terms, const Scene& scene,
+                                         std::initializer_list<LightType> drawn, const std::string& backend);
 
 // The tessellation a mesh-only backend (Blender, OpenGL) gives an analytic torus: 96×48
 // keeps the faceting error of the silhouette below a pixel at 512² and builds in ~0.1 s

@@ -96,6 +96,8 @@ class OpenglBackend final : public Backend {
 
   TermSupport expressibility(const Scene& scene) const override {
     TermSupport t;
+    undrawn_light_types_not_expressible(t, scene, {LightType::directional, LightType::positional, LightType::spot},
+                                        "OpenGL");
     if (scene.effects.shadows)
       lit_terms_not_expressible(t, scene, "shadows need visibility rays, and a rasteriser has none");
     const int lights = static_cast<int>(scene.lights.size());

@@ -254,6 +254,8 @@ TermSupport build_mapping(const Scene& scene, Mapping& mapping) {
     return TermSupport::all(
         Expressibility::not_expressible("scene too large for POV-Ray's parallel lights"));
   const Effects& e = scene.effects;
+  undrawn_light_types_not_expressible(support, scene, {LightType::directional, LightType::positional, LightType::spot},
+                                      "POV-Ray");
   if (scene.interpolation == Interpolation::gouraud)
     lit_terms_not_expressible(support, scene,
                               "Gouraud shading (lighting at the vertices, interpolated): POV-Ray lights every "

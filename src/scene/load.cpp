@@ -130,12 +130,13 @@ void read_light_key(ObjectReader& obj, const std::string& key, Light& light, boo
 Light read_light(ObjectReader& obj, Problems& p) {
   Light light;
   std::optional<std::string> type;
-  if (const json* v = obj.required("type"))
-    type = read_choice(*v, obj.at("type"), p, {"directional", "positional", "spot"});
-  if (type) {
-    light.type = *type == "directional" ? LightType::directional
-                 : *type == "positional" ? LightType::positional : LightType::spot;
+  if (const json* v = obj.required("type")) {
+    std::vector<std::string> names;
+    for (const LightTypeName& t : light_type_names) names.emplace_back(t.name);
+    type = read_choice(*v, obj.at("type"), p, names);
   }
+  for (const LightTypeName& t : light_type_names)
+    if (type && *type == t.name) light.type = t.type;
   read_optional(obj, "ambient", light.ambient, p, colour_reader);
   read_optional(obj, "diffuse", light.diffuse, p, colour_reader);
   read_optional(obj, "specular", light.specular, p, colour_reader);

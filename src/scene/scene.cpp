@@ -7,6 +7,18 @@
 
 namespace adsx {
 
+const LightTypeName light_type_names[3] = {
+    {LightType::directional, "directional"},
+    {LightType::positional, "positional"},
+    {LightType::spot, "spot"},
+};
+
+const char* light_type_name(LightType type) {
+  for (const LightTypeName& t : light_type_names)
+    if (t.type == type) return t.name;
+  return "unknown";
+}
+
 std::string Effects::to_string() const {
   const std::array<std::pair<bool, const char*>, 6> flags{{{ambient, "ambient"},
                                                            {diffuse, "diffuse"},

@@ -16,6 +16,16 @@ namespace adsx {
 
 enum class LightType { directional, positional, spot };
 
+// Every light type with its name in scene files, in one table (scene.cpp): the loader
+// reads these names, the writer writes them, backends name the type in their reasons.
+struct LightTypeName {
+  LightType type;
+  const char* name;
+};
+extern const LightTypeName light_type_names[3];
+// "directional", "positional", "spot"; "unknown" for a value the table does not hold.
+const char* light_type_name(LightType type);
+
 struct Attenuation {
   double constant = 1.0;   // kc
   double linear = 0.0;     // kl

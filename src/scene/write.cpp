@@ -12,18 +12,9 @@ using json = nlohmann::ordered_json;
 
 json vec(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
 
-const char* light_type(LightType t) {
-  switch (t) {
-    case LightType::directional: return "directional";
-    case LightType::positional: return "positional";
-    case LightType::spot: return "spot";
-  }
-  return "?";
-}
-
 json light_json(const Light& l) {
   json j;
-  j["type"] = light_type(l.type);
+  j["type"] = light_type_name(l.type);
   if (l.type != LightType::positional) j["direction"] = vec(l.direction);
   if (l.type != LightType::directional) j["position"] = vec(l.position);
   j["ambient"] = vec(l.ambient);

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 
 namespace adsx {
 namespace {
@@ -51,6 +52,33 @@ TEST(BackendRegistry, UnknownNamesModesAndFaultsNameWhatWasExpected) {
   EXPECT_NE(error_of([] { parse_backend_list(",", "--backends"); }).find("expected a comma-separated list"),
             std::string::npos);
   EXPECT_EQ(parse_backend_list("povray,reference", "x"), (std::vector<std::string>{"povray", "reference"}));
+}
+
+// A light type a backend was not taught (here a LightType value past the table, as a
+// newly added type is to a backend nobody has taught yet) leaves the terms it lights
+// out, with a reason naming it, instead of reaching the backend's writer as another type.
+TEST(BackendRegistry, ALightTypeABackendDoesNotDrawLeavesItsLitTermsOut) {
+  namespace fs = std::filesystem;
+  std::vector<Scene> scenes;
+  for (const auto& f : fs::directory_iterator(std::string(ADSX_SOURCE_DIR) + "/golden/scenes"))
+    scenes.push_back(load_scene(f.path().string()));
+  std::sort(scenes.begin(), scenes.end(), [](const Scene& a, const Scene& b) { return a.name < b.name; });
+  for (const char* spec : {"povray", "povray:sturm", "blender", "blender:physical", "opengl", "opengl:fixed-function"}) {
+    const std::unique_ptr<Backend> b = create_backend(spec);
+    // A scene whose diffuse term this backend draws, so that the change is what removes it.
+    const auto drawn = std::find_if(scenes.begin(), scenes.end(), [&](const Scene& s) {
+      return !s.lights.empty() && b->expressibility(s).renders(Component::diffuse);
+    });
+    ASSERT_NE(drawn, scenes.end()) << spec;
+    Scene untaught = *drawn;
+    untaught.lights.back().type = static_cast<LightType>(3);
+    const TermSupport before = b->expressibility(*drawn), after = b->expressibility(untaught);
+    EXPECT_FALSE(after.renders(Component::diffuse)) << spec << " on " << drawn->name;
+    EXPECT_NE(after[Component::diffuse].reason.find("does not draw a light of type unknown (3)"), std::string::npos)
+        << spec << ": " << after[Component::diffuse].reason;
+    EXPECT_EQ(after.renders(Component::ambient), before.renders(Component::ambient)) << spec;
+    EXPECT_EQ(after.renders(Component::coverage), before.renders(Component::coverage)) << spec;
+  }
 }
 
 TEST(TermSupport, AbsentTermsAndTheirChannels) {
