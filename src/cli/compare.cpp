@@ -113,9 +113,8 @@ void setup_compare(CLI::App& app, int& result) {
                   "Second image: a canonical EXR, or a renderer's picture (PNG, TIFF, PFM, HDR, RGB(A) EXR): "
                   "its RGB the combined term, its alpha the coverage")
       ->required();
-  sub->add_option("--encoding", args->encoding, "B's transfer function when it is stored in 8 bits")
-      ->check(CLI::IsMember({"srgb", "linear"}))
-      ->capture_default_str();
+  add_choice_option<std::string>(sub, "--encoding", args->encoding, {{"srgb", "srgb"}, {"linear", "linear"}},
+                                 "B's transfer function when it is stored in 8 bits");
   sub->add_option("-t,--tolerances", args->tolerances,
                   "Preset (exact, float, half, mesh, cross) or tolerance JSON file")
       ->capture_default_str();

@@ -109,11 +109,9 @@ void setup_render(CLI::App& app, int& result) {
   sub->add_flag("--stats", opt->stats, "Print the effect set, rays, time per phase, rays/s");
   sub->add_flag("--extra-channels", opt->extra_channels, "Also write N.X/Y/Z, Z and id");
   add_compression_option(sub, opt->compression);
-  const std::map<std::string, Precision> precisions = {{"double", Precision::float64},
-                                                       {"float", Precision::float32}};
-  sub->add_option("--precision", opt->precision,
-                  "Intersection arithmetic: double (the reference) or float (the accuracy study's knob)")
-      ->transform(CLI::CheckedTransformer(precisions, CLI::ignore_case));
+  add_choice_option<Precision>(sub, "--precision", opt->precision,
+                               {{"double", Precision::float64}, {"float", Precision::float32}},
+                               "Intersection arithmetic: double (the reference) or float (the accuracy study's knob)");
   sub->callback([opt, &result] {
     run(*opt);
     result = exit_ok;

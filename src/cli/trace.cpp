@@ -150,10 +150,12 @@ void setup_trace(CLI::App& app, int& result) {
   auto* sub = app.add_subcommand("trace", "Ray queries against a torus, like POV-Ray's trace()");
   sub->add_option("rays", args->input, "Ray file, one 'R r ox oy oz dx dy dz [tmin]' a line; - for stdin");
   sub->add_flag("--all", args->all, "List every root in (tmin, inf) instead of the first hit");
-  sub->add_option("--solver", args->solver, "Torus solver (adsx backend)")
-      ->check(CLI::IsMember({"robust", "closed_form", "closed_form_newton"}));
-  sub->add_option("--backend", args->backend, "Who answers: adsx or povray")
-      ->check(CLI::IsMember({"adsx", "povray"}));
+  add_choice_option<std::string>(sub, "--solver", args->solver,
+                                 {{"robust", "robust"}, {"closed_form", "closed_form"},
+                                  {"closed_form_newton", "closed_form_newton"}},
+                                 "Torus solver (adsx backend)");
+  add_choice_option<std::string>(sub, "--backend", args->backend, {{"adsx", "adsx"}, {"povray", "povray"}},
+                                 "Who answers: adsx or povray");
   sub->add_flag("--povray-sturm", args->povray_sturm, "Give the POV-Ray torus the sturm keyword");
   sub->add_option("--timeout", args->timeout_seconds, "POV-Ray time limit in seconds")
       ->check(CLI::PositiveNumber);

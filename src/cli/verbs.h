@@ -6,12 +6,15 @@
 //   anything else → 5 (internal error); CLI11 parse errors → 2 (usage).
 // Messages go to stderr as one line: "adsx: error: <what>".
 
+#include "core/error.h"
 #include "image/image.h"
 
 #include <CLI/CLI.hpp>
 
-#include <map>
+#include <cctype>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace adsx::cli {
 
@@ -24,16 +27,40 @@ enum ExitCode : int {
   exit_internal_error = 5,
 };
 
+// An option whose value is one of a few names (case-insensitive), stored as its T. A
+// name not in the list is invalid input (exit 3) in one line naming the option, the
+// names and what was given; the help shows the default's name.
+template <typename T>
+CLI::Option* add_choice_option(CLI::App* sub, const std::string& flag, T& value,
+                               const std::vector<std::pair<std::string, T>>& choices, const std::string& help) {
+  std::string names, default_name;
+  for (const auto& [name, v] : choices) {
+    names += (names.empty() ? "" : ", ") + name;
+    if (v == value) default_name = name;
+  }
+  CLI::Option* opt = sub->add_option(flag, help);
+  opt->type_name("NAME")->default_str(default_name);
+  opt->each([&value, choices, flag, names](const std::string& given) {
+    std::string lower = given;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const auto& [name, v] : choices)
+      if (name == lower) {
+        value = v;
+        return;
+      }
+    throw InputError(flag + ": expected one of " + names + ", got '" + given + "'");
+  });
+  return opt;
+}
+
 // --compression for a verb that writes canonical EXRs: rle (fast, the default), zip,
 // zip-fast, piz, none.
 inline void add_compression_option(CLI::App* sub, ExrCompression& compression) {
-  const std::map<std::string, ExrCompression> compressions = {
-      {"none", ExrCompression::none}, {"rle", ExrCompression::rle},
-      {"zip", ExrCompression::zip}, {"zip-fast", ExrCompression::zip_fast},
-      {"piz", ExrCompression::piz}};
-  sub->add_option("--compression", compression, "EXR compression: rle (fast), zip (small), zip-fast (zlib level 1), piz, none")
-      ->transform(CLI::CheckedTransformer(compressions, CLI::ignore_case))
-      ->capture_default_str();
+  add_choice_option<ExrCompression>(sub, "--compression", compression,
+                                    {{"rle", ExrCompression::rle}, {"zip", ExrCompression::zip},
+                                     {"zip-fast", ExrCompression::zip_fast}, {"piz", ExrCompression::piz},
+                                     {"none", ExrCompression::none}},
+                                    "EXR compression: rle (fast), zip (small), zip-fast (zlib level 1), piz, none");
 }
 
 // --suite's help for the verbs that read a suite file (suite/suite.h, locate_suite): the

@@ -32,6 +32,12 @@ adsx_cli_test(render_unwritable 3 "does not exist" ${adsx} render ${src}/golden/
 adsx_cli_test(render_output_is_directory 3 "is a directory" ${adsx} render ${src}/golden/scenes/blinn-phong.json -o ${CMAKE_CURRENT_BINARY_DIR})
 adsx_cli_test(render_bad_spp 3 "--spp" ${adsx} render ${src}/golden/scenes/blinn-phong.json -o x.exr --spp 5)
 adsx_cli_test(render_broken_scene 3 "minor_radius" ${adsx} render ${src}/tests/scenes/broken/negative-minor-radius.json -o x.exr)
+adsx_cli_test(render_bad_precision 3 "--precision: expected one of double, float, got 'half'"
+              ${adsx} render ${src}/golden/scenes/blinn-phong.json -o x.exr --precision half)
+adsx_cli_test(render_bad_compression 3 "--compression: expected one of rle, zip, zip-fast, piz, none, got 'lzw'"
+              ${adsx} render ${src}/golden/scenes/blinn-phong.json -o x.exr --compression lzw)
+adsx_cli_test(trace_bad_solver 3 "--solver: expected one of robust, closed_form, closed_form_newton, got 'fast'"
+              ${adsx} trace --solver fast)
 adsx_cli_test(usage_unknown_flag 2 "" ${adsx} render --no-such-flag)
 adsx_cli_test(usage_unknown_verb 2 "" ${adsx} frobnicate)
 adsx_cli_test(version 0 "OpenImageIO" ${adsx} version)
