@@ -70,7 +70,8 @@ void setup_completion(CLI::App& app, int& result) {
   auto shell = std::make_shared<std::string>();
   auto* sub = app.add_subcommand("completion", "Print a shell completion script (bash): source <(adsx completion bash)");
   sub->add_option("shell", *shell, "The shell (bash)")->required()->check(CLI::IsMember({"bash"}));
-  sub->callback([&app, &result] {
+  // The callback owns `shell`: CLI11 writes the parsed value into it.
+  sub->callback([shell, &app, &result] {
     std::cout << bash_script(app);
     result = exit_ok;
   });
