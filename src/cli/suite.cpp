@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -47,7 +46,7 @@ std::string command_line(const SuiteArgs& a) {
 }
 
 int run_suite_verb(SuiteArgs args) {
-  const SuiteLocation where = locate_suite(args.suite, std::filesystem::current_path().string());
+  const SuiteLocation where = locate_suite(args.suite);
   std::cerr << "suite: " << where.path << " (" << where.how << ")" << std::endl;
   args.suite = where.path;
   SuiteRunOptions options;
@@ -81,7 +80,7 @@ int run_suite_verb(SuiteArgs args) {
 std::string suite_option_help() {
   std::string here;
   try {
-    here = locate_suite("", std::filesystem::current_path().string()).path;
+    here = locate_suite("").path;
   } catch (const std::exception&) {
     here = "none";
   }

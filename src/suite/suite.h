@@ -79,7 +79,8 @@ struct SuiteLocation {
   std::string path;  // absolute, lexically normal
   std::string how;   // "found in …", "builtin", "--suite": for the verb's first line
 };
-SuiteLocation locate_suite(const std::string& option, const std::string& cwd);
+// `cwd` "" is the process's current folder.
+SuiteLocation locate_suite(const std::string& option, const std::string& cwd = "");
 
 // Cases whose name matches the glob (`*`, `?`, `[...]` as in fnmatch); "" keeps all.
 std::vector<SuiteCase> filter_cases(const std::vector<SuiteCase>& cases, const std::string& glob);

@@ -307,11 +307,13 @@ SuiteLocation locate_suite(const std::string& option, const std::string& cwd) {
                        (fs::path(program_dir()) / ".." / "share" / "adsx").lexically_normal().string() + ")");
     return {(fs::path(data) / "golden" / "suite.json").string(), "builtin"};
   }
-  if (!option.empty()) return {fs::absolute(option).lexically_normal().string(), "--suite"};
-  const fs::path start = fs::absolute(cwd).lexically_normal();
+  std::error_code ec;
+  const fs::path here = cwd.empty() ? fs::current_path(ec) : fs::path(cwd);
+  if (ec) throw InputError("the current folder cannot be read (" + ec.message() + "): name the suite with --suite FILE");
+  if (!option.empty()) return {(here / option).lexically_normal().string(), "--suite"};
+  const fs::path start = (here.is_absolute() ? here : fs::absolute(here)).lexically_normal();
   for (fs::path dir = start;; dir = dir.parent_path()) {
     const fs::path candidate = dir / "golden" / "suite.json";
-    std::error_code ec;
     if (fs::is_regular_file(candidate, ec)) return {candidate.string(), "the nearest golden/suite.json"};
     if (dir == dir.root_path() || dir.parent_path() == dir) break;
   }

@@ -281,7 +281,8 @@ TEST_F(LocateSuite, ANamedFileIsTakenAsGivenAndBuiltinIsAdsxsOwn) {
   const std::string inner = make_suite(root_ / "p");
   const SuiteLocation named = locate_suite("other/suite.json", (root_ / "p").string());
   EXPECT_EQ(named.how, "--suite");
-  EXPECT_EQ(named.path, (std::filesystem::current_path() / "other" / "suite.json").lexically_normal().string());
+  EXPECT_EQ(named.path, (root_ / "p" / "other" / "suite.json").lexically_normal().string());
+  EXPECT_EQ(locate_suite("/abs/suite.json", (root_ / "p").string()).path, "/abs/suite.json");
   // A test binary runs from the build tree, so "builtin" is the source tree's suite
   // whatever folder it is asked from.
   const SuiteLocation builtin = locate_suite("builtin", (root_ / "p").string());
