@@ -190,13 +190,22 @@ struct ExrHeaderFacts {
   std::int64_t tile_width = 0, tile_height = 0;  // 0 for scanline files
 };
 
+// The types whose values OpenEXR parses by their own structure rather than by the size
+// the header gives: a value that does not end where its size says moves OpenEXR's reading
+// of the rest of the header (and adsx's walk would no longer see what OpenEXR reads).
+bool exr_structured_type(const std::string& type) {
+  return type == "chlist" || type == "stringvector" || type == "preview";
+}
+
 // Checks the attributes whose values decide what OpenEXR allocates: the channel list,
-// the data window and the tile size. `bad` throws.
+// the data window and the tile size, and the structured types of every header (facts of
+// a header read_image does not read go to a scratch ExrHeaderFacts). `bad` throws.
 template <class Bad>
 void read_exr_fact(const std::string& name, const std::string& type, const std::string& value,
                    ExrHeaderFacts& facts, const Bad& bad) {
-  if (name == "channels" && type == "chlist") {
-    facts.has_channels = true;
+  if (type == "chlist") {
+    if (name == "channels") facts.has_channels = true;
+    int channels = 0;
     std::size_t at = 0;
     while (at < value.size() && value[at] != '\0') {
       const std::size_t end = value.find('\0', at);
@@ -206,9 +215,10 @@ void read_exr_fact(const std::string& name, const std::string& type, const std::
       if (pixel_type < 0 || pixel_type > 2) bad("channel '" + value.substr(at, end - at) + "' has pixel type " + std::to_string(pixel_type));
       if (x_sampling != 1 || y_sampling != 1)
         bad("channel '" + value.substr(at, end - at) + "' is subsampled (" + std::to_string(x_sampling) + "x" + std::to_string(y_sampling) + "), which adsx does not read");
-      ++facts.channel_count;
+      ++channels;
       at = end + 17;
     }
+    if (name == "channels") facts.channel_count = channels;
     // OpenEXR reads up to the terminating empty name, wherever that is.
     if (at + 1 != value.size()) bad("channel list does not end where its size says");
   } else if (name == "dataWindow" && type == "box2i" && value.size() == 16) {
@@ -311,10 +321,13 @@ void check_exr_header(const std::string& path) {
     if (const int fixed = exr_fixed_size(type); fixed >= 0 && size != fixed)
       bad("attribute '" + name + "' of type " + type + " has " + std::to_string(size) +
           " bytes, expected " + std::to_string(fixed));
-    if (header == 0 && size <= 65536) {  // the part read_image reads
+    // The values read_image's part (0) decides by, and every structured value (whatever
+    // the part: OpenEXR parses every header); the size is within the file (above).
+    if ((header == 0 && size <= 65536) || exr_structured_type(type)) {
       std::string value(static_cast<std::size_t>(size), '\0');
       if (!f.read(value.data(), size)) bad("truncated value of '" + name + "'");
-      read_exr_fact(name, type, value, facts, bad);
+      ExrHeaderFacts other_part;
+      read_exr_fact(name, type, value, header == 0 ? facts : other_part, bad);
     } else {
       f.seekg(size, std::ios::cur);
     }

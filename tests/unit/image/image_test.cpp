@@ -172,6 +172,17 @@ TEST(ImageIo, FixedSizeAttributesMustHaveTheirSize) {
             std::string::npos) << read_error(finding);
 }
 
+TEST(ImageIo, StructuredAttributesOfEveryPartAreChecked) {
+  // The fuzzer's sixth finding (CI, 2026-12-21): a multi-part EXR whose second header's
+  // channel list is garbage. adsx checked the channel list of the first part only;
+  // OpenEXR parses every header, read the rest of that one from the wrong place and
+  // allocated 1.7 GB for a string attribute it found there.
+  const std::string finding = ADSX_SOURCE_DIR
+      "/tests/fuzz/findings/fuzz_image_checks-oom-1931186a968d39047bff9235a02ce8615137c203";
+  EXPECT_NE(read_error(finding).find("corrupt EXR header: channel '9' has pixel type 81664"),
+            std::string::npos) << read_error(finding);
+}
+
 TEST(ImageIo, HeaderFieldsThatDecideAllocationsAreCheckedBeforeOpenExr) {
   // The fuzzer's third finding: a 921-byte file whose channel list has garbage pixel
   // type and sampling made OpenEXR allocate 3.6 GB before failing.
