@@ -34,7 +34,7 @@ struct GoldenArgs {
 // The suite file in use, said on the first line of the output.
 void locate(GoldenArgs& a) {
   const SuiteLocation where = locate_suite(a.suite);
-  std::cout << "suite: " << where.path << " (" << where.how << ")" << std::endl;
+  std::cout << where.line() << std::endl;
   a.suite = where.path;
 }
 

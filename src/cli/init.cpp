@@ -9,8 +9,8 @@
 #include "cli/verbs.h"
 #include "core/error.h"
 #include "core/files.h"
-#include "image/image.h"
 #include "core/own_files.h"
+#include "image/image.h"
 
 #include <unistd.h>
 
@@ -86,7 +86,7 @@ int run_init(const std::string& target) {
   const std::string data = own_data_dir();
   if (data.empty() || !fs::is_directory(fs::path(data) / "templates" / "project"))
     throw InputError("adsx init: adsx's project template is not installed beside this program (looked in " +
-                     (fs::path(program_dir()) / ".." / "share" / "adsx").lexically_normal().string() + ")");
+                     installed_data_dir() + ")");
   const std::string tracer = own_helper("adsx-tracer");
   const fs::path staging = dir.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + dir.filename().string());
   std::error_code ec;

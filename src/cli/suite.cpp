@@ -47,7 +47,7 @@ std::string command_line(const SuiteArgs& a) {
 
 int run_suite_verb(SuiteArgs args) {
   const SuiteLocation where = locate_suite(args.suite);
-  std::cerr << "suite: " << where.path << " (" << where.how << ")" << std::endl;
+  std::cerr << where.line() << std::endl;
   args.suite = where.path;
   SuiteRunOptions options;
   const std::vector<std::string> specs =
@@ -78,14 +78,18 @@ int run_suite_verb(SuiteArgs args) {
 }  // namespace
 
 std::string suite_option_help() {
-  std::string here;
-  try {
-    here = locate_suite("").path;
-  } catch (const std::exception&) {
-    here = "none";
-  }
-  return "The suite file; default: the nearest golden/suite.json in the current folder or above it (here: " + here +
-         "); 'builtin': adsx's own suite";
+  // Once per process: three options show it, and every verb's set-up builds them.
+  static const std::string help = [] {
+    std::string here;
+    try {
+      here = locate_suite("").path;
+    } catch (const std::exception&) {
+      here = "none";
+    }
+    return "The suite file; default: the nearest golden/suite.json in the current folder or above it (here: " + here +
+           "); 'builtin': adsx's own suite";
+  }();
+  return help;
 }
 
 void setup_suite(CLI::App& app, int& result) {

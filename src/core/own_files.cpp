@@ -2,8 +2,6 @@
 
 #include "core/own_files.h"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <system_error>
 
@@ -36,21 +34,28 @@ bool running_from_build_tree() {
   return !dir.empty() && same_folder(dir, ADSX_BUILD_DIR);
 }
 
-std::string own_helper(const std::string& file_name) {
+std::vector<std::string> own_helper_places(const std::string& file_name) {
   const std::string dir = program_dir();
-  if (dir.empty()) return "";
-  for (const fs::path& p : {fs::path(dir) / file_name, fs::path(dir) / "examples" / file_name,
-                            fs::path(dir) / ".." / "lib" / "adsx" / file_name}) {
+  if (dir.empty()) return {};
+  return {(fs::path(dir) / file_name).string(), (fs::path(dir) / "examples" / file_name).string(),
+          (fs::path(dir) / ".." / "lib" / "adsx" / file_name).lexically_normal().string()};
+}
+
+std::string own_helper(const std::string& file_name) {
+  for (const std::string& p : own_helper_places(file_name))
     if (present(p)) return fs::weakly_canonical(p).string();
-  }
   return "";
 }
 
-std::string own_data_dir() {
+std::string installed_data_dir() {
   const std::string dir = program_dir();
-  if (dir.empty()) return "";
-  const fs::path installed = fs::path(dir) / ".." / "share" / "adsx";
-  if (present(installed / "golden" / "suite.json")) return fs::weakly_canonical(installed).string();
+  return dir.empty() ? "" : (fs::path(dir) / ".." / "share" / "adsx").lexically_normal().string();
+}
+
+std::string own_data_dir() {
+  const std::string installed = installed_data_dir();
+  if (installed.empty()) return "";
+  if (present(fs::path(installed) / "golden" / "suite.json")) return fs::weakly_canonical(installed).string();
   if (running_from_build_tree() && present(fs::path(ADSX_SOURCE_DIR) / "golden" / "suite.json"))
     return ADSX_SOURCE_DIR;
   return "";

@@ -13,6 +13,7 @@
 // Paths are absolute; "" means not found (the caller names what is missing).
 
 #include <string>
+#include <vector>
 
 namespace adsx {
 
@@ -22,10 +23,15 @@ std::string program_dir();
 // True when the running program is in the build tree it was compiled for.
 bool running_from_build_tree();
 
-// A helper file (an executable or a plugin) by its file name: beside the program, in
-// its examples/ folder (the build tree's example tracer), or in ../lib/adsx/.
+// Where a helper file (an executable or a plugin) may be, in the order looked at:
+// beside the program, in its examples/ folder (the build tree's example tracer), in
+// ../lib/adsx/. Empty when the program's folder is unknown.
+std::vector<std::string> own_helper_places(const std::string& file_name);
+// The first of own_helper_places that exists.
 std::string own_helper(const std::string& file_name);
 
+// PREFIX/share/adsx for this program, whether or not it exists (for messages).
+std::string installed_data_dir();
 // The folder of adsx's data: the source tree for a build-tree binary, PREFIX/share/adsx
 // for an installed one ("" when neither holds golden/suite.json).
 std::string own_data_dir();

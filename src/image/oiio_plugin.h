@@ -11,8 +11,8 @@
 // until the next call on the same thread). Nothing is owned across it.
 //
 // Where the plugin is looked for, first found wins: $ADSX_OIIO_PLUGIN; next to the
-// running executable (the build tree); ../lib/adsx/ from it (installed,
-// core/own_files.h). Not found: ExternalError naming every place tried.
+// running executable (the build tree), its examples/ folder, ../lib/adsx/ from it
+// (installed): core/own_files.h's own_helper_places. Not found: ExternalError naming every place tried.
 
 #ifdef __cplusplus
 extern "C" {

@@ -24,11 +24,7 @@ std::vector<std::string> candidates() {
   std::vector<std::string> paths;
   if (const char* env = std::getenv("ADSX_OIIO_PLUGIN"); env && *env) paths.emplace_back(env);
   // Beside the program (the build tree) or in PREFIX/lib/adsx (installed).
-  const std::string dir = program_dir();
-  if (!dir.empty()) {
-    paths.push_back((fs::path(dir) / plugin_file).string());
-    paths.push_back((fs::path(dir) / ".." / "lib" / "adsx" / plugin_file).lexically_normal().string());
-  }
+  for (const std::string& place : own_helper_places(plugin_file)) paths.push_back(place);
   return paths;
 }
 

@@ -77,7 +77,9 @@ SuiteFile load_suite(const std::string& path);
 // InputError when there is none, saying how to make or name one.
 struct SuiteLocation {
   std::string path;  // absolute, lexically normal
-  std::string how;   // "found in …", "builtin", "--suite": for the verb's first line
+  std::string how;   // "the nearest golden/suite.json", "builtin" or "--suite"
+  // "suite: <path> (<how>)", the first line of a verb that reads it.
+  std::string line() const { return "suite: " + path + " (" + how + ")"; }
 };
 // `cwd` "" is the process's current folder.
 SuiteLocation locate_suite(const std::string& option, const std::string& cwd = "");

@@ -2,10 +2,9 @@
 
 #include "suite/suite.h"
 
-#include "core/own_files.h"
-
 #include "backends/registry.h"
 #include "core/error.h"
+#include "core/own_files.h"
 #include "json/strict.h"
 
 #include <nlohmann/json.hpp>
@@ -304,7 +303,7 @@ SuiteLocation locate_suite(const std::string& option, const std::string& cwd) {
     const std::string data = own_data_dir();
     if (data.empty())
       throw InputError("--suite builtin: adsx's own suite is not installed beside this program (looked in " +
-                       (fs::path(program_dir()) / ".." / "share" / "adsx").lexically_normal().string() + ")");
+                       installed_data_dir() + ")");
     return {(fs::path(data) / "golden" / "suite.json").string(), "builtin"};
   }
   std::error_code ec;
