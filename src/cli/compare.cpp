@@ -5,6 +5,7 @@
 #include "cli/verbs.h"
 #include "scene/load.h"
 #include "suite/diagnose.h"
+#include "diagnosis/diagnose.h"
 #include "compare/compare.h"
 #include "compare/report.h"
 #include "core/error.h"
@@ -55,25 +56,13 @@ int run_compare(const CompareArgs& args) {
   options.name_a = args.file_a;
   options.name_b = args.file_b;
   options.list_limit = args.list_limit;
-  if (!args.components.empty()) {
-    options.components.clear();
-    for (const std::string& c : args.components)
-      options.components.push_back(component_from_name(c, "--component"));
-  }
   // Read both files at once (decompression dominates); a read error surfaces from get().
   auto reading_b = std::async(std::launch::async,
                               [&] { return read_comparable_image(args.file_b, args.encoding == "srgb"); });
   const Image a = read_image(args.file_a);
   const Image b = reading_b.get();
   std::vector<std::string> skipped;  // components B does not have (a backend left them out)
-  if (args.components.empty()) {
-    options.components.clear();
-    for (Component c : all_components()) {
-      const std::string& first = component_channels(c).front();
-      if (c == Component::coverage ? b.has_channel("A") : b.has_channel(first)) options.components.push_back(c);
-      else skipped.push_back(component_name(c));
-    }
-  }
+  options.components = components_to_compare(args.components, b, &skipped);
   ComparisonRecord record;
   record.scene = args.scene.empty() ? std::filesystem::path(args.file_b).stem().string() : args.scene;
   record.backend_a = args.backend_a;
@@ -84,9 +73,14 @@ int run_compare(const CompareArgs& args) {
   record.result = compare_images(a, b, tolerances, options);
   for (const std::string& c : skipped)  // no alpha is noted by compare_images
     if (c != "coverage") record.result.notes.push_back(args.file_b + " has no " + c + " channels: not compared");
-  if (!args.scene_file.empty()) {
-    const HighlightCheck h = check_highlight(load_scene(args.scene_file), a, b, record.result.attribution);
+  if (!args.scene_file.empty() && record.result.verdict == Verdict::fail) {
+    const Scene scene = scene_b_drew(load_scene(args.scene_file), b, args.file_b);
+    const HighlightCheck h = check_highlight(scene, a, b, record.result.attribution);
     if (h.present) record.result.notes.push_back(h.line);
+    DiagnoseOptions diagnosis;
+    diagnosis.components = options.components;
+    diagnosis.telling_scenes = load_diagnostic_scenes(own_scene_dir());
+    record.result.notes.push_back(diagnose(scene, a, b, tolerances, diagnosis).line);
   }
   if (!args.quiet) std::cout << format_table(record);
   if (!args.diff_dir.empty()) write_difference_images(a, b, record.result, args.diff_dir);

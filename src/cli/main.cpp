@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
 #ifdef ADSX_VERB_COMPARE
   setup_compare(app, result);
 #endif
+#ifdef ADSX_VERB_DIAGNOSE
+  setup_diagnose(app, result);
+#endif
 #ifdef ADSX_VERB_EXPORT
   setup_export(app, result);
 #endif

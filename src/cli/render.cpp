@@ -3,6 +3,7 @@
 
 #include "cli/verbs.h"
 #include "core/error.h"
+#include "diagnosis/variant.h"
 #include "render/renderer.h"
 #include "scene/load.h"
 
@@ -30,6 +31,7 @@ struct RenderVerbOptions {
   bool extra_channels = false;
   ExrCompression compression = ExrCompression::rle;
   Precision precision = Precision::float64;
+  std::vector<std::string> mistakes;  // catalogue ids (docs/mistakes.md)
 };
 
 void print_stats(const Scene& scene, const RenderStats& s) {
@@ -64,6 +66,24 @@ void render_one(const RenderVerbOptions& opt, const Scene& scene, const std::str
   ro.extra_channels = opt.extra_channels;
   ro.precision = opt.precision;
   RenderStats stats;
+  if (!opt.mistakes.empty()) {
+    // The scene as a renderer with these mistakes draws it (diagnosis/variant.h).
+    if (opt.stats || opt.spp != 0 || opt.extra_channels || opt.precision != Precision::float64)
+      throw InputError("--mistake: renders the model with mistakes as it is; --stats, --spp, --extra-channels and "
+                       "--precision do not apply");
+    std::vector<const Mistake*> mistakes;
+    for (const std::string& id : opt.mistakes) {
+      const Mistake* m = find_mistake(id);
+      if (!m) throw InputError("--mistake: unknown mistake '" + id + "'; expected one of " + mistake_ids());
+      if (const std::string why = m->not_applicable(scene); !why.empty())
+        throw InputError("--mistake " + id + ": cannot change " + scene.name + ": " + why);
+      mistakes.push_back(m);
+    }
+    const Image image = VariantRenderer(scene).render(mistakes);
+    write_exr(image, exr_path, opt.compression);
+    if (!png_path.empty()) write_png_preview(image, png_path);
+    return;
+  }
   const Image image = render(scene, ro, &stats);
   write_exr(image, exr_path, opt.compression);
   if (!png_path.empty()) write_png_preview(image, png_path);
@@ -112,6 +132,8 @@ void setup_render(CLI::App& app, int& result) {
   add_choice_option<Precision>(sub, "--precision", opt->precision,
                                {{"double", Precision::float64}, {"float", Precision::float32}},
                                "Intersection arithmetic: double (the reference) or float (the accuracy study's knob)");
+  sub->add_option("--mistake", opt->mistakes,
+                  "Render the model with this catalogued mistake (repeatable; docs/mistakes.md, `adsx mistakes`)");
   sub->callback([opt, &result] {
     run(*opt);
     result = exit_ok;

@@ -107,7 +107,9 @@ int run(const RunVerbOptions& opt) {
     std::string line = name + ": " + backend->spec() + ": " + to_string(r.outcome) + ": " + r.message;
     if (r.outcome == RunOutcome::ok && !r.renderer_version.empty()) line += " [" + r.renderer_version + "]";
     if (r.outcome == RunOutcome::ok) {
-      write_exr(r.image, jobs[i].second, opt.compression);
+      Image image = r.image;  // with the meshes it drew, for adsx diagnose --scene-file
+      if (backend->renders_tessellated()) image.tessellation = tessellation_key(backend->reference_scene(jobs[i].first));
+      write_exr(image, jobs[i].second, opt.compression);
       std::cout << line << "\n";
       for (Component c : r.terms.absent())
         std::cout << name << ": " << backend->spec() << ": " << component_name(c)

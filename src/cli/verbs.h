@@ -7,6 +7,8 @@
 // Messages go to stderr as one line: "adsx: error: <what>".
 
 #include "core/error.h"
+#include "core/own_files.h"
+#include "image/components.h"
 #include "image/image.h"
 
 #include <CLI/CLI.hpp>
@@ -71,6 +73,7 @@ void setup_render(CLI::App& app, int& result);
 void setup_validate(CLI::App& app, int& result);
 void setup_version(CLI::App& app, int& result);
 void setup_compare(CLI::App& app, int& result);
+void setup_diagnose(CLI::App& app, int& result);  // also `adsx mistakes`
 void setup_export(CLI::App& app, int& result);
 void setup_run(CLI::App& app, int& result);
 void setup_trace(CLI::App& app, int& result);
@@ -79,5 +82,27 @@ void setup_golden(CLI::App& app, int& result);
 void setup_bench(CLI::App& app, int& result);
 void setup_init(CLI::App& app, int& result);
 void setup_completion(CLI::App& app, int& result);
+
+// The components to compare B on: those named (--component), or every one B has (its
+// coverage when it has A); `absent`, when given, gets the names of those B lacks.
+inline std::vector<Component> components_to_compare(const std::vector<std::string>& names, const Image& b,
+                                                    std::vector<std::string>* absent = nullptr) {
+  std::vector<Component> out;
+  for (const std::string& c : names) out.push_back(component_from_name(c, "--component"));
+  if (!names.empty()) return out;
+  for (Component c : all_components()) {
+    const std::string& first = component_channels(c).front();
+    if (c == Component::coverage ? b.has_channel("A") : b.has_channel(first)) out.push_back(c);
+    else if (absent) absent->push_back(component_name(c));
+  }
+  return out;
+}
+
+// adsx's own golden scenes (the diagnostic ones among them): the source tree's for a
+// build-tree binary, PREFIX/share/adsx's installed; "" when there are none.
+inline std::string own_scene_dir() {
+  const std::string data = own_data_dir();
+  return data.empty() ? "" : data + "/golden/scenes";
+}
 
 }  // namespace adsx::cli

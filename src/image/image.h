@@ -87,6 +87,11 @@ struct Image {
   // header ("adsx:quantisation"), and compare judges such an image in code values
   // (docs/comparing.md, "8-bit images").
   std::string quantisation;
+  // The meshes the image's renderer drew, as scene/scene.h's tessellation_key ("96x48;"
+  // per object, "analytic;" for an analytic torus), when it drew a tessellated copy of
+  // its scene: the diagnosis renders its hypotheses on those very meshes. "" when
+  // unknown. Kept in the canonical EXR's header ("adsx:tessellation").
+  std::string tessellation;
 
   Image() = default;
   Image(int w, int h, std::vector<std::string> names);

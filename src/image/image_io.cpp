@@ -134,6 +134,8 @@ namespace {
 
 // The canonical EXR's header attribute for Image::quantisation.
 const char* const quantisation_attribute = "adsx:quantisation";
+// And for Image::tessellation.
+const char* const tessellation_attribute = "adsx:tessellation";
 
 std::string one_line(std::string s) {
   std::replace(s.begin(), s.end(), '\n', ' ');
@@ -435,6 +437,13 @@ Image read_image(const std::string& path) {
       throw InputError(path + ": header attribute " + quantisation_attribute + " is \"" + one_line(img.quantisation) +
                        "\", expected \"srgb8\" or \"linear8\"");
   }
+  if (const auto* t = in->header().findTypedAttribute<Imf::StringAttribute>(tessellation_attribute)) {
+    img.tessellation = t->value();
+    if (img.tessellation.size() > 4096 ||
+        img.tessellation.find_first_not_of("0123456789x;analytic") != std::string::npos)
+      throw InputError(path + ": header attribute " + tessellation_attribute + " is not a list of \"RINGSxSIDES;\" "
+                       "or \"analytic;\"");
+  }
   for (std::size_t c = 0; c < img.channels.size(); ++c)
     img.from_half[c] = in->header().channels().findChannel(img.channels[c])->type == Imf::HALF;
   const std::size_t n = img.channels.size();
@@ -534,6 +543,7 @@ void encode_exr(const Image& image, std::ofstream& file, const std::string& name
   // bytes on every run.
   header.insert("Software", Imf::StringAttribute(std::string("adsx ") + ADSX_VERSION));
   if (!image.quantisation.empty()) header.insert(quantisation_attribute, Imf::StringAttribute(image.quantisation));
+  if (!image.tessellation.empty()) header.insert(tessellation_attribute, Imf::StringAttribute(image.tessellation));
   const std::size_t n = image.channels.size();
   Imf::FrameBuffer frame;
   for (std::size_t c = 0; c < n; ++c) {

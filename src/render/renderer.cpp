@@ -214,6 +214,34 @@ constexpr auto make_shade_tile_table(std::index_sequence<I...>) {
 
 }  // namespace
 
+namespace {
+
+// A probe from one traced and shaded sample: what render() computed, and the geometry
+// the diagnosis re-shades (diagnosis/variant.h): the normal before its face flip, and a
+// mesh hit's triangle and barycentrics.
+void fill_probe(const Prepared& prep, const Ray& ray, const SampleHit& hit, const ShadedSample& shaded,
+                SampleProbe& probe) {
+  const PreparedObject& obj = prep.objects[hit.object];
+  const Vec3 n_object = obj.mesh ? obj.mesh->shading_normal(hit.mesh_hit) : torus_normal(obj.torus, hit.p_object);
+  probe.hit = true;
+  probe.object = hit.object;
+  probe.t = hit.t;
+  probe.point = ray.at(hit.t);
+  probe.normal = shaded.normal;
+  probe.outward_normal = glm::normalize(obj.world_from_object.apply_normal(n_object));
+  if (obj.mesh) {
+    probe.triangle = hit.mesh_hit.triangle;
+    probe.barycentric[0] = hit.mesh_hit.b0;
+    probe.barycentric[1] = hit.mesh_hit.b1;
+    probe.barycentric[2] = hit.mesh_hit.b2;
+  }
+  probe.ambient = shaded.terms.ambient;
+  probe.diffuse = shaded.terms.diffuse;
+  probe.specular = shaded.terms.specular;
+}
+
+}  // namespace
+
 SampleProbe probe_sample(const Scene& scene, double px, double py) {
   static constexpr auto table = make_shade_table(std::make_index_sequence<1u << k_flag_count>{});
   TunedRenderOptions options;
@@ -227,14 +255,7 @@ SampleProbe probe_sample(const Scene& scene, double px, double py) {
   ShadedSample shaded;
   std::int64_t shadow_rays = 0;
   table[kernel_flags(scene.effects, prep.highlight)](prep, ray, hit, shaded, shadow_rays);
-  probe.hit = true;
-  probe.object = hit.object;
-  probe.t = hit.t;
-  probe.point = ray.at(hit.t);
-  probe.normal = shaded.normal;
-  probe.ambient = shaded.terms.ambient;
-  probe.diffuse = shaded.terms.diffuse;
-  probe.specular = shaded.terms.specular;
+  fill_probe(prep, ray, hit, shaded, probe);
   return probe;
 }
 
@@ -258,15 +279,7 @@ std::vector<SampleProbe> probe_samples(const Scene& scene, const std::vector<dou
   std::vector<SampleProbe> probes(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (hits[i].object < 0) continue;
-    SampleProbe& probe = probes[i];
-    probe.hit = true;
-    probe.object = hits[i].object;
-    probe.t = hits[i].t;
-    probe.point = rays[i].at(hits[i].t);
-    probe.normal = shaded[i].normal;
-    probe.ambient = shaded[i].terms.ambient;
-    probe.diffuse = shaded[i].terms.diffuse;
-    probe.specular = shaded[i].terms.specular;
+    fill_probe(prep, rays[i], hits[i], shaded[i], probes[i]);
   }
   return probes;
 }

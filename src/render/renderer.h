@@ -74,6 +74,9 @@ struct SampleProbe {
   double t = 0.0;        // world distance along the unit camera ray
   Vec3 point{0.0};       // world hit point
   Vec3 normal{0.0};      // world normal, facing the viewer
+  Vec3 outward_normal{0.0};  // the same normal before it was turned to face the viewer
+  int triangle = -1;         // a mesh hit: its triangle, and the barycentrics of its
+  double barycentric[3] = {0.0, 0.0, 0.0};  // vertices 0, 1, 2 (geometry/mesh_accel.h)
   Rgb ambient{0.0}, diffuse{0.0}, specular{0.0};
 };
 SampleProbe probe_sample(const Scene& scene, double px, double py);

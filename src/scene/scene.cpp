@@ -2,6 +2,9 @@
 
 #include "scene/scene.h"
 
+#include "core/error.h"
+#include <cstdio>
+
 #include <algorithm>
 #include <array>
 
@@ -157,6 +160,31 @@ std::string tessellation_key(const Scene& scene) {
     key += o.tessellation ? std::to_string(o.tessellation->rings) + "x" + std::to_string(o.tessellation->sides) + ";"
                           : std::string("analytic;");
   return key;
+}
+
+Scene with_tessellation_key(const Scene& scene, const std::string& key, const std::string& what) {
+  Scene out = scene;
+  std::size_t at = 0;
+  for (TorusObject& o : out.objects) {
+    const std::size_t end = key.find(';', at);
+    if (end == std::string::npos)
+      throw InputError(what + ": names the meshes of fewer objects than the scene's " +
+                       std::to_string(scene.objects.size()));
+    const std::string word = key.substr(at, end - at);
+    at = end + 1;
+    if (word == "analytic") {
+      o.tessellation.reset();
+      continue;
+    }
+    int rings = 0, sides = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(word.c_str(), "%d%c%d%c", &rings, &x, &sides, &extra) != 3 || x != 'x' || rings < 3 || sides < 3)
+      throw InputError(what + ": \"" + word + "\" is not RINGSxSIDES (each at least 3) or \"analytic\"");
+    o.tessellation = Tessellation{rings, sides};
+  }
+  if (at != key.size())
+    throw InputError(what + ": names the meshes of more objects than the scene's " + std::to_string(scene.objects.size()));
+  return out;
 }
 
 }  // namespace adsx

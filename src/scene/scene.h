@@ -147,6 +147,9 @@ Effects derive_effects(const Scene& scene);
 // tessellated copies this is (backends compare against the reference render of the
 // mesh they drew, exporters/common/backend.h).
 std::string tessellation_key(const Scene& scene);
+// The scene with each object tessellated as `key` (tessellation_key's form) says;
+// InputError naming `what` when the key does not fit the scene's objects.
+Scene with_tessellation_key(const Scene& scene, const std::string& key, const std::string& what);
 
 // The classic OpenGL material table (gold, silver, bronze, copper, jade, pearl, ruby,
 // emerald, chrome, obsidian); nullopt for any other name.

@@ -43,6 +43,9 @@ struct Expectation {
   // Terms the backend is expected not to express, with why ("terms_not_expressible"):
   // the others must be rendered, and these must be absent.
   std::vector<std::pair<Component, std::string>> absent_terms;
+  // known disagreement: the catalogue ids the diagnosis must name ("diagnosis"; docs/
+  // mistakes.md), sorted; "term-gains" for the correct model with a term scaled.
+  std::vector<std::string> diagnosis;
 };
 
 struct BackendCase {
@@ -111,6 +114,11 @@ struct UnitResult {
   std::optional<ComparisonRecord> record;  // when compared
   TermSupport terms;     // what the backend said it can render
   std::vector<std::string> half_channels;  // channels the backend delivered as half data
+  // A failing unit's diagnosis (diagnosis/diagnose.h): its line, what it named (sorted
+  // ids; "term-gains" for term gains; empty unless one hypothesis was named), its JSON.
+  std::string diagnosis_line;
+  std::vector<std::string> diagnosed;
+  std::string diagnosis_json;
   double seconds = 0.0;  // backend render + comparison, wall clock
   bool skipped = false;  // renderer missing and not required
   bool meets = false;    // the outcome meets the expectation

@@ -2,6 +2,8 @@
 
 #include "suite/suite.h"
 
+#include "diagnosis/catalogue.h"
+
 #include "backends/registry.h"
 #include "core/error.h"
 #include "core/own_files.h"
@@ -112,8 +114,9 @@ Expectation parse_expectation(const json& entry, const std::string& file, const 
   const std::string kind = required_string(entry, "expect", file, pointer);
   if (kind == "pass") {
     expected.kind = ExpectedKind::pass;
-    if (entry.contains("reason") || entry.contains("components"))
-      fail_at(file, pointer, "\"reason\"/\"components\" only go with \"not expressible\" or \"known disagreement\"");
+    if (entry.contains("reason") || entry.contains("components") || entry.contains("diagnosis"))
+      fail_at(file, pointer,
+              "\"reason\"/\"components\"/\"diagnosis\" only go with \"not expressible\" or \"known disagreement\"");
     return expected;
   }
   if (kind == "not expressible") expected.kind = ExpectedKind::not_expressible;
@@ -132,6 +135,22 @@ Expectation parse_expectation(const json& entry, const std::string& file, const 
     }
   } else if (entry.contains("components")) {
     fail_at(file, pointer + "/components", "only a known disagreement lists components");
+  }
+  if (auto d = entry.find("diagnosis"); d != entry.end()) {
+    if (expected.kind != ExpectedKind::known_disagreement)
+      fail_at(file, pointer + "/diagnosis", "only a known disagreement expects a diagnosis");
+    const json list = d->is_string() ? json::array({*d}) : *d;
+    if (!list.is_array() || list.empty())
+      fail_at(file, pointer + "/diagnosis", "must be a mistake's id or a list of them (adsx mistakes)");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string at = pointer + "/diagnosis" + (d->is_string() ? "" : "/" + std::to_string(i));
+      if (!list[i].is_string()) fail_at(file, at, "must be a mistake's id (adsx mistakes)");
+      const std::string id = list[i].get<std::string>();
+      if (id != "term-gains" && !find_mistake(id))
+        fail_at(file, at, "no mistake \"" + id + "\" in the catalogue; expected \"term-gains\" or one of " + mistake_ids());
+      expected.diagnosis.push_back(id);
+    }
+    std::sort(expected.diagnosis.begin(), expected.diagnosis.end());
   }
   return expected;
 }
@@ -157,7 +176,8 @@ std::vector<std::pair<Component, std::string>> parse_absent_terms(const json& en
 BackendCase parse_backend_case(const std::string& case_name, const std::string& backend, const json& entry,
                                const std::map<std::string, ToleranceSet>& sets,
                                const std::string& file, const std::string& pointer) {
-  check_keys(entry, {"tolerances", "expect", "reason", "components", "terms_not_expressible"}, file, pointer);
+  check_keys(entry, {"tolerances", "expect", "reason", "components", "terms_not_expressible", "diagnosis"}, file,
+             pointer);
   BackendCase result;
   result.backend = backend;
   result.expected = parse_expectation(entry, file, pointer);

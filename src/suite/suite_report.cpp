@@ -103,6 +103,8 @@ std::string suite_results_json(const SuiteResult& result, const std::string& com
     u["skipped"] = unit.skipped;
     u["judgement"] = unit.judgement;
     u["seconds"] = unit.seconds;
+    if (!unit.expected.diagnosis.empty()) u["expected_diagnosis"] = unit.expected.diagnosis;
+    if (!unit.diagnosis_json.empty()) u["diagnosis"] = json::parse(unit.diagnosis_json);
     if (unit.record) {
       u["comparison"] = static_cast<int>(records.size());  // index into "comparisons"
       json verdicts = json::object();

@@ -14,6 +14,7 @@
 #include "render/renderer.h"
 #include "scene/load.h"
 #include "suite/diagnose.h"
+#include "diagnosis/diagnose.h"
 
 #include <algorithm>
 #include <atomic>
@@ -84,12 +85,15 @@ class Runner {
   const SuiteRunOptions& options_;
   std::vector<Unit> units_;
   std::vector<std::unique_ptr<ReferenceJob>> references_;
+  std::vector<std::pair<std::string, Scene>> telling_;  // the suite's diagnostic scenes
   SuiteResult result_;
   std::mutex mutex_;
   int done_ = 0;
 };
 
 void Runner::plan() {
+  if (!cases_.empty())
+    telling_ = load_diagnostic_scenes(std::filesystem::path(cases_.front().scene_path).parent_path().string());
   for (const SuiteCase& c : cases_) {
     const Scene scene = load_scene(c.scene_path);  // a broken golden scene stops the suite
     std::map<std::string, ReferenceJob*> references;
@@ -157,6 +161,23 @@ void diagnose(const Unit& u, const Image& reference, const Image& image, Compari
   if (h.present) result.notes.push_back(h.line);
 }
 
+// A failing unit's diagnosis (diagnosis/diagnose.h): which catalogued mistake explains it.
+void name_mistake(const Unit& u, const Image& reference, const Image& image, const std::vector<Component>& components,
+                  const std::vector<std::pair<std::string, Scene>>& telling, UnitResult& unit) {
+  if (unit.record->result.verdict != Verdict::fail) return;
+  DiagnoseOptions options;
+  options.components = components;
+  options.telling_scenes = telling;
+  const Diagnosis d = diagnose(u.compared_scene, reference, image, u.backend_case->tolerances, options);
+  unit.diagnosis_line = d.line;
+  unit.diagnosis_json = diagnosis_to_json(d);
+  if (d.outcome == DiagnosisOutcome::named && !d.ranked.empty()) {
+    const Hypothesis& named = d.ranked.front();
+    unit.diagnosed = named.mistakes.empty() ? std::vector<std::string>{"term-gains"} : named.mistakes;
+    std::sort(unit.diagnosed.begin(), unit.diagnosed.end());
+  }
+}
+
 // Compares (when the run is ok), judges, records and reports one unit.
 void Runner::finish(std::size_t index, UnitResult unit, const BackendRun* run,
                     Clock::time_point start) {
@@ -185,6 +206,8 @@ void Runner::finish(std::size_t index, UnitResult unit, const BackendRun* run,
       record.backend_b = u.backend->label();
       record.result = compare_images(reference, image, u.backend_case->tolerances, compare);
       diagnose(u, reference, image, record.result);
+      unit.record = record;
+      name_mistake(u, reference, image, compare.components, telling_, unit);
       unit.half_channels = half_channel_names(image);
       if (options_.write_images) {
         std::filesystem::create_directories(u.dir);
@@ -390,6 +413,7 @@ void judge_unit(UnitResult& unit, bool require_renderers) {
     if (r.attribution.present) diagnosis += "; " + r.attribution.line();
     for (const std::string& note : r.notes)
       if (note.rfind("highlight:", 0) == 0) diagnosis += "; " + note;
+    if (!unit.diagnosis_line.empty()) diagnosis += "; " + unit.diagnosis_line;
   }
   if (expected.kind == ExpectedKind::pass) {
     unit.meets = failing.empty();
@@ -405,7 +429,18 @@ void judge_unit(UnitResult& unit, bool require_renderers) {
     (is_listed ? listed : unlisted) = true;
   }
   unit.meets = listed && !unlisted;
-  if (unit.meets) unit.judgement = "known disagreement, as expected: " + failing_names + absent;
+  // The diagnosis it expects must be the one named.
+  const bool diagnosed = expected.diagnosis.empty() || unit.diagnosed == expected.diagnosis;
+  if (unit.meets && !diagnosed) {
+    unit.meets = false;
+    std::string ids;
+    for (const std::string& id : expected.diagnosis) ids += (ids.empty() ? "" : ", ") + id;
+    unit.judgement = "known disagreement, but the diagnosis does not name " + ids + ": " + unit.diagnosis_line;
+    return;
+  }
+  if (unit.meets)
+    unit.judgement = "known disagreement, as expected: " + failing_names + absent +
+                     (unit.diagnosis_line.empty() ? "" : "; " + unit.diagnosis_line);
   else if (unlisted) unit.judgement = "fails beyond the known disagreement: " + failing_names;
   else unit.judgement = "known disagreement no longer seen (every listed component passes): update suite.json";
 }

@@ -1,0 +1,463 @@
+// The diagnosis: hypotheses, their renders, the ranking (diagnose.h).
+
+#include "diagnosis/diagnose.h"
+
+#include "core/stopwatch.h"
+#include "diagnosis/variant.h"
+#include "scene/load.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+namespace adsx {
+
+namespace {
+
+const char* term_prefix[3] = {"ambient.", "diffuse.", "specular."};
+const char* rgb[3] = {"R", "G", "B"};
+
+std::string sci(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.1e", v);
+  return s;
+}
+std::string fixed2(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.2f", v);
+  return s;
+}
+
+// What the residual of a hypothesis is measured on: B's channels of the judged
+// components, over the interior pixels, as linear light.
+class Measure {
+ public:
+  Measure(const Image& reference, const Image& b, const std::vector<Component>& components) : b_(b) {
+    const std::vector<std::uint8_t> classes = classify_pixels(reference, b, {});
+    for (std::size_t i = 0; i < classes.size(); ++i)
+      if (classes[i] == 1) interior_.push_back(i);
+    for (Component c : components) {
+      if (c == Component::coverage) continue;
+      for (const std::string& name : component_channels(c))
+        if (b.has_channel(name)) {
+          channels_.push_back(name);
+          component_of_.push_back(static_cast<int>(c));
+        }
+    }
+    for (const std::string& name : channels_) {
+      std::vector<double> values;
+      values.reserve(interior_.size());
+      const int k = b.channel_index(name);
+      for (std::size_t i : interior_) values.push_back(linear(b.pixels[i * b.channels.size() + k]));
+      b_values_.push_back(std::move(values));
+    }
+  }
+
+  // RMS of B minus the hypothesis's render: over every measured channel, and per
+  // component (by Component; -1 where not measured).
+  double residual(const Image& h, std::array<double, 5>* by_component = nullptr) const {
+    double sum = 0.0;
+    long n = 0;
+    std::array<double, 5> part_sum{}, part_n{};
+    for (std::size_t c = 0; c < channels_.size(); ++c) {
+      const int k = h.channel_index(channels_[c]);
+      if (k < 0) continue;
+      double channel_sum = 0.0;
+      for (std::size_t j = 0; j < interior_.size(); ++j) {
+        const double d = b_values_[c][j] - clamped(h.pixels[interior_[j] * h.channels.size() + k]);
+        channel_sum += d * d;
+      }
+      sum += channel_sum;
+      n += static_cast<long>(interior_.size());
+      part_sum[component_of_[c]] += channel_sum;
+      part_n[component_of_[c]] += static_cast<double>(interior_.size());
+    }
+    if (by_component)
+      for (int c = 0; c < 5; ++c) (*by_component)[c] = part_n[c] > 0 ? std::sqrt(part_sum[c] / part_n[c]) : -1.0;
+    return n > 0 ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
+  }
+
+  bool has_terms() const {
+    for (const std::string& name : channels_)
+      if (name.find('.') != std::string::npos) return true;
+    return false;
+  }
+  const std::vector<std::size_t>& interior() const { return interior_; }
+  double linear(double v) const { return b_.quantisation == "srgb8" ? srgb_decode(v) : v; }
+  // What B's file could hold of a value: 8-bit images clamp to [0, 1].
+  double clamped(double v) const { return b_.quantisation.empty() ? v : std::clamp(v, 0.0, 1.0); }
+
+ private:
+  const Image& b_;
+  std::vector<std::size_t> interior_;
+  std::vector<std::string> channels_;
+  std::vector<int> component_of_;  // each channel's Component
+  std::vector<std::vector<double>> b_values_;
+};
+
+// Whether B passes against the hypothesis's render under the unit's tolerances, and if
+// not, why (the first failing component's reason).
+bool passes(const Image& h, const Image& b, const ToleranceSet& tolerances, const std::vector<Component>& components,
+            std::string* failing) {
+  CompareOptions options;
+  options.components = components;
+  const ComparisonResult r = compare_images(h, b, tolerances, options);
+  for (const ComponentResult& c : r.components)
+    if (c.verdict == Verdict::fail) {
+      if (failing) *failing = std::string(component_name(c.component)) + ": " + c.reason;
+      return false;
+    }
+  return true;
+}
+
+// The correct model with each term scaled: on B's own term channels when it has them,
+// else its combined image fitted to the reference's terms (compare/attribution.h).
+bool fit_gains(const Image& reference, const Image& b, const Measure& m, double gain[3]) {
+  bool any = false;
+  for (int t = 0; t < 3; ++t) {
+    gain[t] = 1.0;
+    double ab = 0.0, aa = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      const std::string name = std::string(term_prefix[t]) + rgb[c];
+      const int kb = b.channel_index(name), ka = reference.channel_index(name);
+      if (kb < 0 || ka < 0) continue;
+      for (std::size_t i : m.interior()) {
+        const double a = reference.pixels[i * reference.channels.size() + ka];
+        ab += a * m.linear(b.pixels[i * b.channels.size() + kb]);
+        aa += a * a;
+      }
+    }
+    if (aa > 0.0) {
+      gain[t] = ab / aa;
+      any = true;
+    }
+  }
+  if (any) return true;
+  std::vector<std::uint8_t> interior(static_cast<std::size_t>(b.width) * b.height, 0);
+  for (std::size_t i : m.interior()) interior[i] = 1;
+  const Attribution at = attribute(reference, b, interior);
+  if (!at.present) return false;
+  for (int t = 0; t < 3; ++t) gain[t] = at.fitted[t] ? at.gain[t] : 1.0;
+  return true;
+}
+
+Image gained(const Image& reference, const double gain[3]) {
+  Image h = reference;
+  for (int y = 0; y < h.height; ++y)
+    for (int x = 0; x < h.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        double sum = 0.0;
+        for (int t = 0; t < 3; ++t) {
+          const int k = h.channel_index(std::string(term_prefix[t]) + rgb[c]);
+          if (k < 0) continue;
+          h.at(x, y, k) = static_cast<float>(gain[t] * reference.at(x, y, k));
+          sum += h.at(x, y, k);
+        }
+        h.at(x, y, h.channel_index(rgb[c])) = static_cast<float>(sum);
+      }
+  return h;
+}
+
+std::string gains_title(const double gain[3]) {
+  const char* names[3] = {"ambient", "diffuse", "specular"};
+  std::string out;
+  for (int t = 0; t < 3; ++t)
+    if (std::fabs(gain[t] - 1.0) >= 0.005)
+      out += std::string(out.empty() ? "" : ", ") + names[t] + " term ×" + fixed2(gain[t]);
+  return out;
+}
+
+// B ≈ k·A^γ on every colour channel, fitted in log space on the interior values that are
+// above 1e-4 in both (and below 1 in an 8-bit B).
+bool fit_tone_curve(const Image& reference, const Image& b, const Measure& m, double& k, double& gamma) {
+  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  long n = 0;
+  for (int c = 0; c < 3; ++c) {
+    const int ka = reference.channel_index(rgb[c]), kb = b.channel_index(rgb[c]);
+    if (ka < 0 || kb < 0) return false;
+    for (std::size_t i : m.interior()) {
+      const double a = reference.pixels[i * reference.channels.size() + ka];
+      const double v = m.linear(b.pixels[i * b.channels.size() + kb]);
+      if (!(a > 1e-4 && v > 1e-4) || (!b.quantisation.empty() && v >= 0.999)) continue;
+      const double x = std::log(a), y = std::log(v);
+      sx += x, sy += y, sxx += x * x, sxy += x * y;
+      ++n;
+    }
+  }
+  const double det = static_cast<double>(n) * sxx - sx * sx;
+  if (n < 16 || !(std::fabs(det) > 0.0)) return false;
+  gamma = (static_cast<double>(n) * sxy - sx * sy) / det;
+  k = std::exp((sy - gamma * sx) / static_cast<double>(n));
+  return std::isfinite(gamma) && std::isfinite(k);
+}
+
+Image toned(const Image& reference, double k, double gamma) {
+  Image h = reference;
+  const int a = h.channel_index("A");
+  for (int y = 0; y < h.height; ++y)
+    for (int x = 0; x < h.width; ++x)
+      for (int c = 0; c < h.channel_count(); ++c)
+        if (c != a) {
+          const float v = h.at(x, y, c);
+          h.at(x, y, c) = static_cast<float>(v > 0.0f ? k * std::pow(static_cast<double>(v), gamma) : 0.0);
+        }
+  return h;
+}
+
+std::string quoted_titles(const std::vector<std::string>& ids) {
+  std::string out;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const Mistake* m = find_mistake(ids[i]);
+    out += std::string(i == 0 ? "" : " and ") + "\"" + (m ? m->title : ids[i]) + "\"";
+  }
+  return out;
+}
+
+std::string named_text(const Hypothesis& h) {
+  if (h.mistakes.empty()) return "\"" + h.title + "\"";
+  return (h.mistakes.size() > 1 ? "two mistakes, " : "") + quoted_titles(h.mistakes);
+}
+
+// True when every mistake of `simple` is one of `rich`'s: rich is simple plus more.
+bool contains(const Hypothesis& rich, const Hypothesis& simple) {
+  if (simple.mistakes.empty()) return false;
+  return std::all_of(simple.mistakes.begin(), simple.mistakes.end(), [&](const std::string& id) {
+    return std::find(rich.mistakes.begin(), rich.mistakes.end(), id) != rich.mistakes.end();
+  });
+}
+
+// The diagnostic scene on which the two hypotheses' renders differ most.
+std::string telling_scene(const Hypothesis& x, const Hypothesis& y, const DiagnoseOptions& options) {
+  if (x.mistakes.empty() || y.mistakes.empty()) return "";
+  std::string best;
+  double best_difference = 0.0;
+  for (const auto& [name, scene] : options.telling_scenes) {
+    try {
+      std::vector<const Mistake*> mx, my;
+      for (const std::string& id : x.mistakes) mx.push_back(find_mistake(id));
+      for (const std::string& id : y.mistakes) my.push_back(find_mistake(id));
+      VariantRenderer renderer(scene);
+      const Image ix = renderer.render(mx), iy = renderer.render(my);
+      double sum = 0.0;
+      const int r = ix.channel_index("R");
+      for (int py = 0; py < ix.height; ++py)
+        for (int px = 0; px < ix.width; ++px)
+          for (int c = 0; c < 3; ++c) sum += std::fabs(ix.at(px, py, r + c) - iy.at(px, py, r + c));
+      const double difference = sum / (3.0 * ix.width * ix.height);
+      if (difference > best_difference) best_difference = difference, best = name;
+    } catch (const std::exception&) {  // a scene a mistake cannot be drawn on tells nothing
+    }
+  }
+  return best_difference > 1e-3 ? best : "";
+}
+
+}  // namespace
+
+Diagnosis diagnose(const Scene& scene, const Image& reference, const Image& b, const ToleranceSet& tolerances,
+                   const DiagnoseOptions& options) {
+  const Clock::time_point start = Clock::now();
+  Diagnosis out;
+  const Measure measure(reference, b, options.components);
+  out.correct_residual = measure.residual(reference);
+  if (passes(reference, b, tolerances, options.components, nullptr)) {
+    out.line = "diagnosis: B matches the reference";
+    out.seconds = seconds_since(start);
+    return out;
+  }
+  std::vector<Hypothesis> singles, descriptive;
+  std::map<std::string, std::array<double, 5>> parts;  // each single entry's residual per component
+  const auto judge = [&](Hypothesis h, const Image& image) {
+    h.residual = measure.residual(image, &parts[h.id]);
+    h.explains = passes(image, b, tolerances, options.components, &h.failing);
+    return h;
+  };
+
+  double gain[3];
+  if (fit_gains(reference, b, measure, gain) && !gains_title(gain).empty())
+    singles.push_back(judge({"gains", gains_title(gain), {}, 0, false, ""}, gained(reference, gain)));
+
+  VariantRenderer renderer(scene);
+  std::vector<const Mistake*> visible;
+  for (const Mistake& m : mistake_catalogue()) {
+    std::string why = m.not_applicable(scene);
+    const std::string id = m.id;
+    if (why.empty() && id == "gamma-never" && b.quantisation.empty())
+      why = "B holds float values, which a correct writer does not encode";
+    if (why.empty() && id == "alpha-premultiplied" && !b.has_channel("A")) why = "B has no alpha";
+    if (!why.empty()) {
+      out.not_applicable.push_back(id + ": " + why);
+      continue;
+    }
+    const Image image = renderer.render({&m});
+    if (passes(reference, image, tolerances, options.components, nullptr)) {
+      out.invisible.push_back(id);
+      continue;
+    }
+    singles.push_back(judge({id, m.title, {id}, 0, false, ""}, image));
+    visible.push_back(&m);
+  }
+
+  // Pairs of the entries that explain one component best: two mistakes at once often
+  // each spoil a term of their own (the highlight's form, the diffuse falloff), so each
+  // is best on its term and neither on the whole.
+  std::array<double, 5> correct_parts{};
+  measure.residual(reference, &correct_parts);
+  std::vector<const Mistake*> best;
+  const auto add_best = [&](std::vector<const Mistake*> order, int component) {
+    std::stable_sort(order.begin(), order.end(), [&](const Mistake* x, const Mistake* y) {
+      return parts[x->id][component] < parts[y->id][component];
+    });
+    int taken = 0;
+    for (const Mistake* m : order) {
+      // Only entries that explain at least half of this component's error.
+      if (taken >= options.pair_candidates / 2 || !(parts[m->id][component] < 0.5 * correct_parts[component])) break;
+      if (std::find(best.begin(), best.end(), m) == best.end()) best.push_back(m);
+      ++taken;
+    }
+  };
+  for (int c = 0; c < 5; ++c)
+    if (correct_parts[c] > 0.0) add_best(visible, c);
+  // The overall order too (a combined-only B has one component).
+  std::vector<const Mistake*> overall = visible;
+  std::stable_sort(overall.begin(), overall.end(), [&](const Mistake* x, const Mistake* y) {
+    const auto rx = std::find_if(singles.begin(), singles.end(), [&](const Hypothesis& h) { return h.id == x->id; });
+    const auto ry = std::find_if(singles.begin(), singles.end(), [&](const Hypothesis& h) { return h.id == y->id; });
+    return rx->residual < ry->residual;
+  });
+  for (int i = 0; i < options.pair_candidates && i < static_cast<int>(overall.size()); ++i)
+    if (std::find(best.begin(), best.end(), overall[i]) == best.end()) best.push_back(overall[i]);
+  std::vector<Hypothesis> pairs;
+  for (std::size_t i = 0; i < best.size(); ++i)
+    for (std::size_t j = i + 1; j < best.size(); ++j) {
+      MistakePlan plan;
+      try {
+        plan = plan_mistakes(scene, {best[i], best[j]});
+      } catch (const std::exception&) {
+        continue;  // the two change the same thing
+      }
+      const std::string id = std::string(best[i]->id) + "+" + best[j]->id;
+      pairs.push_back(judge({id, std::string(best[i]->title) + " and " + best[j]->title, {best[i]->id, best[j]->id},
+                             0, false, ""},
+                            renderer.render(plan)));
+    }
+
+  double k = 1.0, gamma = 1.0;
+  if (fit_tone_curve(reference, b, measure, k, gamma) && (std::fabs(gamma - 1.0) > 0.02 || std::fabs(k - 1.0) > 0.02))
+    descriptive.push_back(judge({"tone curve", "B ≈ " + fixed2(k) + "·A^" + fixed2(gamma) + " on every channel", {}, 0,
+                                 false, ""},
+                                toned(reference, k, gamma)));
+
+  std::vector<Hypothesis> all = singles;
+  all.insert(all.end(), pairs.begin(), pairs.end());
+  std::stable_sort(all.begin(), all.end(), [](const Hypothesis& x, const Hypothesis& y) {
+    if (x.explains != y.explains) return x.explains;
+    return x.residual < y.residual;
+  });
+
+  // The named one: the best explaining hypothesis, or a simpler one nearly as good.
+  const Hypothesis* chosen = nullptr;
+  for (const Hypothesis& h : all)
+    if (h.explains && (!chosen || h.residual < chosen->residual)) chosen = &h;
+  if (chosen)
+    for (const Hypothesis& h : all)
+      if (h.explains && h.mistakes.size() < chosen->mistakes.size() && contains(*chosen, h) &&
+          h.residual <= options.clearly_better * chosen->residual)
+        chosen = &h;
+
+  const std::string correct = "where the correct model leaves " + sci(out.correct_residual);
+  if (!chosen) {
+    out.outcome = DiagnosisOutcome::unexplained;
+    out.line = "diagnosis: no known mistake explains B";
+    if (!all.empty())
+      out.line += " (closest: " + named_text(all.front()) + ", " + sci(all.front().residual) + " " + correct + ")";
+    for (const Hypothesis& d : descriptive)
+      if (d.explains) out.line += "; " + d.title + " explains it: a tone curve on the output";
+  } else {
+    // Every other explaining hypothesis within clearly_better of it, best first (`all` is
+    // sorted), that is not it with one more mistake or a part of it.
+    std::vector<const Hypothesis*> rivals;
+    for (const Hypothesis& h : all)
+      if (&h != chosen && h.explains && !contains(h, *chosen) && !contains(*chosen, h) &&
+          h.residual <= options.clearly_better * chosen->residual)
+        rivals.push_back(&h);
+    const Hypothesis* rival = rivals.empty() ? nullptr : rivals.front();
+    if (!rival) {
+      out.outcome = DiagnosisOutcome::named;
+      out.line = "diagnosis: likely " + named_text(*chosen) + " — explains B to " + sci(chosen->residual) + " " + correct;
+      const Hypothesis* next = nullptr;
+      for (const Hypothesis& h : all)
+        if (&h != chosen && !contains(h, *chosen) && !contains(*chosen, h)) {
+          next = &h;
+          break;
+        }
+      if (next) out.line += " (next: " + named_text(*next) + ", " + sci(next->residual) + ")";
+    } else {
+      out.outcome = DiagnosisOutcome::ambiguous;
+      std::string others;
+      for (std::size_t i = 0; i < rivals.size() && i < 3; ++i)
+        others += std::string(i == 0 ? "" : " or ") + named_text(*rivals[i]);
+      if (rivals.size() > 3) others += " (and " + std::to_string(rivals.size() - 3) + " more)";
+      out.line = "diagnosis: this scene cannot tell " + named_text(*chosen) + " from " + others +
+                 " — each explains B (" + sci(chosen->residual) + " and " + sci(rival->residual) + ")";
+      const std::string telling = telling_scene(*chosen, *rival, options);
+      if (!telling.empty()) out.line += "; " + telling + " would";
+    }
+    // The chosen one first, then the ranking as it stands.
+    Hypothesis first = *chosen;
+    all.erase(all.begin() + (chosen - all.data()));
+    all.insert(all.begin(), first);
+  }
+  all.insert(all.end(), descriptive.begin(), descriptive.end());
+  out.ranked = std::move(all);
+  out.seconds = seconds_since(start);
+  return out;
+}
+
+Scene scene_b_drew(const Scene& written, const Image& b, const std::string& what) {
+  if (b.tessellation.empty() || b.tessellation == tessellation_key(written)) return written;
+  return with_tessellation_key(written, b.tessellation, what + ": its recorded meshes (adsx:tessellation)");
+}
+
+std::vector<std::pair<std::string, Scene>> load_diagnostic_scenes(const std::string& folder) {
+  namespace fs = std::filesystem;
+  std::vector<std::pair<std::string, Scene>> out;
+  std::error_code ec;
+  if (folder.empty() || !fs::is_directory(folder, ec)) return out;
+  std::vector<fs::path> files;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder, ec))
+    if (e.path().extension() == ".json" && e.path().filename().string().rfind("diagnostic-", 0) == 0)
+      files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const fs::path& f : files) out.emplace_back(f.stem().string(), load_scene(f.string()));
+  return out;
+}
+
+std::string diagnosis_to_json(const Diagnosis& d) {
+  const char* outcomes[] = {"none", "named", "ambiguous", "unexplained"};
+  nlohmann::ordered_json j;
+  j["outcome"] = outcomes[static_cast<int>(d.outcome)];
+  j["line"] = d.line;
+  j["correct_residual"] = d.correct_residual;
+  j["ranked"] = nlohmann::ordered_json::array();
+  for (const Hypothesis& h : d.ranked) {
+    nlohmann::ordered_json e;
+    e["id"] = h.id;
+    e["title"] = h.title;
+    e["mistakes"] = h.mistakes;
+    e["residual"] = h.residual;
+    e["explains"] = h.explains;
+    if (!h.failing.empty()) e["failing"] = h.failing;
+    j["ranked"].push_back(e);
+  }
+  j["invisible"] = d.invisible;
+  j["not_applicable"] = d.not_applicable;
+  j["seconds"] = d.seconds;
+  return j.dump(2);
+}
+
+}  // namespace adsx

@@ -1,0 +1,48 @@
+#pragma once
+// Rendering the model as a renderer with some catalogued mistakes would (catalogue.h).
+// Conventions: the result is a canonical image (image/image.h) of the scene's size with
+// the reference's channels (R G B A and the three terms), linear, float32, coverage as
+// the reference's. Scene edits go through the reference renderer (render/renderer.h),
+// so the correct model and every edit keep its bits and shadows. Model switches re-shade
+// the reference's own samples (the same sample pattern, hits, points and normals, taken
+// once per VariantRenderer with probe_samples) with a plain scalar light loop written
+// here, never in the renderer's hot path; with no switch on it gives the reference's
+// terms to rounding (a test holds it to 1e-12). Image transforms apply last.
+// Deterministic: one thread, a fixed order. Throws InputError for conflicting mistakes.
+
+#include "diagnosis/catalogue.h"
+#include "image/image.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
+
+#include <memory>
+#include <vector>
+
+namespace adsx {
+
+class VariantRenderer {
+ public:
+  explicit VariantRenderer(const Scene& scene);
+  ~VariantRenderer();
+
+  // The scene as drawn with these mistakes (none: the reference render itself).
+  Image render(const std::vector<const Mistake*>& mistakes);
+  // The same for an already made plan.
+  Image render(const MistakePlan& plan);
+
+  const Scene& scene() const { return scene_; }
+
+ private:
+  struct Samples;  // the reference's samples, taken on first use
+  const Samples& samples();
+  Image shade(const MistakePlan& plan);
+
+  Scene scene_;
+  std::unique_ptr<Samples> samples_;
+};
+
+// One image transform of the catalogue, in place, on every colour channel (R G B and
+// the terms); coverage stays.
+void apply_image_transform(MistakePlan::Transform transform, Image& image);
+
+}  // namespace adsx
