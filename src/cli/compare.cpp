@@ -73,6 +73,8 @@ int run_compare(const CompareArgs& args) {
   record.result = compare_images(a, b, tolerances, options);
   for (const std::string& c : skipped)  // no alpha is noted by compare_images
     if (c != "coverage") record.result.notes.push_back(args.file_b + " has no " + c + " channels: not compared");
+  Diagnosis diagnosed;
+  Image named_render;  // the reference with the named mistake, for --html
   if (!args.scene_file.empty() && record.result.verdict == Verdict::fail) {
     const Scene scene = scene_b_drew(load_scene(args.scene_file), b, args.file_b);
     const HighlightCheck h = check_highlight(scene, a, b, record.result.attribution);
@@ -80,7 +82,13 @@ int run_compare(const CompareArgs& args) {
     DiagnoseOptions diagnosis;
     diagnosis.components = options.components;
     diagnosis.telling_scenes = load_diagnostic_scenes(own_scene_dir());
-    record.result.notes.push_back(diagnose(scene, a, b, tolerances, diagnosis).line);
+    diagnosed = diagnose(scene, a, b, tolerances, diagnosis);
+    record.result.notes.push_back(diagnosed.line);
+    record.diagnosis = diagnosed.line;
+    if (diagnosed.outcome == DiagnosisOutcome::named) {
+      named_render = render_hypothesis(scene, a, diagnosed.ranked.front());
+      record.diagnosis_named = diagnosed.ranked.front().title;
+    }
   }
   if (!args.quiet) std::cout << format_table(record);
   if (!args.diff_dir.empty()) write_difference_images(a, b, record.result, args.diff_dir);
@@ -89,6 +97,12 @@ int run_compare(const CompareArgs& args) {
     const std::filesystem::path images =
         html.parent_path() / (html.stem().string() + "_files");
     write_report_images(a, b, record, images.string(), "");
+    if (!named_render.pixels.empty()) {
+      ComparisonRecord with_mistake;
+      with_mistake.result = record.result;
+      write_report_images(named_render, b, with_mistake, images.string(), "mistake.");
+      record.diagnosis_images = std::move(with_mistake.images);
+    }
     write_file_atomic(args.html, report_html({record}, args.html, record.command));
   }
   if (!args.json.empty()) write_file_atomic(args.json, report_json({record}));
@@ -118,7 +132,8 @@ void setup_compare(CLI::App& app, int& result) {
   sub->add_option("--diff-dir", args->diff_dir, "Write per-component difference EXRs and heat maps");
   sub->add_option("--scene", args->scene, "Scene name for the reports (default: B's file name)");
   sub->add_option("--scene-file", args->scene_file,
-                  "The scene A was rendered from: also check which highlight form and exponent B's has");
+                  "The scene A was rendered from: when B fails, also say which catalogued mistake explains it "
+                  "(adsx diagnose) and which highlight form and exponent B's has");
   sub->add_option("--backends", *backends, "Names of the two sides, e.g. reference,povray");
   sub->add_option("--component", args->components,
                   "Compare only these components (repeatable; default: every component B has)");

@@ -37,6 +37,12 @@ struct ComparisonRecord {
   std::string command;                // the command line that reproduces this comparison
   ComparisonResult result;
   std::vector<ComponentImages> images;  // optional, from write_report_images
+  // A failing comparison's diagnosis (diagnosis/diagnose.h): its line, and when it named
+  // a mistake, the reference rendered with that mistake against B (a_png the mistake's
+  // render, b_png B, diff_png their difference), as write_report_images makes them.
+  std::string diagnosis;
+  std::string diagnosis_named;  // the named hypothesis, in words
+  std::vector<ComponentImages> diagnosis_images;
 };
 
 // The table `adsx compare` prints: one row per component and pixel class.

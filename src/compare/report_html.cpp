@@ -162,6 +162,12 @@ std::string row_group(const ComparisonRecord& r, const ComponentResult& c, const
       s << figure(relative_to(img.a_png, dir), xml_escape(r.backend_a))
         << figure(relative_to(img.b_png, dir), xml_escape(r.backend_b))
         << figure(relative_to(img.diff_png, dir), "inferno 0 &rarr; " + g(img.diff_scale));
+  // The named mistake's render beside B, and what it leaves.
+  for (const ComponentImages& img : r.diagnosis_images)
+    if (img.component == c.component)
+      s << "<br>" << figure(relative_to(img.a_png, dir), "reference with " + xml_escape(r.diagnosis_named))
+        << figure(relative_to(img.b_png, dir), xml_escape(r.backend_b))
+        << figure(relative_to(img.diff_png, dir), "inferno 0 &rarr; " + g(img.diff_scale));
   s << "</td><td>" << g(m.mean) << "</td><td>" << g(m.rms) << "</td><td>"
     << (m.max.error >= 0 ? g(m.max.error) : "-") << "</td><td class=\"t\">";
   if (m.max.error >= 0)
@@ -171,6 +177,7 @@ std::string row_group(const ComparisonRecord& r, const ComponentResult& c, const
     << g(m.fail_percent) << "</td><td>" << (m.ulp.present ? std::to_string(m.ulp.max) : "-")
     << "</td><td class=\"t\">" << xml_escape(c.decided_by) << "</td></tr>\n";
   s << "<tr class=\"detail\"><td colspan=\"" << std::size(columns) << "\">"
+    << (r.diagnosis.empty() || c.verdict != Verdict::fail ? "" : "<b>" + xml_escape(r.diagnosis) + "</b><br>")
     << xml_escape(c.reason) << "; edge policy "
     << edge_policy_name(r.result.tolerances[c.component].edge) << ", " << c.edge_unjudged
     << " edge pixels unjudged, " << c.position_tolerance_passes

@@ -2,6 +2,7 @@
 
 #include "diagnosis/diagnose.h"
 
+#include "core/error.h"
 #include "core/stopwatch.h"
 #include "diagnosis/variant.h"
 #include "scene/load.h"
@@ -271,15 +272,39 @@ Diagnosis diagnose(const Scene& scene, const Image& reference, const Image& b, c
   }
   std::vector<Hypothesis> singles, descriptive;
   std::map<std::string, std::array<double, 5>> parts;  // each single entry's residual per component
+  // A hypothesis that leaves more than half of the correct model's residual explains too
+  // little of B to be named: it is not compared (the comparison is most of the cost).
   const auto judge = [&](Hypothesis h, const Image& image) {
     h.residual = measure.residual(image, &parts[h.id]);
-    h.explains = passes(image, b, tolerances, options.components, &h.failing);
+    if (h.residual > 0.5 * out.correct_residual) h.failing = "leaves more than half of the correct model's residual";
+    else h.explains = passes(image, b, tolerances, options.components, &h.failing);
     return h;
   };
 
   double gain[3];
-  if (fit_gains(reference, b, measure, gain) && !gains_title(gain).empty())
-    singles.push_back(judge({"gains", gains_title(gain), {}, 0, false, ""}, gained(reference, gain)));
+  if (fit_gains(reference, b, measure, gain)) {
+    // The fewest terms off 1 that explain B as well as the full fit (within 10 %): an
+    // 8-bit B fits ambient ×0.99 from its rounding alone.
+    const double full = measure.residual(gained(reference, gain));
+    double simplest[3] = {1.0, 1.0, 1.0};
+    int fewest = 4;
+    for (int mask = 0; mask < 8; ++mask) {
+      double g[3];
+      int off = 0;
+      for (int t = 0; t < 3; ++t) {
+        g[t] = (mask >> t & 1) ? gain[t] : 1.0;
+        off += mask >> t & 1;
+      }
+      if (off < fewest && measure.residual(gained(reference, g)) <= 1.1 * full + 1e-12) {
+        fewest = off;
+        std::copy(g, g + 3, simplest);
+      }
+    }
+    if (!gains_title(simplest).empty()) {
+      Hypothesis h{"gains", gains_title(simplest), {}, 0, false, "", {simplest[0], simplest[1], simplest[2]}};
+      singles.push_back(judge(h, gained(reference, simplest)));
+    }
+  }
 
   VariantRenderer renderer(scene);
   std::vector<const Mistake*> visible;
@@ -416,6 +441,14 @@ Diagnosis diagnose(const Scene& scene, const Image& reference, const Image& b, c
   out.ranked = std::move(all);
   out.seconds = seconds_since(start);
   return out;
+}
+
+Image render_hypothesis(const Scene& scene, const Image& reference, const Hypothesis& h) {
+  if (h.id == "gains") return gained(reference, h.gain);
+  if (h.mistakes.empty()) throw InputError("the hypothesis \"" + h.id + "\" has no render");
+  std::vector<const Mistake*> mistakes;
+  for (const std::string& id : h.mistakes) mistakes.push_back(find_mistake(id));
+  return VariantRenderer(scene).render(mistakes);
 }
 
 Scene scene_b_drew(const Scene& written, const Image& b, const std::string& what) {

@@ -37,6 +37,7 @@ struct Hypothesis {
   double residual = 0.0;              // interior RMS, linear
   bool explains = false;              // B passes against it under the unit's tolerances
   std::string failing;                // when not: the first failing component's reason
+  double gain[3] = {1.0, 1.0, 1.0};   // "gains": the term gains
 };
 
 enum class DiagnosisOutcome {
@@ -66,6 +67,10 @@ struct DiagnoseOptions {
 
 Diagnosis diagnose(const Scene& scene, const Image& reference, const Image& b, const ToleranceSet& tolerances,
                    const DiagnoseOptions& options = {});
+
+// The render of a hypothesis of diagnose() on the same scene and reference (for reports:
+// the reference with the named mistake beside B). Throws InputError for the tone curve.
+Image render_hypothesis(const Scene& scene, const Image& reference, const Hypothesis& hypothesis);
 
 // The scene B drew: `written` with the meshes B's file recorded (Image::tessellation,
 // written by adsx run for a backend that draws a mesh), or `written` itself; `what`

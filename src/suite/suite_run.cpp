@@ -162,9 +162,10 @@ void diagnose(const Unit& u, const Image& reference, const Image& image, Compari
 }
 
 // A failing unit's diagnosis (diagnosis/diagnose.h): which catalogued mistake explains it.
-void name_mistake(const Unit& u, const Image& reference, const Image& image, const std::vector<Component>& components,
-                  const std::vector<std::pair<std::string, Scene>>& telling, UnitResult& unit) {
-  if (unit.record->result.verdict != Verdict::fail) return;
+Diagnosis name_mistake(const Unit& u, const Image& reference, const Image& image,
+                       const std::vector<Component>& components,
+                       const std::vector<std::pair<std::string, Scene>>& telling, UnitResult& unit) {
+  if (unit.record->result.verdict != Verdict::fail) return {};
   DiagnoseOptions options;
   options.components = components;
   options.telling_scenes = telling;
@@ -176,6 +177,20 @@ void name_mistake(const Unit& u, const Image& reference, const Image& image, con
     unit.diagnosed = named.mistakes.empty() ? std::vector<std::string>{"term-gains"} : named.mistakes;
     std::sort(unit.diagnosed.begin(), unit.diagnosed.end());
   }
+  return d;
+}
+
+// The named hypothesis's render beside B in the report (ComparisonRecord::diagnosis_images).
+void write_diagnosis_images(const Unit& u, const Image& reference, const Image& image, const Diagnosis& d,
+                            ComparisonRecord& record) {
+  record.diagnosis = d.line;
+  if (d.outcome != DiagnosisOutcome::named) return;
+  const Hypothesis& named = d.ranked.front();
+  ComparisonRecord with_mistake;
+  with_mistake.result = record.result;
+  write_report_images(render_hypothesis(u.compared_scene, reference, named), image, with_mistake, u.dir, "mistake.");
+  record.diagnosis_named = named.title;
+  record.diagnosis_images = std::move(with_mistake.images);
 }
 
 // Compares (when the run is ok), judges, records and reports one unit.
@@ -207,7 +222,7 @@ void Runner::finish(std::size_t index, UnitResult unit, const BackendRun* run,
       record.result = compare_images(reference, image, u.backend_case->tolerances, compare);
       diagnose(u, reference, image, record.result);
       unit.record = record;
-      name_mistake(u, reference, image, compare.components, telling_, unit);
+      const Diagnosis diagnosis = name_mistake(u, reference, image, compare.components, telling_, unit);
       unit.half_channels = half_channel_names(image);
       if (options_.write_images) {
         std::filesystem::create_directories(u.dir);
@@ -220,6 +235,7 @@ void Runner::finish(std::size_t index, UnitResult unit, const BackendRun* run,
         record.command = "adsx compare " + record.path_a + " " + record.path_b + " --tolerances " +
                          tolerances + " --scene " + unit.case_name + " --backends reference," + unit.backend;
         write_report_images(reference, image, record, u.dir, "");
+        if (diagnosis.outcome != DiagnosisOutcome::none) write_diagnosis_images(u, reference, image, diagnosis, record);
       }
       unit.record = std::move(record);
     } catch (const std::exception& e) {
