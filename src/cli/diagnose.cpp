@@ -7,10 +7,12 @@
 #include "compare/compare.h"
 #include "core/error.h"
 #include "diagnosis/diagnose.h"
+#include "diagnosis/variant.h"
 #include "image/image.h"
 #include "scene/load.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <future>
 #include <iostream>
 #include <memory>
@@ -62,6 +64,84 @@ int run_diagnose(const DiagnoseArgs& args) {
   return d.outcome == DiagnosisOutcome::none ? exit_ok : exit_comparison_failed;
 }
 
+struct TableArgs {
+  std::vector<std::string> scenes;
+  std::string images;
+};
+
+// Per mistake and scene: how much the mistake changes the combined image (mean |Δ|), and
+// what the diagnosis says of a B rendered with it (the self-test of the catalogue);
+// then the pairs of mistakes no scene tells apart.
+void print_table(const TableArgs& args) {
+  const ToleranceSet tolerances = tolerance_preset("mesh");  // a float renderer's: 1e-4 + 1e-4·|ref|
+  const ToleranceSet eight_bit = tolerance_preset("exact");  // an 8-bit one's: 1 code value
+  std::vector<Scene> scenes;
+  for (const std::string& path : args.scenes) scenes.push_back(load_scene(path));
+  if (!args.images.empty()) std::filesystem::create_directories(args.images);
+  const std::vector<Mistake>& all = mistake_catalogue();
+  // renders[m][s]: the scene drawn with the mistake (empty when it does not apply).
+  std::vector<std::vector<Image>> renders(all.size(), std::vector<Image>(scenes.size()));
+  std::vector<Image> references;
+  std::printf("| mistake |");
+  for (const Scene& s : scenes) std::printf(" %s |", s.name.c_str());
+  std::printf(" shows best on |\n|---|");
+  for (std::size_t s = 0; s < scenes.size(); ++s) std::printf("---|");
+  std::printf("---|\n");
+  std::vector<std::unique_ptr<VariantRenderer>> renderers;
+  for (const Scene& s : scenes) {
+    renderers.push_back(std::make_unique<VariantRenderer>(s));
+    references.push_back(renderers.back()->render(std::vector<const Mistake*>{}));
+  }
+  for (std::size_t m = 0; m < all.size(); ++m) {
+    std::printf("| `%s` |", all[m].id);
+    double best = 0.0;
+    std::size_t best_scene = 0;
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+      if (!all[m].not_applicable(scenes[s]).empty()) {
+        std::printf(" — |");
+        continue;
+      }
+      renders[m][s] = renderers[s]->render({&all[m]});
+      const double change = mean_abs_difference(references[s], renders[m][s]);
+      // An 8-bit writer's mistake is seen in an 8-bit picture, judged in code values.
+      const bool picture = std::string(all[m].id) == "gamma-never";
+      DiagnoseOptions options;
+      if (picture) options.components = {Component::combined, Component::coverage};
+      const Diagnosis d = diagnose(scenes[s], references[s], picture ? as_srgb8_picture(renders[m][s]) : renders[m][s],
+                                   picture ? eight_bit : tolerances, options);
+      const char* word = d.outcome == DiagnosisOutcome::none        ? "·"
+                         : d.outcome == DiagnosisOutcome::ambiguous ? "ambiguous"
+                         : d.outcome == DiagnosisOutcome::unexplained ? "unexplained"
+                         : d.ranked.front().id == all[m].id         ? "named"
+                                                                    : "WRONG";
+      std::printf(" %s %.3f |", word, change);
+      if (change > best) best = change, best_scene = s;
+    }
+    if (best > 0.0 && !args.images.empty()) {
+      const std::string png = args.images + "/" + all[m].id + ".png";
+      write_png_preview(renders[m][best_scene], png);
+      std::printf(" %s ![](%s) |\n", scenes[best_scene].name.c_str(), png.c_str());
+    } else {
+      std::printf(" %s |\n", best > 0.0 ? scenes[best_scene].name.c_str() : "none");
+    }
+  }
+  std::printf("\nPairs no scene tells apart (every scene either draws both alike or neither):\n");
+  int alike = 0;
+  for (std::size_t x = 0; x < all.size(); ++x)
+    for (std::size_t y = x + 1; y < all.size(); ++y) {
+      bool told = false, shown = false;
+      for (std::size_t s = 0; s < scenes.size() && !told; ++s) {
+        const Image& ix = renders[x][s].pixels.empty() ? references[s] : renders[x][s];
+        const Image& iy = renders[y][s].pixels.empty() ? references[s] : renders[y][s];
+        shown = shown || &ix != &references[s] || &iy != &references[s];
+        CompareOptions o;
+        told = compare_images(ix, iy, tolerances, o).verdict == Verdict::fail;
+      }
+      if (!told && shown) std::printf("- `%s` and `%s`\n", all[x].id, all[y].id), ++alike;
+    }
+  if (alike == 0) std::printf("- none\n");
+}
+
 }  // namespace
 
 void setup_diagnose(CLI::App& app, int& result) {
@@ -83,8 +163,18 @@ void setup_diagnose(CLI::App& app, int& result) {
   sub->callback([args, &result] { result = run_diagnose(*args); });
 
   auto* list = app.add_subcommand("mistakes", "List the catalogue of mistakes adsx can render and name");
-  list->callback([&result] {
-    for (const Mistake& m : mistake_catalogue()) std::printf("%-34s %s\n", m.id, m.title);
+  auto table = std::make_shared<TableArgs>();
+  list->add_option("--table", table->scenes,
+                   "Scene files: print the markdown table of which scene exposes each mistake, and whether the "
+                   "diagnosis names it there (docs/mistakes.md)");
+  list->add_option("--images", table->images, "With --table: write a thumbnail per mistake on its best scene here");
+  list->callback([table, &result] {
+    if (!table->scenes.empty()) {
+      print_table(*table);
+    } else {
+      if (!table->images.empty()) throw InputError("--images: goes with --table");
+      for (const Mistake& m : mistake_catalogue()) std::printf("%-34s %s\n", m.id, m.title);
+    }
     result = exit_ok;
   });
 }

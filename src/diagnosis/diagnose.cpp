@@ -243,13 +243,7 @@ std::string telling_scene(const Hypothesis& x, const Hypothesis& y, const Diagno
       for (const std::string& id : x.mistakes) mx.push_back(find_mistake(id));
       for (const std::string& id : y.mistakes) my.push_back(find_mistake(id));
       VariantRenderer renderer(scene);
-      const Image ix = renderer.render(mx), iy = renderer.render(my);
-      double sum = 0.0;
-      const int r = ix.channel_index("R");
-      for (int py = 0; py < ix.height; ++py)
-        for (int px = 0; px < ix.width; ++px)
-          for (int c = 0; c < 3; ++c) sum += std::fabs(ix.at(px, py, r + c) - iy.at(px, py, r + c));
-      const double difference = sum / (3.0 * ix.width * ix.height);
+      const double difference = mean_abs_difference(renderer.render(mx), renderer.render(my));
       if (difference > best_difference) best_difference = difference, best = name;
     } catch (const std::exception&) {  // a scene a mistake cannot be drawn on tells nothing
     }

@@ -7,6 +7,7 @@
 #include "shading/ads.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <optional>
 
@@ -250,11 +251,14 @@ Image VariantRenderer::shade(const MistakePlan& plan) {
       }
       const Rgb ambient = sum.ambient * inv_spp, diffuse = sum.diffuse * inv_spp, specular = sum.specular * inv_spp;
       const Rgb combined = ambient + diffuse + specular;
+      // Rounded to float as the renderer's film does: a value beyond float's range (a
+      // halfway vector not normalised raised to n = 5000) is held at ±FLT_MAX.
+      const auto to_float = [](double v) { return static_cast<float>(std::clamp(v, -double(FLT_MAX), double(FLT_MAX))); };
       for (int c = 0; c < 3; ++c) {
-        image.at(x, y, r + c) = static_cast<float>(combined[c]);
-        image.at(x, y, amb + c) = static_cast<float>(ambient[c]);
-        image.at(x, y, dif + c) = static_cast<float>(diffuse[c]);
-        image.at(x, y, spe + c) = static_cast<float>(specular[c]);
+        image.at(x, y, r + c) = to_float(combined[c]);
+        image.at(x, y, amb + c) = to_float(ambient[c]);
+        image.at(x, y, dif + c) = to_float(diffuse[c]);
+        image.at(x, y, spe + c) = to_float(specular[c]);
       }
       image.at(x, y, a) = static_cast<float>(covered * inv_spp);
     }
@@ -275,6 +279,33 @@ double decode(double v) {
 }
 
 }  // namespace
+
+Image as_srgb8_picture(const Image& image) {
+  std::vector<std::string> names = {"R", "G", "B"};
+  if (image.has_channel("A")) names.emplace_back("A");
+  Image out(image.width, image.height, names);
+  out.quantisation = "srgb8";
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const int from = image.channel_index(names[k]);
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) {
+        const double v = std::clamp(double(image.at(x, y, from)), 0.0, 1.0);
+        // Alpha is stored linearly, colour through the transfer function.
+        out.at(x, y, static_cast<int>(k)) =
+            static_cast<float>((names[k] == "A" ? std::lround(255.0 * v) : srgb_code(v)) / 255.0);
+      }
+  }
+  return out;
+}
+
+double mean_abs_difference(const Image& a, const Image& b) {
+  double sum = 0.0;
+  const int ra = a.channel_index("R"), rb = b.channel_index("R");
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      for (int c = 0; c < 3; ++c) sum += std::fabs(double(a.at(x, y, ra + c)) - b.at(x, y, rb + c));
+  return sum / (3.0 * a.width * a.height);
+}
 
 void apply_image_transform(MistakePlan::Transform transform, Image& image) {
   const int a = image.channel_index("A");

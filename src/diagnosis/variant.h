@@ -41,6 +41,14 @@ class VariantRenderer {
   std::unique_ptr<Samples> samples_;
 };
 
+// Mean |a − b| over the combined channels R G B of every pixel: how much a mistake
+// changes an image, for tables.
+double mean_abs_difference(const Image& a, const Image& b);
+
+// The image as an 8-bit sRGB picture of it reads back (read_comparable_image): R G B
+// (and A) as code/255, quantisation "srgb8". For the mistakes of an 8-bit writer.
+Image as_srgb8_picture(const Image& image);
+
 // One image transform of the catalogue, in place, on every colour channel (R G B and
 // the terms); coverage stays.
 void apply_image_transform(MistakePlan::Transform transform, Image& image);
