@@ -85,6 +85,7 @@ int run_compare(const CompareArgs& args) {
     diagnosed = diagnose(scene, a, b, tolerances, diagnosis);
     record.result.notes.push_back(diagnosed.line);
     record.diagnosis = diagnosed.line;
+    record.diagnosis_json = diagnosis_to_json(diagnosed);
     if (diagnosed.outcome == DiagnosisOutcome::named) {
       named_render = render_hypothesis(scene, a, diagnosed.ranked.front());
       record.diagnosis_named = diagnosed.ranked.front().title;

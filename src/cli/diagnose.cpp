@@ -43,10 +43,6 @@ int run_diagnose(const DiagnoseArgs& args) {
   options.components = components_to_compare(args.components, b);
   options.telling_scenes = load_diagnostic_scenes(own_scene_dir());
   const Scene scene = scene_b_drew(written, b, args.file_b);
-  if (scene.image.width != a.width || scene.image.height != a.height)
-    throw InputError(args.scene_file + ": renders " + std::to_string(scene.image.width) + "x" +
-                     std::to_string(scene.image.height) + ", but " + args.file_a + " is " + std::to_string(a.width) +
-                     "x" + std::to_string(a.height));
   const Diagnosis d = diagnose(scene, a, b, tolerances, options);
   std::cout << d.line << "\n";
   int shown = 0;

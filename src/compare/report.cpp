@@ -92,6 +92,8 @@ ojson record_json(const ComparisonRecord& r) {
     for (int k = 0; k < 3; ++k) gains[names[k]] = at.fitted[k] ? ojson(at.gain[k]) : ojson(nullptr);
     j["attribution"] = {{"gains", gains}, {"residual_rms", at.residual_rms}, {"pixels", at.pixels}, {"line", at.line()}};
   }
+  if (!r.diagnosis_json.empty()) j["diagnosis"] = ojson::parse(r.diagnosis_json);
+  else if (!r.diagnosis.empty()) j["diagnosis"] = {{"line", r.diagnosis}};
   j["tolerances"] = ojson::parse(tolerances_to_json(r.result.tolerances));
   ojson listed = ojson::array();
   for (const CoverageDisagreement& d : r.result.geometry.listed)

@@ -42,6 +42,7 @@ struct ComparisonRecord {
   // render, b_png B, diff_png their difference), as write_report_images makes them.
   std::string diagnosis;
   std::string diagnosis_named;  // the named hypothesis, in words
+  std::string diagnosis_json;   // its ranked hypotheses (diagnosis_to_json), for the JSON report
   std::vector<ComponentImages> diagnosis_images;
 };
 

@@ -256,6 +256,14 @@ std::string telling_scene(const Hypothesis& x, const Hypothesis& y, const Diagno
 Diagnosis diagnose(const Scene& scene, const Image& reference, const Image& b, const ToleranceSet& tolerances,
                    const DiagnoseOptions& options) {
   const Clock::time_point start = Clock::now();
+  CompareOptions checked;
+  checked.components = options.components;
+  checked.name_a = "the reference";
+  validate_inputs(reference, b, checked);  // the same size, the channels, finite values
+  if (scene.image.width != reference.width || scene.image.height != reference.height)
+    throw InputError("the scene " + scene.name + " renders " + std::to_string(scene.image.width) + "x" +
+                     std::to_string(scene.image.height) + ", but the reference is " + std::to_string(reference.width) +
+                     "x" + std::to_string(reference.height));
   Diagnosis out;
   const Measure measure(reference, b, options.components);
   out.correct_residual = measure.residual(reference);

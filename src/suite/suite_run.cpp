@@ -184,6 +184,7 @@ Diagnosis name_mistake(const Unit& u, const Image& reference, const Image& image
 void write_diagnosis_images(const Unit& u, const Image& reference, const Image& image, const Diagnosis& d,
                             ComparisonRecord& record) {
   record.diagnosis = d.line;
+  record.diagnosis_json = diagnosis_to_json(d);
   if (d.outcome != DiagnosisOutcome::named) return;
   const Hypothesis& named = d.ranked.front();
   ComparisonRecord with_mistake;

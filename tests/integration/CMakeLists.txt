@@ -169,3 +169,15 @@ set_tests_properties(cli.suite_folders PROPERTIES LABELS "integration;cli;golden
 # cmake --install and the Debian package work without the build tree (docs/install.md).
 add_test(NAME package.install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(package.install PROPERTIES LABELS "integration;package" TIMEOUT 600 RESOURCE_LOCK build_tree)
+
+# The diagnosis (docs/mistakes.md): bad input, and a mistake rendered then named.
+adsx_cli_test(render_unknown_mistake 3 "unknown mistake 'no-such'" ${adsx} render ${src}/golden/scenes/blinn-phong.json
+              -o x.exr --mistake no-such)
+adsx_cli_test(render_mistake_not_applicable 3 "no object of the scene is a mesh" ${adsx} render
+              ${src}/golden/scenes/blinn-phong.json -o x.exr --mistake no-renormalise)
+adsx_cli_test(render_mistake_conflict 3 "change the same thing" ${adsx} render ${src}/golden/scenes/phong-positional.json
+              -o x.exr --mistake gamma-twice --mistake gamma-never)
+adsx_cli_test(diagnose_needs_scene 2 "--scene-file" ${adsx} diagnose a.exr b.exr)
+adsx_cli_test(mistakes_lists_catalogue 0 "no-renormalise" ${adsx} mistakes)
+add_test(NAME cli.diagnose_names_mistakes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/diagnose.sh ${adsx} ${src})
+set_tests_properties(cli.diagnose_names_mistakes PROPERTIES LABELS "integration;cli;diagnosis" TIMEOUT 300)
