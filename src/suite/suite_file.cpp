@@ -253,15 +253,33 @@ const BackendCase* SuiteCase::find(const std::string& backend) const {
 
 SuiteFile parse_suite(const std::string& json_text, const std::string& file) {
   const json root = strict::parse_document(json_text, file, max_suite_file_bytes, "suite file");
-  check_keys(root, {"adsx_suite", "description", "tolerance_sets", "cases"}, file, "");
+  check_keys(root, {"adsx_suite", "description", "tolerance_sets_from", "tolerance_sets", "cases"}, file, "");
   const json& version = required(root, "adsx_suite", file, "");
   if (version != 1) fail_at(file, "/adsx_suite", "must be 1");
   std::map<std::string, ToleranceSet> sets;
+  // Another suite file's sets (beside this one), so that two suites of one folder judge
+  // alike without writing each number and its reason twice; this file's own sets add
+  // to them (a set of the same name is an error).
+  if (auto from = root.find("tolerance_sets_from"); from != root.end()) {
+    if (!from->is_string() || from->get<std::string>().empty())
+      fail_at(file, "/tolerance_sets_from", "must name a suite file beside this one");
+    const std::string other = (std::filesystem::path(file).parent_path() / from->get<std::string>()).string();
+    const json them = strict::parse_document(strict::read_file_limited(other, max_suite_file_bytes, "suite file"), other,
+                                             max_suite_file_bytes, "suite file");
+    if (them.contains("tolerance_sets_from"))
+      fail_at(file, "/tolerance_sets_from", other + " takes its sets from another file itself (one step only)");
+    if (auto all = them.find("tolerance_sets"); all != them.end() && all->is_object())
+      for (const auto& item : all->items())
+        sets[item.key()] = parse_tolerance_set(item.key(), item.value(), other, "/tolerance_sets/" + token(item.key()));
+  }
   if (root.contains("tolerance_sets")) {
     const json& all = root["tolerance_sets"];
     if (!all.is_object()) fail_at(file, "/tolerance_sets", "must be an object");
-    for (const auto& item : all.items())
+    for (const auto& item : all.items()) {
+      if (sets.count(item.key()))
+        fail_at(file, "/tolerance_sets/" + token(item.key()), "is also a set of the tolerance_sets_from file");
       sets[item.key()] = parse_tolerance_set(item.key(), item.value(), file, "/tolerance_sets/" + token(item.key()));
+    }
   }
   const json& cases = required(root, "cases", file, "");
   if (!cases.is_array()) fail_at(file, "/cases", "must be a list");
