@@ -68,6 +68,24 @@ TEST(SuiteJudge, KnownDisagreementNeedsExactlyTheListedFailures) {
   EXPECT_FALSE(meets(compared({{Component::specular, Verdict::fail}, {Component::diffuse, Verdict::fail}}, listed)));
 }
 
+// A known disagreement that expects a diagnosis meets only when exactly that is named.
+TEST(SuiteJudge, ExpectedDiagnosisMustBeTheNamedOne) {
+  Expectation expected = known({Component::specular});
+  expected.diagnosis = {"specular-not-gated"};
+  UnitResult unit = compared({{Component::specular, Verdict::fail}}, expected);
+  unit.diagnosis_line = "diagnosis: likely \"specular not gated on N·L > 0\"";
+  unit.diagnosed = {"specular-not-gated"};
+  EXPECT_TRUE(meets(unit));
+  unit.diagnosed = {"reflect-sign"};
+  judge_unit(unit, false);
+  EXPECT_FALSE(unit.meets);
+  EXPECT_NE(unit.judgement.find("does not name specular-not-gated"), std::string::npos) << unit.judgement;
+  unit.diagnosed = {};  // ambiguous or unexplained: nothing named
+  EXPECT_FALSE(meets(unit));
+  unit.diagnosed = {"gamma-twice", "specular-not-gated"};  // one more than expected
+  EXPECT_FALSE(meets(unit));
+}
+
 TEST(SuiteJudge, MissingRendererSkipsUnlessRequired) {
   UnitResult unit;
   unit.status = UnitStatus::renderer_missing;

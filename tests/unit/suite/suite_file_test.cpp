@@ -293,3 +293,66 @@ TEST_F(LocateSuite, ANamedFileIsTakenAsGivenAndBuiltinIsAdsxsOwn) {
 
 }  // namespace
 }  // namespace adsx
+
+namespace adsx {
+namespace {
+
+void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+// A second suite of a folder takes the first's tolerance sets; a set defined in both,
+// and a chain of two, are refused.
+TEST(SuiteFile, ToleranceSetsFromAnotherSuiteFile) {
+  const std::string dir = testing::fresh_dir("sets-from");
+  write_text(dir + "/suite.json", suite_text());
+  const std::string planted = R"({ "adsx_suite": 1, "tolerance_sets_from": "suite.json",
+    "cases": [ { "scene": "scenes/alpha.json", "backends": {
+      "blender": { "tolerances": "mesh-tight", "expect": "known disagreement", "reason": "planted",
+                   "components": ["diffuse"], "diagnosis": "no-renormalise" } } } ] })";
+  write_text(dir + "/planted.json", planted);
+  const SuiteFile suite = load_suite(dir + "/planted.json");
+  ASSERT_EQ(suite.cases.size(), 1u);
+  const BackendCase& b = suite.cases[0].backends[0];
+  EXPECT_EQ(b.tolerance_name, "mesh-tight");
+  EXPECT_DOUBLE_EQ(b.tolerances[Component::diffuse].fail, 5e-5);
+  EXPECT_EQ(b.expected.diagnosis, std::vector<std::string>{"no-renormalise"});
+
+  std::string twice = planted;
+  twice.replace(twice.find("\"cases\""), 0,
+                R"("tolerance_sets": { "mesh-tight": { "base": { "value": "mesh", "reason": "again" } } }, )");
+  write_text(dir + "/twice.json", twice);
+  EXPECT_THROW(
+      {
+        try {
+          load_suite(dir + "/twice.json");
+        } catch (const InputError& e) {
+          EXPECT_NE(std::string(e.what()).find("also a set of the tolerance_sets_from file"), std::string::npos);
+          throw;
+        }
+      },
+      InputError);
+  write_text(dir + "/chain.json", R"({ "adsx_suite": 1, "tolerance_sets_from": "planted.json", "cases": [] })");
+  EXPECT_THROW(load_suite(dir + "/chain.json"), InputError);
+}
+
+// "diagnosis" names catalogue ids, only with a known disagreement.
+TEST(SuiteFile, DiagnosisExpectationsAreChecked) {
+  const std::string dir = testing::fresh_dir("diagnosis-expect");
+  write_text(dir + "/suite.json", suite_text());
+  const auto with = [&](const std::string& entry) {
+    write_text(dir + "/x.json", R"({ "adsx_suite": 1, "tolerance_sets_from": "suite.json",
+      "cases": [ { "scene": "scenes/alpha.json", "backends": { "blender": )" + entry + " } } ] }");
+    return dir + "/x.json";
+  };
+  EXPECT_THROW(load_suite(with(R"({ "tolerances": "mesh-tight", "expect": "pass", "diagnosis": "one-sided" })")),
+               InputError);
+  EXPECT_THROW(load_suite(with(R"({ "tolerances": "mesh-tight", "expect": "known disagreement", "reason": "x",
+                                    "components": ["diffuse"], "diagnosis": "no-such-mistake" })")),
+               InputError);
+  const SuiteFile two = load_suite(with(R"({ "tolerances": "mesh-tight", "expect": "known disagreement", "reason": "x",
+      "components": ["diffuse"], "diagnosis": ["specular-not-gated", "gamma-twice"] })"));
+  EXPECT_EQ(two.cases[0].backends[0].expected.diagnosis,
+            (std::vector<std::string>{"gamma-twice", "specular-not-gated"}));
+}
+
+}  // namespace
+}  // namespace adsx
