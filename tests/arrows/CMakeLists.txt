@@ -9,12 +9,17 @@ set(forbidden
   "adsx_shading|render/renderer.h"
   "adsx_scene|image/image.h"
   "adsx_compare|render/renderer.h"
-  "adsx_povray|suite/suite.h")
+  "adsx_povray|suite/suite.h"
+  "adsx_diagnosis|suite/suite.h"
+  "adsx_render|diagnosis/variant.h"
+  "adsx_compare|diagnosis/diagnose.h")
 set(allowed
   "adsx_geometry|core/vec.h"
   "adsx_compare|image/image.h"
   "adsx_render|scene/scene.h"
-  "adsx_povray|exporters/common/backend.h")
+  "adsx_povray|exporters/common/backend.h"
+  "adsx_diagnosis|render/renderer.h"
+  "adsx_suite|diagnosis/diagnose.h")
 
 function(arrow_probe kind entry)
   string(REPLACE "|" ";" parts "${entry}")
