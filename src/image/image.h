@@ -122,8 +122,8 @@ Image read_any_image(const std::string& path, bool* stored_8bit = nullptr);
 // What compare takes as B: an OpenEXR as read_image reads it; any other format that
 // read_any_image reads is a renderer's picture: its R G B the combined term, its A (when it
 // has one) the coverage, other channels dropped. A picture stored in 8 bits records its
-// quantisation, sRGB-encoded unless `srgb_8bit` is false. Non-finite values are an
-// InputError.
+// quantisation, sRGB-encoded unless `srgb_8bit` is false. Non-finite values are left
+// for compare, which refuses them with what they coincide with in the reference.
 Image read_comparable_image(const std::string& path, bool srgb_8bit = true);
 
 // rle is the fast choice for working images (a 1024² canonical image in ~0.05 s, about

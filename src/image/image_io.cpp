@@ -1,6 +1,7 @@
 #include "core/error.h"
 #include "image/image.h"
 
+#include "image/non_finite.h"
 #include "image/oiio_plugin.h"
 
 #include <OpenEXR/ImfChannelList.h>
@@ -487,6 +488,63 @@ Image read_any_image(const std::string& path, bool* stored_8bit) {
   return std::move(target.image);
 }
 
+NonFinite find_non_finite(const Image& image, const std::vector<std::string>& channels) {
+  NonFinite f;
+  std::vector<int> index;
+  std::vector<const std::string*> names;
+  for (const std::string& c : channels)
+    if (const int i = image.channel_index(c); i >= 0) {
+      index.push_back(i);
+      names.push_back(&c);
+    }
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      bool pixel_bad = false;
+      for (std::size_t k = 0; k < index.size(); ++k) {
+        const float v = image.at(x, y, index[k]);
+        if (std::isfinite(v)) continue;
+        ++f.values;
+        if (std::isnan(v)) ++f.nan;
+        else if (v > 0) ++f.plus_inf;
+        else ++f.minus_inf;
+        if (f.first_x < 0) {
+          f.first_x = x;
+          f.first_y = y;
+          f.first_channel = *names[k];
+          f.first_value = v;
+          f.x_min = f.x_max = x;
+          f.y_min = f.y_max = y;
+          f.bad.assign(static_cast<std::size_t>(image.width) * image.height, 0);
+        }
+        pixel_bad = true;
+      }
+      if (!pixel_bad) continue;
+      ++f.pixels;
+      f.bad[static_cast<std::size_t>(y) * image.width + x] = 1;
+      f.x_min = std::min(f.x_min, x);
+      f.x_max = std::max(f.x_max, x);
+      f.y_min = std::min(f.y_min, y);
+      f.y_max = std::max(f.y_max, y);
+    }
+  return f;
+}
+
+std::string NonFinite::describe() const {
+  if (!any()) return "every value is finite";
+  std::string kinds;
+  const auto kind = [&](long n, const char* name) {
+    if (n) kinds += (kinds.empty() ? "" : ", ") + std::to_string(n) + " " + name;
+  };
+  kind(nan, "NaN");
+  kind(plus_inf, "+inf");
+  kind(minus_inf, "-inf");
+  const char* first = std::isnan(first_value) ? "nan" : first_value > 0 ? "inf" : "-inf";
+  return std::to_string(values) + " non-finite value" + (values == 1 ? "" : "s") + " (" + kinds + ") in " +
+         std::to_string(pixels) + " pixel" + (pixels == 1 ? "" : "s") + " within x " + std::to_string(x_min) + ".." +
+         std::to_string(x_max) + ", y " + std::to_string(y_min) + ".." + std::to_string(y_max) + ", the first " +
+         first + " at (" + std::to_string(first_x) + ", " + std::to_string(first_y) + ") channel " + first_channel;
+}
+
 Image read_comparable_image(const std::string& path, bool srgb_8bit) {
   check_readable_file(path);
   if (has_exr_magic(path)) return read_image(path);
@@ -501,9 +559,7 @@ Image read_comparable_image(const std::string& path, bool srgb_8bit) {
     const int from = picture.channel_index(names[k]);
     for (int y = 0; y < out.height; ++y)
       for (int x = 0; x < out.width; ++x) {
-        const float v = picture.at(x, y, from);
-        if (!std::isfinite(v)) throw InputError(path + ": a value of " + names[k] + " is not finite");
-        out.at(x, y, static_cast<int>(k)) = v;
+        out.at(x, y, static_cast<int>(k)) = picture.at(x, y, from);
       }
   }
   if (stored_8bit) out.quantisation = srgb_8bit ? "srgb8" : "linear8";
