@@ -7,11 +7,14 @@
 #include "exporters/common/format.h"
 #include "exporters/common/mesh_obj.h"
 #include "image/image.h"
+#include "image/non_finite.h"
 #include "json/strict.h"
 #include "scene/write.h"
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -35,6 +38,27 @@ std::string last_line(const std::string& log_path) {
   while (std::getline(in, line))
     if (!line.empty()) last = line;
   return last.size() > 200 ? last.substr(0, 200) + "..." : last;
+}
+
+// The refusal of docs/own-renderer.md ("Saying a scene is not expressible"): the first
+// line of the log that starts with `adsx: not expressible:`; its rest (trimmed, at most
+// 200 characters) is the reason. False when no line says so.
+constexpr const char* refusal_prefix = "adsx: not expressible:";
+
+bool refusal(const std::string& log_path, std::string& reason) {
+  std::ifstream in(log_path);
+  const std::size_t n = std::char_traits<char>::length(refusal_prefix);
+  for (std::string line; std::getline(in, line);) {
+    if (line.compare(0, n, refusal_prefix) != 0) continue;
+    std::size_t b = n, e = line.size();
+    while (b < e && std::isspace(static_cast<unsigned char>(line[b]))) ++b;
+    while (e > b && std::isspace(static_cast<unsigned char>(line[e - 1]))) --e;
+    reason = line.substr(b, e - b);
+    if (reason.size() > 200) reason = reason.substr(0, 200) + "...";
+    if (reason.empty()) reason = "(it gave no reason)";
+    return true;
+  }
+  return false;
 }
 
 std::string replace_all(std::string text, const std::string& from, const std::string& to) {
@@ -124,10 +148,14 @@ class CommandBackend final : public Backend {
     return out;
   }
 
+  // What one run of the command gave: an image, a refusal (the scene is not
+  // expressible for it, with its reason) or a failure (the result says which).
+  enum class Ran { image, refused, failed };
   BackendRun render_scene(const Scene& scene, const std::string& dir) const;
-  bool run_once(const TermRun& run, const std::string& dir, BackendRun& result, Image& image) const;
+  Ran run_once(const TermRun& run, const std::string& dir, BackendRun& result, Image& image,
+               std::string& refused_because) const;
   Image canonical(const Scene& scene, const std::vector<TermRun>& plan, const std::vector<Image>& images,
-                  BackendRun& result) const;
+                  const std::vector<bool>& drawn, BackendRun& result) const;
 
   CommandSpec spec_;
 };
@@ -137,9 +165,10 @@ void fail(BackendRun& r, RunOutcome outcome, const std::string& message) {
   r.message = message;
 }
 
-// One run of the command on one scene (copy) in `dir`; false (the result filled in)
-// when it gave no image.
-bool CommandBackend::run_once(const TermRun& run, const std::string& dir, BackendRun& result, Image& image) const {
+// One run of the command on one scene (copy) in `dir`: its image; or its refusal, with
+// the reason it printed; or a failure, the result filled in.
+CommandBackend::Ran CommandBackend::run_once(const TermRun& run, const std::string& dir, BackendRun& result,
+                                             Image& image, std::string& refused_because) const {
   fs::create_directories(dir);
   const std::string scene_path = dir + "/scene.json", mesh_path = dir + "/mesh.obj";
   const std::string out = dir + "/out." + extension(spec_.output), log = dir + "/log.txt";
@@ -151,7 +180,7 @@ bool CommandBackend::run_once(const TermRun& run, const std::string& dir, Backen
   const std::string what = spec_.name + (run.term == Component::combined ? "" : std::string(" (") + component_name(run.term) + " alone)");
   if (args.front().empty()) {
     fail(result, RunOutcome::renderer_missing, what + ": '" + program + "' is not an executable file");
-    return false;
+    return Ran::failed;
   }
   ProcessOptions process;
   process.working_directory = dir;
@@ -167,22 +196,25 @@ bool CommandBackend::run_once(const TermRun& run, const std::string& dir, Backen
   const std::string where = " (log " + log + (tail.empty() ? "" : ": " + tail) + ")";
   if (p.timed_out) {
     fail(result, RunOutcome::timeout, what + " timed out after " + format_number(process.timeout_seconds) + " s" + where);
-    return false;
+    return Ran::failed;
   }
+  // A refusal counts whatever the exit status (a signal after it too): the program has
+  // said it cannot draw this scene, so its image, if any, is not looked at.
+  if (refusal(log, refused_because)) return Ran::refused;
   if (p.signal != 0 || p.exit_status != 0) {
     fail(result, RunOutcome::crash,
          what + (p.signal != 0 ? " killed by signal " + std::to_string(p.signal)
                                : " exited with status " + std::to_string(p.exit_status)) + where);
-    return false;
+    return Ran::failed;
   }
   std::error_code ec;
   if (!fs::exists(out)) {
     fail(result, RunOutcome::no_output, what + " wrote no " + out + where);
-    return false;
+    return Ran::failed;
   }
   if (fs::file_size(out, ec) == 0) {
     fail(result, RunOutcome::bad_output, what + " wrote an empty " + out);
-    return false;
+    return Ran::failed;
   }
   try {
     bool stored_8bit = false;
@@ -191,13 +223,13 @@ bool CommandBackend::run_once(const TermRun& run, const std::string& dir, Backen
     if (image.width != run.scene.image.width || image.height != run.scene.image.height)
       throw InputError(out + ": " + std::to_string(image.width) + "x" + std::to_string(image.height) + ", the scene is " +
                        std::to_string(run.scene.image.width) + "x" + std::to_string(run.scene.image.height));
-    for (float v : image.pixels)
-      if (!std::isfinite(v)) throw InputError(out + ": a value is not finite");
+    if (const NonFinite bad = find_non_finite(image, image.channels); bad.any())
+      throw InputError(out + ": " + bad.describe());
   } catch (const std::exception& e) {
     fail(result, RunOutcome::bad_output, what + ": " + e.what());
-    return false;
+    return Ran::failed;
   }
-  return true;
+  return Ran::image;
 }
 
 // The plan: the scene, then (isolate_terms) each term of its effect set alone.
@@ -211,17 +243,46 @@ std::vector<TermRun> term_plan(const Scene& scene, bool isolate) {
   return plan;
 }
 
+// What a refused run leaves out: the scene as it is (combined) is its combined term, and
+// for a renderer that writes the canonical channels itself every term; an isolated run
+// its term.
+std::vector<Component> refused_components(const TermRun& run, bool canonical_terms) {
+  if (run.term != Component::combined) return {run.term};
+  if (canonical_terms) return {Component::ambient, Component::diffuse, Component::specular, Component::combined};
+  return {Component::combined};
+}
+
 BackendRun CommandBackend::render_scene(const Scene& scene, const std::string& dir) const {
   BackendRun result;
   if (!refuse_if_inexpressible(expressibility(scene), result)) return result;
   result.renderer_version = version();
   const std::vector<TermRun> plan = term_plan(scene, spec_.isolate_terms);
   std::vector<Image> images(plan.size());
-  for (std::size_t k = 0; k < plan.size(); ++k)
-    if (!run_once(plan[k], plan.size() == 1 ? dir : dir + "/" + component_name(plan[k].term), result, images[k]))
-      return result;
+  std::vector<bool> drawn(plan.size(), false);
+  std::string first_refusal;  // "<name>: <reason>" of the first run refused
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    std::string because;
+    const Ran ran = run_once(plan[k], plan.size() == 1 ? dir : dir + "/" + component_name(plan[k].term), result,
+                             images[k], because);
+    if (ran == Ran::failed) return result;
+    drawn[k] = ran == Ran::image;
+    if (ran != Ran::refused) continue;
+    const std::string what = spec_.name + (plan[k].term == Component::combined
+                                               ? ""
+                                               : std::string(" (") + component_name(plan[k].term) + " alone)");
+    if (first_refusal.empty()) first_refusal = what + ": " + because;
+    for (Component c : refused_components(plan[k], spec_.canonical_terms))
+      result.terms[c] = Expressibility::not_expressible(what + " says: " + because);
+  }
+  // Every run refused, or those left draw no term: the scene is not expressible for it,
+  // as for a built-in backend.
+  if (std::find(drawn.begin(), drawn.end(), true) == drawn.end() || !result.terms.any()) {
+    result.outcome = RunOutcome::not_expressible;
+    result.message = first_refusal;
+    return result;
+  }
   try {
-    result.image = canonical(scene, plan, images, result);
+    result.image = canonical(scene, plan, images, drawn, result);
   } catch (const InputError& e) {
     fail(result, RunOutcome::bad_output, e.what());
     return result;
@@ -244,8 +305,12 @@ void copy_channels(const Image& image, const std::vector<std::string>& from, Ima
 }
 
 Image CommandBackend::canonical(const Scene& scene, const std::vector<TermRun>& plan, const std::vector<Image>& images,
-                                BackendRun& result) const {
-  const Image& combined = images.front();
+                                const std::vector<bool>& drawn, BackendRun& result) const {
+  // The coverage comes from the scene as it is, or, when the renderer refused it, from
+  // the first term it drew (the geometry is the same in every run).
+  std::size_t first = 0;
+  while (!drawn[first]) ++first;
+  const Image& combined = images[first];
   Image out(scene.image.width, scene.image.height, canonical_channels());
   if (spec_.canonical_terms) {
     for (Component c : all_components()) {
@@ -255,10 +320,11 @@ Image CommandBackend::canonical(const Scene& scene, const std::vector<TermRun>& 
         result.terms[c] = Expressibility::not_expressible("the renderer's EXR has no " + names.front() + " channel");
     }
   } else {
-    copy_channels(combined, {"R", "G", "B"}, out, component_channels(Component::combined), spec_.name);
+    if (drawn[0]) copy_channels(combined, {"R", "G", "B"}, out, component_channels(Component::combined), spec_.name);
     if (combined.has_channel("A")) copy_channels(combined, {"A"}, out, {"A"}, spec_.name);
     for (std::size_t k = 1; k < plan.size(); ++k)
-      copy_channels(images[k], {"R", "G", "B"}, out, component_channels(plan[k].term),
+      if (drawn[k])
+        copy_channels(images[k], {"R", "G", "B"}, out, component_channels(plan[k].term),
                     spec_.name + " (" + component_name(plan[k].term) + " alone)");
   }
   if (!combined.has_channel("A"))

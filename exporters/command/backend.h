@@ -13,8 +13,13 @@
 // - "terms": "canonical": the renderer writes adsx's channel names itself (an EXR).
 // - An 8-bit PNG keeps its code values (code/255) and records its quantisation
 //   ("srgb8", "linear8"), so compare judges it in code values.
+// A run whose output has a line starting "adsx: not expressible:" refused the scene
+// (docs/own-renderer.md): with "isolate_terms" that run's term (the scene as it is: the
+// combined term) is not expressible with the line's reason and the other runs' terms are
+// kept; when every run refuses, the outcome is not expressible, whatever the exit status.
 // Every failure is a named outcome with one line: renderer missing (the program is not
-// there or not executable), timeout, crash (a signal or a non-zero exit, with the last
+// there or not executable), timeout, crash (a signal or a non-zero exit without a
+// refusal, with the last
 // line of its output), no output, bad output (empty, unreadable, wrong size, missing
 // channels, not 8-bit for "png").
 

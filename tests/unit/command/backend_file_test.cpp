@@ -175,6 +175,62 @@ TEST(CommandBackend, PlaceholdersAreArgvWordsWithoutAShell) {
   EXPECT_EQ(words[4], work + "/out.exr");
 }
 
+// The refusal protocol (docs/own-renderer.md, "Saying a scene is not expressible"):
+// tests/unit/command/data/refusing_renderer.py prints `adsx: not expressible: <reason>`.
+std::string refuser(const std::string& name, const std::string& mode, bool isolate = false) {
+  return write(adsx::testing::fresh_dir("refuser-" + name), name + ".json",
+               R"({ "adsx_backend": 1, "name": ")" + name + R"(", "command": ["python3", ")" +
+                   std::string(ADSX_SOURCE_DIR) + R"(/tests/unit/command/data/refusing_renderer.py", ")" + mode +
+                   R"(", "{scene}", "{out}"], "output": "pfm", "isolate_terms": )" + (isolate ? "true" : "false") +
+                   ", \"timeout_s\": 20 }");
+}
+
+TEST(CommandBackend, ARefusalIsNotExpressibleWithTheProgramsReason) {
+  const Scene scene = small_scene();
+  // Refused (after noise on stderr, with exit status 1): not expressible, not a crash.
+  const BackendRun refused = run_fake(refuser("refuses", "refuse"), scene);
+  EXPECT_EQ(refused.outcome, RunOutcome::not_expressible) << refused.message;
+  EXPECT_EQ(refused.message, "refuses: this renderer has no spot lights");
+  EXPECT_FALSE(refused.image.width > 0) << "no image is read from a refused run";
+  // Negative controls: another non-zero status is still a crash, also when a line
+  // quotes the protocol somewhere other than at its start.
+  const BackendRun failed = run_fake(refuser("fails", "fail"), scene);
+  EXPECT_EQ(failed.outcome, RunOutcome::crash) << failed.message;
+  EXPECT_NE(failed.message.find("exited with status 2"), std::string::npos) << failed.message;
+  EXPECT_NE(failed.message.find("cannot parse the scene"), std::string::npos) << failed.message;
+  const BackendRun quoting = run_fake(refuser("quotes", "fail-quoting"), scene);
+  EXPECT_EQ(quoting.outcome, RunOutcome::crash) << quoting.message;
+  // A program that draws the scene is ok (the same script, a mode that draws it).
+  Scene dull = scene;
+  for (Light& l : dull.lights) l.specular = Rgb(0.0);
+  dull.effects = derive_effects(dull);
+  const BackendRun drawn = run_fake(refuser("draws", "refuse-specular"), dull);
+  EXPECT_EQ(drawn.outcome, RunOutcome::ok) << drawn.message;
+  EXPECT_TRUE(drawn.terms.renders(Component::combined));
+}
+
+// With isolate_terms, a refused term run leaves that term out with the reason; the
+// others are still drawn and compared.
+TEST(CommandBackend, ARefusedTermRunLeavesOnlyThatTermOut) {
+  const Scene scene = small_scene();
+  const BackendRun run = run_fake(refuser("no-highlights", "refuse-specular", true), scene);
+  ASSERT_EQ(run.outcome, RunOutcome::ok) << run.message;
+  EXPECT_TRUE(run.terms.renders(Component::ambient));
+  EXPECT_TRUE(run.terms.renders(Component::diffuse));
+  EXPECT_FALSE(run.terms.renders(Component::specular));
+  EXPECT_FALSE(run.terms.renders(Component::combined)) << "the scene as it is has a highlight: refused too";
+  EXPECT_EQ(run.terms[Component::specular].reason, "no-highlights (specular alone) says: this renderer draws no highlights");
+  EXPECT_EQ(run.terms[Component::combined].reason, "no-highlights says: this renderer draws no highlights");
+  EXPECT_TRUE(run.image.has_channel("ambient.R"));
+  EXPECT_TRUE(run.image.has_channel("diffuse.G"));
+  EXPECT_FALSE(run.image.has_channel("specular.R"));
+  EXPECT_FALSE(run.image.has_channel("R"));
+  // Every term refused: the whole scene is not expressible.
+  const BackendRun all = run_fake(refuser("refuses-all", "refuse", true), scene);
+  EXPECT_EQ(all.outcome, RunOutcome::not_expressible) << all.message;
+  EXPECT_EQ(all.message, "refuses-all: this renderer has no spot lights");
+}
+
 TEST(CommandBackend, IsolatedScenesKeepOnlyTheirTerm) {
   const Scene s = load_scene(std::string(ADSX_SOURCE_DIR) + "/golden/scenes/two-lights-coloured.json");
   const Scene ambient = isolated_term_scene(s, Component::ambient);
