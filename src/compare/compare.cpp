@@ -1,6 +1,7 @@
 #include "compare/compare.h"
 
 #include "image/image.h"
+#include "image/non_finite.h"
 
 #include "compare/half_ulp.h"
 #include "compare/verdict.h"
@@ -96,8 +97,57 @@ int band_count(int height, int band_rows) { return (height + band_rows - 1) / ba
 
 constexpr int band_rows = 32;
 
+// Of the pixels `bad` marks, how many are where `reference`'s term is 0 in every channel
+// (its coverage: where it is 0); -1 when the reference lacks the channels.
+long where_reference_is_zero(const Image& reference, const NonFinite& bad, const std::vector<std::string>& channels) {
+  std::vector<int> index;
+  for (const std::string& c : channels) {
+    index.push_back(reference.channel_index(c));
+    if (index.back() < 0) return -1;
+  }
+  long n = 0;
+  for (int y = 0; y < reference.height; ++y)
+    for (int x = 0; x < reference.width; ++x) {
+      if (!bad.bad[static_cast<std::size_t>(y) * reference.width + x]) continue;
+      bool zero = true;
+      for (int i : index) zero = zero && reference.at(x, y, i) == 0.0f;
+      n += zero ? 1 : 0;
+    }
+  return n;
+}
+
+// The one line that refuses an image with non-finite values: how many, where, and, when
+// the other image (the reference) is known, how many of those pixels lie where its
+// specular, its diffuse or its coverage is 0 (measured, nothing more).
+std::string non_finite_message(const Image& image, const std::string& name, const std::vector<std::string>& channels,
+                               const Image* reference, const std::string& reference_name) {
+  const NonFinite bad = find_non_finite(image, channels);
+  std::string line = name + ": " + bad.describe();
+  if (!reference || reference->width != image.width || reference->height != image.height) return line;
+  const long counts[3] = {where_reference_is_zero(*reference, bad, component_channels(Component::specular)),
+                          where_reference_is_zero(*reference, bad, component_channels(Component::diffuse)),
+                          where_reference_is_zero(*reference, bad, {"A"})};
+  const char* what[3] = {"specular", "diffuse", "coverage"};
+  std::string of;
+  for (int k = 0; k < 3; ++k) {
+    const long n = counts[k];
+    if (n < 0) continue;
+    const long percent = std::lround(100.0 * static_cast<double>(n) / static_cast<double>(bad.pixels));
+    of += std::string(of.empty() ? "" : ", ") +
+          (n == bad.pixels ? "all" : n == 0 ? "none" : std::to_string(n) + " (" + std::to_string(percent) + "%)") +
+          " where " + (of.empty() ? reference_name + "'s " : std::string("its ")) + what[k] + " is 0";
+    // Covered pixels, every one without a highlight in the reference: the textbook cause.
+    if (k == 0 && n == bad.pixels && counts[2] == 0)
+      of += " (a power of a negative highlight cosine, pow(c, n) with c < 0?)";
+  }
+  if (of.empty()) return line;
+  line += "; of those pixels " + of;
+  return line;
+}
+
 void check_channels_and_values(const Image& image, const std::string& name,
-                               const std::vector<std::string>& channels) {
+                               const std::vector<std::string>& channels, const Image* reference = nullptr,
+                               const std::string& reference_name = "") {
   for (const std::string& ch : channels) {
     if (!image.has_channel(ch)) {
       std::string component = "coverage";
@@ -121,15 +171,8 @@ void check_channels_and_values(const Image& image, const std::string& name,
           return;
         }
   });
-  for (const long bad : first_bad) {
-    if (bad < 0) continue;
-    const auto k = static_cast<std::size_t>(bad) % index.size();
-    const long p = bad / static_cast<long>(index.size());
-    const int x = static_cast<int>(p % image.width), y = static_cast<int>(p / image.width);
-    throw InputError(name + ": non-finite value " + format_number(image.at(x, y, index[k])) +
-                     " at pixel (" + std::to_string(x) + ", " + std::to_string(y) +
-                     ") channel " + channels[k]);
-  }
+  for (const long bad : first_bad)
+    if (bad >= 0) throw InputError(non_finite_message(image, name, channels, reference, reference_name));
 }
 
 // idiff's value test: fails unless within the absolute OR the relative bound. The
@@ -298,6 +341,7 @@ struct ComponentSetup {
   ComponentView va, vb;
   Tolerance t;
   bool half;
+  int alpha_a = -1, alpha_b = -1;  // A in each image, to tell the edge pixels where coverage differs
 };
 
 ComponentSetup setup_component(const Image& a, const Image& b, Component component,
@@ -309,6 +353,8 @@ ComponentSetup setup_component(const Image& a, const Image& b, Component compone
     s.vb.index[c] = b.channel_index(s.channels[c]);
   }
   s.half = component_is_half(a, b, s.va, s.vb);
+  s.alpha_a = a.channel_index("A");
+  s.alpha_b = b.channel_index("A");
   return s;
 }
 
@@ -319,6 +365,7 @@ struct ComponentSums {
   std::vector<Accumulator> by_class;
   Accumulator edge_judged;
   long position_tolerance_passes = 0;
+  long edge_fail_coverage_differs = 0;  // judged failing edge pixels whose A differs between the images
   explicit ComponentSums(std::size_t masks) : by_class(3 + masks) {}
 };
 
@@ -356,12 +403,19 @@ void measure_pixel(const ComponentSetup& s, const float* row_a, const float* row
   const PixelSummary px = summarise_pixel(s, pa, pb);
   const long at = static_cast<long>(y) * s.va.image.width + x;
   add_pixel(sums.by_class[static_cast<std::size_t>(cls)], at, px, s.va.n, pa, pb);
-  if (cls != 2 || s.t.edge != EdgePolicy::position_tolerance) return;
+  if (cls != 2 || s.t.edge == EdgePolicy::ignore) return;
+  const bool coverage_differs =
+      s.alpha_a >= 0 && s.alpha_b >= 0 && row_a[s.alpha_a] != row_b[s.alpha_b];
+  if (s.t.edge != EdgePolicy::position_tolerance) {
+    sums.edge_fail_coverage_differs += px.failed && coverage_differs ? 1 : 0;
+    return;
+  }
   if ((px.warned || px.failed) && matches_nearby(s.va, s.vb, x, y, s.t) &&
       matches_nearby(s.vb, s.va, x, y, s.t)) {
     ++sums.position_tolerance_passes;
     return;
   }
+  sums.edge_fail_coverage_differs += px.failed && coverage_differs ? 1 : 0;
   add_pixel(sums.edge_judged, at, px, s.va.n, pa, pb);
 }
 
@@ -388,9 +442,16 @@ ComponentResult finish_component(const ComponentSetup& setup, const ComponentSum
   merge(judged, total.by_class[1]);
   switch (setup.t.edge) {
     case EdgePolicy::ignore: r.edge_unjudged = total.by_class[2].pixels; break;
-    case EdgePolicy::position_tolerance: merge(judged, total.edge_judged); break;
-    default: merge(judged, total.by_class[2]); break;
+    case EdgePolicy::position_tolerance:
+      merge(judged, total.edge_judged);
+      r.judged_edge_fail_pixels = total.edge_judged.fail_pixels;
+      break;
+    default:
+      merge(judged, total.by_class[2]);
+      r.judged_edge_fail_pixels = total.by_class[2].fail_pixels;
+      break;
   }
+  r.judged_edge_fail_coverage_differs = total.edge_fail_coverage_differs;
   r.judged = metrics(judged, "judged");
   r.position_tolerance_passes = total.position_tolerance_passes;
   return r;
@@ -425,6 +486,7 @@ std::vector<ComponentResult> measure_components(const Image& a, const Image& b,
         merge(total.by_class[i], band[k].by_class[i]);
       merge(total.edge_judged, band[k].edge_judged);
       total.position_tolerance_passes += band[k].position_tolerance_passes;
+      total.edge_fail_coverage_differs += band[k].edge_fail_coverage_differs;
     }
     results.push_back(finish_component(setups[k], total, masks));
   }
@@ -474,7 +536,7 @@ void validate_inputs(const Image& a, const Image& b, const CompareOptions& optio
                      std::to_string(b.width) + "x" + std::to_string(b.height));
   const std::vector<std::string> channels = needed_channels(options);
   check_channels_and_values(a, options.name_a, channels);
-  check_channels_and_values(b, options.name_b, channels);
+  check_channels_and_values(b, options.name_b, channels, &a, options.name_a);
   const std::size_t expected = static_cast<std::size_t>(a.width) * a.height;
   for (const PixelMask& mask : options.masks)
     if (mask.inside.size() != expected)
@@ -627,6 +689,22 @@ ComparisonResult compare_images(const Image& a, const Image& b, const ToleranceS
 
 namespace {
 
+// For a failing component whose judged failing pixels are all edge pixels, the clause
+// its reason line ends with: "; all 89 failing pixels are silhouette pixels (the
+// interior passes)", or "…: 80 on the silhouette, 9 where the coverage differs".
+std::string edge_only_clause(const ComponentResult& r) {
+  if (r.verdict != Verdict::fail || r.component == Component::coverage) return "";
+  const long failing = r.judged.fail_pixels, edge = r.judged_edge_fail_pixels;
+  if (failing <= 0 || edge != failing) return "";
+  const long differs = r.judged_edge_fail_coverage_differs, silhouette = edge - differs;
+  std::string s = "; all " + std::to_string(failing) + " failing pixel" + (failing == 1 ? " is" : "s are") + " ";
+  if (differs == 0) s += std::string("silhouette pixel") + (failing == 1 ? "" : "s");
+  else if (silhouette == 0) s += "where the two images' coverage differs";
+  else s += "edge pixels: " + std::to_string(silhouette) + " on the silhouette, " + std::to_string(differs) +
+            " where the coverage differs";
+  return s + " (the interior passes)";
+}
+
 ComparisonResult compare_in_domain(const Image& a, const Image& b, const ToleranceSet& tolerances,
                                    const CompareOptions& options) {
   validate_inputs(a, b, options);
@@ -649,7 +727,7 @@ ComparisonResult compare_in_domain(const Image& a, const Image& b, const Toleran
                                              result.geometry, tolerances.geometry);
     cr.verdict = d.verdict;
     cr.decided_by = d.decided_by;
-    cr.reason = d.reason;
+    cr.reason = d.reason + edge_only_clause(cr);
     result.verdict = std::max(result.verdict, cr.verdict);
     result.components.push_back(std::move(cr));
   }

@@ -103,6 +103,13 @@ struct ComponentResult {
   ClassMetrics judged;                 // what the verdict was decided on
   long edge_unjudged = 0;              // edge pixels ignored by the policy
   long position_tolerance_passes = 0;  // edge pixels forgiven by a match within 1 px
+  long judged_edge_fail_pixels = 0;    // judged failing pixels that are edge pixels
+  long judged_edge_fail_coverage_differs = 0;  // of those, where A differs between the images
+  // Judged failing pixels in the interior (the class "interior", which is always judged).
+  long interior_fail_pixels() const {
+    const ClassMetrics* m = find("interior");
+    return m ? m->fail_pixels : 0;
+  }
   Verdict verdict = Verdict::pass;
   std::string decided_by;              // the verdict step (compare/verdict.h)
   std::string reason;                  // one line with the numbers

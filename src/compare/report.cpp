@@ -87,10 +87,16 @@ ojson record_json(const ComparisonRecord& r) {
   j["notes"] = r.result.notes;
   if (r.result.attribution.present) {
     const Attribution& at = r.result.attribution;
-    ojson gains = ojson::object();
+    ojson gains = ojson::object(), errors = ojson::object(), fitted_on = ojson::object();
     const char* names[3] = {"ambient", "diffuse", "specular"};
-    for (int k = 0; k < 3; ++k) gains[names[k]] = at.fitted[k] ? ojson(at.gain[k]) : ojson(nullptr);
-    j["attribution"] = {{"gains", gains}, {"residual_rms", at.residual_rms}, {"pixels", at.pixels}, {"line", at.line()}};
+    for (int k = 0; k < 3; ++k) {  // null: not fitted, or not determined
+      gains[names[k]] = at.determined[k] ? ojson(at.gain[k]) : ojson(nullptr);
+      errors[names[k]] = at.determined[k] ? ojson(at.error[k]) : ojson(nullptr);
+      fitted_on[names[k]] = !at.fitted[k] ? ojson(nullptr) : ojson(at.own_channel[k] ? "own channel" : "combined");
+    }
+    j["attribution"] = {{"gains", gains}, {"errors", errors}, {"fitted_on", fitted_on},
+                        {"residual_rms", at.residual_rms}, {"pixels", at.pixels},
+                        {"interior_pixels", at.interior_pixels}, {"unavailable", at.unavailable}, {"line", at.line()}};
   }
   j["tolerances"] = ojson::parse(tolerances_to_json(r.result.tolerances));
   ojson listed = ojson::array();
