@@ -85,8 +85,15 @@ int run_compare(const CompareArgs& args) {
   for (const std::string& c : skipped)  // no alpha is noted by compare_images
     if (c != "coverage") record.result.notes.push_back(args.file_b + " has no " + c + " channels: not compared");
   if (!args.scene_file.empty()) {
-    const HighlightCheck h = check_highlight(load_scene(args.scene_file), a, b, record.result.attribution);
-    if (h.present) record.result.notes.push_back(h.line);
+    const Scene scene = load_scene(args.scene_file);
+    std::string why;
+    if (!scene.effects.specular) {
+      record.result.notes.push_back("highlight: not checked: the scene has no specular term");
+    } else if (!highlight_check_applies(record.result, &why)) {
+      record.result.notes.push_back("highlight: not checked: " + why);
+    } else if (const HighlightCheck h = check_highlight(scene, a, b, record.result.attribution); h.present) {
+      record.result.notes.push_back(h.line);
+    }
   }
   if (!args.quiet) std::cout << format_table(record);
   if (!args.diff_dir.empty()) write_difference_images(a, b, record.result, args.diff_dir);

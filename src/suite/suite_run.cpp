@@ -147,12 +147,10 @@ UnitStatus status_of(RunOutcome outcome) {
   }
 }
 
-// When the highlight fails: which form and exponent B's has (suite/diagnose.h), as a note.
+// When the highlight fails on interior pixels: which form and exponent B's has, if any
+// explains it (suite/diagnose.h), as a note.
 void diagnose(const Unit& u, const Image& reference, const Image& image, ComparisonResult& result) {
-  bool failing = false;
-  for (const ComponentResult& c : result.components)
-    failing = failing || (c.verdict == Verdict::fail && (c.component == Component::specular || c.component == Component::combined));
-  if (!failing || !u.compared_scene.effects.specular) return;
+  if (!highlight_check_applies(result) || !u.compared_scene.effects.specular) return;
   const HighlightCheck h = check_highlight(u.compared_scene, reference, image, result.attribution);
   if (h.present) result.notes.push_back(h.line);
 }
