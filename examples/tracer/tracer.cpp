@@ -11,6 +11,11 @@
 //   diffuse-gain      diffuse 3% too bright
 //   no-attenuation    lights never fade with distance
 //   no-spot           spot lights shine everywhere, like point lights
+// It casts no shadow rays: a scene that asks for shadows and has light that could cast
+// one (a light with a diffuse or specular colour) is refused the way docs/own-renderer.md
+// says, with the line "adsx: not expressible: <reason>" and exit status 1, so adsx
+// reports the term not expressible instead of a wrong picture or a crash. (Run by
+// adsx with "isolate_terms", the ambient term alone is still drawn and judged.)
 
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
@@ -57,6 +62,7 @@ struct Scene {
   std::vector<Material> object_materials;  // per object, in order
   bool blinn = false;
   bool ambient = true, diffuse = true, specular = true;  // the "effects" list
+  bool shadows = false;
 };
 
 dvec3 vec(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
@@ -103,6 +109,7 @@ Scene read_scene(const std::string& path) {
     s.ambient = has("ambient");
     s.diffuse = has("diffuse");
     s.specular = has("specular");
+    s.shadows = has("shadows");
   }
   return s;
 }
@@ -355,6 +362,12 @@ int main(int argc, char** argv) {
     }
     const Bugs bugs = argc == 6 ? parse_bug(argv[5]) : Bugs{};
     const Scene scene = read_scene(argv[1]);
+    if (scene.shadows)
+      for (const Light& l : scene.lights)
+        if (l.diffuse != dvec3(0.0) || l.specular != dvec3(0.0)) {
+          std::cout << "adsx: not expressible: adsx-tracer casts no shadow rays (the scene asks for shadows)\n";
+          return 1;
+        }
     std::vector<Triangle> triangles = read_obj(argv[2]);
     if (triangles.empty()) throw std::runtime_error(std::string(argv[2]) + ": no triangles");
     const std::unique_ptr<Node> bvh = build(triangles, 0, static_cast<int>(triangles.size()));

@@ -61,7 +61,7 @@ Judged judge(const std::string& backend_file, const std::string& scene_name, boo
     if (run.terms.renders(c)) o.components.push_back(c);
   Judged j;
   j.result = compare_images(reference, run.image, float_set(), o);
-  if (diagnose) {
+  if (diagnose && highlight_check_applies(j.result)) {  // as the suite does
     const HighlightCheck h = check_highlight(compared, reference, run.image, j.result.attribution);
     if (h.present) j.result.notes.push_back(h.line);
   }
@@ -84,6 +84,7 @@ TEST(ExampleTracer, PassesThroughAnEightBitPngWithIsolatedTerms) {
     EXPECT_NE(j.result.verdict, Verdict::fail) << scene << "\n" << j.table;
     EXPECT_EQ(j.result.domain, "srgb8") << "judged in its code values";
     EXPECT_EQ(j.result.components.size(), 5u) << "every term, from the isolated runs";
+    EXPECT_EQ(j.table.find("highlight:"), std::string::npos) << "a pass is not diagnosed\n" << j.table;
   }
 }
 
@@ -115,9 +116,44 @@ TEST(ExampleTracer, PlantedMistakesFailOnTheRightTerm) {
       EXPECT_NEAR(j.result.attribution.gain[bug.term], bug.gain, 0.02) << bug.name << ": " << j.result.attribution.line();
     }
   }
-  // The wrong highlight model is named by the highlight check.
+  // The wrong highlight model is named by the highlight check, with its exponent; the
+  // right one at half strength is the scene's own at ×0.50.
   const Judged blinn = judge(tracer_file("tracer-blinn", "blinn-for-phong"), "phong-positional");
-  EXPECT_NE(blinn.table.find("highlight: looks like Blinn–Phong with n ≈ 40"), std::string::npos) << blinn.table;
+  EXPECT_NE(blinn.table.find("highlight: looks like Blinn–Phong with n ≈ 40 (strength ×1.00, residual "), std::string::npos)
+      << blinn.table;
+  const Judged half = judge(tracer_file("tracer-half", "half-specular"), "phong-positional");
+  EXPECT_NE(half.table.find("highlight: Phong with n ≈ 40 (strength ×0.50, residual "), std::string::npos) << half.table;
+  EXPECT_NE(half.table.find("specular ×0.50±0.00 ("), std::string::npos) << half.table;
+  // Each term on its own channel: the mistake in ambient leaves the other gains at 1.00.
+  const Judged ambient = judge(tracer_file("tracer-ambient", "no-ambient"), "phong-positional");
+  EXPECT_NE(ambient.table.find("attribution: ambient ×0.00±0.00, diffuse ×1.00±0.01, specular ×1.00±0.01 (each term on "
+                               "its own channel"),
+            std::string::npos)
+      << ambient.table;
+}
+
+// The tracer casts no shadow rays: on a scene with shadows it refuses (the protocol of
+// docs/own-renderer.md), so the lit terms are not expressible with its reason, and the
+// ambient term, drawn alone, is still judged and passes. Without isolation the whole
+// scene is not expressible.
+TEST(ExampleTracer, RefusesShadowsAsNotExpressible) {
+  const Scene scene = load_scene(source + "/golden/scenes/interlocked-shadows.json");
+  const std::unique_ptr<Backend> b = create_backend(tracer_file("tracer-shadows"));
+  const BackendRun run = b->render({scene}, adsx::testing::fresh_dir("run-tracer-shadows")).at(0);
+  ASSERT_EQ(run.outcome, RunOutcome::ok) << run.message;
+  EXPECT_EQ(run.terms.absent(), (std::vector<C>{C::diffuse, C::specular, C::combined}));
+  EXPECT_NE(run.terms[C::specular].reason.find("adsx-tracer casts no shadow rays"), std::string::npos)
+      << run.terms[C::specular].reason;
+  const Image reference = render(b->reference_scene(scene));
+  CompareOptions o;
+  o.components = {C::ambient, C::coverage};
+  const ComparisonResult r = compare_images(reference, run.image, float_set(), o);
+  EXPECT_NE(r.verdict, Verdict::fail) << format_table({"interlocked-shadows", "reference", b->name(), "", "", "", r, {}});
+  const std::unique_ptr<Backend> whole = create_backend(tracer_file("tracer-shadows-whole", "", "png", false));
+  const BackendRun refused = whole->render({scene}, adsx::testing::fresh_dir("run-tracer-shadows-whole")).at(0);
+  EXPECT_EQ(refused.outcome, RunOutcome::not_expressible) << refused.message;
+  EXPECT_EQ(refused.message,
+            "tracer-shadows-whole: adsx-tracer casts no shadow rays (the scene asks for shadows)");
 }
 
 // One combined float image (a PFM, no alpha, no term channels): the attribution alone
@@ -132,7 +168,10 @@ TEST(ExampleTracer, AttributionFromOneCombinedFloatImage) {
   EXPECT_NEAR(a.gain[2], 0.50, 0.05) << a.line();
   EXPECT_NEAR(a.gain[0], 1.00, 0.02) << a.line();
   EXPECT_NEAR(a.gain[1], 1.00, 0.02) << a.line();
-  EXPECT_NE(half.table.find("attribution: ambient ×1.00, diffuse ×1.00, specular ×0.50"), std::string::npos) << half.table;
+  EXPECT_NE(half.table.find("attribution: ambient ×1.00±0.00, diffuse ×1.00±0.00, specular ×0.50±0.00 (fitted to the "
+                            "combined image"),
+            std::string::npos)
+      << half.table;
   EXPECT_EQ(failing(half.result), (std::vector<C>{C::combined}));
 }
 
@@ -175,6 +214,12 @@ TEST(TextbookShaders, CommonMistakesFail) {
                            Mistake{"viewer-at-infinity.json", "gouraud-textbook", {C::diffuse, C::specular, C::combined}}}) {
     const Judged j = judge(mistakes + m.file, m.scene);
     EXPECT_EQ(failing(j.result), m.fails) << m.file << "\n" << j.table;
+    // The interpolated normal not renormalised changes the highlight's shape: no model
+    // explains it (it used to read "looks like Blinn–Phong with n ≈ 156").
+    if (std::string(m.file) == "no-renormalise.json") {
+      EXPECT_NE(j.table.find("highlight: no highlight model explains B (best: "), std::string::npos) << j.table;
+      EXPECT_NE(j.table.find("(its shape differs: the fit leaves "), std::string::npos) << j.table;
+    }
   }
   // A shader that does not compile is the user's input: invalid input, with file and line.
   const std::string dir = adsx::testing::fresh_dir("bad-shader");

@@ -171,6 +171,31 @@ TEST_F(SuiteRun, ReportsHoldEveryUnit) {
   EXPECT_EQ(html.find("<section id=\"suite-matrix\">"), body + 7) << "the matrix opens the page";
 }
 
+// An outside renderer that refuses the scene (docs/own-renderer.md, "Saying a scene is
+// not expressible"): its unit is not expressible with the program's reason, so it meets
+// "expect": "not expressible" and fails "expect": "pass".
+TEST_F(SuiteRun, AnOutsideRendererThatRefusesIsNotExpressible) {
+  const std::string file = (dir_ / "refuses.json").string();
+  std::ofstream(file) << R"({ "adsx_backend": 1, "name": "refuses", "command": ["python3", ")" << ADSX_SOURCE_DIR
+                      << R"(/tests/unit/command/data/refusing_renderer.py", "refuse", "{scene}", "{out}"],
+                           "output": "pfm", "timeout_s": 20 })";
+  const std::vector<SuiteCase> cases = {
+      make_case("expected", {backend("refuses", {ExpectedKind::not_expressible, "it has no spot lights", {}, {}})}),
+      make_case("unexpected", {backend("refuses")})};
+  const SuiteResult result = run_suite(cases, options({file}));
+  ASSERT_EQ(result.units.size(), 2u);
+  for (const UnitResult& unit : result.units) {
+    EXPECT_EQ(unit.status, UnitStatus::not_expressible) << unit.case_name << ": " << unit.message;
+    EXPECT_EQ(unit.outcome, "not expressible");
+    EXPECT_EQ(unit.message, "refuses: this renderer has no spot lights");
+  }
+  EXPECT_TRUE(result.units[0].meets) << result.units[0].judgement;
+  EXPECT_EQ(result.units[0].judgement, "not expressible, as expected: refuses: this renderer has no spot lights");
+  EXPECT_FALSE(result.units[1].meets) << result.units[1].judgement;
+  EXPECT_NE(result.units[1].judgement.find("expected pass but not expressible"), std::string::npos)
+      << result.units[1].judgement;
+}
+
 // The same control through POV-Ray: the unmodified scene passes the half preset, the
 // moved light fails it on diffuse. Skipped where POV-Ray is not installed.
 TEST_F(SuiteRun, PovrayNegativeControl) {
