@@ -207,6 +207,14 @@ TEST(CommandBackend, ARefusalIsNotExpressibleWithTheProgramsReason) {
   const BackendRun drawn = run_fake(refuser("draws", "refuse-specular"), dull);
   EXPECT_EQ(drawn.outcome, RunOutcome::ok) << drawn.message;
   EXPECT_TRUE(drawn.terms.renders(Component::combined));
+  // A non-finite value is bad output, counted and located in one line.
+  const BackendRun nan = run_fake(refuser("nan", "nan"), scene);
+  EXPECT_EQ(nan.outcome, RunOutcome::bad_output) << nan.message;
+  EXPECT_NE(nan.message.find("out.pfm: 1 non-finite value (1 NaN) in 1 pixel within x 0..0, y 0..0, the first nan at "
+                             "(0, 0) channel G"),
+            std::string::npos)
+      << nan.message;
+  EXPECT_EQ(nan.message.find('\n'), std::string::npos);
 }
 
 // With isolate_terms, a refused term run leaves that term out with the reason; the

@@ -8,6 +8,7 @@
 #                    specular colour); draws the others (an all-zero PFM of the size)
 #   fail             prints "cannot parse the scene" and exits 2: a crash, not a refusal
 #   fail-quoting     exits 2 after a line that only quotes the protocol mid-line: a crash
+#   nan              draws the scene with its top-left pixel's green NaN: bad output
 import json
 import struct
 import sys
@@ -39,6 +40,9 @@ if mode == "fail-quoting":
     print("note: 'adsx: not expressible: x' is what we would print", flush=True)
     sys.exit(2)
 w, h = scene["image"]["width"], scene["image"]["height"]
+values = [0.0] * (3 * w * h)
+if mode == "nan":
+    values[3 * w * (h - 1) + 1] = float("nan")  # rows bottom first: the top row is the last
 with open(out, "wb") as f:
     f.write(b"PF\n%d %d\n-1.0\n" % (w, h))
-    f.write(struct.pack("<%df" % (3 * w * h), *([0.0] * (3 * w * h))))
+    f.write(struct.pack("<%df" % (3 * w * h), *values))
