@@ -109,7 +109,7 @@ std::string Attribution::line() const {
   for (int k = 0; k < 3; ++k) {
     out += std::string(k ? ", " : " ") + term_names[k];
     if (!fitted[k]) {
-      out += " ×—";
+      out += in_b[k] ? " ×— (none in the reference)" : " not in B";
       continue;
     }
     std::string& kind = own_channel[k] ? own : combined;
@@ -183,6 +183,7 @@ Attribution attribute(const Image& a, const Image& b, const std::vector<std::uin
   bool rest = false;  // some term needs the combined image
   for (int t = 0; t < 3; ++t) rest = rest || !own[t];
   const bool use_combined = rest && has_combined;
+  for (int t = 0; t < 3; ++t) out.in_b[t] = own[t] || use_combined;
   // The channels of B each pixel's values come from; a pixel is used only when they
   // are all finite and (8-bit) none is at code 255.
   std::vector<int> used;

@@ -15,7 +15,8 @@
 // the most its rounding can move the gain (Σ |∂g/∂b|·half a code step, a bias on a flat
 // term, not noise) is added to it. A gain outside
 // [gain_min, gain_max] or with an error above max_gain_error is "not determined", not a
-// number. A term zero everywhere in A is not fitted ("—"). An 8-bit B is decoded to
+// number. A term zero everywhere in A is not fitted ("×— (none in the reference)"), nor
+// one B has neither channels nor a combined image for ("not in B"). An 8-bit B is decoded to
 // linear first (sRGB or linear, Image::quantisation); its rounding shows in the
 // residual. With fewer than min_pixels usable pixels there are no gains, and the line
 // says so: "attribution: not enough unclamped interior pixels (37 of 24142)".
@@ -53,6 +54,7 @@ struct Attribution {
   bool fitted[3] = {false, false, false};      // nonzero in A, and B has a channel or a combined image for it
   bool determined[3] = {false, false, false};  // fitted, within the bounds, error ≤ the limit
   bool own_channel[3] = {false, false, false}; // fitted on B's own channel of the term
+  bool in_b[3] = {false, false, false};        // B has the term's channels or a combined image to fit it on
   bool from_combined = false;         // some term was fitted on the combined image
   double residual_rms = 0.0;          // of the combined fit (linear), when from_combined
   // Per fitted term, the RMS residual of its fit relative to the RMS of what it fitted

@@ -20,6 +20,8 @@
 // - A form is reported only when its residual is at most highlight_explained_residual
 //   and at most 1/highlight_form_ratio of the other form's; otherwise the line says that
 //   no model explains B, or that the form cannot be told, with the best fit's numbers.
+// - Every material is given the one exponent fitted; the scene's is the largest of its
+//   objects' materials' (a scene whose materials differ in shininess is fitted as one).
 // - A Gouraud-shaded scene is not checked: its highlight is interpolated from the
 //   vertices, which c = s₂/s₁ does not describe (the line says so).
 

@@ -146,6 +146,22 @@ TEST(Attribution, TheCombinedImageOnlyForTheTermsBLacks) {
       << at.line();
 }
 
+// A term zero in the reference and a term B lacks altogether are told apart.
+TEST(Attribution, ATermNotFittedSaysWhy) {
+  TorusScene s;
+  s.ks = {0.0, 0.0, 0.0};
+  const Image a = render_torus(s);
+  Image b(a.width, a.height, {"A", "ambient.R", "ambient.G", "ambient.B", "specular.R", "specular.G", "specular.B"});
+  for (std::size_t c = 0; c < b.channels.size(); ++c) {
+    const int from = a.channel_index(b.channels[c]);
+    for (int y = 0; y < a.height; ++y)
+      for (int x = 0; x < a.width; ++x) b.at(x, y, static_cast<int>(c)) = a.at(x, y, from);
+  }
+  const Attribution at = attribution_of(a, b);
+  EXPECT_EQ(at.line().rfind("attribution: ambient ×1.00±0.00, diffuse not in B, specular ×— (none in the reference) (", 0), 0u)
+      << at.line();
+}
+
 // 8-bit B: clamped pixels leave the fit; with fewer than attribution_min_pixels left
 // there are no gains and the line says how many there were. Negative control: the
 // same image unclamped has gains.
