@@ -259,7 +259,7 @@ BackendRun CommandBackend::render_scene(const Scene& scene, const std::string& d
   const std::vector<TermRun> plan = term_plan(scene, spec_.isolate_terms);
   std::vector<Image> images(plan.size());
   std::vector<bool> drawn(plan.size(), false);
-  std::string first_refusal;  // "<name>: <reason>" of the first run refused
+  std::string first_refusal;  // the reason of the first run refused
   for (std::size_t k = 0; k < plan.size(); ++k) {
     std::string because;
     const Ran ran = run_once(plan[k], plan.size() == 1 ? dir : dir + "/" + component_name(plan[k].term), result,
@@ -270,12 +270,13 @@ BackendRun CommandBackend::render_scene(const Scene& scene, const std::string& d
     const std::string what = spec_.name + (plan[k].term == Component::combined
                                                ? ""
                                                : std::string(" (") + component_name(plan[k].term) + " alone)");
-    if (first_refusal.empty()) first_refusal = what + ": " + because;
+    if (first_refusal.empty()) first_refusal = because;
     for (Component c : refused_components(plan[k], spec_.canonical_terms))
       result.terms[c] = Expressibility::not_expressible(what + " says: " + because);
   }
   // Every run refused, or those left draw no term: the scene is not expressible for it,
-  // as for a built-in backend.
+  // as for a built-in backend, whose message is the reason alone (callers name the
+  // backend).
   if (std::find(drawn.begin(), drawn.end(), true) == drawn.end() || !result.terms.any()) {
     result.outcome = RunOutcome::not_expressible;
     result.message = first_refusal;

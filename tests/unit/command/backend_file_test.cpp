@@ -190,7 +190,7 @@ TEST(CommandBackend, ARefusalIsNotExpressibleWithTheProgramsReason) {
   // Refused (after noise on stderr, with exit status 1): not expressible, not a crash.
   const BackendRun refused = run_fake(refuser("refuses", "refuse"), scene);
   EXPECT_EQ(refused.outcome, RunOutcome::not_expressible) << refused.message;
-  EXPECT_EQ(refused.message, "refuses: this renderer has no spot lights");
+  EXPECT_EQ(refused.message, "this renderer has no spot lights");
   EXPECT_FALSE(refused.image.width > 0) << "no image is read from a refused run";
   // Negative controls: another non-zero status is still a crash, also when a line
   // quotes the protocol somewhere other than at its start.
@@ -236,7 +236,7 @@ TEST(CommandBackend, ARefusedTermRunLeavesOnlyThatTermOut) {
   // Every term refused: the whole scene is not expressible.
   const BackendRun all = run_fake(refuser("refuses-all", "refuse", true), scene);
   EXPECT_EQ(all.outcome, RunOutcome::not_expressible) << all.message;
-  EXPECT_EQ(all.message, "refuses-all: this renderer has no spot lights");
+  EXPECT_EQ(all.message, "this renderer has no spot lights");
 }
 
 TEST(CommandBackend, IsolatedScenesKeepOnlyTheirTerm) {

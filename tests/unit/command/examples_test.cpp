@@ -152,8 +152,7 @@ TEST(ExampleTracer, RefusesShadowsAsNotExpressible) {
   const std::unique_ptr<Backend> whole = create_backend(tracer_file("tracer-shadows-whole", "", "png", false));
   const BackendRun refused = whole->render({scene}, adsx::testing::fresh_dir("run-tracer-shadows-whole")).at(0);
   EXPECT_EQ(refused.outcome, RunOutcome::not_expressible) << refused.message;
-  EXPECT_EQ(refused.message,
-            "tracer-shadows-whole: adsx-tracer casts no shadow rays (the scene asks for shadows)");
+  EXPECT_EQ(refused.message, "adsx-tracer casts no shadow rays (the scene asks for shadows)");
 }
 
 // One combined float image (a PFM, no alpha, no term channels): the attribution alone

@@ -187,10 +187,10 @@ TEST_F(SuiteRun, AnOutsideRendererThatRefusesIsNotExpressible) {
   for (const UnitResult& unit : result.units) {
     EXPECT_EQ(unit.status, UnitStatus::not_expressible) << unit.case_name << ": " << unit.message;
     EXPECT_EQ(unit.outcome, "not expressible");
-    EXPECT_EQ(unit.message, "refuses: this renderer has no spot lights");
+    EXPECT_EQ(unit.message, "this renderer has no spot lights");
   }
   EXPECT_TRUE(result.units[0].meets) << result.units[0].judgement;
-  EXPECT_EQ(result.units[0].judgement, "not expressible, as expected: refuses: this renderer has no spot lights");
+  EXPECT_EQ(result.units[0].judgement, "not expressible, as expected: this renderer has no spot lights");
   EXPECT_FALSE(result.units[1].meets) << result.units[1].judgement;
   EXPECT_NE(result.units[1].judgement.find("expected pass but not expressible"), std::string::npos)
       << result.units[1].judgement;
