@@ -310,8 +310,12 @@ HighlightCheck check_highlight(const Scene& scene, const Image& reference, const
     return out;
   }
   const Samples s = collect(reference, b);
-  if (s.list.size() < 48) return out;  // 16 pixels × 3 channels at least
   out.present = true;
+  if (s.list.size() < 48) {  // 16 pixels × 3 channels at least
+    out.line = "highlight: not checked: " + std::to_string(s.list.size() / 3) +
+               " usable interior pixels (unclamped, finite), fewer than 16";
+    return out;
+  }
   // B without a highlight: its highlight's RMS under 1 % of the reference's.
   const HighlightFit at_scene = fit_rendered(scene, scene.specular_model, s, asked);
   {

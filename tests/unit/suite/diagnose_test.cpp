@@ -122,6 +122,28 @@ TEST(HighlightCheck, OnABlinnSceneTheStrengthAndTheExponentAreRight) {
   EXPECT_NEAR(exponent_in(s.line), 77.0, 0.05 * 77.0) << s.line;
 }
 
+// With the light at the eye, Phong at n and Blinn–Phong at 4n are nearly the same
+// highlight (R·V = cos 2θ, N·H = cos θ): under B's 8-bit-like rounding both explain it
+// alike, and the check says the form cannot be told. Negative control: the same rounding
+// with the light elsewhere tells the forms apart.
+TEST(HighlightCheck, WhenBothFormsExplainBTheFormCannotBeTold) {
+  Scene scene = with_highlight(scene_named("phong-positional", 256), SpecularModel::phong, 100.0);
+  const auto rounded = [](const Image& a) {
+    return edit_specular(a, [](int, int, int, float v) { return std::round(v * 255.0f) / 255.0f; });
+  };
+  const Image apart = render(scene);
+  const HighlightCheck told = check_highlight(scene, apart, rounded(apart), {});
+  EXPECT_TRUE(told.explained) << told.line;
+  EXPECT_EQ(told.line.rfind("highlight: Phong with n ≈ 100 (strength ×1.00, ", 0), 0u) << told.line;
+  scene.lights[0].position = scene.camera.eye;
+  const Image a = render(scene);
+  const HighlightCheck h = check_highlight(scene, a, rounded(a), {});
+  EXPECT_FALSE(h.explained) << h.line;
+  EXPECT_LT(h.phong.residual, highlight_explained_residual) << h.line;
+  EXPECT_LT(h.blinn.residual, highlight_explained_residual) << h.line;
+  EXPECT_EQ(h.line.rfind("highlight: the form cannot be told: Phong n ≈ 100 and Blinn–Phong n ≈ ", 0), 0u) << h.line;
+}
+
 // A highlight of the wrong shape — the right one moved 5 pixels, or cut flat at half its
 // peak — is explained by no model: the line says so and names no form as B's.
 TEST(HighlightCheck, AHighlightOfTheWrongShapeIsExplainedByNoModel) {
@@ -147,6 +169,12 @@ TEST(HighlightCheck, AHighlightOfTheWrongShapeIsExplainedByNoModel) {
   const HighlightCheck h = check_highlight(scene, a, none, {});
   EXPECT_FALSE(h.checked) << h.line;
   EXPECT_EQ(h.line.rfind("highlight: B has none (its RMS is 0.00 % of the reference's)", 0), 0u) << h.line;
+  // An 8-bit B clamped everywhere leaves nothing to fit, and says so.
+  Image clamped = combined_only(a);
+  clamped.quantisation = "linear8";
+  for (float& v : clamped.pixels) v = 1.0f;
+  const HighlightCheck c = check_highlight(scene, a, clamped, {});
+  EXPECT_EQ(c.line, "highlight: not checked: 0 usable interior pixels (unclamped, finite), fewer than 16");
 }
 
 // A specular failure confined to silhouette pixels gets no highlight check; one on
