@@ -1,16 +1,41 @@
 // adsx-tracer: an example of a renderer a user brings to adsx (docs/own-renderer.md).
-//   adsx-tracer SCENE.json MESH.obj OUT.png|OUT.pfm [--bug NAME]
+//   adsx-tracer SCENE.json MESH.obj OUT.png|OUT.pfm [--bug NAME[,NAME...]]
 // It ray-traces the triangles of the OBJ (world space, one group per scene object, the
 // way adsx writes {mesh}), shades them with the ambient/diffuse/specular model of the
 // scene file, one ray per sample of the scene's pattern, and writes an 8-bit sRGB PNG
 // with the coverage in alpha, or (OUT.pfm) linear float RGB without alpha. It is deliberately plain: a median-split BVH, doubles,
-// no SIMD. --bug plants one mistake, so that adsx can be seen to catch it:
+// no SIMD. --bug plants a mistake (or several, comma-separated), so that adsx can be seen
+// to catch it. Each is written the way a student would write it, in the tracer's own code;
+// the names of the mistake catalogue (docs/own-renderer.md, "Planted mistakes"):
+//   gamma-twice                  the colour sRGB-encoded before the PNG writer encodes it again
+//   gamma-never                  the linear colour written into the PNG as it is
+//   alpha-premultiplied          the PNG's colour averaged over all samples (times coverage)
+//                                although its alpha is straight
+//   specular-not-gated           the highlight added even where N·L <= 0
+//   specular-times-ndotl         the highlight multiplied by N·L
+//   reflect-sign                 reflect(L, N) where reflect(-L, N) was meant
+//   diffuse-not-clamped          N·L < 0 not clamped: diffuse goes negative
+//   viewer-at-infinity           V fixed at the camera's backward vector in the highlight
+//   view-sign                    the highlight uses P − eye for V
+//   blinn-for-phong              Blinn–Phong's half vector where the scene asks for Phong
+//   phong-for-blinn              Phong's reflection vector where the scene asks for Blinn–Phong
+//   halfway-not-normalised       N·(L + V) without normalising the half vector
+//   no-attenuation               lights never fade with distance
+//   attenuation-after-normalise  the distance measured on the normalised L (always 1)
+//   attenuation-linear-for-quadratic  kq·d where kq·d² was meant
+//   attenuation-reversed         kc and kq swapped
+//   ambient-attenuated           each light's ambient faded with its distance
+//   spot-cutoff-radians          cos(cutoff) of the cutoff in degrees
+//   spot-cutoff-as-cosine        cosθ compared with the cutoff angle itself
+//   spot-cone-ignored            spot lights shine everywhere, like point lights (alias no-spot)
+//   specular-tinted              the highlight multiplied by the diffuse colour
+//   one-sided                    the normal not turned toward the viewer
+//   directional-sign             a directional light's direction not negated
+//   light-in-eye-space           light positions and directions taken as eye-space values
+// and four that are not catalogue entries but term gains (the diagnosis fits them):
 //   no-ambient        the ambient term left out
 //   half-specular     the highlight at half strength
-//   blinn-for-phong   Blinn–Phong's half vector where the scene asks for Phong
 //   diffuse-gain      diffuse 3% too bright
-//   no-attenuation    lights never fade with distance
-//   no-spot           spot lights shine everywhere, like point lights
 
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
@@ -23,6 +48,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -218,9 +244,10 @@ void intersect(const std::vector<Triangle>& t, const Node& node, const dvec3& o,
 
 // ---- shading ---------------------------------------------------------------------------
 
+// The planted mistakes asked for on the command line, by name.
 struct Bugs {
-  bool no_ambient = false, half_specular = false, blinn_for_phong = false, diffuse_gain = false,
-       no_attenuation = false, no_spot = false;
+  std::set<std::string> names;
+  bool operator()(const char* name) const { return names.count(name) > 0; }
 };
 
 struct Terms {
@@ -229,40 +256,76 @@ struct Terms {
 
 double power(double c, double n) { return n == 0.0 ? 1.0 : (c <= 0.0 ? 0.0 : std::pow(std::min(c, 1.0), n)); }
 
-Terms shade(const Scene& s, const Material& m, const dvec3& p, dvec3 n, const dvec3& v, const Bugs& bugs) {
+// GLSL's reflect(): the incident direction i mirrored about n.
+dvec3 reflect(const dvec3& i, const dvec3& n) { return i - 2.0 * glm::dot(n, i) * n; }
+
+// The camera's backward unit vector (eye space +z), for the viewer-at-infinity mistake.
+dvec3 backward(const Scene& s) { return glm::normalize(s.eye - s.target); }
+
+Terms shade(const Scene& s, const Material& m, const dvec3& p, dvec3 n, const dvec3& v, const Bugs& bug) {
   Terms t;
-  if (glm::dot(n, v) < 0.0) n = -n;  // normals face the viewer
+  if (!bug("one-sided"))
+    if (glm::dot(n, v) < 0.0) n = -n;  // normals face the viewer
   dvec3 ambient_light = s.global_ambient;
-  for (const Light& l : s.lights) ambient_light += l.ambient;
-  if (s.ambient && !bugs.no_ambient) t.ambient = ambient_light * m.ambient;
+  for (const Light& l : s.lights) {
+    if (bug("ambient-attenuated") && l.type != "directional") {
+      const double d = glm::length(l.position - p);
+      ambient_light += l.ambient / (l.kc + l.kl * d + l.kq * d * d);
+    } else {
+      ambient_light += l.ambient;
+    }
+  }
+  if (s.ambient && !bug("no-ambient")) t.ambient = ambient_light * m.ambient;
   for (const Light& light : s.lights) {
-    dvec3 l = -glm::normalize(light.direction);
+    dvec3 l = bug("directional-sign") ? glm::normalize(light.direction) : -glm::normalize(light.direction);
     double f = 1.0;
     if (light.type != "directional") {
       const dvec3 to = light.position - p;
-      const double d = glm::length(to);
+      double d = glm::length(to);
       if (!(d > 0.0)) continue;
       l = to / d;
-      if (!bugs.no_attenuation) f = 1.0 / (light.kc + light.kl * d + light.kq * d * d);
+      if (bug("attenuation-after-normalise")) d = glm::length(l);
+      if (bug("no-attenuation")) {
+      } else if (bug("attenuation-linear-for-quadratic")) {
+        f = 1.0 / (light.kc + light.kl * d + light.kq * d);
+      } else if (bug("attenuation-reversed")) {
+        f = 1.0 / (light.kq + light.kl * d + light.kc * d * d);
+      } else {
+        f = 1.0 / (light.kc + light.kl * d + light.kq * d * d);
+      }
     }
-    const double n_dot_l = glm::dot(n, l);
-    if (!(n_dot_l > 0.0)) continue;
-    if (light.type == "spot" && !bugs.no_spot) {
+    if (light.type == "spot" && !bug("no-spot") && !bug("spot-cone-ignored")) {
       const double cos_theta = -glm::dot(l, glm::normalize(light.direction));
-      const double cos_cutoff = light.cutoff_deg == 90.0 ? 0.0 : std::cos(light.cutoff_deg * M_PI / 180.0);
+      double cos_cutoff = light.cutoff_deg == 90.0 ? 0.0 : std::cos(light.cutoff_deg * M_PI / 180.0);
+      if (bug("spot-cutoff-radians")) cos_cutoff = std::cos(light.cutoff_deg);
+      if (bug("spot-cutoff-as-cosine")) cos_cutoff = light.cutoff_deg;
       if (cos_theta < cos_cutoff) continue;
       f *= power(cos_theta, light.exponent);
     }
-    if (s.diffuse) t.diffuse += f * n_dot_l * light.diffuse * m.diffuse * (bugs.diffuse_gain ? 1.03 : 1.0);
-    if (s.specular) {
-      double c;
-      if (s.blinn || bugs.blinn_for_phong) {
-        const dvec3 h = l + v;
-        c = glm::length(h) > 0.0 ? glm::dot(n, glm::normalize(h)) : 0.0;
+    const double n_dot_l = glm::dot(n, l);
+    if (s.diffuse) {
+      const dvec3 kd = m.diffuse * (bug("diffuse-gain") ? 1.03 : 1.0);
+      if (n_dot_l > 0.0 || bug("diffuse-not-clamped")) t.diffuse += f * n_dot_l * light.diffuse * kd;
+    }
+    if (s.specular && (n_dot_l > 0.0 || bug("specular-not-gated"))) {
+      dvec3 e = v;  // the direction to the eye, for the highlight
+      if (bug("viewer-at-infinity")) e = backward(s);
+      if (bug("view-sign")) e = -v;
+      const bool blinn = bug("phong-for-blinn") ? false : s.blinn || bug("blinn-for-phong");
+      double highlight;
+      if (blinn && bug("halfway-not-normalised")) {
+        highlight = std::pow(std::max(glm::dot(n, l + e), 0.0), m.shininess);
+      } else if (blinn) {
+        const dvec3 h = l + e;
+        highlight = power(glm::length(h) > 0.0 ? glm::dot(n, glm::normalize(h)) : 0.0, m.shininess);
       } else {
-        c = glm::dot(2.0 * n_dot_l * n - l, v);
+        const dvec3 r = bug("reflect-sign") ? reflect(l, n) : reflect(-l, n);
+        highlight = power(glm::dot(r, e), m.shininess);
       }
-      t.specular += f * power(c, m.shininess) * light.specular * m.specular * (bugs.half_specular ? 0.5 : 1.0);
+      dvec3 ks = m.specular;
+      if (bug("specular-tinted")) ks *= m.diffuse;
+      if (bug("specular-times-ndotl")) highlight *= std::max(n_dot_l, 0.0);
+      t.specular += f * highlight * light.specular * ks * (bug("half-specular") ? 0.5 : 1.0);
     }
   }
   return t;
@@ -333,16 +396,36 @@ void write_pfm(const std::string& path, int w, int h, const std::vector<float>& 
   if (!out) throw std::runtime_error("cannot write " + path);
 }
 
-Bugs parse_bug(const std::string& name) {
+// "a,b,c": every name must be one the tracer knows.
+Bugs parse_bugs(const std::string& list) {
+  static const std::set<std::string> known = {
+      "no-ambient", "half-specular", "diffuse-gain", "no-spot", "gamma-twice", "gamma-never",
+      "alpha-premultiplied", "specular-not-gated", "specular-times-ndotl", "reflect-sign",
+      "diffuse-not-clamped", "viewer-at-infinity", "view-sign", "blinn-for-phong", "phong-for-blinn",
+      "halfway-not-normalised", "no-attenuation", "attenuation-after-normalise",
+      "attenuation-linear-for-quadratic", "attenuation-reversed", "ambient-attenuated",
+      "spot-cutoff-radians", "spot-cutoff-as-cosine", "spot-cone-ignored", "specular-tinted", "one-sided",
+      "directional-sign", "light-in-eye-space"};
   Bugs b;
-  if (name == "no-ambient") b.no_ambient = true;
-  else if (name == "half-specular") b.half_specular = true;
-  else if (name == "blinn-for-phong") b.blinn_for_phong = true;
-  else if (name == "diffuse-gain") b.diffuse_gain = true;
-  else if (name == "no-attenuation") b.no_attenuation = true;
-  else if (name == "no-spot") b.no_spot = true;
-  else throw std::runtime_error("unknown --bug " + name);
+  std::stringstream names(list);
+  for (std::string name; std::getline(names, name, ',');) {
+    if (!known.count(name)) throw std::runtime_error("unknown --bug " + name);
+    b.names.insert(name);
+  }
   return b;
+}
+
+// The light-in-eye-space mistake: the scene's light positions and directions read as
+// OpenGL eye-space values (x right, y up, z backward, the eye at the origin) and moved
+// into the world with the camera's frame.
+void lights_from_eye_space(Scene& s) {
+  const dvec3 back = glm::normalize(s.eye - s.target);
+  const dvec3 right = glm::normalize(glm::cross(s.up, back));
+  const dvec3 up = glm::cross(back, right);
+  for (Light& l : s.lights) {
+    l.position = s.eye + l.position.x * right + l.position.y * up + l.position.z * back;
+    l.direction = l.direction.x * right + l.direction.y * up + l.direction.z * back;
+  }
 }
 
 }  // namespace
@@ -350,11 +433,12 @@ Bugs parse_bug(const std::string& name) {
 int main(int argc, char** argv) {
   try {
     if (argc != 4 && !(argc == 6 && std::string(argv[4]) == "--bug")) {
-      std::cerr << "usage: adsx-tracer SCENE.json MESH.obj OUT.png|OUT.pfm [--bug NAME]\n";
+      std::cerr << "usage: adsx-tracer SCENE.json MESH.obj OUT.png|OUT.pfm [--bug NAME[,NAME...]]\n";
       return 2;
     }
-    const Bugs bugs = argc == 6 ? parse_bug(argv[5]) : Bugs{};
-    const Scene scene = read_scene(argv[1]);
+    const Bugs bugs = argc == 6 ? parse_bugs(argv[5]) : Bugs{};
+    Scene scene = read_scene(argv[1]);
+    if (bugs("light-in-eye-space")) lights_from_eye_space(scene);
     std::vector<Triangle> triangles = read_obj(argv[2]);
     if (triangles.empty()) throw std::runtime_error(std::string(argv[2]) + ": no triangles");
     const std::unique_ptr<Node> bvh = build(triangles, 0, static_cast<int>(triangles.size()));
@@ -378,13 +462,21 @@ int main(int argc, char** argv) {
           colour += terms.ambient + terms.diffuse + terms.specular;
         }
         const double count = static_cast<double>(samples.size());
-        for (int c = 0; c < 3; ++c)  // the mean over all samples, background 0
-          linear[(static_cast<std::size_t>(y) * scene.width + x) * 3 + c] = static_cast<float>(colour[c] / count);
-        unsigned char* px = &rgba[(static_cast<std::size_t>(y) * scene.width + x) * 4];
         const double alpha = hits / count;
-        // PNG alpha is unassociated: the colour of the covered samples, not premultiplied.
+        // The colour of the covered samples (PNG alpha is unassociated: not premultiplied).
+        dvec3 mean = hits ? colour / static_cast<double>(hits) : dvec3(0.0);
+        if (bugs("alpha-premultiplied")) mean = colour / count;  // the mean over all samples, background 0
+        if (bugs("gamma-twice"))  // "gamma correction" for the screen, before the writer's own
+          for (int c = 0; c < 3; ++c) mean[c] = srgb(mean[c]);
+        // The PFM has no alpha: the mean over all samples, background 0.
+        const dvec3 premultiplied = bugs("gamma-twice") ? mean * alpha : colour / count;
         for (int c = 0; c < 3; ++c)
-          px[c] = static_cast<unsigned char>(std::lround(255.0 * srgb(hits ? colour[c] / hits : 0.0)));
+          linear[(static_cast<std::size_t>(y) * scene.width + x) * 3 + c] = static_cast<float>(premultiplied[c]);
+        unsigned char* px = &rgba[(static_cast<std::size_t>(y) * scene.width + x) * 4];
+        for (int c = 0; c < 3; ++c) {
+          const double code = bugs("gamma-never") ? std::clamp(mean[c], 0.0, 1.0) : srgb(mean[c]);
+          px[c] = static_cast<unsigned char>(std::lround(255.0 * code));
+        }
         px[3] = static_cast<unsigned char>(std::lround(255.0 * alpha));
       }
     const std::string out = argv[3];

@@ -172,7 +172,7 @@ TEST(TextbookShaders, CommonMistakesFail) {
   for (const Mistake& m : {Mistake{"no-renormalise.json", "phong-positional", {C::diffuse, C::specular, C::combined}},
                            Mistake{"reflect-sign.json", "phong-positional", {C::specular, C::combined}},
                            Mistake{"ungated-specular.json", "backlit", {C::specular, C::combined}},
-                           Mistake{"viewer-at-infinity.json", "gouraud-textbook", {C::diffuse, C::specular, C::combined}}}) {
+                           Mistake{"viewer-at-infinity-gouraud.json", "gouraud-textbook", {C::diffuse, C::specular, C::combined}}}) {
     const Judged j = judge(mistakes + m.file, m.scene);
     EXPECT_EQ(failing(j.result), m.fails) << m.file << "\n" << j.table;
   }

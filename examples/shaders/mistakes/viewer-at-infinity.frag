@@ -1,5 +1,5 @@
 #version 430
-// A planted mistake: the highlight not gated by N·L.
+// A planted mistake: the highlight seen from a viewer at infinity, V = (0, 0, 1) in eye space (mistake catalogue: viewer-at-infinity).
 // Phong shading with the Phong highlight (R·V)^n, the model's rules: the normal is
 // normalised after interpolation and turned to face the viewer, and a light behind the
 // surface (N·L <= 0) adds neither diffuse nor specular.
@@ -21,11 +21,13 @@ void main(void) {
   if (dot(N, V) < 0.0) N = -N;
   float cosTheta = dot(L, N);
   vec3 ambient = ((globalAmbient * material.ambient) + (light.ambient * material.ambient)).xyz;
-  // MISTAKE (the textbook's own listing does this): the highlight is not gated by
-  // N·L > 0, so a light behind the surface still adds specular.
-  vec3 R = reflect(-L, N);
-  float cosPhi = max(dot(V, R), 0.0);
-  vec3 diffuse = light.diffuse.xyz * material.diffuse.xyz * max(cosTheta, 0.0);
-  vec3 specular = light.specular.xyz * material.specular.xyz * pow(cosPhi, material.shininess);
+  vec3 diffuse = vec3(0.0), specular = vec3(0.0);
+  if (cosTheta > 0.0) {
+    vec3 R = reflect(-L, N);
+    vec3 Vinf = vec3(0.0, 0.0, 1.0);  // MISTAKE: "the camera looks down -z", not from the eye
+    float cosPhi = max(dot(Vinf, R), 0.0);
+    diffuse = light.diffuse.xyz * material.diffuse.xyz * cosTheta;
+    specular = light.specular.xyz * material.specular.xyz * pow(cosPhi, material.shininess);
+  }
   fragColor = vec4(ambient + diffuse + specular, 1.0);
 }
