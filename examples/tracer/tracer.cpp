@@ -32,7 +32,7 @@
 //   one-sided                    the normal not turned toward the viewer
 //   directional-sign             a directional light's direction not negated
 //   light-in-eye-space           light positions and directions taken as eye-space values
-// and four that are not catalogue entries but term gains (the diagnosis fits them):
+// and three that are not catalogue entries but term gains (the diagnosis fits them):
 //   no-ambient        the ambient term left out
 //   half-specular     the highlight at half strength
 //   diffuse-gain      diffuse 3% too bright

@@ -172,9 +172,9 @@ set_tests_properties(package.install PROPERTIES LABELS "integration;package" TIM
 
 # The planted mistakes of examples/planted.json (docs/own-renderer.md, "Planted
 # mistakes"): one test per entry runs the planted tracer or shaders on every scene the
-# manifest says exposes it and requires `adsx compare` to FAIL there, and the correct
-# example to PASS (the negative control of each entry). Shader entries skip (77) without
-# OpenGL unless ADSX_REQUIRE_RENDERERS=1.
+# manifest says exposes it and requires `adsx compare` to FAIL there (the negative control
+# of each entry), and one per correct example requires it to PASS on those scenes. Shader
+# entries skip (77) without OpenGL unless ADSX_REQUIRE_RENDERERS=1.
 set(planted_manifest ${src}/examples/planted.json)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${planted_manifest})
 find_package(Python3 COMPONENTS Interpreter QUIET)
@@ -182,8 +182,11 @@ if(Python3_Interpreter_FOUND)
   file(READ ${planted_manifest} planted_json)
   string(JSON planted_count LENGTH "${planted_json}" entries)
   math(EXPR planted_last "${planted_count} - 1")
+  set(planted_correct "")
   foreach(i RANGE ${planted_last})
     string(JSON planted_backend GET "${planted_json}" entries ${i} backend)
+    string(JSON planted_example GET "${planted_json}" entries ${i} correct)
+    list(APPEND planted_correct ${planted_example})
     string(REGEX REPLACE "^examples/" "" planted_name "${planted_backend}")
     string(REGEX REPLACE "\\.json$" "" planted_name "${planted_name}")
     string(REPLACE "/" "." planted_name "${planted_name}")
@@ -195,6 +198,22 @@ if(Python3_Interpreter_FOUND)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/planted.py $<TARGET_FILE:adsx> ${src}
                      $<TARGET_FILE:adsx-tracer> --entry ${planted_backend})
     set_tests_properties(planted.${planted_name} PROPERTIES LABELS "${planted_labels}" TIMEOUT 300
+                         SKIP_RETURN_CODE 77)
+  endforeach()
+  # The other half: each correct example passes on every scene its planted copies fail.
+  list(REMOVE_DUPLICATES planted_correct)
+  foreach(planted_example IN LISTS planted_correct)
+    string(REGEX REPLACE "^examples/" "" planted_name "${planted_example}")
+    string(REGEX REPLACE "\\.json$" "" planted_name "${planted_name}")
+    string(REPLACE "/" "." planted_name "${planted_name}")
+    set(planted_labels "planted;examples")
+    if(planted_example MATCHES "^examples/shaders/")
+      list(APPEND planted_labels opengl)
+    endif()
+    add_test(NAME planted.correct.${planted_name}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/planted.py $<TARGET_FILE:adsx> ${src}
+                     $<TARGET_FILE:adsx-tracer> --correct ${planted_example})
+    set_tests_properties(planted.correct.${planted_name} PROPERTIES LABELS "${planted_labels}" TIMEOUT 600
                          SKIP_RETURN_CODE 77)
   endforeach()
 endif()

@@ -5,8 +5,12 @@ The negative controls of examples/planted.json: every planted mistake of the exa
 tracer and the textbook shaders must FAIL `adsx compare` on each scene the manifest says
 exposes it, and the correct example (the entry's "correct" backend file) must PASS there.
 
-  --entry BACKEND   check only the manifest entry of that backend file (as written in
-                    the manifest, e.g. examples/tracer/bugs/gamma-twice.json); default all
+  --entry BACKEND   check only that the manifest entry of that backend file (as written
+                    in the manifest, e.g. examples/tracer/bugs/gamma-twice.json) fails on
+                    its scenes
+  --correct BACKEND check only that the correct example BACKEND passes on every scene of
+                    the entries that name it
+  (neither: both halves for every entry)
   --explore OUT.json SCENE...
                     no assertions: judge every manifest entry (and every correct example)
                     on every SCENE and write the table (the measurement behind the manifest)
@@ -132,19 +136,23 @@ def main(argv):
     rest = argv[4:]
     only = None
     explore = None
+    correct_only = None
     if rest[:1] == ["--entry"]:
         only = rest[1]
+    elif rest[:1] == ["--correct"]:
+        correct_only = rest[1]
     elif rest[:1] == ["--explore"]:
         explore = (rest[1], rest[2:])
     elif rest[:1] == ["--select"]:
         return select(src, rest[1:])
     manifest = json.load(open(os.path.join(src, "examples/planted.json"), encoding="utf-8"))
-    entries = [e for e in manifest["entries"] if only is None or e["backend"] == only]
+    entries = [e for e in manifest["entries"] if (only is None or e["backend"] == only)
+               and (correct_only is None or e["correct"] == correct_only)]
     kind = os.environ.get("PLANTED_KIND")  # --explore: only "tracer" or only "opengl" entries
     if kind:
         entries = [e for e in entries if is_gl(src, e["backend"]) == (kind == "opengl")]
     if not entries:
-        print(f"FAILED: no manifest entry for {only}")
+        print(f"FAILED: no manifest entry for {only or correct_only}")
         return 1
     require = os.environ.get("ADSX_REQUIRE_RENDERERS", "0") == "1"
     work = tempfile.mkdtemp(prefix="adsx-planted-")
@@ -171,18 +179,28 @@ def main(argv):
             if not e["scenes"]:
                 continue  # planted, but no scene exposes it (its "note" says why)
             for s in e["scenes"]:
-                key = (e["correct"], s, tol)
-                if key not in correct_seen:
-                    correct_seen[key] = j.judge(e["correct"], s, tol)
-                ok = correct_seen[key]
-                if gl and not j.gl_available(ok):
+                if only is None:  # the correct example, once per scene and tolerance
+                    key = (e["correct"], s, tol)
+                    if key not in correct_seen:
+                        correct_seen[key] = ok = j.judge(e["correct"], s, tol)
+                        if gl and not j.gl_available(ok):
+                            if require:
+                                problems.append(f"{e['correct']} on {s}: opengl could not run: {ok.get('message')}")
+                            skipped += 1
+                            continue
+                        checked += 1
+                        if ok.get("compare_exit") != 0:
+                            problems.append(f"the correct example {e['correct']} does not pass {s}: {json.dumps(ok)}")
+                        else:
+                            print(f"ok: {e['correct']} passes {s}")
+                if correct_only is not None:
+                    continue
+                bad = j.judge(e["backend"], s, tol)
+                if gl and not j.gl_available(bad):
                     if require:
-                        problems.append(f"{e['correct']} on {s}: opengl could not run: {ok.get('message')}")
+                        problems.append(f"{e['backend']} on {s}: opengl could not run: {bad.get('message')}")
                     skipped += 1
                     continue
-                if ok.get("compare_exit") != 0:
-                    problems.append(f"the correct example {e['correct']} does not pass {s}: {json.dumps(ok)}")
-                bad = j.judge(e["backend"], s, tol)
                 checked += 1
                 if bad.get("compare_exit") != 1:
                     problems.append(f"{e['backend']} ({', '.join(e['mistakes'])}) does not fail {s}: {json.dumps(bad)}")
@@ -197,7 +215,7 @@ def main(argv):
         if checked == 0 and skipped:
             print("opengl cannot run here: the shader entries were skipped")
             return SKIP
-        print(f"planted: {checked} negative controls fail as they must"
+        print(f"planted: {checked} checks as they must be (planted renderers fail, correct examples pass)"
               + (f", {skipped} skipped (no OpenGL)" if skipped else ""))
         return 0
     finally:
