@@ -32,12 +32,14 @@
 //   one-sided                    the normal not turned toward the viewer
 //   directional-sign             a directional light's direction not negated
 //   light-in-eye-space           light positions and directions taken as eye-space values
+//   lighting-in-object-space     each object lit by the lights as if written in its own space
 // and three that are not catalogue entries but term gains (the diagnosis fits them):
 //   no-ambient        the ambient term left out
 //   half-specular     the highlight at half strength
 //   diffuse-gain      diffuse 3% too bright
 
 #include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 #include <png.h>
 
@@ -81,6 +83,7 @@ struct Scene {
   dvec3 global_ambient{0.0};
   std::vector<Light> lights;
   std::vector<Material> object_materials;  // per object, in order
+  std::vector<glm::dmat4> world_from_object;  // per object: translate · Rz · Ry · Rx · scale
   bool blinn = false;
   bool ambient = true, diffuse = true, specular = true;  // the "effects" list
 };
@@ -120,6 +123,15 @@ Scene read_scene(const std::string& path) {
   for (const json& o : j["objects"]) {
     const json& m = j["materials"][o["material"].get<std::string>()];
     s.object_materials.push_back({vec(m["ambient"]), vec(m["diffuse"]), vec(m["specular"]), m["shininess"]});
+    const json t = o.value("transform", json::object());
+    const dvec3 scale = t.contains("scale") ? vec(t["scale"]) : dvec3(1.0);
+    const dvec3 angle = (t.contains("rotate_deg") ? vec(t["rotate_deg"]) : dvec3(0.0)) * (M_PI / 180.0);
+    const dvec3 move = t.contains("translate") ? vec(t["translate"]) : dvec3(0.0);
+    glm::dmat4 m4 = glm::translate(glm::dmat4(1.0), move);
+    m4 = glm::rotate(m4, angle.z, dvec3(0, 0, 1));
+    m4 = glm::rotate(m4, angle.y, dvec3(0, 1, 0));
+    m4 = glm::rotate(m4, angle.x, dvec3(1, 0, 0));
+    s.world_from_object.push_back(glm::scale(m4, scale));
   }
   s.blinn = j["shading"]["specular"] == "blinn-phong";
   if (j.contains("effects")) {
@@ -262,12 +274,13 @@ dvec3 reflect(const dvec3& i, const dvec3& n) { return i - 2.0 * glm::dot(n, i) 
 // The camera's backward unit vector (eye space +z), for the viewer-at-infinity mistake.
 dvec3 backward(const Scene& s) { return glm::normalize(s.eye - s.target); }
 
-Terms shade(const Scene& s, const Material& m, const dvec3& p, dvec3 n, const dvec3& v, const Bugs& bug) {
+Terms shade(const Scene& s, const std::vector<Light>& lights, const Material& m, const dvec3& p, dvec3 n,
+            const dvec3& v, const Bugs& bug) {
   Terms t;
   if (!bug("one-sided"))
     if (glm::dot(n, v) < 0.0) n = -n;  // normals face the viewer
   dvec3 ambient_light = s.global_ambient;
-  for (const Light& l : s.lights) {
+  for (const Light& l : lights) {
     if (bug("ambient-attenuated") && l.type != "directional") {
       const double d = glm::length(l.position - p);
       ambient_light += l.ambient / (l.kc + l.kl * d + l.kq * d * d);
@@ -276,7 +289,7 @@ Terms shade(const Scene& s, const Material& m, const dvec3& p, dvec3 n, const dv
     }
   }
   if (s.ambient && !bug("no-ambient")) t.ambient = ambient_light * m.ambient;
-  for (const Light& light : s.lights) {
+  for (const Light& light : lights) {
     dvec3 l = bug("directional-sign") ? glm::normalize(light.direction) : -glm::normalize(light.direction);
     double f = 1.0;
     if (light.type != "directional") {
@@ -405,7 +418,7 @@ Bugs parse_bugs(const std::string& list) {
       "halfway-not-normalised", "no-attenuation", "attenuation-after-normalise",
       "attenuation-linear-for-quadratic", "attenuation-reversed", "ambient-attenuated",
       "spot-cutoff-radians", "spot-cutoff-as-cosine", "spot-cone-ignored", "specular-tinted", "one-sided",
-      "directional-sign", "light-in-eye-space"};
+      "directional-sign", "light-in-eye-space", "lighting-in-object-space"};
   Bugs b;
   std::stringstream names(list);
   for (std::string name; std::getline(names, name, ',');) {
@@ -439,6 +452,16 @@ int main(int argc, char** argv) {
     const Bugs bugs = argc == 6 ? parse_bugs(argv[5]) : Bugs{};
     Scene scene = read_scene(argv[1]);
     if (bugs("light-in-eye-space")) lights_from_eye_space(scene);
+    // The lighting-in-object-space mistake: each object lit by the lights as written, but
+    // in its own space, i.e. moved into the world with the object's transform.
+    std::vector<std::vector<Light>> object_lights;
+    for (const glm::dmat4& m : scene.world_from_object) {
+      object_lights.push_back(scene.lights);
+      for (Light& l : object_lights.back()) {
+        l.position = dvec3(m * glm::dvec4(l.position, 1.0));
+        l.direction = glm::normalize(dvec3(m * glm::dvec4(l.direction, 0.0)));
+      }
+    }
     std::vector<Triangle> triangles = read_obj(argv[2]);
     if (triangles.empty()) throw std::runtime_error(std::string(argv[2]) + ": no triangles");
     const std::unique_ptr<Node> bvh = build(triangles, 0, static_cast<int>(triangles.size()));
@@ -458,7 +481,8 @@ int main(int argc, char** argv) {
           ++hits;
           const Triangle& t = triangles[hit.triangle];
           const dvec3 n = glm::normalize((1.0 - hit.u - hit.v) * t.n[0] + hit.u * t.n[1] + hit.v * t.n[2]);
-          const Terms terms = shade(scene, scene.object_materials.at(t.object), camera.eye + hit.t * d, n, -d, bugs);
+          const std::vector<Light>& lights = bugs("lighting-in-object-space") ? object_lights.at(t.object) : scene.lights;
+          const Terms terms = shade(scene, lights, scene.object_materials.at(t.object), camera.eye + hit.t * d, n, -d, bugs);
           colour += terms.ambient + terms.diffuse + terms.specular;
         }
         const double count = static_cast<double>(samples.size());

@@ -114,6 +114,8 @@ def select(src, tables):
         row, ok = table.get(e["backend"], {}), table.get(e["correct"], {})
         scenes, measured = [], {}
         for s, r in row.items():
+            if s in e.get("excluded_scenes", []):  # the entry's "note" says why
+                continue
             if ok.get(s, {}).get("compare_exit") != 0 or r.get("compare_exit") != 1:
                 continue
             w = r["worst"]
