@@ -143,7 +143,7 @@ bool fit_gains(const Image& reference, const Image& b, const Measure& m, double 
   for (std::size_t i : m.interior()) interior[i] = 1;
   const Attribution at = attribute(reference, b, interior);
   if (!at.present) return false;
-  for (int t = 0; t < 3; ++t) gain[t] = at.fitted[t] ? at.gain[t] : 1.0;
+  for (int t = 0; t < 3; ++t) gain[t] = at.determined[t] ? at.gain[t] : 1.0;
   return true;
 }
 

@@ -181,3 +181,51 @@ adsx_cli_test(diagnose_needs_scene 2 "--scene-file" ${adsx} diagnose a.exr b.exr
 adsx_cli_test(mistakes_lists_catalogue 0 "no-renormalise" ${adsx} mistakes)
 add_test(NAME cli.diagnose_names_mistakes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/diagnose.sh ${adsx} ${src})
 set_tests_properties(cli.diagnose_names_mistakes PROPERTIES LABELS "integration;cli;diagnosis" TIMEOUT 300)
+
+# The planted mistakes of examples/planted.json (docs/own-renderer.md, "Planted
+# mistakes"): one test per entry runs the planted tracer or shaders on every scene the
+# manifest says exposes it and requires `adsx compare` to FAIL there (the negative control
+# of each entry), and one per correct example requires it to PASS on those scenes. Shader
+# entries skip (77) without OpenGL unless ADSX_REQUIRE_RENDERERS=1.
+set(planted_manifest ${src}/examples/planted.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${planted_manifest})
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  file(READ ${planted_manifest} planted_json)
+  string(JSON planted_count LENGTH "${planted_json}" entries)
+  math(EXPR planted_last "${planted_count} - 1")
+  set(planted_correct "")
+  foreach(i RANGE ${planted_last})
+    string(JSON planted_backend GET "${planted_json}" entries ${i} backend)
+    string(JSON planted_example GET "${planted_json}" entries ${i} correct)
+    list(APPEND planted_correct ${planted_example})
+    string(REGEX REPLACE "^examples/" "" planted_name "${planted_backend}")
+    string(REGEX REPLACE "\\.json$" "" planted_name "${planted_name}")
+    string(REPLACE "/" "." planted_name "${planted_name}")
+    set(planted_labels "planted;examples")
+    if(planted_backend MATCHES "^examples/shaders/")
+      list(APPEND planted_labels opengl)
+    endif()
+    add_test(NAME planted.${planted_name}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/planted.py $<TARGET_FILE:adsx> ${src}
+                     $<TARGET_FILE:adsx-tracer> --entry ${planted_backend})
+    set_tests_properties(planted.${planted_name} PROPERTIES LABELS "${planted_labels}" TIMEOUT 300
+                         SKIP_RETURN_CODE 77)
+  endforeach()
+  # The other half: each correct example passes on every scene its planted copies fail.
+  list(REMOVE_DUPLICATES planted_correct)
+  foreach(planted_example IN LISTS planted_correct)
+    string(REGEX REPLACE "^examples/" "" planted_name "${planted_example}")
+    string(REGEX REPLACE "\\.json$" "" planted_name "${planted_name}")
+    string(REPLACE "/" "." planted_name "${planted_name}")
+    set(planted_labels "planted;examples")
+    if(planted_example MATCHES "^examples/shaders/")
+      list(APPEND planted_labels opengl)
+    endif()
+    add_test(NAME planted.correct.${planted_name}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/planted.py $<TARGET_FILE:adsx> ${src}
+                     $<TARGET_FILE:adsx-tracer> --correct ${planted_example})
+    set_tests_properties(planted.correct.${planted_name} PROPERTIES LABELS "${planted_labels}" TIMEOUT 600
+                         SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
