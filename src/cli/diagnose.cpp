@@ -63,14 +63,16 @@ int run_diagnose(const DiagnoseArgs& args) {
 struct TableArgs {
   std::vector<std::string> scenes;
   std::string images;
+  std::string tolerances = "mesh";  // a float renderer's: 1e-4 + 1e-4·|ref|
+  bool eight_bit = false;           // judge each render as an 8-bit renderer's pictures
 };
 
 // Per mistake and scene: how much the mistake changes the combined image (mean |Δ|), and
 // what the diagnosis says of a B rendered with it (the self-test of the catalogue);
 // then the pairs of mistakes no scene tells apart.
 void print_table(const TableArgs& args) {
-  const ToleranceSet tolerances = tolerance_preset("mesh");  // a float renderer's: 1e-4 + 1e-4·|ref|
-  const ToleranceSet eight_bit = tolerance_preset("exact");  // an 8-bit one's: 1 code value
+  const ToleranceSet tolerances = load_tolerances(args.tolerances);
+  const ToleranceSet eight_bit = args.eight_bit ? tolerances : tolerance_preset("exact");  // 1 code value
   std::vector<Scene> scenes;
   for (const std::string& path : args.scenes) scenes.push_back(load_scene(path));
   if (!args.images.empty()) std::filesystem::create_directories(args.images);
@@ -100,11 +102,12 @@ void print_table(const TableArgs& args) {
       renders[m][s] = renderers[s]->render({&all[m]});
       const double change = mean_abs_difference(references[s], renders[m][s]);
       // An 8-bit writer's mistake is seen in an 8-bit picture, judged in code values.
-      const bool picture = std::string(all[m].id) == "gamma-never";
+      const bool picture = args.eight_bit || std::string(all[m].id) == "gamma-never";
       DiagnoseOptions options;
-      if (picture) options.components = {Component::combined, Component::coverage};
-      const Diagnosis d = diagnose(scenes[s], references[s], picture ? as_srgb8_picture(renders[m][s]) : renders[m][s],
-                                   picture ? eight_bit : tolerances, options);
+      if (picture && !args.eight_bit) options.components = {Component::combined, Component::coverage};
+      const Diagnosis d =
+          diagnose(scenes[s], references[s], picture ? as_srgb8_picture(renders[m][s], args.eight_bit) : renders[m][s],
+                   picture ? eight_bit : tolerances, options);
       const char* word = d.outcome == DiagnosisOutcome::none        ? "·"
                          : d.outcome == DiagnosisOutcome::ambiguous ? "ambiguous"
                          : d.outcome == DiagnosisOutcome::unexplained ? "unexplained"
@@ -164,11 +167,15 @@ void setup_diagnose(CLI::App& app, int& result) {
                    "Scene files: print the markdown table of which scene exposes each mistake, and whether the "
                    "diagnosis names it there (docs/mistakes.md)");
   list->add_option("--images", table->images, "With --table: write a thumbnail per mistake on its best scene here");
+  list->add_option("--tolerances", table->tolerances, "With --table: the renderer's tolerances (a preset or a file)")
+      ->capture_default_str();
+  list->add_flag("--eight-bit", table->eight_bit,
+                 "With --table: judge each render as the 8-bit sRGB pictures of a renderer that writes its terms apart");
   list->callback([table, &result] {
     if (!table->scenes.empty()) {
       print_table(*table);
     } else {
-      if (!table->images.empty()) throw InputError("--images: goes with --table");
+      if (!table->images.empty() || table->eight_bit) throw InputError("--images and --eight-bit go with --table");
       for (const Mistake& m : mistake_catalogue()) std::printf("%-34s %s\n", m.id, m.title);
     }
     result = exit_ok;

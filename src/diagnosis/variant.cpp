@@ -280,9 +280,13 @@ double decode(double v) {
 
 }  // namespace
 
-Image as_srgb8_picture(const Image& image) {
+Image as_srgb8_picture(const Image& image, bool terms) {
   std::vector<std::string> names = {"R", "G", "B"};
   if (image.has_channel("A")) names.emplace_back("A");
+  if (terms)
+    for (const std::string& c : image.channels)
+      if (c.rfind("ambient.", 0) == 0 || c.rfind("diffuse.", 0) == 0 || c.rfind("specular.", 0) == 0)
+        names.push_back(c);
   Image out(image.width, image.height, names);
   out.quantisation = "srgb8";
   for (std::size_t k = 0; k < names.size(); ++k) {

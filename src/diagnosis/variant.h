@@ -46,8 +46,10 @@ class VariantRenderer {
 double mean_abs_difference(const Image& a, const Image& b);
 
 // The image as an 8-bit sRGB picture of it reads back (read_comparable_image): R G B
-// (and A) as code/255, quantisation "srgb8". For the mistakes of an 8-bit writer.
-Image as_srgb8_picture(const Image& image);
+// (and A) as code/255, quantisation "srgb8"; with `terms`, the term channels too, each
+// as the picture of a run of that term alone (a renderer with isolate_terms). For the
+// mistakes of an 8-bit writer, and for judging the catalogue as an 8-bit renderer's.
+Image as_srgb8_picture(const Image& image, bool terms = false);
 
 // One image transform of the catalogue, in place, on every colour channel (R G B and
 // the terms); coverage stays.

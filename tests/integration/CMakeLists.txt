@@ -183,12 +183,26 @@ add_test(NAME cli.diagnose_names_mistakes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/di
 set_tests_properties(cli.diagnose_names_mistakes PROPERTIES LABELS "integration;cli;diagnosis" TIMEOUT 300)
 
 # The planted mistakes of examples/planted.json (docs/own-renderer.md, "Planted
-# mistakes"): one test per entry runs the planted tracer or shaders on every scene the
-# manifest says exposes it and requires `adsx compare` to FAIL there (the negative control
-# of each entry), and one per correct example requires it to PASS on those scenes. Shader
-# entries skip (77) without OpenGL unless ADSX_REQUIRE_RENDERERS=1.
+# mistakes"; docs/mistakes.md): golden/planted.json (tools/planted_suite.py) runs every
+# planted tracer and shader on its exposing scenes, and each unit meets its expectation
+# only when it fails and the diagnosis names exactly its mistakes: one test per scene.
+# And one test per correct example: it passes on every scene its planted copies fail
+# (planted.py). Shader units are skipped without OpenGL unless ADSX_REQUIRE_RENDERERS=1.
 set(planted_manifest ${src}/examples/planted.json)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${planted_manifest})
+set(planted_suite ${src}/golden/planted.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${planted_manifest} ${planted_suite})
+file(READ ${planted_suite} planted_suite_json)
+string(JSON planted_cases LENGTH "${planted_suite_json}" cases)
+math(EXPR planted_last_case "${planted_cases} - 1")
+foreach(i RANGE ${planted_last_case})
+  string(JSON planted_scene GET "${planted_suite_json}" cases ${i} scene)
+  get_filename_component(planted_scene ${planted_scene} NAME_WE)
+  add_test(NAME planted.diagnosed.${planted_scene}
+           COMMAND ${adsx} suite --suite ${planted_suite} --filter ${planted_scene}
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/planted/${planted_scene})
+  set_tests_properties(planted.diagnosed.${planted_scene} PROPERTIES LABELS "planted;examples;diagnosis"
+                       TIMEOUT 300 SKIP_RETURN_CODE 77)
+endforeach()
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)
   file(READ ${planted_manifest} planted_json)
@@ -196,21 +210,8 @@ if(Python3_Interpreter_FOUND)
   math(EXPR planted_last "${planted_count} - 1")
   set(planted_correct "")
   foreach(i RANGE ${planted_last})
-    string(JSON planted_backend GET "${planted_json}" entries ${i} backend)
     string(JSON planted_example GET "${planted_json}" entries ${i} correct)
     list(APPEND planted_correct ${planted_example})
-    string(REGEX REPLACE "^examples/" "" planted_name "${planted_backend}")
-    string(REGEX REPLACE "\\.json$" "" planted_name "${planted_name}")
-    string(REPLACE "/" "." planted_name "${planted_name}")
-    set(planted_labels "planted;examples")
-    if(planted_backend MATCHES "^examples/shaders/")
-      list(APPEND planted_labels opengl)
-    endif()
-    add_test(NAME planted.${planted_name}
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/planted.py $<TARGET_FILE:adsx> ${src}
-                     $<TARGET_FILE:adsx-tracer> --entry ${planted_backend})
-    set_tests_properties(planted.${planted_name} PROPERTIES LABELS "${planted_labels}" TIMEOUT 300
-                         SKIP_RETURN_CODE 77)
   endforeach()
   # The other half: each correct example passes on every scene its planted copies fail.
   list(REMOVE_DUPLICATES planted_correct)
