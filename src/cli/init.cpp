@@ -34,6 +34,15 @@ struct Copied {
 constexpr Copied copied[] = {
     {"golden/scenes/phong-positional.json", "golden/scenes/phong-positional.json"},
     {"golden/scenes/blinn-phong.json", "golden/scenes/blinn-phong.json"},
+    {"golden/scenes/diagnostic-backlit-grazing.json", "golden/scenes/diagnostic-backlit-grazing.json"},
+    {"golden/scenes/diagnostic-close-attenuated.json", "golden/scenes/diagnostic-close-attenuated.json"},
+    {"golden/scenes/diagnostic-coarse-highlight.json", "golden/scenes/diagnostic-coarse-highlight.json"},
+    {"golden/scenes/diagnostic-directional-45.json", "golden/scenes/diagnostic-directional-45.json"},
+    {"golden/scenes/diagnostic-inside-tube.json", "golden/scenes/diagnostic-inside-tube.json"},
+    {"golden/scenes/diagnostic-nonuniform-scale.json", "golden/scenes/diagnostic-nonuniform-scale.json"},
+    {"golden/scenes/diagnostic-offcentre-wide.json", "golden/scenes/diagnostic-offcentre-wide.json"},
+    {"golden/scenes/diagnostic-rotated-camera.json", "golden/scenes/diagnostic-rotated-camera.json"},
+    {"golden/scenes/diagnostic-spot-small.json", "golden/scenes/diagnostic-spot-small.json"},
     {"examples/shaders/textbook.vert", "shaders/textbook.vert"},
     {"examples/shaders/phong.frag", "shaders/phong.frag"},
 };
@@ -102,7 +111,7 @@ int run_init(const std::string& target) {
     fs::remove_all(staging, ec);
     throw;
   }
-  std::cout << "adsx init: made " << dir.string() << ": 2 scenes, the suite golden/suite.json, backends/my-renderer.json ("
+  std::cout << "adsx init: made " << dir.string() << ": 11 scenes (9 of them diagnostic: each shows some of the mistakes adsx names), the suite golden/suite.json, backends/my-renderer.json ("
             << (tracer.empty() ? "name your renderer's command in it" : "runs adsx's example tracer until you name your command")
             << "), backends/my-shaders.json (shaders/*.vert, *.frag)\n"
             << "next: cd " << target << " && adsx suite\n";

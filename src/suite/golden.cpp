@@ -186,7 +186,10 @@ TermSupport golden_terms(const Image& golden) {
 
 // Judges `image` (a golden or a fresh render) against the reference render under the
 // case's expectation and tolerance, comparing the terms the image holds.
-UnitResult judge_image(const BackendCase& b, const Image& reference, const Image& image, const std::string& name) {
+// A unit that expects a diagnosis is diagnosed on `compared_scene` (what the reference
+// rendered for it), as the suite does.
+UnitResult judge_image(const BackendCase& b, const Scene& compared_scene, const Image& reference, const Image& image,
+                       const std::string& name) {
   CompareOptions compare;
   compare.name_a = "reference";
   compare.name_b = name;
@@ -199,6 +202,8 @@ UnitResult judge_image(const BackendCase& b, const Image& reference, const Image
   unit.status = UnitStatus::compared;
   unit.record.emplace();
   unit.record->result = compare_images(reference, image, b.tolerances, compare);
+  if (!b.expected.diagnosis.empty())
+    diagnose_unit(compared_scene, reference, image, b.tolerances, compare.components, {}, unit);
   judge_unit(unit, false);
   return unit;
 }
@@ -235,7 +240,8 @@ GoldenCheckEntry check_one(const SuiteCase& c, const BackendCase& b, const Backe
       entry.message = "bit-identical to a fresh reference render";
       return entry;
     }
-    const UnitResult unit = judge_image(b, reference, golden, b.backend + " golden");
+    const UnitResult unit =
+        judge_image(b, backend.reference_scene(renders.scene), reference, golden, b.backend + " golden");
     entry.status = unit.meets ? GoldenStatus::pass : GoldenStatus::fail;
     entry.message = unit.judgement;
     if (!unit.meets && reference.channels == golden.channels)
@@ -257,7 +263,11 @@ std::string rerender_differs(const UnitResult& unit, const Backend& backend, con
   if (n == 0) return "";
   if (backend.reproducible_across_machines())
     return "re-render differs from the golden in " + std::to_string(n) + " pixels (exporter changed?)";
-  const UnitResult judged = judge_image(b, golden, image, b.backend);
+  // Within the case's tolerance of the golden: a pass, whatever the case expects of
+  // the backend against the reference (a known disagreement is between those two).
+  BackendCase same = b;
+  same.expected = Expectation{};
+  const UnitResult judged = judge_image(same, Scene{}, golden, image, b.backend);
   return judged.meets ? "" : "re-render does not meet the tolerance against the golden: " + judged.judgement;
 }
 

@@ -20,6 +20,7 @@
 
 #include "compare/report.h"
 #include "compare/tolerances.h"
+#include "diagnosis/diagnose.h"
 #include "exporters/common/backend.h"
 #include "scene/scene.h"
 
@@ -124,6 +125,14 @@ struct UnitResult {
   bool meets = false;    // the outcome meets the expectation
   std::string judgement; // one line: why it meets or does not
 };
+
+// A failing unit's diagnosis (diagnosis/diagnose.h: which catalogued mistake explains
+// `image`), recorded in the unit (diagnosis_line, diagnosed, diagnosis_json); nothing
+// for a unit whose comparison (unit.record) does not fail. `compared_scene` is what the
+// reference rendered for it; `telling` the suite's diagnostic scenes.
+Diagnosis diagnose_unit(const Scene& compared_scene, const Image& reference, const Image& image,
+                        const ToleranceSet& tolerances, const std::vector<Component>& components,
+                        const std::vector<std::pair<std::string, Scene>>& telling, UnitResult& unit);
 
 // Decides skipped/meets/judgement of a unit from status, record and expected.
 // `require_renderers`: a missing renderer fails instead of skipping.

@@ -159,25 +159,6 @@ void diagnose(const Unit& u, const Image& reference, const Image& image, Compari
   if (h.present) result.notes.push_back(h.line);
 }
 
-// A failing unit's diagnosis (diagnosis/diagnose.h): which catalogued mistake explains it.
-Diagnosis name_mistake(const Unit& u, const Image& reference, const Image& image,
-                       const std::vector<Component>& components,
-                       const std::vector<std::pair<std::string, Scene>>& telling, UnitResult& unit) {
-  if (unit.record->result.verdict != Verdict::fail) return {};
-  DiagnoseOptions options;
-  options.components = components;
-  options.telling_scenes = telling;
-  const Diagnosis d = diagnose(u.compared_scene, reference, image, u.backend_case->tolerances, options);
-  unit.diagnosis_line = d.line;
-  unit.diagnosis_json = diagnosis_to_json(d);
-  if (d.outcome == DiagnosisOutcome::named && !d.ranked.empty()) {
-    const Hypothesis& named = d.ranked.front();
-    unit.diagnosed = named.mistakes.empty() ? std::vector<std::string>{"term-gains"} : named.mistakes;
-    std::sort(unit.diagnosed.begin(), unit.diagnosed.end());
-  }
-  return d;
-}
-
 // The named hypothesis's render beside B in the report (ComparisonRecord::diagnosis_images).
 void write_diagnosis_images(const Unit& u, const Image& reference, const Image& image, const Diagnosis& d,
                             ComparisonRecord& record) {
@@ -221,7 +202,8 @@ void Runner::finish(std::size_t index, UnitResult unit, const BackendRun* run,
       record.result = compare_images(reference, image, u.backend_case->tolerances, compare);
       diagnose(u, reference, image, record.result);
       unit.record = record;
-      const Diagnosis diagnosis = name_mistake(u, reference, image, compare.components, telling_, unit);
+      const Diagnosis diagnosis =
+          diagnose_unit(u.compared_scene, reference, image, u.backend_case->tolerances, compare.components, telling_, unit);
       unit.half_channels = half_channel_names(image);
       if (options_.write_images) {
         std::filesystem::create_directories(u.dir);
@@ -332,6 +314,24 @@ SuiteResult Runner::run() {
 }
 
 }  // namespace
+
+Diagnosis diagnose_unit(const Scene& compared_scene, const Image& reference, const Image& image,
+                        const ToleranceSet& tolerances, const std::vector<Component>& components,
+                        const std::vector<std::pair<std::string, Scene>>& telling, UnitResult& unit) {
+  if (unit.record->result.verdict != Verdict::fail) return {};
+  DiagnoseOptions options;
+  options.components = components;
+  options.telling_scenes = telling;
+  const Diagnosis d = diagnose(compared_scene, reference, image, tolerances, options);
+  unit.diagnosis_line = d.line;
+  unit.diagnosis_json = diagnosis_to_json(d);
+  if (d.outcome == DiagnosisOutcome::named && !d.ranked.empty()) {
+    const Hypothesis& named = d.ranked.front();
+    unit.diagnosed = named.mistakes.empty() ? std::vector<std::string>{"term-gains"} : named.mistakes;
+    std::sort(unit.diagnosed.begin(), unit.diagnosed.end());
+  }
+  return d;
+}
 
 std::vector<std::shared_ptr<const Backend>> suite_backends(const std::vector<std::string>& specs) {
   std::vector<std::shared_ptr<const Backend>> backends;
