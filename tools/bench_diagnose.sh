@@ -25,7 +25,8 @@ median_of_runs() {  # command → median wall time in seconds over $runs runs
 }
 
 # scene mistakes...: 256x256, one sample per pixel, as the unit's B.
-cases=("phong-positional specular-not-gated"
+cases=("backlit specular-not-gated"
+       "phong-positional blinn-for-phong"
        "mesh-coarse no-renormalise"
        "spot-attenuation spot-cone-ignored"
        "backlit specular-not-gated gamma-twice")

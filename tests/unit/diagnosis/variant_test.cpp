@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 namespace adsx {
 namespace {
@@ -159,6 +161,21 @@ TEST(Catalogue, HasTheDocumentedEntries) {
     EXPECT_GT(std::string(m.title).size(), 10u) << m.id;
   }
   EXPECT_EQ(find_mistake("no-such-mistake"), nullptr);
+}
+
+}  // namespace
+}  // namespace adsx
+
+namespace adsx {
+namespace {
+
+// docs/mistakes.md describes every entry of the catalogue, by its id.
+TEST(Catalogue, EveryEntryIsDocumented) {
+  std::ifstream in(std::string(ADSX_SOURCE_DIR) + "/docs/mistakes.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(doc.empty());
+  for (const Mistake& m : mistake_catalogue())
+    EXPECT_NE(doc.find(std::string("| `") + m.id + "` |"), std::string::npos) << m.id << " is not in docs/mistakes.md";
 }
 
 }  // namespace
