@@ -2,7 +2,8 @@
 # Times what a user waits for when a unit fails at 256x256: `adsx diagnose` (every
 # catalogued mistake rendered and compared, pairs, the ranking) beside the `adsx compare`
 # that found the failure (the peer), whole processes, on B images made with
-# `adsx render --mistake` (one mistake each, and one pair).
+# `adsx render --mistake` (one mistake each, and one pair), and on the 8-bit pictures of
+# a planted example tracer (its terms apart, judged in code values).
 # Usage: tools/bench_diagnose.sh [path/to/adsx] [runs]   (runs default 7; medians)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -51,3 +52,23 @@ PY
   printf '%-44s %9.3fs %9.3fs %6.1fx  %s\n' "$scene_name +${flags// --mistake / }" "$d" "$p" \
     "$(echo "$d / $p" | bc -l)" "${line:0:90}"
 done
+
+# The example tracer with a planted mistake: 8-bit pictures, one per term.
+tracer_case() {  # scene bug
+  local scene=$work/$1.json
+  python3 - "$root/golden/scenes/$1.json" "$scene" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+s["image"].update({"width": 256, "height": 256, "samples_per_pixel": 1})
+json.dump(s, open(sys.argv[2], "w"))
+PY
+  "$adsx" run --backend "$root/examples/tracer/bugs/$2.json" "$scene" -o "$work/t.exr" --reference >/dev/null
+  local tol=$root/tests/planted/tracer-8bit.json
+  local line d p
+  line=$("$adsx" diagnose "$work/t.reference.exr" "$work/t.exr" --scene-file "$scene" -t "$tol" | head -1 || true)
+  d=$(median_of_runs "$adsx diagnose $work/t.reference.exr $work/t.exr --scene-file $scene -t $tol")
+  p=$(median_of_runs "$adsx compare $work/t.reference.exr $work/t.exr -t $tol -q")
+  printf '%-44s %9.3fs %9.3fs %6.1fx  %s\n' "$1 + tracer --bug $2 (8-bit)" "$d" "$p" "$(echo "$d / $p" | bc -l)" "${line:0:90}"
+}
+tracer_case phong-positional gamma-twice
+tracer_case diagnostic-close-attenuated attenuation-reversed
