@@ -149,17 +149,22 @@ bool fit_gains(const Image& reference, const Image& b, const Measure& m, double 
 
 Image gained(const Image& reference, const double gain[3]) {
   Image h = reference;
+  int term[3][3], combined[3];  // channel indices, looked up once
+  for (int c = 0; c < 3; ++c) {
+    combined[c] = h.channel_index(rgb[c]);
+    for (int t = 0; t < 3; ++t) term[c][t] = h.channel_index(std::string(term_prefix[t]) + rgb[c]);
+  }
   for (int y = 0; y < h.height; ++y)
     for (int x = 0; x < h.width; ++x)
       for (int c = 0; c < 3; ++c) {
         double sum = 0.0;
         for (int t = 0; t < 3; ++t) {
-          const int k = h.channel_index(std::string(term_prefix[t]) + rgb[c]);
+          const int k = term[c][t];
           if (k < 0) continue;
           h.at(x, y, k) = static_cast<float>(gain[t] * reference.at(x, y, k));
           sum += h.at(x, y, k);
         }
-        h.at(x, y, h.channel_index(rgb[c])) = static_cast<float>(sum);
+        h.at(x, y, combined[c]) = static_cast<float>(sum);
       }
   return h;
 }

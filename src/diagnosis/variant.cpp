@@ -313,11 +313,15 @@ double mean_abs_difference(const Image& a, const Image& b) {
 
 void apply_image_transform(MistakePlan::Transform transform, Image& image) {
   const int a = image.channel_index("A");
+  std::vector<bool> colour(image.channels.size());  // the channels a writer's transfer function touches
+  for (std::size_t c = 0; c < colour.size(); ++c) {
+    const std::string& name = image.channels[c];
+    colour[c] = static_cast<int>(c) != a && name.rfind("N.", 0) != 0 && name != "Z" && name != "id";
+  }
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x)
       for (int c = 0; c < image.channel_count(); ++c) {
-        if (c == a || image.channels[c].rfind("N.", 0) == 0 || image.channels[c] == "Z" || image.channels[c] == "id")
-          continue;
+        if (!colour[c]) continue;
         float& v = image.at(x, y, c);
         switch (transform) {
           case MistakePlan::Transform::gamma_twice: v = static_cast<float>(encode(v)); break;
