@@ -14,6 +14,8 @@
 
 #include "backends/registry.h"
 #include "cli/verbs.h"
+#include "compare/compare.h"
+#include "diagnosis/diagnose.h"
 #include "core/error.h"
 #include "image/image.h"
 #include "scene/load.h"
@@ -38,6 +40,7 @@ struct RunVerbOptions {
   int threads = 0;               // 0: the backend's default
   std::vector<std::string> shaders;  // VERT FRAG: a user's GLSL (the opengl backend)
   bool with_reference = false;       // also write OUT.reference.exr
+  std::string diagnose;              // with --reference: compare under these tolerances, diagnose a failure
   ExrCompression compression = ExrCompression::rle;  // of the canonical EXRs written
 };
 
@@ -58,13 +61,32 @@ int severity(RunOutcome outcome) {
 
 // OUT.reference.exr: the reference's render of what this backend is compared with (the
 // very mesh, for a backend that draws the tessellated scene), for `adsx compare`.
-void write_reference(const Backend& backend, const Job& job, ExrCompression compression) {
+Image write_reference(const Backend& backend, const Job& job, ExrCompression compression) {
   const std::unique_ptr<Backend> reference = create_backend("reference", BackendSettings{}, "--reference");
   const std::string path = reference_path(job.second);
   const BackendRun run = reference->render({backend.reference_scene(job.first)}, "").front();  // it writes no files
   if (run.outcome != RunOutcome::ok) throw ExternalError(job.first.name + ": reference: " + run.message);
   write_exr(run.image, path, compression);
   std::cout << job.first.name << ": reference: " << path << " (" << backend.compared_with() << ")\n";
+  return run.image;
+}
+
+// --diagnose: the comparison's verdict, and for a failure the diagnosis line
+// (docs/mistakes.md), on the scene the reference rendered for the backend.
+void print_diagnosis(const Backend& backend, const Job& job, const Image& reference, const Image& image,
+                     const std::string& tolerance_name) {
+  const ToleranceSet tolerances = load_tolerances(tolerance_name);
+  CompareOptions options;
+  options.components = components_to_compare({}, image);
+  const ComparisonResult r = compare_images(reference, image, tolerances, options);
+  std::cout << job.first.name << ": compared with the reference under " << tolerances.name << ": "
+            << verdict_name(r.verdict) << "\n";
+  if (r.verdict != Verdict::fail) return;
+  DiagnoseOptions diagnosis;
+  diagnosis.components = options.components;
+  diagnosis.telling_scenes = load_diagnostic_scenes(own_scene_dir());
+  std::cout << job.first.name << ": "
+            << diagnose(backend.reference_scene(job.first), reference, image, tolerances, diagnosis).line << "\n";
 }
 
 int run(const RunVerbOptions& opt) {
@@ -118,7 +140,10 @@ int run(const RunVerbOptions& opt) {
       std::cerr << line << "\n";
     }
     write_file_atomic(jobs[i].second + ".json", backend_run_json(*backend, jobs[i].first, r));
-    if (opt.with_reference && r.outcome == RunOutcome::ok) write_reference(*backend, jobs[i], opt.compression);
+    if (opt.with_reference && r.outcome == RunOutcome::ok) {
+      const Image reference = write_reference(*backend, jobs[i], opt.compression);
+      if (!opt.diagnose.empty()) print_diagnosis(*backend, jobs[i], reference, r.image, opt.diagnose);
+    }
     if (severity(r.outcome) > severity(worst)) {
       worst = r.outcome;
       worst_line = line;
@@ -149,6 +174,10 @@ void setup_run(CLI::App& app, int& result) {
       ->allow_extra_args(false);  // a vector option would otherwise swallow the scenes after it
   sub->add_flag("--reference", opt->with_reference,
                 "Also write OUT.reference.exr: the reference's render of what this backend is compared with");
+  auto* diagnose = sub->add_option("--diagnose", opt->diagnose,
+                                   "With --reference: compare under these tolerances (a preset or a file) and, when "
+                                   "the image fails, say which catalogued mistake explains it (docs/mistakes.md)");
+  diagnose->needs(sub->get_option("--reference"));
   sub->callback([opt, &result] { result = run(*opt); });
 }
 

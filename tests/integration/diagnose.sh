@@ -57,4 +57,12 @@ fi
 [ "$got" -eq 0 ] || fail "run --shaders exited $got"
 expect 1 'diagnosis: likely "interpolated normal not renormalised"' -- \
   "$adsx" diagnose "$dir/gl.reference.exr" "$dir/gl.exr" --scene-file "$phong" -t "$tolerances"
+# The same from adsx run itself.
+expect 0 ': fail' 'diagnosis: likely "interpolated normal not renormalised"' -- \
+  "$adsx" run --backend opengl --shaders "$shaders/textbook.vert" "$shaders/mistakes/no-renormalise.frag" \
+  "$phong" -o "$dir/gl2.exr" --reference --diagnose "$tolerances"
+# and the correct shaders pass, with no diagnosis line.
+expect 0 'compared with the reference under' -- "$adsx" run --backend opengl --shaders "$shaders/textbook.vert" "$shaders/phong.frag" \
+  "$phong" -o "$dir/gl3.exr" --reference --diagnose "$tolerances"
+grep -qF "diagnosis:" <<<"$out" && fail "a passing run got a diagnosis"
 echo "diagnose: ok"
