@@ -3,6 +3,8 @@
 
 #include "compare/report.h"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -20,6 +22,25 @@ std::string g(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
+}
+
+// The diagnosis's best hypotheses (diagnosis_to_json's "ranked"), a line each: what it
+// is, its residual, and whether it explains B or why not.
+std::string ranked_html(const std::string& diagnosis_json) {
+  if (diagnosis_json.empty()) return "";
+  const nlohmann::json d = nlohmann::json::parse(diagnosis_json, nullptr, false);
+  if (!d.is_object() || !d.contains("ranked") || d["ranked"].empty()) return "";
+  std::ostringstream out;
+  out << "<details><summary>hypotheses, best first</summary><ol>";
+  int shown = 0;
+  for (const nlohmann::json& h : d["ranked"]) {
+    if (shown++ >= 8) break;
+    out << "<li>" << xml_escape(h.value("title", "")) << ": residual " << g(h.value("residual", 0.0)) << ", "
+        << (h.value("explains", false) ? "explains B" : xml_escape(h.value("failing", std::string("does not explain B"))))
+        << "</li>";
+  }
+  out << "</ol></details>";
+  return out.str();
 }
 
 // Full precision for sorting keys; JavaScript's parseFloat reads "Infinity".
@@ -177,7 +198,9 @@ std::string row_group(const ComparisonRecord& r, const ComponentResult& c, const
     << g(m.fail_percent) << "</td><td>" << (m.ulp.present ? std::to_string(m.ulp.max) : "-")
     << "</td><td class=\"t\">" << xml_escape(c.decided_by) << "</td></tr>\n";
   s << "<tr class=\"detail\"><td colspan=\"" << std::size(columns) << "\">"
-    << (r.diagnosis.empty() || c.verdict != Verdict::fail ? "" : "<b>" + xml_escape(r.diagnosis) + "</b><br>")
+    << (r.diagnosis.empty() || c.verdict != Verdict::fail
+            ? ""
+            : "<b>" + xml_escape(r.diagnosis) + "</b>" + ranked_html(r.diagnosis_json) + "<br>")
     << xml_escape(c.reason) << "; edge policy "
     << edge_policy_name(r.result.tolerances[c.component].edge) << ", " << c.edge_unjudged
     << " edge pixels unjudged, " << c.position_tolerance_passes
