@@ -2,6 +2,8 @@
 
 #include "compare/attribution.h"
 
+#include "core/text.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -93,11 +95,7 @@ double solve(const Fit& fit, const bool use[3], Attribution& out) {
   return rss;
 }
 
-std::string fixed(const char* format, double v) {
-  char s[48];
-  std::snprintf(s, sizeof s, format, v);
-  return s;
-}
+std::string fixed(const char* format, double v) { return format_double(format, v); }
 
 }  // namespace
 

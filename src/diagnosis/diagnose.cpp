@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/stopwatch.h"
+#include "core/text.h"
 #include "diagnosis/variant.h"
 #include "scene/load.h"
 
@@ -23,16 +24,8 @@ namespace {
 const char* term_prefix[3] = {"ambient.", "diffuse.", "specular."};
 const char* rgb[3] = {"R", "G", "B"};
 
-std::string sci(double v) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.1e", v);
-  return s;
-}
-std::string fixed2(double v) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.2f", v);
-  return s;
-}
+std::string sci(double v) { return format_double("%.1e", v); }
+std::string fixed2(double v) { return format_double("%.2f", v); }
 
 // What the residual of a hypothesis is measured on: B's channels of the judged
 // components, over the interior pixels, as linear light.

@@ -2,6 +2,8 @@
 
 #include "suite/diagnose.h"
 
+#include "core/text.h"
+
 #include "render/renderer.h"
 
 #include <algorithm>
@@ -266,11 +268,7 @@ HighlightFit best_fit(const Scene& scene, SpecularModel model, const Samples& s,
 
 std::string model_name(bool blinn) { return blinn ? "Blinn–Phong" : "Phong"; }
 
-std::string fixed(double v, int digits) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.*f", digits, v);
-  return s;
-}
+std::string fixed(double v, int digits) { return fixed_digits(v, digits); }
 
 std::string exponent_text(double n) { return fixed(n, n < 10 ? 1 : 0); }
 

@@ -3,6 +3,8 @@
 #include "compare/report.h"
 #include "suite/suite.h"
 
+#include "core/text.h"
+
 #include "image/image.h"
 
 #include <nlohmann/json.hpp>
@@ -23,11 +25,7 @@ const char* unit_word(const UnitResult& unit) {
   return unit.meets ? "PASS" : "FAIL";
 }
 
-std::string fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
-  return buffer;
-}
+std::string fixed(double value, int digits) { return fixed_digits(value, digits); }
 
 // The matrix cell of one unit and component: its verdict, or the unit's status.
 std::string cell(const UnitResult& unit, Component component, std::string& css) {

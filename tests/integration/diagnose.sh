@@ -11,14 +11,7 @@ adsx=$1; src=$2
 scenes=$src/golden/scenes
 dir=$(mktemp -d) || exit 1
 trap 'rm -rf "$dir"' EXIT
-fail() { echo "FAILED: $1"; echo "$out"; exit 1; }
-expect() {
-  local code=$1; shift; local patterns=()
-  while [ "$1" != -- ]; do patterns+=("$1"); shift; done; shift
-  out=$("$@" 2>&1); local got=$?
-  [ "$got" -eq "$code" ] || fail "exit $got, expected $code: $*"
-  for p in "${patterns[@]}"; do grep -qF -- "$p" <<<"$out" || fail "no \"$p\" in: $*"; done
-}
+. "$(dirname "$0")/steps.sh"
 
 coarse=$scenes/mesh-coarse.json
 expect 0 "" -- "$adsx" render "$coarse" -o "$dir/ref.exr"

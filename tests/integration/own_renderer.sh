@@ -18,15 +18,7 @@ backend_file() {
   grep -qF "\"$tracer\"" "$copy" || { echo "FAILED: $1 names no build/examples/adsx-tracer"; exit 1; }
   echo "$copy"
 }
-fail() { echo "FAILED: $1"; echo "$out"; exit 1; }
-# expect CODE PATTERN... -- COMMAND: COMMAND exits CODE and prints every PATTERN.
-expect() {
-  local code=$1; shift; local patterns=()
-  while [ "$1" != -- ]; do patterns+=("$1"); shift; done; shift
-  out=$("$@" 2>&1); local got=$?
-  [ "$got" -eq "$code" ] || fail "exit $got, expected $code: $*"
-  for p in "${patterns[@]}"; do grep -qF -- "$p" <<<"$out" || fail "no \"$p\" in: $*"; done
-}
+. "$(dirname "$0")/steps.sh"
 
 expect 0 "reference: $dir/mine.reference.exr" -- \
   "$adsx" run --backend "$(backend_file "$src/examples/tracer/tracer.json")" "$scene" -o "$dir/mine.exr" --reference
