@@ -208,6 +208,84 @@ Image toned(const Image& reference, double k, double gamma) {
   return h;
 }
 
+// The light that best explains B, for a scene with one directional or positional light
+// and no shadows: its direction (a directional light), or its position on the sphere
+// about the first object's centre at the light's own distance (a positional one),
+// searched over a Fibonacci sphere of 240 directions and refined by a compass search of
+// shrinking steps (8° to 0.03°), re-shading at most 1500 interior pixels per try; the plan of the
+// best. False when the scene has no such light, or the best is within 2° of the scene's.
+bool fit_light(const Scene& scene, const Image& b, const Measure& m, VariantRenderer& renderer, MistakePlan& best,
+               std::string& title) {
+  if (scene.lights.size() != 1 || scene.effects.shadows || !(scene.effects.diffuse || scene.effects.specular))
+    return false;
+  const Light light = scene.lights.front();
+  if (light.type == LightType::spot || scene.objects.empty()) return false;
+  const bool directional = light.type == LightType::directional;
+  const Vec3 centre = scene.objects.front().world_from_object.apply_point(Vec3(0.0));
+  const Vec3 asked = directional ? -glm::normalize(light.direction) : glm::normalize(light.position - centre);
+  const double distance = glm::length(light.position - centre);
+  if (!directional && !(distance > 0.0)) return false;
+  std::vector<std::size_t> pixels;
+  const std::size_t step = std::max<std::size_t>(1, m.interior().size() / 1500);
+  for (std::size_t i = 0; i < m.interior().size(); i += step) pixels.push_back(m.interior()[i]);
+  if (pixels.size() < 16) return false;
+  int kb[3];
+  for (int c = 0; c < 3; ++c) kb[c] = b.channel_index(rgb[c]);
+  MistakePlan plan = plan_mistakes(scene, {});
+  plan.reshade = true;
+  const auto place = [&](MistakePlan& p, const Vec3& to_light) {
+    if (directional) p.scene.lights.front().direction = -to_light;
+    else p.scene.lights.front().position = centre + distance * to_light;
+  };
+  const auto cost = [&](const Vec3& to_light) {
+    place(plan, to_light);
+    const std::vector<AdsTerms> terms = renderer.shade_pixels(plan, pixels);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < pixels.size(); ++i) {
+      const Rgb combined = terms[i].ambient + terms[i].diffuse + terms[i].specular;
+      for (int c = 0; c < 3; ++c) {
+        const double d = m.linear(b.pixels[pixels[i] * b.channels.size() + kb[c]]) - m.clamped(combined[c]);
+        sum += d * d;
+      }
+    }
+    return sum;
+  };
+  Vec3 found = asked;
+  double least = cost(asked);
+  const int count = 240;
+  for (int i = 0; i < count; ++i) {  // the Fibonacci sphere
+    const double z = 1.0 - (2.0 * i + 1.0) / count, r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const double phi = i * 2.399963229728653;  // the golden angle
+    const Vec3 d(r * std::cos(phi), r * std::sin(phi), z);
+    const double c = cost(d);
+    if (c < least) least = c, found = d;
+  }
+  for (double step_deg : {8.0, 3.0, 1.0, 0.3, 0.1, 0.03}) {  // a compass search about the best
+    for (int round = 0; round < 3; ++round) {
+      const Vec3 u = glm::normalize(glm::cross(found, std::fabs(found.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
+      const Vec3 v = glm::cross(found, u);
+      Vec3 next = found;
+      for (int k = 0; k < 8; ++k) {
+        const double a = k * M_PI / 4.0, t = step_deg * M_PI / 180.0;
+        const Vec3 d = glm::normalize(found + std::tan(t) * (std::cos(a) * u + std::sin(a) * v));
+        const double c = cost(d);
+        if (c < least) least = c, next = d;
+      }
+      found = next;
+    }
+  }
+  const double degrees = std::acos(std::clamp(glm::dot(found, asked), -1.0, 1.0)) * 180.0 / M_PI;
+  if (degrees < 2.0) return false;
+  best = plan;
+  place(best, found);
+  const Vec3 at = directional ? found : centre + distance * found;
+  char text[160];
+  std::snprintf(text, sizeof text, "the light %s (%.2f, %.2f, %.2f), %.0f° from the scene's",
+                directional ? "from" : "at", at.x, at.y, at.z, degrees);
+  title = text;
+  return true;
+}
+
 std::string quoted_titles(const std::vector<std::string>& ids) {
   std::string out;
   for (std::size_t i = 0; i < ids.size(); ++i) {
@@ -377,6 +455,11 @@ Diagnosis diagnose(const Scene& scene, const Image& reference, const Image& b, c
                                  false, ""},
                                 toned(reference, k, gamma)));
 
+  MistakePlan light_plan;
+  std::string light_title;
+  if (fit_light(scene, b, measure, renderer, light_plan, light_title))
+    descriptive.push_back(judge({"light fit", light_title, {}, 0, false, ""}, renderer.render(light_plan)));
+
   std::vector<Hypothesis> all = singles;
   all.insert(all.end(), pairs.begin(), pairs.end());
   std::stable_sort(all.begin(), all.end(), [](const Hypothesis& x, const Hypothesis& y) {
@@ -400,8 +483,14 @@ Diagnosis diagnose(const Scene& scene, const Image& reference, const Image& b, c
     out.line = "diagnosis: no known mistake explains B";
     if (!all.empty())
       out.line += " (closest: " + named_text(all.front()) + ", " + sci(all.front().residual) + " " + correct + ")";
+    // What the continuous fits measured: one that explains B, or leaves a tenth of the
+    // correct model's residual, is said (as a measurement, not a named mistake).
     for (const Hypothesis& d : descriptive)
-      if (d.explains) out.line += "; " + d.title + " explains it: a tone curve on the output";
+      if (d.explains)
+        out.line += "; " + d.title + (d.id == "tone curve" ? " explains it: a tone curve on the output"
+                                                          : " explains it: is the light moved by a wrong transform?");
+      else if (d.residual < 0.1 * out.correct_residual)
+        out.line += "; " + d.title + ", comes closest (" + sci(d.residual) + ")";
   } else {
     // Every other explaining hypothesis within clearly_better of it, best first (`all` is
     // sorted), that is not it with one more mistake or a part of it.

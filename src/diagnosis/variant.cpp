@@ -191,76 +191,95 @@ Image VariantRenderer::render(const MistakePlan& plan) {
   return image;
 }
 
+// One sample's terms under the plan (a miss: nothing).
+AdsTerms VariantRenderer::shade_sample(const MistakePlan& plan, const SampleProbe& probe) const {
+  const Samples& s = *samples_;
+  const Vec3 eye = s.camera.eye;
+  const TorusObject& o = scene_.objects[probe.object];
+  const std::optional<TriangleMesh>& mesh = s.meshes[probe.object];
+  AdsTerms terms;
+  if (mesh && plan.scene.interpolation == Interpolation::gouraud) {
+    // The light loop at the triangle's vertices, interpolated.
+    const std::array<int, 3>& tri = mesh->triangles[probe.triangle];
+    for (int c = 0; c < 3; ++c) {
+      const Vec3 p = o.world_from_object.apply_point(mesh->positions[tri[c]]);
+      const Vec3 v = glm::normalize(eye - p);
+      const Vec3 n = facing(plan, world_normal(plan, o, mesh->normals[tri[c]], eye), v);
+      const AdsTerms at = light_point(plan, o, s.camera, p, n, v);
+      terms.ambient += probe.barycentric[c] * at.ambient;
+      terms.diffuse += probe.barycentric[c] * at.diffuse;
+      terms.specular += probe.barycentric[c] * at.specular;
+    }
+    return terms;
+  }
+  const Vec3 v = glm::normalize(eye - probe.point);
+  Vec3 n = probe.outward_normal;
+  if (mesh) {
+    const std::array<int, 3>& tri = mesh->triangles[probe.triangle];
+    Vec3 n_object(0.0);
+    for (int c = 0; c < 3; ++c) n_object += probe.barycentric[c] * mesh->normals[tri[c]];
+    if (plan.no_renormalise) {
+      // Each vertex normal moved to world space and made unit (a vertex shader's
+      // normalize), then interpolated and used as it comes.
+      n = Vec3(0.0);
+      for (int c = 0; c < 3; ++c) n += probe.barycentric[c] * world_normal(plan, o, mesh->normals[tri[c]], eye);
+    } else if (plan.wrong_normal_matrix || plan.normal_as_point) {
+      n = world_normal(plan, o, n_object, eye);
+    }
+  } else if (plan.wrong_normal_matrix || plan.normal_as_point) {
+    // The object-space normal of the analytic torus: Mᵀ·N_world is parallel to it.
+    n = world_normal(plan, o, glm::normalize(glm::transpose(linear_part(o)) * n), eye);
+  }
+  return light_point(plan, o, s.camera, probe.point, facing(plan, n, v), v);
+}
+
+// The pixel's terms: its covered samples' sum over every sample; *covered their count.
+AdsTerms VariantRenderer::shade_pixel(const MistakePlan& plan, std::size_t pixel, int* covered) const {
+  const Samples& s = *samples_;
+  AdsTerms sum;
+  int hits = 0;
+  for (std::size_t k = pixel * s.per_pixel; k < (pixel + 1) * s.per_pixel; ++k) {
+    if (!s.probes[k].hit) continue;
+    ++hits;
+    const AdsTerms t = shade_sample(plan, s.probes[k]);
+    sum.ambient += t.ambient;
+    sum.diffuse += t.diffuse;
+    sum.specular += t.specular;
+  }
+  const double inv_spp = 1.0 / static_cast<double>(s.per_pixel);
+  if (covered) *covered = hits;
+  return {sum.ambient * inv_spp, sum.diffuse * inv_spp, sum.specular * inv_spp};
+}
+
+std::vector<AdsTerms> VariantRenderer::shade_pixels(const MistakePlan& plan, const std::vector<std::size_t>& pixels) {
+  samples();
+  std::vector<AdsTerms> out;
+  out.reserve(pixels.size());
+  for (std::size_t p : pixels) out.push_back(shade_pixel(plan, p, nullptr));
+  return out;
+}
+
 Image VariantRenderer::shade(const MistakePlan& plan) {
   const Samples& s = samples();
   const int w = scene_.image.width, h = scene_.image.height;
   Image image(w, h, canonical_channels());
   const int r = image.channel_index("R"), a = image.channel_index("A"), amb = image.channel_index("ambient.R"),
             dif = image.channel_index("diffuse.R"), spe = image.channel_index("specular.R");
-  const double inv_spp = 1.0 / static_cast<double>(s.per_pixel);
-  const Vec3 eye = s.camera.eye;
+  // Rounded to float as the renderer's film does: a value beyond float's range (a
+  // halfway vector not normalised raised to n = 5000) is held at ±FLT_MAX.
+  const auto to_float = [](double v) { return static_cast<float>(std::clamp(v, -double(FLT_MAX), double(FLT_MAX))); };
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      AdsTerms sum;
       int covered = 0;
-      const std::size_t first = (static_cast<std::size_t>(y) * w + x) * s.per_pixel;
-      for (std::size_t k = first; k < first + s.per_pixel; ++k) {
-        const SampleProbe& probe = s.probes[k];
-        if (!probe.hit) continue;
-        ++covered;
-        const TorusObject& o = scene_.objects[probe.object];
-        const std::optional<TriangleMesh>& mesh = s.meshes[probe.object];
-        AdsTerms terms;
-        if (mesh && plan.scene.interpolation == Interpolation::gouraud) {
-          // The light loop at the triangle's vertices, interpolated.
-          const std::array<int, 3>& tri = mesh->triangles[probe.triangle];
-          for (int c = 0; c < 3; ++c) {
-            const Vec3 p = o.world_from_object.apply_point(mesh->positions[tri[c]]);
-            const Vec3 v = glm::normalize(eye - p);
-            const Vec3 n = facing(plan, world_normal(plan, o, mesh->normals[tri[c]], eye), v);
-            const AdsTerms at = light_point(plan, o, s.camera, p, n, v);
-            terms.ambient += probe.barycentric[c] * at.ambient;
-            terms.diffuse += probe.barycentric[c] * at.diffuse;
-            terms.specular += probe.barycentric[c] * at.specular;
-          }
-        } else {
-          const Vec3 v = glm::normalize(eye - probe.point);
-          Vec3 n = probe.outward_normal;
-          if (mesh) {
-            const std::array<int, 3>& tri = mesh->triangles[probe.triangle];
-            Vec3 n_object(0.0);
-            for (int c = 0; c < 3; ++c) n_object += probe.barycentric[c] * mesh->normals[tri[c]];
-            if (plan.no_renormalise) {
-              // Each vertex normal moved to world space and made unit (a vertex shader's
-              // normalize), then interpolated and used as it comes.
-              n = Vec3(0.0);
-              for (int c = 0; c < 3; ++c)
-                n += probe.barycentric[c] * world_normal(plan, o, mesh->normals[tri[c]], eye);
-            } else if (plan.wrong_normal_matrix || plan.normal_as_point) {
-              n = world_normal(plan, o, n_object, eye);
-            }
-          } else if (plan.wrong_normal_matrix || plan.normal_as_point) {
-            // The object-space normal of the analytic torus: Mᵀ·N_world is parallel to it.
-            n = world_normal(plan, o, glm::normalize(glm::transpose(linear_part(o)) * n), eye);
-          }
-          terms = light_point(plan, o, s.camera, probe.point, facing(plan, n, v), v);
-        }
-        sum.ambient += terms.ambient;
-        sum.diffuse += terms.diffuse;
-        sum.specular += terms.specular;
-      }
-      const Rgb ambient = sum.ambient * inv_spp, diffuse = sum.diffuse * inv_spp, specular = sum.specular * inv_spp;
-      const Rgb combined = ambient + diffuse + specular;
-      // Rounded to float as the renderer's film does: a value beyond float's range (a
-      // halfway vector not normalised raised to n = 5000) is held at ±FLT_MAX.
-      const auto to_float = [](double v) { return static_cast<float>(std::clamp(v, -double(FLT_MAX), double(FLT_MAX))); };
+      const AdsTerms t = shade_pixel(plan, static_cast<std::size_t>(y) * w + x, &covered);
+      const Rgb combined = t.ambient + t.diffuse + t.specular;
       for (int c = 0; c < 3; ++c) {
         image.at(x, y, r + c) = to_float(combined[c]);
-        image.at(x, y, amb + c) = to_float(ambient[c]);
-        image.at(x, y, dif + c) = to_float(diffuse[c]);
-        image.at(x, y, spe + c) = to_float(specular[c]);
+        image.at(x, y, amb + c) = to_float(t.ambient[c]);
+        image.at(x, y, dif + c) = to_float(t.diffuse[c]);
+        image.at(x, y, spe + c) = to_float(t.specular[c]);
       }
-      image.at(x, y, a) = static_cast<float>(covered * inv_spp);
+      image.at(x, y, a) = static_cast<float>(covered / static_cast<double>(s.per_pixel));
     }
   return image;
 }

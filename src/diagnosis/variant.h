@@ -14,6 +14,7 @@
 #include "image/image.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
+#include "shading/ads.h"
 
 #include <memory>
 #include <vector>
@@ -30,12 +31,18 @@ class VariantRenderer {
   // The same for an already made plan.
   Image render(const MistakePlan& plan);
 
+  // The terms of these pixels (y·width + x) re-shaded under the plan, each its samples'
+  // average as in render(): for fits that try many plans on a few pixels.
+  std::vector<AdsTerms> shade_pixels(const MistakePlan& plan, const std::vector<std::size_t>& pixels);
+
   const Scene& scene() const { return scene_; }
 
  private:
   struct Samples;  // the reference's samples, taken on first use
   const Samples& samples();
   Image shade(const MistakePlan& plan);
+  AdsTerms shade_sample(const MistakePlan& plan, const SampleProbe& probe) const;
+  AdsTerms shade_pixel(const MistakePlan& plan, std::size_t pixel, int* covered) const;
 
   Scene scene_;
   std::unique_ptr<Samples> samples_;

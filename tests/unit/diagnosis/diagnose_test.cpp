@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 namespace adsx {
@@ -142,6 +143,30 @@ TEST(Diagnose, AnUnknownErrorIsNotNamed) {
   const Diagnosis out = diagnose(scene, ref, b, float_tolerances());
   EXPECT_EQ(out.outcome, DiagnosisOutcome::unexplained) << out.line;
   EXPECT_EQ(out.line.rfind("diagnosis: no known mistake explains B", 0), 0u) << out.line;
+}
+
+// A light moved by some transform no entry makes: not named, but the fit finds where it
+// is and says so; a B whose light is where the scene has it gets no light fit.
+TEST(Diagnose, AMovedLightIsFoundNotNamed) {
+  Scene scene;
+  for (const Scene& s : small_golden_scenes(64))
+    if (s.name == "phong-positional") scene = s;
+  ASSERT_EQ(scene.lights.size(), 1u);
+  Scene moved = scene;
+  const Vec3 p = scene.lights[0].position;
+  moved.lights[0].position = Vec3(-p.z, p.y, p.x);  // a quarter turn about +y, the same distance
+  const Image ref = render(scene);
+  const Diagnosis d = diagnose(scene, ref, render(moved), float_tolerances());
+  EXPECT_NE(d.outcome, DiagnosisOutcome::named) << d.line;
+  const auto fit = std::find_if(d.ranked.begin(), d.ranked.end(), [](const Hypothesis& h) { return h.id == "light fit"; });
+  ASSERT_NE(fit, d.ranked.end()) << d.line;
+  char at[64];
+  std::snprintf(at, sizeof at, "(%.2f, %.2f, %.2f)", -p.z, p.y, p.x);
+  EXPECT_NE(fit->title.find(at), std::string::npos) << fit->title;
+  EXPECT_NE(d.line.find(at), std::string::npos) << d.line;
+  // The negative control: half the highlight, the light in place: no light fit said.
+  const Diagnosis half = diagnose(scene, ref, scaled_specular(ref, 0.5), float_tolerances());
+  EXPECT_EQ(half.line.find("the light at"), std::string::npos) << half.line;
 }
 
 // An 8-bit picture: judged in code values, decoded for the residuals.
