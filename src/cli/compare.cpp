@@ -75,20 +75,28 @@ int run_compare(const CompareArgs& args) {
     if (c != "coverage") record.result.notes.push_back(args.file_b + " has no " + c + " channels: not compared");
   Diagnosis diagnosed;
   Image named_render;  // the reference with the named mistake, for --html
-  if (!args.scene_file.empty() && record.result.verdict == Verdict::fail) {
+  if (!args.scene_file.empty()) {
     const Scene scene = scene_b_drew(load_scene(args.scene_file), b, args.file_b);
-    const HighlightCheck h = check_highlight(scene, a, b, record.result.attribution);
-    if (h.present) record.result.notes.push_back(h.line);
-    DiagnoseOptions diagnosis;
-    diagnosis.components = options.components;
-    diagnosis.telling_scenes = load_diagnostic_scenes(own_scene_dir());
-    diagnosed = diagnose(scene, a, b, tolerances, diagnosis);
-    record.result.notes.push_back(diagnosed.line);
-    record.diagnosis = diagnosed.line;
-    record.diagnosis_json = diagnosis_to_json(diagnosed);
-    if (diagnosed.outcome == DiagnosisOutcome::named) {
-      named_render = render_hypothesis(scene, a, diagnosed.ranked.front());
-      record.diagnosis_named = diagnosed.ranked.front().title;
+    std::string why;
+    if (!scene.effects.specular) {
+      record.result.notes.push_back("highlight: not checked: the scene has no specular term");
+    } else if (!highlight_check_applies(record.result, &why)) {
+      record.result.notes.push_back("highlight: not checked: " + why);
+    } else if (const HighlightCheck h = check_highlight(scene, a, b, record.result.attribution); h.present) {
+      record.result.notes.push_back(h.line);
+    }
+    if (record.result.verdict == Verdict::fail) {
+      DiagnoseOptions diagnosis;
+      diagnosis.components = options.components;
+      diagnosis.telling_scenes = load_diagnostic_scenes(own_scene_dir());
+      diagnosed = diagnose(scene, a, b, tolerances, diagnosis);
+      record.result.notes.push_back(diagnosed.line);
+      record.diagnosis = diagnosed.line;
+      record.diagnosis_json = diagnosis_to_json(diagnosed);
+      if (diagnosed.outcome == DiagnosisOutcome::named) {
+        named_render = render_hypothesis(scene, a, diagnosed.ranked.front());
+        record.diagnosis_named = diagnosed.ranked.front().title;
+      }
     }
   }
   if (!args.quiet) std::cout << format_table(record);
