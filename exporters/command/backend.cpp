@@ -31,15 +31,6 @@ struct TermRun {
   Scene scene;
 };
 
-// The last non-empty line of a log, for a one-line message.
-std::string last_line(const std::string& log_path) {
-  std::istringstream in(read_text_file(log_path));
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last.size() > 200 ? last.substr(0, 200) + "..." : last;
-}
-
 // The refusal of docs/own-renderer.md ("Saying a scene is not expressible"): the first
 // line of the log that starts with `adsx: not expressible:`; its rest (trimmed, at most
 // 200 characters) is the reason. False when no line says so.
@@ -192,8 +183,12 @@ CommandBackend::Ran CommandBackend::run_once(const TermRun& run, const std::stri
   result.log_paths.push_back(log);
   const ProcessResult p = run_process(args, process);
   result.seconds += p.seconds;
-  const std::string tail = last_line(log);
-  const std::string where = " (log " + log + (tail.empty() ? "" : ": " + tail) + ")";
+  const std::string tail = last_log_line(log);
+  const std::string where = " (log " + log + (tail.empty() ? "" : ": " + tail) + ")" + p.strays_note();
+  if (!p.limit.empty()) {
+    fail(result, RunOutcome::limit, what + " " + p.limit + where);
+    return Ran::failed;
+  }
   if (p.timed_out) {
     fail(result, RunOutcome::timeout, what + " timed out after " + format_number(process.timeout_seconds) + " s" + where);
     return Ran::failed;

@@ -52,7 +52,7 @@ void write_manifest(const std::string& path, const std::vector<Entry>& entries, 
 
 RunOutcome outcome_from_name(const std::string& name) {
   for (RunOutcome o : {RunOutcome::ok, RunOutcome::renderer_missing, RunOutcome::timeout, RunOutcome::crash,
-                       RunOutcome::no_output, RunOutcome::bad_output, RunOutcome::invalid_input})
+                       RunOutcome::no_output, RunOutcome::bad_output, RunOutcome::invalid_input, RunOutcome::limit})
     if (name == to_string(o)) return o;
   return RunOutcome::bad_output;
 }

@@ -2,6 +2,7 @@
 // command line and turns exceptions into the documented exit codes.
 
 #include "cli/verbs.h"
+#include "exporters/common/process.h"
 #include "core/error.h"
 
 #include <cstdio>
@@ -23,6 +24,7 @@ void print_error(const std::string& what) {
 
 int main(int argc, char** argv) {
   using namespace adsx::cli;
+  adsx::end_children_on_interrupt();  // Ctrl-C leaves no renderer running (exporters/common/process.h)
   CLI::App app{"adsx: cross-validation harness for the ambient/diffuse/specular lighting model"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print help for every verb");

@@ -100,7 +100,7 @@ enum class UnitStatus {
   compared,          // the backend rendered and the images were compared
   not_expressible,   // the backend said it cannot render the scene exactly
   renderer_missing,  // the executable was not found
-  run_failed,        // timeout, crash, no output, bad output, or an exception
+  run_failed,        // timeout, crash, no output, bad output, limit, or an exception
 };
 const char* unit_status_name(UnitStatus status);
 

@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# hostile.sh ADSX SRC TRACER CASE: one small hostile renderer (renderers/) run by adsx
+# through a backend file, and what adsx must do about it (docs/security.md). Each case
+# checks a value that would be different if the protection were missing, and most a
+# negative control. Cases that need bubblewrap exit 77 without it, unless
+# ADSX_REQUIRE_RENDERERS=1.
+set -u
+adsx=$(realpath "$1"); src=$(realpath "$2"); tracer=$(realpath "$3"); case=$4
+here=$(cd "$(dirname "$0")" && pwd)
+scene=$src/golden/scenes/blinn-phong.json
+dir=$(mktemp -d "${TMPDIR:-/tmp}/adsx-hostile-XXXXXX")
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "hostile.$case: FAILED: $*" >&2; exit 1; }
+ok() { echo "hostile.$case: ok: $*"; exit 0; }
+need_bwrap() {
+  command -v bwrap > /dev/null && return 0
+  [ "${ADSX_REQUIRE_RENDERERS:-}" = 1 ] && fail "bwrap is missing (apt-get install bubblewrap)"
+  echo "hostile.$case: skipped: bwrap (Debian package bubblewrap) is not installed"; exit 77
+}
+# backend NAME COMMAND_JSON [EXTRA_JSON]: writes $dir/backends/NAME.json.
+backend() {
+  mkdir -p "$dir/backends"
+  printf '{"adsx_backend": 1, "name": "%s", "command": %s, "timeout_s": 20%s}\n' "$1" "$2" "${3:+, $3}" \
+    > "$dir/backends/$1.json"
+  echo "$dir/backends/$1.json"
+}
+# run BACKEND_FILE OUT [ARGS]: adsx run; $out its output, $rc its exit code.
+run() {
+  local b=$1 o=$2; shift 2
+  out=$("$adsx" run --backend "$b" "$scene" -o "$o" "$@" 2>&1); rc=$?
+}
+alive() { kill -0 "$1" 2> /dev/null && [ "$(ps -o stat= -p "$1" | cut -c1)" != Z ]; }
+
+case $case in
+chatty)  # 300 MB of output: the log keeps 2 MiB, adsx stays small, the last line is named
+  b=$(backend chatty "[\"$here/renderers/chatty.sh\"]")
+  /usr/bin/time -f '%M' -o "$dir/rss" "$adsx" run --backend "$b" "$scene" -o "$dir/c.exr" > "$dir/c.log" 2>&1
+  rss_kb=$(tail -1 "$dir/rss")
+  log=$dir/c.exr.chatty/log.txt
+  size=$(stat -c %s "$log")
+  [ "$size" -le $((2 * 1048576 + 200)) ] || fail "log is $size bytes"
+  [ "$size" -ge $((2 * 1048576)) ] || fail "log is only $size bytes: head and tail not both kept"
+  grep -qx "\[adsx: 312475670 bytes of output dropped here\]" "$log" || fail "no count of dropped bytes"
+  grep -qF "chatty: the last line" "$log" || fail "the tail was not kept"
+  grep -qF "crash: chatty exited with status 1" "$dir/c.log" || fail "message: $(cat "$dir/c.log")"
+  [ "$rss_kb" -lt 204800 ] || fail "adsx peaked at $rss_kb KB"
+  ok "log $size bytes, adsx peak RSS $rss_kb KB" ;;
+daemon)  # background and setsid'd children are gone when adsx returns
+  b=$(backend daemon "[\"$here/renderers/daemon.sh\", \"$dir/pid\"]")
+  run "$b" "$dir/d.exr"
+  [ $rc -eq 4 ] || fail "exit $rc: $out"
+  grep -qF "stray processes killed after it" <<< "$out" || fail "message names no strays: $out"
+  sleep 1
+  for p in $(cat "$dir/pid" "$dir/pid.setsid"); do alive "$p" && { kill "$p"; fail "pid $p outlived adsx"; }; done
+  # Negative control: the same script run by the shell leaves them running.
+  "$here/renderers/daemon.sh" "$dir/ctl" > /dev/null 2>&1; sleep 0.5
+  for p in $(cat "$dir/ctl" "$dir/ctl.setsid"); do
+    alive "$p" || fail "control: pid $p did not survive"
+    kill $(pgrep -P "$p") "$p"
+  done
+  ok "$(cat "$dir/pid" "$dir/pid.setsid" | tr '\n' ' ')ended" ;;
+stubborn)  # ignores SIGTERM: killed at timeout_s, with its children
+  b=$(backend stubborn "[\"$here/renderers/stubborn.sh\", \"$dir/pid\"]")
+  sed -i 's/"timeout_s": 20/"timeout_s": 1/' "$b"
+  start=$(date +%s.%N)
+  run "$b" "$dir/s.exr"
+  took=$(echo "$(date +%s.%N) - $start" | bc)
+  [ $rc -eq 4 ] && grep -qF "timeout: stubborn timed out after 1 s" <<< "$out" || fail "exit $rc: $out"
+  [ "$(echo "$took < 5" | bc)" = 1 ] || fail "took $took s"
+  sleep 0.5
+  alive "$(cat "$dir/pid")" && fail "its child outlived the run"
+  ok "timed out in $took s" ;;
+suite_sigint)  # Ctrl-C to adsx suite: no renderer left, no report written
+  "$adsx" init "$dir/p" > /dev/null || fail "init"
+  printf '{"adsx_backend": 1, "name": "my-renderer", "command": ["%s", "%s"], "timeout_s": 60}\n' \
+    "$here/renderers/sleeper.sh" "$dir/pid" > "$dir/p/backends/my-renderer.json"
+  (cd "$dir/p" && exec "$adsx" suite --backends "$dir/p/backends/my-renderer.json" --jobs 1 --out "$dir/out" > "$dir/s.log" 2>&1) &
+  suite=$!
+  for _ in $(seq 100); do [ -s "$dir/pid.setsid" ] && break; sleep 0.1; done
+  [ -s "$dir/pid.setsid" ] || fail "the renderer never started: $(cat "$dir/s.log")"
+  kill -INT $suite; wait $suite; rc=$?
+  [ $rc -eq 130 ] || fail "adsx suite exited $rc after SIGINT: $(tail -3 "$dir/s.log")"
+  grep -qF "adsx: interrupted by signal 2" "$dir/s.log" || fail "no interruption line: $(tail -3 "$dir/s.log")"
+  sleep 1
+  for p in $(cat "$dir/pid" "$dir/pid.setsid"); do alive "$p" && { kill "$p"; fail "pid $p outlived adsx suite"; }; done
+  [ ! -e "$dir/out/results.json" ] || fail "a report was written"
+  ok "suite interrupted, renderer $(cat "$dir/pid") and $(cat "$dir/pid.setsid") ended" ;;
+*) fail "unknown case" ;;
+esac
