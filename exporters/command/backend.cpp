@@ -177,6 +177,7 @@ CommandBackend::Ran CommandBackend::run_once(const TermRun& run, const std::stri
   process.working_directory = dir;
   process.log_path = log;
   process.timeout_seconds = settings().timeout_seconds > 0.0 ? settings().timeout_seconds : spec_.timeout_seconds;
+  process.limits = spec_.limits;
   std::string line;
   for (const std::string& a : args) line += (line.empty() ? "" : " ") + a;
   result.command_lines.push_back(line);
@@ -203,6 +204,10 @@ CommandBackend::Ran CommandBackend::run_once(const TermRun& run, const std::stri
     return Ran::failed;
   }
   std::error_code ec;
+  if (fs::is_symlink(out, ec)) {  // it would make adsx read a file of its choosing
+    fail(result, RunOutcome::bad_output, what + ": " + out + " is a symbolic link, not an image");
+    return Ran::failed;
+  }
   if (!fs::exists(out)) {
     fail(result, RunOutcome::no_output, what + " wrote no " + out + where);
     return Ran::failed;

@@ -59,6 +59,22 @@ void read_command(ObjectReader& top, const fs::path& folder, CommandSpec& spec, 
   }
 }
 
+// "limits": each key optional, in MiB, seconds or counts.
+void read_limits(ObjectReader& top, ProcessLimits& limits, Problems& p) {
+  const Json* v = top.optional("limits");
+  if (!v) return;
+  with_object(*v, top.at("limits"), p, [&](ObjectReader& obj) {
+    int memory_mib = static_cast<int>(limits.memory_bytes >> 20), file_mib = static_cast<int>(limits.file_bytes >> 20);
+    read_optional(obj, "memory_mib", memory_mib, p, int_in(16, 1 << 20));
+    read_optional(obj, "cpu_s", limits.cpu_seconds, p, number_in(positive));
+    read_optional(obj, "file_mib", file_mib, p, int_in(1, 1 << 20));
+    read_optional(obj, "processes", limits.processes, p, int_in(1, 65536));
+    read_optional(obj, "open_files", limits.open_files, p, int_in(16, 1 << 20));
+    limits.memory_bytes = static_cast<std::uint64_t>(memory_mib) << 20;
+    limits.file_bytes = static_cast<std::uint64_t>(file_mib) << 20;
+  });
+}
+
 void read_outside_command(ObjectReader& top, const fs::path& folder, CommandSpec& spec, Problems& p) {
   read_command(top, folder, spec, p);
   std::string input = "adsx-json";
@@ -84,6 +100,8 @@ void read_outside_command(ObjectReader& top, const fs::path& folder, CommandSpec
       read_required(obj, "sides", spec.tessellation.sides, p, int_in(3, 4096));
     });
   read_optional(top, "timeout_s", spec.timeout_seconds, p, number_in(positive));
+  read_limits(top, spec.limits, p);
+  read_optional(top, "sandbox", spec.sandbox, p, bool_reader);
 }
 
 void read_shaders(ObjectReader& top, const fs::path& folder, CommandSpec& spec, Problems& p) {
@@ -104,6 +122,16 @@ void read_shaders(ObjectReader& top, const fs::path& folder, CommandSpec& spec, 
 }
 
 }  // namespace
+
+ProcessLimits default_command_limits() {
+  ProcessLimits l;
+  l.memory_bytes = std::uint64_t{2} << 30;  // a 4K float render with room to spare
+  l.cpu_seconds = 600.0;
+  l.file_bytes = std::uint64_t{1} << 30;
+  l.processes = 256;
+  l.open_files = 1024;
+  return l;
+}
 
 const std::vector<std::string>& command_placeholders() {
   static const std::vector<std::string> names = {"{scene}", "{mesh}", "{out}", "{width}", "{height}", "{name}"};

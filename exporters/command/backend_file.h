@@ -7,19 +7,26 @@
 //     "input": "adsx-json" | "obj",     "output": "exr" | "png" | "tiff" | "pfm" | "hdr",
 //     "encoding": "srgb" | "linear",    (png only; default srgb)
 //     "terms": "combined" | "canonical", "isolate_terms": true | false,
-//     "tessellation": {"rings": 96, "sides": 48}, "timeout_s": 60 }
+//     "tessellation": {"rings": 96, "sides": 48}, "timeout_s": 60,
+//     "limits": {"memory_mib": 2048, "cpu_s": 600, "file_mib": 1024, "processes": 256,
+//                "open_files": 1024},    (each optional; these are the defaults)
+//     "sandbox": true | false }          (run it under bubblewrap, docs/security.md)
 //   { "adsx_backend": 1, "name": "my-shaders", "backend": "opengl",
 //     "shaders": {"vertex": "phong.vert", "fragment": "phong.frag"} }
 // Placeholders in the command: {scene} {mesh} {out} {width} {height} {name}. Relative
 // paths (argv[0] with a '/', arguments starting with ./ or ../, the shaders) are resolved
 // against the backend file's folder. Throws JsonError (exit 3) naming every problem.
 
+#include "exporters/common/process.h"
 #include "scene/scene.h"
 
 #include <string>
 #include <vector>
 
 namespace adsx {
+
+// A backend file's limits when it names none (docs/security.md).
+ProcessLimits default_command_limits();
 
 struct CommandSpec {
   std::string file;           // the backend file, absolute
@@ -34,6 +41,8 @@ struct CommandSpec {
   bool isolate_terms = false;        // run once per term on zeroed copies of the scene
   Tessellation tessellation{96, 48}; // for "obj" input, for analytic tori
   double timeout_seconds = 60.0;
+  ProcessLimits limits = default_command_limits();
+  bool sandbox = false;              // "sandbox": true: always under bubblewrap
   // User shaders (backend "opengl"):
   std::string vertex_shader, fragment_shader;  // absolute
 };

@@ -224,7 +224,17 @@ std::uint64_t resident_bytes(const std::vector<pid_t>& tree) {
 std::string watched_limit(pid_t pid, const ProcessLimits& limits) {
   if (!limits.memory_bytes && !limits.processes) return "";
   const std::size_t cap = limits.processes ? static_cast<std::size_t>(limits.processes) + 1 : 4096;
-  const std::vector<pid_t> tree = process_tree(pid, cap);
+  std::vector<pid_t> tree = process_tree(pid, cap);
+  // Orphans re-parented to adsx (a fork bomb's exited parents) count too: any stray
+  // while this run is going may be its (counting another run's is on the safe side).
+  for (pid_t stray : own_children()) {
+    {
+      const std::lock_guard<std::mutex> lock(children_mutex);
+      if (running_children.count(stray)) continue;
+    }
+    for (pid_t q : process_tree(stray, cap)) tree.push_back(q);
+    if (tree.size() > cap) break;
+  }
   if (limits.processes && tree.size() > static_cast<std::size_t>(limits.processes))
     return "exceeded " + std::to_string(limits.processes) + " processes";
   if (limits.memory_bytes && resident_bytes(tree) > limits.memory_bytes)
@@ -236,7 +246,9 @@ std::string watched_limit(pid_t pid, const ProcessLimits& limits) {
 // instruction (posix_spawn cannot set them, and prlimit(2) after the spawn would race).
 std::vector<std::string> with_rlimits(const std::vector<std::string>& argv, const ProcessLimits& l) {
   std::vector<std::string> out;
-  if (l.cpu_seconds <= 0.0 && !l.file_bytes && !l.processes && !l.open_files) return argv;
+  // No RLIMIT_NPROC: it counts every process of the user (a desktop's would stop the
+  // renderer from starting) and root is exempt; the process tree is counted instead.
+  if (l.cpu_seconds <= 0.0 && !l.file_bytes && !l.open_files) return argv;
   const std::string prlimit = find_executable("prlimit", "/usr/bin:/bin:/usr/sbin:/sbin");
   if (prlimit.empty()) throw ExternalError("limits on a renderer need prlimit (Debian package util-linux)");
   out.push_back(prlimit);
@@ -245,7 +257,6 @@ std::vector<std::string> with_rlimits(const std::vector<std::string>& argv, cons
     out.push_back("--cpu=" + std::to_string(s) + ":" + std::to_string(s + 1));  // SIGXCPU first: it names the cause
   }
   if (l.file_bytes) out.push_back("--fsize=" + std::to_string(l.file_bytes));
-  if (l.processes) out.push_back("--nproc=" + std::to_string(l.processes));
   if (l.open_files) out.push_back("--nofile=" + std::to_string(l.open_files));
   out.push_back("--");
   out.insert(out.end(), argv.begin(), argv.end());

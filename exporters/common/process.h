@@ -11,9 +11,9 @@
 //   were dropped between them (a renderer printing 300 MB cannot fill the disk or adsx's
 //   memory).
 // - Limits (ProcessLimits) are set through prlimit(1) before the program starts (CPU
-//   time, file size, open files, processes) and watched while it runs (resident memory
-//   and the number of processes of its tree, polled: RLIMIT_NPROC is per user and not
-//   enforced for root).
+//   time, file size, open files) and watched while it runs (resident memory and the
+//   number of processes of its tree, every 10 ms: RLIMIT_NPROC counts all of a user's
+//   processes and is not enforced for root).
 // - Nothing here throws for a failing child: the result says what happened. Only an
 //   impossible set-up (cannot create the log file, no process can be started) throws ExternalError.
 // Shared by the POV-Ray and Blender runners: extend, do not change.
@@ -50,7 +50,7 @@ struct ProcessLimits {
   std::uint64_t memory_bytes = 0;  // resident memory of the process tree (polled)
   double cpu_seconds = 0.0;        // RLIMIT_CPU: SIGXCPU, then SIGKILL a second later
   std::uint64_t file_bytes = 0;    // RLIMIT_FSIZE: the largest file it may write
-  int processes = 0;               // the process tree (polled) and RLIMIT_NPROC
+  int processes = 0;               // processes of its tree at once (polled)
   int open_files = 0;              // RLIMIT_NOFILE
   bool any() const { return memory_bytes || cpu_seconds > 0.0 || file_bytes || processes || open_files; }
 };

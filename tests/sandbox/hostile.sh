@@ -85,5 +85,52 @@ suite_sigint)  # Ctrl-C to adsx suite: no renderer left, no report written
   for p in $(cat "$dir/pid" "$dir/pid.setsid"); do alive "$p" && { kill "$p"; fail "pid $p outlived adsx suite"; }; done
   [ ! -e "$dir/out/results.json" ] || fail "a report was written"
   ok "suite interrupted, renderer $(cat "$dir/pid") and $(cat "$dir/pid.setsid") ended" ;;
+memhog)  # resident memory over memory_mib: the outcome limit, named; under it, not
+  b=$(backend memhog "[\"$here/renderers/memhog.py\", \"1024\"]" '"limits": {"memory_mib": 256}')
+  run "$b" "$dir/m.exr"
+  [ $rc -eq 4 ] && grep -qF "limit: memhog exceeded 256 MiB of memory" <<< "$out" || fail "exit $rc: $out"
+  b=$(backend memhog "[\"$here/renderers/memhog.py\", \"128\"]" '"limits": {"memory_mib": 512}')
+  run "$b" "$dir/m2.exr"
+  grep -qF "no output: memhog wrote no" <<< "$out" || fail "control (128 MiB of 512): $out"
+  ok "memory limit named; control under it ran to its end" ;;
+forkbomb)  # 255 processes against a limit of 32: limit, and none left a second later
+  b=$(backend forkbomb "[\"$here/renderers/forkbomb.sh\", \"8\"]" '"limits": {"processes": 32}')
+  run "$b" "$dir/f.exr"
+  [ $rc -eq 4 ] && grep -qF "limit: forkbomb exceeded 32 processes" <<< "$out" || fail "exit $rc: $out"
+  sleep 1
+  left=$(ps -e -o args= | grep -c "^/bin/sh $here/renderers/forkbomb.sh")
+  [ "$left" -eq 0 ] || fail "$left of its processes outlived the run"
+  b=$(backend forkbomb "[\"$here/renderers/forkbomb.sh\", \"3\"]" '"limits": {"processes": 32}')
+  run "$b" "$dir/f2.exr"
+  grep -qF "no output: forkbomb wrote no" <<< "$out" || fail "control (7 processes of 32): $out"
+  ok "process limit named, nothing left" ;;
+diskfill)  # a 64 MiB file against file_mib 8: limit, the file cut at 8 MiB
+  b=$(backend diskfill "[\"$here/renderers/diskfill.sh\", \"64\"]" '"limits": {"file_mib": 8}')
+  run "$b" "$dir/d.exr"
+  [ $rc -eq 4 ] && grep -qF "limit: diskfill exceeded the file size limit of 8 MiB" <<< "$out" || fail "exit $rc: $out"
+  size=$(stat -c %s "$dir/d.exr.diskfill/filler.bin")
+  [ "$size" -le 8388608 ] || fail "it wrote $size bytes"
+  b=$(backend diskfill "[\"$here/renderers/diskfill.sh\", \"4\"]" '"limits": {"file_mib": 8}')
+  run "$b" "$dir/d2.exr"
+  grep -qF "no output: diskfill wrote no" <<< "$out" || fail "control (4 MiB of 8): $out"
+  ok "file size limit named, the file $size bytes" ;;
+cpuhog)  # CPU time over cpu_s: limit, long before the wall-clock timeout
+  b=$(backend cpuhog "[\"$here/renderers/cpuhog.sh\"]" '"limits": {"cpu_s": 1}')
+  run "$b" "$dir/c.exr"
+  [ $rc -eq 4 ] && grep -qF "limit: cpuhog exceeded 1 s of CPU time" <<< "$out" || fail "exit $rc: $out"
+  ok "CPU limit named" ;;
+symlink)  # {out} a symbolic link to a file outside: refused, never read
+  b=$(backend symlink "[\"/bin/ln\", \"-s\", \"/etc/passwd\", \"{out}\"]")
+  run "$b" "$dir/l.exr"
+  [ $rc -eq 4 ] && grep -qF "is a symbolic link, not an image" <<< "$out" || fail "exit $rc: $out"
+  ok "refused" ;;
+strict_keys)  # limits and sandbox are read strictly: a wrong key or type is exit 3, named
+  b=$(backend strict "[\"/bin/true\"]" '"limits": {"memory": 512}')
+  run "$b" "$dir/k.exr"
+  [ $rc -eq 3 ] && grep -qF "/limits/memory: unknown key" <<< "$out" || fail "exit $rc: $out"
+  b=$(backend strict "[\"/bin/true\"]" '"sandbox": "yes"')
+  run "$b" "$dir/k.exr"
+  [ $rc -eq 3 ] && grep -qF "/sandbox" <<< "$out" || fail "exit $rc: $out"
+  ok "refused" ;;
 *) fail "unknown case" ;;
 esac
