@@ -12,6 +12,7 @@ packages=(
   povray blender
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
   gnuplot-nox hyperfine chromium
+  bubblewrap util-linux  # the sandbox of backend files (docs/security.md), prlimit for their limits
 )
 
 missing=()

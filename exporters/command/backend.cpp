@@ -2,6 +2,8 @@
 
 #include "exporters/command/backend.h"
 
+#include "exporters/command/sandbox.h"
+
 #include "core/error.h"
 #include "core/files.h"
 #include "exporters/common/format.h"
@@ -68,6 +70,7 @@ class CommandBackend final : public Backend {
     if (!settings.mode.empty()) throw InputError(spec_.name + ": a backend file has no modes");
     if (!settings.fault.empty()) throw InputError(spec_.name + ": a backend file has no faults");
     refuse_shaders(settings, spec_.name);
+    if (sandboxed()) find_bwrap();  // missing: an error now, never a run without it
   }
 
   std::string name() const override { return spec_.name; }
@@ -148,8 +151,25 @@ class CommandBackend final : public Backend {
   Image canonical(const Scene& scene, const std::vector<TermRun>& plan, const std::vector<Image>& images,
                   const std::vector<bool>& drawn, BackendRun& result) const;
 
+  bool sandboxed() const { return spec_.sandbox || settings().sandbox; }
+  std::vector<std::string> in_sandbox(const std::vector<std::string>& args, const std::string& dir) const;
+
   CommandSpec spec_;
 };
+
+// The view of a sandboxed run: its scratch directory; the backend file's and the
+// program's folders; hidden, the folders adsx was told of, the goldens of the suite the
+// backend file lies in, and the folder of adsx's output (the scratch's parents).
+std::vector<std::string> CommandBackend::in_sandbox(const std::vector<std::string>& args, const std::string& dir) const {
+  SandboxView view;
+  view.scratch = dir;
+  view.readable = {fs::path(spec_.file).parent_path().string(), fs::path(args.front()).parent_path().string()};
+  view.hidden = settings().sandbox_hidden;
+  const std::string golden = nearest_golden_folder(fs::path(spec_.file).parent_path().string());
+  if (!golden.empty()) view.hidden.push_back(golden);
+  for (fs::path p = fs::path(dir).parent_path(); p.has_relative_path(); p = p.parent_path()) view.hidden.push_back(p.string());
+  return sandboxed_command(args, view);
+}
 
 void fail(BackendRun& r, RunOutcome outcome, const std::string& message) {
   r.outcome = outcome;
@@ -167,7 +187,7 @@ CommandBackend::Ran CommandBackend::run_once(const TermRun& run, const std::stri
   if (spec_.obj_input) write_file_atomic(mesh_path, write_mesh_obj(reference_scene(run.scene), {}, "in world space").text);
   std::vector<std::string> args = argv(run.scene, scene_path, spec_.obj_input ? mesh_path : "", out);
   const std::string program = args.front();
-  args.front() = find_executable(program, settings().path_list);
+  args.front() = find_executable(program, sandboxed() ? sandbox_path_list() : settings().path_list);
   const std::string what = spec_.name + (run.term == Component::combined ? "" : std::string(" (") + component_name(run.term) + " alone)");
   if (args.front().empty()) {
     fail(result, RunOutcome::renderer_missing, what + ": '" + program + "' is not an executable file");
@@ -182,7 +202,7 @@ CommandBackend::Ran CommandBackend::run_once(const TermRun& run, const std::stri
   for (const std::string& a : args) line += (line.empty() ? "" : " ") + a;
   result.command_lines.push_back(line);
   result.log_paths.push_back(log);
-  const ProcessResult p = run_process(args, process);
+  const ProcessResult p = run_process(sandboxed() ? in_sandbox(args, dir) : args, process);
   result.seconds += p.seconds;
   const std::string tail = last_log_line(log);
   const std::string where = " (log " + log + (tail.empty() ? "" : ": " + tail) + ")" + p.strays_note();

@@ -43,6 +43,16 @@ void check_placeholders(const std::string& arg, const std::string& pointer, Prob
   }
 }
 
+// An argument after the program that names a file next to the backend file, as
+// "my_renderer.py" in ["python3", "my_renderer.py", "{scene}"]: the run's working
+// directory is a scratch folder, where the bare name would not be found. Options
+// ("-x"), placeholders and absolute paths are left alone.
+bool names_file_beside(const fs::path& folder, const std::string& arg, std::size_t index) {
+  if (index == 0 || arg.empty() || arg[0] == '-' || arg[0] == '/' || arg.find('{') != std::string::npos) return false;
+  std::error_code ec;
+  return fs::is_regular_file(folder / arg, ec);
+}
+
 void read_command(ObjectReader& top, const fs::path& folder, CommandSpec& spec, Problems& p) {
   const Json* v = top.required("command");
   if (!v) return;
@@ -55,7 +65,7 @@ void read_command(ObjectReader& top, const fs::path& folder, CommandSpec& spec, 
     check_placeholders(*arg, child(at, i), p);
     const bool path_like = (i == 0 && arg->find('/') != std::string::npos) || arg->rfind("./", 0) == 0 ||
                            arg->rfind("../", 0) == 0;
-    spec.command.push_back(path_like ? beside(folder, *arg) : *arg);
+    spec.command.push_back(path_like || names_file_beside(folder, *arg, i) ? beside(folder, *arg) : *arg);
   }
 }
 

@@ -14,8 +14,9 @@
 //   { "adsx_backend": 1, "name": "my-shaders", "backend": "opengl",
 //     "shaders": {"vertex": "phong.vert", "fragment": "phong.frag"} }
 // Placeholders in the command: {scene} {mesh} {out} {width} {height} {name}. Relative
-// paths (argv[0] with a '/', arguments starting with ./ or ../, the shaders) are resolved
-// against the backend file's folder. Throws JsonError (exit 3) naming every problem.
+// paths (argv[0] with a '/', arguments starting with ./ or ../, an argument after the
+// program that names an existing file next to the backend file, the shaders) are
+// resolved against the backend file's folder. Throws JsonError (exit 3) naming every problem.
 
 #include "exporters/common/process.h"
 #include "scene/scene.h"

@@ -66,6 +66,11 @@ struct BackendSettings {
   // and the opengl backend's user shaders (absolute paths; "" for adsx's own).
   std::string name;
   std::string vertex_shader, fragment_shader;
+  // --sandbox: a backend file's renderer runs under bubblewrap (exporters/command/sandbox.h),
+  // never seeing these folders (the suite's goldens, adsx's output folder). adsx's own
+  // backends (POV-Ray, Blender, OpenGL) are trusted and not sandboxed (docs/security.md).
+  bool sandbox = false;
+  std::vector<std::string> sandbox_hidden;
 };
 
 // One scene's render by a backend.

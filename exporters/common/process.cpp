@@ -180,6 +180,12 @@ int end_strays(const std::string& marker, pid_t pgid = 0) {
       if (!mine) continue;
       any = true;
       if (e.state != 'Z') {
+        if (std::getenv("ADSX_DEBUG_STRAYS")) {
+          std::ifstream c("/proc/" + std::to_string(child) + "/cmdline");
+          std::string cmd;
+          std::getline(c, cmd);
+          std::cerr << "stray " << child << " " << e.state << " pgrp " << e.pgrp << " pg " << pgid << ": " << cmd << "\n";
+        }
         kill(child, SIGKILL);
         ++killed;
       }
@@ -189,6 +195,27 @@ int end_strays(const std::string& marker, pid_t pgid = 0) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return killed;
+}
+
+// Waits up to 500 ms for the run's strays to end by themselves (a sandbox's inner
+// process finishing after the outer one returned), reaping those that do: only
+// processes that would outlive the run are counted as strays.
+void let_strays_settle(const std::string& marker, pid_t pgid) {
+  for (int k = 0; k < 250; ++k) {
+    bool alive = false;
+    for (const pid_t child : own_children()) {
+      ProcEntry e;
+      if (!read_proc_stat(child, e)) continue;
+      {
+        const std::lock_guard<std::mutex> lock(children_mutex);
+        if (running_children.count(child)) continue;
+      }
+      if (e.state == 'Z') waitpid(child, nullptr, WNOHANG);
+      else alive = alive || e.pgrp == pgid || has_marker(child, marker);
+    }
+    if (!alive) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
 }
 
 // The processes of a run's tree: the child and its descendants, as /proc's
@@ -476,6 +503,7 @@ ProcessResult run_process(const std::vector<std::string>& argv_in, const Process
     }
   }
   // The child has exited (not reaped: its pid still names the group) or is to be ended.
+  if (!result.timed_out && result.limit.empty()) let_strays_settle(marker, pid);
   result.strays_killed = end_strays(marker, pid);  // escaped or left behind: the run is over
   kill(-pid, SIGKILL);
   int status = 0;

@@ -1,5 +1,5 @@
 // adsx run --backend BACKEND SCENE -o OUT.exr [--timeout S] [--threads N] [--shaders VERT FRAG]
-// [--reference]: renders one scene with one backend of the registry into the canonical
+// [--reference] [--sandbox]: renders one scene with one backend of the registry into the canonical
 // image (docs/exporters.md), and writes OUT.exr.json next to it (backend, version,
 // outcome, the terms rendered). Prints "<scene>: <backend>: <outcome>: <message>", then one line per term the backend
 // cannot express, with why. Exit 0 when some term was rendered; 3 when no term of the
@@ -38,6 +38,7 @@ struct RunVerbOptions {
   int threads = 0;               // 0: the backend's default
   std::vector<std::string> shaders;  // VERT FRAG: a user's GLSL (the opengl backend)
   bool with_reference = false;       // also write OUT.reference.exr
+  bool sandbox = false;              // a backend file's renderer under bubblewrap
   ExrCompression compression = ExrCompression::rle;  // of the canonical EXRs written
 };
 
@@ -73,6 +74,10 @@ int run(const RunVerbOptions& opt) {
   BackendSettings settings;
   settings.timeout_seconds = opt.timeout_seconds;
   settings.threads = opt.threads;
+  settings.sandbox = opt.sandbox;
+  // The output folder: where --reference writes and earlier runs left their images.
+  settings.sandbox_hidden.push_back(std::filesystem::absolute(
+      opt.out_dir.empty() ? std::filesystem::path(opt.output).parent_path() : std::filesystem::path(opt.out_dir)).string());
   if (!opt.shaders.empty()) {
     if (opt.shaders.size() != 2) throw InputError("--shaders: expected VERT FRAG, two files");
     for (const std::string& f : opt.shaders)
@@ -149,6 +154,8 @@ void setup_run(CLI::App& app, int& result) {
       ->allow_extra_args(false);  // a vector option would otherwise swallow the scenes after it
   sub->add_flag("--reference", opt->with_reference,
                 "Also write OUT.reference.exr: the reference's render of what this backend is compared with");
+  sub->add_flag("--sandbox", opt->sandbox,
+                "Run a backend file's renderer under bubblewrap: no network, only its own folders and scratch directory (docs/security.md)");
   sub->callback([opt, &result] { result = run(*opt); });
 }
 

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -35,6 +36,7 @@ struct SuiteArgs {
   std::string shard;
   std::string out = "suite-out";
   std::string suite;  // --suite as given: "", "builtin" or a file (locate_suite)
+  bool sandbox = false;  // backend files' renderers under bubblewrap
 };
 
 std::string command_line(const SuiteArgs& a) {
@@ -42,6 +44,7 @@ std::string command_line(const SuiteArgs& a) {
                     " --jobs " + std::to_string(a.jobs) + " --out " + a.out;
   if (!a.filter.empty()) cmd += " --filter '" + a.filter + "'";
   if (!a.shard.empty()) cmd += " --shard " + a.shard;
+  if (a.sandbox) cmd += " --sandbox";
   return cmd;
 }
 
@@ -63,7 +66,11 @@ int run_suite_verb(SuiteArgs args) {
     cases = shard_cases(cases, k, n);
   }
   if (cases.empty()) throw InputError("--filter '" + args.filter + "': no case of " + args.suite + " matches");
-  options.backends = suite_backends(specs.empty() ? case_backends(cases) : specs);
+  BackendSettings sandbox;
+  sandbox.sandbox = args.sandbox;  // never shown: the suite's goldens and the reports' folder
+  sandbox.sandbox_hidden = {std::filesystem::absolute(std::filesystem::path(where.path).parent_path()).string(),
+                            std::filesystem::absolute(args.out).string()};
+  options.backends = suite_backends(specs.empty() ? case_backends(cases) : specs, sandbox);
   options.on_unit = [](const UnitResult& unit, int done, int total) {
     std::cerr << progress_line(unit, done, total) << std::endl;
   };
@@ -104,6 +111,8 @@ void setup_suite(CLI::App& app, int& result) {
   sub->add_option("--out", args->out, "Output directory (results.json, junit.xml, index.html)")
       ->capture_default_str();
   sub->add_option("--suite", args->suite, suite_option_help());
+  sub->add_flag("--sandbox", args->sandbox,
+                "Run backend files' renderers under bubblewrap: no network, no goldens, only their own folders (docs/security.md)");
 
   // adsx suite merge --out DIR SHARD_DIR...: one report from the shards' --out dirs.
   auto shards = std::make_shared<std::vector<std::string>>();

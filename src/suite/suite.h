@@ -131,7 +131,9 @@ void judge_unit(UnitResult& unit, bool require_renderers);
 
 // The suite's backends: each spec created through the registry with one thread, as the
 // suite runs units side by side. Throws InputError for an unknown spec.
-std::vector<std::shared_ptr<const Backend>> suite_backends(const std::vector<std::string>& specs);
+// `base`: --sandbox and the folders a sandboxed renderer must not see.
+std::vector<std::shared_ptr<const Backend>> suite_backends(const std::vector<std::string>& specs,
+                                                           const BackendSettings& base = {});
 // Every registered backend, as suite_backends.
 std::vector<std::string> all_backend_specs();
 

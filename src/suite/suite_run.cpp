@@ -333,9 +333,10 @@ SuiteResult Runner::run() {
 
 }  // namespace
 
-std::vector<std::shared_ptr<const Backend>> suite_backends(const std::vector<std::string>& specs) {
+std::vector<std::shared_ptr<const Backend>> suite_backends(const std::vector<std::string>& specs,
+                                                           const BackendSettings& base) {
   std::vector<std::shared_ptr<const Backend>> backends;
-  BackendSettings settings;
+  BackendSettings settings = base;
   // The suite runs units side by side: each renders with one thread and one process
   // (POV-Ray: a scene's terms as frames of one run).
   settings.threads = 1;

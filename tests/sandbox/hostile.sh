@@ -132,5 +132,81 @@ strict_keys)  # limits and sandbox are read strictly: a wrong key or type is exi
   run "$b" "$dir/k.exr"
   [ $rc -eq 3 ] && grep -qF "/sandbox" <<< "$out" || fail "exit $rc: $out"
   ok "refused" ;;
+copier)  # copies adsx's golden of the scene to {out}: PASS without the sandbox, FAIL with it
+  # The backend file and the copier lie in the suite's folder, the output beneath it too:
+  # the sandbox must mask golden/ and out/ although it shows the renderer's folder.
+  "$adsx" init "$dir/p" > /dev/null || fail "init"
+  (cd "$dir/p" && "$adsx" golden update --backend reference > /dev/null 2>&1) || fail "golden update"
+  cp "$here/renderers/copier.sh" "$dir/p/"
+  printf '{"adsx_backend": 1, "name": "copier", "command": ["./copier.sh", "{name}", "{out}"], "terms": "canonical"}\n' \
+    > "$dir/p/copier.json"
+  golden=$dir/p/golden/images/blinn-phong/reference.exr
+  [ -f "$golden" ] || fail "no golden at $golden"
+  run "$dir/p/copier.json" "$dir/p/out/plain.exr"
+  [ $rc -eq 0 ] || fail "unsandboxed copier: exit $rc: $out"
+  verdict=$("$adsx" compare "$golden" "$dir/p/out/plain.exr" 2>&1 | tail -1)
+  [ "$verdict" = "verdict: PASS" ] || fail "the unsandboxed copy does not pass: $verdict"
+  need_bwrap
+  run "$dir/p/copier.json" "$dir/p/out/boxed.exr" --sandbox
+  [ $rc -eq 4 ] && grep -qF "copier: nothing to copy" <<< "$out" || fail "sandboxed copier: exit $rc: $out"
+  [ ! -e "$dir/p/out/boxed.exr" ] || fail "the sandboxed copier wrote an image"
+  # The same through "sandbox": true in the backend file, and through adsx suite --sandbox.
+  sed -i 's/}$/, "sandbox": true}/' "$dir/p/copier.json"
+  run "$dir/p/copier.json" "$dir/p/out/boxed2.exr"
+  [ $rc -eq 4 ] && grep -qF "copier: nothing to copy" <<< "$out" || fail "\"sandbox\": true: exit $rc: $out"
+  ok "passes unsandboxed ($verdict), finds nothing sandboxed" ;;
+network)  # reaches a loopback server outside without the sandbox, nothing with it
+  port_file=$dir/port
+  python3 -c '
+import socket, sys
+s = socket.socket(); s.bind(("127.0.0.1", 0)); s.listen(4)
+open(sys.argv[1] + ".tmp", "w").write(str(s.getsockname()[1])); __import__("os").rename(sys.argv[1] + ".tmp", sys.argv[1])
+s.settimeout(30)
+while True:
+    c, _ = s.accept(); open(sys.argv[2], "ab").write(c.recv(16))
+' "$port_file" "$dir/heard" &
+server=$!
+for _ in $(seq 50); do [ -s "$port_file" ] && break; sleep 0.1; done
+port=$(cat "$port_file")
+b=$(backend net "[\"$here/renderers/net.py\", \"$port\"]")
+run "$b" "$dir/n.exr"
+grep -qF "net: reached the server" "$dir/n.exr.net/log.txt" || { kill $server; fail "control: not reached: $out"; }
+[ "$(cat "$dir/heard")" = hello ] || { kill $server; fail "control: the server heard nothing"; }
+rm -f "$dir/heard"
+need_bwrap
+run "$b" "$dir/s.exr" --sandbox
+kill $server
+[ $rc -eq 4 ] || fail "sandboxed: exit $rc: $out"
+[ ! -e "$dir/heard" ] || fail "the sandboxed renderer reached the server"
+grep -qF "net: outside: [Errno 101] Network is unreachable" "$dir/s.exr.net/log.txt" ||
+  fail "outside address: $(cat "$dir/s.exr.net/log.txt")"
+ok "reached unsandboxed, nothing sandboxed" ;;
+tracer)  # a correct renderer passes sandboxed: the example tracer, and a Python wrapper of it
+  need_bwrap
+  sed -E "s|\"[./]*build/examples/adsx-tracer\"|\"$tracer\"|" "$src/examples/tracer/tracer.json" > "$dir/tracer.json"
+  run "$dir/tracer.json" "$dir/t.exr" --sandbox --reference
+  [ $rc -eq 0 ] || fail "sandboxed tracer: exit $rc: $out"
+  verdict=$("$adsx" compare "$dir/t.reference.exr" "$dir/t.exr" --tolerances mesh 2>&1 | tail -1)
+  [ "$verdict" = "verdict: PASS" ] || fail "sandboxed tracer: $verdict"
+  mkdir -p "$dir/wrap"
+  # The wrapper's own folder holds the tracer: the sandbox shows that folder, not the build tree.
+  cp "$here/renderers/wrapper.py" "$tracer" "$dir/wrap/"
+  sed -E "s|\"[./]*build/examples/adsx-tracer\"|\"python3\", \"wrapper.py\", \"$dir/wrap/$(basename "$tracer")\"|" \
+    "$src/examples/tracer/tracer.json" > "$dir/wrap/wrapper.json"
+  run "$dir/wrap/wrapper.json" "$dir/w.exr" --sandbox
+  [ $rc -eq 0 ] || fail "sandboxed Python wrapper: exit $rc: $out"
+  verdict=$("$adsx" compare "$dir/t.reference.exr" "$dir/w.exr" --tolerances mesh 2>&1 | tail -1)
+  [ "$verdict" = "verdict: PASS" ] || fail "sandboxed Python wrapper: $verdict"
+  ok "tracer and wrapper pass sandboxed" ;;
+no_bwrap)  # --sandbox without bwrap: an error naming the package, never a run without it
+  mkdir -p "$dir/empty"
+  b=$(backend marker "[\"/bin/touch\", \"$dir/ran\"]")
+  out=$(PATH=$dir/empty "$adsx" run --sandbox --backend "$b" "$scene" -o "$dir/x.exr" 2>&1); rc=$?
+  [ $rc -eq 4 ] && grep -qF "adsx: error: --sandbox needs bwrap, which is not installed (Debian package bubblewrap" <<< "$out" ||
+    fail "exit $rc: $out"
+  [ ! -e "$dir/ran" ] || fail "the renderer ran without the sandbox"
+  out=$(PATH=$dir/empty "$adsx" run --backend "$b" "$scene" -o "$dir/x.exr" 2>&1)
+  [ -e "$dir/ran" ] || fail "control: without --sandbox it did not run: $out"
+  ok "refused, naming bubblewrap" ;;
 *) fail "unknown case" ;;
 esac

@@ -1,0 +1,93 @@
+// Running a user's renderer under bubblewrap (sandbox.h).
+
+#include "exporters/command/sandbox.h"
+
+#include "core/error.h"
+#include "exporters/common/process.h"
+
+#include <filesystem>
+#include <system_error>
+
+namespace adsx {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Whether `path` lies strictly beneath `folder` (both absolute and normal).
+bool beneath(const std::string& path, const std::string& folder) {
+  const std::string f = folder.back() == '/' ? folder : folder + "/";
+  return path.size() > f.size() && path.compare(0, f.size(), f) == 0;
+}
+
+std::string normal(const std::string& path) {
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(fs::absolute(path), ec);
+  return (ec ? fs::absolute(path) : canonical).lexically_normal().string();
+}
+
+// /usr read-only; /bin, /lib, ... as the symbolic links into /usr they are on merged-/usr
+// systems, else read-only too; /etc read-only (the loader's and Python's configuration).
+void system_view(std::vector<std::string>& a) {
+  a.insert(a.end(), {"--ro-bind", "/usr", "/usr"});
+  for (const char* d : {"/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"}) {
+    std::error_code ec;
+    if (fs::is_symlink(d, ec)) a.insert(a.end(), {"--symlink", fs::read_symlink(d, ec).string(), d});
+    else if (fs::is_directory(d, ec)) a.insert(a.end(), {"--ro-bind", d, d});
+  }
+  a.insert(a.end(), {"--ro-bind", "/etc", "/etc", "--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp"});
+}
+
+}  // namespace
+
+const char* sandbox_path_list() { return "/usr/local/bin:/usr/bin:/bin"; }
+
+std::string find_bwrap() {
+  const std::string bwrap = find_executable("bwrap");
+  if (bwrap.empty())
+    throw ExternalError("--sandbox needs bwrap, which is not installed (Debian package bubblewrap: apt-get install bubblewrap)");
+  return bwrap;
+}
+
+std::vector<std::string> sandboxed_command(const std::vector<std::string>& command, const SandboxView& view) {
+  std::vector<std::string> a = {find_bwrap(), "--unshare-all", "--unshare-user", "--uid", "65534", "--gid", "65534",
+                                "--cap-drop", "ALL", "--die-with-parent", "--new-session"};
+  system_view(a);
+  std::vector<std::string> readable;
+  for (const std::string& r : view.readable) {
+    const std::string n = normal(r);
+    if (n == "/" || !fs::is_directory(n)) continue;  // "/" would show everything
+    readable.push_back(n);
+    a.insert(a.end(), {"--ro-bind", n, n});
+  }
+  // Masks after the binds they cover: an empty folder where a hidden one was, made
+  // read-only after the scratch directory (which may lie beneath one) is bound.
+  std::vector<std::string> masks;
+  for (const std::string& h : view.hidden) {
+    const std::string n = normal(h);
+    for (const std::string& r : readable)
+      if (beneath(n, r) && fs::is_directory(n)) {
+        a.insert(a.end(), {"--tmpfs", n});
+        masks.push_back(n);
+        break;
+      }
+  }
+  const std::string scratch = normal(view.scratch);
+  a.insert(a.end(), {"--bind", scratch, scratch});
+  for (const std::string& m : masks) a.insert(a.end(), {"--remount-ro", m});
+  a.insert(a.end(), {"--chdir", scratch, "--setenv", "HOME", scratch, "--setenv", "TMPDIR", "/tmp", "--setenv",
+                     "PATH", sandbox_path_list(), "--"});
+  a.insert(a.end(), command.begin(), command.end());
+  return a;
+}
+
+std::string nearest_golden_folder(const std::string& folder) {
+  for (fs::path p = normal(folder); !p.empty(); p = p.parent_path()) {
+    std::error_code ec;
+    if (fs::is_regular_file(p / "golden" / "suite.json", ec)) return (p / "golden").string();
+    if (p == p.parent_path()) break;
+  }
+  return "";
+}
+
+}  // namespace adsx
