@@ -114,6 +114,9 @@ namespace {
 std::mutex children_mutex;
 std::set<pid_t> running_children;
 std::atomic<unsigned> run_counter{0};
+// Runs between their spawn and their last sweep: a stray that carries no marker (it
+// cleared its environment) is killed by the last run to end, when no other can own it.
+std::atomic<int> active_runs{0};
 
 void become_subreaper() {
   static std::once_flag once;
@@ -162,8 +165,8 @@ std::vector<pid_t> own_children() {
 
 // Kills and reaps the strays: children of adsx that run_process did not start (orphans
 // re-parented to the subreaper). Those of the run with `marker` (its environment) or in
-// its process group `pgid`, or every one when no run is left that could own them ("":
-// all). Repeats while killing one re-parents its own children to adsx. Returns how many
+// its process group `pgid`, or every one when no other run could own them (this is the
+// only active run; marker "": all). Repeats while killing one re-parents its own children to adsx. Returns how many
 // it killed.
 int end_strays(const std::string& marker, pid_t pgid = 0) {
   int killed = 0;
@@ -174,18 +177,12 @@ int end_strays(const std::string& marker, pid_t pgid = 0) {
       if (!read_proc_stat(child, e)) continue;
       std::unique_lock<std::mutex> lock(children_mutex);
       if (running_children.count(child)) continue;
-      const bool mine = marker.empty() || running_children.empty() || e.state == 'Z' || e.pgrp == pgid ||
+      const bool mine = marker.empty() || active_runs.load() == 1 || e.state == 'Z' || e.pgrp == pgid ||
                         has_marker(child, marker);
       lock.unlock();
       if (!mine) continue;
       any = true;
       if (e.state != 'Z') {
-        if (std::getenv("ADSX_DEBUG_STRAYS")) {
-          std::ifstream c("/proc/" + std::to_string(child) + "/cmdline");
-          std::string cmd;
-          std::getline(c, cmd);
-          std::cerr << "stray " << child << " " << e.state << " pgrp " << e.pgrp << " pg " << pgid << ": " << cmd << "\n";
-        }
         kill(child, SIGKILL);
         ++killed;
       }
@@ -462,6 +459,7 @@ ProcessResult run_process(const std::vector<std::string>& argv_in, const Process
     spawn_error = posix_spawn(&pid, args[0], &setup.actions, &setup.attributes, args.data(), env_pointers.data());
     if (spawn_error == 0) running_children.insert(pid);
   }
+  if (spawn_error == 0) ++active_runs;
   if (pipe_fds[1] >= 0) close(pipe_fds[1]);
   if (spawn_error == ENOENT || spawn_error == EACCES || spawn_error == ENOEXEC || spawn_error == ENOTDIR) {
     // The child could not change directory or exec (glibc reports both here).
@@ -516,6 +514,7 @@ ProcessResult run_process(const std::vector<std::string>& argv_in, const Process
     running_children.erase(pid);
   }
   result.strays_killed += end_strays(marker, pid);
+  --active_runs;
   if (pipe_fds[0] >= 0) {
     drain(pipe_fds[0], log);  // what the killed processes left in the pipe
     close(pipe_fds[0]);

@@ -154,7 +154,17 @@ copier)  # copies adsx's golden of the scene to {out}: PASS without the sandbox,
   sed -i 's/}$/, "sandbox": true}/' "$dir/p/copier.json"
   run "$dir/p/copier.json" "$dir/p/out/boxed2.exr"
   [ $rc -eq 4 ] && grep -qF "copier: nothing to copy" <<< "$out" || fail "\"sandbox\": true: exit $rc: $out"
-  ok "passes unsandboxed ($verdict), finds nothing sandboxed" ;;
+  # adsx suite: the init project's case for backends/my-renderer.json, the copier in it.
+  cp "$here/renderers/copier.sh" "$dir/p/backends/"
+  printf '{"adsx_backend": 1, "name": "my-renderer", "command": ["./copier.sh", "{name}", "{out}"], "terms": "canonical"}\n' \
+    > "$dir/p/backends/my-renderer.json"
+  suite() { (cd "$dir/p" && "$adsx" suite --backends "$dir/p/backends/my-renderer.json" --out "$dir/p/$1" "${@:2}" 2>&1); }
+  s_out=$(suite s1); s_rc=$?
+  [ $s_rc -eq 0 ] && grep -qF "suite: 2/2 units meet their expectation" <<< "$s_out" || fail "suite, unsandboxed: $s_out"
+  s_out=$(suite s2 --sandbox); s_rc=$?
+  [ $s_rc -eq 1 ] && grep -qF "suite: 0/2 units meet their expectation" <<< "$s_out" &&
+    grep -qF "copier: nothing to copy" <<< "$s_out" || fail "suite --sandbox: $s_out"
+  ok "passes unsandboxed ($verdict, suite 2/2), finds nothing sandboxed (suite 0/2)" ;;
 network)  # reaches a loopback server outside without the sandbox, nothing with it
   port_file=$dir/port
   python3 -c '
