@@ -116,6 +116,50 @@ Scene small_scene() {
   return s;
 }
 
+// "limits": the defaults when absent, each key read, MiB turned into bytes; wrong keys
+// and values named by their pointers.
+TEST(BackendFile, LimitsHaveDefaultsAndAreReadStrictly) {
+  const std::string dir = adsx::testing::fresh_dir("limits");
+  const auto read = [&](const std::string& extra) {
+    const std::string path = write(dir, "l.json", R"({ "adsx_backend": 1, "name": "l", "command": ["/bin/true"])" + extra + "}");
+    return read_backend_file(path, [](const std::string&) { return false; });
+  };
+  const CommandSpec plain = read("");
+  EXPECT_EQ(plain.limits.memory_bytes, std::uint64_t{2} << 30);
+  EXPECT_EQ(plain.limits.file_bytes, std::uint64_t{1} << 30);
+  EXPECT_EQ(plain.limits.processes, 256);
+  EXPECT_EQ(plain.limits.cpu_seconds, 600.0);
+  EXPECT_FALSE(plain.sandbox);
+  const CommandSpec set = read(R"(, "limits": {"memory_mib": 300, "cpu_s": 7, "processes": 9}, "sandbox": true)");
+  EXPECT_EQ(set.limits.memory_bytes, std::uint64_t{300} << 20);
+  EXPECT_EQ(set.limits.cpu_seconds, 7.0);
+  EXPECT_EQ(set.limits.processes, 9);
+  EXPECT_EQ(set.limits.file_bytes, std::uint64_t{1} << 30) << "a key left out keeps its default";
+  EXPECT_TRUE(set.sandbox);
+  const auto p = problems_of(R"({ "adsx_backend": 1, "name": "l", "command": ["/bin/true"],
+                                  "limits": {"memory": 5, "processes": 0, "cpu_s": -1}, "sandbox": 1 })");
+  EXPECT_TRUE(has(p, "/limits/memory")) << ::testing::PrintToString(p);
+  EXPECT_TRUE(has(p, "/limits/processes")) << ::testing::PrintToString(p);
+  EXPECT_TRUE(has(p, "/limits/cpu_s")) << ::testing::PrintToString(p);
+  EXPECT_TRUE(has(p, "/sandbox")) << ::testing::PrintToString(p);
+}
+
+// ["python3", "render.py", "{scene}"]: an argument naming a file next to the backend
+// file is resolved against its folder (the run's working directory is a scratch one);
+// one naming no file there, an option, a placeholder stay as they are.
+TEST(BackendFile, ABareArgumentNamingAFileBesideItIsResolved) {
+  const std::string dir = adsx::testing::fresh_dir("bare");
+  write(dir, "render.py", "print('hi')\n");
+  const std::string path = write(dir, "b.json",
+                                 R"({ "adsx_backend": 1, "name": "b", "command": ["python3", "render.py", "other.py", "-v", "{scene}"] })");
+  const CommandSpec spec = read_backend_file(path, [](const std::string&) { return false; });
+  EXPECT_EQ(spec.command[0], "python3") << "the program is looked up on PATH";
+  EXPECT_EQ(spec.command[1], (fs::path(dir) / "render.py").lexically_normal().string());
+  EXPECT_EQ(spec.command[2], "other.py") << "no such file beside it: left alone";
+  EXPECT_EQ(spec.command[3], "-v");
+  EXPECT_EQ(spec.command[4], "{scene}");
+}
+
 TEST(CommandBackend, EveryFailureIsANamedOutcomeInOneLine) {
   const Scene scene = small_scene();
   // A correct 8x6 PNG to copy, and a 4x4 one.
