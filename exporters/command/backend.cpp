@@ -147,7 +147,7 @@ class CommandBackend final : public Backend {
   enum class Ran { image, refused, failed };
   BackendRun render_scene(const Scene& scene, const std::string& dir) const;
   Ran run_once(const TermRun& run, const std::string& dir, BackendRun& result, Image& image,
-               std::string& refused_because) const;
+               std::string& refused_because, int& strays) const;
   Image canonical(const Scene& scene, const std::vector<TermRun>& plan, const std::vector<Image>& images,
                   const std::vector<bool>& drawn, BackendRun& result) const;
 
@@ -179,7 +179,7 @@ void fail(BackendRun& r, RunOutcome outcome, const std::string& message) {
 // One run of the command on one scene (copy) in `dir`: its image; or its refusal, with
 // the reason it printed; or a failure, the result filled in.
 CommandBackend::Ran CommandBackend::run_once(const TermRun& run, const std::string& dir, BackendRun& result,
-                                             Image& image, std::string& refused_because) const {
+                                             Image& image, std::string& refused_because, int& strays) const {
   fs::create_directories(dir);
   const std::string scene_path = dir + "/scene.json", mesh_path = dir + "/mesh.obj";
   const std::string out = dir + "/out." + extension(spec_.output), log = dir + "/log.txt";
@@ -204,6 +204,7 @@ CommandBackend::Ran CommandBackend::run_once(const TermRun& run, const std::stri
   result.log_paths.push_back(log);
   const ProcessResult p = run_process(sandboxed() ? in_sandbox(args, dir) : args, process);
   result.seconds += p.seconds;
+  strays += p.strays_killed;
   const std::string tail = last_log_line(log);
   const std::string where = " (log " + log + (tail.empty() ? "" : ": " + tail) + ")" + p.strays_note();
   if (!p.limit.empty()) {
@@ -280,10 +281,11 @@ BackendRun CommandBackend::render_scene(const Scene& scene, const std::string& d
   std::vector<Image> images(plan.size());
   std::vector<bool> drawn(plan.size(), false);
   std::string first_refusal;  // the reason of the first run refused
+  int strays = 0;             // processes its runs left behind, killed
   for (std::size_t k = 0; k < plan.size(); ++k) {
     std::string because;
     const Ran ran = run_once(plan[k], plan.size() == 1 ? dir : dir + "/" + component_name(plan[k].term), result,
-                             images[k], because);
+                             images[k], because, strays);
     if (ran == Ran::failed) return result;
     drawn[k] = ran == Ran::image;
     if (ran != Ran::refused) continue;
@@ -310,6 +312,7 @@ BackendRun CommandBackend::render_scene(const Scene& scene, const std::string& d
   }
   result.message = std::to_string(plan.size()) + " run(s) of " + spec_.name + " in " +
                    format_number(std::round(result.seconds * 1000.0) / 1000.0) + " s";
+  if (strays > 0) result.message += " (" + std::to_string(strays) + " stray process(es) killed after it)";
   return result;
 }
 
