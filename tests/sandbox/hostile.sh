@@ -34,8 +34,14 @@ alive() { kill -0 "$1" 2> /dev/null && [ "$(ps -o stat= -p "$1" | cut -c1)" != Z
 case $case in
 chatty)  # 300 MB of output: the log keeps 2 MiB, adsx stays small, the last line is named
   b=$(backend chatty "[\"$here/renderers/chatty.sh\"]")
-  /usr/bin/time -f '%M' -o "$dir/rss" "$adsx" run --backend "$b" "$scene" -o "$dir/c.exr" > "$dir/c.log" 2>&1
-  rss_kb=$(tail -1 "$dir/rss")
+  # adsx's peak resident memory: getrusage of the waited-for children (adsx, and the
+  # chatty script's small processes, which adsx reaps), in KB.
+  rss_kb=$(python3 -c '
+import resource, subprocess, sys
+with open(sys.argv[1], "w") as log:
+    subprocess.run(sys.argv[2:], stdout=log, stderr=subprocess.STDOUT)
+print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
+' "$dir/c.log" "$adsx" run --backend "$b" "$scene" -o "$dir/c.exr")
   log=$dir/c.exr.chatty/log.txt
   size=$(stat -c %s "$log")
   [ "$size" -le $((2 * 1048576 + 200)) ] || fail "log is $size bytes"
