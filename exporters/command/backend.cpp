@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/own_files.h"
 #include "exporters/common/format.h"
 #include "exporters/common/mesh_obj.h"
 #include "image/image.h"
@@ -167,6 +168,7 @@ std::vector<std::string> CommandBackend::in_sandbox(const std::vector<std::strin
   view.hidden = settings().sandbox_hidden;
   const std::string golden = nearest_golden_folder(fs::path(spec_.file).parent_path().string());
   if (!golden.empty()) view.hidden.push_back(golden);
+  if (const std::string data = own_data_dir(); !data.empty()) view.hidden.push_back(data + "/golden");  // adsx's own goldens
   for (fs::path p = fs::path(dir).parent_path(); p.has_relative_path(); p = p.parent_path()) view.hidden.push_back(p.string());
   return sandboxed_command(args, view);
 }

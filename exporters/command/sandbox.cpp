@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "exporters/common/process.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <system_error>
 
@@ -63,9 +64,12 @@ std::vector<std::string> sandboxed_command(const std::vector<std::string>& comma
   // Masks after the binds they cover: an empty folder where a hidden one was, made
   // read-only after the scratch directory (which may lie beneath one) is bound.
   std::vector<std::string> masks;
+  std::vector<std::string> shown = readable;  // what a hidden folder may lie beneath
+  shown.insert(shown.end(), {"/usr", "/etc"});  // an installed adsx's data: PREFIX/share/adsx
   for (const std::string& h : view.hidden) {
     const std::string n = normal(h);
-    for (const std::string& r : readable)
+    if (std::find(masks.begin(), masks.end(), n) != masks.end()) continue;
+    for (const std::string& r : shown)
       if (beneath(n, r) && fs::is_directory(n)) {
         a.insert(a.end(), {"--tmpfs", n});
         masks.push_back(n);

@@ -5,7 +5,7 @@
 // (/usr, /bin, /lib*, /etc) and of the renderer's own folders, a private /tmp, and only
 // its scratch directory writable. Folders adsx must keep from it (the suite's golden
 // images, adsx's output folder, adsx's data) are covered by an empty tmpfs where they lie
-// beneath a folder it sees.
+// beneath a folder it sees (its own, /usr, /etc).
 
 #include <string>
 #include <vector>

@@ -6,6 +6,7 @@
 #include "common/scratch.h"
 #include "exporters/command/backend.h"
 #include "exporters/command/backend_file.h"
+#include "exporters/command/sandbox.h"
 #include "image/image.h"
 #include "json/strict.h"
 #include "scene/load.h"
@@ -158,6 +159,37 @@ TEST(BackendFile, ABareArgumentNamingAFileBesideItIsResolved) {
   EXPECT_EQ(spec.command[2], "other.py") << "no such file beside it: left alone";
   EXPECT_EQ(spec.command[3], "-v");
   EXPECT_EQ(spec.command[4], "{scene}");
+}
+
+// The sandbox's view: a hidden folder beneath one the renderer sees (its own, /usr) is
+// covered by a tmpfs, one elsewhere needs no mask; the scratch directory is the only
+// writable bind. bwrap need not be installed for this (skipped when it is not).
+TEST(Sandbox, HiddenFoldersBeneathShownOnesAreMasked) {
+  if (find_executable("bwrap").empty()) GTEST_SKIP() << "bwrap (bubblewrap) is not installed";
+  const std::string dir = adsx::testing::fresh_dir("view");
+  for (const char* d : {"suite/golden/images", "suite/backends", "out/run", "elsewhere"}) fs::create_directories(dir + "/" + d);
+  SandboxView view;
+  view.scratch = dir + "/out/run";
+  view.readable = {dir + "/suite"};
+  view.hidden = {dir + "/suite/golden", dir + "/elsewhere", "/usr/share"};
+  const std::vector<std::string> a = sandboxed_command({"/bin/true"}, view);
+  const auto follows = [&](const std::string& flag, const std::string& path) {
+    for (std::size_t i = 0; i + 1 < a.size(); ++i)
+      if (a[i] == flag && a[i + 1] == path) return true;
+    return false;
+  };
+  EXPECT_TRUE(follows("--tmpfs", dir + "/suite/golden")) << "beneath the renderer's folder";
+  EXPECT_TRUE(follows("--tmpfs", "/usr/share")) << "beneath /usr (an installed adsx's data)";
+  EXPECT_FALSE(follows("--tmpfs", dir + "/elsewhere")) << "not visible anyway: no mask";
+  EXPECT_TRUE(follows("--ro-bind", dir + "/suite"));
+  EXPECT_TRUE(follows("--bind", dir + "/out/run"));
+  int writable = 0;
+  for (const std::string& x : a) writable += x == "--bind";
+  EXPECT_EQ(writable, 1) << "only the scratch directory is writable";
+  EXPECT_EQ(a.back(), "/bin/true");
+  EXPECT_EQ(nearest_golden_folder(dir + "/suite/backends"), "") << "no golden/suite.json yet";
+  write(dir + "/suite/golden", "suite.json", "{}");
+  EXPECT_EQ(nearest_golden_folder(dir + "/suite/backends"), (fs::path(dir) / "suite/golden").string());
 }
 
 TEST(CommandBackend, EveryFailureIsANamedOutcomeInOneLine) {
