@@ -64,7 +64,14 @@ daemon)  # background and setsid'd children are gone when adsx returns
     alive "$p" || fail "control: pid $p did not survive"
     kill $(pgrep -P "$p") "$p"
   done
-  ok "$(cat "$dir/pid" "$dir/pid.setsid" | tr '\n' ' ')ended" ;;
+  # A correct renderer that leaves a process behind: ok, and the message counts the strays.
+  sed -E "s|\"[./]*build/examples/adsx-tracer\"|\"$here/renderers/daemon_ok.sh\", \"$dir/okpid\", \"$tracer\"|" \
+    "$src/examples/tracer/tracer.json" > "$dir/ok.json"
+  run "$dir/ok.json" "$dir/ok.exr"
+  [ $rc -eq 0 ] && grep -qF "stray process(es) killed after it" <<< "$out" || fail "ok run: exit $rc: $out"
+  sleep 1
+  for p in $(cat "$dir/okpid"); do alive "$p" && { kill "$p"; fail "pid $p outlived an ok run"; }; done
+  ok "$(cat "$dir/pid" "$dir/pid.setsid" "$dir/okpid" | tr '\n' ' ')ended" ;;
 stubborn)  # ignores SIGTERM: killed at timeout_s, with its children
   b=$(backend stubborn "[\"$here/renderers/stubborn.sh\", \"$dir/pid\"]")
   sed -i 's/"timeout_s": 20/"timeout_s": 1/' "$b"
