@@ -40,8 +40,10 @@ std::string last_line(const std::string& text) {
 
 std::string describe_failure(const ProcessResult& r, const std::string& log) {
   if (r.signal != 0)
-    return "Blender was killed by signal " + std::to_string(r.signal) + " during this job (log: " + log + ")";
-  return "Blender exited with status " + std::to_string(r.exit_status) + " during this job (log: " + log + ")";
+    return "Blender was killed by signal " + std::to_string(r.signal) + " during this job (log: " + log + ")" +
+           r.strays_note();
+  return "Blender exited with status " + std::to_string(r.exit_status) + " during this job (log: " + log + ")" +
+         r.strays_note();
 }
 
 // Runs the pending jobs in as many Blender processes as crashes require.

@@ -101,7 +101,7 @@ GlJobRun lost_job(const ProcessResult& p, const std::string& log_path, double li
     run.message = "adsx-gl exited with status " + std::to_string(p.exit_status) + " without finishing the job" +
                   (cause.empty() ? "" : ": " + cause);
   }
-  run.message += " (log " + log_path + ")";
+  run.message += " (log " + log_path + ")" + p.strays_note();
   return run;
 }
 

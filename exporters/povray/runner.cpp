@@ -129,8 +129,8 @@ bool frames_written(const FrameGroup& run, const std::vector<PovrayTerm>& terms,
                     const FrameFile& frame_file, PovrayRunResult& result) {
   int missing = run.first;  // the first frame of the group without an image
   while (missing <= run.last && fs::exists(frame_file(missing))) ++missing;
-  const std::string where = frame_place(terms, std::min(missing, run.last), n, run.options.log_path);
   const ProcessResult& p = run.process;
+  const std::string where = frame_place(terms, std::min(missing, run.last), n, run.options.log_path) + p.strays_note();
   if (p.timed_out) {
     fail(result, RunOutcome::timeout, "povray timed out after " + format_number(p.seconds) + " s" + where);
     return false;
