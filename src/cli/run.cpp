@@ -76,8 +76,10 @@ int run(const RunVerbOptions& opt) {
   settings.threads = opt.threads;
   settings.sandbox = opt.sandbox;
   // The output folder: where --reference writes and earlier runs left their images.
-  settings.sandbox_hidden.push_back(std::filesystem::absolute(
-      opt.out_dir.empty() ? std::filesystem::path(opt.output).parent_path() : std::filesystem::path(opt.out_dir)).string());
+  // (absolute first: "out.exr" has an empty parent, which absolute() refuses)
+  if (!opt.output.empty() || !opt.out_dir.empty())
+    settings.sandbox_hidden.push_back(opt.out_dir.empty() ? std::filesystem::absolute(opt.output).parent_path().string()
+                                                          : std::filesystem::absolute(opt.out_dir).string());
   if (!opt.shaders.empty()) {
     if (opt.shaders.size() != 2) throw InputError("--shaders: expected VERT FRAG, two files");
     for (const std::string& f : opt.shaders)

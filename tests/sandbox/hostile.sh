@@ -211,6 +211,9 @@ tracer)  # a correct renderer passes sandboxed: the example tracer, and a Python
   [ $rc -eq 0 ] || fail "sandboxed tracer: exit $rc: $out"
   verdict=$("$adsx" compare "$dir/t.reference.exr" "$dir/t.exr" --tolerances mesh 2>&1 | tail -1)
   [ "$verdict" = "verdict: PASS" ] || fail "sandboxed tracer: $verdict"
+  # -o a bare file name (its folder is the current one)
+  (cd "$dir" && "$adsx" run --sandbox --backend "$dir/tracer.json" "$scene" -o bare.exr > "$dir/bare.log" 2>&1) ||
+    fail "-o bare.exr: $(cat "$dir/bare.log")"
   mkdir -p "$dir/wrap"
   # The wrapper's own folder holds the tracer: the sandbox shows that folder, not the build tree.
   cp "$here/renderers/wrapper.py" "$tracer" "$dir/wrap/"
