@@ -5,20 +5,18 @@
 
 #include <atomic>
 #include <cerrno>
-#include <cinttypes>
+#include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <deque>
+#include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <mutex>
 #include <set>
 #include <sstream>
-#include <chrono>
-#include <cmath>
-#include <filesystem>
-#include <cstdlib>
-#include <cstring>
 #include <thread>
 
 #include <dirent.h>
@@ -117,6 +115,8 @@ std::atomic<unsigned> run_counter{0};
 // Runs between their spawn and their last sweep: a stray that carries no marker (it
 // cleared its environment) is killed by the last run to end, when no other can own it.
 std::atomic<int> active_runs{0};
+// Set (under children_mutex) when adsx is interrupted: no child is started after it.
+bool interrupted = false;
 
 void become_subreaper() {
   static std::once_flag once;
@@ -422,6 +422,12 @@ std::string rlimit_cause(const ProcessResult& r, const ProcessLimits& l, const s
 ProcessResult run_process(const std::vector<std::string>& argv_in, const ProcessOptions& options) {
   if (argv_in.empty()) throw ExternalError("run_process: empty command");
   become_subreaper();
+  if (access(argv_in[0].c_str(), X_OK) != 0) {  // the statuses a shell gives
+    ProcessResult failed;
+    failed.exit_status = access(argv_in[0].c_str(), F_OK) != 0 ? 127 : 126;
+    return failed;
+  }
+  const std::vector<std::string> argv = with_rlimits(argv_in, options.limits);
   int log_fd = -1;
   if (!options.log_path.empty()) {
     log_fd = open(options.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -438,13 +444,6 @@ ProcessResult run_process(const std::vector<std::string>& argv_in, const Process
   std::vector<char*> env_pointers;
   for (std::string& s : env_strings) env_pointers.push_back(s.data());
   env_pointers.push_back(nullptr);
-  if (access(argv_in[0].c_str(), X_OK) != 0) {  // the statuses a shell gives
-    if (log_fd >= 0) close(log_fd), close(pipe_fds[0]), close(pipe_fds[1]);
-    ProcessResult failed;
-    failed.exit_status = access(argv_in[0].c_str(), F_OK) != 0 ? 127 : 126;
-    return failed;
-  }
-  const std::vector<std::string> argv = with_rlimits(argv_in, options.limits);
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -456,7 +455,9 @@ ProcessResult run_process(const std::vector<std::string>& argv_in, const Process
     const SpawnSetup setup(options, pipe_fds[1]);
     // Spawned and registered under the lock: end_strays never takes it for a stray.
     const std::lock_guard<std::mutex> lock(children_mutex);
-    spawn_error = posix_spawn(&pid, args[0], &setup.actions, &setup.attributes, args.data(), env_pointers.data());
+    spawn_error = interrupted ? EINTR
+                              : posix_spawn(&pid, args[0], &setup.actions, &setup.attributes, args.data(),
+                                            env_pointers.data());
     if (spawn_error == 0) running_children.insert(pid);
   }
   if (spawn_error == 0) ++active_runs;
@@ -543,6 +544,7 @@ void interrupt_waiter(sigset_t signals) {
   int ended = 0;
   {
     const std::lock_guard<std::mutex> lock(children_mutex);
+    interrupted = true;
     for (pid_t p : running_children) {
       kill(-p, SIGKILL);
       kill(p, SIGKILL);
