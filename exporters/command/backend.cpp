@@ -185,6 +185,8 @@ CommandBackend::Ran CommandBackend::run_once(const TermRun& run, const std::stri
   fs::create_directories(dir);
   const std::string scene_path = dir + "/scene.json", mesh_path = dir + "/mesh.obj";
   const std::string out = dir + "/out." + extension(spec_.output), log = dir + "/log.txt";
+  std::error_code gone;
+  fs::remove(out, gone);  // a stale image of an earlier run must not pass for this one's
   write_file_atomic(scene_path, write_scene_json(run.scene));
   if (spec_.obj_input) write_file_atomic(mesh_path, write_mesh_obj(reference_scene(run.scene), {}, "in world space").text);
   std::vector<std::string> args = argv(run.scene, scene_path, spec_.obj_input ? mesh_path : "", out);

@@ -234,5 +234,16 @@ no_bwrap)  # --sandbox without bwrap: an error naming the package, never a run w
   out=$(PATH=$dir/empty "$adsx" run --backend "$b" "$scene" -o "$dir/x.exr" 2>&1)
   [ -e "$dir/ran" ] || fail "control: without --sandbox it did not run: $out"
   ok "refused, naming bubblewrap" ;;
+stale)  # writes nothing, where an earlier run left a good image at {out}: no output
+  "$adsx" run --backend reference "$scene" -o "$dir/ref.exr" > /dev/null 2>&1 || fail "reference"
+  b=$(backend stale "[\"/bin/true\"]" '"terms": "canonical"')
+  mkdir -p "$dir/s.exr.stale" && cp "$dir/ref.exr" "$dir/s.exr.stale/out.exr"
+  run "$b" "$dir/s.exr"
+  [ $rc -eq 4 ] && grep -qF "no output: stale wrote no" <<< "$out" || fail "exit $rc: $out"
+  # Control: the same image written by the renderer itself passes.
+  b=$(backend stale "[\"/bin/cp\", \"$dir/ref.exr\", \"{out}\"]" '"terms": "canonical"')
+  run "$b" "$dir/s.exr"
+  [ $rc -eq 0 ] || fail "control: exit $rc: $out"
+  ok "a stale image is not taken" ;;
 *) fail "unknown case" ;;
 esac
