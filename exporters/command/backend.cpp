@@ -2,8 +2,11 @@
 
 #include "exporters/command/backend.h"
 
+#include "exporters/command/sandbox.h"
+
 #include "core/error.h"
 #include "core/files.h"
+#include "core/own_files.h"
 #include "exporters/common/format.h"
 #include "exporters/common/mesh_obj.h"
 #include "image/image.h"
@@ -30,15 +33,6 @@ struct TermRun {
   Component term;  // combined: the scene as it is
   Scene scene;
 };
-
-// The last non-empty line of a log, for a one-line message.
-std::string last_line(const std::string& log_path) {
-  std::istringstream in(read_text_file(log_path));
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last.size() > 200 ? last.substr(0, 200) + "..." : last;
-}
 
 // The refusal of docs/own-renderer.md ("Saying a scene is not expressible"): the first
 // line of the log that starts with `adsx: not expressible:`; its rest (trimmed, at most
@@ -77,6 +71,7 @@ class CommandBackend final : public Backend {
     if (!settings.mode.empty()) throw InputError(spec_.name + ": a backend file has no modes");
     if (!settings.fault.empty()) throw InputError(spec_.name + ": a backend file has no faults");
     refuse_shaders(settings, spec_.name);
+    if (sandboxed()) find_bwrap();  // missing: an error now, never a run without it
   }
 
   std::string name() const override { return spec_.name; }
@@ -153,12 +148,30 @@ class CommandBackend final : public Backend {
   enum class Ran { image, refused, failed };
   BackendRun render_scene(const Scene& scene, const std::string& dir) const;
   Ran run_once(const TermRun& run, const std::string& dir, BackendRun& result, Image& image,
-               std::string& refused_because) const;
+               std::string& refused_because, int& strays) const;
   Image canonical(const Scene& scene, const std::vector<TermRun>& plan, const std::vector<Image>& images,
                   const std::vector<bool>& drawn, BackendRun& result) const;
 
+  bool sandboxed() const { return spec_.sandbox || settings().sandbox; }
+  std::vector<std::string> in_sandbox(const std::vector<std::string>& args, const std::string& dir) const;
+
   CommandSpec spec_;
 };
+
+// The view of a sandboxed run: its scratch directory; the backend file's and the
+// program's folders; hidden, the folders adsx was told of, the goldens of the suite the
+// backend file lies in, and the folder of adsx's output (the scratch's parents).
+std::vector<std::string> CommandBackend::in_sandbox(const std::vector<std::string>& args, const std::string& dir) const {
+  SandboxView view;
+  view.scratch = dir;
+  view.readable = {fs::path(spec_.file).parent_path().string(), fs::path(args.front()).parent_path().string()};
+  view.hidden = settings().sandbox_hidden;
+  const std::string golden = nearest_golden_folder(fs::path(spec_.file).parent_path().string());
+  if (!golden.empty()) view.hidden.push_back(golden);
+  if (const std::string data = own_data_dir(); !data.empty()) view.hidden.push_back(data + "/golden");  // adsx's own goldens
+  for (fs::path p = fs::path(dir).parent_path(); p.has_relative_path(); p = p.parent_path()) view.hidden.push_back(p.string());
+  return sandboxed_command(args, view);
+}
 
 void fail(BackendRun& r, RunOutcome outcome, const std::string& message) {
   r.outcome = outcome;
@@ -168,15 +181,17 @@ void fail(BackendRun& r, RunOutcome outcome, const std::string& message) {
 // One run of the command on one scene (copy) in `dir`: its image; or its refusal, with
 // the reason it printed; or a failure, the result filled in.
 CommandBackend::Ran CommandBackend::run_once(const TermRun& run, const std::string& dir, BackendRun& result,
-                                             Image& image, std::string& refused_because) const {
+                                             Image& image, std::string& refused_because, int& strays) const {
   fs::create_directories(dir);
   const std::string scene_path = dir + "/scene.json", mesh_path = dir + "/mesh.obj";
   const std::string out = dir + "/out." + extension(spec_.output), log = dir + "/log.txt";
+  std::error_code gone;
+  fs::remove(out, gone);  // a stale image of an earlier run must not pass for this one's
   write_file_atomic(scene_path, write_scene_json(run.scene));
   if (spec_.obj_input) write_file_atomic(mesh_path, write_mesh_obj(reference_scene(run.scene), {}, "in world space").text);
   std::vector<std::string> args = argv(run.scene, scene_path, spec_.obj_input ? mesh_path : "", out);
   const std::string program = args.front();
-  args.front() = find_executable(program, settings().path_list);
+  args.front() = find_executable(program, sandboxed() ? sandbox_path_list() : settings().path_list);
   const std::string what = spec_.name + (run.term == Component::combined ? "" : std::string(" (") + component_name(run.term) + " alone)");
   if (args.front().empty()) {
     fail(result, RunOutcome::renderer_missing, what + ": '" + program + "' is not an executable file");
@@ -186,14 +201,20 @@ CommandBackend::Ran CommandBackend::run_once(const TermRun& run, const std::stri
   process.working_directory = dir;
   process.log_path = log;
   process.timeout_seconds = settings().timeout_seconds > 0.0 ? settings().timeout_seconds : spec_.timeout_seconds;
+  process.limits = spec_.limits;
   std::string line;
   for (const std::string& a : args) line += (line.empty() ? "" : " ") + a;
   result.command_lines.push_back(line);
   result.log_paths.push_back(log);
-  const ProcessResult p = run_process(args, process);
+  const ProcessResult p = run_process(sandboxed() ? in_sandbox(args, dir) : args, process);
   result.seconds += p.seconds;
-  const std::string tail = last_line(log);
-  const std::string where = " (log " + log + (tail.empty() ? "" : ": " + tail) + ")";
+  strays += p.strays_killed;
+  const std::string tail = last_log_line(log);
+  const std::string where = " (log " + log + (tail.empty() ? "" : ": " + tail) + ")" + p.strays_note();
+  if (!p.limit.empty()) {
+    fail(result, RunOutcome::limit, what + " " + p.limit + where);
+    return Ran::failed;
+  }
   if (p.timed_out) {
     fail(result, RunOutcome::timeout, what + " timed out after " + format_number(process.timeout_seconds) + " s" + where);
     return Ran::failed;
@@ -208,6 +229,10 @@ CommandBackend::Ran CommandBackend::run_once(const TermRun& run, const std::stri
     return Ran::failed;
   }
   std::error_code ec;
+  if (fs::is_symlink(out, ec)) {  // it would make adsx read a file of its choosing
+    fail(result, RunOutcome::bad_output, what + ": " + out + " is a symbolic link, not an image");
+    return Ran::failed;
+  }
   if (!fs::exists(out)) {
     fail(result, RunOutcome::no_output, what + " wrote no " + out + where);
     return Ran::failed;
@@ -260,10 +285,11 @@ BackendRun CommandBackend::render_scene(const Scene& scene, const std::string& d
   std::vector<Image> images(plan.size());
   std::vector<bool> drawn(plan.size(), false);
   std::string first_refusal;  // the reason of the first run refused
+  int strays = 0;             // processes its runs left behind, killed
   for (std::size_t k = 0; k < plan.size(); ++k) {
     std::string because;
     const Ran ran = run_once(plan[k], plan.size() == 1 ? dir : dir + "/" + component_name(plan[k].term), result,
-                             images[k], because);
+                             images[k], because, strays);
     if (ran == Ran::failed) return result;
     drawn[k] = ran == Ran::image;
     if (ran != Ran::refused) continue;
@@ -290,6 +316,7 @@ BackendRun CommandBackend::render_scene(const Scene& scene, const std::string& d
   }
   result.message = std::to_string(plan.size()) + " run(s) of " + spec_.name + " in " +
                    format_number(std::round(result.seconds * 1000.0) / 1000.0) + " s";
+  if (strays > 0) result.message += " (" + std::to_string(strays) + " stray process(es) killed after it)";
   return result;
 }
 

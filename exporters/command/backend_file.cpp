@@ -43,6 +43,16 @@ void check_placeholders(const std::string& arg, const std::string& pointer, Prob
   }
 }
 
+// An argument after the program that names a file next to the backend file, as
+// "my_renderer.py" in ["python3", "my_renderer.py", "{scene}"]: the run's working
+// directory is a scratch folder, where the bare name would not be found. Options
+// ("-x"), placeholders and absolute paths are left alone.
+bool names_file_beside(const fs::path& folder, const std::string& arg, std::size_t index) {
+  if (index == 0 || arg.empty() || arg[0] == '-' || arg[0] == '/' || arg.find('{') != std::string::npos) return false;
+  std::error_code ec;
+  return fs::is_regular_file(folder / arg, ec);
+}
+
 void read_command(ObjectReader& top, const fs::path& folder, CommandSpec& spec, Problems& p) {
   const Json* v = top.required("command");
   if (!v) return;
@@ -55,8 +65,24 @@ void read_command(ObjectReader& top, const fs::path& folder, CommandSpec& spec, 
     check_placeholders(*arg, child(at, i), p);
     const bool path_like = (i == 0 && arg->find('/') != std::string::npos) || arg->rfind("./", 0) == 0 ||
                            arg->rfind("../", 0) == 0;
-    spec.command.push_back(path_like ? beside(folder, *arg) : *arg);
+    spec.command.push_back(path_like || names_file_beside(folder, *arg, i) ? beside(folder, *arg) : *arg);
   }
+}
+
+// "limits": each key optional, in MiB, seconds or counts.
+void read_limits(ObjectReader& top, ProcessLimits& limits, Problems& p) {
+  const Json* v = top.optional("limits");
+  if (!v) return;
+  with_object(*v, top.at("limits"), p, [&](ObjectReader& obj) {
+    int memory_mib = static_cast<int>(limits.memory_bytes >> 20), file_mib = static_cast<int>(limits.file_bytes >> 20);
+    read_optional(obj, "memory_mib", memory_mib, p, int_in(16, 1 << 20));
+    read_optional(obj, "cpu_s", limits.cpu_seconds, p, number_in(positive));
+    read_optional(obj, "file_mib", file_mib, p, int_in(1, 1 << 20));
+    read_optional(obj, "processes", limits.processes, p, int_in(1, 65536));
+    read_optional(obj, "open_files", limits.open_files, p, int_in(16, 1 << 20));
+    limits.memory_bytes = static_cast<std::uint64_t>(memory_mib) << 20;
+    limits.file_bytes = static_cast<std::uint64_t>(file_mib) << 20;
+  });
 }
 
 void read_outside_command(ObjectReader& top, const fs::path& folder, CommandSpec& spec, Problems& p) {
@@ -84,6 +110,8 @@ void read_outside_command(ObjectReader& top, const fs::path& folder, CommandSpec
       read_required(obj, "sides", spec.tessellation.sides, p, int_in(3, 4096));
     });
   read_optional(top, "timeout_s", spec.timeout_seconds, p, number_in(positive));
+  read_limits(top, spec.limits, p);
+  read_optional(top, "sandbox", spec.sandbox, p, bool_reader);
 }
 
 void read_shaders(ObjectReader& top, const fs::path& folder, CommandSpec& spec, Problems& p) {
@@ -104,6 +132,16 @@ void read_shaders(ObjectReader& top, const fs::path& folder, CommandSpec& spec, 
 }
 
 }  // namespace
+
+ProcessLimits default_command_limits() {
+  ProcessLimits l;
+  l.memory_bytes = std::uint64_t{2} << 30;  // a 4K float render with room to spare
+  l.cpu_seconds = 600.0;
+  l.file_bytes = std::uint64_t{1} << 30;
+  l.processes = 256;
+  l.open_files = 1024;
+  return l;
+}
 
 const std::vector<std::string>& command_placeholders() {
   static const std::vector<std::string> names = {"{scene}", "{mesh}", "{out}", "{width}", "{height}", "{name}"};

@@ -52,7 +52,7 @@ void write_manifest(const std::string& path, const std::vector<Entry>& entries, 
 
 RunOutcome outcome_from_name(const std::string& name) {
   for (RunOutcome o : {RunOutcome::ok, RunOutcome::renderer_missing, RunOutcome::timeout, RunOutcome::crash,
-                       RunOutcome::no_output, RunOutcome::bad_output, RunOutcome::invalid_input})
+                       RunOutcome::no_output, RunOutcome::bad_output, RunOutcome::invalid_input, RunOutcome::limit})
     if (name == to_string(o)) return o;
   return RunOutcome::bad_output;
 }
@@ -101,7 +101,7 @@ GlJobRun lost_job(const ProcessResult& p, const std::string& log_path, double li
     run.message = "adsx-gl exited with status " + std::to_string(p.exit_status) + " without finishing the job" +
                   (cause.empty() ? "" : ": " + cause);
   }
-  run.message += " (log " + log_path + ")";
+  run.message += " (log " + log_path + ")" + p.strays_note();
   return run;
 }
 

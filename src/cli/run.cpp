@@ -1,5 +1,5 @@
 // adsx run --backend BACKEND SCENE -o OUT.exr [--timeout S] [--threads N] [--shaders VERT FRAG]
-// [--reference]: renders one scene with one backend of the registry into the canonical
+// [--reference] [--sandbox]: renders one scene with one backend of the registry into the canonical
 // image (docs/exporters.md), and writes OUT.exr.json next to it (backend, version,
 // outcome, the terms rendered). Prints "<scene>: <backend>: <outcome>: <message>", then one line per term the backend
 // cannot express, with why. Exit 0 when some term was rendered; 3 when no term of the
@@ -41,6 +41,7 @@ struct RunVerbOptions {
   std::vector<std::string> shaders;  // VERT FRAG: a user's GLSL (the opengl backend)
   bool with_reference = false;       // also write OUT.reference.exr
   std::string diagnose;              // with --reference: compare under these tolerances, diagnose a failure
+  bool sandbox = false;              // a backend file's renderer under bubblewrap
   ExrCompression compression = ExrCompression::rle;  // of the canonical EXRs written
 };
 
@@ -95,6 +96,12 @@ int run(const RunVerbOptions& opt) {
   BackendSettings settings;
   settings.timeout_seconds = opt.timeout_seconds;
   settings.threads = opt.threads;
+  settings.sandbox = opt.sandbox;
+  // The output folder: where --reference writes and earlier runs left their images.
+  // (absolute first: "out.exr" has an empty parent, which absolute() refuses)
+  if (!opt.output.empty() || !opt.out_dir.empty())
+    settings.sandbox_hidden.push_back(opt.out_dir.empty() ? std::filesystem::absolute(opt.output).parent_path().string()
+                                                          : std::filesystem::absolute(opt.out_dir).string());
   if (!opt.shaders.empty()) {
     if (opt.shaders.size() != 2) throw InputError("--shaders: expected VERT FRAG, two files");
     for (const std::string& f : opt.shaders)
@@ -178,6 +185,8 @@ void setup_run(CLI::App& app, int& result) {
                                    "With --reference: compare under these tolerances (a preset or a file) and, when "
                                    "the image fails, say which catalogued mistake explains it (docs/mistakes.md)");
   diagnose->needs(sub->get_option("--reference"));
+  sub->add_flag("--sandbox", opt->sandbox,
+                "Run a backend file's renderer under bubblewrap: no network, only its own folders and scratch directory (docs/security.md)");
   sub->callback([opt, &result] { result = run(*opt); });
 }
 

@@ -101,7 +101,7 @@ enum class UnitStatus {
   compared,          // the backend rendered and the images were compared
   not_expressible,   // the backend said it cannot render the scene exactly
   renderer_missing,  // the executable was not found
-  run_failed,        // timeout, crash, no output, bad output, or an exception
+  run_failed,        // timeout, crash, no output, bad output, limit, or an exception
 };
 const char* unit_status_name(UnitStatus status);
 
@@ -140,7 +140,9 @@ void judge_unit(UnitResult& unit, bool require_renderers);
 
 // The suite's backends: each spec created through the registry with one thread, as the
 // suite runs units side by side. Throws InputError for an unknown spec.
-std::vector<std::shared_ptr<const Backend>> suite_backends(const std::vector<std::string>& specs);
+// `base`: --sandbox and the folders a sandboxed renderer must not see.
+std::vector<std::shared_ptr<const Backend>> suite_backends(const std::vector<std::string>& specs,
+                                                           const BackendSettings& base = {});
 // Every registered backend, as suite_backends.
 std::vector<std::string> all_backend_specs();
 
