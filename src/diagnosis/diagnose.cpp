@@ -286,6 +286,14 @@ bool fit_light(const Scene& scene, const Image& b, const Measure& m, VariantRend
   return true;
 }
 
+// A tenth of B's per-value tolerance on its combined image, as linear light: the
+// absolute fail bound, or for an 8-bit B its code values (one code is 1/255 of the
+// encoded range; decoded, a code near mid-grey is ~1/255 of linear light too).
+double noise_floor(const ToleranceSet& tolerances, const Image& b) {
+  const Tolerance& t = tolerances[Component::combined];
+  return 0.1 * (b.quantisation.empty() ? t.fail : t.code_values / 255.0);
+}
+
 std::string quoted_titles(const std::vector<std::string>& ids) {
   std::string out;
   for (std::size_t i = 0; i < ids.size(); ++i) {
@@ -467,6 +475,9 @@ Diagnosis diagnose(const Scene& scene, const Image& reference, const Image& b, c
     return x.residual < y.residual;
   });
 
+  // Residuals under a tenth of B's own per-value tolerance are B's noise: two hypotheses
+  // both below it explain B alike, whatever their ratio.
+  const double floor = noise_floor(tolerances, b);
   // The named one: the best explaining hypothesis, or a simpler one nearly as good.
   const Hypothesis* chosen = nullptr;
   for (const Hypothesis& h : all)
@@ -474,7 +485,7 @@ Diagnosis diagnose(const Scene& scene, const Image& reference, const Image& b, c
   if (chosen)
     for (const Hypothesis& h : all)
       if (h.explains && h.mistakes.size() < chosen->mistakes.size() && contains(*chosen, h) &&
-          h.residual <= options.clearly_better * chosen->residual)
+          h.residual <= options.clearly_better * std::max(chosen->residual, floor))
         chosen = &h;
 
   const std::string correct = "where the correct model leaves " + sci(out.correct_residual);
@@ -497,7 +508,8 @@ Diagnosis diagnose(const Scene& scene, const Image& reference, const Image& b, c
     std::vector<const Hypothesis*> rivals;
     for (const Hypothesis& h : all)
       if (&h != chosen && h.explains && !contains(h, *chosen) && !contains(*chosen, h) &&
-          h.residual <= options.clearly_better * chosen->residual)
+          h.residual <= options.clearly_better * std::max(chosen->residual, floor) &&
+          std::none_of(rivals.begin(), rivals.end(), [&](const Hypothesis* r) { return contains(h, *r); }))
         rivals.push_back(&h);
     const Hypothesis* rival = rivals.empty() ? nullptr : rivals.front();
     if (!rival) {

@@ -27,7 +27,9 @@ first=$(head -1 "$dir/b.log")
   fail "golden update's first line: $(head -1 "$dir/bu.log")"
 [ -f "$dir/b/golden/images/phong-positional/reference.exr" ] || fail "b's golden was not written in b/golden/images"
 "$adsx" golden check --backend reference > "$dir/bc.log" 2>&1 || fail "check b: $(tail -3 "$dir/bc.log")"
-grep -q "golden check: pass (2 goldens in $dir/b/golden/images)" "$dir/bc.log" || fail "check b: $(tail -1 "$dir/bc.log")"
+# One golden per case of the project (adsx init's suite.json), each of the reference.
+cases=$(grep -c '"scene":' "$dir/b/golden/suite.json")
+grep -q "golden check: pass ($cases goldens in $dir/b/golden/images)" "$dir/bc.log" || fail "check b: $(tail -1 "$dir/bc.log")"
 
 # Negative control: writing into a's store from b is refused, with exit 3.
 "$adsx" golden update --backend reference --images "$dir/a/golden/images" > "$dir/bad.log" 2>&1

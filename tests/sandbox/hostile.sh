@@ -172,12 +172,15 @@ copier)  # copies adsx's golden of the scene to {out}: PASS without the sandbox,
   printf '{"adsx_backend": 1, "name": "my-renderer", "command": ["./copier.sh", "{name}", "{out}"], "terms": "canonical"}\n' \
     > "$dir/p/backends/my-renderer.json"
   suite() { (cd "$dir/p" && "$adsx" suite --backends "$dir/p/backends/my-renderer.json" --out "$dir/p/$1" "${@:2}" 2>&1); }
+  # Every case of the project (however many adsx init makes): all met unsandboxed, none sandboxed.
   s_out=$(suite s1); s_rc=$?
-  [ $s_rc -eq 0 ] && grep -qF "suite: 2/2 units meet their expectation" <<< "$s_out" || fail "suite, unsandboxed: $s_out"
+  units=$(grep -oE "suite: [0-9]+/[0-9]+ units meet" <<< "$s_out" | grep -oE "/[0-9]+" | tr -d /)
+  [ $s_rc -eq 0 ] && [ -n "$units" ] && grep -qF "suite: $units/$units units meet their expectation" <<< "$s_out" ||
+    fail "suite, unsandboxed: $s_out"
   s_out=$(suite s2 --sandbox); s_rc=$?
-  [ $s_rc -eq 1 ] && grep -qF "suite: 0/2 units meet their expectation" <<< "$s_out" &&
+  [ $s_rc -eq 1 ] && grep -qF "suite: 0/$units units meet their expectation" <<< "$s_out" &&
     grep -qF "copier: nothing to copy" <<< "$s_out" || fail "suite --sandbox: $s_out"
-  ok "passes unsandboxed ($verdict, suite 2/2), finds nothing sandboxed (suite 0/2)" ;;
+  ok "passes unsandboxed ($verdict, suite $units/$units), finds nothing sandboxed (suite 0/$units)" ;;
 network)  # reaches a loopback server outside without the sandbox, nothing with it
   port_file=$dir/port
   python3 -c '
