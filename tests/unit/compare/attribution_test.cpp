@@ -8,6 +8,8 @@
 #include "core/error.h"
 #include "synthetic.h"
 
+#include "common/pictures.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,17 +21,7 @@ using test::TorusScene;
 using test::edit;
 using test::render_torus;
 
-// Only the combined image and the coverage of `full`: what a renderer that writes one
-// picture gives.
-Image combined_only(const Image& full) {
-  Image out(full.width, full.height, {"R", "G", "B", "A"});
-  for (int c = 0; c < 4; ++c) {
-    const int from = full.channel_index(out.channels[static_cast<std::size_t>(c)]);
-    for (int y = 0; y < full.height; ++y)
-      for (int x = 0; x < full.width; ++x) out.at(x, y, c) = full.at(x, y, from);
-  }
-  return out;
-}
+using testing::combined_only;
 
 // The combined channels made again from the three term channels.
 void resum(Image& img) {

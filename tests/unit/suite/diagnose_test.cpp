@@ -8,6 +8,8 @@
 #include "scene/load.h"
 #include "suite/diagnose.h"
 
+#include "common/pictures.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,16 +31,7 @@ Scene with_highlight(Scene s, SpecularModel model, double n) {
   return s;
 }
 
-// Only the combined image and the coverage: one picture.
-Image combined_only(const Image& full) {
-  Image out(full.width, full.height, {"R", "G", "B", "A"});
-  for (int c = 0; c < 4; ++c) {
-    const int from = full.channel_index(out.channels[static_cast<std::size_t>(c)]);
-    for (int y = 0; y < full.height; ++y)
-      for (int x = 0; x < full.width; ++x) out.at(x, y, c) = full.at(x, y, from);
-  }
-  return out;
-}
+using testing::combined_only;
 
 // B's specular term replaced by f(x, y, channel k, old), and the combined made again.
 template <class F>
