@@ -18,6 +18,16 @@
 namespace adsx {
 namespace {
 
+// A comparison record of the reference against backend `b` on `scene`, for its table.
+ComparisonRecord record_of(const std::string& scene, const std::string& b, const ComparisonResult& result) {
+  ComparisonRecord r;
+  r.scene = scene;
+  r.backend_a = "reference";
+  r.backend_b = b;
+  r.result = result;
+  return r;
+}
+
 const std::string source = ADSX_SOURCE_DIR;
 
 // The suite's tolerance sets (golden/suite.json gives every number's reason).
@@ -65,7 +75,7 @@ Judged judge(const std::string& backend_file, const std::string& scene_name, boo
     const HighlightCheck h = check_highlight(compared, reference, run.image, j.result.attribution);
     if (h.present) j.result.notes.push_back(h.line);
   }
-  j.table = format_table({scene_name, "reference", b->name(), "", "", "", j.result, {}});
+  j.table = format_table(record_of(scene_name, b->name(), j.result));
   return j;
 }
 
@@ -148,7 +158,7 @@ TEST(ExampleTracer, RefusesShadowsAsNotExpressible) {
   CompareOptions o;
   o.components = {C::ambient, C::coverage};
   const ComparisonResult r = compare_images(reference, run.image, float_set(), o);
-  EXPECT_NE(r.verdict, Verdict::fail) << format_table({"interlocked-shadows", "reference", b->name(), "", "", "", r, {}});
+  EXPECT_NE(r.verdict, Verdict::fail) << format_table(record_of("interlocked-shadows", b->name(), r));
   const std::unique_ptr<Backend> whole = create_backend(tracer_file("tracer-shadows-whole", "", "png", false));
   const BackendRun refused = whole->render({scene}, adsx::testing::fresh_dir("run-tracer-shadows-whole")).at(0);
   EXPECT_EQ(refused.outcome, RunOutcome::not_expressible) << refused.message;

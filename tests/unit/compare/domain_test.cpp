@@ -10,6 +10,15 @@
 namespace adsx {
 namespace {
 
+// The comparison as a record for its table.
+ComparisonRecord record_of(const ComparisonResult& r) {
+  ComparisonRecord record;
+  record.backend_a = "ref";
+  record.backend_b = "png";
+  record.result = r;
+  return record;
+}
+
 // `image` as an 8-bit writer would store it and OpenImageIO read it back: code/255.
 Image stored_8bit(const Image& image, bool srgb) {
   Image out = image;
@@ -30,7 +39,7 @@ TEST(Domain, AnExact8BitImagePassesInCodeValuesAndSaysSo) {
   for (bool srgb : {true, false}) {
     const Image png = stored_8bit(ref, srgb);
     const ComparisonResult r = compare_images(ref, png, tolerance_preset("float"));
-    EXPECT_EQ(r.verdict, Verdict::pass) << format_table({"", "ref", "png", "", "", "", r, {}});
+    EXPECT_EQ(r.verdict, Verdict::pass) << format_table(record_of(r));
     EXPECT_EQ(r.domain, srgb ? "srgb8" : "linear8");
     ASSERT_EQ(r.notes.size(), 1u);
     EXPECT_NE(r.notes[0].find(srgb ? "sRGB 8-bit code values" : "linear 8-bit code values"), std::string::npos);

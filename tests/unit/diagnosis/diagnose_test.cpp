@@ -64,12 +64,15 @@ TEST(Diagnose, EveryEntryIsNamedAndNoOtherIs) {
         continue;
       }
       EXPECT_NE(d.outcome, DiagnosisOutcome::named) << m.id << " on " << scene.name << " named as: " << d.line;
-      if (d.outcome == DiagnosisOutcome::ambiguous)
+      if (d.outcome == DiagnosisOutcome::ambiguous) {
         EXPECT_NE(d.line.find(m.title), std::string::npos) << m.id << " on " << scene.name << ": " << d.line;
-      else
+      } else {
         ADD_FAILURE() << m.id << " on " << scene.name << " unexplained: " << d.line;
+      }
     }
-    if (std::string(m.id) != "gamma-never") EXPECT_GT(seen[m.id], 0) << m.id << " is visible on no golden scene";
+    if (std::string(m.id) != "gamma-never") {
+      EXPECT_GT(seen[m.id], 0) << m.id << " is visible on no golden scene";
+    }
   }
   EXPECT_GE(named, 0.9 * pairs) << named << " of " << pairs << " named outright";
 }

@@ -25,9 +25,9 @@ UnitResult compared(const std::vector<std::pair<Component, Verdict>>& verdicts, 
 }
 
 Expectation pass() { return {}; }
-Expectation not_expressible() { return {ExpectedKind::not_expressible, "why", {}, {}}; }
+Expectation not_expressible() { return {ExpectedKind::not_expressible, "why", {}, {}, {}}; }
 Expectation known(std::vector<Component> components) {
-  return {ExpectedKind::known_disagreement, "explained", std::move(components), {}};
+  return {ExpectedKind::known_disagreement, "explained", std::move(components), {}, {}};
 }
 
 bool meets(UnitResult unit, bool require = false) {

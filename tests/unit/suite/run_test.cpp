@@ -109,7 +109,7 @@ TEST_F(SuiteRun, MovedLightFailsOnDiffuseAndCombinedOnly) {
   const SuiteResult known = run_suite(
       {make_case("control", {backend("reference",
                                      {ExpectedKind::known_disagreement, "light moved on purpose",
-                                      {Component::diffuse, Component::combined}, {}})})},
+                                      {Component::diffuse, Component::combined}, {}, {}})})},
       o);
   EXPECT_TRUE(known.units.at(0).meets) << known.units.at(0).judgement;
 }
@@ -180,7 +180,7 @@ TEST_F(SuiteRun, AnOutsideRendererThatRefusesIsNotExpressible) {
                       << R"(/tests/unit/command/data/refusing_renderer.py", "refuse", "{scene}", "{out}"],
                            "output": "pfm", "timeout_s": 20 })";
   const std::vector<SuiteCase> cases = {
-      make_case("expected", {backend("refuses", {ExpectedKind::not_expressible, "it has no spot lights", {}, {}})}),
+      make_case("expected", {backend("refuses", {ExpectedKind::not_expressible, "it has no spot lights", {}, {}, {}})}),
       make_case("unexpected", {backend("refuses")})};
   const SuiteResult result = run_suite(cases, options({file}));
   ASSERT_EQ(result.units.size(), 2u);
