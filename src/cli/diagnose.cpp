@@ -102,7 +102,8 @@ void print_table(const TableArgs& args) {
       renders[m][s] = renderers[s]->render({&all[m]});
       const double change = mean_abs_difference(references[s], renders[m][s]);
       // An 8-bit writer's mistake is seen in an 8-bit picture, judged in code values.
-      const bool picture = args.eight_bit || std::string(all[m].id) == "gamma-never";
+      // A mistake that a float render cannot show is judged as the 8-bit picture it is.
+      const bool picture = args.eight_bit || (all[m].not_shown_by && all[m].not_shown_by(renders[m][s]));
       DiagnoseOptions options;
       if (picture && !args.eight_bit) options.components = {Component::combined, Component::coverage};
       const Diagnosis d =

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/own_files.h"
+#include "compare/compare.h"
 #include "image/components.h"
 #include "image/image.h"
 
@@ -87,14 +88,9 @@ void setup_completion(CLI::App& app, int& result);
 // coverage when it has A); `absent`, when given, gets the names of those B lacks.
 inline std::vector<Component> components_to_compare(const std::vector<std::string>& names, const Image& b,
                                                     std::vector<std::string>* absent = nullptr) {
+  if (names.empty()) return components_in(b, absent);
   std::vector<Component> out;
   for (const std::string& c : names) out.push_back(component_from_name(c, "--component"));
-  if (!names.empty()) return out;
-  for (Component c : all_components()) {
-    const std::string& first = component_channels(c).front();
-    if (c == Component::coverage ? b.has_channel("A") : b.has_channel(first)) out.push_back(c);
-    else if (absent) absent->push_back(component_name(c));
-  }
   return out;
 }
 

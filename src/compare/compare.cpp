@@ -527,6 +527,16 @@ GeometryResult measure_geometry(const Image& a, const Image& b, const GeometryTo
 
 }  // namespace
 
+std::vector<Component> components_in(const Image& b, std::vector<std::string>* absent) {
+  std::vector<Component> out;
+  for (Component c : all_components()) {
+    const std::string& first = component_channels(c).front();
+    if (c == Component::coverage ? b.has_channel("A") : b.has_channel(first)) out.push_back(c);
+    else if (absent) absent->push_back(component_name(c));
+  }
+  return out;
+}
+
 void validate_inputs(const Image& a, const Image& b, const CompareOptions& options) {
   if (a.width <= 0 || a.height <= 0) throw InputError(options.name_a + ": image has no pixels");
   if (b.width <= 0 || b.height <= 0) throw InputError(options.name_b + ": image has no pixels");

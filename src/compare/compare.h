@@ -140,6 +140,10 @@ struct ComparisonResult {
   const ComponentResult* find(Component component) const;
 };
 
+// The components B has, as compare judges them by default: each whose channels B holds
+// (coverage when it has A); `absent`, when given, gets the names of the others.
+std::vector<Component> components_in(const Image& b, std::vector<std::string>* absent = nullptr);
+
 // Throws InputError (one line) unless the images can be compared (see top of file).
 void validate_inputs(const Image& a, const Image& b, const CompareOptions& options = {});
 

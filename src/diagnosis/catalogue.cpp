@@ -217,7 +217,10 @@ const std::vector<Mistake>& catalogue() {
        transform<Plan::Transform::gamma_twice>},
       {"gamma-never", "no sRGB encoding (linear values written to an 8-bit image)",
        "too dark, with a harsh falloff", "any scene; a long diffuse ramp shows it best", F::image_transform, always,
-       transform<Plan::Transform::gamma_never>},
+       transform<Plan::Transform::gamma_never>,
+       [](const Image& b) -> const char* {
+         return b.quantisation.empty() ? "B holds float values, which a correct writer does not encode" : nullptr;
+       }},
       {"specular-not-gated", "specular not gated on N·L > 0",
        "highlights on the unlit side, shining through the object", "a light behind or grazing the torus",
        F::model_switch, needs_specular, switch_on<&Plan::specular_not_gated>},
@@ -319,7 +322,8 @@ const std::vector<Mistake>& catalogue() {
        F::model_switch, needs_lights, switch_on<&Plan::one_sided>},
       {"alpha-premultiplied", "colour premultiplied by coverage in a straight-alpha image",
        "dark fringes at silhouettes, the interior exact", "any anti-aliased silhouette", F::image_transform, always,
-       transform<Plan::Transform::alpha_premultiplied>},
+       transform<Plan::Transform::alpha_premultiplied>,
+       [](const Image& b) -> const char* { return b.has_channel("A") ? nullptr : "B has no alpha"; }},
   };
   return entries;
 }

@@ -13,6 +13,7 @@
 //   image transform the reference's image transformed (sRGB twice or never, alpha).
 // The catalogue is static data; nothing here renders.
 
+#include "image/image.h"
 #include "scene/scene.h"
 
 #include <string>
@@ -62,6 +63,9 @@ struct Mistake {
   std::string (*not_applicable)(const Scene& scene);
   // Adds the mistake to the plan; false when it conflicts with what the plan holds.
   bool (*apply)(MistakePlan& plan);
+  // A mistake only some images can show (sRGB never applied: an 8-bit file): nullptr
+  // when B can show it, else why not. Unset: any image.
+  const char* (*not_shown_by)(const Image& b) = nullptr;
 };
 
 // Every entry, in the order of docs/mistakes.md.

@@ -27,6 +27,9 @@ const char* rgb[3] = {"R", "G", "B"};
 std::string sci(double v) { return format_double("%.1e", v); }
 std::string fixed2(double v) { return format_double("%.2f", v); }
 
+// Each hypothesis's residual per component (by Component; -1 where not measured).
+using Parts = std::map<std::string, std::array<double, 5>>;
+
 // What the residual of a hypothesis is measured on: B's channels of the judged
 // components, over the interior pixels, as linear light.
 class Measure {
@@ -335,149 +338,70 @@ std::string telling_scene(const Hypothesis& x, const Hypothesis& y, const Diagno
   return best_difference > 1e-3 ? best : "";
 }
 
-}  // namespace
-
-Diagnosis diagnose(const Scene& scene, const Image& reference, const Image& b, const ToleranceSet& tolerances,
-                   const DiagnoseOptions& options) {
-  const Clock::time_point start = Clock::now();
-  CompareOptions checked;
-  checked.components = options.components;
-  checked.name_a = "the reference";
-  validate_inputs(reference, b, checked);  // the same size, the channels, finite values
-  if (scene.image.width != reference.width || scene.image.height != reference.height)
-    throw InputError("the scene " + scene.name + " renders " + std::to_string(scene.image.width) + "x" +
-                     std::to_string(scene.image.height) + ", but the reference is " + std::to_string(reference.width) +
-                     "x" + std::to_string(reference.height));
-  Diagnosis out;
-  const Measure measure(reference, b, options.components);
-  out.correct_residual = measure.residual(reference);
-  if (passes(reference, b, tolerances, options.components, nullptr)) {
-    out.line = "diagnosis: B matches the reference";
-    out.seconds = seconds_since(start);
-    return out;
-  }
-  std::vector<Hypothesis> singles, descriptive;
-  std::map<std::string, std::array<double, 5>> parts;  // each single entry's residual per component
-  // A hypothesis that leaves more than half of the correct model's residual explains too
-  // little of B to be named: it is not compared (the comparison is most of the cost).
-  const auto judge = [&](Hypothesis h, const Image& image) {
-    h.residual = measure.residual(image, &parts[h.id]);
-    if (h.residual > 0.5 * out.correct_residual) h.failing = "leaves more than half of the correct model's residual";
-    else h.explains = passes(image, b, tolerances, options.components, &h.failing);
-    return h;
-  };
-
+// The term gains with the fewest terms off 1 that explain B as well as the full fit
+// (within 10 %): an 8-bit B fits ambient ×0.99 from its rounding alone. False when
+// none can be fitted or every gain is 1.
+bool simplest_gains(const Image& reference, const Image& b, const Measure& m, double simplest[3]) {
   double gain[3];
-  if (fit_gains(reference, b, measure, gain)) {
-    // The fewest terms off 1 that explain B as well as the full fit (within 10 %): an
-    // 8-bit B fits ambient ×0.99 from its rounding alone.
-    const double full = measure.residual(gained(reference, gain));
-    double simplest[3] = {1.0, 1.0, 1.0};
-    int fewest = 4;
-    for (int mask = 0; mask < 8; ++mask) {
-      double g[3];
-      int off = 0;
-      for (int t = 0; t < 3; ++t) {
-        g[t] = (mask >> t & 1) ? gain[t] : 1.0;
-        off += mask >> t & 1;
-      }
-      if (off < fewest && measure.residual(gained(reference, g)) <= 1.1 * full + 1e-12) {
-        fewest = off;
-        std::copy(g, g + 3, simplest);
-      }
+  if (!fit_gains(reference, b, m, gain)) return false;
+  const double full = m.residual(gained(reference, gain));
+  int fewest = 4;
+  for (int mask = 0; mask < 8; ++mask) {
+    double g[3];
+    int off = 0;
+    for (int t = 0; t < 3; ++t) {
+      g[t] = (mask >> t & 1) ? gain[t] : 1.0;
+      off += mask >> t & 1;
     }
-    if (!gains_title(simplest).empty()) {
-      Hypothesis h{"gains", gains_title(simplest), {}, 0, false, "", {simplest[0], simplest[1], simplest[2]}};
-      singles.push_back(judge(h, gained(reference, simplest)));
+    if (off < fewest && m.residual(gained(reference, g)) <= 1.1 * full + 1e-12) {
+      fewest = off;
+      std::copy(g, g + 3, simplest);
     }
   }
+  return fewest < 4 && !gains_title(simplest).empty();
+}
 
-  VariantRenderer renderer(scene);
-  std::vector<const Mistake*> visible;
-  for (const Mistake& m : mistake_catalogue()) {
-    std::string why = m.not_applicable(scene);
-    const std::string id = m.id;
-    if (why.empty() && id == "gamma-never" && b.quantisation.empty())
-      why = "B holds float values, which a correct writer does not encode";
-    if (why.empty() && id == "alpha-premultiplied" && !b.has_channel("A")) why = "B has no alpha";
-    if (!why.empty()) {
-      out.not_applicable.push_back(id + ": " + why);
-      continue;
-    }
-    const Image image = renderer.render({&m});
-    if (passes(reference, image, tolerances, options.components, nullptr)) {
-      out.invisible.push_back(id);
-      continue;
-    }
-    singles.push_back(judge({id, m.title, {id}, 0, false, ""}, image));
-    visible.push_back(&m);
-  }
-
-  // Pairs of the entries that explain one component best: two mistakes at once often
-  // each spoil a term of their own (the highlight's form, the diffuse falloff), so each
-  // is best on its term and neither on the whole.
-  std::array<double, 5> correct_parts{};
-  measure.residual(reference, &correct_parts);
+// The entries pairs are made of. Two mistakes at once often each spoil a term of their
+// own (the highlight's form, the diffuse falloff), so each is best on its term and
+// neither on the whole: per component, up to n/2 entries that halve its error; then the
+// n best overall (a combined-only B has one component).
+std::vector<const Mistake*> pair_candidates(const std::vector<const Mistake*>& visible,
+                                            const std::vector<Hypothesis>& singles, const Parts& parts,
+                                            const std::array<double, 5>& correct_parts, int n) {
   std::vector<const Mistake*> best;
-  const auto add_best = [&](std::vector<const Mistake*> order, int component) {
-    std::stable_sort(order.begin(), order.end(), [&](const Mistake* x, const Mistake* y) {
-      return parts[x->id][component] < parts[y->id][component];
-    });
-    int taken = 0;
-    for (const Mistake* m : order) {
-      // Only entries that explain at least half of this component's error.
-      if (taken >= options.pair_candidates / 2 || !(parts[m->id][component] < 0.5 * correct_parts[component])) break;
-      if (std::find(best.begin(), best.end(), m) == best.end()) best.push_back(m);
-      ++taken;
-    }
+  const auto add = [&](const Mistake* m) {
+    if (std::find(best.begin(), best.end(), m) == best.end()) best.push_back(m);
   };
-  for (int c = 0; c < 5; ++c)
-    if (correct_parts[c] > 0.0) add_best(visible, c);
-  // The overall order too (a combined-only B has one component).
+  for (int c = 0; c < 5; ++c) {
+    if (!(correct_parts[c] > 0.0)) continue;
+    std::vector<const Mistake*> order = visible;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](const Mistake* x, const Mistake* y) { return parts.at(x->id)[c] < parts.at(y->id)[c]; });
+    for (int i = 0; i < n / 2 && i < static_cast<int>(order.size()); ++i)
+      if (parts.at(order[i]->id)[c] < 0.5 * correct_parts[c]) add(order[i]);
+  }
+  const auto residual = [&](const Mistake* m) {
+    return std::find_if(singles.begin(), singles.end(), [&](const Hypothesis& h) { return h.id == m->id; })->residual;
+  };
   std::vector<const Mistake*> overall = visible;
-  std::stable_sort(overall.begin(), overall.end(), [&](const Mistake* x, const Mistake* y) {
-    const auto rx = std::find_if(singles.begin(), singles.end(), [&](const Hypothesis& h) { return h.id == x->id; });
-    const auto ry = std::find_if(singles.begin(), singles.end(), [&](const Hypothesis& h) { return h.id == y->id; });
-    return rx->residual < ry->residual;
-  });
-  for (int i = 0; i < options.pair_candidates && i < static_cast<int>(overall.size()); ++i)
-    if (std::find(best.begin(), best.end(), overall[i]) == best.end()) best.push_back(overall[i]);
-  std::vector<Hypothesis> pairs;
-  for (std::size_t i = 0; i < best.size(); ++i)
-    for (std::size_t j = i + 1; j < best.size(); ++j) {
-      MistakePlan plan;
-      try {
-        plan = plan_mistakes(scene, {best[i], best[j]});
-      } catch (const std::exception&) {
-        continue;  // the two change the same thing
-      }
-      const std::string id = std::string(best[i]->id) + "+" + best[j]->id;
-      pairs.push_back(judge({id, std::string(best[i]->title) + " and " + best[j]->title, {best[i]->id, best[j]->id},
-                             0, false, ""},
-                            renderer.render(plan)));
-    }
+  std::stable_sort(overall.begin(), overall.end(),
+                   [&](const Mistake* x, const Mistake* y) { return residual(x) < residual(y); });
+  for (int i = 0; i < n && i < static_cast<int>(overall.size()); ++i) add(overall[i]);
+  return best;
+}
 
-  double k = 1.0, gamma = 1.0;
-  if (fit_tone_curve(reference, b, measure, k, gamma) && (std::fabs(gamma - 1.0) > 0.02 || std::fabs(k - 1.0) > 0.02))
-    descriptive.push_back(judge({"tone curve", "B ≈ " + fixed2(k) + "·A^" + fixed2(gamma) + " on every channel", {}, 0,
-                                 false, ""},
-                                toned(reference, k, gamma)));
-
-  MistakePlan light_plan;
-  std::string light_title;
-  if (fit_light(scene, b, measure, renderer, light_plan, light_title))
-    descriptive.push_back(judge({"light fit", light_title, {}, 0, false, ""}, renderer.render(light_plan)));
-
-  std::vector<Hypothesis> all = singles;
-  all.insert(all.end(), pairs.begin(), pairs.end());
+// Names the hypothesis that explains B, or says that several do or that none does
+// (diagnose.h has the rule), and ranks `all` for the report: the chosen one first,
+// then the rest, then the descriptive fits. Residuals under `floor` (a tenth of B's own
+// per-value tolerance: its noise) count as `floor`, so two hypotheses that both leave
+// only noise explain B alike, whatever their ratio.
+void decide(std::vector<Hypothesis> all, const std::vector<Hypothesis>& descriptive, double floor,
+            const DiagnoseOptions& options, Diagnosis& out) {
   std::stable_sort(all.begin(), all.end(), [](const Hypothesis& x, const Hypothesis& y) {
     if (x.explains != y.explains) return x.explains;
     return x.residual < y.residual;
   });
 
-  // Residuals under a tenth of B's own per-value tolerance are B's noise: two hypotheses
-  // both below it explain B alike, whatever their ratio.
-  const double floor = noise_floor(tolerances, b);
   // The named one: the best explaining hypothesis, or a simpler one nearly as good.
   const Hypothesis* chosen = nullptr;
   for (const Hypothesis& h : all)
@@ -540,6 +464,99 @@ Diagnosis diagnose(const Scene& scene, const Image& reference, const Image& b, c
   }
   all.insert(all.end(), descriptive.begin(), descriptive.end());
   out.ranked = std::move(all);
+}
+
+}  // namespace
+
+Diagnosis diagnose(const Scene& scene, const Image& reference, const Image& b, const ToleranceSet& tolerances,
+                   const DiagnoseOptions& options) {
+  const Clock::time_point start = Clock::now();
+  CompareOptions checked;
+  checked.components = options.components;
+  checked.name_a = "the reference";
+  validate_inputs(reference, b, checked);  // the same size, the channels, finite values
+  if (scene.image.width != reference.width || scene.image.height != reference.height)
+    throw InputError("the scene " + scene.name + " renders " + std::to_string(scene.image.width) + "x" +
+                     std::to_string(scene.image.height) + ", but the reference is " + std::to_string(reference.width) +
+                     "x" + std::to_string(reference.height));
+  Diagnosis out;
+  const Measure measure(reference, b, options.components);
+  out.correct_residual = measure.residual(reference);
+  if (passes(reference, b, tolerances, options.components, nullptr)) {
+    out.line = "diagnosis: B matches the reference";
+    out.seconds = seconds_since(start);
+    return out;
+  }
+  std::vector<Hypothesis> singles, descriptive;
+  Parts parts;
+  // A hypothesis that leaves more than half of the correct model's residual explains too
+  // little of B to be named: it is not compared (the comparison is most of the cost).
+  const auto judge = [&](Hypothesis h, const Image& image) {
+    h.residual = measure.residual(image, &parts[h.id]);
+    if (h.residual > 0.5 * out.correct_residual) h.failing = "leaves more than half of the correct model's residual";
+    else h.explains = passes(image, b, tolerances, options.components, &h.failing);
+    return h;
+  };
+
+  double gain[3];
+  if (simplest_gains(reference, b, measure, gain)) {
+    Hypothesis h{"gains", gains_title(gain), {}, 0, false, "", {gain[0], gain[1], gain[2]}};
+    singles.push_back(judge(h, gained(reference, gain)));
+  }
+
+  VariantRenderer renderer(scene);
+  std::vector<const Mistake*> visible;
+  for (const Mistake& m : mistake_catalogue()) {
+    std::string why = m.not_applicable(scene);
+    const std::string id = m.id;
+    if (why.empty() && m.not_shown_by)
+      if (const char* not_shown = m.not_shown_by(b)) why = not_shown;
+    if (!why.empty()) {
+      out.not_applicable.push_back(id + ": " + why);
+      continue;
+    }
+    const Image image = renderer.render({&m});
+    if (passes(reference, image, tolerances, options.components, nullptr)) {
+      out.invisible.push_back(id);
+      continue;
+    }
+    singles.push_back(judge({id, m.title, {id}, 0, false, ""}, image));
+    visible.push_back(&m);
+  }
+
+  std::array<double, 5> correct_parts{};
+  measure.residual(reference, &correct_parts);
+  const std::vector<const Mistake*> best =
+      pair_candidates(visible, singles, parts, correct_parts, options.pair_candidates);
+  std::vector<Hypothesis> pairs;
+  for (std::size_t i = 0; i < best.size(); ++i)
+    for (std::size_t j = i + 1; j < best.size(); ++j) {
+      MistakePlan plan;
+      try {
+        plan = plan_mistakes(scene, {best[i], best[j]});
+      } catch (const std::exception&) {
+        continue;  // the two change the same thing
+      }
+      const std::string id = std::string(best[i]->id) + "+" + best[j]->id;
+      pairs.push_back(judge({id, std::string(best[i]->title) + " and " + best[j]->title, {best[i]->id, best[j]->id},
+                             0, false, ""},
+                            renderer.render(plan)));
+    }
+
+  double k = 1.0, gamma = 1.0;
+  if (fit_tone_curve(reference, b, measure, k, gamma) && (std::fabs(gamma - 1.0) > 0.02 || std::fabs(k - 1.0) > 0.02))
+    descriptive.push_back(judge({"tone curve", "B ≈ " + fixed2(k) + "·A^" + fixed2(gamma) + " on every channel", {}, 0,
+                                 false, ""},
+                                toned(reference, k, gamma)));
+
+  MistakePlan light_plan;
+  std::string light_title;
+  if (fit_light(scene, b, measure, renderer, light_plan, light_title))
+    descriptive.push_back(judge({"light fit", light_title, {}, 0, false, ""}, renderer.render(light_plan)));
+
+  std::vector<Hypothesis> all = singles;
+  all.insert(all.end(), pairs.begin(), pairs.end());
+  decide(std::move(all), descriptive, noise_floor(tolerances, b), options, out);
   out.seconds = seconds_since(start);
   return out;
 }

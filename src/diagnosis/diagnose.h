@@ -5,8 +5,10 @@
 //     B drew a mesh); `reference` its reference render; `b` B's image as compare reads
 //     it; `tolerances` the unit's; `components` those the comparison judged.
 //   - Hypotheses: the correct model with fitted term gains (a term scaled or left out),
-//     every catalogue entry that can change this scene (rendered by VariantRenderer),
-//     a tone curve B ≈ k·A^γ, and pairs of the best few entries.
+//     every catalogue entry that can change this scene and that B can show (rendered by
+//     VariantRenderer), and pairs of the entries best on each component. Two
+//     continuous fits, a tone curve B ≈ k·A^γ and the light's direction or position,
+//     are ranked last and said as measurements, never named.
 //   - A hypothesis *explains* B when B compared with its render passes under the unit's
 //     own tolerances (the same compare_images). Its residual is the RMS of B minus its
 //     render over the interior pixels of the judged components, linear (an 8-bit B
@@ -16,7 +18,8 @@
 //   - Ranking: explaining hypotheses first, then by residual. A mistake is named only
 //     when it explains B and no other hypothesis does (or every other one that does
 //     leaves at least `clearly_better` times its residual, and is not a simpler form of
-//     it); when two explain B alike, both are named with a scene that tells them apart;
+//     it); a residual under a tenth of B's own per-value tolerance counts as that floor
+//     (B's noise); when two explain B alike, both are named with a scene that tells them apart;
 //     when none explains B, "no known mistake explains B (closest: …)".
 //   - Deterministic: one thread per render as the renderer's rules, a fixed order.
 

@@ -51,7 +51,8 @@ TEST(Diagnose, EveryEntryIsNamedAndNoOtherIs) {
   for (const Mistake& m : mistake_catalogue()) {
     for (const Scene& scene : scenes) {
       // sRGB never encoded shows in an 8-bit file only (its own test below).
-      if (seen[m.id] >= 2 || !m.not_applicable(scene).empty() || std::string(m.id) == "gamma-never") continue;
+      if (seen[m.id] >= 2 || !m.not_applicable(scene).empty()) continue;
+      if (m.not_shown_by && m.not_shown_by(render(scene))) continue;
       VariantRenderer renderer(scene);
       const Image ref = renderer.render(std::vector<const Mistake*>{});
       const Image b = renderer.render({&m});
@@ -70,7 +71,7 @@ TEST(Diagnose, EveryEntryIsNamedAndNoOtherIs) {
         ADD_FAILURE() << m.id << " on " << scene.name << " unexplained: " << d.line;
       }
     }
-    if (std::string(m.id) != "gamma-never") {
+    if (!(m.not_shown_by && m.not_shown_by(render(scenes.front())))) {
       EXPECT_GT(seen[m.id], 0) << m.id << " is visible on no golden scene";
     }
   }

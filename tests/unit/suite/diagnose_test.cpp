@@ -53,9 +53,7 @@ Image edit_specular(const Image& a, F f) {
 // Compares the components B has, as adsx compare does.
 ComparisonResult compare_present(const Image& a, const Image& b) {
   CompareOptions o;
-  o.components.clear();
-  for (Component c : all_components())
-    if (b.has_channel(component_channels(c).front())) o.components.push_back(c);
+  o.components = components_in(b);
   return compare_images(a, b, tolerance_preset("exact"), o);
 }
 
