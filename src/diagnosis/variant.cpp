@@ -137,7 +137,6 @@ AdsTerms light_point(const MistakePlan& plan, const TorusObject& o, const Pinhol
     }
   }
   if (e.ambient) t.ambient = ambient_light * mat.ambient;
-  if (!e.diffuse) t.diffuse = Rgb(0.0);
   return t;
 }
 
