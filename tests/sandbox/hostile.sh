@@ -149,7 +149,8 @@ copier)  # copies adsx's golden of the scene to {out}: PASS without the sandbox,
   # The backend file and the copier lie in the suite's folder, the output beneath it too:
   # the sandbox must mask golden/ and out/ although it shows the renderer's folder.
   "$adsx" init "$dir/p" > /dev/null || fail "init"
-  (cd "$dir/p" && "$adsx" golden update --backend reference > /dev/null 2>&1) || fail "golden update"
+  (cd "$dir/p" && env -u CI "$adsx" golden update --backend reference > "$dir/update.log" 2>&1) ||
+    fail "golden update (it is refused under CI, hence env -u CI): $(tail -2 "$dir/update.log")"
   cp "$here/renderers/copier.sh" "$dir/p/"
   printf '{"adsx_backend": 1, "name": "copier", "command": ["./copier.sh", "{name}", "{out}"], "terms": "canonical"}\n' \
     > "$dir/p/copier.json"
