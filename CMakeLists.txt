@@ -117,6 +117,7 @@ add_subdirectory(exporters)
 add_subdirectory(src/backends)
 add_subdirectory(src/suite)
 add_subdirectory(src/accuracy)
+add_subdirectory(src/grade)
 add_subdirectory(src/cli)
 # The examples of a user's own renderer (docs/own-renderer.md), run by the tests.
 add_subdirectory(examples/tracer)

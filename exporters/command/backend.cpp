@@ -71,6 +71,8 @@ class CommandBackend final : public Backend {
     if (!settings.mode.empty()) throw InputError(spec_.name + ": a backend file has no modes");
     if (!settings.fault.empty()) throw InputError(spec_.name + ": a backend file has no faults");
     refuse_shaders(settings, spec_.name);
+    // adsx grade: a combined-only renderer is run once more per term, so each is graded.
+    if (settings.isolate_terms && !spec_.canonical_terms) spec_.isolate_terms = true;
     if (sandboxed()) find_bwrap();  // missing: an error now, never a run without it
   }
 
@@ -169,6 +171,13 @@ std::vector<std::string> CommandBackend::in_sandbox(const std::vector<std::strin
   const std::string golden = nearest_golden_folder(fs::path(spec_.file).parent_path().string());
   if (!golden.empty()) view.hidden.push_back(golden);
   if (const std::string data = own_data_dir(); !data.empty()) view.hidden.push_back(data + "/golden");  // adsx's own goldens
+  // adsx itself and its helpers (the example tracer among them): a renderer that runs
+  // them renders the reference, not its own image.
+  if (const std::string own = program_dir(); !own.empty()) {
+    std::error_code ec;
+    view.hidden.push_back(fs::read_symlink("/proc/self/exe", ec).string());
+    view.hidden.push_back((fs::path(own).parent_path() / "lib" / "adsx").string());
+  }
   for (fs::path p = fs::path(dir).parent_path(); p.has_relative_path(); p = p.parent_path()) view.hidden.push_back(p.string());
   return sandboxed_command(args, view);
 }

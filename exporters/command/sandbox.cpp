@@ -67,14 +67,19 @@ std::vector<std::string> sandboxed_command(const std::vector<std::string>& comma
   std::vector<std::string> shown = readable;  // what a hidden folder may lie beneath
   shown.insert(shown.end(), {"/usr", "/etc"});  // an installed adsx's data: PREFIX/share/adsx
   for (const std::string& h : view.hidden) {
+    if (h.empty()) continue;
     const std::string n = normal(h);
     if (std::find(masks.begin(), masks.end(), n) != masks.end()) continue;
-    for (const std::string& r : shown)
-      if (beneath(n, r) && fs::is_directory(n)) {
+    for (const std::string& r : shown) {
+      if (!beneath(n, r)) continue;
+      if (fs::is_directory(n)) {
         a.insert(a.end(), {"--tmpfs", n});
         masks.push_back(n);
-        break;
+      } else if (fs::is_regular_file(n)) {
+        a.insert(a.end(), {"--ro-bind", "/dev/null", n});  // a file: an empty one in its place
       }
+      break;
+    }
   }
   const std::string scratch = normal(view.scratch);
   a.insert(a.end(), {"--bind", scratch, scratch});

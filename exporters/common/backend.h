@@ -71,6 +71,9 @@ struct BackendSettings {
   // backends (POV-Ray, Blender, OpenGL) are trusted and not sandboxed (docs/security.md).
   bool sandbox = false;
   std::vector<std::string> sandbox_hidden;
+  // adsx grade: a backend file whose renderer writes only the combined image is run once
+  // more per term ("isolate_terms": true), so that every term can be graded.
+  bool isolate_terms = false;
 };
 
 // One scene's render by a backend.

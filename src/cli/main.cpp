@@ -58,6 +58,9 @@ int main(int argc, char** argv) {
 #ifdef ADSX_VERB_SUITE
   setup_suite(app, result);
 #endif
+#ifdef ADSX_VERB_GRADE
+  setup_grade(app, result);
+#endif
 #ifdef ADSX_VERB_GOLDEN
   setup_golden(app, result);
 #endif

@@ -79,6 +79,7 @@ void setup_export(CLI::App& app, int& result);
 void setup_run(CLI::App& app, int& result);
 void setup_trace(CLI::App& app, int& result);
 void setup_suite(CLI::App& app, int& result);
+void setup_grade(CLI::App& app, int& result);
 void setup_golden(CLI::App& app, int& result);
 void setup_bench(CLI::App& app, int& result);
 void setup_init(CLI::App& app, int& result);

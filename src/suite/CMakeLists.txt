@@ -1,4 +1,4 @@
-add_library(adsx_suite STATIC suite_file.cpp suite_run.cpp suite_report.cpp diagnose.cpp)
+add_library(adsx_suite STATIC suite_file.cpp course.cpp suite_run.cpp suite_report.cpp diagnose.cpp)
 adsx_module_headers(adsx_suite suite)
 target_link_libraries(adsx_suite PUBLIC adsx_render adsx_compare adsx_diagnosis adsx_backends adsx_scene
                       PRIVATE adsx_json nlohmann_json::nlohmann_json Threads::Threads)

@@ -20,11 +20,15 @@
 
 #include "compare/report.h"
 #include "compare/tolerances.h"
+#include "suite/course.h"
 #include "diagnosis/diagnose.h"
 #include "exporters/common/backend.h"
 #include "scene/scene.h"
 
 #include <functional>
+#include <future>
+#include <map>
+#include <mutex>
 #include <memory>
 #include <optional>
 #include <string>
@@ -60,13 +64,17 @@ struct BackendCase {
 struct SuiteCase {
   std::string name;        // the scene's file stem, e.g. "blinn-phong"
   std::string scene_path;  // absolute or relative to the working directory
-  std::vector<BackendCase> backends;  // in registry order, then by mode
+  std::vector<BackendCase> backends;  // in registry order, then by mode; may be empty in a course
+  bool graded = false;     // a course's case that is graded (course.h)
+  CaseGrading grading;     // its points, visibility and tolerances, when graded
   const BackendCase* find(const std::string& backend) const;
 };
 
 struct SuiteFile {
   std::string path;
   std::vector<SuiteCase> cases;  // sorted by name
+  bool is_course = false;        // it has a "course" block (docs/grading.md)
+  Course course;                 // when is_course
 };
 
 // Parses suite.json text; `file` names it in messages and locates the scenes.
@@ -146,6 +154,13 @@ std::vector<std::shared_ptr<const Backend>> suite_backends(const std::vector<std
 // Every registered backend, as suite_backends.
 std::vector<std::string> all_backend_specs();
 
+// Reference renders shared between suite runs (adsx grade: each scene rendered once for
+// the whole class). The first run that needs a scene renders it; the others wait for it.
+struct ReferenceCache {
+  std::mutex mutex;
+  std::map<std::string, std::shared_future<Image>> images;  // by scene file and tessellation_key
+};
+
 struct SuiteRunOptions {
   // Only the cases' entries for these run (matched by spec); see suite_backends.
   std::vector<std::shared_ptr<const Backend>> backends;
@@ -156,6 +171,8 @@ struct SuiteRunOptions {
   // Negative controls (tests only): edits the scene a backend renders, after loading,
   // before expressibility; the reference side is never edited.
   std::function<void(const std::string& case_name, const std::string& backend, Scene&)> edit_backend_scene;
+  // Shared reference renders; null: this run's own.
+  std::shared_ptr<ReferenceCache> references;
   // Called once per unit as it finishes (from any thread, serialised): progress lines.
   std::function<void(const UnitResult&, int done, int total)> on_unit;
 };

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/own_files.h"
 #include "json/strict.h"
+#include "suite/suite_json.h"
 
 #include <nlohmann/json.hpp>
 
@@ -21,31 +22,8 @@
 
 namespace adsx {
 
-namespace {
-
-using nlohmann::json;
-
-// golden/suite.json is tens of kilobytes; a file near this is not one.
-constexpr std::uintmax_t max_suite_file_bytes = 16 << 20;
-
-[[noreturn]] void fail_at(const std::string& file, const std::string& pointer,
-                          const std::string& what) {
-  throw InputError(file + ": " + pointer + ": " + what);
-}
-
-// Pointer tokens escape ~ and / (RFC 6901).
-std::string token(const std::string& key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
-  }
-  return out;
-}
-
-void check_keys(const json& object, const std::set<std::string>& allowed, const std::string& file,
-                const std::string& pointer) {
+void suite_json::check_keys(const json& object, const std::set<std::string>& allowed, const std::string& file,
+                            const std::string& pointer) {
   if (!object.is_object()) fail_at(file, pointer.empty() ? "/" : pointer, "must be an object");
   for (const auto& item : object.items())
     if (!allowed.count(item.key()))
@@ -53,20 +31,12 @@ void check_keys(const json& object, const std::set<std::string>& allowed, const 
               "unknown key" + strict::suggestion(item.key(), {allowed.begin(), allowed.end()}));
 }
 
-const json& required(const json& object, const std::string& key, const std::string& file,
-                     const std::string& pointer) {
-  auto it = object.find(key);
-  if (it == object.end()) fail_at(file, pointer, "missing \"" + key + "\"");
-  return *it;
-}
+namespace {
 
-std::string required_string(const json& object, const std::string& key, const std::string& file,
-                            const std::string& pointer) {
-  const json& value = required(object, key, file, pointer);
-  if (!value.is_string() || value.get<std::string>().empty())
-    fail_at(file, pointer + "/" + token(key), "must be a non-empty string");
-  return value.get<std::string>();
-}
+using namespace suite_json;
+
+// golden/suite.json is tens of kilobytes; a file near this is not one.
+constexpr std::uintmax_t max_suite_file_bytes = 16 << 20;
 
 // {"value": v, "reason": "why"} → v; anything else is an error at `pointer`.
 json reasoned_value(const json& entry, const std::string& file, const std::string& pointer) {
@@ -205,14 +175,22 @@ BackendCase parse_backend_case(const std::string& case_name, const std::string& 
   return result;
 }
 
-SuiteCase parse_case(const json& entry, const std::map<std::string, ToleranceSet>& sets,
+SuiteCase parse_case(const json& entry, const ToleranceSets& tolerance_sets, const Course* course,
                      const std::string& file, const std::string& pointer) {
-  check_keys(entry, {"scene", "backends"}, file, pointer);
+  const auto& sets = tolerance_sets.sets;
+  check_keys(entry, course ? std::set<std::string>{"scene", "backends", "grade"} : std::set<std::string>{"scene", "backends"},
+             file, pointer);
   SuiteCase result;
   const std::string scene = required_string(entry, "scene", file, pointer);
   const std::filesystem::path base = std::filesystem::path(file).parent_path();
   result.scene_path = (base / scene).lexically_normal().string();
   result.name = std::filesystem::path(scene).stem().string();
+  if (course) {
+    auto grade = entry.find("grade");
+    result.graded = parse_case_grading(grade == entry.end() ? nullptr : &*grade, *course, tolerance_sets, file,
+                                       pointer + "/grade", result.grading);
+    if (!entry.contains("backends")) return result;  // a course's case: the submission is its backend
+  }
   const json& backends = required(entry, "backends", file, pointer);
   if (!backends.is_object()) fail_at(file, pointer + "/backends", "must be an object");
   for (const auto& item : backends.items()) {
@@ -227,7 +205,7 @@ SuiteCase parse_case(const json& entry, const std::map<std::string, ToleranceSet
     result.backends.push_back(parse_backend_case(result.name, backend->spec(), item.value(), sets, file, at));
     if (from_file) result.backends.back().file = spec;
   }
-  if (result.backends.empty()) fail_at(file, pointer + "/backends", "names no backend");
+  if (result.backends.empty() && !course) fail_at(file, pointer + "/backends", "names no backend");
   std::stable_sort(result.backends.begin(), result.backends.end(), [](const BackendCase& a, const BackendCase& b) {
     return std::make_pair(backend_order(a.backend), a.backend) < std::make_pair(backend_order(b.backend), b.backend);
   });
@@ -253,10 +231,11 @@ const BackendCase* SuiteCase::find(const std::string& backend) const {
 
 SuiteFile parse_suite(const std::string& json_text, const std::string& file) {
   const json root = strict::parse_document(json_text, file, max_suite_file_bytes, "suite file");
-  check_keys(root, {"adsx_suite", "description", "tolerance_sets_from", "tolerance_sets", "cases"}, file, "");
+  check_keys(root, {"adsx_suite", "description", "tolerance_sets_from", "tolerance_sets", "course", "cases"}, file, "");
   const json& version = required(root, "adsx_suite", file, "");
   if (version != 1) fail_at(file, "/adsx_suite", "must be 1");
-  std::map<std::string, ToleranceSet> sets;
+  ToleranceSets tolerance_sets;
+  auto& sets = tolerance_sets.sets;
   // Another suite file's sets (beside this one), so that two suites of one folder judge
   // alike without writing each number and its reason twice; this file's own sets add
   // to them (a set of the same name is an error).
@@ -270,7 +249,10 @@ SuiteFile parse_suite(const std::string& json_text, const std::string& file) {
       fail_at(file, "/tolerance_sets_from", other + " takes its sets from another file itself (one step only)");
     if (auto all = them.find("tolerance_sets"); all != them.end() && all->is_object())
       for (const auto& item : all->items())
+      {
         sets[item.key()] = parse_tolerance_set(item.key(), item.value(), other, "/tolerance_sets/" + token(item.key()));
+        tolerance_sets.reasons[item.key()] = tolerance_reason_lines(item.value());
+      }
   }
   if (root.contains("tolerance_sets")) {
     const json& all = root["tolerance_sets"];
@@ -279,16 +261,21 @@ SuiteFile parse_suite(const std::string& json_text, const std::string& file) {
       if (sets.count(item.key()))
         fail_at(file, "/tolerance_sets/" + token(item.key()), "is also a set of the tolerance_sets_from file");
       sets[item.key()] = parse_tolerance_set(item.key(), item.value(), file, "/tolerance_sets/" + token(item.key()));
+      tolerance_sets.reasons[item.key()] = tolerance_reason_lines(item.value());
     }
   }
   const json& cases = required(root, "cases", file, "");
   if (!cases.is_array()) fail_at(file, "/cases", "must be a list");
   SuiteFile suite;
   suite.path = file;
+  if (auto course = root.find("course"); course != root.end()) {
+    suite.is_course = true;
+    suite.course = parse_course(*course, tolerance_sets, file);
+  }
   std::set<std::string> names;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string pointer = "/cases/" + std::to_string(i);
-    SuiteCase c = parse_case(cases[i], sets, file, pointer);
+    SuiteCase c = parse_case(cases[i], tolerance_sets, suite.is_course ? &suite.course : nullptr, file, pointer);
     if (!names.insert(c.name).second) fail_at(file, pointer + "/scene", "case \"" + c.name + "\" appears twice");
     suite.cases.push_back(std::move(c));
   }

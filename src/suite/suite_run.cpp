@@ -35,6 +35,7 @@ struct ReferenceJob {
   Scene scene;
   std::promise<Image> promise;
   std::shared_future<Image> image;  // the promise's, for every unit compared with it
+  bool owned = true;       // rendered by this run (else another run of the cache renders it)
   std::once_flag written;  // its EXR, written by the first unit that needs it
   std::string path;        // there; the other units link to it
 };
@@ -77,6 +78,7 @@ class Runner {
 
  private:
   void plan();
+  void claim_reference(ReferenceJob& job, const std::string& key);
   void finish(std::size_t index, UnitResult unit, const BackendRun* run, Clock::time_point start);
   void run_units(const std::vector<std::size_t>& indices);
   void work_queue(const std::vector<std::size_t>& queue, std::atomic<std::size_t>& next);
@@ -90,6 +92,20 @@ class Runner {
   std::mutex mutex_;
   int done_ = 0;
 };
+
+// The job's image: the cache's when another run has it (or is rendering it), else this
+// run's promise, offered to the cache.
+void Runner::claim_reference(ReferenceJob& job, const std::string& key) {
+  if (!options_.references) {
+    job.image = job.promise.get_future().share();
+    return;
+  }
+  std::lock_guard<std::mutex> lock(options_.references->mutex);
+  auto [it, inserted] = options_.references->images.try_emplace(key);
+  if (inserted) it->second = job.promise.get_future().share();
+  job.image = it->second;
+  job.owned = inserted;
+}
 
 void Runner::plan() {
   if (!cases_.empty())
@@ -115,7 +131,7 @@ void Runner::plan() {
       if (!reference) {
         auto job = std::make_unique<ReferenceJob>();
         job->scene = compared;
-        job->image = job->promise.get_future().share();
+        claim_reference(*job, c.scene_path + "|" + tessellation_key(compared));
         reference = job.get();
         references_.push_back(std::move(job));
       }
@@ -293,6 +309,7 @@ SuiteResult Runner::run() {
   for (int w = 0; w < workers; ++w) threads.emplace_back([this, &queue, &next] { work_queue(queue, next); });
   // Reference renders here, in case order, while the backends run; then help the queue.
   for (auto& job : references_) {
+    if (!job->owned) continue;
     try {
       job->promise.set_value(render(job->scene));
     } catch (...) {

@@ -12,14 +12,16 @@ set(forbidden
   "adsx_povray|suite/suite.h"
   "adsx_diagnosis|suite/suite.h"
   "adsx_render|diagnosis/variant.h"
-  "adsx_compare|diagnosis/diagnose.h")
+  "adsx_compare|diagnosis/diagnose.h"
+  "adsx_suite|grade/grade.h")
 set(allowed
   "adsx_geometry|core/vec.h"
   "adsx_compare|image/image.h"
   "adsx_render|scene/scene.h"
   "adsx_povray|exporters/common/backend.h"
   "adsx_diagnosis|render/renderer.h"
-  "adsx_suite|diagnosis/diagnose.h")
+  "adsx_suite|diagnosis/diagnose.h"
+  "adsx_grade|suite/suite.h")
 
 function(arrow_probe kind entry)
   string(REPLACE "|" ";" parts "${entry}")
