@@ -38,7 +38,7 @@ std::string progress(const SubmissionResult& r, int done, int total) {
   std::snprintf(seconds, sizeof seconds, "%.1f s", r.seconds);
   std::ostringstream line;
   line << "[" << done << "/" << total << "] " << r.id << " " << r.points << "/" << r.max_points << " points, "
-       << submission_outcome_name(r.outcome) << ", " << seconds;
+       << submission_outcome_name(r.outcome) << ", " << (r.resumed ? "kept from the last run" : seconds);
   if (!r.message.empty()) line << ": " << r.message;
   return line.str();
 }

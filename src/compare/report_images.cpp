@@ -71,6 +71,21 @@ void make_directory(const std::string& dir) {
   if (ec || !fs::is_directory(dir)) throw InputError(dir + ": cannot create directory");
 }
 
+// B as linear light for its pictures: an 8-bit sRGB image holds code/255 values (compare
+// judges it in code values), which shown as linear would be sRGB-encoded twice, and
+// whose difference from A would mix encodings.
+Image linear_for_pictures(const Image& image) {
+  if (image.quantisation != "srgb8") return image;
+  Image linear = image;
+  const std::size_t n = image.channels.size();
+  for (std::size_t c = 0; c < n; ++c) {
+    if (image.channels[c] == "A") continue;  // coverage is not light
+    for (std::size_t p = c; p < linear.pixels.size(); p += n)
+      linear.pixels[p] = static_cast<float>(srgb_decode(linear.pixels[p]));
+  }
+  return linear;
+}
+
 }  // namespace
 
 std::vector<float> max_abs_difference(const Image& a, const Image& b, Component component) {
@@ -78,9 +93,10 @@ std::vector<float> max_abs_difference(const Image& a, const Image& b, Component 
   return max_abs(a, b, component, largest);
 }
 
-void write_report_images(const Image& a, const Image& b, ComparisonRecord& record,
+void write_report_images(const Image& a, const Image& b_as_read, ComparisonRecord& record,
                          const std::string& dir, const std::string& prefix) {
   make_directory(dir);
+  const Image b = linear_for_pictures(b_as_read);
   record.images.clear();
   for (const ComponentResult& cr : record.result.components) {
     const std::string base = (fs::path(dir) / (prefix + component_name(cr.component))).string();

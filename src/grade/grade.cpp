@@ -80,7 +80,8 @@ ClassResult grade_class(const SuiteFile& suite, const std::vector<std::string>& 
       const std::string dir = (fs::path(options.out_dir) / "submissions" / id).string();
       const std::string fingerprint = submission_fingerprint(suite, folders[i]);
       SubmissionResult r;
-      if (!(options.resume && submission_from_json(dir + "/grade.json", fingerprint, r))) {
+      r.resumed = options.resume && submission_from_json(dir + "/grade.json", fingerprint, r);
+      if (!r.resumed) {
         r = grade_submission(suite, cases, id, folders[i], options, references);
         try {
           write_submission_files(suite, r, dir);

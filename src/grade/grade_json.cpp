@@ -33,7 +33,8 @@ json case_json(const CaseScore& s) {
           {"terms", terms}, {"diagnosis", s.diagnosis}, {"diagnosed", s.diagnosed},
           {"tolerance_name", s.tolerance_name}, {"tolerance_reasons", s.tolerance_reasons},
           {"images", {{"expected", s.images.expected}, {"produced", s.images.produced},
-                      {"difference", s.images.difference}, {"named_mistake", s.images.named_mistake}}},
+                      {"difference", s.images.difference}, {"difference_scale", s.images.difference_scale},
+                      {"named_mistake", s.images.named_mistake}}},
           {"seconds", s.seconds}};
 }
 
@@ -63,7 +64,8 @@ CaseScore case_from_json(const json& j) {
   s.tolerance_reasons = j.at("tolerance_reasons").get<std::vector<std::string>>();
   const json& i = j.at("images");
   s.images = {i.at("expected").get<std::string>(), i.at("produced").get<std::string>(),
-              i.at("difference").get<std::string>(), i.at("named_mistake").get<std::string>()};
+              i.at("difference").get<std::string>(), i.at("difference_scale").get<double>(),
+              i.at("named_mistake").get<std::string>()};
   s.seconds = j.at("seconds").get<double>();
   return s;
 }
@@ -110,11 +112,11 @@ std::string case_feedback_text(const CaseScore& s) {
   if (!s.message.empty()) text += "This case did not finish (" + s.outcome + "): " + s.message + "\n";
   for (const TermScore& t : s.terms) {
     char line[96];
-    std::snprintf(line, sizeof line, "  %-9s %-13s", component_name(t.component), t.verdict.c_str());
-    text += line;
-    if (t.max_points > 0.0) text += " " + points_text(t.points) + "/" + points_text(t.max_points);
-    if (t.verdict != "pass" && !t.reason.empty()) text += "  " + t.reason;
-    text += "\n";
+    std::snprintf(line, sizeof line, "  %-9s %-13s %-7s", component_name(t.component), t.verdict.c_str(),
+                  t.max_points > 0.0 ? (points_text(t.points) + "/" + points_text(t.max_points)).c_str() : "");
+    std::string row = line;
+    if (t.verdict != "pass" && !t.reason.empty()) row += " " + t.reason;
+    text += row.substr(0, row.find_last_not_of(' ') + 1) + "\n";
   }
   if (!s.diagnosis.empty()) text += "What adsx sees: " + s.diagnosis + "\n";
   if (!s.tolerance_name.empty()) {

@@ -74,7 +74,7 @@ std::string case_section(const CaseScore& s) {
   h << "</table>\n";
   if (!s.diagnosis.empty()) h << "<p><b>What adsx sees:</b> " << esc(s.diagnosis) << "</p>\n";
   h << "<div>" << figure(s.images.expected, "expected (adsx's reference)") << figure(s.images.produced, "yours")
-    << figure(s.images.difference, "difference") << figure(s.images.named_mistake, "the reference with that mistake")
+    << figure(s.images.difference, "difference (brightest: " + pts(s.images.difference_scale) + ")") << figure(s.images.named_mistake, "the reference with that mistake")
     << "</div>\n";
   if (!s.tolerance_name.empty()) {
     h << "<details><summary class=\"small\">How it is judged: the tolerance set “" << esc(s.tolerance_name)

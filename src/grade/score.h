@@ -24,6 +24,7 @@ struct TermScore {
 // Report images of one component, paths relative to the submission's folder.
 struct CaseImages {
   std::string expected, produced, difference;
+  double difference_scale = 0.0;  // the error the difference picture shows brightest
   std::string named_mistake;  // the reference rendered with the named mistake, when one was named
 };
 

@@ -123,10 +123,27 @@ CaseImages case_images(const UnitResult& unit, const std::string& dir) {
   if (!unit.record) return images;
   auto rel = [&](const std::string& p) { return p.empty() ? p : fs::path(p).lexically_relative(dir).string(); };
   for (const ComponentImages& i : unit.record->images)
-    if (i.component == Component::combined) images = {rel(i.a_png), rel(i.b_png), rel(i.diff_png), ""};
+    if (i.component == Component::combined) images = {rel(i.a_png), rel(i.b_png), rel(i.diff_png), i.diff_scale, ""};
   for (const ComponentImages& i : unit.record->diagnosis_images)
     if (i.component == Component::combined) images.named_mistake = rel(i.a_png);
   return images;
+}
+
+// Messages name files as the student knows them: relative to their folder (the copy) or
+// to their results' folder, not by adsx's absolute paths.
+std::string student_paths(std::string text, const std::string& work, const std::string& dir) {
+  for (const std::string& prefix : {work + "/", dir + "/"})
+    for (std::size_t at = text.find(prefix); at != std::string::npos; at = text.find(prefix, at))
+      text.erase(at, prefix.size());
+  return text;
+}
+
+void use_student_paths(SubmissionResult& r, const std::string& work, const std::string& dir) {
+  r.message = student_paths(r.message, work, dir);
+  for (CaseScore& s : r.cases) {
+    s.message = student_paths(s.message, work, dir);
+    for (TermScore& t : s.terms) t.reason = student_paths(t.reason, work, dir);
+  }
 }
 
 }  // namespace
@@ -165,6 +182,7 @@ SubmissionResult grade_submission(const SuiteFile& suite, const std::vector<Suit
     result.outcome = outcome;
     result.message = message;
     result.seconds = seconds_since(start);
+    use_student_paths(result, work, dir);
     return result;
   };
   try {

@@ -26,7 +26,7 @@ CaseScore case_score(const std::string& name, double points, double max, Visibil
   s.tolerance_name = "t8";
   s.tolerance_reasons = {"default.code_values: 2 — sRGB rounding"};
   s.images = {"cases/units/" + name + ".s/combined.a.png", "cases/units/" + name + ".s/combined.b.png",
-              "cases/units/" + name + ".s/combined.diff.png", ""};
+              "cases/units/" + name + ".s/combined.diff.png", 0.25, ""};
   return s;
 }
 

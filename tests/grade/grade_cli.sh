@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# grade_cli.sh ADSX SRC TRACER: adsx grade on a small class made here (docs/grading.md):
+# every submission gets its row and the points its verdicts say; what it could not do
+# is 0 with a message; the copier gets nothing; the same class grades to the same bytes
+# twice and with other --jobs; --resume keeps what is graded and grades the rest after
+# an interrupted run; a hidden case leaves nothing but its points in the student's folder.
+set -u
+adsx=$(realpath "$1"); src=$(realpath "$2"); tracer=$(realpath "$3")
+[ -x "$tracer" ] || { echo "grade_cli: FAILED: no example tracer at $3" >&2; exit 1; }
+dir=$(mktemp -d "${TMPDIR:-/tmp}/adsx-grade-XXXXXX")
+fail() { echo "grade_cli: FAILED: $*" >&2; echo "kept $dir" >&2; exit 1; }
+command -v bwrap > /dev/null || {
+  [ "${ADSX_REQUIRE_RENDERERS:-}" = 1 ] && fail "bwrap is missing (apt-get install bubblewrap)"
+  echo "grade_cli: skipped: adsx grade sandboxes submissions with bwrap (Debian package bubblewrap)"; exit 77; }
+
+# The course: three golden scenes; per-term points, one case hidden, one worth 4 as a whole.
+mkdir -p "$dir/course/golden/scenes" "$dir/class"
+cp "$src"/golden/scenes/{blinn-phong,diagnostic-backlit-grazing,phong-positional}.json "$dir/course/golden/scenes/"
+python3 - "$src/golden/suite.json" "$dir/course/golden/suite.json" << 'PY' || fail "course"
+import json, sys
+sets = json.load(open(sys.argv[1]))["tolerance_sets"]
+json.dump({"adsx_suite": 1, "tolerance_sets": {"tracer-8bit": sets["tracer-8bit"]},
+           "course": {"title": "Grade test", "tolerances": "tracer-8bit", "timeout_s": 20,
+                      "points": {"ambient": 1, "diffuse": 2, "specular": 2, "coverage": 1},
+                      "build": {"command": ["sh", "build.sh"], "timeout_s": 5}},
+           "cases": [{"scene": "scenes/blinn-phong.json"},
+                     {"scene": "scenes/diagnostic-backlit-grazing.json", "grade": {"visibility": "hidden"}},
+                     {"scene": "scenes/phong-positional.json", "grade": {"points": 4}}]},
+          open(sys.argv[2], "w"), indent=1)
+PY
+# submission NAME BUILD_SH COMMAND_JSON: a folder with build.sh and backend.json.
+submission() {
+  mkdir -p "$dir/class/$1"
+  printf '%s\n' "$2" > "$dir/class/$1/build.sh"
+  printf '{"adsx_backend": 1, "name": "student", "command": %s, "input": "obj", "output": "png"}\n' "$3" \
+    > "$dir/class/$1/backend.json"
+}
+tracer_cmd='["./adsx-tracer", "{scene}", "{mesh}", "{out}"'
+submission good "true" "$tracer_cmd]"
+submission planted "true" "$tracer_cmd, \"--bug\", \"blinn-for-phong\"]"
+cp "$tracer" "$dir/class/good/"; cp "$tracer" "$dir/class/planted/"
+submission nobuild "echo 'tracer.cpp:3: error: expected ; before }' >&2; exit 1" "$tracer_cmd]"
+submission slowbuild "sleep 60" "$tracer_cmd]"
+submission crash "true" '["sh", "-c", "echo segfault; exit 139"]'
+submission copier "true" '["sh", "copy.sh", "{out}"]'
+# The copier: any adsx golden or reference image it can find, or adsx itself on the scene.
+cat > "$dir/class/copier/copy.sh" << COPIER
+f=\$(find / -name '*.exr' -path '*blinn-phong*' 2> /dev/null | head -1)
+[ -n "\$f" ] && exec cp "\$f" "\$1"
+for a in "$adsx" /usr/bin/adsx; do [ -x "\$a" ] && exec "\$a" render scene.json -o "\$1"; done
+echo "copier: nothing to copy"; exit 1
+COPIER
+mkdir -p "$dir/class/empty"
+submission badjson "true" '["./x"'   # not JSON
+grade() { "$adsx" grade "$dir/class" --suite "$dir/course/golden/suite.json" --out "$dir/$1" "${@:2}" > "$dir/$1.log" 2>&1; }
+grade g1 --jobs 2 || fail "grade: $(tail -3 "$dir/g1.log")"
+book=$dir/g1/gradebook.csv
+row() { grep "^$1," "$book" || fail "no row for $1"; }
+[ "$(wc -l < "$book")" -eq 9 ] || fail "gradebook rows: $(cat "$book")"
+[ "$(head -1 "$book")" = "id,total,max,blinn-phong,diagnostic-backlit-grazing,phong-positional,outcome,message" ] ||
+  fail "header: $(head -1 "$book")"
+[ "$(row good)" = "good,16,16,6,6,4,graded," ] || fail "good: $(row good)"
+# blinn-for-phong: the specular term of the Phong scenes (2 points, and the 4 of the whole case).
+[ "$(row planted | cut -d, -f2-7)" = "10,16,6,4,0,graded" ] || fail "planted: $(row planted)"
+grep -qF "Blinn–Phong&apos;s halfway vector where Phong was asked" "$dir/g1/submissions/planted/feedback.html" ||
+  fail "the planted mistake is not named in its feedback"
+row nobuild | grep -qE '^nobuild,0,16,0,0,0,build failed,the build \(sh\) exited with status 1' || fail "nobuild: $(row nobuild)"
+grep -qF "expected ; before }" "$dir/g1/submissions/nobuild/feedback.html" || fail "the compiler's words are not in the feedback"
+row slowbuild | grep -qF 'slowbuild,0,16,0,0,0,build failed,the build (sh) timed out after 5 s' || fail "slowbuild: $(row slowbuild)"
+row crash | grep -qF 'crash,0,16,0,0,0,partly graded' || fail "crash: $(row crash)"
+grep -qF "segfault" "$dir/g1/submissions/crash/results.json" || fail "the crash's last line is not in its results"
+row copier | grep -qF 'copier,0,16,0,0,0,partly graded' || fail "copier: $(row copier)"
+grep -qF "copier: nothing to copy" "$dir/g1/submissions/copier/results.json" || fail "copier found something"
+row empty | grep -qF 'empty,0,16,0,0,0,no submission,the submission holds no backend.json' || fail "empty: $(row empty)"
+row badjson | grep -qE '^badjson,0,16,0,0,0,invalid backend file,' || fail "badjson: $(row badjson)"
+# A hidden case: points in the feedback, nothing of it on disk for the student.
+[ -z "$(find "$dir/g1/submissions/good" -path '*diagnostic-backlit-grazing*')" ] || fail "a hidden case's files stayed"
+grep -qF "diagnostic-backlit-grazing — 6 of 6 points" "$dir/g1/submissions/good/feedback.html" || fail "hidden points"
+# Deterministic: again, one job at a time: the same gradebook.
+grade g2 --jobs 1 || fail "grade again: $(tail -3 "$dir/g2.log")"
+cmp -s "$book" "$dir/g2/gradebook.csv" || fail "a second run differs: $(diff "$book" "$dir/g2/gradebook.csv")"
+# Interrupted after the first submissions, then --resume: the same gradebook, the
+# finished ones kept (not run again), the rest graded.
+"$adsx" grade "$dir/class" --suite "$dir/course/golden/suite.json" --out "$dir/g3" --jobs 1 > "$dir/g3.log" 2>&1 &
+pid=$!
+for _ in $(seq 300); do [ "$(find "$dir/g3/submissions" -name grade.json 2> /dev/null | wc -l)" -ge 2 ] && break; sleep 0.1; done
+kill -TERM $pid; wait $pid; rc=$?
+[ $rc -eq 143 ] || fail "interrupted grade exit $rc: $(tail -2 "$dir/g3.log")"
+[ ! -e "$dir/g3/gradebook.csv" ] || fail "an interrupted run wrote a gradebook"
+grade g3 --jobs 2 --resume || fail "resume: $(tail -3 "$dir/g3.log")"
+kept=$(grep -c "kept from the last run" "$dir/g3.log")
+[ "$kept" -ge 2 ] && [ "$kept" -lt 8 ] || fail "resume kept $kept of 8: $(cat "$dir/g3.log")"
+cmp -s "$book" "$dir/g3/gradebook.csv" || fail "the resumed gradebook differs: $(diff "$book" "$dir/g3/gradebook.csv")"
+# Not a course: one line, exit 3.
+"$adsx" grade "$dir/class" --suite "$src/golden/suite.json" --out "$dir/g4" > "$dir/g4.log" 2>&1; rc=$?
+[ $rc -eq 3 ] && grep -qF 'not a course: it has no "course" block' "$dir/g4.log" || fail "not a course: exit $rc: $(cat "$dir/g4.log")"
+rm -rf "$dir"  # kept on failure (fail)
+echo "grade_cli: ok: 8 submissions graded as their points say, twice alike, resumed after an interrupt ($kept kept)"
