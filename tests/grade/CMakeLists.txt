@@ -1,0 +1,54 @@
+# Gradescope's results.json: the schema (gradescope-results.schema.json, from Gradescope's
+# published specification) and its validator (validate_results.py), which adsx grade's
+# outputs are checked with. Each example under schema/ must be judged as its name says,
+# an invalid one at the JSON pointer given here.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+set(grade_validate ${CMAKE_CURRENT_SOURCE_DIR}/validate_results.py)
+set(grade_examples ${CMAKE_CURRENT_SOURCE_DIR}/schema)
+set(grade_expect ${PROJECT_SOURCE_DIR}/tests/integration/expect.sh)
+set(grade_has_jsonschema 1)
+if(Python3_Interpreter_FOUND)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import jsonschema"
+                  RESULT_VARIABLE grade_has_jsonschema OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(NOT grade_has_jsonschema EQUAL 0)
+  # Skipped, not passed: the validator cannot run here.
+  add_test(NAME grade.schema.jsonschema
+           COMMAND sh -c "echo 'python3 jsonschema not found (apt-get install python3-jsonschema): skipped'; exit 77")
+  set_tests_properties(grade.schema.jsonschema PROPERTIES LABELS "grade" SKIP_RETURN_CODE 77)
+  return()
+endif()
+
+function(grade_schema_test name code pattern)
+  add_test(NAME grade.schema.${name}
+           COMMAND ${grade_expect} ${code} ${pattern} -- ${Python3_EXECUTABLE} ${grade_validate} ${ARGN})
+  set_tests_properties(grade.schema.${name} PROPERTIES LABELS "grade" TIMEOUT 60)
+endfunction()
+
+foreach(example full tests-only score-only)
+  grade_schema_test(valid.${example} 0 "valid-${example}.json: valid" ${grade_examples}/valid-${example}.json)
+endforeach()
+# name, then where the validator must say it fails.
+set(grade_invalid
+    status /tests/0/status
+    visibility /tests/1/visibility
+    score-string /score
+    no-score /tests/1
+    empty-tests /tests
+    unknown-key "/: Additional properties"
+    leaderboard-order /leaderboard/0/order
+    tags-string /tests/0/tags)
+list(LENGTH grade_invalid grade_n)
+math(EXPR grade_last "${grade_n} - 1")
+foreach(i RANGE 0 ${grade_last} 2)
+  math(EXPR j "${i} + 1")
+  list(GET grade_invalid ${i} example)
+  list(GET grade_invalid ${j} pointer)
+  grade_schema_test(invalid.${example} 1 "invalid-${example}.json: invalid: ${pointer}"
+                    ${grade_examples}/invalid-${example}.json)
+endforeach()
+grade_schema_test(not-json 1 "not-json.json: not JSON" ${grade_examples}/not-json.json)
+# Several files: one line each, and one invalid file makes the exit 1.
+grade_schema_test(several 1 "invalid-status.json: invalid" ${grade_examples}/valid-full.json
+                  ${grade_examples}/invalid-status.json)
+grade_schema_test(usage 2 "usage: validate_results.py FILE")
