@@ -6,13 +6,9 @@ set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 adsx=${1:-$root/build/adsx}
 out=$(mktemp -d)
-profile=$(mktemp -d)
-trap 'rm -rf "$out" "$profile"' EXIT
+trap 'rm -rf "$out"' EXIT
 ADSX_REQUIRE_RENDERERS=1 "$adsx" suite --out "$out" || { echo "adsx suite failed: see $out" >&2; exit 1; }
-chromium --headless --no-sandbox --disable-gpu --disable-background-networking \
-  --disable-component-update --disable-sync --no-first-run --user-data-dir="$profile" \
-  --screenshot="$out/report.png" --window-size=1400,1000 "file://$out/index.html" >/dev/null 2>&1
-[ -s "$out/report.png" ] || { echo "chromium wrote no screenshot" >&2; exit 1; }
+"$root/tools/screenshot.sh" "$out/index.html" "$out/report.png" 1400x1000 >/dev/null
 mkdir -p "$root/docs"
 cp "$out/report.png" "$root/docs/report.png"
 echo "wrote $root/docs/report.png"

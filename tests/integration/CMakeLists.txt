@@ -151,6 +151,15 @@ add_test(NAME cli.report_screenshot
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_screenshot.sh $<TARGET_FILE:adsx>)
 set_tests_properties(cli.report_screenshot PROPERTIES LABELS "integration;cli;report" TIMEOUT 300
                      SKIP_RETURN_CODE 77)
+# tools/screenshot.sh refuses in one line (its shots: cli.report_screenshot above).
+set(screenshot ${src}/tools/screenshot.sh)
+adsx_cli_test(screenshot_usage 2 "usage: screenshot.sh PAGE.html OUT.png" ${screenshot} page.html)
+adsx_cli_test(screenshot_size 2 "size \"800\": expected WIDTHxHEIGHT" ${screenshot}
+              ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt ${CMAKE_CURRENT_BINARY_DIR}/never.png 800)
+adsx_cli_test(screenshot_no_page 2 "no-such.html: no such file" ${screenshot} /nonexistent/no-such.html
+              ${CMAKE_CURRENT_BINARY_DIR}/never.png)
+adsx_cli_test(screenshot_no_chromium 1 "chromium not found" env PATH=/nonexistent /bin/sh ${screenshot}
+              ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt ${CMAKE_CURRENT_BINARY_DIR}/never.png)
 # docs/own-renderer.md's steps as a user types them: the example tracer and shaders pass,
 # planted mistakes fail on the right term. The shader half needs OpenGL (77 without it).
 add_test(NAME cli.own_renderer_steps
