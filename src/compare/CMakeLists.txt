@@ -1,6 +1,7 @@
 add_library(adsx_compare STATIC
   attribution.cpp
   compare.cpp
+  grid_html.cpp
   half_ulp.cpp
   report.cpp
   report_html.cpp

@@ -1,6 +1,8 @@
 // Suite outputs: progress lines, results.json, junit.xml, index.html (docs/suite.md).
 
+#include "compare/grid_html.h"
 #include "compare/report.h"
+#include "diagnosis/catalogue.h"
 #include "suite/suite.h"
 
 #include "core/text.h"
@@ -11,6 +13,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 namespace adsx {
@@ -28,39 +31,110 @@ const char* unit_word(const UnitResult& unit) {
 std::string fixed(double value, int digits) { return fixed_digits(value, digits); }
 
 // The matrix cell of one unit and component: its verdict, or the unit's status.
-std::string cell(const UnitResult& unit, Component component, std::string& css) {
+struct TermCell {
+  GridState state;
+  std::string text;
+};
+
+TermCell term_cell(const UnitResult& unit, Component component) {
   if (unit.status != UnitStatus::compared) {
-    css = unit.skipped ? "skip" : (unit.meets ? "nx" : "fail");
-    return unit.skipped ? "skip" : unit_status_name(unit.status);
+    if (unit.skipped) return {GridState::skip, "skip"};
+    return {unit.meets ? GridState::not_expressible : GridState::fail, unit_status_name(unit.status)};
   }
   const ComponentResult* c = unit.record->result.find(component);
   if (!c) {
-    const bool absent = !unit.terms.renders(component);
-    css = absent ? "nx" : "skip";
-    return absent ? "not expressible" : "-";
+    if (!unit.terms.renders(component)) return {GridState::not_expressible, "not expressible"};
+    return {GridState::skip, "-"};
   }
-  css = verdict_name(c->verdict);
-  return verdict_name(c->verdict);
+  return {grid_state(c->verdict), verdict_name(c->verdict)};
+}
+
+// Where a unit's row of the table is: the grid's cells link there.
+std::string unit_anchor(std::size_t index) { return "unit-" + std::to_string(index); }
+
+// The named mistake in the catalogue's words ("a + b" for a pair); term gains as the
+// diagnosis said them ("specular x0.50").
+std::string mistake_titles(const UnitResult& unit) {
+  std::string out;
+  for (const std::string& id : unit.diagnosed) {
+    const Mistake* m = find_mistake(id);
+    std::string title = m ? m->title : id;
+    if (!m && unit.record && !unit.record->diagnosis_named.empty()) title = unit.record->diagnosis_named;
+    out += (out.empty() ? "" : " + ") + title;
+  }
+  return out;
+}
+
+// Letters of the five terms in a cell, in component order.
+const char* term_letter(Component c) {
+  switch (c) {
+    case Component::ambient: return "a";
+    case Component::diffuse: return "d";
+    case Component::specular: return "s";
+    case Component::combined: return "c";
+    case Component::coverage: return "v";
+  }
+  return "?";
+}
+
+GridCell unit_grid_cell(const UnitResult& unit, std::size_t index) {
+  GridCell cell;
+  cell.state = unit.skipped ? GridState::skip
+               : !unit.meets ? GridState::fail
+               : unit.status == UnitStatus::not_expressible ? GridState::not_expressible
+                                                            : GridState::pass;
+  for (Component c : all_components()) {
+    const TermCell t = term_cell(unit, c);
+    cell.marks.push_back({term_letter(c), t.state, std::string(component_name(c)) + ": " + t.text});
+  }
+  cell.note = mistake_titles(unit);
+  cell.href = "#" + unit_anchor(index);
+  cell.title = unit.case_name + " x " + unit.backend + ": " + unit_word(unit) + ", " + unit.judgement;
+  if (!unit.diagnosis_line.empty()) cell.title += "\n" + unit.diagnosis_line;
+  return cell;
+}
+
+// Scenes x backends, in the units' order (cases by name, backends in registry order).
+Grid glance_grid(const SuiteResult& result) {
+  Grid grid;
+  grid.id = "suite-grid";
+  grid.corner = "scene \\ backend";
+  std::map<std::string, std::size_t> row_of, column_of;
+  for (const UnitResult& unit : result.units) {
+    if (row_of.emplace(unit.case_name, grid.rows.size()).second) grid.rows.push_back(unit.case_name);
+    if (column_of.emplace(unit.backend, grid.columns.size()).second) grid.columns.push_back(unit.backend);
+  }
+  grid.cells.assign(grid.rows.size(), std::vector<GridCell>(grid.columns.size()));
+  for (std::size_t i = 0; i < result.units.size(); ++i) {
+    const UnitResult& unit = result.units[i];
+    grid.cells[row_of[unit.case_name]][column_of[unit.backend]] = unit_grid_cell(unit, i);
+  }
+  return grid;
 }
 
 std::string matrix_html(const SuiteResult& result) {
   std::ostringstream out;
   out << "<section id=\"suite-matrix\"><h2>Suite: " << result.met() << " of " << result.units.size()
       << " units meet their expectation (" << result.skipped() << " skipped), " << fixed(result.seconds, 1)
-      << " s</h2>\n<style>#suite-matrix td.pass{background:#9e9}#suite-matrix td.warn{background:#ee9}"
-         "#suite-matrix td.fail{background:#e99}#suite-matrix td.skip{background:#ddd}"
-         "#suite-matrix td.nx{background:#bcf}#suite-matrix td{padding:2px 6px;text-align:center}"
-         "</style>\n<table><tr><th>scene</th><th>backend</th><th>expected</th><th>met</th>";
+      << " s</h2>\n<p>At a glance: a cell per scene and backend, its marks the terms (a ambient, d diffuse, "
+         "s specular, c combined, v coverage), under them the mistake the diagnosis named; a cell links to "
+         "its row below.</p>\n"
+      << grid_html(glance_grid(result))
+      << "<style>#suite-table td.pass{background:#9e9}#suite-table td.warn{background:#ee9}"
+         "#suite-table td.fail{background:#e99}#suite-table td.skip{background:#ddd}"
+         "#suite-table td.nx{background:#bcf}#suite-table td{padding:2px 6px;text-align:center}"
+         "</style>\n<table id=\"suite-table\"><tr><th>scene</th><th>backend</th><th>expected</th><th>met</th>";
   for (Component c : all_components()) out << "<th>" << component_name(c) << "</th>";
   out << "<th>why</th></tr>\n";
-  for (const UnitResult& unit : result.units) {
-    out << "<tr><td>" << xml_escape(unit.case_name) << "</td><td>" << unit.backend
-        << "</td><td>" << expected_kind_name(unit.expected.kind) << "</td><td class=\""
-        << (unit.skipped ? "skip" : unit.meets ? "pass" : "fail") << "\">" << unit_word(unit) << "</td>";
+  for (std::size_t i = 0; i < result.units.size(); ++i) {
+    const UnitResult& unit = result.units[i];
+    out << "<tr id=\"" << unit_anchor(i) << "\"><td>" << xml_escape(unit.case_name) << "</td><td>"
+        << xml_escape(unit.backend) << "</td><td>" << expected_kind_name(unit.expected.kind)
+        << "</td><td class=\"" << (unit.skipped ? "skip" : unit.meets ? "pass" : "fail") << "\">"
+        << unit_word(unit) << "</td>";
     for (Component c : all_components()) {
-      std::string css;
-      const std::string text = cell(unit, c, css);
-      out << "<td class=\"" << css << "\">" << xml_escape(text) << "</td>";
+      const TermCell t = term_cell(unit, c);
+      out << "<td class=\"" << grid_state_class(t.state) << "\">" << xml_escape(t.text) << "</td>";
     }
     out << "<td style=\"text-align:left\">" << xml_escape(unit.judgement) << "</td></tr>\n";
   }

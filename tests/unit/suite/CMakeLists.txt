@@ -1,5 +1,6 @@
 adsx_add_unit_test(adsx_suite_tests
   SOURCES suite_file_test.cpp judge_test.cpp run_test.cpp merge_test.cpp diagnose_test.cpp
+          report_test.cpp
   LIBS adsx_suite
   LABEL suite)
 # The golden store (suite/golden.h), in its own binary: its tests render and rewrite
