@@ -36,7 +36,7 @@ std::string grid_style() {
          "table.adsx-grid th,table.adsx-grid td{border:1px solid #ccc;padding:1px 3px;text-align:left;"
          "vertical-align:top;line-height:12px;white-space:nowrap}"
          "table.adsx-grid th{background:#eee;font-weight:600;cursor:default}"
-         "table.adsx-grid th .h{max-width:11em;white-space:normal;overflow-wrap:anywhere}"
+         "table.adsx-grid th .h{max-width:8em;white-space:normal;overflow-wrap:anywhere}"
          "table.adsx-grid td.none{background:#fff}table.adsx-grid td.pass{background:#eefaee}"
          "table.adsx-grid td.warn{background:#fbf8e4}table.adsx-grid td.fail{background:#fbe1e1;"
          "outline:1px solid #c44;outline-offset:-1px}table.adsx-grid td.nx{background:#eef0fd}"
@@ -48,7 +48,7 @@ std::string grid_style() {
          "table.adsx-grid .m.fail{background:#e99}table.adsx-grid .m.nx{background:#bcf}"
          "table.adsx-grid .m.skip{background:#ddd}table.adsx-grid .m.none{background:#fff}"
          "table.adsx-grid .t{margin-right:3px;font-weight:600}"
-         "table.adsx-grid .n{display:block;max-width:15em;overflow:hidden;text-overflow:ellipsis;"
+         "table.adsx-grid .n{display:block;max-width:12em;overflow:hidden;text-overflow:ellipsis;"
          "font-size:9px;color:#800}</style>\n";
 }
 
