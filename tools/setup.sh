@@ -13,6 +13,7 @@ packages=(
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
   gnuplot-nox hyperfine chromium
   bubblewrap util-linux  # the sandbox of backend files (docs/security.md), prlimit for their limits
+  python3-jsonschema  # Gradescope results.json checked against its schema (tests/grade)
 )
 
 missing=()

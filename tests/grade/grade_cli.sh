@@ -73,6 +73,14 @@ row copier | grep -qF 'copier,0,16,0,0,0,partly graded' || fail "copier: $(row c
 grep -qF "copier: nothing to copy" "$dir/g1/submissions/copier/results.json" || fail "copier found something"
 row empty | grep -qF 'empty,0,16,0,0,0,no submission,the submission holds no backend.json' || fail "empty: $(row empty)"
 row badjson | grep -qE '^badjson,0,16,0,0,0,invalid backend file,' || fail "badjson: $(row badjson)"
+# Every results.json follows Gradescope's published schema (when python3-jsonschema is here).
+if python3 -c "import jsonschema" 2> /dev/null; then
+  python3 "$src/tests/grade/validate_results.py" "$dir"/g1/submissions/*/results.json > "$dir/schema.log" 2>&1 ||
+    fail "results.json against the schema: $(grep -v ': valid$' "$dir/schema.log")"
+  [ "$(grep -c ': valid$' "$dir/schema.log")" -eq 8 ] || fail "schema: $(cat "$dir/schema.log")"
+elif [ "${ADSX_REQUIRE_RENDERERS:-}" = 1 ]; then
+  fail "python3-jsonschema is missing: the results cannot be checked against Gradescope's schema"
+fi
 # A hidden case: points in the feedback, nothing of it on disk for the student.
 [ -z "$(find "$dir/g1/submissions/good" -path '*diagnostic-backlit-grazing*')" ] || fail "a hidden case's files stayed"
 grep -qF "diagnostic-backlit-grazing — 6 of 6 points" "$dir/g1/submissions/good/feedback.html" || fail "hidden points"
