@@ -71,6 +71,8 @@ int run_suite_verb(SuiteArgs args) {
   sandbox.sandbox_hidden = {std::filesystem::absolute(std::filesystem::path(where.path).parent_path()).string(),
                             std::filesystem::absolute(args.out).string()};
   options.backends = suite_backends(specs.empty() ? case_backends(cases) : specs, sandbox);
+  if (options.backends.empty())  // a course's cases: the submissions are their backends
+    throw InputError(args.suite + ": no case names a backend; a course's cases are graded with adsx grade SUBMISSIONS/ (docs/grading.md)");
   options.on_unit = [](const UnitResult& unit, int done, int total) {
     std::cerr << progress_line(unit, done, total) << std::endl;
   };

@@ -33,6 +33,7 @@ struct SubmissionResult {
   std::string build_log_tail;   // the last lines of a failed build's output
   double points = 0.0, max_points = 0.0;
   double seconds = 0.0;         // wall clock of this submission
+  double build_seconds = 0.0;   // of that, its build
   bool resumed = false;         // kept from an earlier run (--resume), not graded again
   std::vector<CaseScore> cases; // one per graded case, in case order
 };

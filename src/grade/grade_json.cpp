@@ -35,7 +35,7 @@ json case_json(const CaseScore& s) {
           {"images", {{"expected", s.images.expected}, {"produced", s.images.produced},
                       {"difference", s.images.difference}, {"difference_scale", s.images.difference_scale},
                       {"named_mistake", s.images.named_mistake}}},
-          {"seconds", s.seconds}};
+          {"seconds", s.seconds}, {"diagnosis_seconds", s.diagnosis_seconds}};
 }
 
 CaseScore case_from_json(const json& j) {
@@ -67,6 +67,7 @@ CaseScore case_from_json(const json& j) {
               i.at("difference").get<std::string>(), i.at("difference_scale").get<double>(),
               i.at("named_mistake").get<std::string>()};
   s.seconds = j.at("seconds").get<double>();
+  s.diagnosis_seconds = j.at("diagnosis_seconds").get<double>();
   return s;
 }
 
@@ -78,7 +79,7 @@ std::string submission_to_json(const SubmissionResult& r, const std::string& fin
   const json j = {{"adsx_grade", 1}, {"fingerprint", fingerprint}, {"id", r.id},
                   {"outcome", submission_outcome_name(r.outcome)}, {"message", r.message},
                   {"build_log_tail", r.build_log_tail}, {"points", r.points}, {"max_points", r.max_points},
-                  {"seconds", r.seconds}, {"cases", cases}};
+                  {"seconds", r.seconds}, {"build_seconds", r.build_seconds}, {"cases", cases}};
   return j.dump(2) + "\n";
 }
 
@@ -99,6 +100,7 @@ bool submission_from_json(const std::string& path, const std::string& fingerprin
     out.points = j.at("points").get<double>();
     out.max_points = j.at("max_points").get<double>();
     out.seconds = j.at("seconds").get<double>();
+    out.build_seconds = j.at("build_seconds").get<double>();
     for (const json& c : j.at("cases")) out.cases.push_back(case_from_json(c));
     r = std::move(out);
     return true;

@@ -74,6 +74,7 @@ CaseScore score_case(const SuiteCase& suite_case, PartialCredit credit, const Un
   s.diagnosed = unit.diagnosed;
   s.diagnosis = diagnosis_in_words(unit);
   s.seconds = unit.seconds;
+  s.diagnosis_seconds = unit.diagnosis_seconds;
   bool all_earn = unit.status == UnitStatus::compared;
   double earned = 0.0;
   for (Component c : shown_components(unit, g.points)) {

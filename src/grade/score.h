@@ -41,7 +41,8 @@ struct CaseScore {
   std::string tolerance_name;
   std::vector<std::string> tolerance_reasons;
   CaseImages images;         // the combined image's (empty for hidden cases)
-  double seconds = 0.0;
+  double seconds = 0.0;            // its render, comparison and diagnosis
+  double diagnosis_seconds = 0.0;  // of those, the diagnosis
 };
 
 // The score of `suite_case` (graded) from its unit.

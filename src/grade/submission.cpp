@@ -193,7 +193,10 @@ SubmissionResult grade_submission(const SuiteFile& suite, const std::vector<Suit
     if (std::string why = missing_files(course, work); !why.empty()) return ended(SubmissionOutcome::no_submission, why);
     if (!course.build_command.empty()) {
       const std::string log = dir + "/build.log";
-      if (std::string why = build(course, work, log, options.sandbox); !why.empty()) {
+      const Clock::time_point build_start = Clock::now();
+      const std::string why = build(course, work, log, options.sandbox);
+      result.build_seconds = seconds_since(build_start);
+      if (!why.empty()) {
         result.build_log_tail = log_tail(log, 30);
         return ended(SubmissionOutcome::build_failed, why);
       }

@@ -129,6 +129,7 @@ struct UnitResult {
   std::vector<std::string> diagnosed;
   std::string diagnosis_json;
   double seconds = 0.0;  // backend render + comparison, wall clock
+  double diagnosis_seconds = 0.0;  // of those, the diagnosis of a failing unit
   bool skipped = false;  // renderer missing and not required
   bool meets = false;    // the outcome meets the expectation
   std::string judgement; // one line: why it meets or does not

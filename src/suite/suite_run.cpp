@@ -218,8 +218,10 @@ void Runner::finish(std::size_t index, UnitResult unit, const BackendRun* run,
       record.result = compare_images(reference, image, u.backend_case->tolerances, compare);
       diagnose(u, reference, image, record.result);
       unit.record = record;
+      const Clock::time_point diagnosis_start = Clock::now();
       const Diagnosis diagnosis =
           diagnose_unit(u.compared_scene, reference, image, u.backend_case->tolerances, compare.components, telling_, unit);
+      unit.diagnosis_seconds = seconds_since(diagnosis_start);
       unit.half_channels = half_channel_names(image);
       if (options_.write_images) {
         std::filesystem::create_directories(u.dir);
