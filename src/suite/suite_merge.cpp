@@ -1,12 +1,13 @@
 // `adsx suite merge`: joins the results.json of several shards (adsx suite --shard K/N)
 // into one results.json, junit.xml and index.html. The units are taken as each shard
-// judged them; nothing is re-rendered or re-compared. The merged page shows the scene ×
-// backend matrix of all shards and links each unit to the full report of its shard,
-// where its images are.
+// judged them; nothing is re-rendered or re-compared. The merged page shows the
+// at-a-glance grid of all shards (suite/suite_grid.h) and links each unit to its row in
+// the full report of its shard, where its images are.
 
 #include "compare/report.h"
 #include "core/error.h"
 #include "json/strict.h"
+#include "suite/suite_grid.h"
 #include "suite/suite_merge.h"
 
 #include <nlohmann/json.hpp>
@@ -14,7 +15,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -68,39 +69,69 @@ std::string junit(const json& units) {
   return out.str();
 }
 
-std::string html(const json& units, const std::vector<std::string>& shard_links) {
-  std::set<std::string> backends;
-  std::map<std::string, std::map<std::string, const json*>> by_scene;
-  for (const json& u : units) {
-    backends.insert(u["backend"].get<std::string>());
-    by_scene[u["scene"].get<std::string>()][u["backend"].get<std::string>()] = &u;
+// The verdict named `name` ("pass", "warn", "fail"), or nothing for another word.
+std::optional<Verdict> verdict_named(const std::string& name) {
+  for (Verdict v : {Verdict::pass, Verdict::warn, Verdict::fail})
+    if (name == verdict_name(v)) return v;
+  return std::nullopt;
+}
+
+// A unit's diagnosis as its results.json holds it (diagnosis_to_json): its line and
+// what it named, as suite_run records them.
+void read_diagnosis(const json& d, UnitResult& unit) {
+  unit.diagnosis_line = d.value("line", "");
+  if (d.value("outcome", "") != "named" || !d.contains("ranked") || d["ranked"].empty()) return;
+  const json& named = d["ranked"][0];
+  unit.diagnosed = named.value("mistakes", std::vector<std::string>{});
+  if (unit.diagnosed.empty()) unit.diagnosed = {"term-gains"};
+  std::sort(unit.diagnosed.begin(), unit.diagnosed.end());
+  unit.record->diagnosis_named = named.value("title", "");
+}
+
+// A unit as its shard's results.json wrote it (suite_results_json), as far as the grid
+// draws it: status, verdicts, terms not expressible, diagnosis, judgement.
+UnitResult grid_unit(const json& u) {
+  UnitResult unit;
+  unit.case_name = u["scene"].get<std::string>();
+  unit.backend = u["backend"].get<std::string>();
+  unit.meets = u["meets"].get<bool>();
+  unit.skipped = u["skipped"].get<bool>();
+  unit.judgement = u["judgement"].get<std::string>();
+  const std::string status = u.value("status", "");
+  for (UnitStatus s : {UnitStatus::compared, UnitStatus::not_expressible, UnitStatus::renderer_missing,
+                       UnitStatus::run_failed})
+    if (status == unit_status_name(s)) unit.status = s;
+  if (unit.status != UnitStatus::compared) return unit;
+  unit.record.emplace();
+  const json verdicts = u.value("verdicts", json::object());
+  const json absent = u.value("terms_not_expressible", json::object());
+  for (Component c : all_components()) {
+    const std::optional<Verdict> v = verdict_named(verdicts.value(component_name(c), ""));
+    if (v) {
+      ComponentResult r;
+      r.component = c;
+      r.verdict = *v;
+      unit.record->result.components.push_back(r);
+    }
+    if (absent.contains(component_name(c))) unit.terms[c].fidelity = Fidelity::not_expressible;
   }
+  if (u.contains("diagnosis") && u["diagnosis"].is_object()) read_diagnosis(u["diagnosis"], unit);
+  return unit;
+}
+
+// The grid of every shard's units (suite/suite_grid.h), each cell linking to its row in
+// its shard's page, then the shard reports.
+std::string html(const json& units, const std::vector<std::string>& shard_links) {
+  std::vector<UnitResult> grid_units;
+  for (const json& u : units) grid_units.push_back(grid_unit(u));
   std::ostringstream out;
   out << "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>adsx suite (merged)</title>"
-         "<style>body{font-family:sans-serif}td,th{border:1px solid #ccc;padding:4px 8px}"
-         "table{border-collapse:collapse}.met{background:#c8f0c8}.unmet{background:#f4b8b8}"
-         ".skip{background:#eee}</style></head><body>\n<h1>adsx suite: "
-      << units.size() << " units from " << shard_links.size() << " shards</h1>\n<table><tr><th>scene</th>";
-  for (const std::string& b : backends) out << "<th>" << xml_escape(b) << "</th>";
-  out << "</tr>\n";
-  for (const auto& [scene, row] : by_scene) {
-    out << "<tr><td>" << xml_escape(scene) << "</td>";
-    for (const std::string& b : backends) {
-      const auto it = row.find(b);
-      if (it == row.end()) {
-        out << "<td></td>";
-        continue;
-      }
-      const json& u = *it->second;
-      const char* cls = u["skipped"].get<bool>() ? "skip" : u["meets"].get<bool>() ? "met" : "unmet";
-      out << "<td class=\"" << cls << "\" title=\"" << xml_escape(u["judgement"].get<std::string>())
-          << "\"><a href=\"" << xml_escape(u.value("shard_report", "")) << "\">"
-          << (u["skipped"].get<bool>() ? "skipped" : u["meets"].get<bool>() ? "meets" : "FAILS")
-          << "</a></td>";
-    }
-    out << "</tr>\n";
-  }
-  out << "</table>\n<h2>Shard reports</h2><ul>\n";
+         "<style>body{font-family:sans-serif}</style></head><body>\n<h1>adsx suite: "
+      << units.size() << " units from " << shard_links.size() << " shards</h1>\n"
+      << suite_grid_html(grid_units, [&](std::size_t i) {
+           return units[i].value("shard_report", "") + "#" + unit_anchor(grid_units[i].case_name, grid_units[i].backend);
+         })
+      << "<h2>Shard reports</h2><ul>\n";
   for (const std::string& link : shard_links)
     out << "<li><a href=\"" << xml_escape(link) << "\">" << xml_escape(link) << "</a></li>\n";
   out << "</ul></body></html>\n";

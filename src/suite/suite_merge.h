@@ -2,7 +2,8 @@
 // Joining shard results (docs/suite.md, "Sharding"). Each shard directory is the --out of
 // one `adsx suite --shard K/N` run; the merged directory gets results.json (every unit,
 // as its shard judged it, plus the shard it came from), junit.xml and an index.html with
-// the scene × backend matrix linking to each shard's full report. Throws InputError for
+// the at-a-glance grid (suite/suite_grid.h), each cell linking to the unit's row in its
+// shard's full report. Throws InputError for
 // a missing or malformed results.json, or a unit present in two shards.
 
 #include <string>

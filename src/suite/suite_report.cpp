@@ -4,6 +4,7 @@
 #include "compare/report.h"
 #include "diagnosis/catalogue.h"
 #include "suite/suite.h"
+#include "suite/suite_grid.h"
 
 #include "core/text.h"
 
@@ -11,8 +12,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -49,9 +52,6 @@ TermCell term_cell(const UnitResult& unit, Component component) {
   return {grid_state(c->verdict), verdict_name(c->verdict)};
 }
 
-// Where a unit's row of the table is: the grid's cells link there.
-std::string unit_anchor(std::size_t index) { return "unit-" + std::to_string(index); }
-
 // The named mistake in the catalogue's words ("a + b" for a pair); term gains as the
 // diagnosis said them ("specular x0.50").
 std::string mistake_titles(const UnitResult& unit) {
@@ -77,49 +77,14 @@ const char* term_letter(Component c) {
   return "?";
 }
 
-GridCell unit_grid_cell(const UnitResult& unit, std::size_t index) {
-  GridCell cell;
-  cell.state = unit.skipped ? GridState::skip
-               : !unit.meets ? GridState::fail
-               : unit.status == UnitStatus::not_expressible ? GridState::not_expressible
-                                                            : GridState::pass;
-  for (Component c : all_components()) {
-    const TermCell t = term_cell(unit, c);
-    cell.marks.push_back({term_letter(c), t.state, std::string(component_name(c)) + ": " + t.text});
-  }
-  cell.note = mistake_titles(unit);
-  cell.href = "#" + unit_anchor(index);
-  cell.title = unit.case_name + " x " + unit.backend + ": " + unit_word(unit) + ", " + unit.judgement;
-  if (!unit.diagnosis_line.empty()) cell.title += "\n" + unit.diagnosis_line;
-  return cell;
-}
-
-// Scenes x backends, in the units' order (cases by name, backends in registry order).
-Grid glance_grid(const SuiteResult& result) {
-  Grid grid;
-  grid.id = "suite-grid";
-  grid.corner = "scene \\ backend";
-  std::map<std::string, std::size_t> row_of, column_of;
-  for (const UnitResult& unit : result.units) {
-    if (row_of.emplace(unit.case_name, grid.rows.size()).second) grid.rows.push_back(unit.case_name);
-    if (column_of.emplace(unit.backend, grid.columns.size()).second) grid.columns.push_back(unit.backend);
-  }
-  grid.cells.assign(grid.rows.size(), std::vector<GridCell>(grid.columns.size()));
-  for (std::size_t i = 0; i < result.units.size(); ++i) {
-    const UnitResult& unit = result.units[i];
-    grid.cells[row_of[unit.case_name]][column_of[unit.backend]] = unit_grid_cell(unit, i);
-  }
-  return grid;
-}
-
 std::string matrix_html(const SuiteResult& result) {
   std::ostringstream out;
   out << "<section id=\"suite-matrix\"><h2>Suite: " << result.met() << " of " << result.units.size()
       << " units meet their expectation (" << result.skipped() << " skipped), " << fixed(result.seconds, 1)
-      << " s</h2>\n<p>At a glance: a cell per scene and backend, its marks the terms (a ambient, d diffuse, "
-         "s specular, c combined, v coverage), under them the mistake the diagnosis named; a cell links to "
-         "its row below.</p>\n"
-      << grid_html(glance_grid(result))
+      << " s</h2>\n"
+      << suite_grid_html(result.units, [&](std::size_t i) {
+           return "#" + unit_anchor(result.units[i].case_name, result.units[i].backend);
+         })
       << "<style>#suite-table td.pass{background:#9e9}#suite-table td.warn{background:#ee9}"
          "#suite-table td.fail{background:#e99}#suite-table td.skip{background:#ddd}"
          "#suite-table td.nx{background:#bcf}#suite-table td{padding:2px 6px;text-align:center}"
@@ -128,7 +93,7 @@ std::string matrix_html(const SuiteResult& result) {
   out << "<th>why</th></tr>\n";
   for (std::size_t i = 0; i < result.units.size(); ++i) {
     const UnitResult& unit = result.units[i];
-    out << "<tr id=\"" << unit_anchor(i) << "\"><td>" << xml_escape(unit.case_name) << "</td><td>"
+    out << "<tr id=\"" << xml_escape(unit_anchor(unit.case_name, unit.backend)) << "\"><td>" << xml_escape(unit.case_name) << "</td><td>"
         << xml_escape(unit.backend) << "</td><td>" << expected_kind_name(unit.expected.kind)
         << "</td><td class=\"" << (unit.skipped ? "skip" : unit.meets ? "pass" : "fail") << "\">"
         << unit_word(unit) << "</td>";
@@ -143,6 +108,48 @@ std::string matrix_html(const SuiteResult& result) {
 }
 
 }  // namespace
+
+std::string unit_anchor(const std::string& scene, const std::string& backend) {
+  std::string id = "unit-" + scene + "." + backend;
+  for (char& c : id)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_' && c != ':') c = '_';
+  return id;
+}
+
+GridCell unit_grid_cell(const UnitResult& unit, const std::string& href) {
+  GridCell cell;
+  cell.state = unit.skipped ? GridState::skip
+               : !unit.meets ? GridState::fail
+               : unit.status == UnitStatus::not_expressible ? GridState::not_expressible
+                                                            : GridState::pass;
+  for (Component c : all_components()) {
+    const TermCell t = term_cell(unit, c);
+    cell.marks.push_back({term_letter(c), t.state, std::string(component_name(c)) + ": " + t.text});
+  }
+  cell.note = mistake_titles(unit);
+  cell.href = href;
+  cell.title = unit.case_name + " x " + unit.backend + ": " + unit_word(unit) + ", " + unit.judgement;
+  if (!unit.diagnosis_line.empty()) cell.title += "\n" + unit.diagnosis_line;
+  return cell;
+}
+
+std::string suite_grid_html(const std::vector<UnitResult>& units,
+                            const std::function<std::string(std::size_t)>& href) {
+  Grid grid;
+  grid.id = "suite-grid";
+  grid.corner = "scene \\ backend";
+  std::map<std::string, std::size_t> row_of, column_of;
+  for (const UnitResult& unit : units) {
+    if (row_of.emplace(unit.case_name, grid.rows.size()).second) grid.rows.push_back(unit.case_name);
+    if (column_of.emplace(unit.backend, grid.columns.size()).second) grid.columns.push_back(unit.backend);
+  }
+  grid.cells.assign(grid.rows.size(), std::vector<GridCell>(grid.columns.size()));
+  for (std::size_t i = 0; i < units.size(); ++i)
+    grid.cells[row_of[units[i].case_name]][column_of[units[i].backend]] = unit_grid_cell(units[i], href(i));
+  return "<p>At a glance: a cell per scene and backend, its marks the terms (a ambient, d diffuse, s specular, "
+         "c combined, v coverage), under them the mistake the diagnosis named; a cell links to its unit.</p>\n" +
+         grid_html(grid);
+}
 
 std::string progress_line(const UnitResult& unit, int done, int total) {
   std::string line = "[" + std::to_string(done) + "/" + std::to_string(total) + "] " + unit.case_name +

@@ -11,18 +11,17 @@ if(Python3_Interpreter_FOUND)
   execute_process(COMMAND ${Python3_EXECUTABLE} -c "import jsonschema"
                   RESULT_VARIABLE grade_has_jsonschema OUTPUT_QUIET ERROR_QUIET)
 endif()
-if(NOT grade_has_jsonschema EQUAL 0)
-  # Skipped, not passed: the validator cannot run here.
-  add_test(NAME grade.schema.jsonschema
-           COMMAND sh -c "echo 'python3 jsonschema not found (apt-get install python3-jsonschema): skipped'; exit 77")
-  set_tests_properties(grade.schema.jsonschema PROPERTIES LABELS "grade" SKIP_RETURN_CODE 77)
-  return()
-endif()
-
+# A test of the validator: it exits `code` and says `pattern` on the files given. Without
+# jsonschema each is skipped (77), not passed: the validator cannot run here.
 function(grade_schema_test name code pattern)
-  add_test(NAME grade.schema.${name}
-           COMMAND ${grade_expect} ${code} ${pattern} -- ${Python3_EXECUTABLE} ${grade_validate} ${ARGN})
-  set_tests_properties(grade.schema.${name} PROPERTIES LABELS "grade" TIMEOUT 60)
+  if(grade_has_jsonschema EQUAL 0)
+    add_test(NAME grade.schema.${name}
+             COMMAND ${grade_expect} ${code} ${pattern} -- ${Python3_EXECUTABLE} ${grade_validate} ${ARGN})
+  else()
+    add_test(NAME grade.schema.${name}
+             COMMAND sh -c "echo 'python3 jsonschema not found (apt-get install python3-jsonschema): skipped'; exit 77")
+  endif()
+  set_tests_properties(grade.schema.${name} PROPERTIES LABELS "grade" TIMEOUT 60 SKIP_RETURN_CODE 77)
 endfunction()
 
 foreach(example full tests-only score-only)

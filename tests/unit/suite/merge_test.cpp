@@ -49,10 +49,38 @@ TEST(SuiteMerge, JoinsShardsAndCountsEveryUnit) {
   EXPECT_NE(junit.find("tests=\"4\" failures=\"1\" skipped=\"1\""), std::string::npos) << junit;
   EXPECT_NE(junit.find("<failure message=\"diffuse fails\"/>"), std::string::npos);
   const std::string html = slurp(fs::path(out) / "index.html");
-  EXPECT_NE(html.find("FAILS"), std::string::npos);
-  EXPECT_NE(html.find("index.html"), std::string::npos);  // links to the shard reports
+  // The grid: horn x povray fails, and links to its row in shard b's page.
+  EXPECT_NE(html.find("<td class=\"fail\" title=\"horn x povray: FAIL, diffuse fails\">"), std::string::npos) << html;
+  EXPECT_NE(html.find("index.html#unit-horn.povray\""), std::string::npos) << html;
+  EXPECT_NE(html.find("<td class=\"skip\" title=\"horn x blender: SKIP"), std::string::npos) << html;
   const std::string json = slurp(fs::path(out) / "results.json");
   EXPECT_NE(json.find("\"met\": 3"), std::string::npos);
+}
+
+// A unit as adsx suite writes it: the merged grid shows its terms and its named mistake
+// as the shard's own page does; the same unit without its diagnosis names nothing.
+TEST(SuiteMerge, TheGridShowsEachUnitsTermsAndNamedMistake) {
+  const std::string diagnosis = R"("diagnosis": {"outcome": "named", "line": "diagnosis: likely it",
+      "ranked": [{"id": "no-renormalise", "title": "interpolated normal not renormalised",
+                  "mistakes": ["no-renormalise"]}]})";
+  const std::string failing = R"({"scene": "horn", "backend": "povray", "meets": false, "skipped": false,
+      "judgement": "fails: specular", "status": "compared",
+      "verdicts": {"ambient": "pass", "diffuse": "warn", "specular": "fail", "coverage": "pass"},
+      "terms_not_expressible": {"combined": "no combined render"})";
+  for (const bool diagnosed : {true, false}) {
+    const std::string dir = shard(diagnosed ? "diag" : "nodiag", failing + (diagnosed ? ", " + diagnosis : "") + "}");
+    const std::string out = shard(diagnosed ? "out_diag" : "out_nodiag", "");
+    merge_suite_results({dir}, out);
+    const std::string html = slurp(fs::path(out) / "index.html");
+    EXPECT_NE(html.find("<span class=\"m pass\" title=\"ambient: pass\">a</span><span class=\"m warn\" "
+                        "title=\"diffuse: warn\">d</span><span class=\"m fail\" title=\"specular: fail\">s</span>"
+                        "<span class=\"m nx\" title=\"combined: not expressible\">c</span>"),
+              std::string::npos)
+        << html;
+    EXPECT_EQ(html.find("<span class=\"n\">interpolated normal not renormalised</span>") != std::string::npos,
+              diagnosed)
+        << html;
+  }
 }
 
 TEST(SuiteMerge, AllMetWhenEveryShardMeets) {

@@ -4,6 +4,7 @@
 
 #include "diagnosis/catalogue.h"
 #include "suite/suite.h"
+#include "suite/suite_grid.h"
 
 #include <gtest/gtest.h>
 
@@ -122,7 +123,7 @@ TEST(SuiteGrid, EachCellShowsItsTermsAndOnlyTheFailingOneItsMistake) {
     EXPECT_EQ(cells[i].body.find(title) != std::string::npos, i == 1) << cells[i].body;
     // The tooltip gives the judgement; the link goes to the unit's row, which exists.
     EXPECT_NE(cells[i].title.find(xml_escape(result.units[i].judgement)), std::string::npos) << cells[i].title;
-    const std::string anchor = "unit-" + std::to_string(i);
+    const std::string anchor = "unit-" + result.units[i].case_name + "." + result.units[i].backend;
     EXPECT_NE(cells[i].body.find("href=\"#" + anchor + "\""), std::string::npos) << cells[i].body;
     EXPECT_NE(html.find("<tr id=\"" + anchor + "\">"), std::string::npos);
   }
@@ -162,6 +163,13 @@ TEST(SuiteGrid, AMissingUnitLeavesAnEmptyCell) {
   EXPECT_EQ(cells[2].css, "none");
   EXPECT_TRUE(cells[2].marks.empty());
   EXPECT_EQ(cells[3].css, "skip") << "beta x povray stays in the povray column";
+}
+
+// A row's id keeps a spec's ':' (a valid id and fragment) and writes what a link would
+// have to escape as '_'.
+TEST(SuiteGrid, AnchorsAreSafeInALink) {
+  EXPECT_EQ(unit_anchor("gouraud-blinn", "opengl:fixed-function"), "unit-gouraud-blinn.opengl:fixed-function");
+  EXPECT_EQ(unit_anchor("a b", "my \"tracer\"#1"), "unit-a_b.my__tracer__1");
 }
 
 }  // namespace
