@@ -91,10 +91,9 @@ std::string matrix_html(const SuiteResult& result) {
          "</style>\n<table id=\"suite-table\"><tr><th>scene</th><th>backend</th><th>expected</th><th>met</th>";
   for (Component c : all_components()) out << "<th>" << component_name(c) << "</th>";
   out << "<th>why</th></tr>\n";
-  for (std::size_t i = 0; i < result.units.size(); ++i) {
-    const UnitResult& unit = result.units[i];
-    out << "<tr id=\"" << xml_escape(unit_anchor(unit.case_name, unit.backend)) << "\"><td>" << xml_escape(unit.case_name) << "</td><td>"
-        << xml_escape(unit.backend) << "</td><td>" << expected_kind_name(unit.expected.kind)
+  for (const UnitResult& unit : result.units) {
+    out << "<tr id=\"" << unit_anchor(unit.case_name, unit.backend) << "\"><td>" << xml_escape(unit.case_name)
+        << "</td><td>" << xml_escape(unit.backend) << "</td><td>" << expected_kind_name(unit.expected.kind)
         << "</td><td class=\"" << (unit.skipped ? "skip" : unit.meets ? "pass" : "fail") << "\">"
         << unit_word(unit) << "</td>";
     for (Component c : all_components()) {
