@@ -8,7 +8,7 @@ endforeach()
 add_subdirectory(arrows)
 # The negative controls of docs/numerics.md (tests/mutants/).
 add_subdirectory(mutants)
-foreach(dir integration stability sandbox)
+foreach(dir integration stability sandbox grade)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
