@@ -2,7 +2,7 @@
 # gradescope_sim.sh BUILD COURSE SUBMISSION [ROOT]: one Gradescope run, rehearsed here.
 #
 # Lays out a fake /autograder in ROOT (default: a new temporary folder): source/ as the
-# zip of COURSE/autograder/make-zip.sh unpacks (setup.sh, run_autograder, course/golden),
+# zip of COURSE/autograder/make-zip.sh unpacks (setup.sh, run_autograder, golden/),
 # submission/ a copy of SUBMISSION, results/; then runs source/run_autograder with
 # ADSX_AUTOGRADER_ROOT=ROOT (the variable adsx grade --gradescope reads for /autograder)
 # under Gradescope's default limits, 768 MB of memory and half a CPU, and reports its wall

@@ -123,8 +123,8 @@ with tempfile.TemporaryDirectory() as tmp:
     check(zips[0] == zips[1], "make-zip.sh twice: different zips")
     with zipfile.ZipFile(os.path.join(tmp, "1.zip")) as z:
         names = sorted(z.namelist())
-        want = sorted(["setup.sh", "run_autograder", "adsx_0.0.0_amd64.deb", "course/golden/suite.json"] +
-                      [f"course/golden/scenes/{s}" for s in scenes])
+        want = sorted(["setup.sh", "run_autograder", "adsx_0.0.0_amd64.deb", "golden/suite.json"] +
+                      [f"golden/scenes/{s}" for s in scenes])
         check(names == want, f"the zip holds {names}")
         for script in ("setup.sh", "run_autograder"):
             check((z.getinfo(script).external_attr >> 16) & 0o111, f"{script} is not executable in the zip")

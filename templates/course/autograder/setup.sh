@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Gradescope runs this once, as root, when it builds the autograder's image (Ubuntu), in
 # /autograder/source: the zip that make-zip.sh made (this file, run_autograder, the
-# course under course/, adsx's Debian package).
+# course's golden/, adsx's Debian package).
 set -euo pipefail
 cd "$(dirname "$0")"
 export DEBIAN_FRONTEND=noninteractive
