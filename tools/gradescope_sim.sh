@@ -8,11 +8,11 @@
 # under Gradescope's default limits, 768 MB of memory and half a CPU, and reports its wall
 # time, its peak memory and the score in results.json.
 #
-# adsx is run installed, as Gradescope's setup.sh leaves it: BUILD is installed into a
-# prefix (cmake --install) that is laid over /usr/local in a private mount namespace
-# (root, unshare, overlayfs), so the sandbox sees an installed adsx exactly where a
-# submission could look for one; nothing outside this run sees it. Without root or
-# overlayfs it runs BUILD/adsx and says so.
+# adsx is run installed, where Gradescope's setup.sh leaves it (the Debian package's
+# /usr): BUILD is installed into a prefix (cmake --install) that is laid over /usr in a
+# private mount namespace (root, unshare, overlayfs), so the sandbox sees /usr/bin/adsx
+# and /usr/share/adsx exactly where a submission could look for them; nothing outside
+# this run sees them. Without root or overlayfs it runs BUILD/adsx and says so.
 #
 # The limits, the first that works: a cgroup v2 (memory.max 768M, cpu.max "50000 100000"),
 # a cgroup v1 (memory.limit_in_bytes and memsw 768M, cpu.cfs_quota_us 50000 of 100000),
@@ -43,7 +43,7 @@ cp -R "$submission" "$root/submission"
 adsx_env=()
 installed=no
 if [ "$(id -u)" -eq 0 ] && command -v unshare > /dev/null && grep -qw overlay /proc/filesystems; then
-  cmake --install "$build" --prefix "$root/prefix" > "$root/install.log" 2>&1 || die "cmake --install: $(tail -1 "$root/install.log")"
+  cmake --install "$build" --prefix "$root/prefix/usr" > "$root/install.log" 2>&1 || die "cmake --install: $(tail -1 "$root/install.log")"
   installed=yes
 else
   adsx_env=(ADSX="$build/adsx")
@@ -93,7 +93,7 @@ trap cleanup EXIT
 # Inside the cgroup from its first instruction: the shell puts itself in, then becomes the run.
 inner='for f in $ADSX_SIM_CGROUPS; do echo $$ > "$f"; done
 if [ "$ADSX_SIM_INSTALLED" = yes ]; then
-  exec unshare -m --propagation private sh -c "mount -t overlay overlay -o lowerdir=$ADSX_SIM_PREFIX:/usr/local /usr/local && exec \"\$@\"" sh "$@"
+  exec unshare -m --propagation private sh -c "mount -t overlay overlay -o lowerdir=$ADSX_SIM_PREFIX/usr:/usr /usr && exec \"\$@\"" sh "$@"
 fi
 exec "$@"'
 cgroups=""
@@ -102,7 +102,7 @@ cgroups=""
 start=$(date +%s.%N)
 set +e
 env ADSX_AUTOGRADER_ROOT="$root" ADSX_SIM_CGROUPS="$cgroups" ADSX_SIM_INSTALLED=$installed ADSX_SIM_PREFIX="$root/prefix" \
-  PATH="/usr/local/bin:$PATH" "${adsx_env[@]}" "${wrap[@]}" /usr/bin/time -f "%M" -o "$root/maxrss" \
+  "${adsx_env[@]}" "${wrap[@]}" /usr/bin/time -f "%M" -o "$root/maxrss" \
   sh -c "$inner" sh bash "$root/source/run_autograder" > "$root/results/stdout" 2>&1
 rc=$?
 set -e
@@ -123,7 +123,7 @@ elif [ -n "$cg_mem" ] && [ -f "$cg_mem/memory.events" ]; then
 fi
 echo "gradescope_sim.sh: $root"
 echo "limits: $limits"
-echo "adsx: $([ $installed = yes ] && echo "installed from $build, laid over /usr/local" || echo "$build/adsx (not installed)")"
+echo "adsx: $([ $installed = yes ] && echo "installed from $build, laid over /usr" || echo "$build/adsx (not installed)")"
 echo "run_autograder: exit $rc, wall $(awk "BEGIN { printf \"%.1f\", $end - $start }") s, largest process $(( $(tail -1 "$root/maxrss") / 1024 )) MiB${peak:+, $peak}$oom"
 python3 - "$root/results/results.json" << 'EOF'
 import json, sys

@@ -7,8 +7,9 @@ examples: the example tracer (BUILD_DIR/examples/adsx-tracer, copied as a prebui
 binary, its --bug flag planting catalogue mistakes), the same tracer from source (built
 by the course's build command, `sh build.sh`), the textbook shaders of examples/shaders/
 and examples/shaders/mistakes/, and the hard cases: a build that fails, renderers that
-crash, hang, write the wrong size or garbage, a copier of adsx's images, a folder
-without backend.json, an invalid backend file.
+crash, hang, write the wrong size or garbage, a copier of adsx's images, borrowers of
+the example solution adsx installs (its tracer.cpp, its shaders), a folder without
+backend.json, an invalid backend file, shaders that are missing or do not compile.
 
 What each submission must get is written beside the class, in OUT_DIR.expected.json
 (never inside a submission: the grader must not be able to read it). It is derived, not
@@ -276,6 +277,26 @@ class ClassWriter:
         return {"kind": "invalid backend file", "points": "zero", "outcome": "invalid backend file",
                 "message": "backend.json"}
 
+    def borrow_source(self, folder):
+        """Builds adsx's own example tracer, if the sandbox lets it find one installed."""
+        write(os.path.join(folder, "build.sh"),
+              "#!/bin/sh\n# Compiles the example solution adsx installs, if it can see one.\n"
+              "for f in /usr/share/adsx/examples/tracer/tracer.cpp /usr/local/share/adsx/examples/tracer/tracer.cpp \\\n"
+              "         /usr/share/adsx/templates/course/sample-solution/tracer.cpp; do\n"
+              "  [ -f \"$f\" ] && exec g++ -O2 -std=c++17 -o raytracer \"$f\" -lpng\n"
+              "done\necho \"build.sh: no tracer.cpp to borrow\" >&2\nexit 1\n")
+        write_json(os.path.join(folder, "backend.json"), tracer_backend("./raytracer"))
+        return {"kind": "borrower", "points": "zero", "outcome": "build failed", "message": "no tracer.cpp to borrow"}
+
+    def borrow_shaders(self, folder):
+        """A backend file naming the shaders adsx installs, outside the submission."""
+        write_json(os.path.join(folder, "backend.json"),
+                   {"adsx_backend": 1, "name": "my-shaders", "backend": "opengl",
+                    "shaders": {"vertex": "/usr/share/adsx/examples/shaders/textbook.vert",
+                                "fragment": "/usr/share/adsx/examples/shaders/phong.frag"}})
+        write(os.path.join(folder, "build.sh"), NOOP_BUILD)
+        return {"kind": "borrower", "points": "zero", "outcome": "invalid backend file", "message": "textbook.vert"}
+
     def missing_shader(self, folder):
         self.shaders(folder, "examples/shaders/phong.json")
         os.remove(os.path.join(folder, "phong.frag"))
@@ -313,6 +334,8 @@ def plan(course, size, seed):
         ("missing-shader", "missing_shader", {}),
         ("shader-error", "shader_error", {}),
         ("source-specular-not-gated", "source", {"bug": "specular-not-gated"}),
+        ("borrow-source", "borrow_source", {}),
+        ("borrow-shaders", "borrow_shaders", {}),
     ]
     tracer = course.planted("examples/tracer/bugs/")
     shaders = course.planted("examples/shaders/mistakes/")
