@@ -114,15 +114,15 @@ class Course:
         if SPECIAL_CASE not in self.cases:
             fail(f"{suite_path}: the hard cases need the case {SPECIAL_CASE}")
         # examples/planted.json: the scenes where each planted file fails clearly.
-        # Its "measured" failing components are under tracer-8bit and opengl-float, whose
-        # values the course's set has (tests/grade/course_test.py checks it).
+        # Its "measured" worst component, under tracer-8bit and opengl-float, whose values the
+        # course's set has (tests/grade/course_test.py checks it), fails by far (at least 4
+        # codes or 0.01 on 20 pixels): its points are lost in the course too.
         self.exposed = {}
-        self.failing = {}
+        self.worst = {}
         for entry in read_json(os.path.join(SRC, "examples/planted.json"))["entries"]:
             scenes = {os.path.splitext(os.path.basename(s))[0]: s for s in entry["scenes"]}
             self.exposed[entry["backend"]] = sorted(set(scenes) & set(self.cases))
-            self.failing[entry["backend"]] = {c: sorted(entry["measured"][scenes[c]]["failing"])
-                                              for c in self.exposed[entry["backend"]]}
+            self.worst[entry["backend"]] = {c: entry["measured"][scenes[c]]["worst"] for c in self.exposed[entry["backend"]]}
         # golden/planted.json: the cases whose diagnosis must name the mistake(s).
         self.named = {}
         for case in read_json(os.path.join(SRC, "golden/planted.json"))["cases"]:
@@ -203,7 +203,7 @@ class ClassWriter:
         named = self.course.named.get(backend, {})
         mistakes = sorted({m for ids in named.values() for m in ids})
         return {"kind": "planted", "planted": backend, "mistakes": mistakes, "points": "partial", "outcome": "graded",
-                "exposed_by": self.course.exposed[backend], "failing_terms": self.course.failing[backend],
+                "exposed_by": self.course.exposed[backend], "worst_term": self.course.worst[backend],
                 "named_in": named}
 
     def script(self, folder, name, body, args, files=None, **backend):

@@ -11,5 +11,11 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/course_test.py ${PROJECT_SOURCE_DIR}
                    ${PROJECT_BINARY_DIR})
   set_tests_properties(grade.course_template PROPERTIES LABELS "grade" TIMEOUT 120)
+  # A class of 19 (every form and hard case, two planted mistakes) graded against the
+  # course template, renders timing out after 5 s so that the hanging one costs 20 s.
+  add_test(NAME grade.class
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/class_test.py $<TARGET_FILE:adsx> ${PROJECT_BINARY_DIR}
+                   --size 19 --case-timeout 5)
+  set_tests_properties(grade.class PROPERTIES LABELS "grade;integration" TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
 # --- end of the course template and the synthetic class ---

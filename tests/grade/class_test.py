@@ -57,6 +57,11 @@ def main():
     p.add_argument("--case-timeout", type=float)
     p.add_argument("--keep", help="work here (kept) instead of a temporary folder")
     a = p.parse_args()
+    if not shutil.which("bwrap"):
+        if os.environ.get("ADSX_REQUIRE_RENDERERS") == "1":
+            sys.exit("class_test: bwrap is missing (apt-get install bubblewrap)")
+        print("class_test: skipped: adsx grade sandboxes submissions with bwrap (Debian package bubblewrap)")
+        sys.exit(77)
 
     tmp = a.keep or tempfile.mkdtemp(prefix="adsx-class-")
     if a.keep:
@@ -95,7 +100,8 @@ def main():
     with open(os.path.join(out, "gradebook.csv"), newline="") as f:
         rows = list(csv.reader(f))
     header, rows = rows[0], rows[1:]
-    check(header == ["id", "total", "max"] + cases + ["outcome", "message"], f"gradebook header {header}")
+    # adsx orders a suite's cases by name (docs/suite.md).
+    check(header == ["id", "total", "max"] + sorted(cases) + ["outcome", "message"], f"gradebook header {header}")
     book = {r[0]: dict(zip(header, r)) for r in rows}
     check(sorted(book) == sorted(e["id"] for e in expected),
           f"gradebook ids {sorted(book)} are not the class's {sorted(e['id'] for e in expected)}")
@@ -120,6 +126,22 @@ def main():
         check(results is not None, where + "no results.json")
         results = results or {}
         text = json.dumps(results)
+        grade_json = os.path.join(sub_dir, "grade.json")
+        grade = json.load(open(grade_json)) if os.path.exists(grade_json) else {}
+        grade_cases = {c["name"]: dict(c, terms={t["component"]: t for t in c.get("terms", [])})
+                       for c in grade.get("cases", [])}
+        # The points follow the verdicts: a term's when it passes or warns, a whole case's when
+        # every term does (docs/grading.md).
+        for c, g in grade_cases.items():
+            passing = {t: v["verdict"] in ("pass", "warn") for t, v in g["terms"].items()}
+            if isinstance(points.get(c), dict):
+                for t, v in g["terms"].items():
+                    want = points[c].get(t, 0) if passing[t] else 0
+                    check(v.get("points") == want, where + f"{c}: {t} {v.get('verdict')} earned {v.get('points')}, not {want}")
+            elif c in points and g.get("outcome") == "ok":
+                want = maxima[c] if all(passing.values()) else 0
+                check(g.get("points") == want, where + f"{c}: {g.get('points')} points as a whole, not {want}")
+            check(g.get("points") == got.get(c), where + f"{c}: grade.json {g.get('points')}, gradebook {got.get(c)}")
         if "message" in e:
             check(e["message"] in row["message"] or e["message"] in text,
                   where + f"neither the gradebook's message nor results.json mentions {e['message']!r}: {row['message']!r}")
@@ -133,12 +155,12 @@ def main():
             check(got[c] == maxima[c], where + f"{c}: {got[c]} of {maxima[c]} for a case it draws right")
         if e["kind"] == "planted":
             check(total < course_max, where + "a planted mistake with every point")
-            for c, terms in e["failing_terms"].items():
-                pts = points[c]
-                want = 0 if isinstance(pts, (int, float)) else maxima[c] - sum(pts.get(t, 0) for t in terms)
-                check(got[c] == want, where + f"{c}: {got[c]} points; with {', '.join(terms)} failing: {want}")
-            grade_json = os.path.join(sub_dir, "grade.json")
-            diagnosed = diagnosed_ids(json.load(open(grade_json))) if os.path.exists(grade_json) else {}
+            for c in e["exposed_by"]:
+                check(got[c] < maxima[c], where + f"{c}: every point on a scene that exposes the mistake")
+                worst = e["worst_term"][c]
+                verdict = grade_cases.get(c, {}).get("terms", {}).get(worst, {}).get("verdict")
+                check(verdict == "fail", where + f"{c}: {worst}, the term examples/planted.json measured worst, is {verdict}")
+            diagnosed = {c: sorted(g.get("diagnosed", [])) for c, g in grade_cases.items()}
             tests = {t.get("name"): t for t in results.get("tests", [])}
             for c, ids in e["named_in"].items():
                 check(diagnosed.get(c) == ids, where + f"{c}: diagnosed {diagnosed.get(c)}, golden/planted.json names {ids}")
@@ -149,7 +171,7 @@ def main():
             check(abs(results.get("score", -1) - total) < 1e-9, where + f"results.json score {results.get('score')} ≠ {total}")
             tests = results.get("tests", [])
             if e["outcome"] in ("graded", "partly graded"):
-                check([t.get("name") for t in tests] == cases, where + f"results.json tests {[t.get('name') for t in tests]}")
+                check([t.get("name") for t in tests] == sorted(cases), where + f"results.json tests {[t.get('name') for t in tests]}")
                 for t in tests:
                     want = (suite["cases"][cases.index(t["name"])].get("grade", {}).get("visibility")
                             or course.get("visibility", "visible")) if t.get("name") in cases else None
@@ -181,15 +203,6 @@ def main():
         sys.exit(1)
     if not a.keep:
         shutil.rmtree(tmp, ignore_errors=True)
-
-
-def diagnosed_ids(grade):
-    """{case: sorted catalogue ids named} from grade.json's cases."""
-    found = {}
-    for c in grade.get("cases", []):
-        if isinstance(c, dict) and "name" in c:
-            found[c["name"]] = sorted(c.get("diagnosed", []))
-    return found
 
 
 if __name__ == "__main__":
