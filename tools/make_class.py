@@ -115,8 +115,9 @@ class Course:
             fail(f"{suite_path}: the hard cases need the case {SPECIAL_CASE}")
         # examples/planted.json: the scenes where each planted file fails clearly.
         # Its "measured" worst component, under tracer-8bit and opengl-float, whose values the
-        # course's set has (tests/grade/course_test.py checks it), fails by far (at least 4
-        # codes or 0.01 on 20 pixels): its points are lost in the course too.
+        # course's set has (tests/grade/course_test.py checks it), failed by far (at least 4
+        # codes or 0.01 on 20 pixels). Informative: some measurements predate scene changes;
+        # golden/planted.json (named_in) is checked by ctest -L planted.
         self.exposed = {}
         self.worst = {}
         for entry in read_json(os.path.join(SRC, "examples/planted.json"))["entries"]:

@@ -7,10 +7,12 @@ CLASS.expected.json says it must get:
 
 - one gradebook row per submission, with the course's cases as columns and its maximum;
 - the correct ones: every point;
-- a planted mistake: on each case whose scene exposes it (examples/planted.json), exactly
-  the points of the terms measured failing there are lost (the whole case, for a case
-  graded as a whole), and the diagnosis names the mistake on each case golden/planted.json
-  says it must, in grade.json and in the student's words in results.json;
+- every case's points follow its verdicts (grade.json): a term's when it passes or warns,
+  a whole case's when every term does;
+- a planted mistake: on each case where golden/planted.json expects it named, the case
+  loses points, the term examples/planted.json measured worst there fails, and the
+  diagnosis names exactly the planted mistake(s), in grade.json and in the student's
+  words in results.json;
 - the failures: their outcome, their message, 0 for every case they could not do and full
   points for those they could (a renderer that hangs or crashes on one scene only);
 - the copier: 0 sandboxed, and every point with --no-sandbox (the control: it does find
@@ -155,7 +157,9 @@ def main():
             check(got[c] == maxima[c], where + f"{c}: {got[c]} of {maxima[c]} for a case it draws right")
         if e["kind"] == "planted":
             check(total < course_max, where + "a planted mistake with every point")
-            for c in e["exposed_by"]:
+            # golden/planted.json's cases (checked by ctest -L planted), not every scene
+            # examples/planted.json lists: some of its measurements predate scene changes.
+            for c in e["named_in"]:
                 check(got[c] < maxima[c], where + f"{c}: every point on a scene that exposes the mistake")
                 worst = e["worst_term"][c]
                 verdict = grade_cases.get(c, {}).get("terms", {}).get(worst, {}).get("verdict")
