@@ -18,7 +18,8 @@ endif()
 install(FILES golden/suite.json DESTINATION share/adsx/golden)
 install(DIRECTORY golden/scenes golden/images DESTINATION share/adsx/golden)
 install(DIRECTORY examples/ DESTINATION share/adsx/examples PATTERN CMakeLists.txt EXCLUDE)
-install(DIRECTORY templates/ DESTINATION share/adsx/templates)
+# Source permissions: the course template's autograder scripts stay executable.
+install(DIRECTORY templates/ DESTINATION share/adsx/templates USE_SOURCE_PERMISSIONS)
 install(FILES README.md DESTINATION share/doc/adsx)
 install(DIRECTORY docs/ DESTINATION share/doc/adsx/docs)
 

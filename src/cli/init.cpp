@@ -88,11 +88,39 @@ void move_into_place(const fs::path& staging, const fs::path& dir) {
   if (ec) throw InputError(dir.string() + ": cannot write: " + ec.message());
 }
 
-int run_init(const std::string& target) {
+// adsx init --course DIR: the course template (templates/course) as it is: a course
+// suite with its scenes, a sample solution, a sample wrong submission and Gradescope's
+// bundle (docs/grading.md).
+int run_init_course(const fs::path& dir, const std::string& data, const std::string& target) {
+  const fs::path from = fs::path(data) / "templates" / "course";
+  if (!fs::is_directory(from))
+    throw InputError("adsx init --course: adsx's course template is not installed beside this program (looked in " +
+                     from.string() + ")");
+  const fs::path staging = dir.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + dir.filename().string());
+  std::error_code ec;
+  fs::remove_all(staging, ec);
+  try {
+    fs::create_directories(dir.parent_path(), ec);
+    fs::copy(from, staging, fs::copy_options::recursive, ec);
+    if (ec) throw InputError(staging.string() + ": cannot write: " + ec.message());
+    move_into_place(staging, dir);
+  } catch (...) {
+    fs::remove_all(staging, ec);
+    throw;
+  }
+  std::cout << "adsx init --course: made " << dir.string()
+            << ": the course golden/suite.json (6 cases, points per term, visibility), sample-solution/, "
+               "sample-wrong/, autograder/ (Gradescope's setup.sh, run_autograder, make-zip.sh); README.md says what each is\n"
+            << "next: cd " << target << " && mkdir class && cp -r sample-solution sample-wrong class/ && adsx grade class/\n";
+  return exit_ok;
+}
+
+int run_init(const std::string& target, bool course) {
   fs::path dir = fs::absolute(target).lexically_normal();
   if (dir.filename().empty()) dir = dir.parent_path();  // "demo/" or "."
   check_target(dir);
   const std::string data = own_data_dir();
+  if (course && !data.empty()) return run_init_course(dir, data, target);
   if (data.empty() || !fs::is_directory(fs::path(data) / "templates" / "project"))
     throw InputError("adsx init: adsx's project template is not installed beside this program (looked in " +
                      installed_data_dir() + ")");
@@ -122,9 +150,12 @@ int run_init(const std::string& target) {
 
 void setup_init(CLI::App& app, int& result) {
   auto target = std::make_shared<std::string>();
+  auto course = std::make_shared<bool>(false);
   auto* sub = app.add_subcommand("init", "Make a conformance project for your renderer in DIR (then: cd DIR && adsx suite)");
   sub->add_option("dir", *target, "The new project's folder (missing or empty)")->required();
-  sub->callback([target, &result] { result = run_init(*target); });
+  sub->add_flag("--course", *course,
+                "Make a course to grade a class with instead (adsx grade; Gradescope's bundle included: docs/grading.md)");
+  sub->callback([target, course, &result] { result = run_init(*target, *course); });
 }
 
 }  // namespace adsx::cli

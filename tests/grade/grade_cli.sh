@@ -102,5 +102,13 @@ cmp -s "$book" "$dir/g3/gradebook.csv" || fail "the resumed gradebook differs: $
 # Not a course: one line, exit 3.
 "$adsx" grade "$dir/class" --suite "$src/golden/suite.json" --out "$dir/g4" > "$dir/g4.log" 2>&1; rc=$?
 [ $rc -eq 3 ] && grep -qF 'not a course: it has no "course" block' "$dir/g4.log" || fail "not a course: exit $rc: $(cat "$dir/g4.log")"
+# adsx init --course: the course template whole, its scripts executable, a valid course.
+"$adsx" init --course "$dir/c" > "$dir/init.log" 2>&1 || fail "init --course: $(cat "$dir/init.log")"
+for f in golden/suite.json sample-solution/backend.json sample-wrong/backend.json README.md; do
+  [ -f "$dir/c/$f" ] || fail "init --course made no $f"
+done
+for f in setup.sh run_autograder make-zip.sh; do [ -x "$dir/c/autograder/$f" ] || fail "autograder/$f is not executable"; done
+(cd "$dir/c" && "$adsx" suite --out "$dir/c-out" > "$dir/c-suite.log" 2>&1); rc=$?
+[ $rc -eq 3 ] && grep -qF "graded with adsx grade SUBMISSIONS/" "$dir/c-suite.log" || fail "adsx suite on a course: exit $rc: $(cat "$dir/c-suite.log")"
 rm -rf "$dir"  # kept on failure (fail)
 echo "grade_cli: ok: 8 submissions graded as their points say, twice alike, resumed after an interrupt ($kept kept)"
