@@ -22,6 +22,13 @@ std::string pts(double p) {
   return buffer;
 }
 
+// Three significant digits: a scale a student reads.
+std::string short_number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", v);
+  return buffer;
+}
+
 // "full", "part" or "none": the colour of a score.
 const char* score_class(double points, double max) {
   if (max <= 0.0) return "none";
@@ -74,7 +81,7 @@ std::string case_section(const CaseScore& s) {
   h << "</table>\n";
   if (!s.diagnosis.empty()) h << "<p><b>What adsx sees:</b> " << esc(s.diagnosis) << "</p>\n";
   h << "<div>" << figure(s.images.expected, "expected (adsx's reference)") << figure(s.images.produced, "yours")
-    << figure(s.images.difference, "difference (brightest: " + pts(s.images.difference_scale) + ")") << figure(s.images.named_mistake, "the reference with that mistake")
+    << figure(s.images.difference, "difference (brightest: " + short_number(s.images.difference_scale) + ")") << figure(s.images.named_mistake, "the reference with that mistake")
     << "</div>\n";
   if (!s.tolerance_name.empty()) {
     h << "<details><summary class=\"small\">How it is judged: the tolerance set “" << esc(s.tolerance_name)

@@ -54,6 +54,16 @@ std::string log_tail(const std::string& path, std::size_t n) {
   return tail;
 }
 
+// The line of a build's output a student should read first: the first that says
+// "error" (a compiler's), else the last one.
+std::string first_error_line(const std::string& log) {
+  std::istringstream in(read_text_file(log));
+  for (std::string line; std::getline(in, line);)
+    if (line.find("error") != std::string::npos || line.find("Error") != std::string::npos)
+      return line.size() > 200 ? line.substr(0, 200) : line;
+  return last_log_line(log);
+}
+
 // Runs the course's build command in the submission's copy; "" or why it failed.
 std::string build(const Course& course, const std::string& work, const std::string& log, bool sandbox) {
   std::vector<std::string> argv = course.build_command;
@@ -74,7 +84,7 @@ std::string build(const Course& course, const std::string& work, const std::stri
   if (r.timed_out) return what + "timed out after " + format_number(course.build_timeout_seconds) + " s";
   if (!r.limit.empty()) return what + r.limit;
   if (r.signal) return what + "was killed by signal " + std::to_string(r.signal);
-  return what + "exited with status " + std::to_string(r.exit_status) + ": " + last_log_line(log);
+  return what + "exited with status " + std::to_string(r.exit_status) + ": " + first_error_line(log);
 }
 
 // The backend file a shaders course writes into the submission's copy.
