@@ -17,5 +17,10 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/class_test.py $<TARGET_FILE:adsx> ${PROJECT_BINARY_DIR}
                    --size 19 --case-timeout 5)
   set_tests_properties(grade.class PROPERTIES LABELS "grade;integration" TIMEOUT 300 SKIP_RETURN_CODE 77)
+  # Gradescope's run with adsx installed over /usr (tools/gradescope_sim.sh: root, unshare,
+  # overlayfs), where a submission can look for adsx's own files: samples, copier, borrowers.
+  add_test(NAME grade.installed
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/installed_test.py ${PROJECT_BINARY_DIR})
+  set_tests_properties(grade.installed PROPERTIES LABELS "grade;integration" TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
 # --- end of the course template and the synthetic class ---
