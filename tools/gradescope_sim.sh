@@ -121,10 +121,14 @@ if [ -n "$cg_mem" ] && [ -f "$cg_mem/memory.oom_control" ]; then
 elif [ -n "$cg_mem" ] && [ -f "$cg_mem/memory.events" ]; then
   oom=", OOM kills $(sed -n 's/^oom_kill //p' "$cg_mem/memory.events")"
 fi
+throttled=""  # the CPU quota at work: periods in which the run had used up its half CPU
+if [ -n "$cg_cpu" ] && [ -f "$cg_cpu/cpu.stat" ]; then
+  throttled=", CPU throttled in $(sed -n 's/^nr_throttled //p' "$cg_cpu/cpu.stat") of $(sed -n 's/^nr_periods //p' "$cg_cpu/cpu.stat") periods"
+fi
 echo "gradescope_sim.sh: $root"
 echo "limits: $limits"
 echo "adsx: $([ $installed = yes ] && echo "installed from $build, laid over /usr" || echo "$build/adsx (not installed)")"
-echo "run_autograder: exit $rc, wall $(awk "BEGIN { printf \"%.1f\", $end - $start }") s, largest process $(( $(tail -1 "$root/maxrss") / 1024 )) MiB${peak:+, $peak}$oom"
+echo "run_autograder: exit $rc, wall $(awk "BEGIN { printf \"%.1f\", $end - $start }") s, largest process $(( $(tail -1 "$root/maxrss") / 1024 )) MiB${peak:+, $peak}$oom$throttled"
 python3 - "$root/results/results.json" << 'EOF'
 import json, sys
 try:

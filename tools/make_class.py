@@ -348,10 +348,11 @@ def plan(course, size, seed):
             planted.append(("shaders-" + label(shaders[i]), "shaders", {"example": shaders[i]}))
     entries = core + planted
     if size is None or size >= len(entries):
+        # Repeats: half correct (prebuilt or shaders, no build), half a planted mistake.
         rng = random.Random(seed)
-        repeatable = [e for e in entries if e[0].startswith(("correct-prebuilt", "correct-shaders", "tracer-", "shaders-"))]
+        correct = [e for e in entries if e[0] in ("correct-prebuilt", "correct-shaders")]
         while size is not None and len(entries) < size:
-            entries.append(rng.choice(repeatable))
+            entries.append(rng.choice(correct if rng.random() < 0.5 else planted))
     else:
         entries = entries[:size]
     return entries
