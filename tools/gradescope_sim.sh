@@ -18,7 +18,8 @@
 # a cgroup v1 (memory.limit_in_bytes and memsw 768M, cpu.cfs_quota_us 50000 of 100000),
 # systemd-run --scope (MemoryMax=768M, CPUQuota=50%), else prlimit --as=768M and taskset
 # to one CPU (a weaker stand-in: virtual memory is not resident memory, one CPU is not
-# half). The line "limits:" says which.
+# half). The line "limits:" says which; ADSX_SIM_LIMITS=cgroup2|cgroup1|systemd|prlimit
+# tries that one only.
 set -euo pipefail
 [ $# -ge 3 ] && [ $# -le 4 ] || { echo "usage: gradescope_sim.sh BUILD COURSE SUBMISSION [ROOT]" >&2; exit 2; }
 build=$(cd "$1" && pwd) course=$(cd "$2" && pwd) submission=$(cd "$3" && pwd)
@@ -52,7 +53,9 @@ fi
 # --- the limits ---------------------------------------------------------------------------
 cg_mem="" cg_cpu="" limits="" wrap=()
 v1_mem=/sys/fs/cgroup/memory v1_cpu=/sys/fs/cgroup/cpu
-if [ -f /sys/fs/cgroup/cgroup.controllers ] && grep -qw memory /sys/fs/cgroup/cgroup.controllers &&
+method=${ADSX_SIM_LIMITS:-}  # cgroup2, cgroup1, systemd, prlimit: this one only (for testing each)
+if [ "${method:-cgroup2}" = cgroup2 ] && [ -f /sys/fs/cgroup/cgroup.controllers ] &&
+   grep -qw memory /sys/fs/cgroup/cgroup.controllers &&
    grep -qw cpu /sys/fs/cgroup/cgroup.controllers; then
   # The controllers must be enabled in the parent: the root's subtree_control.
   cg=/sys/fs/cgroup/adsx-gradescope-sim-$$
@@ -61,7 +64,7 @@ if [ -f /sys/fs/cgroup/cgroup.controllers ] && grep -qw memory /sys/fs/cgroup/cg
     echo "$cpu_quota $cpu_period" > "$cg/cpu.max"
     cg_mem=$cg cg_cpu=$cg limits="cgroup v2 $cg: memory.max ${memory_mb}M, cpu.max $cpu_quota $cpu_period"
   fi
-elif [ -w "$v1_mem" ] && [ -w "$v1_cpu" ]; then
+elif [ "${method:-cgroup1}" = cgroup1 ] && [ -w "$v1_mem" ] && [ -w "$v1_cpu" ]; then
   own_mem=$(sed -n 's/^[0-9]*:memory://p' /proc/self/cgroup)
   own_cpu=$(sed -n 's/^[0-9]*:cpu\(,cpuacct\)\{0,1\}://p' /proc/self/cgroup | head -1)
   m=$v1_mem${own_mem%/}/adsx-gradescope-sim-$$ c=$v1_cpu${own_cpu%/}/adsx-gradescope-sim-$$
@@ -74,7 +77,8 @@ elif [ -w "$v1_mem" ] && [ -w "$v1_cpu" ]; then
     rmdir "$m" 2> /dev/null || true
   fi
 fi
-if [ -z "$limits" ] && [ "$(cat /proc/1/comm 2> /dev/null)" = systemd ] && command -v systemd-run > /dev/null; then
+if [ -z "$limits" ] && [ "${method:-systemd}" = systemd ] && [ "$(cat /proc/1/comm 2> /dev/null)" = systemd ] &&
+   command -v systemd-run > /dev/null; then
   wrap=(systemd-run --quiet --scope -p MemoryMax=${memory_mb}M -p MemorySwapMax=0 -p CPUQuota=50% --)
   limits="systemd-run --scope: MemoryMax=${memory_mb}M, CPUQuota=50%"
 fi
