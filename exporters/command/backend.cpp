@@ -170,7 +170,11 @@ std::vector<std::string> CommandBackend::in_sandbox(const std::vector<std::strin
   view.hidden = settings().sandbox_hidden;
   const std::string golden = nearest_golden_folder(fs::path(spec_.file).parent_path().string());
   if (!golden.empty()) view.hidden.push_back(golden);
-  if (const std::string data = own_data_dir(); !data.empty()) view.hidden.push_back(data + "/golden");  // adsx's own goldens
+  // adsx's own data: its goldens, and its examples and templates (the sample solutions).
+  if (const std::string data = own_data_dir(); !data.empty()) {
+    view.hidden.push_back(data + "/golden");
+    view.hidden.push_back(data);
+  }
   // adsx itself and its helpers (the example tracer among them): a renderer that runs
   // them renders the reference, not its own image.
   if (const std::string own = program_dir(); !own.empty()) {

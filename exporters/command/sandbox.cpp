@@ -70,6 +70,10 @@ std::vector<std::string> sandboxed_command(const std::vector<std::string>& comma
     if (h.empty()) continue;
     const std::string n = normal(h);
     if (std::find(masks.begin(), masks.end(), n) != masks.end()) continue;
+    // A folder that holds one of the renderer's own stays (adsx's data folder holding
+    // the installed example tracer): masking it would hide the renderer from itself.
+    if (std::any_of(readable.begin(), readable.end(), [&](const std::string& r) { return r == n || beneath(r, n); }))
+      continue;
     for (const std::string& r : shown) {
       if (!beneath(n, r)) continue;
       if (fs::is_directory(n)) {

@@ -112,6 +112,26 @@ std::string missing_files(const Course& course, const std::string& work) {
   return missing.empty() ? "" : "the submission holds no " + missing + " (the course asks for it at the top of the folder)";
 }
 
+// "" when every file the backend file names lies in the submission's copy (or is a
+// system program named bare, as "python3"); else which does not. adsx itself reads a
+// shader, outside any sandbox: a submission naming adsx's own would pass as its own.
+std::string outside_files(const std::string& file, const std::string& work) {
+  const CommandSpec spec = read_backend_file(file, [](const std::string&) { return false; });
+  const std::string root = fs::weakly_canonical(work).string() + "/";
+  auto inside = [&](const std::string& p) { return fs::weakly_canonical(p).string().rfind(root, 0) == 0; };
+  std::vector<std::string> named = {spec.vertex_shader, spec.fragment_shader};
+  if (!spec.command.empty() && spec.command[0].find('/') != std::string::npos) {  // bare: a system program
+    const std::string folder = fs::path(spec.command[0]).parent_path().string();
+    std::istringstream system(sandbox_path_list());
+    bool on_path = false;
+    for (std::string dir; std::getline(system, dir, ':');) on_path = on_path || dir == folder;
+    if (!on_path) named.push_back(spec.command[0]);
+  }
+  for (const std::string& p : named)
+    if (!p.empty() && !inside(p)) return p;
+  return "";
+}
+
 // The graded cases with the submission as their one backend.
 std::vector<SuiteCase> submission_cases(const std::vector<SuiteCase>& cases, const Backend& backend,
                                         const std::string& file) {
@@ -220,6 +240,10 @@ SubmissionResult grade_submission(const SuiteFile& suite, const std::vector<Suit
     settings.timeout_seconds = course.case_timeout_seconds;
     std::shared_ptr<const Backend> backend;
     try {
+      if (const std::string outside = outside_files(file, work); !outside.empty())
+        return ended(SubmissionOutcome::invalid_backend_file,
+                     fs::path(file).filename().string() + " names " + outside +
+                         ", outside the submission: a submission's files are its own");
       backend = suite_backends({file}, settings).front();
     } catch (const std::exception& e) {
       return ended(SubmissionOutcome::invalid_backend_file, e.what());
