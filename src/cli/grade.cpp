@@ -89,7 +89,9 @@ int gradescope_verb(GradeArgs a) {
     if (!fs::is_directory(submission)) throw InputError(submission + ": no submission folder");
     GradeOptions o = options_for(a, where, submission);
     const SubmissionResult r = grade_submission(suite, cases, "submission", submission, o, std::make_shared<ReferenceCache>());
-    write_submission_files(suite, r, o.out_dir + "/submissions/submission");
+    const std::string dir = o.out_dir + "/submissions/submission";
+    write_submission_files(suite, r, dir);
+    write_file_atomic(dir + "/grade.json", submission_to_json(r, ""));
     write_file_atomic(results, gradescope_results_json(suite, r));
     std::cerr << progress(r, 1, 1) << "\ngrade: " << results << std::endl;
     return r.outcome == SubmissionOutcome::error ? exit_comparison_failed : exit_ok;
