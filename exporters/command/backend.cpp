@@ -170,18 +170,7 @@ std::vector<std::string> CommandBackend::in_sandbox(const std::vector<std::strin
   view.hidden = settings().sandbox_hidden;
   const std::string golden = nearest_golden_folder(fs::path(spec_.file).parent_path().string());
   if (!golden.empty()) view.hidden.push_back(golden);
-  // adsx's own data: its goldens, and its examples and templates (the sample solutions).
-  if (const std::string data = own_data_dir(); !data.empty()) {
-    view.hidden.push_back(data + "/golden");
-    view.hidden.push_back(data);
-  }
-  // adsx itself and its helpers (the example tracer among them): a renderer that runs
-  // them renders the reference, not its own image.
-  if (const std::string own = program_dir(); !own.empty()) {
-    std::error_code ec;
-    view.hidden.push_back(fs::read_symlink("/proc/self/exe", ec).string());
-    view.hidden.push_back((fs::path(own).parent_path() / "lib" / "adsx").string());
-  }
+  for (const std::string& own : adsx_own_files()) view.hidden.push_back(own);
   for (fs::path p = fs::path(dir).parent_path(); p.has_relative_path(); p = p.parent_path()) view.hidden.push_back(p.string());
   return sandboxed_command(args, view);
 }

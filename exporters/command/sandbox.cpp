@@ -3,6 +3,7 @@
 #include "exporters/command/sandbox.h"
 
 #include "core/error.h"
+#include "core/own_files.h"
 #include "exporters/common/process.h"
 
 #include <algorithm>
@@ -66,10 +67,16 @@ std::vector<std::string> sandboxed_command(const std::vector<std::string>& comma
   std::vector<std::string> masks;
   std::vector<std::string> shown = readable;  // what a hidden folder may lie beneath
   shown.insert(shown.end(), {"/usr", "/etc"});  // an installed adsx's data: PREFIX/share/adsx
-  for (const std::string& h : view.hidden) {
-    if (h.empty()) continue;
-    const std::string n = normal(h);
-    if (std::find(masks.begin(), masks.end(), n) != masks.end()) continue;
+  // Outer folders first: one beneath a mask is hidden with it (and could not be masked
+  // again once its parent is an empty tmpfs).
+  std::vector<std::string> hidden;
+  for (const std::string& h : view.hidden)
+    if (!h.empty()) hidden.push_back(normal(h));
+  std::sort(hidden.begin(), hidden.end(), [](const std::string& x, const std::string& y) {
+    return x.size() != y.size() ? x.size() < y.size() : x < y;
+  });
+  for (const std::string& n : hidden) {
+    if (std::any_of(masks.begin(), masks.end(), [&](const std::string& m) { return m == n || beneath(n, m); })) continue;
     // A folder that holds one of the renderer's own stays (adsx's data folder holding
     // the installed example tracer): masking it would hide the renderer from itself.
     if (std::any_of(readable.begin(), readable.end(), [&](const std::string& r) { return r == n || beneath(r, n); }))
@@ -92,6 +99,17 @@ std::vector<std::string> sandboxed_command(const std::vector<std::string>& comma
                      "PATH", sandbox_path_list(), "--"});
   a.insert(a.end(), command.begin(), command.end());
   return a;
+}
+
+std::vector<std::string> adsx_own_files() {
+  std::vector<std::string> own;
+  if (const std::string data = own_data_dir(); !data.empty()) own.insert(own.end(), {data + "/golden", data});
+  if (const std::string dir = program_dir(); !dir.empty()) {
+    std::error_code ec;
+    own.push_back(fs::read_symlink("/proc/self/exe", ec).string());
+    own.push_back((fs::path(dir).parent_path() / "lib" / "adsx").string());
+  }
+  return own;
 }
 
 std::string nearest_golden_folder(const std::string& folder) {

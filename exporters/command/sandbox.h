@@ -27,6 +27,12 @@ std::string find_bwrap();
 // bwrap and its arguments in front of `command` (absolute paths, unchanged inside).
 std::vector<std::string> sandboxed_command(const std::vector<std::string>& command, const SandboxView& view);
 
+// What of adsx a renderer must never see: its data folder (goldens, and the examples
+// and templates that hold sample solutions), the adsx program itself and its helpers'
+// folder (the example tracer among them: a renderer that runs them renders the
+// reference, not its own image).
+std::vector<std::string> adsx_own_files();
+
 // The folder of the nearest golden/suite.json at or above `folder`, with its images
 // ("" when there is none): the goldens a renderer inside a suite's folder must not see.
 std::string nearest_golden_folder(const std::string& folder);

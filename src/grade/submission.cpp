@@ -72,7 +72,7 @@ std::string build(const Course& course, const std::string& work, const std::stri
                      : find_executable(argv[0], sandbox ? sandbox_path_list() : "");
   if (argv[0].empty() || !fs::exists(argv[0]))
     return "the build command's program " + course.build_command[0] + " is not there";
-  if (sandbox) argv = sandboxed_command(argv, SandboxView{work, {}, {}});
+  if (sandbox) argv = sandboxed_command(argv, SandboxView{work, {}, adsx_own_files()});
   ProcessOptions options;
   options.working_directory = work;
   options.log_path = log;

@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 #include <fstream>
 
@@ -190,6 +192,30 @@ TEST(Sandbox, HiddenFoldersBeneathShownOnesAreMasked) {
   EXPECT_EQ(nearest_golden_folder(dir + "/suite/backends"), "") << "no golden/suite.json yet";
   write(dir + "/suite/golden", "suite.json", "{}");
   EXPECT_EQ(nearest_golden_folder(dir + "/suite/backends"), (fs::path(dir) / "suite/golden").string());
+}
+
+TEST(Sandbox, HidesFilesBeneathTheSystemButNeverTheRenderersOwnFolder) {
+  if (find_executable("bwrap").empty()) GTEST_SKIP() << "bwrap (bubblewrap) is not installed";
+  const std::string dir = adsx::testing::fresh_dir("sandbox-files");
+  for (const char* d : {"data/examples/tracer", "out/run"}) fs::create_directories(dir + "/" + d);
+  SandboxView view;
+  view.scratch = dir + "/out/run";
+  view.readable = {dir + "/data/examples/tracer"};
+  // adsx's data folder holds the renderer's own folder: masking it would hide the
+  // renderer; /bin/sh is a file beneath /usr (through /bin): an empty file takes its place.
+  view.hidden = {dir + "/data", "/usr/bin/sh", dir + "/data/examples"};
+  const std::vector<std::string> a = sandboxed_command({"/bin/true"}, view);
+  const auto follows = [&](const std::string& flag, const std::string& path) {
+    for (std::size_t i = 0; i + 1 < a.size(); ++i)
+      if (a[i] == flag && a[i + 1] == path) return true;
+    return false;
+  };
+  EXPECT_FALSE(follows("--tmpfs", dir + "/data"));
+  EXPECT_FALSE(follows("--tmpfs", dir + "/data/examples"));
+  const auto null_bind = std::find(a.begin(), a.end(), "/dev/null");
+  ASSERT_NE(null_bind, a.end()) << "the hidden file was not replaced";
+  EXPECT_EQ(*(null_bind - 1), "--ro-bind");
+  EXPECT_EQ(*(null_bind + 1), fs::weakly_canonical("/usr/bin/sh").string());
 }
 
 TEST(CommandBackend, EveryFailureIsANamedOutcomeInOneLine) {
