@@ -88,7 +88,26 @@ void move_into_place(const fs::path& staging, const fs::path& dir) {
   if (ec) throw InputError(dir.string() + ": cannot write: " + ec.message());
 }
 
-// adsx init --course DIR: the course template (templates/course) as it is: a course
+// The sample submissions' source: the example tracer as it is, and with the one mistake
+// the sample wrong submission makes (the highlight not gated by N·L), so that the course
+// holds no copy that could drift from the example.
+constexpr const char* gated_line = "if (s.specular && (n_dot_l > 0.0 || bug(\"specular-not-gated\"))) {";
+constexpr const char* ungated_line =
+    "if (s.specular) {  // MISTAKE (specular-not-gated): the highlight is not gated by N.L > 0";
+
+void write_sample_tracers(const fs::path& data, const fs::path& course) {
+  const std::string tracer = read_text_file((data / "examples" / "tracer" / "tracer.cpp").string());
+  const std::size_t at = tracer.find(gated_line);
+  if (tracer.empty() || at == std::string::npos || tracer.find(gated_line, at + 1) != std::string::npos)
+    throw std::runtime_error("adsx init --course: examples/tracer/tracer.cpp has no single specular gate to remove");
+  write_file_atomic((course / "sample-solution" / "tracer.cpp").string(), tracer);
+  std::string wrong = tracer;
+  wrong.replace(at, std::string(gated_line).size(), ungated_line);
+  write_file_atomic((course / "sample-wrong" / "tracer.cpp").string(), wrong);
+}
+
+// adsx init --course DIR: the course template (templates/course), the samples' tracer.cpp
+// written from the example's: a course
 // suite with its scenes, a sample solution, a sample wrong submission and Gradescope's
 // bundle (docs/grading.md).
 int run_init_course(const fs::path& dir, const std::string& data, const std::string& target) {
@@ -103,6 +122,7 @@ int run_init_course(const fs::path& dir, const std::string& data, const std::str
     fs::create_directories(dir.parent_path(), ec);
     fs::copy(from, staging, fs::copy_options::recursive, ec);
     if (ec) throw InputError(staging.string() + ": cannot write: " + ec.message());
+    write_sample_tracers(data, staging);
     move_into_place(staging, dir);
   } catch (...) {
     fs::remove_all(staging, ec);

@@ -15,6 +15,7 @@ import filecmp
 import hashlib
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -68,13 +69,22 @@ for s in scenes:
     check(filecmp.cmp(os.path.join(COURSE, "golden", "scenes", s), os.path.join(SRC, "golden", "scenes", s), shallow=False),
           f"templates/course/golden/scenes/{s} differs from golden/scenes/{s}")
 tracer = os.path.join(SRC, "examples", "tracer", "tracer.cpp")
-check(filecmp.cmp(os.path.join(COURSE, "sample-solution", "tracer.cpp"), tracer, shallow=False),
-      "sample-solution/tracer.cpp differs from examples/tracer/tracer.cpp")
-solution = open(tracer).read().splitlines()
-wrong = open(os.path.join(COURSE, "sample-wrong", "tracer.cpp")).read().splitlines()
-changed = [(a, b) for a, b in zip(solution, wrong) if a != b]
-check(len(solution) == len(wrong) and len(changed) == 1 and "MISTAKE" in changed[0][1],
-      f"sample-wrong/tracer.cpp is not the tracer with one line marked MISTAKE: {len(changed)} lines differ")
+# adsx init --course writes the samples' tracer.cpp from the example's (the template
+# holds no copy): the solution as it is, the wrong one with one line marked MISTAKE.
+made = tempfile.mkdtemp(prefix="adsx-course-")
+init = subprocess.run([os.path.join(BUILD, "adsx"), "init", "--course", os.path.join(made, "c")], capture_output=True, text=True)
+check(init.returncode == 0, f"adsx init --course exited {init.returncode}: {init.stderr.strip()}")
+INIT = os.path.join(made, "c")
+if init.returncode == 0:
+    check(filecmp.cmp(os.path.join(INIT, "sample-solution", "tracer.cpp"), tracer, shallow=False),
+          "sample-solution/tracer.cpp differs from examples/tracer/tracer.cpp")
+    solution = open(tracer).read().splitlines()
+    wrong = open(os.path.join(INIT, "sample-wrong", "tracer.cpp")).read().splitlines()
+    changed = [(a, b) for a, b in zip(solution, wrong) if a != b]
+    check(len(solution) == len(wrong) and len(changed) == 1 and "MISTAKE" in changed[0][1],
+          f"sample-wrong/tracer.cpp is not the tracer with one line marked MISTAKE: {len(changed)} lines differ")
+    check(not os.path.exists(os.path.join(COURSE, "sample-solution", "tracer.cpp")),
+          "templates/course holds a copy of the tracer (init writes it)")
 for sample in ("sample-solution", "sample-wrong"):
     backend = json.load(open(os.path.join(COURSE, sample, "backend.json")))
     check(backend["command"][0] == "./raytracer" and "raytracer" in open(os.path.join(COURSE, sample, "build.sh")).read(),
@@ -153,6 +163,7 @@ with tempfile.TemporaryDirectory() as tmp:
     slow = autograde("sleep 30\n", timeout_s="1")
     check(slow.get("score") == 0 and "did not finish within 1 s" in slow.get("output", ""), f"after a timeout: {slow}")
 
+shutil.rmtree(made, ignore_errors=True)
 if failures:
     print("\n".join("FAIL: " + f for f in failures))
     sys.exit(1)

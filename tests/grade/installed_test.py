@@ -23,7 +23,6 @@ import tempfile
 
 SRC = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 BUILD = sys.argv[1]
-COURSE = os.path.join(SRC, "templates", "course")
 
 
 def skip(why):
@@ -39,6 +38,9 @@ if not shutil.which("bwrap"):
     skip("adsx grade sandboxes submissions with bwrap (Debian package bubblewrap)")
 
 tmp = tempfile.mkdtemp(prefix="adsx-installed-")
+# The course as a teacher gets it (init writes the samples' tracer.cpp).
+COURSE = os.path.join(tmp, "course")
+subprocess.run([os.path.join(BUILD, "adsx"), "init", "--course", COURSE], check=True, stdout=subprocess.DEVNULL)
 subprocess.run([sys.executable, os.path.join(SRC, "tools", "make_class.py"), BUILD, os.path.join(tmp, "class")],
                check=True, stdout=subprocess.DEVNULL)
 expected = {e["kind"] + ":" + e["id"].split("-", 1)[1]: e
