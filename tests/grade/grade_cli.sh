@@ -102,6 +102,36 @@ cmp -s "$book" "$dir/g3/gradebook.csv" || fail "the resumed gradebook differs: $
 # Not a course: one line, exit 3.
 "$adsx" grade "$dir/class" --suite "$src/golden/suite.json" --out "$dir/g4" > "$dir/g4.log" 2>&1; rc=$?
 [ $rc -eq 3 ] && grep -qF 'not a course: it has no "course" block' "$dir/g4.log" || fail "not a course: exit $rc: $(cat "$dir/g4.log")"
+# A shaders course: a submission holds only ads.vert and ads.frag; adsx writes the
+# backend file (the opengl backend, Mesa's llvmpipe).
+if "$adsx" run --backend opengl "$src/golden/scenes/phong-positional.json" -o "$dir/gl.exr" > "$dir/gl.log" 2>&1; then
+  mkdir -p "$dir/shaders-course/golden/scenes"
+  cp "$src"/golden/scenes/{phong-positional,diagnostic-backlit-grazing}.json "$dir/shaders-course/golden/scenes/"
+  python3 - "$src/golden/suite.json" "$dir/shaders-course/golden/suite.json" << 'PY' || fail "shaders course"
+import json, sys
+sets = json.load(open(sys.argv[1]))["tolerance_sets"]
+json.dump({"adsx_suite": 1, "tolerance_sets": {"opengl-float": sets["opengl-float"]},
+           "course": {"title": "Shaders", "tolerances": "opengl-float", "points": {"diffuse": 1, "specular": 1},
+                      "submission": {"shaders": {"vertex": "ads.vert", "fragment": "ads.frag"}}},
+           "cases": [{"scene": "scenes/phong-positional.json"}, {"scene": "scenes/diagnostic-backlit-grazing.json"}]},
+          open(sys.argv[2], "w"))
+PY
+  for s in right wrong; do mkdir -p "$dir/shaders-class/$s"; cp "$src/examples/shaders/textbook.vert" "$dir/shaders-class/$s/ads.vert"; done
+  cp "$src/examples/shaders/phong.frag" "$dir/shaders-class/right/ads.frag"
+  cp "$src/examples/shaders/mistakes/no-renormalise.frag" "$dir/shaders-class/wrong/ads.frag"
+  mkdir -p "$dir/shaders-class/novert" && cp "$src/examples/shaders/phong.frag" "$dir/shaders-class/novert/ads.frag"
+  "$adsx" grade "$dir/shaders-class" --suite "$dir/shaders-course/golden/suite.json" --out "$dir/gs" > "$dir/gs.log" 2>&1 ||
+    fail "shaders course: $(tail -3 "$dir/gs.log")"
+  book2=$dir/gs/gradebook.csv
+  grep -qx "right,4,4,2,2,graded," "$book2" || fail "shaders right: $(cat "$book2")"
+  grep -q "^wrong,[0-3],4," "$book2" || fail "shaders wrong: $(cat "$book2")"
+  grep -qF "interpolated normal not renormalised" "$dir/gs/submissions/wrong/feedback.html" || fail "shaders wrong: not named"
+  grep -q "^novert,0,4,0,0,no submission,the submission holds no ads.vert" "$book2" || fail "shaders novert: $(cat "$book2")"
+elif [ "${ADSX_REQUIRE_RENDERERS:-}" = 1 ]; then
+  fail "OpenGL does not work here: $(tail -1 "$dir/gl.log")"
+else
+  echo "grade_cli: the shaders course skipped: OpenGL does not work here ($(tail -1 "$dir/gl.log"))"
+fi
 # adsx init --course: the course template whole, its scripts executable, a valid course.
 "$adsx" init --course "$dir/c" > "$dir/init.log" 2>&1 || fail "init --course: $(cat "$dir/init.log")"
 for f in golden/suite.json sample-solution/backend.json sample-wrong/backend.json README.md; do
