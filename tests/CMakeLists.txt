@@ -1,5 +1,5 @@
 # Unit tests: one GoogleTest binary per module (tests/unit/<module>/).
-foreach(module core geometry shading scene image render compare diagnosis povray blender opengl command backends suite grade accuracy cli)
+foreach(module core geometry shading scene image render compare diagnosis povray blender opengl webgl command backends suite grade accuracy cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${module}/CMakeLists.txt)
     add_subdirectory(unit/${module})
   endif()

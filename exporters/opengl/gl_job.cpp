@@ -159,23 +159,6 @@ json fixed_term(const Scene& scene, const EyeFrame& eye, bool ambient, bool diff
           {"materials", materials}};
 }
 
-GlslOptions glsl_options(const Scene& scene, const GlFaults& faults) {
-  GlslOptions o;
-  o.gouraud = scene.interpolation == Interpolation::gouraud;
-  o.blinn = scene.specular_model == SpecularModel::blinn_phong;
-  o.ambient = scene.effects.ambient;
-  o.diffuse = scene.effects.diffuse;
-  o.specular = scene.effects.specular;
-  o.attenuation = scene.effects.attenuation;
-  o.spot = scene.effects.spot;
-  o.lights = static_cast<int>(scene.lights.size());
-  o.fault_no_renormalise = faults.no_renormalise;
-  o.fault_phong_blinn_vector = faults.phong_blinn_vector;
-  o.fault_syntax_error = faults.syntax_error;
-  return o;
-}
-
-
 // The distance of the vertex nearest the eye, over every object's mesh.
 double nearest_vertex(const Scene& scene, const EyeFrame& eye) {
   ObjFrame frame;
@@ -214,6 +197,22 @@ json mat4(const glm::dmat4& m) {
 }
 
 }  // namespace
+
+GlslOptions gl_glsl_options(const Scene& scene, const GlFaults& faults) {
+  GlslOptions o;
+  o.gouraud = scene.interpolation == Interpolation::gouraud;
+  o.blinn = scene.specular_model == SpecularModel::blinn_phong;
+  o.ambient = scene.effects.ambient;
+  o.diffuse = scene.effects.diffuse;
+  o.specular = scene.effects.specular;
+  o.attenuation = scene.effects.attenuation;
+  o.spot = scene.effects.spot;
+  o.lights = static_cast<int>(scene.lights.size());
+  o.fault_no_renormalise = faults.no_renormalise;
+  o.fault_phong_blinn_vector = faults.phong_blinn_vector;
+  o.fault_syntax_error = faults.syntax_error;
+  return o;
+}
 
 GlJobFiles gl_user_job_files(const Scene& scene, const std::string& vertex_path, const std::string& fragment_path,
                              const GlFaults& faults, const std::string& stem) {
@@ -285,7 +284,7 @@ GlJobFiles gl_job_files(const Scene& scene, GlMode mode, const GlFaults& faults,
   GlJobFiles files;
   files.mesh = mesh.text;
   if (mode == GlMode::glsl) {
-    const GlslOptions options = glsl_options(scene, faults);
+    const GlslOptions options = gl_glsl_options(scene, faults);
     job["vertex_shader"] = stem + ".vert";
     job["fragment_shader"] = stem + ".frag";
     job["uniforms"] = glsl_uniforms(scene, eye);

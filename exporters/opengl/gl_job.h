@@ -43,6 +43,9 @@ struct GlJobFiles {
   std::string fragment;
 };
 
+// The GLSL programs' options for `scene`: its interpolation, highlight, effects, lights.
+GlslOptions gl_glsl_options(const Scene& scene, const GlFaults& faults);
+
 // The files of `scene` named <stem>.json, <stem>.obj, <stem>.vert and <stem>.frag (the
 // job names the others by these names).
 GlJobFiles gl_job_files(const Scene& scene, GlMode mode, const GlFaults& faults, const std::string& stem);

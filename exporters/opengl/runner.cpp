@@ -170,6 +170,14 @@ Image read_gl_output(const std::string& path, int width, int height) {
   const std::size_t plane = static_cast<std::size_t>(width) * height * 4;
   if (bytes.size() != 8 + sizeof header + 4 * plane * sizeof(float)) throw bad("truncated");
   const float* targets = reinterpret_cast<const float*>(bytes.data() + 8 + sizeof header);
+  Image image = gl_targets_image(targets, width, height);
+  for (float v : image.pixels)
+    if (!std::isfinite(v)) throw bad("a value is not finite");
+  return image;
+}
+
+Image gl_targets_image(const float* targets, int width, int height) {
+  const std::size_t plane = static_cast<std::size_t>(width) * height * 4;
   Image image(width, height, canonical_channels());
   const char* prefixes[4] = {"", "ambient.", "diffuse.", "specular."};  // the job's outputs, in order
   for (int k = 0; k < 4; ++k) {
@@ -184,8 +192,6 @@ Image read_gl_output(const std::string& path, int width, int height) {
       }
     }
   }
-  for (float v : image.pixels)
-    if (!std::isfinite(v)) throw bad("a value is not finite");
   return image;
 }
 

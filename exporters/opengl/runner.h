@@ -45,6 +45,11 @@ std::vector<GlJobRun> run_gl_jobs(const std::vector<std::string>& job_paths, con
 // The canonical image of one helper output file; throws ExternalError ("bad output: ...").
 Image read_gl_output(const std::string& path, int width, int height);
 
+// The canonical image of the four float targets (combined, ambient, diffuse, specular;
+// each height rows, bottom row first, of width RGBA pixels), as adsx-gl and the webgl
+// page read them back. Values are not checked.
+Image gl_targets_image(const float* targets, int width, int height);
+
 // The helper's `--version` lines joined: "llvmpipe (LLVM 15.0.6, 256 bits); OpenGL 4.5
 // (Core Profile) Mesa 22.3.6"; "" when it cannot run or get a context.
 std::string gl_renderer_version(const std::string& helper);

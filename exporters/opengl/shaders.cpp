@@ -201,6 +201,8 @@ std::string glsl_vertex_shader(const GlslOptions& options) {
   return header(options) + lighting_source + vertex_source;
 }
 
+std::string glsl_lighting(const GlslOptions& options) { return header(options) + lighting_source; }
+
 std::string glsl_fragment_shader(const GlslOptions& options) {
   std::string source = header(options) + lighting_source + fragment_source;
   if (options.fault_syntax_error) source += "\nthis is not GLSL;\n";

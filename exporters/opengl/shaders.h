@@ -31,4 +31,8 @@ struct GlslOptions {
 std::string glsl_vertex_shader(const GlslOptions& options);
 std::string glsl_fragment_shader(const GlslOptions& options);
 
+// The first two parts of both: #version and the options as #defines, then the light loop
+// (Light, Material, Terms, shade(P, N, V), the uniforms): for the webgl backend's own main().
+std::string glsl_lighting(const GlslOptions& options);
+
 }  // namespace adsx

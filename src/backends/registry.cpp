@@ -8,6 +8,7 @@
 #include "exporters/command/backend.h"
 #include "exporters/opengl/backend.h"
 #include "exporters/povray/backend.h"
+#include "exporters/webgl/backend.h"
 
 #include <algorithm>
 #include <sstream>
@@ -20,6 +21,7 @@ const std::vector<BackendEntry>& backend_registry() {
       {"povray", "POV-Ray 3.7 on the scene as written", make_povray_backend},
       {"blender", "Blender's Cycles on the tessellated scene", make_blender_backend},
       {"opengl", "OpenGL 4.5 through Mesa's llvmpipe (headless) on the tessellated scene", make_opengl_backend},
+      {"webgl", "WebGL 2 in headless Chromium (SwiftShader) on the tessellated scene", make_webgl_backend},
   };
   return entries;
 }

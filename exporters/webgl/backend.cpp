@@ -1,0 +1,247 @@
+// The WebGL backend (backend.h): expressibility, the page, the browser's run.
+
+#include "exporters/webgl/backend.h"
+
+#include "core/error.h"
+#include "core/files.h"
+#include "exporters/opengl/gl_job.h"
+#include "exporters/opengl/runner.h"
+#include "exporters/webgl/page.h"
+#include "exporters/webgl/runner.h"
+#include "exporters/webgl/shaders.h"
+
+#include <cmath>
+#include <filesystem>
+#include <mutex>
+
+namespace adsx {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Uniform space: a light takes 9 vectors; SwiftShader's fragment stage has 4096
+// (MAX_FRAGMENT_UNIFORM_VECTORS), so the opengl backend's 64 lights fit.
+constexpr int max_lights = 64;
+
+struct Fault {
+  GlFaults gl;
+  bool context_refused = false;
+  std::string page;  // page.js's own: "page_exception", "hang"
+};
+
+Fault fault_from_name(const std::string& name) {
+  Fault f;
+  if (name.empty()) return f;
+  if (name == "half_pixel") f.gl.half_pixel = true;
+  else if (name == "fov_horizontal") f.gl.fov_horizontal = true;
+  else if (name == "no_renormalise") f.gl.no_renormalise = true;
+  else if (name == "phong_blinn_vector") f.gl.phong_blinn_vector = true;
+  else if (name == "shader_syntax_error") f.gl.syntax_error = true;
+  else if (name == "context_refused") f.context_refused = true;
+  else if (name == "page_exception" || name == "hang") f.page = name;
+  else
+    throw InputError("webgl: unknown fault '" + name + "' (expected half_pixel, fov_horizontal, no_renormalise, "
+                     "phong_blinn_vector, shader_syntax_error, context_refused, page_exception or hang)");
+  return f;
+}
+
+RunOutcome outcome_from_name(const std::string& name) {
+  for (RunOutcome o : {RunOutcome::ok, RunOutcome::renderer_missing, RunOutcome::timeout, RunOutcome::crash,
+                       RunOutcome::no_output, RunOutcome::bad_output, RunOutcome::invalid_input})
+    if (name == to_string(o)) return o;
+  return RunOutcome::bad_output;
+}
+
+// One line: a shader's info log has one line per problem.
+std::string one_line(std::string s) {
+  for (std::size_t at = 0; (at = s.find('\n', at)) != std::string::npos;) s.replace(at, 1, "; ");
+  return s;
+}
+
+std::string joined(const std::vector<std::string>& argv) {
+  std::string line;
+  for (const std::string& a : argv) line += (line.empty() ? "" : " ") + a;
+  return line;
+}
+
+class WebglBackend final : public Backend {
+ public:
+  explicit WebglBackend(const BackendSettings& settings) : Backend(settings), fault_(fault_from_name(settings.fault)) {
+    if (!settings.mode.empty()) throw InputError("webgl: unknown mode '" + settings.mode + "' (it has none)");
+  }
+
+  std::string name() const override { return settings().name.empty() ? "webgl" : settings().name; }
+  std::string renderer_name() const override { return "WebGL 2 (Chromium, SwiftShader)"; }
+  bool renders_tessellated() const override { return true; }
+  Scene reference_scene(const Scene& scene) const override {
+    return tessellated_scene(scene, default_mesh_tessellation);
+  }
+  std::string compared_with() const override {
+    return "reference render of the tessellated scene (objects without a tessellation get " +
+           std::to_string(default_mesh_tessellation.rings) + "x" + std::to_string(default_mesh_tessellation.sides) +
+           "), under the tolerance: SwiftShader's JIT follows the CPU";
+  }
+  Batching batching() const override { return Batching::whole_batch; }
+  bool reproducible_across_machines() const override { return false; }
+  std::string version() const override;
+  std::string machine_details() const override { return gl_cpu_features(); }
+
+  TermSupport expressibility(const Scene& scene) const override {
+    TermSupport t;
+    undrawn_light_types_not_expressible(t, scene, {LightType::directional, LightType::positional, LightType::spot},
+                                        "WebGL");
+    if (scene.effects.shadows)
+      lit_terms_not_expressible(t, scene, "shadows need visibility rays, and a rasteriser has none");
+    const int lights = static_cast<int>(scene.lights.size());
+    if (lights > max_lights)
+      lit_terms_not_expressible(t, scene, std::to_string(lights) + " lights: this backend's shaders take at most " +
+                                              std::to_string(max_lights));
+    return t;
+  }
+
+  std::vector<std::string> export_scene(const Scene& scene, const std::string& dir) const override {
+    const TermSupport t = expressibility(scene);
+    if (!t.any()) throw InputError(scene.name + ": not expressible for " + spec() + ": " + t.first_problem().reason);
+    const std::string path = (fs::absolute(dir) / (scene.name + ".html")).string();
+    write_file_atomic(path, webgl_page({job(reference_scene(scene))}));
+    return {path};
+  }
+
+  std::vector<BackendRun> render(const std::vector<Scene>& scenes, const std::string& work_dir) const override;
+
+ private:
+  std::string browser() const {
+    return find_executable(settings().executable.empty() ? "chromium" : settings().executable, settings().path_list);
+  }
+  std::string job(const Scene& tessellated) const;
+  void read_results(const ChromiumRun& run, const std::vector<std::size_t>& rendered,
+                    const std::vector<Scene>& scenes, std::vector<BackendRun>& runs) const;
+
+  Fault fault_;
+  mutable std::mutex version_mutex_;
+  mutable std::string renderer_;  // the page's renderer line, from the last launch
+};
+
+std::string WebglBackend::job(const Scene& tessellated) const {
+  const GlJobFiles files = gl_job_files(tessellated, GlMode::glsl, fault_.gl, "scene");
+  const GlslOptions options = gl_glsl_options(tessellated, fault_.gl);
+  std::string j = page_job(files, webgl_vertex_shader(options), webgl_fragment_shader(options));
+  j.insert(j.size() - 1, ",\"triangle_attributes\":true");
+  if (!fault_.page.empty()) j.insert(j.size() - 1, ",\"fault\":\"" + fault_.page + "\"");
+  return j;
+}
+
+// "Chromium 156…; ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device …)); WebGL 2.0 …":
+// the renderer string needs a launch, so it comes from the last batch, else from a probe.
+std::string WebglBackend::version() const {
+  const std::string exe = browser();
+  const std::string chromium = chromium_version(exe);
+  if (chromium.empty()) return "";
+  std::lock_guard<std::mutex> lock(version_mutex_);
+  if (renderer_.empty()) {
+    std::string dir = (fs::temp_directory_path() / "adsx-webgl-version-XXXXXX").string();
+    if (!mkdtemp(dir.data())) return chromium;
+    write_file_atomic(dir + "/probe.html", webgl_page({}));
+    ChromiumOptions o;
+    o.executable = exe;
+    o.timeout_seconds = 60.0;
+    const ChromiumRun run = run_chromium(dir + "/probe.html", dir, o);
+    renderer_ = page_renderer(run.dom);
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  return renderer_.empty() ? chromium : chromium + "; " + renderer_.substr(0, renderer_.find("; Mozilla"));
+}
+
+std::vector<BackendRun> WebglBackend::render(const std::vector<Scene>& scenes, const std::string& work_dir_arg) const {
+  const std::string work_dir = fs::absolute(work_dir_arg).string();
+  std::vector<BackendRun> runs(scenes.size());
+  std::vector<std::string> jobs;
+  std::vector<std::size_t> rendered;  // indices of the scenes on the page
+  const std::string exe = browser();
+  fs::create_directories(work_dir);
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    if (!refuse_if_inexpressible(expressibility(scenes[i]), runs[i])) continue;
+    if (exe.empty()) {
+      runs[i].outcome = RunOutcome::renderer_missing;
+      runs[i].message = "chromium not found on PATH (tools/setup.sh installs it)";
+      continue;
+    }
+    try {
+      jobs.push_back(job(reference_scene(scenes[i])));
+      rendered.push_back(i);
+    } catch (const InputError& e) {
+      runs[i].outcome = RunOutcome::not_expressible;
+      runs[i].message = e.what();
+    }
+  }
+  if (jobs.empty()) return runs;
+  const std::string page = work_dir + "/page.html";
+  write_file_atomic(page, webgl_page(jobs));
+  ChromiumOptions o;
+  o.executable = exe;
+  const double per_scene = settings().timeout_seconds > 0.0 ? settings().timeout_seconds : 60.0;
+  o.timeout_seconds = per_scene * static_cast<double>(jobs.size() + 1);  // the launch gets one scene's time
+  o.disable_webgl = fault_.context_refused;
+  const ChromiumRun run = run_chromium(page, work_dir, o);
+  {
+    std::lock_guard<std::mutex> lock(version_mutex_);
+    if (renderer_.empty()) renderer_ = page_renderer(run.dom);
+  }
+  read_results(run, rendered, scenes, runs);
+  return runs;
+}
+
+// Each scene's result on the page; a scene the page did not get to takes the browser's end.
+void WebglBackend::read_results(const ChromiumRun& run, const std::vector<std::size_t>& rendered,
+                                const std::vector<Scene>& scenes, std::vector<BackendRun>& runs) const {
+  const ProcessResult& p = run.process;
+  const std::string note = " (log " + run.log_path + ")" + p.strays_note();
+  for (std::size_t k = 0; k < rendered.size(); ++k) {
+    BackendRun& r = runs[rendered[k]];
+    const Scene& scene = scenes[rendered[k]];
+    r.log_paths = {run.log_path};
+    r.command_lines = {joined(run.command_line)};
+    PageResult page;
+    try {
+      page = page_result(run.dom, k, scene.image.width, scene.image.height);
+    } catch (const ExternalError& e) {
+      r.outcome = RunOutcome::bad_output;
+      r.message = e.what();
+      continue;
+    }
+    if (!page.found) {
+      r.outcome = p.timed_out ? RunOutcome::timeout : p.succeeded() ? RunOutcome::no_output : RunOutcome::crash;
+      r.message = p.timed_out ? "chromium timed out after " + std::to_string(static_cast<int>(std::lround(p.seconds))) + " s"
+                  : "chromium ended (status " + std::to_string(p.exit_status) + ", signal " + std::to_string(p.signal) +
+                        ") before the page drew this scene: " + last_log_line(run.log_path);
+      r.message += note;
+      continue;
+    }
+    r.outcome = outcome_from_name(page.outcome);
+    r.message = one_line(page.message);
+    r.phases = page.seconds;
+    r.phases.emplace_back("launch", p.seconds / static_cast<double>(rendered.size()));
+    for (const auto& [phase, s] : r.phases) r.seconds += s;
+    if (r.outcome != RunOutcome::ok) continue;
+    const std::size_t plane = static_cast<std::size_t>(scene.image.width) * scene.image.height * 4;
+    bool finite = page.targets.size() == 4 * plane;
+    for (std::size_t i = 0; finite && i < page.targets.size(); ++i) finite = std::isfinite(page.targets[i]);
+    if (!finite) {
+      r.outcome = RunOutcome::bad_output;
+      r.message = "bad output: the page's pixels are not 4 targets of finite floats";
+      continue;
+    }
+    r.image = gl_targets_image(page.targets.data(), scene.image.width, scene.image.height);
+    keep_rendered_terms(r.image, r.terms);
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<Backend> make_webgl_backend(const BackendSettings& settings) {
+  return std::make_unique<WebglBackend>(settings);
+}
+
+}  // namespace adsx

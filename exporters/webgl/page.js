@@ -1,0 +1,309 @@
+// adsx webgl page (docs/exporters.md, "WebGL"): draws each job of the JSON in
+// <script id="adsx-jobs"> with WebGL 2 and leaves per job one hidden <pre> (id adsx-out-N)
+// holding two base64 words: the status JSON ({"outcome", "message", "seconds"}) and,
+// when ok, the float32 average of its passes (4 targets × rows, bottom row first, ×
+// width × RGBA), packed (pack, below). Everything is drawn synchronously while the page loads, so
+// `chromium --headless --dump-dom` prints it (hidden: laying out megabytes of text
+// would cost the browser seconds).
+"use strict";
+(function () {
+  const toBase64 = (bytes) => {
+    let s = "";
+    for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+    return btoa(s);
+  };
+  const write = (i, status, data) => {
+    const pre = document.createElement("pre");
+    pre.id = "adsx-out-" + i;
+    pre.hidden = true;
+    const json = new TextEncoder().encode(JSON.stringify(status));
+    pre.textContent = toBase64(json) + " " + (data ? toBase64(data) : "-");
+    document.body.appendChild(pre);
+  };
+  class Failure extends Error {
+    constructor(outcome, message) {
+      super(message);
+      this.outcome = outcome;
+    }
+  }
+
+  // The OBJ of exporters/common/mesh_obj.h: groups of triangles with per-vertex normals.
+  const readObj = (text) => {
+    const v = [], vn = [], groups = {};
+    let group = null;
+    for (const line of text.split("\n")) {
+      const w = line.trim().split(/\s+/);
+      if (w[0] === "v") v.push(+w[1], +w[2], +w[3]);
+      else if (w[0] === "vn") vn.push(+w[1], +w[2], +w[3]);
+      else if (w[0] === "g") groups[w[1]] = group = { positions: [], normals: [] };
+      else if (w[0] === "f") {
+        for (let k = 1; k <= 3; ++k) {
+          const [p, , n] = w[k].split("/").map((x) => +x - 1);
+          group.positions.push(v[3 * p], v[3 * p + 1], v[3 * p + 2]);
+          group.normals.push(vn[3 * n], vn[3 * n + 1], vn[3 * n + 2]);
+        }
+      }
+    }
+    return groups;
+  };
+
+  // The four targets of `pixels` pixels, packed without loss: a mask of one bit per pixel
+  // (row by row, bit k of byte k/8 for pixel k), set where any of its 16 values is not
+  // 0, then for each set pixel its 16 floats (combined, ambient, diffuse, specular RGBA).
+  // The background is most of an image, and the browser's DOM dump costs ~1 s per 10 MB.
+  const pack = (targets, pixels) => {
+    const plane = pixels * 4, mask = new Uint8Array(Math.ceil(pixels / 8));
+    let count = 0;
+    for (let p = 0; p < pixels; ++p) {
+      let any = false;
+      for (let k = 0; k < 4 && !any; ++k)
+        for (let c = 0; c < 4; ++c) any = any || targets[k * plane + 4 * p + c] !== 0 || Object.is(targets[k * plane + 4 * p + c], -0);
+      if (any) {
+        mask[p >> 3] |= 1 << (p & 7);
+        ++count;
+      }
+    }
+    const bytes = new Uint8Array(mask.length + 64 * count);
+    bytes.set(mask);
+    const out = new DataView(bytes.buffer);
+    let at = mask.length;
+    for (let p = 0; p < pixels; ++p) {
+      if (!(mask[p >> 3] & (1 << (p & 7)))) continue;
+      for (let k = 0; k < 4; ++k)
+        for (let c = 0; c < 4; ++c, at += 4) out.setFloat32(at, targets[k * plane + 4 * p + c], true);
+    }
+    return bytes;
+  };
+
+  const compile = (gl, type, source, what) => {
+    const s = gl.createShader(type);
+    gl.shaderSource(s, source);
+    gl.compileShader(s);
+    if (!gl.getShaderParameter(s, gl.COMPILE_STATUS))
+      throw new Failure("invalid input", what + " shader does not compile: " + (gl.getShaderInfoLog(s) || "").trim());
+    return s;
+  };
+  const link = (gl, vertex, fragment) => {
+    const p = gl.createProgram();
+    gl.attachShader(p, compile(gl, gl.VERTEX_SHADER, vertex, "the vertex"));
+    gl.attachShader(p, compile(gl, gl.FRAGMENT_SHADER, fragment, "the fragment"));
+    gl.bindAttribLocation(p, 0, "vertPos");
+    gl.bindAttribLocation(p, 1, "vertNormal");
+    gl.linkProgram(p);
+    if (!gl.getProgramParameter(p, gl.LINK_STATUS))
+      throw new Failure("invalid input", "the program does not link: " + (gl.getProgramInfoLog(p) || "").trim());
+    return p;
+  };
+  // A uniform the program does not use is skipped, as glUniform* on location -1 does.
+  const setUniform = (gl, program, u) => {
+    const at = gl.getUniformLocation(program, u.name);
+    if (at === null) return;
+    const v = u.value;
+    switch (u.type) {
+      case "int": gl.uniform1i(at, v[0]); break;
+      case "float": gl.uniform1f(at, v[0]); break;
+      case "vec2": gl.uniform2fv(at, v); break;
+      case "vec3": gl.uniform3fv(at, v); break;
+      case "vec4": gl.uniform4fv(at, v); break;
+      case "mat3": gl.uniformMatrix3fv(at, false, v); break;
+      case "mat4": gl.uniformMatrix4fv(at, false, v); break;
+      default: throw new Failure("bad output", "uniform " + u.name + ": unknown type " + u.type);
+    }
+  };
+
+  const coverageVertex = `#version 300 es
+layout(location = 0) in vec3 vertPos;
+uniform mat4 mv_matrix;
+uniform mat4 proj_matrix;
+void main() { gl_Position = proj_matrix * mv_matrix * vec4(vertPos, 1.0); }
+`;
+  const coverageFragment = `#version 300 es
+precision highp float;
+layout(location = 0) out vec4 coverage;
+void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
+`;
+
+  const context = () => {
+    const canvas = document.createElement("canvas");
+    const gl = canvas.getContext("webgl2", { antialias: false, depth: false, preserveDrawingBuffer: false });
+    if (!gl) throw new Failure("renderer missing", "the browser refused a WebGL 2 context");
+    for (const name of ["EXT_color_buffer_float", "EXT_clip_control"])
+      if (!gl.getExtension(name)) throw new Failure("renderer missing", "WebGL 2 without " + name);
+    return gl;
+  };
+
+  // 4 RGBA32F targets and a float depth buffer, reversed (cleared to 0, GREATER, [0, 1] clip).
+  const framebuffer = (gl, job) => {
+    const fb = gl.createFramebuffer();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+    const rb = (format, attachment) => {
+      const r = gl.createRenderbuffer();
+      gl.bindRenderbuffer(gl.RENDERBUFFER, r);
+      gl.renderbufferStorage(gl.RENDERBUFFER, format, job.width, job.height);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, attachment, gl.RENDERBUFFER, r);
+      return r;
+    };
+    const buffers = [];
+    for (let k = 0; k < 4; ++k) buffers.push(rb(gl.RGBA32F, gl.COLOR_ATTACHMENT0 + k) && gl.COLOR_ATTACHMENT0 + k);
+    rb(gl.DEPTH_COMPONENT32F, gl.DEPTH_ATTACHMENT);
+    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
+      throw new Failure("renderer missing", "the float framebuffer (4 RGBA32F targets) is incomplete");
+    const clip = gl.getExtension("EXT_clip_control");
+    clip.clipControlEXT(clip.LOWER_LEFT_EXT, clip.ZERO_TO_ONE_EXT);
+    gl.viewport(0, 0, job.width, job.height);
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthFunc(gl.GREATER);
+    gl.disable(gl.CULL_FACE);
+    gl.disable(gl.DITHER);
+    return buffers;
+  };
+
+  // Attributes: 0 position, 1 normal (the textbook's), and for adsx's own programs
+  // (shaders.h) 2–4 the positions and 5–7 the normals of the vertex's whole triangle.
+  const upload = (gl, job) => {
+    const groups = readObj(job.obj);
+    const positions = [], normals = [], ranges = [];
+    for (const o of job.objects) {
+      const g = groups[o.group];
+      if (!g) throw new Failure("bad output", "the mesh has no group " + o.group);
+      ranges.push([positions.length / 3, g.positions.length / 3]);
+      for (let i = 0; i < g.positions.length; ++i) {
+        positions.push(g.positions[i]);
+        normals.push(g.normals[i]);
+      }
+    }
+    const count = positions.length / 3;
+    const triangle = (data, corner) => {
+      const out = new Float32Array(data.length);
+      for (let v = 0; v < count; ++v) {
+        const first = v - (v % 3) + corner;
+        for (let c = 0; c < 3; ++c) out[3 * v + c] = data[3 * first + c];
+      }
+      return out;
+    };
+    const attributes = [new Float32Array(positions), new Float32Array(normals)];
+    if (job.triangle_attributes) {
+      for (let corner = 0; corner < 3; ++corner) attributes.push(triangle(positions, corner));
+      for (let corner = 0; corner < 3; ++corner) attributes.push(triangle(normals, corner));
+    }
+    gl.bindVertexArray(gl.createVertexArray());
+    attributes.forEach((data, k) => {
+      gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer());
+      gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
+      gl.vertexAttribPointer(k, 3, gl.FLOAT, false, 0, 0);
+      gl.enableVertexAttribArray(k);
+    });
+    return ranges;
+  };
+
+  const drawObjects = (gl, job, program, ranges) => {
+    job.objects.forEach((o, i) => {
+      for (const u of o.uniforms || []) setUniform(gl, program, u);
+      gl.drawArrays(gl.TRIANGLES, ranges[i][0], ranges[i][1]);
+    });
+  };
+
+  // One pass: every output into its target (one draw, or one per output with its
+  // uniforms), then adsx's coverage into target 0's A when the job asks for it.
+  const drawPass = (gl, job, programs, ranges, buffers, projection) => {
+    const zero = new Float32Array(4);
+    const { program, coverage } = programs;
+    gl.useProgram(program);
+    if (!job.output_uniforms) {
+      gl.drawBuffers(buffers);
+      setUniform(gl, program, projection);
+      for (let k = 0; k < 4; ++k) gl.clearBufferfv(gl.COLOR, k, zero);
+      gl.clearBufferfv(gl.DEPTH, 0, zero);
+      drawObjects(gl, job, program, ranges);
+    } else {
+      job.output_uniforms.forEach((extra, k) => {
+        gl.drawBuffers(buffers.map((b, j) => (j === k ? b : gl.NONE)));
+        gl.clearBufferfv(gl.COLOR, k, zero);
+        gl.clearBufferfv(gl.DEPTH, 0, zero);
+        for (const u of job.uniforms.concat(extra)) setUniform(gl, program, u);
+        setUniform(gl, program, projection);
+        drawObjects(gl, job, program, ranges);
+      });
+    }
+    if (coverage) {
+      gl.drawBuffers([buffers[0]]);
+      gl.colorMask(false, false, false, true);
+      gl.clearBufferfv(gl.COLOR, 0, zero);
+      gl.disable(gl.DEPTH_TEST);
+      gl.useProgram(coverage);
+      setUniform(gl, coverage, projection);
+      drawObjects(gl, job, coverage, ranges);
+      gl.enable(gl.DEPTH_TEST);
+      gl.colorMask(true, true, true, true);
+    }
+  };
+
+  const render = (gl, job) => {
+    // Negative controls (tests only): a script error, a page that never finishes.
+    if (job.fault === "page_exception") adsxNoSuchFunction();
+    if (job.fault === "hang") for (;;);
+    const seconds = {};
+    let t = performance.now();
+    const buffers = framebuffer(gl, job);
+    const ranges = upload(gl, job);
+    const programs = { program: link(gl, job.vertex, job.fragment) };
+    if (job.coverage_pass) programs.coverage = link(gl, coverageVertex, coverageFragment);
+    gl.useProgram(programs.program);
+    job.uniforms.push({ name: "viewport", type: "vec2", value: [job.width, job.height] });
+    for (const u of job.uniforms) setUniform(gl, programs.program, u);
+    seconds.compile = (performance.now() - t) / 1000;
+    const plane = job.width * job.height * 4;
+    const sum = new Float64Array(4 * plane), scratch = new Float32Array(plane);
+    let draw = 0, readback = 0;
+    for (const pass of job.passes) {
+      t = performance.now();
+      drawPass(gl, job, programs, ranges, buffers, { name: "proj_matrix", type: "mat4", value: pass.proj_matrix });
+      gl.finish();
+      draw += performance.now() - t;
+      t = performance.now();
+      for (let k = 0; k < 4; ++k) {
+        gl.readBuffer(gl.COLOR_ATTACHMENT0 + k);
+        gl.readPixels(0, 0, job.width, job.height, gl.RGBA, gl.FLOAT, scratch);
+        for (let i = 0; i < plane; ++i) sum[k * plane + i] += scratch[i];
+      }
+      readback += performance.now() - t;
+    }
+    const error = gl.getError();
+    if (error !== gl.NO_ERROR) throw new Failure("crash", "WebGL error 0x" + error.toString(16));
+    seconds.draw = draw / 1000;
+    seconds.readback = readback / 1000;
+    // The average in double, rounded to float once, packed (pack).
+    const average = new Float32Array(sum.length);
+    for (let i = 0; i < sum.length; ++i) average[i] = sum[i] / job.passes.length;
+    t = performance.now();
+    const packed = pack(average, job.width * job.height);
+    seconds.pack = (performance.now() - t) / 1000;
+    return { packed, seconds };
+  };
+
+  const jobs = JSON.parse(document.getElementById("adsx-jobs").textContent);
+  document.getElementById("adsx-jobs").remove();  // the DOM dump need not carry the meshes back
+  let gl = null, refused = null;
+  try {
+    gl = context();
+    const info = gl.getExtension("WEBGL_debug_renderer_info");
+    const p = document.createElement("pre");
+    p.id = "adsx-renderer";
+    p.hidden = true;
+    p.textContent = (info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER)) + "; " +
+                    gl.getParameter(gl.VERSION) + "; " + navigator.userAgent;
+    document.body.appendChild(p);
+  } catch (e) {
+    refused = e;
+  }
+  jobs.forEach((job, i) => {
+    if (refused) return write(i, { outcome: refused.outcome, message: refused.message });
+    try {
+      const { packed, seconds } = render(gl, job);
+      write(i, { outcome: "ok", message: "", seconds }, packed);
+    } catch (e) {
+      if (e instanceof Failure) write(i, { outcome: e.outcome, message: e.message });
+      else write(i, { outcome: "crash", message: "page exception: " + (e && e.message ? e.message : String(e)) });
+    }
+  });
+})();

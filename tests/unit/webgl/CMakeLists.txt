@@ -1,0 +1,15 @@
+# WebGL backend tests: those that need no browser (the page, its results; label
+# "exporters") and those that run headless Chromium (conformance, negative controls,
+# determinism, broken environments; label "webgl", skipped without Chromium unless
+# ADSX_REQUIRE_RENDERERS=1). The opengl tests' scene helpers are shared.
+adsx_add_unit_test(adsx_webgl_tests
+  SOURCES page_test.cpp ../opengl/gl_test_util.cpp
+  LIBS adsx_backends adsx_webgl adsx_opengl adsx_scene nlohmann_json::nlohmann_json
+  LABEL exporters)
+
+adsx_add_unit_test(adsx_webgl_render_tests
+  SOURCES webgl_render_test.cpp ../opengl/gl_test_util.cpp
+  LIBS adsx_backends adsx_webgl adsx_opengl adsx_render adsx_compare adsx_scene nlohmann_json::nlohmann_json
+  LABEL webgl)
+target_include_directories(adsx_webgl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../opengl)
+target_include_directories(adsx_webgl_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../opengl)
