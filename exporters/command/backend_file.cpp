@@ -170,9 +170,10 @@ CommandSpec read_backend_file(const std::string& path, bool (*is_registered)(con
       p.add(top.at("name"), strict::quoted(spec.name) + " is a built-in backend's name; choose another");
     std::string description;  // for the reader of the file only
     read_optional(top, "description", description, p, string_reader);
-    read_optional(top, "backend", spec.backend, p, choice_of({"command", "opengl"}));
+    read_optional(top, "backend", spec.backend, p, choice_of({"command", "opengl", "webgl"}));
     if (spec.backend == "command") spec.backend.clear();
-    if (spec.backend == "opengl") read_shaders(top, folder, spec, p);
+    if (spec.backend == "webgl") read_optional(top, "uniforms", spec.uniforms, p, choice_of({"desktop", "webgl-textbook"}));
+    if (spec.backend == "opengl" || spec.backend == "webgl") read_shaders(top, folder, spec, p);
     else read_outside_command(top, folder, spec, p);
   });
   if (!p.empty()) throw JsonError(path, p.take());

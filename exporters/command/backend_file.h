@@ -32,7 +32,7 @@ ProcessLimits default_command_limits();
 struct CommandSpec {
   std::string file;           // the backend file, absolute
   std::string name;           // [A-Za-z0-9._-]+, not a registered backend's name
-  std::string backend;        // "" (an outside command) or "opengl" (user shaders)
+  std::string backend;        // "" (an outside command), "opengl" or "webgl" (user shaders)
   // An outside command:
   std::vector<std::string> command;  // argv, paths resolved, placeholders kept
   bool obj_input = false;            // "input": "obj": {mesh} is written and the mesh compared
@@ -46,6 +46,9 @@ struct CommandSpec {
   bool sandbox = false;              // "sandbox": true: always under bubblewrap
   // User shaders (backend "opengl"):
   std::string vertex_shader, fragment_shader;  // absolute
+  // Backend "webgl": the uniform names the shaders use, "desktop" (the opengl backend's)
+  // or "webgl-textbook" (ambientProduct, …; docs/own-renderer.md).
+  std::string uniforms = "desktop";
 };
 
 // True when `spec` names a backend file rather than a registered backend.

@@ -66,6 +66,7 @@ struct BackendSettings {
   // and the opengl backend's user shaders (absolute paths; "" for adsx's own).
   std::string name;
   std::string vertex_shader, fragment_shader;
+  std::string shader_uniforms;  // the webgl backend's: "desktop" ("" too) or "webgl-textbook"
   // --sandbox: a backend file's renderer runs under bubblewrap (exporters/command/sandbox.h),
   // never seeing these folders (the suite's goldens, adsx's output folder). adsx's own
   // backends (POV-Ray, Blender, OpenGL) are trusted and not sandboxed (docs/security.md).
@@ -167,7 +168,7 @@ class Backend {
   // For constructors of backends that run no user shaders: InputError when given some.
   static void refuse_shaders(const BackendSettings& settings, const std::string& name) {
     if (!settings.vertex_shader.empty() || !settings.fragment_shader.empty())
-      throw InputError(name + ": runs no user shaders (only the opengl backend does)");
+      throw InputError(name + ": runs no user shaders (only the opengl and webgl backends do)");
   }
   // For render(): runs that stop before the renderer, one per scene, when no term of
   // the scene is expressible; returns false then.

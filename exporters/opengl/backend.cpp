@@ -105,7 +105,7 @@ class OpenglBackend final : public Backend {
       lit_terms_not_expressible(t, scene, std::to_string(lights) + " lights: this backend's shaders take at most " +
                                               std::to_string(max_glsl_lights));
     if (mode_ == GlMode::fixed_function) fixed_function_limits(scene, t);
-    if (user_shaders_) textbook_limits(scene, t);
+    if (user_shaders_) gl_user_shader_limits(scene, t);
     return t;
   }
 
@@ -152,7 +152,6 @@ class OpenglBackend final : public Backend {
 
  private:
   void fixed_function_limits(const Scene& scene, TermSupport& t) const;
-  void textbook_limits(const Scene& scene, TermSupport& t) const;
   std::vector<std::string> write_job(const Scene& tessellated, const std::string& dir, const std::string& stem) const;
   std::string helper() const {
     return settings().executable.empty() ? default_helper() : find_executable(settings().executable, settings().path_list);
@@ -162,20 +161,6 @@ class OpenglBackend final : public Backend {
   GlMode mode_ = GlMode::glsl;
   bool user_shaders_ = false;
 };
-
-// What the textbook's shader convention carries: one positional light, no attenuation,
-// no spot cone. The ambient term needs no light, so it is always there.
-void OpenglBackend::textbook_limits(const Scene& scene, TermSupport& t) const {
-  const std::string convention = "the textbook's shader convention has one positional light (light.*)";
-  if (scene.lights.size() > 1)
-    lit_terms_not_expressible(t, scene, std::to_string(scene.lights.size()) + " lights: " + convention);
-  for (const Light& l : scene.lights) {
-    if (l.type == LightType::directional) lit_terms_not_expressible(t, scene, "a directional light: " + convention);
-    if (l.type == LightType::spot) lit_terms_not_expressible(t, scene, "a spot light: " + convention + ", no cone");
-  }
-  if (scene.effects.attenuation)
-    lit_terms_not_expressible(t, scene, "attenuation: " + convention + ", without attenuation");
-}
 
 void OpenglBackend::fixed_function_limits(const Scene& scene, TermSupport& t) const {
   const Effects& e = scene.effects;

@@ -198,6 +198,20 @@ json mat4(const glm::dmat4& m) {
 
 }  // namespace
 
+// What the textbook's shader convention carries: one positional light, no attenuation,
+// no spot cone. The ambient term needs no light, so it is always there.
+void gl_user_shader_limits(const Scene& scene, TermSupport& t) {
+  const std::string convention = "the textbook's shader convention has one positional light (light.*)";
+  if (scene.lights.size() > 1)
+    lit_terms_not_expressible(t, scene, std::to_string(scene.lights.size()) + " lights: " + convention);
+  for (const Light& l : scene.lights) {
+    if (l.type == LightType::directional) lit_terms_not_expressible(t, scene, "a directional light: " + convention);
+    if (l.type == LightType::spot) lit_terms_not_expressible(t, scene, "a spot light: " + convention + ", no cone");
+  }
+  if (scene.effects.attenuation)
+    lit_terms_not_expressible(t, scene, "attenuation: " + convention + ", without attenuation");
+}
+
 GlslOptions gl_glsl_options(const Scene& scene, const GlFaults& faults) {
   GlslOptions o;
   o.gouraud = scene.interpolation == Interpolation::gouraud;

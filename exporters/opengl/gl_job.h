@@ -18,6 +18,7 @@
 //   reversed depth with an infinite far plane.
 // - The scene must be tessellated (tessellated_scene) and expressible; InputError else.
 
+#include "exporters/common/backend.h"
 #include "exporters/opengl/shaders.h"
 #include "scene/scene.h"
 
@@ -42,6 +43,10 @@ struct GlJobFiles {
   std::string vertex;    // GLSL (empty in fixed-function mode)
   std::string fragment;
 };
+
+// A user's shaders (gl_user_job_files) draw one positional light without attenuation or
+// cone: the lit terms of any other scene are not expressible (the ambient term is).
+void gl_user_shader_limits(const Scene& scene, TermSupport& t);
 
 // The GLSL programs' options for `scene`: its interpolation, highlight, effects, lights.
 GlslOptions gl_glsl_options(const Scene& scene, const GlFaults& faults);

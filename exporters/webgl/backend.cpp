@@ -9,6 +9,8 @@
 #include "exporters/webgl/page.h"
 #include "exporters/webgl/runner.h"
 #include "exporters/webgl/shaders.h"
+#include "exporters/webgl/textbook.h"
+#include "json/strict.h"
 
 #include <cmath>
 #include <filesystem>
@@ -69,6 +71,12 @@ class WebglBackend final : public Backend {
  public:
   explicit WebglBackend(const BackendSettings& settings) : Backend(settings), fault_(fault_from_name(settings.fault)) {
     if (!settings.mode.empty()) throw InputError("webgl: unknown mode '" + settings.mode + "' (it has none)");
+    user_shaders_ = !settings.vertex_shader.empty() || !settings.fragment_shader.empty();
+    if (user_shaders_ && (settings.vertex_shader.empty() || settings.fragment_shader.empty()))
+      throw InputError("webgl: user shaders need both a vertex and a fragment shader");
+    if (settings.shader_uniforms == "webgl-textbook") webgl_textbook_ = true;
+    else if (!settings.shader_uniforms.empty() && settings.shader_uniforms != "desktop")
+      throw InputError("webgl: unknown uniform convention '" + settings.shader_uniforms + "'");
   }
 
   std::string name() const override { return settings().name.empty() ? "webgl" : settings().name; }
@@ -97,6 +105,7 @@ class WebglBackend final : public Backend {
     if (lights > max_lights)
       lit_terms_not_expressible(t, scene, std::to_string(lights) + " lights: this backend's shaders take at most " +
                                               std::to_string(max_lights));
+    if (user_shaders_) gl_user_shader_limits(scene, t);
     return t;
   }
 
@@ -119,11 +128,19 @@ class WebglBackend final : public Backend {
                     const std::vector<Scene>& scenes, std::vector<BackendRun>& runs) const;
 
   Fault fault_;
+  bool user_shaders_ = false;
+  bool webgl_textbook_ = false;  // the user's shaders use the WebGL textbook's names (textbook.h)
   mutable std::mutex version_mutex_;
   mutable std::string renderer_;  // the page's renderer line, from the last launch
 };
 
 std::string WebglBackend::job(const Scene& tessellated) const {
+  if (user_shaders_) {
+    const std::string vertex = settings().vertex_shader, fragment = settings().fragment_shader;
+    const GlJobFiles files = gl_user_job_files(tessellated, vertex, fragment, fault_.gl, "scene");
+    const std::string j = page_job(files, read_text_file(vertex), read_text_file(fragment));
+    return webgl_textbook_ ? webgl_textbook_job(j) : j;
+  }
   const GlJobFiles files = gl_job_files(tessellated, GlMode::glsl, fault_.gl, "scene");
   const GlslOptions options = gl_glsl_options(tessellated, fault_.gl);
   std::string j = page_job(files, webgl_vertex_shader(options), webgl_fragment_shader(options));
@@ -151,7 +168,11 @@ std::string WebglBackend::version() const {
     std::error_code ec;
     fs::remove_all(dir, ec);
   }
-  return renderer_.empty() ? chromium : chromium + "; " + renderer_.substr(0, renderer_.find("; Mozilla"));
+  std::string v = renderer_.empty() ? chromium : chromium + "; " + renderer_.substr(0, renderer_.find("; Mozilla"));
+  if (user_shaders_)
+    for (const std::string& path : {settings().vertex_shader, settings().fragment_shader})
+      v += "; " + fs::path(path).filename().string() + " " + strict::fnv1a_hex(read_text_file(path));
+  return v;
 }
 
 std::vector<BackendRun> WebglBackend::render(const std::vector<Scene>& scenes, const std::string& work_dir_arg) const {

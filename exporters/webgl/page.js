@@ -87,8 +87,9 @@
     const p = gl.createProgram();
     gl.attachShader(p, compile(gl, gl.VERTEX_SHADER, vertex, "the vertex"));
     gl.attachShader(p, compile(gl, gl.FRAGMENT_SHADER, fragment, "the fragment"));
-    gl.bindAttribLocation(p, 0, "vertPos");
-    gl.bindAttribLocation(p, 1, "vertNormal");
+    // The desktop textbook's names and the WebGL textbook's (textbook.h), both editions.
+    for (const name of ["vertPos", "aPosition", "vPosition"]) gl.bindAttribLocation(p, 0, name);
+    for (const name of ["vertNormal", "aNormal", "vNormal"]) gl.bindAttribLocation(p, 1, name);
     gl.linkProgram(p);
     if (!gl.getProgramParameter(p, gl.LINK_STATUS))
       throw new Failure("invalid input", "the program does not link: " + (gl.getProgramInfoLog(p) || "").trim());
@@ -132,22 +133,30 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
     return gl;
   };
 
-  // 4 RGBA32F targets and a float depth buffer, reversed (cleared to 0, GREATER, [0, 1] clip).
+  // 4 RGBA32F targets and a float depth buffer, reversed (cleared to 0, GREATER, [0, 1]
+  // clip): one framebuffer with all four, and one per target holding it alone at
+  // attachment 0, where a user's single output (location 0) can reach it (WebGL's
+  // drawBuffers maps location i to attachment i only).
   const framebuffer = (gl, job) => {
-    const fb = gl.createFramebuffer();
-    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
-    const rb = (format, attachment) => {
+    const storage = (format) => {
       const r = gl.createRenderbuffer();
       gl.bindRenderbuffer(gl.RENDERBUFFER, r);
       gl.renderbufferStorage(gl.RENDERBUFFER, format, job.width, job.height);
-      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, attachment, gl.RENDERBUFFER, r);
       return r;
     };
-    const buffers = [];
-    for (let k = 0; k < 4; ++k) buffers.push(rb(gl.RGBA32F, gl.COLOR_ATTACHMENT0 + k) && gl.COLOR_ATTACHMENT0 + k);
-    rb(gl.DEPTH_COMPONENT32F, gl.DEPTH_ATTACHMENT);
-    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
-      throw new Failure("renderer missing", "the float framebuffer (4 RGBA32F targets) is incomplete");
+    const colours = [0, 1, 2, 3].map(() => storage(gl.RGBA32F)), depth = storage(gl.DEPTH_COMPONENT32F);
+    const make = (targets) => {
+      const fb = gl.createFramebuffer();
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+      targets.forEach((r, k) => gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + k, gl.RENDERBUFFER, r));
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+      if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
+        throw new Failure("renderer missing", "the float framebuffer (RGBA32F targets) is incomplete");
+      return fb;
+    };
+    const single = colours.map((r) => make([r]));
+    const all = make(colours);
+    const buffers = [0, 1, 2, 3].map((k) => gl.COLOR_ATTACHMENT0 + k);
     const clip = gl.getExtension("EXT_clip_control");
     clip.clipControlEXT(clip.LOWER_LEFT_EXT, clip.ZERO_TO_ONE_EXT);
     gl.viewport(0, 0, job.width, job.height);
@@ -155,7 +164,7 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
     gl.depthFunc(gl.GREATER);
     gl.disable(gl.CULL_FACE);
     gl.disable(gl.DITHER);
-    return buffers;
+    return { all, single, buffers };
   };
 
   // Attributes: 0 position, 1 normal (the textbook's), and for adsx's own programs
@@ -181,7 +190,10 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
       }
       return out;
     };
-    const attributes = [new Float32Array(positions), new Float32Array(normals)];
+    // Normals as (x, y, z, 0): a vec4 aNormal gets w = 0, a vec3 ignores it.
+    const normals4 = new Float32Array(4 * count);
+    for (let v = 0; v < count; ++v) for (let c = 0; c < 3; ++c) normals4[4 * v + c] = normals[3 * v + c];
+    const attributes = [new Float32Array(positions), normals4];
     if (job.triangle_attributes) {
       for (let corner = 0; corner < 3; ++corner) attributes.push(triangle(positions, corner));
       for (let corner = 0; corner < 3; ++corner) attributes.push(triangle(normals, corner));
@@ -190,52 +202,57 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
     attributes.forEach((data, k) => {
       gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer());
       gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
-      gl.vertexAttribPointer(k, 3, gl.FLOAT, false, 0, 0);
+      gl.vertexAttribPointer(k, k === 1 ? 4 : 3, gl.FLOAT, false, 0, 0);
       gl.enableVertexAttribArray(k);
     });
     return ranges;
   };
 
-  const drawObjects = (gl, job, program, ranges) => {
+  // Each object's uniforms, then `extra` (an output's zeroed terms) over them.
+  const drawObjects = (gl, job, program, ranges, extra = []) => {
     job.objects.forEach((o, i) => {
-      for (const u of o.uniforms || []) setUniform(gl, program, u);
+      for (const u of (o.uniforms || []).concat(extra)) setUniform(gl, program, u);
       gl.drawArrays(gl.TRIANGLES, ranges[i][0], ranges[i][1]);
     });
   };
 
   // One pass: every output into its target (one draw, or one per output with its
   // uniforms), then adsx's coverage into target 0's A when the job asks for it.
-  const drawPass = (gl, job, programs, ranges, buffers, projection) => {
+  const drawPass = (gl, job, programs, ranges, fbs, projection) => {
     const zero = new Float32Array(4);
     const { program, coverage } = programs;
     gl.useProgram(program);
     if (!job.output_uniforms) {
-      gl.drawBuffers(buffers);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fbs.all);
+      gl.drawBuffers(fbs.buffers);
       setUniform(gl, program, projection);
       for (let k = 0; k < 4; ++k) gl.clearBufferfv(gl.COLOR, k, zero);
       gl.clearBufferfv(gl.DEPTH, 0, zero);
       drawObjects(gl, job, program, ranges);
     } else {
       job.output_uniforms.forEach((extra, k) => {
-        gl.drawBuffers(buffers.map((b, j) => (j === k ? b : gl.NONE)));
-        gl.clearBufferfv(gl.COLOR, k, zero);
+        gl.bindFramebuffer(gl.FRAMEBUFFER, fbs.single[k]);
+        gl.drawBuffers([gl.COLOR_ATTACHMENT0]);
+        gl.clearBufferfv(gl.COLOR, 0, zero);
         gl.clearBufferfv(gl.DEPTH, 0, zero);
         for (const u of job.uniforms.concat(extra)) setUniform(gl, program, u);
         setUniform(gl, program, projection);
-        drawObjects(gl, job, program, ranges);
+        drawObjects(gl, job, program, ranges, extra);
       });
     }
     if (coverage) {
-      gl.drawBuffers([buffers[0]]);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fbs.single[0]);
+      gl.drawBuffers([gl.COLOR_ATTACHMENT0]);
       gl.colorMask(false, false, false, true);
       gl.clearBufferfv(gl.COLOR, 0, zero);
       gl.disable(gl.DEPTH_TEST);
       gl.useProgram(coverage);
-      setUniform(gl, coverage, projection);
+      setUniform(gl, coverage, { name: "proj_matrix", type: "mat4", value: projection.value });
       drawObjects(gl, job, coverage, ranges);
       gl.enable(gl.DEPTH_TEST);
       gl.colorMask(true, true, true, true);
     }
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fbs.all);
   };
 
   const render = (gl, job) => {
@@ -244,7 +261,7 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
     if (job.fault === "hang") for (;;);
     const seconds = {};
     let t = performance.now();
-    const buffers = framebuffer(gl, job);
+    const fbs = framebuffer(gl, job);
     const ranges = upload(gl, job);
     const programs = { program: link(gl, job.vertex, job.fragment) };
     if (job.coverage_pass) programs.coverage = link(gl, coverageVertex, coverageFragment);
@@ -257,7 +274,8 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
     let draw = 0, readback = 0;
     for (const pass of job.passes) {
       t = performance.now();
-      drawPass(gl, job, programs, ranges, buffers, { name: "proj_matrix", type: "mat4", value: pass.proj_matrix });
+      const projection = { name: job.projection_uniform || "proj_matrix", type: "mat4", value: pass.proj_matrix };
+      drawPass(gl, job, programs, ranges, fbs, projection);
       gl.finish();
       draw += performance.now() - t;
       t = performance.now();

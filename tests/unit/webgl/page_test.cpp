@@ -5,11 +5,15 @@
 #include "core/error.h"
 #include "exporters/opengl/shaders.h"
 #include "exporters/webgl/page.h"
+#include "exporters/webgl/textbook.h"
 #include "gl_test_util.h"
 
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <map>
+
+#include <nlohmann/json.hpp>
 
 namespace adsx {
 namespace {
@@ -113,6 +117,45 @@ TEST(WebglBackend, AMissingBrowserIsNamedWithoutALaunch) {
   EXPECT_EQ(runs[0].outcome, RunOutcome::renderer_missing);
   EXPECT_NE(runs[0].message.find("chromium not found"), std::string::npos) << runs[0].message;
   EXPECT_TRUE(create_backend("webgl", s)->version().empty());
+}
+
+}  // namespace
+}  // namespace adsx
+
+namespace adsx {
+namespace {
+
+// The WebGL textbook's names from a desktop job: light × material products per object,
+// the normal matrix's 3x3, the projection's name, each term alone.
+TEST(WebglTextbook, ProductsMatricesAndTermIsolation) {
+  const std::string desktop = R"({"uniforms": [
+      {"name": "globalAmbient", "type": "vec4", "value": [0.5, 0.25, 1, 1]},
+      {"name": "light.diffuse", "type": "vec4", "value": [1, 0.5, 0.25, 1]},
+      {"name": "light.specular", "type": "vec4", "value": [2, 2, 2, 1]},
+      {"name": "light.position", "type": "vec3", "value": [1, 2, 3]}],
+    "objects": [{"group": "object0", "uniforms": [
+      {"name": "material.ambient", "type": "vec4", "value": [0.5, 0.5, 0.5, 1]},
+      {"name": "material.diffuse", "type": "vec4", "value": [0.5, 1, 2, 1]},
+      {"name": "material.specular", "type": "vec4", "value": [0.25, 0.25, 0.25, 1]},
+      {"name": "material.shininess", "type": "float", "value": [40]},
+      {"name": "mv_matrix", "type": "mat4", "value": [1,2,3,4, 5,6,7,8, 9,10,11,12, 13,14,15,16]},
+      {"name": "norm_matrix", "type": "mat4", "value": [1,2,3,4, 5,6,7,8, 9,10,11,12, 13,14,15,16]}]}]})";
+  const nlohmann::json job = nlohmann::json::parse(webgl_textbook_job(desktop));
+  std::map<std::string, nlohmann::json> u;
+  for (const auto& x : job["objects"][0]["uniforms"]) u[x["name"]] = x["value"];
+  for (const auto& x : job["uniforms"]) u[x["name"]] = x["value"];
+  EXPECT_EQ(u["ambientProduct"], nlohmann::json({0.25, 0.125, 0.5, 1.0}));
+  EXPECT_EQ(u["diffuseProduct"], nlohmann::json({0.5, 0.5, 0.5, 1.0}));
+  EXPECT_EQ(u["specularProduct"], nlohmann::json({0.5, 0.5, 0.5, 1.0}));
+  EXPECT_EQ(u["shininess"], nlohmann::json({40}));
+  EXPECT_EQ(u["lightPosition"], nlohmann::json({1, 2, 3, 1.0}));
+  EXPECT_EQ(u["normalMatrix"], nlohmann::json({1, 2, 3, 5, 6, 7, 9, 10, 11})) << "the upper 3x3, column-major";
+  EXPECT_EQ(u["modelViewMatrix"], u["mv_matrix"]);
+  EXPECT_EQ(job["projection_uniform"], "projectionMatrix");
+  ASSERT_EQ(job["output_uniforms"].size(), 4u);
+  EXPECT_TRUE(job["output_uniforms"][0].empty()) << "combined: nothing zeroed";
+  EXPECT_EQ(job["output_uniforms"][1][0]["name"], "diffuseProduct") << "ambient alone";
+  EXPECT_EQ(job["output_uniforms"][3][1]["name"], "diffuseProduct") << "specular alone";
 }
 
 }  // namespace
