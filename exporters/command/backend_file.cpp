@@ -131,6 +131,17 @@ void read_shaders(ObjectReader& top, const fs::path& folder, CommandSpec& spec, 
   read_optional(top, "timeout_s", spec.timeout_seconds, p, number_in(positive));
 }
 
+// A user's page for the webgl backend: the file, and how long it may take.
+void read_page(ObjectReader& top, const fs::path& folder, CommandSpec& spec, Problems& p) {
+  std::string page;
+  read_required(top, "page", page, p, string_reader);
+  if (!page.empty()) {
+    spec.page = beside(folder, page);
+    if (!fs::is_regular_file(spec.page)) p.add(top.at("page"), "no such file: " + spec.page);
+  }
+  read_optional(top, "timeout_s", spec.timeout_seconds, p, number_in(positive));
+}
+
 }  // namespace
 
 ProcessLimits default_command_limits() {
@@ -173,7 +184,8 @@ CommandSpec read_backend_file(const std::string& path, bool (*is_registered)(con
     read_optional(top, "backend", spec.backend, p, choice_of({"command", "opengl", "webgl"}));
     if (spec.backend == "command") spec.backend.clear();
     if (spec.backend == "webgl") read_optional(top, "uniforms", spec.uniforms, p, choice_of({"desktop", "webgl-textbook"}));
-    if (spec.backend == "opengl" || spec.backend == "webgl") read_shaders(top, folder, spec, p);
+    if (spec.backend == "webgl" && top.optional("page")) read_page(top, folder, spec, p);
+    else if (spec.backend == "opengl" || spec.backend == "webgl") read_shaders(top, folder, spec, p);
     else read_outside_command(top, folder, spec, p);
   });
   if (!p.empty()) throw JsonError(path, p.take());

@@ -49,6 +49,8 @@ struct CommandSpec {
   // Backend "webgl": the uniform names the shaders use, "desktop" (the opengl backend's)
   // or "webgl-textbook" (ambientProduct, …; docs/own-renderer.md).
   std::string uniforms = "desktop";
+  // Backend "webgl" with "page" instead of "shaders": the user's own page (absolute).
+  std::string page;
 };
 
 // True when `spec` names a backend file rather than a registered backend.

@@ -67,6 +67,7 @@ struct BackendSettings {
   std::string name;
   std::string vertex_shader, fragment_shader;
   std::string shader_uniforms;  // the webgl backend's: "desktop" ("" too) or "webgl-textbook"
+  std::string page;             // the webgl backend's: a user's own page (absolute), instead of shaders
   // --sandbox: a backend file's renderer runs under bubblewrap (exporters/command/sandbox.h),
   // never seeing these folders (the suite's goldens, adsx's output folder). adsx's own
   // backends (POV-Ray, Blender, OpenGL) are trusted and not sandboxed (docs/security.md).

@@ -5,6 +5,6 @@ configure_file(page_script.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/page_script.cpp @O
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS page.js)
 add_library(adsx_webgl STATIC backend.cpp page.cpp runner.cpp shaders.cpp textbook.cpp ${CMAKE_CURRENT_BINARY_DIR}/page_script.cpp)
 adsx_module_headers(adsx_webgl exporters/webgl)
-target_link_libraries(adsx_webgl PUBLIC adsx_exporters_common adsx_image adsx_opengl
+target_link_libraries(adsx_webgl PUBLIC adsx_exporters_common adsx_image adsx_opengl adsx_command adsx_scene
                       PRIVATE adsx_json nlohmann_json::nlohmann_json)
 set_property(GLOBAL APPEND PROPERTY ADSX_BACKEND_LIBRARIES adsx_webgl)

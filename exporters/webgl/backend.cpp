@@ -4,6 +4,8 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "exporters/command/backend.h"
+#include "exporters/common/mesh_obj.h"
 #include "exporters/opengl/gl_job.h"
 #include "exporters/opengl/runner.h"
 #include "exporters/webgl/page.h"
@@ -11,6 +13,9 @@
 #include "exporters/webgl/shaders.h"
 #include "exporters/webgl/textbook.h"
 #include "json/strict.h"
+#include "scene/write.h"
+
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -74,6 +79,8 @@ class WebglBackend final : public Backend {
     user_shaders_ = !settings.vertex_shader.empty() || !settings.fragment_shader.empty();
     if (user_shaders_ && (settings.vertex_shader.empty() || settings.fragment_shader.empty()))
       throw InputError("webgl: user shaders need both a vertex and a fragment shader");
+    if (user_shaders_ && !settings.page.empty())
+      throw InputError("webgl: a backend file gives shaders or a page, not both");
     if (settings.shader_uniforms == "webgl-textbook") webgl_textbook_ = true;
     else if (!settings.shader_uniforms.empty() && settings.shader_uniforms != "desktop")
       throw InputError("webgl: unknown uniform convention '" + settings.shader_uniforms + "'");
@@ -97,6 +104,7 @@ class WebglBackend final : public Backend {
 
   TermSupport expressibility(const Scene& scene) const override {
     TermSupport t;
+    if (!settings().page.empty()) return t;  // a user's page draws what it draws
     undrawn_light_types_not_expressible(t, scene, {LightType::directional, LightType::positional, LightType::spot},
                                         "WebGL");
     if (scene.effects.shadows)
@@ -120,6 +128,8 @@ class WebglBackend final : public Backend {
   std::vector<BackendRun> render(const std::vector<Scene>& scenes, const std::string& work_dir) const override;
 
  private:
+  std::vector<BackendRun> render_user_page(const std::vector<Scene>& scenes, const std::string& work_dir,
+                                           const std::string& exe) const;
   std::string browser() const {
     return find_executable(settings().executable.empty() ? "chromium" : settings().executable, settings().path_list);
   }
@@ -182,6 +192,7 @@ std::vector<BackendRun> WebglBackend::render(const std::vector<Scene>& scenes, c
   std::vector<std::size_t> rendered;  // indices of the scenes on the page
   const std::string exe = browser();
   fs::create_directories(work_dir);
+  if (!settings().page.empty() && !exe.empty()) return render_user_page(scenes, work_dir, exe);
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     if (!refuse_if_inexpressible(expressibility(scenes[i]), runs[i])) continue;
     if (exe.empty()) {
@@ -257,6 +268,62 @@ void WebglBackend::read_results(const ChromiumRun& run, const std::vector<std::s
     r.image = gl_targets_image(page.targets.data(), scene.image.width, scene.image.height);
     keep_rendered_terms(r.image, r.terms);
   }
+}
+
+// A user's page (page.h, user_page): four calls per scene — the scene as it is (combined,
+// and A), then each term alone on an isolated copy (exporters/command/backend.h) — whose
+// combined images become the canonical image's terms.
+std::vector<BackendRun> WebglBackend::render_user_page(const std::vector<Scene>& scenes, const std::string& work_dir,
+                                                       const std::string& exe) const {
+  const Component terms[3] = {Component::ambient, Component::diffuse, Component::specular};
+  std::vector<std::string> calls;
+  for (const Scene& scene : scenes) {
+    const Scene tessellated = reference_scene(scene);
+    for (int k = 0; k < 4; ++k) {
+      const Scene s = k == 0 ? tessellated : isolated_term_scene(tessellated, terms[k - 1]);
+      calls.push_back("{\"scene\":" + write_scene_json(s) + ",\"obj\":" +
+                      nlohmann::json(write_mesh_obj(s).text).dump() + "}");
+    }
+  }
+  const std::string page = work_dir + "/page.html";
+  write_file_atomic(page, user_page(read_text_file(settings().page), fs::path(settings().page).parent_path().string(),
+                                    calls));
+  ChromiumOptions o;
+  o.executable = exe;
+  o.timeout_seconds = (settings().timeout_seconds > 0.0 ? settings().timeout_seconds : 60.0) *
+                      static_cast<double>(scenes.size() + 1);
+  o.user_page = true;
+  const ChromiumRun run = run_chromium(page, work_dir, o);
+  // Each scene's four calls read as if they were one job's four targets.
+  std::vector<Scene> per_call;
+  std::vector<std::size_t> indices;
+  for (std::size_t i = 0; i < scenes.size(); ++i)
+    for (int k = 0; k < 4; ++k) {
+      per_call.push_back(scenes[i]);
+      indices.push_back(indices.size());
+    }
+  std::vector<BackendRun> call_runs(per_call.size());
+  read_results(run, indices, per_call, call_runs);
+  std::vector<BackendRun> runs(scenes.size());
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    BackendRun& r = runs[i];
+    r = std::move(call_runs[4 * i]);
+    for (int k = 1; k < 4 && r.outcome == RunOutcome::ok; ++k) {
+      const BackendRun& term = call_runs[4 * i + k];
+      if (term.outcome != RunOutcome::ok) {
+        r.outcome = term.outcome;
+        r.message = std::string(component_name(terms[k - 1])) + " alone: " + term.message;
+        continue;
+      }
+      const std::string prefix = std::string(component_name(terms[k - 1])) + ".";
+      for (const char* c : {"R", "G", "B"})
+        for (int y = 0; y < r.image.height; ++y)
+          for (int x = 0; x < r.image.width; ++x)
+            r.image.at(x, y, r.image.channel_index(prefix + c)) = term.image.at(x, y, term.image.channel_index(c));
+      r.seconds += term.seconds;
+    }
+  }
+  return runs;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <cstring>
 
 namespace adsx {
@@ -91,6 +92,27 @@ std::string webgl_page(const std::vector<std::string>& jobs) {
   return "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>adsx webgl</title></head><body>\n"
          "<script id=\"adsx-jobs\" type=\"application/json\">" + data + "</script>\n<script>\n" +
          webgl_page_script + "</script>\n</body></html>\n";
+}
+
+std::string user_page(const std::string& html, const std::string& folder, const std::vector<std::string>& calls) {
+  std::string data = "{\"user_page\":true,\"calls\":[";
+  for (std::size_t i = 0; i < calls.size(); ++i) data += (i ? "," : "") + calls[i];
+  data += "]}";
+  for (std::size_t at = 0; (at = data.find("</", at)) != std::string::npos; at += 3) data.replace(at, 2, "<\\/");
+  std::string page = html;
+  const std::string base = "<base href=\"file://" + folder + "/\">";
+  std::string lower = page;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::size_t head = lower.find("<head>");
+  if (head != std::string::npos) page.insert(head + 6, base);
+  else page.insert(0, base);
+  const std::string tail = "<script id=\"adsx-jobs\" type=\"application/json\">" + data + "</script>\n<script>\n" +
+                           webgl_page_script + "</script>\n";
+  lower = page;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::size_t body = lower.rfind("</body>");
+  page.insert(body == std::string::npos ? page.size() : body, tail);
+  return page;
 }
 
 PageResult page_result(const std::string& dom, std::size_t index, int width, int height) {

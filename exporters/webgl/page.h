@@ -28,6 +28,12 @@ std::string page_job(const GlJobFiles& files, const std::string& vertex_source,
 // The HTML page drawing `jobs` in order.
 std::string webgl_page(const std::vector<std::string>& jobs);
 
+// A user's page (docs/own-renderer.md, "Your own page") made adsx's: `html` with
+// <base href="file://FOLDER/"> first in its head (its relative URLs still find its own
+// files), and before </body> the calls ({"scene", "obj"} JSON texts) and page.js, which
+// calls window.adsxRender for each once the page has loaded.
+std::string user_page(const std::string& html, const std::string& folder, const std::vector<std::string>& calls);
+
 // What the page left for one job in Chromium's DOM dump.
 struct PageResult {
   bool found = false;       // the job's element was there

@@ -299,8 +299,48 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
     return { packed, seconds };
   };
 
-  const jobs = JSON.parse(document.getElementById("adsx-jobs").textContent);
+  // A user's page (docs/own-renderer.md, "Your own page"): window.adsxRender(scene, mesh)
+  // gives a promise of width × height × RGBA floats, rows bottom first (readPixels'
+  // order); adsx calls it once per scene and term, after the page has loaded.
+  const failed = (e) =>
+    e instanceof Failure ? { outcome: e.outcome, message: e.message }
+                         : { outcome: "crash", message: "page exception: " + (e && e.message ? e.message : String(e)) };
+  const runUserPage = async (calls) => {
+    for (let i = 0; i < calls.length; ++i) {
+      const { scene, obj } = calls[i];
+      try {
+        if (typeof window.adsxRender !== "function")
+          throw new Failure("invalid input", "the page defines no window.adsxRender(scene, mesh)");
+        const groups = readObj(obj);
+        const objects = scene.objects.map((o, k) => ({
+          positions: new Float32Array(groups["object" + k].positions),
+          normals: new Float32Array(groups["object" + k].normals),
+        }));
+        const t = performance.now();
+        const pixels = await window.adsxRender(scene, { objects });
+        const w = scene.image.width, h = scene.image.height;
+        if (!(pixels instanceof Float32Array) || pixels.length !== w * h * 4)
+          throw new Failure("bad output", "adsxRender gave " + (pixels ? pixels.length : pixels) + " values, expected a Float32Array of " + w * h * 4);
+        const targets = new Float32Array(16 * w * h);
+        targets.set(pixels);
+        write(i, { outcome: "ok", message: "", seconds: { render: (performance.now() - t) / 1000 } }, pack(targets, w * h));
+      } catch (e) {
+        write(i, failed(e));
+      }
+    }
+    const done = document.createElement("pre");
+    done.id = "adsx-done";
+    done.hidden = true;
+    document.body.appendChild(done);
+  };
+
+  const data = JSON.parse(document.getElementById("adsx-jobs").textContent);
   document.getElementById("adsx-jobs").remove();  // the DOM dump need not carry the meshes back
+  if (data.user_page) {
+    window.addEventListener("load", () => runUserPage(data.calls));
+    return;
+  }
+  const jobs = data;
   let gl = null, refused = null;
   try {
     gl = context();
@@ -320,8 +360,7 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
       const { packed, seconds } = render(gl, job);
       write(i, { outcome: "ok", message: "", seconds }, packed);
     } catch (e) {
-      if (e instanceof Failure) write(i, { outcome: e.outcome, message: e.message });
-      else write(i, { outcome: "crash", message: "page exception: " + (e && e.message ? e.message : String(e)) });
+      write(i, failed(e));
     }
   });
 })();

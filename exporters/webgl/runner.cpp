@@ -22,6 +22,10 @@ ChromiumRun run_chromium(const std::string& page, const std::string& work_dir, c
                       "--disable-background-networking", "--disable-component-update", "--disable-sync",
                       "--disable-dev-shm-usage"};
   if (options.disable_webgl) run.command_line.push_back("--disable-webgl");
+  if (options.user_page) {
+    run.command_line.push_back("--allow-file-access-from-files");
+    run.command_line.push_back("--virtual-time-budget=" + std::to_string(static_cast<long>(options.timeout_seconds * 1000)));
+  }
   run.command_line.push_back("--dump-dom");
   run.command_line.push_back("file://" + page);
   ProcessOptions process;

@@ -27,6 +27,10 @@ struct ChromiumOptions {
   std::string executable;  // absolute (find_executable)
   double timeout_seconds = 60.0;
   bool disable_webgl = false;
+  // A user's page: its scripts may load files beside it and finish after the load event
+  // (--allow-file-access-from-files, --virtual-time-budget: the DOM is dumped once the
+  // page's promises and timers are done).
+  bool user_page = false;
 };
 
 // Loads `page` (an absolute path) in a fresh headless browser inside `work_dir`.

@@ -64,6 +64,7 @@ std::unique_ptr<Backend> create_from_file(const std::string& path, BackendSettin
   settings.vertex_shader = spec.vertex_shader;
   settings.fragment_shader = spec.fragment_shader;
   settings.shader_uniforms = spec.uniforms;
+  settings.page = spec.page;
   settings.name = spec.name;
   if (settings.timeout_seconds <= 0.0) settings.timeout_seconds = spec.timeout_seconds;
   for (const BackendEntry& e : backend_registry())

@@ -7,6 +7,7 @@
 #include "compare/compare.h"
 #include "common/scratch.h"
 #include "gl_test_util.h"
+#include "core/files.h"
 #include "render/renderer.h"
 
 #include <gtest/gtest.h>
@@ -168,6 +169,32 @@ TEST(WebglRender, BrokenPagesAndBrowsersAreNamedOutcomes) {
     const BackendRun run = render_batch({scene}, s).at(0);
     EXPECT_EQ(run.outcome, b.outcome) << b.fault << ": " << run.message;
     EXPECT_NE(run.message.find(b.cause), std::string::npos) << b.fault << ": " << run.message;
+    EXPECT_EQ(run.message.find('\n'), std::string::npos) << "one line";
+  }
+}
+
+// A user's page that breaks the entry point's contract: a named outcome, one line.
+TEST(WebglRender, AUserPageThatBreaksTheEntryPointIsNamed) {
+  ADSX_NEED_WEBGL();
+  const Scene scene = gltest::scene(control_json());
+  struct Broken {
+    const char* script;
+    RunOutcome outcome;
+    const char* cause;
+  };
+  for (const Broken& b :
+       {Broken{"", RunOutcome::invalid_input, "the page defines no window.adsxRender(scene, mesh)"},
+        Broken{"window.adsxRender = async () => new Float32Array(7);", RunOutcome::bad_output, "gave 7 values"},
+        Broken{"window.adsxRender = async () => { throw new Error('no luck'); };", RunOutcome::crash,
+               "page exception: no luck"}}) {
+    const std::string dir = adsx::testing::fresh_dir("webgl-user-page");
+    write_file_atomic(dir + "/index.html", std::string("<!doctype html><html><head></head><body><script>") + b.script +
+                                               "</script></body></html>\n");
+    BackendSettings s;
+    s.page = dir + "/index.html";
+    const BackendRun run = render_batch({scene}, s).at(0);
+    EXPECT_EQ(run.outcome, b.outcome) << b.script << ": " << run.message;
+    EXPECT_NE(run.message.find(b.cause), std::string::npos) << run.message;
     EXPECT_EQ(run.message.find('\n'), std::string::npos) << "one line";
   }
 }
