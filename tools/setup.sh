@@ -11,7 +11,7 @@ packages=(
   clang libclang-rt-14-dev
   povray blender
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
-  gnuplot-nox hyperfine chromium
+  gnuplot-nox hyperfine chromium nodejs
   bubblewrap util-linux  # the sandbox of backend files (docs/security.md), prlimit for their limits
 )
 
@@ -19,14 +19,24 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
 if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}"
-  sudo_cmd=()
-  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
   "${sudo_cmd[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq "${missing[@]}"
 else
   echo "setup: all packages present"
+fi
+
+# three.js for examples/webgl/three (pinned in its package-lock.json), from npm's registry
+# here and never at run time. Debian's npm unless the nodejs installed brings its own.
+if ! command -v npm > /dev/null; then
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq npm
+fi
+if [ ! -f examples/webgl/three/node_modules/three/build/three.module.js ]; then
+  echo "setup: installing three.js for examples/webgl/three"
+  npm ci --prefix examples/webgl/three --no-audit --no-fund > /dev/null
 fi
 
 werror=OFF
