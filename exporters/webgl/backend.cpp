@@ -121,13 +121,14 @@ class WebglBackend final : public Backend {
     const TermSupport t = expressibility(scene);
     if (!t.any()) throw InputError(scene.name + ": not expressible for " + spec() + ": " + t.first_problem().reason);
     const std::string path = (fs::absolute(dir) / (scene.name + ".html")).string();
-    write_file_atomic(path, webgl_page({job(reference_scene(scene))}));
+    write_file_atomic(path, settings().page.empty() ? webgl_page({job(reference_scene(scene))}) : user_page_of({scene}));
     return {path};
   }
 
   std::vector<BackendRun> render(const std::vector<Scene>& scenes, const std::string& work_dir) const override;
 
  private:
+  std::string user_page_of(const std::vector<Scene>& scenes) const;
   std::vector<BackendRun> render_user_page(const std::vector<Scene>& scenes, const std::string& work_dir,
                                            const std::string& exe) const;
   std::string browser() const {
@@ -270,24 +271,29 @@ void WebglBackend::read_results(const ChromiumRun& run, const std::vector<std::s
   }
 }
 
+constexpr Component isolated_terms[3] = {Component::ambient, Component::diffuse, Component::specular};
+
+// The user's page with four calls per scene: the scene, then each term alone.
+std::string WebglBackend::user_page_of(const std::vector<Scene>& scenes) const {
+  std::vector<std::string> calls;
+  for (const Scene& scene : scenes) {
+    const Scene tessellated = reference_scene(scene);
+    for (int k = 0; k < 4; ++k) {
+      const Scene s = k == 0 ? tessellated : isolated_term_scene(tessellated, isolated_terms[k - 1]);
+      calls.push_back("{\"scene\":" + write_scene_json(s) + ",\"obj\":" +
+                      nlohmann::json(write_mesh_obj(s).text).dump() + "}");
+    }
+  }
+  return user_page(read_text_file(settings().page), fs::path(settings().page).parent_path().string(), calls);
+}
+
 // A user's page (page.h, user_page): four calls per scene — the scene as it is (combined,
 // and A), then each term alone on an isolated copy (exporters/command/backend.h) — whose
 // combined images become the canonical image's terms.
 std::vector<BackendRun> WebglBackend::render_user_page(const std::vector<Scene>& scenes, const std::string& work_dir,
                                                        const std::string& exe) const {
-  const Component terms[3] = {Component::ambient, Component::diffuse, Component::specular};
-  std::vector<std::string> calls;
-  for (const Scene& scene : scenes) {
-    const Scene tessellated = reference_scene(scene);
-    for (int k = 0; k < 4; ++k) {
-      const Scene s = k == 0 ? tessellated : isolated_term_scene(tessellated, terms[k - 1]);
-      calls.push_back("{\"scene\":" + write_scene_json(s) + ",\"obj\":" +
-                      nlohmann::json(write_mesh_obj(s).text).dump() + "}");
-    }
-  }
   const std::string page = work_dir + "/page.html";
-  write_file_atomic(page, user_page(read_text_file(settings().page), fs::path(settings().page).parent_path().string(),
-                                    calls));
+  write_file_atomic(page, user_page_of(scenes));
   ChromiumOptions o;
   o.executable = exe;
   o.timeout_seconds = (settings().timeout_seconds > 0.0 ? settings().timeout_seconds : 60.0) *
@@ -312,10 +318,10 @@ std::vector<BackendRun> WebglBackend::render_user_page(const std::vector<Scene>&
       const BackendRun& term = call_runs[4 * i + k];
       if (term.outcome != RunOutcome::ok) {
         r.outcome = term.outcome;
-        r.message = std::string(component_name(terms[k - 1])) + " alone: " + term.message;
+        r.message = std::string(component_name(isolated_terms[k - 1])) + " alone: " + term.message;
         continue;
       }
-      const std::string prefix = std::string(component_name(terms[k - 1])) + ".";
+      const std::string prefix = std::string(component_name(isolated_terms[k - 1])) + ".";
       for (const char* c : {"R", "G", "B"})
         for (int y = 0; y < r.image.height; ++y)
           for (int x = 0; x < r.image.width; ++x)
