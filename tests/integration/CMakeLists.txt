@@ -45,7 +45,7 @@ adsx_cli_test(version 0 "OpenImageIO" ${adsx} version)
 # Backends by name (docs/exporters.md): an unknown one is named, a term a backend cannot
 # express is left out with one line, a scene with no expressible term is exit 3.
 set(export_out ${CMAKE_CURRENT_BINARY_DIR}/export-cli)
-adsx_cli_test(run_unknown_backend 3 "--backend: unknown backend 'mitsuba' (expected one of reference, povray, blender, opengl)"
+adsx_cli_test(run_unknown_backend 3 "--backend: unknown backend 'mitsuba' (expected one of reference, povray, blender, opengl, webgl)"
               ${adsx} run --backend mitsuba ${src}/golden/scenes/blinn-phong.json -o ${export_out}/x.exr)
 adsx_cli_test(run_unknown_mode 3 "unknown mode 'fast'"
               ${adsx} run --backend opengl:fast ${src}/golden/scenes/blinn-phong.json -o ${export_out}/x.exr)
