@@ -8,6 +8,7 @@
 #include "exporters/command/backend.h"
 #include "exporters/opengl/backend.h"
 #include "exporters/povray/backend.h"
+#include "exporters/webgl/backend.h"
 
 #include <algorithm>
 #include <sstream>
@@ -20,6 +21,7 @@ const std::vector<BackendEntry>& backend_registry() {
       {"povray", "POV-Ray 3.7 on the scene as written", make_povray_backend},
       {"blender", "Blender's Cycles on the tessellated scene", make_blender_backend},
       {"opengl", "OpenGL 4.5 through Mesa's llvmpipe (headless) on the tessellated scene", make_opengl_backend},
+      {"webgl", "WebGL 2 in headless Chromium (SwiftShader) on the tessellated scene", make_webgl_backend},
   };
   return entries;
 }
@@ -61,6 +63,8 @@ std::unique_ptr<Backend> create_from_file(const std::string& path, BackendSettin
   if (spec.backend.empty()) return make_command_backend(spec, settings);
   settings.vertex_shader = spec.vertex_shader;
   settings.fragment_shader = spec.fragment_shader;
+  settings.shader_uniforms = spec.uniforms;
+  settings.page = spec.page;
   settings.name = spec.name;
   if (settings.timeout_seconds <= 0.0) settings.timeout_seconds = spec.timeout_seconds;
   for (const BackendEntry& e : backend_registry())

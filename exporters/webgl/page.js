@@ -1,0 +1,366 @@
+// adsx webgl page (docs/exporters.md, "WebGL"): draws each job of the JSON in
+// <script id="adsx-jobs"> with WebGL 2 and leaves per job one hidden <pre> (id adsx-out-N)
+// holding two base64 words: the status JSON ({"outcome", "message", "seconds"}) and,
+// when ok, the float32 average of its passes (4 targets × rows, bottom row first, ×
+// width × RGBA), packed (pack, below). Everything is drawn synchronously while the page loads, so
+// `chromium --headless --dump-dom` prints it (hidden: laying out megabytes of text
+// would cost the browser seconds).
+"use strict";
+(function () {
+  const toBase64 = (bytes) => {
+    let s = "";
+    for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+    return btoa(s);
+  };
+  const write = (i, status, data) => {
+    const pre = document.createElement("pre");
+    pre.id = "adsx-out-" + i;
+    pre.hidden = true;
+    const json = new TextEncoder().encode(JSON.stringify(status));
+    pre.textContent = toBase64(json) + " " + (data ? toBase64(data) : "-");
+    document.body.appendChild(pre);
+  };
+  class Failure extends Error {
+    constructor(outcome, message) {
+      super(message);
+      this.outcome = outcome;
+    }
+  }
+
+  // The OBJ of exporters/common/mesh_obj.h: groups of triangles with per-vertex normals.
+  const readObj = (text) => {
+    const v = [], vn = [], groups = {};
+    let group = null;
+    for (const line of text.split("\n")) {
+      const w = line.trim().split(/\s+/);
+      if (w[0] === "v") v.push(+w[1], +w[2], +w[3]);
+      else if (w[0] === "vn") vn.push(+w[1], +w[2], +w[3]);
+      else if (w[0] === "g") groups[w[1]] = group = { positions: [], normals: [] };
+      else if (w[0] === "f") {
+        for (let k = 1; k <= 3; ++k) {
+          const [p, , n] = w[k].split("/").map((x) => +x - 1);
+          group.positions.push(v[3 * p], v[3 * p + 1], v[3 * p + 2]);
+          group.normals.push(vn[3 * n], vn[3 * n + 1], vn[3 * n + 2]);
+        }
+      }
+    }
+    return groups;
+  };
+
+  // The four targets of `pixels` pixels, packed without loss: a mask of one bit per pixel
+  // (row by row, bit k of byte k/8 for pixel k), set where any of its 16 values is not
+  // 0, then for each set pixel its 16 floats (combined, ambient, diffuse, specular RGBA).
+  // The background is most of an image, and the browser's DOM dump costs ~1 s per 10 MB.
+  const pack = (targets, pixels) => {
+    const plane = pixels * 4, mask = new Uint8Array(Math.ceil(pixels / 8));
+    let count = 0;
+    for (let p = 0; p < pixels; ++p) {
+      let any = false;
+      for (let k = 0; k < 4 && !any; ++k)
+        for (let c = 0; c < 4; ++c) any = any || targets[k * plane + 4 * p + c] !== 0 || Object.is(targets[k * plane + 4 * p + c], -0);
+      if (any) {
+        mask[p >> 3] |= 1 << (p & 7);
+        ++count;
+      }
+    }
+    const bytes = new Uint8Array(mask.length + 64 * count);
+    bytes.set(mask);
+    const out = new DataView(bytes.buffer);
+    let at = mask.length;
+    for (let p = 0; p < pixels; ++p) {
+      if (!(mask[p >> 3] & (1 << (p & 7)))) continue;
+      for (let k = 0; k < 4; ++k)
+        for (let c = 0; c < 4; ++c, at += 4) out.setFloat32(at, targets[k * plane + 4 * p + c], true);
+    }
+    return bytes;
+  };
+
+  const compile = (gl, type, source, what) => {
+    const s = gl.createShader(type);
+    gl.shaderSource(s, source);
+    gl.compileShader(s);
+    if (!gl.getShaderParameter(s, gl.COMPILE_STATUS))
+      throw new Failure("invalid input", what + " shader does not compile: " + (gl.getShaderInfoLog(s) || "").trim());
+    return s;
+  };
+  const link = (gl, vertex, fragment) => {
+    const p = gl.createProgram();
+    gl.attachShader(p, compile(gl, gl.VERTEX_SHADER, vertex, "the vertex"));
+    gl.attachShader(p, compile(gl, gl.FRAGMENT_SHADER, fragment, "the fragment"));
+    // The desktop textbook's names and the WebGL textbook's (textbook.h), both editions.
+    for (const name of ["vertPos", "aPosition", "vPosition"]) gl.bindAttribLocation(p, 0, name);
+    for (const name of ["vertNormal", "aNormal", "vNormal"]) gl.bindAttribLocation(p, 1, name);
+    gl.linkProgram(p);
+    if (!gl.getProgramParameter(p, gl.LINK_STATUS))
+      throw new Failure("invalid input", "the program does not link: " + (gl.getProgramInfoLog(p) || "").trim());
+    return p;
+  };
+  // A uniform the program does not use is skipped, as glUniform* on location -1 does.
+  const setUniform = (gl, program, u) => {
+    const at = gl.getUniformLocation(program, u.name);
+    if (at === null) return;
+    const v = u.value;
+    switch (u.type) {
+      case "int": gl.uniform1i(at, v[0]); break;
+      case "float": gl.uniform1f(at, v[0]); break;
+      case "vec2": gl.uniform2fv(at, v); break;
+      case "vec3": gl.uniform3fv(at, v); break;
+      case "vec4": gl.uniform4fv(at, v); break;
+      case "mat3": gl.uniformMatrix3fv(at, false, v); break;
+      case "mat4": gl.uniformMatrix4fv(at, false, v); break;
+      default: throw new Failure("bad output", "uniform " + u.name + ": unknown type " + u.type);
+    }
+  };
+
+  const coverageVertex = `#version 300 es
+layout(location = 0) in vec3 vertPos;
+uniform mat4 mv_matrix;
+uniform mat4 proj_matrix;
+void main() { gl_Position = proj_matrix * mv_matrix * vec4(vertPos, 1.0); }
+`;
+  const coverageFragment = `#version 300 es
+precision highp float;
+layout(location = 0) out vec4 coverage;
+void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
+`;
+
+  const context = () => {
+    const canvas = document.createElement("canvas");
+    const gl = canvas.getContext("webgl2", { antialias: false, depth: false, preserveDrawingBuffer: false });
+    if (!gl) throw new Failure("renderer missing", "the browser refused a WebGL 2 context");
+    for (const name of ["EXT_color_buffer_float", "EXT_clip_control"])
+      if (!gl.getExtension(name)) throw new Failure("renderer missing", "WebGL 2 without " + name);
+    return gl;
+  };
+
+  // 4 RGBA32F targets and a float depth buffer, reversed (cleared to 0, GREATER, [0, 1]
+  // clip): one framebuffer with all four, and one per target holding it alone at
+  // attachment 0, where a user's single output (location 0) can reach it (WebGL's
+  // drawBuffers maps location i to attachment i only).
+  const framebuffer = (gl, job) => {
+    const storage = (format) => {
+      const r = gl.createRenderbuffer();
+      gl.bindRenderbuffer(gl.RENDERBUFFER, r);
+      gl.renderbufferStorage(gl.RENDERBUFFER, format, job.width, job.height);
+      return r;
+    };
+    const colours = [0, 1, 2, 3].map(() => storage(gl.RGBA32F)), depth = storage(gl.DEPTH_COMPONENT32F);
+    const make = (targets) => {
+      const fb = gl.createFramebuffer();
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+      targets.forEach((r, k) => gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + k, gl.RENDERBUFFER, r));
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+      if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
+        throw new Failure("renderer missing", "the float framebuffer (RGBA32F targets) is incomplete");
+      return fb;
+    };
+    const single = colours.map((r) => make([r]));
+    const all = make(colours);
+    const buffers = [0, 1, 2, 3].map((k) => gl.COLOR_ATTACHMENT0 + k);
+    const clip = gl.getExtension("EXT_clip_control");
+    clip.clipControlEXT(clip.LOWER_LEFT_EXT, clip.ZERO_TO_ONE_EXT);
+    gl.viewport(0, 0, job.width, job.height);
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthFunc(gl.GREATER);
+    gl.disable(gl.CULL_FACE);
+    gl.disable(gl.DITHER);
+    return { all, single, buffers };
+  };
+
+  // Attributes: 0 position, 1 normal (the textbook's), and for adsx's own programs
+  // (shaders.h) 2–4 the positions and 5–7 the normals of the vertex's whole triangle.
+  const upload = (gl, job) => {
+    const groups = readObj(job.obj);
+    const positions = [], normals = [], ranges = [];
+    for (const o of job.objects) {
+      const g = groups[o.group];
+      if (!g) throw new Failure("bad output", "the mesh has no group " + o.group);
+      ranges.push([positions.length / 3, g.positions.length / 3]);
+      for (let i = 0; i < g.positions.length; ++i) {
+        positions.push(g.positions[i]);
+        normals.push(g.normals[i]);
+      }
+    }
+    const count = positions.length / 3;
+    const triangle = (data, corner) => {
+      const out = new Float32Array(data.length);
+      for (let v = 0; v < count; ++v) {
+        const first = v - (v % 3) + corner;
+        for (let c = 0; c < 3; ++c) out[3 * v + c] = data[3 * first + c];
+      }
+      return out;
+    };
+    // Normals as (x, y, z, 0): a vec4 aNormal gets w = 0, a vec3 ignores it.
+    const normals4 = new Float32Array(4 * count);
+    for (let v = 0; v < count; ++v) for (let c = 0; c < 3; ++c) normals4[4 * v + c] = normals[3 * v + c];
+    const attributes = [new Float32Array(positions), normals4];
+    if (job.triangle_attributes) {
+      for (let corner = 0; corner < 3; ++corner) attributes.push(triangle(positions, corner));
+      for (let corner = 0; corner < 3; ++corner) attributes.push(triangle(normals, corner));
+    }
+    gl.bindVertexArray(gl.createVertexArray());
+    attributes.forEach((data, k) => {
+      gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer());
+      gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
+      gl.vertexAttribPointer(k, k === 1 ? 4 : 3, gl.FLOAT, false, 0, 0);
+      gl.enableVertexAttribArray(k);
+    });
+    return ranges;
+  };
+
+  // Each object's uniforms, then `extra` (an output's zeroed terms) over them.
+  const drawObjects = (gl, job, program, ranges, extra = []) => {
+    job.objects.forEach((o, i) => {
+      for (const u of (o.uniforms || []).concat(extra)) setUniform(gl, program, u);
+      gl.drawArrays(gl.TRIANGLES, ranges[i][0], ranges[i][1]);
+    });
+  };
+
+  // One pass: every output into its target (one draw, or one per output with its
+  // uniforms), then adsx's coverage into target 0's A when the job asks for it.
+  const drawPass = (gl, job, programs, ranges, fbs, projection) => {
+    const zero = new Float32Array(4);
+    const { program, coverage } = programs;
+    gl.useProgram(program);
+    if (!job.output_uniforms) {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fbs.all);
+      gl.drawBuffers(fbs.buffers);
+      setUniform(gl, program, projection);
+      for (let k = 0; k < 4; ++k) gl.clearBufferfv(gl.COLOR, k, zero);
+      gl.clearBufferfv(gl.DEPTH, 0, zero);
+      drawObjects(gl, job, program, ranges);
+    } else {
+      job.output_uniforms.forEach((extra, k) => {
+        gl.bindFramebuffer(gl.FRAMEBUFFER, fbs.single[k]);
+        gl.drawBuffers([gl.COLOR_ATTACHMENT0]);
+        gl.clearBufferfv(gl.COLOR, 0, zero);
+        gl.clearBufferfv(gl.DEPTH, 0, zero);
+        for (const u of job.uniforms.concat(extra)) setUniform(gl, program, u);
+        setUniform(gl, program, projection);
+        drawObjects(gl, job, program, ranges, extra);
+      });
+    }
+    if (coverage) {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fbs.single[0]);
+      gl.drawBuffers([gl.COLOR_ATTACHMENT0]);
+      gl.colorMask(false, false, false, true);
+      gl.clearBufferfv(gl.COLOR, 0, zero);
+      gl.disable(gl.DEPTH_TEST);
+      gl.useProgram(coverage);
+      setUniform(gl, coverage, { name: "proj_matrix", type: "mat4", value: projection.value });
+      drawObjects(gl, job, coverage, ranges);
+      gl.enable(gl.DEPTH_TEST);
+      gl.colorMask(true, true, true, true);
+    }
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fbs.all);
+  };
+
+  const render = (gl, job) => {
+    // Negative controls (tests only): a script error, a page that never finishes.
+    if (job.fault === "page_exception") adsxNoSuchFunction();
+    if (job.fault === "hang") for (;;);
+    const seconds = {};
+    let t = performance.now();
+    const fbs = framebuffer(gl, job);
+    const ranges = upload(gl, job);
+    const programs = { program: link(gl, job.vertex, job.fragment) };
+    if (job.coverage_pass) programs.coverage = link(gl, coverageVertex, coverageFragment);
+    gl.useProgram(programs.program);
+    job.uniforms.push({ name: "viewport", type: "vec2", value: [job.width, job.height] });
+    for (const u of job.uniforms) setUniform(gl, programs.program, u);
+    seconds.compile = (performance.now() - t) / 1000;
+    const plane = job.width * job.height * 4;
+    const sum = new Float64Array(4 * plane), scratch = new Float32Array(plane);
+    let draw = 0, readback = 0;
+    for (const pass of job.passes) {
+      t = performance.now();
+      const projection = { name: job.projection_uniform || "proj_matrix", type: "mat4", value: pass.proj_matrix };
+      drawPass(gl, job, programs, ranges, fbs, projection);
+      gl.finish();
+      draw += performance.now() - t;
+      t = performance.now();
+      for (let k = 0; k < 4; ++k) {
+        gl.readBuffer(gl.COLOR_ATTACHMENT0 + k);
+        gl.readPixels(0, 0, job.width, job.height, gl.RGBA, gl.FLOAT, scratch);
+        for (let i = 0; i < plane; ++i) sum[k * plane + i] += scratch[i];
+      }
+      readback += performance.now() - t;
+    }
+    const error = gl.getError();
+    if (error !== gl.NO_ERROR) throw new Failure("crash", "WebGL error 0x" + error.toString(16));
+    seconds.draw = draw / 1000;
+    seconds.readback = readback / 1000;
+    // The average in double, rounded to float once, packed (pack).
+    const average = new Float32Array(sum.length);
+    for (let i = 0; i < sum.length; ++i) average[i] = sum[i] / job.passes.length;
+    t = performance.now();
+    const packed = pack(average, job.width * job.height);
+    seconds.pack = (performance.now() - t) / 1000;
+    return { packed, seconds };
+  };
+
+  // A user's page (docs/own-renderer.md, "Your own page"): window.adsxRender(scene, mesh)
+  // gives a promise of width × height × RGBA floats, rows bottom first (readPixels'
+  // order); adsx calls it once per scene and term, after the page has loaded.
+  const failed = (e) =>
+    e instanceof Failure ? { outcome: e.outcome, message: e.message }
+                         : { outcome: "crash", message: "page exception: " + (e && e.message ? e.message : String(e)) };
+  const runUserPage = async (calls) => {
+    for (let i = 0; i < calls.length; ++i) {
+      const { scene, obj } = calls[i];
+      try {
+        if (typeof window.adsxRender !== "function")
+          throw new Failure("invalid input", "the page defines no window.adsxRender(scene, mesh)");
+        const groups = readObj(obj);
+        const objects = scene.objects.map((o, k) => ({
+          positions: new Float32Array(groups["object" + k].positions),
+          normals: new Float32Array(groups["object" + k].normals),
+        }));
+        const t = performance.now();
+        const pixels = await window.adsxRender(scene, { objects });
+        const w = scene.image.width, h = scene.image.height;
+        if (!(pixels instanceof Float32Array) || pixels.length !== w * h * 4)
+          throw new Failure("bad output", "adsxRender gave " + (pixels ? pixels.length : pixels) + " values, expected a Float32Array of " + w * h * 4);
+        const targets = new Float32Array(16 * w * h);
+        targets.set(pixels);
+        write(i, { outcome: "ok", message: "", seconds: { render: (performance.now() - t) / 1000 } }, pack(targets, w * h));
+      } catch (e) {
+        write(i, failed(e));
+      }
+    }
+    const done = document.createElement("pre");
+    done.id = "adsx-done";
+    done.hidden = true;
+    document.body.appendChild(done);
+  };
+
+  const data = JSON.parse(document.getElementById("adsx-jobs").textContent);
+  document.getElementById("adsx-jobs").remove();  // the DOM dump need not carry the meshes back
+  if (data.user_page) {
+    window.addEventListener("load", () => runUserPage(data.calls));
+    return;
+  }
+  const jobs = data;
+  let gl = null, refused = null;
+  try {
+    gl = context();
+    const info = gl.getExtension("WEBGL_debug_renderer_info");
+    const p = document.createElement("pre");
+    p.id = "adsx-renderer";
+    p.hidden = true;
+    p.textContent = (info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER)) + "; " +
+                    gl.getParameter(gl.VERSION) + "; " + navigator.userAgent;
+    document.body.appendChild(p);
+  } catch (e) {
+    refused = e;
+  }
+  jobs.forEach((job, i) => {
+    if (refused) return write(i, { outcome: refused.outcome, message: refused.message });
+    try {
+      const { packed, seconds } = render(gl, job);
+      write(i, { outcome: "ok", message: "", seconds }, packed);
+    } catch (e) {
+      write(i, failed(e));
+    }
+  });
+})();
