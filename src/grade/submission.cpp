@@ -119,7 +119,7 @@ std::string outside_files(const std::string& file, const std::string& work) {
   const CommandSpec spec = read_backend_file(file, [](const std::string&) { return false; });
   const std::string root = fs::weakly_canonical(work).string() + "/";
   auto inside = [&](const std::string& p) { return fs::weakly_canonical(p).string().rfind(root, 0) == 0; };
-  std::vector<std::string> named = {spec.vertex_shader, spec.fragment_shader};
+  std::vector<std::string> named = {spec.vertex_shader, spec.fragment_shader, spec.page};
   if (!spec.command.empty() && spec.command[0].find('/') != std::string::npos) {  // bare: a system program
     const std::string folder = fs::path(spec.command[0]).parent_path().string();
     std::istringstream system(sandbox_path_list());
