@@ -50,7 +50,7 @@ adsx_cli_test(run_unknown_backend 3 "--backend: unknown backend 'mitsuba' (expec
 adsx_cli_test(run_unknown_mode 3 "unknown mode 'fast'"
               ${adsx} run --backend opengl:fast ${src}/golden/scenes/blinn-phong.json -o ${export_out}/x.exr)
 set(shaders ${src}/examples/shaders)
-adsx_cli_test(run_shaders_not_opengl 3 "--backend: povray: runs no user shaders (only the opengl backend does)"
+adsx_cli_test(run_shaders_not_opengl 3 "--backend: povray: runs no user shaders (only the opengl and webgl backends do)"
               ${adsx} run --backend povray --shaders ${shaders}/textbook.vert ${shaders}/phong.frag
               ${src}/golden/scenes/blinn-phong.json -o ${export_out}/x.exr)
 adsx_cli_test(run_shaders_fixed_function 3 "the fixed-function mode runs no shaders"
