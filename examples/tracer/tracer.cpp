@@ -20,6 +20,7 @@
 //   blinn-for-phong              Blinn–Phong's half vector where the scene asks for Phong
 //   phong-for-blinn              Phong's reflection vector where the scene asks for Blinn–Phong
 //   halfway-not-normalised       N·(L + V) without normalising the half vector
+//   blinn-exponent-times-3       the Blinn–Phong exponent tripled (the textbook's listing)
 //   no-attenuation               lights never fade with distance
 //   attenuation-after-normalise  the distance measured on the normalised L (always 1)
 //   attenuation-linear-for-quadratic  kq·d where kq·d² was meant
@@ -37,6 +38,9 @@
 //   no-ambient        the ambient term left out
 //   half-specular     the highlight at half strength
 //   diffuse-gain      diffuse 3% too bright
+// It follows the scene's "conventions" (docs/model.md, "Conventions"): each is one of
+// the catalogue's entries above, which the scene adopts as its model, and the tracer
+// draws it with the same code as the mistake of that name.
 // It casts no shadow rays: a scene that asks for shadows and has light that could cast
 // one (a light with a diffuse or specular colour) is refused the way docs/own-renderer.md
 // says, with the line "adsx: not expressible: <reason>" and exit status 1, so adsx
@@ -92,6 +96,7 @@ struct Scene {
   bool blinn = false;
   bool ambient = true, diffuse = true, specular = true;  // the "effects" list
   bool shadows = false;
+  std::vector<std::string> conventions;  // catalogue ids the scene adopts as its model
 };
 
 dvec3 vec(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
@@ -109,6 +114,8 @@ Scene read_scene(const std::string& path) {
   s.up = vec(j["camera"]["up"]);
   s.fov_y_deg = j["camera"]["fov_y_deg"];
   s.global_ambient = vec(j["global_ambient"]);
+  if (j.contains("conventions"))
+    for (const json& c : j["conventions"]) s.conventions.push_back(c.get<std::string>());
   for (const json& l : j["lights"]) {
     Light light;
     light.type = l["type"];
@@ -337,7 +344,8 @@ Terms shade(const Scene& s, const std::vector<Light>& lights, const Material& m,
         highlight = std::pow(std::max(glm::dot(n, l + e), 0.0), m.shininess);
       } else if (blinn) {
         const dvec3 h = l + e;
-        highlight = power(glm::length(h) > 0.0 ? glm::dot(n, glm::normalize(h)) : 0.0, m.shininess);
+        const double n_blinn = m.shininess * (bug("blinn-exponent-times-3") ? 3.0 : 1.0);
+        highlight = power(glm::length(h) > 0.0 ? glm::dot(n, glm::normalize(h)) : 0.0, n_blinn);
       } else {
         const dvec3 r = bug("reflect-sign") ? reflect(l, n) : reflect(-l, n);
         highlight = power(glm::dot(r, e), m.shininess);
@@ -422,7 +430,7 @@ Bugs parse_bugs(const std::string& list) {
       "no-ambient", "half-specular", "diffuse-gain", "no-spot", "gamma-twice", "gamma-never",
       "alpha-premultiplied", "specular-not-gated", "specular-times-ndotl", "reflect-sign",
       "diffuse-not-clamped", "viewer-at-infinity", "view-sign", "blinn-for-phong", "phong-for-blinn",
-      "halfway-not-normalised", "no-attenuation", "attenuation-after-normalise",
+      "halfway-not-normalised", "blinn-exponent-times-3", "no-attenuation", "attenuation-after-normalise",
       "attenuation-linear-for-quadratic", "attenuation-reversed", "ambient-attenuated",
       "spot-cutoff-radians", "spot-cutoff-as-cosine", "spot-cone-ignored", "specular-tinted", "one-sided",
       "directional-sign", "light-in-eye-space", "lighting-in-object-space"};
@@ -456,8 +464,10 @@ int main(int argc, char** argv) {
       std::cerr << "usage: adsx-tracer SCENE.json MESH.obj OUT.png|OUT.pfm [--bug NAME[,NAME...]]\n";
       return 2;
     }
-    const Bugs bugs = argc == 6 ? parse_bugs(argv[5]) : Bugs{};
+    Bugs bugs = argc == 6 ? parse_bugs(argv[5]) : Bugs{};
     Scene scene = read_scene(argv[1]);
+    // The scene's conventions are its model: drawn as the mistakes of the same names.
+    for (const std::string& c : scene.conventions) bugs.names.insert(c);
     if (scene.shadows)
       for (const Light& l : scene.lights)
         if (l.diffuse != dvec3(0.0) || l.specular != dvec3(0.0)) {

@@ -65,6 +65,10 @@ class BlenderBackend final : public Backend {
       lit_terms_not_expressible(support, scene,
                                 "Gouraud shading (lighting at the vertices, interpolated): Cycles shades every "
                                 "sample at its interpolated normal");
+    // The written exponent is model_shininess; no other convention has a form in Cycles here.
+    Conventions drawn;
+    drawn.blinn_exponent_times_3 = true;
+    undrawn_conventions_not_expressible(support, scene, drawn, "Blender");
     if (options_.mode == BlenderMode::physical && scene.effects.ambient &&
         support.renders(Component::ambient)) {
       const Expressibility none = Expressibility::not_expressible(

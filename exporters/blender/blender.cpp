@@ -138,7 +138,7 @@ ScriptValue shader_material_value(const Scene& scene, std::size_t index) {
   v.set("blender_name", ScriptValue::string("adsx_material_" + std::to_string(index)));
   v.set("scene_name", ScriptValue::string(m.name));
   v.set("ambient_term", vec_value(ambient_term(scene, m)));
-  v.set("shininess", ScriptValue::number(m.shininess));
+  v.set("shininess", ScriptValue::number(model_shininess(scene, m)));
   ScriptValue products = ScriptValue::list();
   for (const Light& light : scene.lights) {
     ScriptValue p = ScriptValue::dict();
@@ -161,7 +161,7 @@ ScriptValue physical_material_value(const Scene& scene, std::size_t index, const
   v.set("ks", vec_value(mul(light.specular, m.specular)));
   // Ashikhmin–Shirley exponent 2/α² − 2 with α = r²: r = (2/(n+2))^¼ gives (N·H)^n.
   v.set("glossy_roughness", scene.effects.specular
-                                ? ScriptValue::number(std::pow(2.0 / (m.shininess + 2.0), 0.25))
+                                ? ScriptValue::number(std::pow(2.0 / (model_shininess(scene, m) + 2.0), 0.25))
                                 : ScriptValue());
   return v;
 }

@@ -98,6 +98,24 @@ void undrawn_light_types_not_expressible(TermSupport& terms, const Scene& scene,
   }
 }
 
+void undrawn_conventions_not_expressible(TermSupport& terms, const Scene& scene, const Conventions& drawn,
+                                         const std::string& backend) {
+  for (const ConventionEntry& e : convention_entries()) {
+    if (!(scene.conventions.*(e.flag)) || drawn.*(e.flag)) continue;
+    if (e.flag == &Conventions::blinn_exponent_times_3 && scene.specular_model != SpecularModel::blinn_phong) continue;
+    const std::string reason =
+        "the scene's convention \"" + std::string(e.id) + "\" (" + e.what + "): " + backend + " cannot draw it";
+    if (!e.specular_only) {
+      lit_terms_not_expressible(terms, scene, reason);
+      continue;
+    }
+    const Expressibility x = Expressibility::not_expressible(reason);
+    if (!scene.effects.specular) continue;
+    if (terms.renders(Component::specular)) terms[Component::specular] = x;
+    if (terms.renders(Component::combined)) terms[Component::combined] = x;
+  }
+}
+
 void keep_rendered_terms(Image& image, const TermSupport& terms) {
   std::vector<std::string> drop;
   for (Component c : terms.absent())

@@ -186,6 +186,14 @@ void lit_terms_not_expressible(TermSupport& terms, const Scene& scene, const std
 void undrawn_light_types_not_expressible(TermSupport& terms, const Scene& scene,
                                          std::initializer_list<LightType> drawn, const std::string& backend);
 
+// The scene's conventions (scene/conventions.h) a backend cannot draw: each adopted one
+// that `drawn` lacks and that changes this scene makes the terms it changes not
+// expressible (the specular term and combined, or every lit term for one-sided), naming
+// the convention and `backend`. The Blinn–Phong exponent ×3 changes only Blinn–Phong
+// scenes; a backend that writes model_shininess draws it.
+void undrawn_conventions_not_expressible(TermSupport& terms, const Scene& scene, const Conventions& drawn,
+                                         const std::string& backend);
+
 // The tessellation a mesh-only backend (Blender, OpenGL) gives an analytic torus: 96×48
 // keeps the faceting error of the silhouette below a pixel at 512² and builds in ~0.1 s
 // (9216 triangles).

@@ -106,6 +106,8 @@ class OpenglBackend final : public Backend {
                                               std::to_string(max_glsl_lights));
     if (mode_ == GlMode::fixed_function) fixed_function_limits(scene, t);
     if (user_shaders_) textbook_limits(scene, t);
+    // adsx's GLSL draws every convention (#defines); a user's shaders follow the scene's
+    // conventions or not, as the comparison will show.
     return t;
   }
 
@@ -194,9 +196,15 @@ void OpenglBackend::fixed_function_limits(const Scene& scene, TermSupport& t) co
       lit_terms_not_expressible(t, scene, "spot exponent " + format_number(l.exponent) + " above GL_SPOT_EXPONENT's 128");
   if (scene.specular_model != SpecularModel::blinn_phong)
     specular_out("fixed-function highlights are Blinn-Phong only; the scene asks for Phong");
-  for (const TorusObject& o : scene.objects)
-    if (scene.materials[o.material].shininess > max_fixed_power)
-      specular_out("shininess " + format_number(scene.materials[o.material].shininess) + " above GL_SHININESS's 128");
+  for (const TorusObject& o : scene.objects) {
+    const double n = model_shininess(scene, scene.materials[o.material]);
+    if (n > max_fixed_power) specular_out("shininess " + format_number(n) + " above GL_SHININESS's 128");
+  }
+  // GL 1.x draws its own initial state (the viewer at infinity, one side lit) and any
+  // exponent; its highlight is gated on N·L > 0 and has no N·L factor.
+  Conventions drawn;
+  drawn.viewer_at_infinity = drawn.one_sided = drawn.blinn_exponent_times_3 = true;
+  undrawn_conventions_not_expressible(t, scene, drawn, "fixed-function lighting");
 }
 
 std::vector<std::string> OpenglBackend::write_job(const Scene& tessellated, const std::string& dir,

@@ -109,7 +109,10 @@ json glsl_uniforms(const Scene& scene, const EyeFrame& eye) {
   return u;
 }
 
-json glsl_objects(const Scene& scene) {
+// material.shininess: the model's exponent for adsx's shaders (model_shininess), the
+// scene's shininess as written for a user's, which follow the scene's conventions
+// themselves or not.
+json glsl_objects(const Scene& scene, bool model_exponent) {
   json objects = json::array();
   for (std::size_t k = 0; k < scene.objects.size(); ++k) {
     const Material& m = scene.materials[scene.objects[k].material];
@@ -117,7 +120,8 @@ json glsl_objects(const Scene& scene) {
     u.push_back(uniform("material.ambient", "vec4", rgb1(m.ambient)));
     u.push_back(uniform("material.diffuse", "vec4", rgb1(m.diffuse)));
     u.push_back(uniform("material.specular", "vec4", rgb1(m.specular)));
-    u.push_back(uniform("material.shininess", "float", number(m.shininess)));
+    u.push_back(uniform("material.shininess", "float",
+                        number(model_exponent ? model_shininess(scene, m) : m.shininess)));
     objects.push_back({{"group", "object" + std::to_string(k)}, {"uniforms", u}});
   }
   return objects;
@@ -153,7 +157,7 @@ json fixed_term(const Scene& scene, const EyeFrame& eye, bool ambient, bool diff
                          {"diffuse", rgb1(diffuse ? m.diffuse : zero)},
                          {"specular", rgb1(specular ? m.specular : zero)},
                          {"emission", rgb0(zero)},
-                         {"shininess", number(m.shininess)}});
+                         {"shininess", number(model_shininess(scene, m))}});
   }
   return {{"light_model_ambient", rgb1(ambient ? ambient_light(scene) : zero)}, {"lights", lights},
           {"materials", materials}};
@@ -169,6 +173,10 @@ GlslOptions glsl_options(const Scene& scene, const GlFaults& faults) {
   o.attenuation = scene.effects.attenuation;
   o.spot = scene.effects.spot;
   o.lights = static_cast<int>(scene.lights.size());
+  o.specular_not_gated = scene.conventions.specular_not_gated;
+  o.specular_times_ndotl = scene.conventions.specular_times_ndotl;
+  o.viewer_at_infinity = scene.conventions.viewer_at_infinity;
+  o.one_sided = scene.conventions.one_sided;
   o.fault_no_renormalise = faults.no_renormalise;
   o.fault_phong_blinn_vector = faults.phong_blinn_vector;
   o.fault_syntax_error = faults.syntax_error;
@@ -258,7 +266,7 @@ GlJobFiles gl_user_job_files(const Scene& scene, const std::string& vertex_path,
     view[k][2] = -c.forward[k];
   }
   view[3] = glm::dvec4(-glm::dot(c.right, c.eye), -glm::dot(c.true_up, c.eye), glm::dot(c.forward, c.eye), 1.0);
-  json objects = glsl_objects(scene);
+  json objects = glsl_objects(scene, false);
   for (std::size_t k = 0; k < scene.objects.size(); ++k) {
     const glm::dmat4 mv = view * scene.objects[k].world_from_object.matrix();
     objects[k]["uniforms"].push_back(uniform("mv_matrix", "mat4", mat4(mv)));
@@ -277,7 +285,9 @@ GlJobFiles gl_job_files(const Scene& scene, GlMode mode, const GlFaults& faults,
   ObjFrame frame;
   frame.point = [&eye](const Vec3& p) { return eye.point(p); };
   frame.vector = [&eye](const Vec3& v) { return eye.vector(v); };
-  frame.unit_normals_facing_origin = mode == GlMode::fixed_function;
+  // GL 1.x lights one side (LIGHT_MODEL_TWO_SIDE false): the normals given face the eye,
+  // or are the outward ones of a one-sided scene.
+  frame.unit_normals_facing_origin = mode == GlMode::fixed_function && !scene.conventions.one_sided;
   const MeshObj mesh = write_mesh_obj(scene, frame, "in eye space (docs/exporters.md, \"OpenGL\")");
   const double near = near_plane(scene, mesh.nearest);
   json job = job_header(scene, mode == GlMode::glsl ? "glsl" : "fixed-function", stem);
@@ -289,7 +299,7 @@ GlJobFiles gl_job_files(const Scene& scene, GlMode mode, const GlFaults& faults,
     job["vertex_shader"] = stem + ".vert";
     job["fragment_shader"] = stem + ".frag";
     job["uniforms"] = glsl_uniforms(scene, eye);
-    job["objects"] = glsl_objects(scene);
+    job["objects"] = glsl_objects(scene, true);
     files.vertex = glsl_vertex_shader(options);
     files.fragment = glsl_fragment_shader(options);
   } else {
@@ -298,6 +308,7 @@ GlJobFiles gl_job_files(const Scene& scene, GlMode mode, const GlFaults& faults,
     job["objects"] = objects;
     job["fixed_function"] = {fixed_term(scene, eye, true, true, true), fixed_term(scene, eye, true, false, false),
                              fixed_term(scene, eye, false, true, false), fixed_term(scene, eye, false, false, true)};
+    job["local_viewer"] = !scene.conventions.viewer_at_infinity;
   }
   files.job = job.dump(1) + "\n";
   return files;

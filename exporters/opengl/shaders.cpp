@@ -19,6 +19,10 @@ std::string header(const GlslOptions& o) {
   define(o.specular, "ADSX_SPECULAR");
   define(o.attenuation, "ADSX_ATTENUATION");
   define(o.spot, "ADSX_SPOT");
+  define(o.specular_not_gated, "ADSX_SPECULAR_NOT_GATED");
+  define(o.specular_times_ndotl, "ADSX_SPECULAR_TIMES_NDOTL");
+  define(o.viewer_at_infinity, "ADSX_VIEWER_AT_INFINITY");
+  define(o.one_sided, "ADSX_ONE_SIDED");
   define(o.fault_no_renormalise, "ADSX_FAULT_NO_RENORMALISE");
   define(o.fault_phong_blinn_vector, "ADSX_FAULT_PHONG_BLINN_VECTOR");
   h += "#define ADSX_LIGHTS " + std::to_string(o.lights < 1 ? 1 : o.lights) + "\n";
@@ -85,7 +89,9 @@ float highlight(vec3 N, vec3 L, vec3 V, float n) {
   return power_one_minus(0.5 * dot(d, d), n);
 }
 
-// The model at eye-space point P with N facing the eye and V towards it.
+// The model at eye-space point P with N facing the eye (the outward normal of a
+// one-sided scene) and V the highlight's view vector: towards the eye, or (0, 0, 1) for
+// a viewer at infinity.
 Terms shade(vec3 P, vec3 N, vec3 V) {
   Terms t;
   t.ambient = vec3(0.0);
@@ -110,7 +116,11 @@ Terms shade(vec3 P, vec3 N, vec3 V) {
 #endif
     }
     float n_dot_l = dot(N, L);
+#ifdef ADSX_SPECULAR_NOT_GATED
+    bool lit = n_dot_l > 0.0;  // the diffuse term's gate; the highlight has none
+#else
     if (!(n_dot_l > 0.0)) continue;
+#endif
 #ifdef ADSX_SPOT
     if (lights[i].type == SPOT) {
       if (!(dot(-L, lights[i].direction) >= lights[i].cos_cutoff)) continue;
@@ -119,10 +129,17 @@ Terms shade(vec3 P, vec3 N, vec3 V) {
     }
 #endif
 #ifdef ADSX_DIFFUSE
+#ifdef ADSX_SPECULAR_NOT_GATED
+    if (lit)
+#endif
     t.diffuse += (f * n_dot_l) * (lights[i].diffuse * material.diffuse).rgb;
 #endif
 #ifdef ADSX_SPECULAR
-    t.specular += (f * highlight(N, L, V, material.shininess)) * (lights[i].specular * material.specular).rgb;
+    float k = f * highlight(N, L, V, material.shininess);
+#ifdef ADSX_SPECULAR_TIMES_NDOTL
+    k *= max(n_dot_l, 0.0);
+#endif
+    t.specular += k * (lights[i].specular * material.specular).rgb;
 #endif
   }
   return t;
@@ -148,7 +165,12 @@ void main() {
 #ifdef ADSX_GOURAUD
   vec3 V = normalize(-p.xyz);  // from this vertex to the eye
   vec3 N = normalize(n);
+#ifndef ADSX_ONE_SIDED
   if (dot(N, V) < 0.0) N = -N;
+#endif
+#ifdef ADSX_VIEWER_AT_INFINITY
+  V = vec3(0.0, 0.0, 1.0);  // the highlight's V: the camera's backward axis
+#endif
   Terms t = shade(p.xyz, N, V);
   varyingAmbient = t.ambient;
   varyingDiffuse = t.diffuse;
@@ -183,7 +205,12 @@ void main() {
 #else
   vec3 N = normalize(varyingNormal);
 #endif
+#ifndef ADSX_ONE_SIDED
   if (dot(N, V) < 0.0) N = -N;
+#endif
+#ifdef ADSX_VIEWER_AT_INFINITY
+  V = vec3(0.0, 0.0, 1.0);  // the highlight's V: the camera's backward axis
+#endif
   Terms t = shade(varyingPos, N, V);
 #endif
   ambient = vec4(t.ambient, 1.0);

@@ -10,8 +10,8 @@
 // stage normalises the interpolated normal, turns it to face the eye and runs the light
 // loop. Gouraud: the vertex stage runs the light loop with the vertex's own V and
 // normal; the fragment stage writes the interpolated (perspective-correct) terms.
-// The scene's effect set, highlight model and light count are #defines at the top, so
-// a term the scene does not use is not computed.
+// The scene's effect set, highlight model, light count and conventions are #defines at
+// the top, so a term the scene does not use is not computed.
 
 #include <string>
 
@@ -22,6 +22,9 @@ struct GlslOptions {
   bool blinn = false;
   bool ambient = true, diffuse = true, specular = true, attenuation = true, spot = true;
   int lights = 1;  // the size of the lights[] array (at least 1)
+  // The scene's conventions (scene/conventions.h; the Blinn–Phong exponent ×3 is in the
+  // material.shininess uniform).
+  bool specular_not_gated = false, specular_times_ndotl = false, viewer_at_infinity = false, one_sided = false;
   // Negative controls (tests only): each is a mistake a student makes.
   bool fault_no_renormalise = false;   // the interpolated normal used as it comes
   bool fault_phong_blinn_vector = false;  // "Phong" computed with Blinn's half vector

@@ -260,6 +260,11 @@ TermSupport build_mapping(const Scene& scene, Mapping& mapping) {
     lit_terms_not_expressible(support, scene,
                               "Gouraud shading (lighting at the vertices, interpolated): POV-Ray lights every "
                               "sample with its interpolated normal");
+  // POV-Ray turns every normal to the viewer, gates its highlights and takes V from the
+  // ray; the written exponent is model_shininess.
+  Conventions drawn;
+  drawn.blinn_exponent_times_3 = true;
+  undrawn_conventions_not_expressible(support, scene, drawn, "POV-Ray");
   // A problem of the lights (their fade) concerns every term they light.
   mapping.fades.resize(scene.lights.size());
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {

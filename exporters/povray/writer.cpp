@@ -119,7 +119,7 @@ void write_term(std::ostringstream& out, const Scene& scene, const TermSetup& t,
   for (std::size_t i = 0; i < t.light_colour.size(); ++i)
     out << "  #declare ADSX_LIGHT_" << i << " = " << rgb(t.light_colour[i]) << ";\n";
   for (std::size_t m = 0; m < t.pigment.size(); ++m) {
-    const double n = scene.materials[m].shininess;
+    const double n = model_shininess(scene, scene.materials[m]);
     out << "  #declare ADSX_PIGMENT_" << m << " = pigment { " << rgb(t.pigment[m]) << " }\n"
         << "  #declare ADSX_FINISH_" << m << " = finish { ambient " << rgb(t.finish_ambient[m])
         << " emission 0 diffuse " << format_number(t.finish_diffuse[m]) << " brilliance 1";

@@ -95,7 +95,8 @@ void print_table(const TableArgs& args) {
     double best = 0.0;
     std::size_t best_scene = 0;
     for (std::size_t s = 0; s < scenes.size(); ++s) {
-      if (!all[m].not_applicable(scenes[s]).empty()) {
+      // A scene's own conventions are no mistakes there.
+      if (!all[m].not_applicable(scenes[s]).empty() || scenes[s].conventions.has(all[m].id)) {
         std::printf(" — |");
         continue;
       }

@@ -4,19 +4,25 @@
 // file runs adsx's example tracer until the user names their own command. Built in a
 // temporary folder beside DIR and renamed onto it, so DIR appears whole or not at all
 // (an existing empty DIR gets the finished files moved in).
-// Exit 0, or 3 when DIR exists and is not empty or adsx's data folder is missing.
+// --conventions PROFILE_OR_IDS: every scene of the project adopts them as its model
+// (docs/model.md, "Conventions"); with the textbook profile the shaders are the book's
+// chapter-7 ones (examples/shaders/chapter7), which follow it.
+// Exit 0, or 3 when DIR exists and is not empty, adsx's data folder is missing or the
+// conventions are not valid.
 
 #include "cli/verbs.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/own_files.h"
 #include "image/image.h"
+#include "scene/load.h"
 
 #include <unistd.h>
 
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <regex>
 #include <string>
 #include <system_error>
 
@@ -64,6 +70,19 @@ void fill_in_tracer(const fs::path& file, const std::string& tracer) {
   write_file_atomic(file.string(), text);
 }
 
+// The scene file with "conventions": value added after its "adsx" key, its layout kept;
+// then read back as a scene, so a project never holds a scene adsx refuses.
+void adopt_conventions(const fs::path& file, const nlohmann::json& value) {
+  std::string text = read_text_file(file.string());
+  static const std::regex adsx_key("\"adsx\"\\s*:\\s*1\\s*,");
+  std::smatch m;
+  if (!std::regex_search(text, m, adsx_key))
+    throw InputError(file.string() + ": no \"adsx\": 1 to add \"conventions\" after");
+  text.insert(static_cast<std::size_t>(m.position(0) + m.length(0)), "\n  \"conventions\": " + value.dump() + ",");
+  write_file_atomic(file.string(), text);
+  load_scene(file.string());
+}
+
 void check_target(const fs::path& dir) {
   std::error_code ec;
   if (!fs::exists(dir, ec)) return;
@@ -88,7 +107,16 @@ void move_into_place(const fs::path& staging, const fs::path& dir) {
   if (ec) throw InputError(dir.string() + ": cannot write: " + ec.message());
 }
 
-int run_init(const std::string& target) {
+int run_init(const std::string& target, const std::string& conventions_text) {
+  nlohmann::json conventions;  // null: adsx's default conventions
+  std::string adopted;         // their name, for the summary
+  if (!conventions_text.empty()) {
+    conventions = conventions_value(conventions_text, "--conventions");
+    strict::Problems problems;
+    Conventions c;
+    read_conventions(conventions, "", problems, c);
+    adopted = c.to_string();
+  }
   fs::path dir = fs::absolute(target).lexically_normal();
   if (dir.filename().empty()) dir = dir.parent_path();  // "demo/" or "."
   check_target(dir);
@@ -105,6 +133,13 @@ int run_init(const std::string& target) {
     fs::copy(fs::path(data) / "templates" / "project", staging, fs::copy_options::recursive, ec);
     if (ec) throw InputError(staging.string() + ": cannot write: " + ec.message());
     for (const Copied& c : copied) copy_into(fs::path(data) / c.from, staging / c.to);
+    if (!conventions.is_null()) {
+      for (const Copied& c : copied)
+        if (fs::path(c.to).extension() == ".json") adopt_conventions(staging / c.to, conventions);
+      // The book's own shaders follow the textbook profile; adsx's follow its default model.
+      if (adopted == "textbook")
+        copy_into(fs::path(data) / "examples/shaders/chapter7/phong.frag", staging / "shaders/phong.frag");
+    }
     fill_in_tracer(staging / "backends" / "my-renderer.json", tracer.empty() ? "/path/to/your/renderer" : tracer);
     move_into_place(staging, dir);
   } catch (...) {
@@ -113,8 +148,13 @@ int run_init(const std::string& target) {
   }
   std::cout << "adsx init: made " << dir.string() << ": 11 scenes (9 of them diagnostic: each shows some of the mistakes adsx names), the suite golden/suite.json, backends/my-renderer.json ("
             << (tracer.empty() ? "name your renderer's command in it" : "runs adsx's example tracer until you name your command")
-            << "), backends/my-shaders.json (shaders/*.vert, *.frag)\n"
-            << "next: cd " << target << " && adsx suite\n";
+            << "), backends/my-shaders.json (shaders/*.vert, *.frag)\n";
+  if (!adopted.empty())
+    std::cout << "every scene adopts the conventions " << conventions.dump() << " (" << adopted
+              << (adopted == "textbook" ? "; shaders/phong.frag is the book's chapter-7 shader, which follows them"
+                                        : "; shaders/phong.frag follows adsx's default model: make it follow them")
+              << "; docs/model.md)\n";
+  std::cout << "next: cd " << target << " && adsx suite\n";
   return exit_ok;
 }
 
@@ -122,9 +162,13 @@ int run_init(const std::string& target) {
 
 void setup_init(CLI::App& app, int& result) {
   auto target = std::make_shared<std::string>();
+  auto conventions = std::make_shared<std::string>();
   auto* sub = app.add_subcommand("init", "Make a conformance project for your renderer in DIR (then: cd DIR && adsx suite)");
   sub->add_option("dir", *target, "The new project's folder (missing or empty)")->required();
-  sub->callback([target, &result] { result = run_init(*target); });
+  sub->add_option("--conventions", *conventions,
+                  "The conventions every scene adopts as its model: a profile (" + convention_profile_names() +
+                      ") or catalogue ids, comma-separated (" + convention_ids() + "); docs/model.md");
+  sub->callback([target, conventions, &result] { result = run_init(*target, *conventions); });
 }
 
 }  // namespace adsx::cli

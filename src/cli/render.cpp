@@ -36,11 +36,12 @@ struct RenderVerbOptions {
 
 void print_stats(const Scene& scene, const RenderStats& s) {
   std::printf(
-      "%s: effects %s%s, %d thread%s, %lld rays (%lld hits, %lld coherent, %lld shadow rays, "
+      "%s: effects %s%s%s, %d thread%s, %lld rays (%lld hits, %lld coherent, %lld shadow rays, "
       "%lld in empty tiles), "
       "setup %.3f s, intersect %.3f s, shade %.3f s, output %.3f s, total %.3f s, "
       "%.1f Mrays/s\n",
       scene.name.c_str(), s.effects.to_string().c_str(), s.coverage_only ? " (coverage only)" : "",
+      scene.conventions.any() ? (", conventions " + scene.conventions.to_string()).c_str() : "",
       s.threads, s.threads == 1 ? "" : "s",
       static_cast<long long>(s.primary_rays), static_cast<long long>(s.hits),
       static_cast<long long>(s.coherent_solves), static_cast<long long>(s.shadow_rays),

@@ -24,7 +24,7 @@ void setup_validate(CLI::App& app, int& result) {
         const Scene scene = load_scene(file);
         if (!*quiet)
           std::cout << file << ": ok (" << scene.name << ", effects " << scene.effects.to_string()
-                    << ")\n";
+                    << (scene.conventions.any() ? ", conventions " + scene.conventions.to_string() : "") << ")\n";
       } catch (const SceneError& e) {
         ++invalid;
         for (const std::string& line : e.lines()) std::cerr << line << "\n";

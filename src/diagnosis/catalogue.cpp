@@ -138,6 +138,13 @@ bool spot_cone_ignored(Plan& p) {
   return refresh(p);
 }
 
+// The mistake is the convention: the plan's scene adopts it, and the reference renders it.
+bool blinn_exponent_times_3(Plan& p) {
+  if (!mark(p, "exponent")) return false;
+  p.scene.conventions.blinn_exponent_times_3 = true;
+  return refresh(p);
+}
+
 bool specular_tinted(Plan& p) {
   if (!mark(p, "specular colour")) return false;
   for (Material& m : p.scene.materials) m.specular = m.specular * m.diffuse;
@@ -255,6 +262,14 @@ const std::vector<Mistake>& catalogue() {
       {"halfway-not-normalised", "halfway vector not normalised (H = L + V)",
        "N·H reaches 2: a huge saturated highlight", "any Blinn–Phong highlight", F::model_switch, needs_blinn_switch,
        switch_on<&Plan::halfway_not_normalised>},
+      {"blinn-exponent-times-3", "Blinn–Phong exponent multiplied by 3",
+       "the Blinn–Phong highlight too tight: nearly the width of Phong's at the same n",
+       "any Blinn–Phong highlight", F::scene_edit,
+       [](const Scene& s) {
+         return edit_needs(s.effects.specular && s.specular_model == SpecularModel::blinn_phong,
+                           "the scene asks for no Blinn–Phong highlight");
+       },
+       blinn_exponent_times_3},
       {"gouraud-for-per-pixel", "lit per vertex where per-pixel was asked",
        "highlights missing inside triangles, polygonal highlight shapes", "a coarse mesh with a sharp highlight",
        F::scene_edit,
@@ -356,6 +371,9 @@ MistakePlan plan_mistakes(const Scene& scene, const std::vector<const Mistake*>&
   plan.scene.description.clear();  // apply() marks what each edit changed here
   std::string names;
   for (const Mistake* m : mistakes) {
+    if (scene.conventions.has(m->id))
+      throw InputError(std::string("\"") + m->id + "\" is a convention the scene " + scene.name +
+                       " adopts (its \"conventions\"), not a mistake");
     if (!m->apply(plan)) throw InputError("the mistakes " + names + " and " + m->id + " change the same thing");
     names += std::string(names.empty() ? "" : ", ") + m->id;
   }

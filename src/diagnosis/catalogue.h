@@ -11,6 +11,10 @@
 //                   specular not gated, …): re-shaded from the reference's own hits,
 //                   never in the renderer's hot path; not on scenes with shadows;
 //   image transform the reference's image transformed (sRGB twice or never, alpha).
+// Some entries are conventions a scene may adopt as its model (scene/conventions.h, the
+// same ids and definitions): a scene that adopts one is drawn with it by the reference,
+// and the entry is no mistake there (plan_mistakes refuses it; the diagnosis does not
+// offer it). The switches then compose with the scene's conventions.
 // The catalogue is static data; nothing here renders.
 
 #include "image/image.h"
@@ -75,8 +79,9 @@ const Mistake* find_mistake(const std::string& id);
 // "a, b, c": every id, for messages and --help.
 std::string mistake_ids();
 
-// The plan of a renderer with these mistakes on `scene`; throws InputError when two of
-// them conflict (e.g. "blinn-for-phong" with "phong-for-blinn").
+// The plan of a renderer with these mistakes on `scene` (its conventions kept in
+// plan.scene); throws InputError when two of them conflict (e.g. "blinn-for-phong" with
+// "phong-for-blinn"), or when the scene adopts one as a convention.
 MistakePlan plan_mistakes(const Scene& scene, const std::vector<const Mistake*>& mistakes);
 
 }  // namespace adsx

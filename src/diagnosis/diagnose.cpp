@@ -311,6 +311,39 @@ std::string named_text(const Hypothesis& h) {
   return (h.mistakes.size() > 1 ? "two mistakes, " : "") + quoted_titles(h.mistakes);
 }
 
+// What the line adds when mistakes it names are conventions a scene may adopt
+// (scene/conventions.h): that they are, the profiles that hold them, and the key:
+//   ; "specular not gated on N·L > 0" is a convention of the "textbook" profile: a scene
+//   adopts it with "conventions": "textbook", or alone with ["specular-not-gated"]
+// "" when none is.
+std::string convention_note(const std::vector<std::string>& named) {
+  std::vector<std::string> ids;
+  for (const std::string& id : named)
+    if (find_convention(id) && std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+  if (ids.empty()) return "";
+  std::vector<std::string> holding;  // the profiles that hold every one of them
+  for (const ConventionProfile& p : convention_profiles())
+    if (std::all_of(ids.begin(), ids.end(), [&](const std::string& id) {
+          return std::find_if(p.ids.begin(), p.ids.end(), [&](const char* x) { return id == x; }) != p.ids.end();
+        }))
+      holding.emplace_back(p.name);
+  const bool one = ids.size() == 1;
+  std::string list;
+  for (const std::string& id : ids) list += std::string(list.empty() ? "" : ", ") + "\"" + id + "\"";
+  list = "[" + list + "]";
+  std::string out = "; " + quoted_titles(ids) + (one ? " is " : " are ");
+  if (holding.empty()) return out + (one ? "a convention" : "conventions") + " a scene may adopt: \"conventions\": " + list;
+  std::string profiles, values;
+  for (std::size_t i = 0; i < holding.size(); ++i) {
+    const char* separator = i == 0 ? "" : " and ";
+    profiles += separator + ("\"" + holding[i] + "\"");
+    values += (i == 0 ? "" : " or ") + ("\"" + holding[i] + "\"");
+  }
+  return out + (one ? "a convention" : "conventions") + " of the " + profiles +
+         (holding.size() == 1 ? " profile" : " profiles") + ": a scene adopts " + (one ? "it" : "them") +
+         " with \"conventions\": " + values + ", or alone with " + list;
+}
+
 // True when every mistake of `simple` is one of `rich`'s: rich is simple plus more.
 bool contains(const Hypothesis& rich, const Hypothesis& simple) {
   if (simple.mistakes.empty()) return false;
@@ -446,6 +479,7 @@ void decide(std::vector<Hypothesis> all, const std::vector<Hypothesis>& descript
           break;
         }
       if (next) out.line += " (next: " + named_text(*next) + ", " + sci(next->residual) + ")";
+      out.line += convention_note(chosen->mistakes);
     } else {
       out.outcome = DiagnosisOutcome::ambiguous;
       std::string others;
@@ -456,6 +490,10 @@ void decide(std::vector<Hypothesis> all, const std::vector<Hypothesis>& descript
                  " — each explains B (" + sci(chosen->residual) + " and " + sci(rival->residual) + ")";
       const std::string telling = telling_scene(*chosen, *rival, options);
       if (!telling.empty()) out.line += "; " + telling + " would";
+      std::vector<std::string> named = chosen->mistakes;
+      for (std::size_t i = 0; i < rivals.size() && i < 3; ++i)
+        named.insert(named.end(), rivals[i]->mistakes.begin(), rivals[i]->mistakes.end());
+      out.line += convention_note(named);
     }
     // The chosen one first, then the ranking as it stands.
     Hypothesis first = *chosen;
@@ -507,8 +545,9 @@ Diagnosis diagnose(const Scene& scene, const Image& reference, const Image& b, c
   VariantRenderer renderer(scene);
   std::vector<const Mistake*> visible;
   for (const Mistake& m : mistake_catalogue()) {
-    std::string why = m.not_applicable(scene);
     const std::string id = m.id;
+    // The scene's own model: no mistake there.
+    std::string why = scene.conventions.has(id) ? "the scene adopts it as a convention" : m.not_applicable(scene);
     if (why.empty() && m.not_shown_by)
       if (const char* not_shown = m.not_shown_by(b)) why = not_shown;
     if (!why.empty()) {

@@ -21,6 +21,11 @@
 //     it); a residual under a tenth of B's own per-value tolerance counts as that floor
 //     (B's noise); when two explain B alike, both are named with a scene that tells them apart;
 //     when none explains B, "no known mistake explains B (closest: …)".
+//   - The scene's conventions (scene/conventions.h) are its model: the entries it
+//     adopts are no hypotheses (not_applicable says so), the others are drawn on top of
+//     them, and "the correct model" is the scene's. A named mistake that is a
+//     convention some scene could adopt is said to be one, with the profile that holds
+//     it and the "conventions" value that adopts it.
 //   - Deterministic: one thread per render as the renderer's rules, a fixed order.
 
 #include "compare/compare.h"

@@ -82,6 +82,12 @@ AdsTerms light_point(const MistakePlan& plan, const TorusObject& o, const Pinhol
   const Scene& s = plan.scene;
   const Material& mat = s.materials[o.material];
   const Effects& e = s.effects;
+  // The scene's conventions and the plan's switches, composed (they are the same rules).
+  const Conventions& k = s.conventions;
+  const bool specular_not_gated = plan.specular_not_gated || k.specular_not_gated;
+  const bool specular_times_ndotl = plan.specular_times_ndotl || k.specular_times_ndotl;
+  const bool viewer_at_infinity = plan.viewer_at_infinity || k.viewer_at_infinity;
+  const double shininess = model_shininess(s, mat);
   AdsTerms t;
   Rgb ambient_light = s.global_ambient;
   const Vec3 backward = -camera.forward;
@@ -117,8 +123,8 @@ AdsTerms light_point(const MistakePlan& plan, const TorusObject& o, const Pinhol
     const bool lit = n_dot_l > 0.0;
     if (e.diffuse && (lit || plan.diffuse_not_clamped))
       t.diffuse += (factor * n_dot_l) * (light.diffuse * mat.diffuse);
-    if (e.specular && (lit || plan.specular_not_gated)) {
-      Vec3 view = plan.viewer_at_infinity ? backward : v;
+    if (e.specular && (lit || specular_not_gated)) {
+      Vec3 view = viewer_at_infinity ? backward : v;
       if (plan.view_sign) view = -view;
       double c = 0.0;
       if (s.specular_model == SpecularModel::phong) {
@@ -131,18 +137,20 @@ AdsTerms light_point(const MistakePlan& plan, const TorusObject& o, const Pinhol
         if (plan.halfway_not_normalised) c = std::max(glm::dot(n, h), 0.0);
         else if (length > 0.0) c = std::max(glm::dot(n, h / length), 0.0);
       }
-      double k = factor * power(c, mat.shininess);
-      if (plan.specular_times_ndotl) k *= std::max(n_dot_l, 0.0);
-      t.specular += k * (light.specular * mat.specular);
+      double weight = factor * power(c, shininess);
+      if (specular_times_ndotl) weight *= std::max(n_dot_l, 0.0);
+      t.specular += weight * (light.specular * mat.specular);
     }
   }
   if (e.ambient) t.ambient = ambient_light * mat.ambient;
   return t;
 }
 
-// Turned toward the viewer, unless the plan's renderer is one-sided.
+// Turned toward the viewer, unless the plan's renderer is one-sided (a mistake, or the
+// scene's convention).
 Vec3 facing(const MistakePlan& plan, const Vec3& n, const Vec3& v) {
-  return !plan.one_sided && glm::dot(n, v) < 0.0 ? -n : n;
+  const bool one_sided = plan.one_sided || plan.scene.conventions.one_sided;
+  return !one_sided && glm::dot(n, v) < 0.0 ? -n : n;
 }
 
 }  // namespace

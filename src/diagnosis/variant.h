@@ -7,7 +7,9 @@
 // the reference's own samples (the same sample pattern, hits, points and normals, taken
 // once per VariantRenderer with probe_samples) with a plain scalar light loop written
 // here, never in the renderer's hot path; with no switch on it gives the reference's
-// terms to rounding (a test holds it to 1e-12). Image transforms apply last.
+// terms to rounding (a test holds it to 1e-12). That loop follows the scene's
+// conventions too (scene/conventions.h), composed with the plan's switches, as the
+// renderer does. Image transforms apply last.
 // Deterministic: one thread, a fixed order. Throws InputError for conflicting mistakes.
 
 #include "diagnosis/catalogue.h"

@@ -88,6 +88,7 @@ void shade_batch(const Prepared& prep, const Ray* rays, const SampleHit* hits,
   shading.shininess = mat.shininess;
   shading.effects = light_effects(F);
   shading.lights_needed = (F & (k_diffuse | k_specular)) != 0;
+  shading.rules = prep.rules;
   BatchShadows shadows{prep, obj, rays, hits, batch, n, shadow_rays};
   if constexpr ((F & k_shadows) != 0) {
     shading.occluded = &batch_occluded;

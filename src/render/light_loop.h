@@ -8,6 +8,13 @@
 //   spot_factor(cos_theta, cos_cutoff, exponent, lit)   spot_factor in the lit lanes
 //   highlight_power(c, shininess, lit)                  highlight_power in the lit lanes
 // (the out-of-line functions of shading/ads.cpp, or their lane forms).
+// The scene's conventions (scene/conventions.h) are LightRules, set once per render: the
+// gate and the N·L weight of the highlight are the loop's, the normal (one-sided: never
+// turned to the viewer) and the highlight's view vector (viewer at infinity: the
+// camera's backward axis) its callers'. Each function comes in two forms: Rules = false
+// reads no rule and is the default model's operations alone, what every scene without
+// conventions runs; Rules = true follows `rules`. They are always inlined, so that each
+// loop compiles as one piece whatever its callers' size.
 // Internal linkage, as ads_lanes.h. Internal to src/render.
 
 #include "core/vec.h"
@@ -37,11 +44,23 @@ struct LightEffects {
   bool diffuse = false, specular = false, attenuation = false, spot = false, blinn = false;
 };
 
+// The scene's conventions, once per render (render/prepare.cpp).
+struct LightRules {
+  bool gated = true;                // specular only where N·L > 0; false: "specular-not-gated"
+  bool times_n_dot_l = false;       // specular × max(N·L, 0): "specular-times-ndotl"
+  bool one_sided = false;           // the callers': normals never turned to the viewer
+  bool viewer_at_infinity = false;  // the callers': the highlight's V is the camera's backward axis
+  // Some rule differs from the model's: the kernels take their Rules = true forms (one
+  // flag, so that the default form costs one test per call).
+  bool any = false;
+};
+
 namespace {
 namespace light_loop {
 
-// One light seen from the lanes' points; lit: n · l > 0 (and, after light_factor, a
-// spot factor above 0; after the caller's shadow test, not blocked).
+// One light seen from the lanes' points; lit: the light reaches them and n · l > 0 (not
+// asked under ungated rules: then the diffuse term asks it itself), and, after
+// light_factor, a spot factor above 0; after the caller's shadow test, not blocked.
 template <class L>
 struct LightSight {
   V3<typename L::D> l;  // unit, towards the light
@@ -49,9 +68,11 @@ struct LightSight {
   typename L::M lit;
 };
 
-template <class L>
-inline LightSight<L> light_sight(const ShadingLight& light, const V3<typename L::D>& p,
-                                 const V3<typename L::D>& n) {
+template <class L, bool Rules>
+__attribute__((always_inline)) inline LightSight<L> light_sight(const LightRules& rules,
+                                                                const ShadingLight& light,
+                                                                const V3<typename L::D>& p,
+                                                                const V3<typename L::D>& n) {
   using D = typename L::D;
   V3<D> l{D{} + light.to_light.x, D{} + light.to_light.y, D{} + light.to_light.z};
   D distance = D{} + INFINITY;
@@ -63,14 +84,16 @@ inline LightSight<L> light_sight(const ShadingLight& light, const V3<typename L:
     l = {to_light.x / distance, to_light.y / distance, to_light.z / distance};
   }
   const D n_dot_l = dot(n, l);
-  return {l, distance, n_dot_l, L::both(lit, L::mask(n_dot_l > 0.0))};
+  const bool gated = !Rules || rules.gated;
+  return {l, distance, n_dot_l, gated ? L::both(lit, L::mask(n_dot_l > 0.0)) : lit};
 }
 
 // f = attenuation · spot where the light reaches; lanes whose spot factor is 0 leave
 // sight.lit.
 template <class L>
-inline typename L::D light_factor(const LightEffects& effects, const ShadingLight& light,
-                                  LightSight<L>& sight) {
+__attribute__((always_inline)) inline typename L::D light_factor(const LightEffects& effects,
+                                                                 const ShadingLight& light,
+                                                                 LightSight<L>& sight) {
   using D = typename L::D;
   D factor = D{} + 1.0;
   if (!L::any(sight.lit)) return factor;
@@ -87,23 +110,30 @@ inline typename L::D light_factor(const LightEffects& effects, const ShadingLigh
 }
 
 // The terms of one light in the lanes it reaches, added into diffuse and specular.
-template <class L>
-inline void add_light(const LightEffects& effects, double shininess, const ShadingLight& light,
-                      const LightSight<L>& sight, typename L::D factor,
-                      const V3<typename L::D>& n, const V3<typename L::D>& v,
-                      V3<typename L::D>& diffuse, V3<typename L::D>& specular) {
+// v is the view vector of the highlight (the caller's: towards the eye, or the camera's
+// backward axis for a viewer at infinity).
+template <class L, bool Rules>
+__attribute__((always_inline)) inline void add_light(const LightEffects& effects, const LightRules& rules,
+                                                     double shininess, const ShadingLight& light,
+                                                     const LightSight<L>& sight, typename L::D factor,
+                                                     const V3<typename L::D>& n, const V3<typename L::D>& v,
+                                                     V3<typename L::D>& diffuse, V3<typename L::D>& specular) {
   using D = typename L::D;
   const typename L::M lit = sight.lit;
   if (!L::any(lit)) return;
   if (effects.diffuse) {
+    const bool gated = !Rules || rules.gated;
+    const typename L::M on = gated ? lit : L::both(lit, L::mask(sight.n_dot_l > 0.0));
     const D k = factor * sight.n_dot_l;
-    diffuse.x = L::select(lit, diffuse.x + k * light.diffuse.x, diffuse.x);
-    diffuse.y = L::select(lit, diffuse.y + k * light.diffuse.y, diffuse.y);
-    diffuse.z = L::select(lit, diffuse.z + k * light.diffuse.z, diffuse.z);
+    diffuse.x = L::select(on, diffuse.x + k * light.diffuse.x, diffuse.x);
+    diffuse.y = L::select(on, diffuse.y + k * light.diffuse.y, diffuse.y);
+    diffuse.z = L::select(on, diffuse.z + k * light.diffuse.z, diffuse.z);
   }
   if (effects.specular) {
     const D c = highlight_cosine_on<L>(effects.blinn, n, sight.l, v);
-    const D k = factor * L::highlight_power(c, shininess, lit);
+    D k = factor * L::highlight_power(c, shininess, lit);
+    if (Rules && rules.times_n_dot_l)  // × max(N·L, 0) (under gated rules the lit lanes have N·L > 0)
+      k = k * L::select(L::mask(sight.n_dot_l > 0.0), sight.n_dot_l, D{} + 0.0);
     specular.x = L::select(lit, specular.x + k * light.specular.x, specular.x);
     specular.y = L::select(lit, specular.y + k * light.specular.y, specular.y);
     specular.z = L::select(lit, specular.z + k * light.specular.z, specular.z);

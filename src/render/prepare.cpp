@@ -84,6 +84,14 @@ Prepared prepare(const Scene& scene, const TunedRenderOptions& options) {
   if (!prep.packet) prep.packet = &intersect_torus_near_packet;
   prep.occludes_packet = torus_occludes_packet_function(options.packet_variant);
   if (!prep.occludes_packet) prep.occludes_packet = &torus_occludes_packet;
+  const Conventions& conventions = scene.conventions;
+  prep.rules.gated = !conventions.specular_not_gated;
+  prep.rules.times_n_dot_l = conventions.specular_times_ndotl;
+  prep.rules.one_sided = conventions.one_sided;
+  prep.rules.viewer_at_infinity = conventions.viewer_at_infinity;
+  prep.rules.any = conventions.specular_not_gated || conventions.specular_times_ndotl || conventions.one_sided ||
+                   conventions.viewer_at_infinity;
+  prep.backward = -prep.camera.forward;
 
   for (const TorusObject& obj : scene.objects) {
     PreparedObject p;
@@ -112,7 +120,7 @@ Prepared prepare(const Scene& scene, const TunedRenderOptions& options) {
   for (const Material& m : scene.materials) {
     PreparedMaterial p;
     p.ambient = mul(ambient_light, m.ambient);
-    p.shininess = m.shininess;
+    p.shininess = model_shininess(scene, m);
     for (const Light& light : scene.lights) p.lights.push_back(shading_light(light, m));
     prep.materials.push_back(std::move(p));
   }

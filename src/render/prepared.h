@@ -46,7 +46,7 @@ struct PreparedObject {
 struct PreparedMaterial {
   Rgb ambient{0.0};                  // (global_ambient + Σ La) ⊙ Ka
   std::vector<ShadingLight> lights;  // the scene's lights with these colours multiplied in
-  double shininess = 0.0;
+  double shininess = 0.0;            // model_shininess: the exponent the model uses
 };
 
 struct Prepared {
@@ -69,6 +69,10 @@ struct Prepared {
   bool coverage_only = false;
   std::vector<float> coverage_pixels;  // film.h's coverage_pixels, when coverage_only
   bool lane_shading = true;
+  // The scene's conventions (scene/conventions.h), the light loop's and its callers'
+  // rules; the Blinn–Phong exponent ×3 is in PreparedMaterial::shininess.
+  LightRules rules;
+  Vec3 backward{0.0};  // −camera.forward: a viewer at infinity's V
 };
 
 Prepared prepare(const Scene& scene, const TunedRenderOptions& options);

@@ -9,6 +9,9 @@
 // operations lane by lane. Tiles no object can reach are not traced.
 // The kernel is specialised for the scene's effect set, so a term, attenuation, spot
 // cone or shadow ray the scene does not use costs nothing (docs/model.md, "Effects").
+// A scene's conventions (scene/conventions.h) are its model: the same kernels follow
+// them with per-render switches (the light loop's gate and weight, the normal's face
+// flip, the highlight's view vector, the Blinn–Phong exponent), shadows included.
 // render() throws InputError only for scenes that bypassed validation.
 
 #include "geometry/torus.h"
@@ -73,7 +76,7 @@ struct SampleProbe {
   int object = -1;       // index into Scene::objects
   double t = 0.0;        // world distance along the unit camera ray
   Vec3 point{0.0};       // world hit point
-  Vec3 normal{0.0};      // world normal, facing the viewer
+  Vec3 normal{0.0};      // world shading normal: facing the viewer, unless the scene is one-sided
   Vec3 outward_normal{0.0};  // the same normal before it was turned to face the viewer
   int triangle = -1;         // a mesh hit: its triangle, and the barycentrics of its
   double barycentric[3] = {0.0, 0.0, 0.0};  // vertices 0, 1, 2 (geometry/mesh_accel.h)

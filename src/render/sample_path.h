@@ -60,7 +60,7 @@ inline unsigned kernel_flags(const Effects& e, HighlightModel highlight) {
 
 struct ShadedSample {
   AdsTerms terms;
-  Vec3 normal{0.0};  // world, facing the viewer
+  Vec3 normal{0.0};  // world, the shading normal (facing the viewer unless one-sided)
   double depth = 0.0;
 };
 
@@ -95,35 +95,60 @@ constexpr LightEffects light_effects(unsigned flags) {
   return e;
 }
 
-// The light loop of the model (light_loop.h) at one point p with facing normal n, seen
-// from direction v; adds into terms.diffuse and terms.specular.
-// L: the double lane (ScalarShadingLane), or Precision::float32's (float_lane.h).
-template <unsigned F, class L = light_loop::ScalarShadingLane>
-void add_lights(const Prepared& prep, const PreparedMaterial& mat, const Vec3& p, const Vec3& n,
-                const Vec3& v, double offset, AdsTerms& terms, std::int64_t& shadow_rays) {
+// The light loop of the model (light_loop.h) at one point p with shading normal n (facing
+// the viewer unless the scene is one-sided), seen from direction v (the highlight's
+// view vector is the camera's backward axis instead for a viewer at infinity); adds into
+// terms.diffuse and terms.specular.
+// L: the double lane (ScalarShadingLane), or Precision::float32's (float_lane.h); Rules:
+// whether the scene's conventions are followed (light_loop.h).
+template <unsigned F, class L, bool Rules>
+void add_lights_as(const Prepared& prep, const PreparedMaterial& mat, const Vec3& p, const Vec3& n, const Vec3& v,
+                   double offset, AdsTerms& terms, std::int64_t& shadow_rays) {
   using namespace light_loop;
   using D = typename L::D;
   constexpr LightEffects effects = light_effects(F);
   const auto in = [](const Vec3& a) { return V3<D>{D(a.x), D(a.y), D(a.z)}; };
   const auto out = [](const V3<D>& a) { return Vec3(double(a.x), double(a.y), double(a.z)); };
-  const V3<D> p3 = in(p), n3 = in(n), v3_eye = in(v);
+  const V3<D> p3 = in(p), n3 = in(n);
+  const V3<D> v3_highlight = in(Rules && prep.rules.viewer_at_infinity ? prep.backward : v);
   V3<D> diffuse = in(terms.diffuse), specular = in(terms.specular);
   for (const ShadingLight& light : mat.lights) {
-    LightSight<L> sight = light_sight<L>(light, p3, n3);
+    LightSight<L> sight = light_sight<L, Rules>(prep.rules, light, p3, n3);
     const D factor = light_factor<L>(effects, light, sight);
     if constexpr ((F & k_shadows) != 0) {
       if (sight.lit &&
           occluded(prep, p, n, out(sight.l), double(sight.distance), offset, shadow_rays))
         continue;
     }
-    add_light<L>(effects, mat.shininess, light, sight, factor, n3, v3_eye, diffuse, specular);
+    add_light<L, Rules>(effects, prep.rules, mat.shininess, light, sight, factor, n3, v3_highlight, diffuse,
+                        specular);
   }
   terms.diffuse = out(diffuse);
   terms.specular = out(specular);
 }
 
+// The form that follows the scene's conventions, out of line, so that the default form
+// is compiled into its caller as it was before there were conventions; one per effect
+// set without the ambient bit, which the loop does not read.
+template <unsigned F, class L>
+[[gnu::noinline]] void add_lights_by_rules(const Prepared& prep, const PreparedMaterial& mat, const Vec3& p,
+                                           const Vec3& n, const Vec3& v, double offset, AdsTerms& terms,
+                                           std::int64_t& shadow_rays) {
+  add_lights_as<F, L, true>(prep, mat, p, n, v, offset, terms, shadow_rays);
+}
+
+template <unsigned F, class L = light_loop::ScalarShadingLane>
+void add_lights(const Prepared& prep, const PreparedMaterial& mat, const Vec3& p, const Vec3& n,
+                const Vec3& v, double offset, AdsTerms& terms, std::int64_t& shadow_rays) {
+  if (prep.rules.any)
+    add_lights_by_rules<F & ~k_ambient, L>(prep, mat, p, n, v, offset, terms, shadow_rays);
+  else
+    add_lights_as<F, L, false>(prep, mat, p, n, v, offset, terms, shadow_rays);
+}
+
 // Gouraud shading of a mesh hit: the light loop at the triangle's three vertices (each
-// with its own vertex normal, facing the eye), interpolated with the hit's barycentrics.
+// with its own vertex normal, facing the eye unless one-sided), interpolated with the
+// hit's barycentrics.
 template <unsigned F>
 void add_lights_gouraud(const Prepared& prep, const PreparedObject& obj,
                         const PreparedMaterial& mat, const Ray& ray, const MeshHit& hit,
@@ -135,7 +160,7 @@ void add_lights_gouraud(const Prepared& prep, const PreparedObject& obj,
     const Vec3 p = obj.world_from_object.apply_point(mesh.positions[tri[k]]);
     Vec3 n = glm::normalize(obj.world_from_object.apply_normal(mesh.normals[tri[k]]));
     const Vec3 v = glm::normalize(ray.origin - p);
-    if (glm::dot(n, v) < 0.0) n = -n;
+    if (glm::dot(n, v) < 0.0 && !prep.rules.one_sided) n = -n;
     AdsTerms at_vertex;
     add_lights<F>(prep, mat, p, n, v, offset, at_vertex, shadow_rays);
     terms.diffuse += weight[k] * at_vertex.diffuse;
@@ -154,12 +179,13 @@ void shade_sample(const Prepared& prep, const Ray& ray, const SampleHit& hit, Sh
   out.depth = prep.camera.depth_of(ray.at(hit.t));
   if (!needs_lights && !prep.extra_channels) return;
 
-  // The full interaction: object-space normal, to world, then facing the viewer.
+  // The full interaction: object-space normal, to world, then facing the viewer (unless
+  // the scene is one-sided).
   const Vec3 n_object = obj.mesh ? obj.mesh->shading_normal(hit.mesh_hit)
                                  : torus_normal(obj.torus, hit.p_object);
   Vec3 n = glm::normalize(obj.world_from_object.apply_normal(n_object));
   const Vec3 v = -ray.dir;
-  if (glm::dot(n, v) < 0.0) n = -n;
+  if (glm::dot(n, v) < 0.0 && !prep.rules.one_sided) n = -n;
   out.normal = n;
   if constexpr (!needs_lights) return;
 

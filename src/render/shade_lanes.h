@@ -23,7 +23,7 @@ constexpr int shade_lanes_count = 8;
 // shared with others.
 struct LaneShadowRays {
   double p[3][shade_lanes_count];      // world hit point
-  double n[3][shade_lanes_count];      // facing normal
+  double n[3][shade_lanes_count];      // shading normal
   double l[3][shade_lanes_count];      // unit direction to the light
   double distance[shade_lanes_count];  // to the light; infinity for a directional light
 };
@@ -33,12 +33,15 @@ struct LaneShading {
   // Transform::matrix() of object_from_world, 16 doubles column by column (glm's
   // layout); its transpose turns object normals to world.
   const double* object_from_world = nullptr;
-  Vec3 eye{0.0}, forward{0.0};          // the camera, for depth
+  Vec3 eye{0.0}, forward{0.0};          // the camera, for depth (and −forward, a viewer at infinity's V)
   const ShadingLight* lights = nullptr;
   int light_count = 0;
   double shininess = 0.0;
   LightEffects effects;
   bool lights_needed = false;  // diffuse or specular
+  // The scene's conventions (the highlight's view vector of a viewer at infinity is
+  // −forward); the lanes take their Rules = true forms only when some rule is set.
+  LightRules rules;
   // Shadows (null: none). Asked once per light with the lanes it reaches (bit i: lane i
   // has n · l > 0 and a spot factor above 0) and their shadow rays; returns the lanes
   // among them where the light is blocked.
@@ -53,7 +56,7 @@ struct LaneHits {
 };
 
 struct LaneShaded {
-  double normal[3][shade_lanes_count];  // world, facing the viewer
+  double normal[3][shade_lanes_count];  // world, the shading normal (facing the viewer unless one-sided)
   double depth[shade_lanes_count];
   double diffuse[3][shade_lanes_count];
   double specular[3][shade_lanes_count];

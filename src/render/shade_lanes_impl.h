@@ -106,7 +106,7 @@ using LightSight = light_loop::LightSight<VectorLane>;
 
 // The hit point and facing normal of simd_width lanes (surface_vector).
 struct Surface {
-  V3 p, n, v;  // world point, facing normal, towards the eye
+  V3 p, n, v;  // world point, shading normal, towards the eye
 };
 
 // The shadow rays of lanes first … first + simd_width − 1 into rays.
@@ -124,8 +124,9 @@ ADSX_SIMD_INLINE void put_shadow_rays(const Surface& at, const LightSight& sight
   store(rays.distance + first, sight.distance);
 }
 
-// The hit point and the facing normal of the lanes k … k + simd_width − 1; stores
-// their depth and normal.
+// The hit point and the shading normal (facing the viewer unless one-sided) of the
+// lanes k … k + simd_width − 1; stores their depth and normal.
+template <bool Rules>
 ADSX_SIMD_INLINE Surface surface_vector(const LaneShading& s, const LaneHits& hits,
                                         LaneShaded& out, int k) {
   const V3 dir{load(hits.dir[0] + k), load(hits.dir[1] + k), load(hits.dir[2] + k)};
@@ -137,8 +138,10 @@ ADSX_SIMD_INLINE Surface surface_vector(const LaneShading& s, const LaneHits& hi
   const V3 p_object{load(hits.p_object[0] + k), load(hits.p_object[1] + k), load(hits.p_object[2] + k)};
   V3 n = world_normal(s.object_from_world, torus_normal_lanes(s.torus, p_object));
   const V3 v{-dir.x, -dir.y, -dir.z};
-  const vmask away = (vmask)(dot(n, v) < 0.0);
-  n = {select(away, -n.x, n.x), select(away, -n.y, n.y), select(away, -n.z, n.z)};
+  if (!Rules || !s.rules.one_sided) {
+    const vmask away = (vmask)(dot(n, v) < 0.0);
+    n = {select(away, -n.x, n.x), select(away, -n.y, n.y), select(away, -n.z, n.z)};
+  }
   store(out.normal[0] + k, n.x);
   store(out.normal[1] + k, n.y);
   store(out.normal[2] + k, n.z);
@@ -171,34 +174,54 @@ ADSX_SIMD_INLINE void cast_shadow_rays(const LaneShading& s, const Surface (&at)
       if (blocked & (1u << (h * simd_width + i))) sight[h].lit[i] = 0;
 }
 
-}  // namespace
-
-void shade_lanes(const LaneShading& s, const LaneHits& hits, LaneShaded& out) {
+// shade_lanes in its two forms (light_loop.h): Rules = false for a scene without
+// conventions, reading none of them.
+template <bool Rules>
+ADSX_SIMD_INLINE void shade_lanes_as(const LaneShading& s, const LaneHits& hits, LaneShaded& out) {
   // Each step for every vector before the next (the surfaces, then per light the
   // directions, then the terms): the steps' chains of dependent square roots and
   // divisions are short enough for the core to run the vectors' side by side, where one
   // vector's whole shading would fill its window.
   constexpr int parts = shade_lanes_count / simd_width;
   Surface at[parts];
-  for (int h = 0; h < parts; ++h) at[h] = surface_vector(s, hits, out, h * simd_width);
+  for (int h = 0; h < parts; ++h) at[h] = surface_vector<Rules>(s, hits, out, h * simd_width);
   const V3 zero{vdouble{} + 0.0, vdouble{} + 0.0, vdouble{} + 0.0};
   V3 diffuse[parts], specular[parts];
   for (int h = 0; h < parts; ++h) diffuse[h] = specular[h] = zero;
+  // The highlight's view vector of a viewer at infinity: the camera's backward axis.
+  const bool at_infinity = Rules && s.rules.viewer_at_infinity;
+  const V3 backward{vdouble{} - s.forward.x, vdouble{} - s.forward.y, vdouble{} - s.forward.z};
   if (s.lights_needed)
     for (int i = 0; i < s.light_count; ++i) {
       using namespace light_loop;
       const ShadingLight& light = s.lights[i];
       LightSight sight[parts];
-      for (int h = 0; h < parts; ++h) sight[h] = light_sight<VectorLane>(light, at[h].p, at[h].n);
+      for (int h = 0; h < parts; ++h)
+        sight[h] = light_sight<VectorLane, Rules>(s.rules, light, at[h].p, at[h].n);
       // Every lane's factor first: with shadows, one light's shadow rays go out together.
       vdouble factor[parts];
       for (int h = 0; h < parts; ++h) factor[h] = light_factor(s.effects, light, sight[h]);
       if (s.occluded) cast_shadow_rays(s, at, sight);
       for (int h = 0; h < parts; ++h)
-        add_light(s.effects, s.shininess, light, sight[h], factor[h], at[h].n, at[h].v,
-                  diffuse[h], specular[h]);
+        add_light<VectorLane, Rules>(s.effects, s.rules, s.shininess, light, sight[h], factor[h], at[h].n,
+                                     at_infinity ? backward : at[h].v, diffuse[h], specular[h]);
     }
   for (int h = 0; h < parts; ++h) store_terms(diffuse[h], specular[h], out, h * simd_width);
+}
+
+// The form that follows the scene's conventions, out of line: shade_lanes compiles the
+// default form as it did before there were conventions.
+[[gnu::noinline]] void shade_lanes_by_rules(const LaneShading& s, const LaneHits& hits, LaneShaded& out) {
+  shade_lanes_as<true>(s, hits, out);
+}
+
+}  // namespace
+
+void shade_lanes(const LaneShading& s, const LaneHits& hits, LaneShaded& out) {
+  if (s.rules.any)
+    shade_lanes_by_rules(s, hits, out);
+  else
+    shade_lanes_as<false>(s, hits, out);
 }
 
 }  // namespace adsx::ADSX_LANES_NAMESPACE

@@ -362,6 +362,7 @@ void read_scene(const json& root, Scene& scene, Problems& p) {
     });
   }
   if (const json* v = top.optional("effects")) scene.effects_requested = read_effects(*v, top.at("effects"), p);
+  if (const json* v = top.optional("conventions")) read_conventions(*v, top.at("conventions"), p, scene.conventions);
   top.report_unknown_keys();
 }
 

@@ -7,6 +7,7 @@
 
 #include "core/transform.h"
 #include "core/vec.h"
+#include "scene/conventions.h"
 
 #include <optional>
 #include <string>
@@ -137,7 +138,14 @@ struct Scene {
   // shadows).
   std::optional<std::vector<std::string>> effects_requested;
   Effects effects;  // derived: see derive_effects
+  // The catalogue entries the scene adopts as its model (scene/conventions.h; the
+  // "conventions" key); none: docs/model.md's model.
+  Conventions conventions;
 };
+
+// The exponent the model raises a material's highlight to: its shininess, times 3 for a
+// Blinn–Phong scene that adopts "blinn-exponent-times-3" (scene/conventions.h).
+double model_shininess(const Scene& scene, const Material& material);
 
 // The effect set of a scene: content first (docs/model.md), then the "effects" list
 // narrows the three terms and switches shadows on.

@@ -73,6 +73,8 @@ std::string write_scene_json(const Scene& scene) {
   j["shading"] = {{"specular", scene.specular_model == SpecularModel::phong ? "phong" : "blinn-phong"},
                   {"interpolation", scene.interpolation == Interpolation::gouraud ? "gouraud" : "per-pixel"}};
   if (scene.effects_requested) j["effects"] = *scene.effects_requested;
+  // The entries themselves, never a profile's name: a renderer need not know the profiles.
+  if (scene.conventions.any()) j["conventions"] = scene.conventions.ids();
   return j.dump(2) + "\n";
 }
 

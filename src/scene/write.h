@@ -8,6 +8,8 @@
 //   the same render, bit for bit).
 // - Materials are written by name under "materials", classic ones with their values.
 // - The world_from_object matrices and the effect set are derived again on reading.
+// - "conventions" is written only when the scene adopts some, as the list of catalogue
+//   ids (a profile's name expanded), so that a renderer need not know the profiles.
 
 #include "scene/scene.h"
 

@@ -166,6 +166,11 @@ set_tests_properties(cli.accuracy_unseen_scene PROPERTIES LABELS "integration;cl
 # Suite files follow the current folder; golden commands write only in theirs.
 add_test(NAME cli.suite_folders COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/suite_folders.sh ${adsx} ${src})
 set_tests_properties(cli.suite_folders PROPERTIES LABELS "integration;cli;golden" TIMEOUT 300)
+# adsx init --conventions: a project whose scenes adopt a course's conventions passes its
+# own suite (the book's shader step skips, 77, without OpenGL).
+add_test(NAME cli.init_conventions COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/init_conventions.sh ${adsx} ${src})
+set_tests_properties(cli.init_conventions PROPERTIES LABELS "integration;cli;conventions" TIMEOUT 300
+                     SKIP_RETURN_CODE 77)
 # cmake --install and the Debian package work without the build tree (docs/install.md).
 add_test(NAME package.install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(package.install PROPERTIES LABELS "integration;package" TIMEOUT 600 RESOURCE_LOCK build_tree)

@@ -343,8 +343,10 @@ void draw_fixed(const Job& job, const UploadedMesh& mesh, const Framebuffer& fb,
   gl.ShadeModel(GL_SMOOTH);
   gl.Enable(GL_LIGHTING);
   gl.Enable(GL_NORMALIZE);
-  gl.LightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);  // V towards the eye, not (0, 0, 1)
-  gl.LightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);     // adsx's normals already face the eye
+  // V towards the eye, not (0, 0, 1), unless the scene adopts the viewer at infinity.
+  gl.LightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, job.local_viewer ? GL_TRUE : GL_FALSE);
+  // adsx's normals already face the eye, or are the outward ones of a one-sided scene.
+  gl.LightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
   gl.LightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
   const float identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
   gl.MatrixMode(GL_MODELVIEW);

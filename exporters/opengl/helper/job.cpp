@@ -172,6 +172,7 @@ Job read_job(const std::string& path) {
       throw JobError(path + ": /fixed_function: one entry per output");
     for (const FixedTerm& t : job.fixed_terms)
       if (t.materials.size() != job.objects.size()) throw JobError(path + ": /fixed_function: one material per object");
+    job.local_viewer = j.value("local_viewer", true);
   } else {
     job.vertex_path = beside(path, r.text(j, "vertex_shader", ""));
     job.fragment_path = beside(path, r.text(j, "fragment_shader", ""));

@@ -72,6 +72,9 @@ struct Job {
   std::string vertex_path, fragment_path;  // for messages
   std::vector<DrawObject> objects;
   std::vector<FixedTerm> fixed_terms;  // fixed-function: one per output
+  // Fixed function: GL_LIGHT_MODEL_LOCAL_VIEWER (false: GL's initial state, the viewer
+  // at infinity: the scene's convention "viewer-at-infinity").
+  bool local_viewer = true;
 };
 
 // Triangles of one OBJ group, expanded (three vertices each).

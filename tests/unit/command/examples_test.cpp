@@ -6,13 +6,16 @@
 #include "common/scratch.h"
 #include "compare/compare.h"
 #include "compare/report.h"
+#include "diagnosis/diagnose.h"
 #include "render/renderer.h"
 #include "scene/load.h"
 #include "suite/diagnose.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 namespace adsx {
@@ -251,6 +254,133 @@ TEST(TextbookShaders, ScenesBeyondTheConventionAreNotExpressible) {
   const TermSupport two = b->expressibility(load_scene(source + "/golden/scenes/two-lights-coloured.json"));
   EXPECT_NE(two[C::specular].reason.find("2 lights"), std::string::npos) << two[C::specular].reason;
   EXPECT_TRUE(b->expressibility(load_scene(source + "/golden/scenes/phong-positional.json")).absent().empty());
+}
+
+
+// ---- The textbook's chapter-7 shaders as printed (examples/shaders/chapter7) ---------
+
+// Every golden scene lit per pixel, with `conventions` (none: adsx's default), each
+// with the chapter-7 shader of its highlight form, rendered by the opengl backend in
+// one batch per shader and compared as the suite does; the failing ones diagnosed.
+struct BookRun {
+  std::string scene;
+  Judged judged;
+  TermSupport terms;
+  std::string diagnosis;  // the line, for a failing comparison
+  std::vector<std::string> named;
+};
+
+std::vector<BookRun> run_book_shaders(const std::vector<std::string>& scene_names, const char* conventions,
+                                      const std::string& phong = "chapter7/phong.json",
+                                      const std::string& blinn = "chapter7/blinn-phong.json") {
+  std::vector<BookRun> out;
+  for (const std::string& file : {phong, blinn}) {
+    std::vector<Scene> scenes;
+    for (const std::string& name : scene_names) {
+      Scene scene = load_scene(source + "/golden/scenes/" + name + ".json");
+      const bool blinn_scene = scene.specular_model == SpecularModel::blinn_phong;
+      if (scene.interpolation == Interpolation::gouraud || blinn_scene != (file == blinn)) continue;
+      if (conventions) {
+        strict::Problems p;
+        read_conventions(nlohmann::json(conventions), "", p, scene.conventions);
+      }
+      scenes.push_back(scene);
+    }
+    if (scenes.empty()) continue;
+    const std::unique_ptr<Backend> b = create_backend(source + "/examples/shaders/" + file);
+    const std::vector<BackendRun> runs = b->render(scenes, adsx::testing::fresh_dir("book-" + b->name()));
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+      EXPECT_EQ(runs[i].outcome, RunOutcome::ok) << scenes[i].name << ": " << runs[i].message;
+      if (runs[i].outcome != RunOutcome::ok) continue;
+      const Scene compared = b->reference_scene(scenes[i]);
+      const Image reference = render(compared);
+      CompareOptions o;
+      o.components.clear();
+      for (Component c : all_components())
+        if (runs[i].terms.renders(c)) o.components.push_back(c);
+      BookRun r;
+      r.scene = scenes[i].name;
+      r.terms = runs[i].terms;
+      r.judged.result = compare_images(reference, runs[i].image, float_set(), o);
+      r.judged.table = format_table(record_of(r.scene, b->name(), r.judged.result));
+      if (r.judged.result.verdict == Verdict::fail) {
+        DiagnoseOptions d;
+        d.components = o.components;
+        const Diagnosis diagnosis = diagnose(compared, reference, runs[i].image, float_set(), d);
+        r.diagnosis = diagnosis.line;
+        if (diagnosis.outcome == DiagnosisOutcome::named) r.named = diagnosis.ranked.front().mistakes;
+      }
+      out.push_back(std::move(r));
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> golden_scene_names() {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(source + "/golden/scenes"))
+    if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// The acceptance of docs/model.md's "textbook" profile: the book's printed equations
+// pass under it on every golden scene lit per pixel, on every term the textbook's
+// shader convention can express there (one positional light without attenuation).
+TEST(BookShaders, PassUnderTheTextbookProfile) {
+  ADSX_NEED_GL();
+  const std::vector<BookRun> runs = run_book_shaders(golden_scene_names(), "textbook");
+  int lit = 0;
+  for (const BookRun& r : runs) {
+    EXPECT_NE(r.judged.result.verdict, Verdict::fail) << r.scene << ": " << r.diagnosis << "\n" << r.judged.table;
+    lit += r.terms.renders(C::specular);
+  }
+  EXPECT_GE(runs.size(), 25u);
+  EXPECT_GE(lit, 14) << "scenes whose highlight the book's shaders draw";
+}
+
+// Under adsx's default conventions the same shaders fail where a light is behind the
+// surface, the camera sees back faces, or the highlight is Blinn–Phong; the diagnosis
+// names the book's choices, each as a convention of the textbook profile.
+TEST(BookShaders, FailTheDefaultConventionsAndTheDiagnosisSaysTheyAreConventions) {
+  ADSX_NEED_GL();
+  const std::vector<std::string> scenes = {"backlit", "diagnostic-backlit-grazing", "diagnostic-inside-tube",
+                                           "camera-inside-tube", "blinn-phong", "diagnostic-rotated-camera"};
+  const std::vector<BookRun> runs = run_book_shaders(scenes, nullptr);
+  ASSERT_EQ(runs.size(), scenes.size());
+  for (const BookRun& r : runs) {
+    EXPECT_EQ(r.judged.result.verdict, Verdict::fail) << r.scene << "\n" << r.judged.table;
+    if (r.scene == "camera-inside-tube") {
+      // The light is inside the tube too, behind every outward normal: no diffuse, and
+      // the ungated highlight of −N is the gated one of N (R = 2(N·L)N − L is the same).
+      // The book's image is exactly "no diffuse term", the simpler explanation, named.
+      EXPECT_NE(r.diagnosis.find("diagnosis: likely \"diffuse term ×0.00\""), std::string::npos) << r.diagnosis;
+      continue;
+    }
+    ASSERT_FALSE(r.named.empty()) << r.scene << ": " << r.diagnosis;
+    for (const std::string& id : r.named) {
+      const ConventionProfile& textbook = convention_profiles().front();
+      EXPECT_NE(std::find_if(textbook.ids.begin(), textbook.ids.end(), [&](const char* x) { return id == x; }),
+                textbook.ids.end())
+          << r.scene << ": " << r.diagnosis;
+    }
+    // ("… of the "textbook" profile", or of both profiles for the one-sided normal alone.)
+    EXPECT_NE(r.diagnosis.find(" of the \"textbook\""), std::string::npos) << r.diagnosis;
+    EXPECT_NE(r.diagnosis.find("with \"conventions\": \"textbook\""), std::string::npos) << r.diagnosis;
+  }
+}
+
+// The negative control: the book's Phong shader with one more mistake (N·L < 0 not
+// clamped in the diffuse term) fails under the textbook profile too, and is named.
+TEST(BookShaders, OneMoreMistakeFailsUnderTheTextbookProfile) {
+  ADSX_NEED_GL();
+  const std::vector<BookRun> runs = run_book_shaders({"backlit", "diagnostic-backlit-grazing"}, "textbook",
+                                                     "chapter7/mistakes/diffuse-not-clamped.json");
+  ASSERT_EQ(runs.size(), 2u);
+  for (const BookRun& r : runs) {
+    EXPECT_EQ(r.judged.result.verdict, Verdict::fail) << r.scene << "\n" << r.judged.table;
+    EXPECT_EQ(r.named, std::vector<std::string>{"diffuse-not-clamped"}) << r.scene << ": " << r.diagnosis;
+  }
 }
 
 }  // namespace

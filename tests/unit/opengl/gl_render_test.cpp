@@ -7,6 +7,7 @@
 #include "gl_test_util.h"
 #include "common/scratch.h"
 #include "render/renderer.h"
+#include "scene/load.h"
 
 #include <gtest/gtest.h>
 
@@ -96,6 +97,50 @@ TEST(GlRender, TheControlSceneConformsPerPixelGouraudAndFixedFunction) {
   four.image.samples_per_pixel = 9;
   four.image.sample_pattern = SamplePattern::grid_centre;
   expect_conforms(four, "opengl", "grid+centre");
+}
+
+Scene adopting(Scene scene, const nlohmann::json& conventions) {
+  strict::Problems p;
+  read_conventions(conventions, "", p, scene.conventions);
+  EXPECT_TRUE(p.empty()) << conventions.dump();
+  return scene;
+}
+
+Scene golden(const std::string& name) { return load_scene(ADSX_SOURCE_DIR "/golden/scenes/" + name + ".json"); }
+
+// A scene's conventions (docs/model.md, "Conventions") are drawn by adsx's GLSL (each a
+// #define) and, those of GL's initial state, by the fixed-function pipeline; both agree
+// with the reference under the same tolerance as the default model. The scenes where
+// they show: a light behind the torus, the camera inside the tube, a wide view.
+TEST(GlRender, TheScenesConventionsAreDrawn) {
+  ADSX_NEED_GL();
+  const Scene phong = gltest::scene(control_json()), blinn = gltest::scene(control_json(R"({ "specular": "blinn-phong" })"));
+  const Scene classic = gltest::scene(control_json(R"({ "specular": "blinn-phong", "interpolation": "gouraud" })"));
+  for (const nlohmann::json& c : {nlohmann::json("textbook"), nlohmann::json("gl-fixed-function"),
+                                  nlohmann::json("specular-times-ndotl")}) {
+    expect_conforms(adopting(phong, c), "opengl", "per-pixel Phong, " + c.dump());
+    expect_conforms(adopting(blinn, c), "opengl", "per-pixel Blinn, " + c.dump());
+    expect_conforms(adopting(classic, c), "opengl", "Gouraud Blinn, " + c.dump());
+  }
+  for (const char* name : {"backlit", "diagnostic-inside-tube", "diagnostic-backlit-grazing"})
+    expect_conforms(adopting(golden(name), "textbook"), "opengl", std::string(name) + ", textbook");
+  expect_conforms(adopting(golden("diagnostic-offcentre-wide"), "gl-fixed-function"), "opengl",
+                  "diagnostic-offcentre-wide, gl-fixed-function");
+  // GL 1.x in its initial state: the viewer at infinity, the normals as given.
+  expect_conforms(adopting(classic, "gl-fixed-function"), "opengl:fixed-function", "fixed function, gl-fixed-function");
+  expect_conforms(adopting(classic, {"gl-fixed-function", "blinn-exponent-times-3"}), "opengl:fixed-function",
+                  "fixed function, gl-fixed-function and the exponent x3");
+  Scene inside = adopting(golden("diagnostic-inside-tube"), "gl-fixed-function");
+  inside.specular_model = SpecularModel::blinn_phong;
+  inside.interpolation = Interpolation::gouraud;
+  expect_conforms(inside, "opengl:fixed-function", "fixed function inside the tube, gl-fixed-function");
+  const nlohmann::json job = gltest::exported_job(adopting(classic, "gl-fixed-function"), "opengl:fixed-function", "ff-local");
+  EXPECT_EQ(job["local_viewer"], false);
+  // What GL 1.x cannot draw is named: its highlight is gated.
+  const TermSupport t = create_backend("opengl:fixed-function")->expressibility(adopting(classic, "textbook"));
+  EXPECT_EQ(t.absent(), (std::vector<Component>{Component::specular, Component::combined}));
+  EXPECT_EQ(t[Component::specular].reason, "the scene's convention \"specular-not-gated\" (the highlight not gated on "
+                                            "N·L > 0): fixed-function lighting cannot draw it");
 }
 
 // Each mistake a student makes must fail, by far more than the tolerance allows: at least

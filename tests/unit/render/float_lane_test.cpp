@@ -34,9 +34,9 @@ TEST(FloatShading, TheLightLoopRunsInFloat) {
     using D = typename L::D;
     const V3<D> p3{D(p.x), D(p.y), D(p.z)}, n3{D(n.x), D(n.y), D(n.z)}, v3e{D(v.x), D(v.y), D(v.z)};
     V3<D> diffuse{D(0.0), D(0.0), D(0.0)}, specular = diffuse;
-    LightSight<L> sight = light_sight<L>(light, p3, n3);
+    LightSight<L> sight = light_sight<L, false>(LightRules{}, light, p3, n3);
     const D factor = light_factor<L>(effects, light, sight);
-    add_light<L>(effects, 40.0, light, sight, factor, n3, v3e, diffuse, specular);
+    add_light<L, false>(effects, LightRules{}, 40.0, light, sight, factor, n3, v3e, diffuse, specular);
     return std::array<double, 2>{double(diffuse.x), double(specular.x)};
   };
   const std::array<double, 2> d = shade(ScalarShadingLane{}), f = shade(FloatShadingLane{});
