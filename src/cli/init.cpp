@@ -4,19 +4,25 @@
 // file runs adsx's example tracer until the user names their own command. Built in a
 // temporary folder beside DIR and renamed onto it, so DIR appears whole or not at all
 // (an existing empty DIR gets the finished files moved in).
-// Exit 0, or 3 when DIR exists and is not empty or adsx's data folder is missing.
+// --conventions PROFILE_OR_IDS: every scene of the project adopts them as its model
+// (docs/model.md, "Conventions"); with the textbook profile the shaders are the book's
+// chapter-7 ones (examples/shaders/chapter7), which follow it.
+// Exit 0, or 3 when DIR exists and is not empty, adsx's data folder is missing or the
+// conventions are not valid.
 
 #include "cli/verbs.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/own_files.h"
 #include "image/image.h"
+#include "scene/load.h"
 
 #include <unistd.h>
 
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <regex>
 #include <string>
 #include <system_error>
 
@@ -62,6 +68,19 @@ void fill_in_tracer(const fs::path& file, const std::string& tracer) {
   if (at == std::string::npos) return;
   text.replace(at, std::string(tracer_placeholder).size(), tracer);
   write_file_atomic(file.string(), text);
+}
+
+// The scene file with "conventions": value added after its "adsx" key, its layout kept;
+// then read back as a scene, so a project never holds a scene adsx refuses.
+void adopt_conventions(const fs::path& file, const nlohmann::json& value) {
+  std::string text = read_text_file(file.string());
+  static const std::regex adsx_key("\"adsx\"\\s*:\\s*1\\s*,");
+  std::smatch m;
+  if (!std::regex_search(text, m, adsx_key))
+    throw InputError(file.string() + ": no \"adsx\": 1 to add \"conventions\" after");
+  text.insert(static_cast<std::size_t>(m.position(0) + m.length(0)), "\n  \"conventions\": " + value.dump() + ",");
+  write_file_atomic(file.string(), text);
+  load_scene(file.string());
 }
 
 void check_target(const fs::path& dir) {
@@ -110,7 +129,8 @@ void write_sample_tracers(const fs::path& data, const fs::path& course) {
 // written from the example's: a course
 // suite with its scenes, a sample solution, a sample wrong submission and Gradescope's
 // bundle (docs/grading.md).
-int run_init_course(const fs::path& dir, const std::string& data, const std::string& target) {
+int run_init_course(const fs::path& dir, const std::string& data, const std::string& target,
+                    const nlohmann::json& conventions) {
   const fs::path from = fs::path(data) / "templates" / "course";
   if (!fs::is_directory(from))
     throw InputError("adsx init --course: adsx's course template is not installed beside this program (looked in " +
@@ -123,6 +143,9 @@ int run_init_course(const fs::path& dir, const std::string& data, const std::str
     fs::copy(from, staging, fs::copy_options::recursive, ec);
     if (ec) throw InputError(staging.string() + ": cannot write: " + ec.message());
     write_sample_tracers(data, staging);
+    if (!conventions.is_null())
+      for (const auto& scene : fs::directory_iterator(staging / "golden" / "scenes"))
+        if (scene.path().extension() == ".json") adopt_conventions(scene.path(), conventions);
     move_into_place(staging, dir);
   } catch (...) {
     fs::remove_all(staging, ec);
@@ -135,12 +158,21 @@ int run_init_course(const fs::path& dir, const std::string& data, const std::str
   return exit_ok;
 }
 
-int run_init(const std::string& target, bool course) {
+int run_init(const std::string& target, const std::string& conventions_text, bool course) {
+  nlohmann::json conventions;  // null: adsx's default conventions
+  std::string adopted;         // their name, for the summary
+  if (!conventions_text.empty()) {
+    conventions = conventions_value(conventions_text, "--conventions");
+    strict::Problems problems;
+    Conventions c;
+    read_conventions(conventions, "", problems, c);
+    adopted = c.to_string();
+  }
   fs::path dir = fs::absolute(target).lexically_normal();
   if (dir.filename().empty()) dir = dir.parent_path();  // "demo/" or "."
   check_target(dir);
   const std::string data = own_data_dir();
-  if (course && !data.empty()) return run_init_course(dir, data, target);
+  if (course && !data.empty()) return run_init_course(dir, data, target, conventions);
   if (data.empty() || !fs::is_directory(fs::path(data) / "templates" / "project"))
     throw InputError("adsx init: adsx's project template is not installed beside this program (looked in " +
                      installed_data_dir() + ")");
@@ -153,6 +185,13 @@ int run_init(const std::string& target, bool course) {
     fs::copy(fs::path(data) / "templates" / "project", staging, fs::copy_options::recursive, ec);
     if (ec) throw InputError(staging.string() + ": cannot write: " + ec.message());
     for (const Copied& c : copied) copy_into(fs::path(data) / c.from, staging / c.to);
+    if (!conventions.is_null()) {
+      for (const Copied& c : copied)
+        if (fs::path(c.to).extension() == ".json") adopt_conventions(staging / c.to, conventions);
+      // The book's own shaders follow the textbook profile; adsx's follow its default model.
+      if (adopted == "textbook")
+        copy_into(fs::path(data) / "examples/shaders/chapter7/phong.frag", staging / "shaders/phong.frag");
+    }
     fill_in_tracer(staging / "backends" / "my-renderer.json", tracer.empty() ? "/path/to/your/renderer" : tracer);
     move_into_place(staging, dir);
   } catch (...) {
@@ -161,8 +200,13 @@ int run_init(const std::string& target, bool course) {
   }
   std::cout << "adsx init: made " << dir.string() << ": 11 scenes (9 of them diagnostic: each shows some of the mistakes adsx names), the suite golden/suite.json, backends/my-renderer.json ("
             << (tracer.empty() ? "name your renderer's command in it" : "runs adsx's example tracer until you name your command")
-            << "), backends/my-shaders.json (shaders/*.vert, *.frag)\n"
-            << "next: cd " << target << " && adsx suite\n";
+            << "), backends/my-shaders.json (shaders/*.vert, *.frag)\n";
+  if (!adopted.empty())
+    std::cout << "every scene adopts the conventions " << conventions.dump() << " (" << adopted
+              << (adopted == "textbook" ? "; shaders/phong.frag is the book's chapter-7 shader, which follows them"
+                                        : "; shaders/phong.frag follows adsx's default model: make it follow them")
+              << "; docs/model.md)\n";
+  std::cout << "next: cd " << target << " && adsx suite\n";
   return exit_ok;
 }
 
@@ -170,12 +214,16 @@ int run_init(const std::string& target, bool course) {
 
 void setup_init(CLI::App& app, int& result) {
   auto target = std::make_shared<std::string>();
+  auto conventions = std::make_shared<std::string>();
   auto course = std::make_shared<bool>(false);
   auto* sub = app.add_subcommand("init", "Make a conformance project for your renderer in DIR (then: cd DIR && adsx suite)");
   sub->add_option("dir", *target, "The new project's folder (missing or empty)")->required();
+  sub->add_option("--conventions", *conventions,
+                  "The conventions every scene adopts as its model: a profile (" + convention_profile_names() +
+                      ") or catalogue ids, comma-separated (" + convention_ids() + "); docs/model.md");
   sub->add_flag("--course", *course,
                 "Make a course to grade a class with instead (adsx grade; Gradescope's bundle included: docs/grading.md)");
-  sub->callback([target, course, &result] { result = run_init(*target, *course); });
+  sub->callback([target, conventions, course, &result] { result = run_init(*target, *conventions, *course); });
 }
 
 }  // namespace adsx::cli
