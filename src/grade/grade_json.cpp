@@ -2,6 +2,7 @@
 
 #include "grade/pages.h"
 
+#include "core/text.h"
 #include "json/strict.h"
 
 #include <nlohmann/json.hpp>
@@ -14,11 +15,7 @@ using nlohmann::json;
 
 namespace {
 
-std::string points_text(double p) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", p);
-  return buffer;
-}
+std::string points_text(double p) { return format_double("%g", p); }
 
 json term_json(const TermScore& t) {
   return {{"component", component_name(t.component)}, {"points", t.points}, {"max_points", t.max_points},

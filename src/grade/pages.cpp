@@ -3,6 +3,7 @@
 #include "grade/pages.h"
 
 #include "compare/report.h"
+#include "core/text.h"
 #include "diagnosis/catalogue.h"
 
 #include <cstdio>
@@ -16,18 +17,10 @@ namespace {
 
 std::string esc(const std::string& s) { return xml_escape(s); }
 
-std::string pts(double p) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", p);
-  return buffer;
-}
+std::string pts(double p) { return format_double("%g", p); }
 
 // Three significant digits: a scale a student reads.
-std::string short_number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", v);
-  return buffer;
-}
+std::string short_number(double v) { return format_double("%.3g", v); }
 
 // "full", "part" or "none": the colour of a score.
 const char* score_class(double points, double max) {
