@@ -24,7 +24,12 @@ flat out vec3 ambient0, ambient1, ambient2, diffuse0, diffuse1, diffuse2, specul
 Terms vertex_terms(vec3 p, vec3 n) {
   vec3 V = normalize(-p);
   vec3 N = normalize(n);
+#ifndef ADSX_ONE_SIDED
   if (dot(N, V) < 0.0) N = -N;
+#endif
+#ifdef ADSX_VIEWER_AT_INFINITY
+  V = vec3(0.0, 0.0, 1.0);  // the highlight's V: the camera's backward axis
+#endif
   return shade(p, N, V);
 }
 #else
@@ -87,7 +92,12 @@ void main() {
 #else
   vec3 N = normalize(w * n0 + u * n1 + v * n2);
 #endif
+#ifndef ADSX_ONE_SIDED
   if (dot(N, V) < 0.0) N = -N;
+#endif
+#ifdef ADSX_VIEWER_AT_INFINITY
+  V = vec3(0.0, 0.0, 1.0);  // the highlight's V: the camera's backward axis
+#endif
   Terms t = shade(P, N, V);
 #endif
   ambient = vec4(t.ambient, 1.0);

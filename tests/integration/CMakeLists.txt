@@ -244,3 +244,6 @@ if(Python3_Interpreter_FOUND)
                          SKIP_RETURN_CODE 77)
   endforeach()
 endif()
+# The webgl backend draws a scene's conventions as the reference does (one-sided, inside the tube).
+add_test(NAME cli.webgl_conventions COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/webgl_conventions.sh ${adsx} ${src})
+set_tests_properties(cli.webgl_conventions PROPERTIES LABELS "integration;cli;webgl" TIMEOUT 120 SKIP_RETURN_CODE 77)
