@@ -1,6 +1,7 @@
 #include "exporters/common/process.h"
 
 #include "core/error.h"
+#include "core/files.h"
 #include "exporters/common/format.h"
 
 #include <atomic>
@@ -115,8 +116,6 @@ std::atomic<unsigned> run_counter{0};
 // Runs between their spawn and their last sweep: a stray that carries no marker (it
 // cleared its environment) is killed by the last run to end, when no other can own it.
 std::atomic<int> active_runs{0};
-// Set (under children_mutex) when adsx is interrupted: no child is started after it.
-bool interrupted = false;
 
 void become_subreaper() {
   static std::once_flag once;
@@ -455,7 +454,7 @@ ProcessResult run_process(const std::vector<std::string>& argv_in, const Process
     const SpawnSetup setup(options, pipe_fds[1]);
     // Spawned and registered under the lock: end_strays never takes it for a stray.
     const std::lock_guard<std::mutex> lock(children_mutex);
-    spawn_error = interrupted ? EINTR
+    spawn_error = interrupted() ? EINTR
                               : posix_spawn(&pid, args[0], &setup.actions, &setup.attributes, args.data(),
                                             env_pointers.data());
     if (spawn_error == 0) running_children.insert(pid);
@@ -544,7 +543,9 @@ void interrupt_waiter(sigset_t signals) {
   int ended = 0;
   {
     const std::lock_guard<std::mutex> lock(children_mutex);
-    interrupted = true;
+    // Under the lock, before any kill: no child starts after it (run_process checks it
+    // there) and no result of a killed renderer is written (core/files.h).
+    mark_interrupted();
     for (pid_t p : running_children) {
       kill(-p, SIGKILL);
       kill(p, SIGKILL);

@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -17,7 +18,13 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr char prefix[] = ".tmp-";
+// Sequentially consistent: the handler sets it before it kills a renderer, so a thread
+// that saw a killed renderer sees it set.
+std::atomic<bool> interrupted_flag{false};
 }  // namespace
+
+void mark_interrupted() { interrupted_flag = true; }
+bool interrupted() { return interrupted_flag; }
 
 std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -47,6 +54,10 @@ void write_atomically(const std::string& final_path,
   } catch (...) {
     remove_temporary();
     throw;
+  }
+  if (interrupted()) {
+    remove_temporary();
+    throw InputError(final_path + ": not written: adsx was interrupted");
   }
   std::error_code ec;
   fs::rename(temporary, final_path, ec);

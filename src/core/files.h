@@ -6,6 +6,11 @@
 // the pid keeps two processes apart), then renamed over the final path, which is
 // atomic within one file system: a reader sees the old file or the new one, and a
 // killed writer leaves the old one intact. Errors are InputError naming the final path.
+//
+// Interrupted: once adsx's interrupt handler (exporters/common/process.h) has called
+// mark_interrupted, before it ends the renderers it started, no write renames: what a
+// killed renderer left behind is not a result, and an interrupted run leaves every
+// file as the last finished run wrote it.
 
 #include <functional>
 #include <string>
@@ -22,12 +27,17 @@ std::string temporary_name(const std::string& final_path);
 // Whether a file name is one temporary_name makes (a leftover of a killed writer).
 bool is_temporary_name(const std::string& file_name);
 
+// Set once, by the interrupt handler; read by write_atomically and long loops that stop.
+void mark_interrupted();
+bool interrupted();
+
 // Called between the write and the rename (tests inject a crash there).
 using BeforeRename = std::function<void(const std::string& temporary, const std::string& final_path)>;
 
 // write(temporary) writes the whole file (throwing on failure); then before_rename, if
 // set, and the rename. Whatever fails removes the temporary and rethrows; a failed
-// rename is an InputError "<final_path>: cannot write: <reason>".
+// rename is an InputError "<final_path>: cannot write: <reason>"; after mark_interrupted
+// an InputError "<final_path>: not written: adsx was interrupted".
 void write_atomically(const std::string& final_path,
                       const std::function<void(const std::string& temporary)>& write,
                       const BeforeRename& before_rename = nullptr);

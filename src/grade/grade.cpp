@@ -4,6 +4,7 @@
 #include "grade/pages.h"
 
 #include "core/error.h"
+#include "core/files.h"
 #include "core/stopwatch.h"
 #include "image/image.h"
 
@@ -75,7 +76,7 @@ ClassResult grade_class(const SuiteFile& suite, const std::vector<std::string>& 
   int done = 0;
   std::atomic<std::size_t> next{0};
   auto work = [&] {
-    for (std::size_t i = next++; i < folders.size(); i = next++) {
+    for (std::size_t i = next++; i < folders.size() && !interrupted(); i = next++) {
       const std::string id = fs::path(folders[i]).filename().string();
       const std::string dir = (fs::path(options.out_dir) / "submissions" / id).string();
       const std::string fingerprint = submission_fingerprint(suite, folders[i]);

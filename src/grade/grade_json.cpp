@@ -91,7 +91,8 @@ bool submission_from_json(const std::string& path, const std::string& fingerprin
     for (SubmissionOutcome o : {SubmissionOutcome::graded, SubmissionOutcome::partly_graded, SubmissionOutcome::no_submission,
                                 SubmissionOutcome::invalid_backend_file, SubmissionOutcome::build_failed, SubmissionOutcome::error})
       if (outcome == submission_outcome_name(o)) out.outcome = o, known = true;
-    if (!known) return false;
+    // adsx's own failure (an interrupt, a full disk) says nothing of the submission.
+    if (!known || out.outcome == SubmissionOutcome::error) return false;
     out.message = j.at("message").get<std::string>();
     out.build_log_tail = j.at("build_log_tail").get<std::string>();
     out.points = j.at("points").get<double>();

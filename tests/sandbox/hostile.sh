@@ -98,6 +98,30 @@ suite_sigint)  # Ctrl-C to adsx suite: no renderer left, no report written
   for p in $(cat "$dir/pid" "$dir/pid.setsid"); do alive "$p" && { kill "$p"; fail "pid $p outlived adsx suite"; }; done
   [ ! -e "$dir/out/results.json" ] || fail "a report was written"
   ok "suite interrupted, renderer $(cat "$dir/pid") and $(cat "$dir/pid.setsid") ended" ;;
+grade_sigterm)  # SIGTERM to adsx grade mid-render: renderers ended, and no grade.json,
+  # gradebook or page for the submission it cut short (its killed renderer is not a crash)
+  need_bwrap
+  "$adsx" init --course "$dir/c" > /dev/null || fail "init --course"
+  mkdir -p "$dir/class/a"
+  # Its pids are the sandbox's own: its processes are known by a sleep no other test runs.
+  naps=$((100000 + $$))
+  sed "s/300/$naps/" "$here/renderers/sleeper.sh" > "$dir/class/a/sleeper.sh"
+  echo true > "$dir/class/a/build.sh"
+  echo '{"adsx_backend": 1, "name": "a", "command": ["sh", "sleeper.sh", "pid"]}' > "$dir/class/a/backend.json"
+  "$adsx" grade "$dir/class" --suite "$dir/c/golden/suite.json" --out "$dir/g" --jobs 1 > "$dir/g.log" 2>&1 &
+  grade=$!
+  started() { find "$dir/g" -name pid.setsid -size +0 2> /dev/null | head -1; }  # in a case's run folder
+  for _ in $(seq 200); do [ -n "$(started)" ] && break; sleep 0.1; done
+  [ -n "$(started)" ] || { kill $grade; fail "the renderer never started: $(cat "$dir/g.log")"; }
+  kill -TERM $grade; wait $grade; rc=$?
+  [ $rc -eq 143 ] || fail "adsx grade exited $rc after SIGTERM: $(tail -3 "$dir/g.log")"
+  grep -qF "adsx: interrupted by signal 15" "$dir/g.log" || fail "no interruption line: $(tail -3 "$dir/g.log")"
+  written=$(find "$dir/g" -name grade.json -o -name gradebook.csv -o -name feedback.html -o -name results.json)
+  [ -z "$written" ] || fail "an interrupted run wrote: $written"
+  sleep 1
+  left=$(pgrep -f "sleep $naps")
+  [ -z "$left" ] || { kill $left; fail "its renderer's processes outlived adsx grade: $left"; }
+  ok "grade interrupted mid-render: nothing written for it, its renderer ended" ;;
 memhog)  # resident memory over memory_mib: the outcome limit, named; under it, not
   b=$(backend memhog "[\"$here/renderers/memhog.py\", \"1024\"]" '"limits": {"memory_mib": 256}')
   run "$b" "$dir/m.exr"

@@ -1,16 +1,26 @@
 // What adsx grade writes (grade/pages.h, grade.h): Gradescope's fields, hidden cases kept
-// hidden, the gradebook's quoting, grade.json's round trip.
+// hidden, the gradebook's quoting, grade.json's round trip, nothing written once
+// interrupted.
 
 #include "grade/pages.h"
 
-#include "image/image.h"
 #include "common/scratch.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "image/image.h"
 
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <iterator>
+
 namespace adsx {
 namespace {
+
+namespace fs = std::filesystem;
 
 CaseScore case_score(const std::string& name, double points, double max, Visibility v) {
   CaseScore s;
@@ -106,6 +116,35 @@ TEST(GradePages, GradeJsonRoundTripsAndChecksItsFingerprint) {
   EXPECT_EQ(submission_to_json(back, "abc"), submission_to_json(r, "abc"));
   write_file_atomic(path, "{\"adsx_grade\": 1, \"fingerprint\": \"abc\"");  // torn
   EXPECT_FALSE(submission_from_json(path, "abc", back));
+  // adsx's own failure is not kept: --resume grades that submission again.
+  SubmissionResult failed = submission();
+  failed.outcome = SubmissionOutcome::error;
+  write_file_atomic(path, submission_to_json(failed, "abc"));
+  EXPECT_FALSE(submission_from_json(path, "abc", back));
+  failed.outcome = SubmissionOutcome::build_failed;  // the student's: kept
+  write_file_atomic(path, submission_to_json(failed, "abc"));
+  EXPECT_TRUE(submission_from_json(path, "abc", back));
+}
+
+// After the interrupt handler's mark (core/files.h) nothing is renamed into place: the
+// old file stays, no temporary is left. In a child process: the mark is for good.
+TEST(GradePages, NothingIsWrittenOnceInterrupted) {
+  const std::string dir = testing::fresh_dir("interrupted");
+  write_file_atomic(dir + "/grade.json", "old");
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        mark_interrupted();
+        try {
+          write_file_atomic(dir + "/grade.json", "new");
+        } catch (const InputError& e) {
+          ::_exit(std::string(e.what()).find("not written: adsx was interrupted") != std::string::npos ? 0 : 2);
+        }
+        ::_exit(1);
+      },
+      ::testing::ExitedWithCode(0), "");
+  EXPECT_EQ(read_text_file(dir + "/grade.json"), "old");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
 }
 
 }  // namespace
