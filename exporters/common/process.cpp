@@ -293,6 +293,18 @@ std::vector<std::string> with_rlimits(const std::vector<std::string>& argv, cons
 // posix_spawn starts the child without copying this process's page tables (glibc
 // clones with CLONE_VM | CLONE_VFORK), which fork does: with the suite's images in
 // memory that copy, and its undoing at exec, cost more than many a render.
+// ProcessOptions::child_fds, closed in adsx once the child has them (or never will).
+struct HandedFds {
+  const std::vector<std::pair<int, int>>& fds;
+  bool closed = false;
+  void close_now() {
+    if (closed) return;
+    for (const auto& f : fds) close(f.second);
+    closed = true;
+  }
+  ~HandedFds() { close_now(); }
+};
+
 struct SpawnSetup {
   posix_spawn_file_actions_t actions;
   posix_spawnattr_t attributes;
@@ -317,6 +329,7 @@ struct SpawnSetup {
       posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
       posix_spawn_file_actions_adddup2(&actions, 1, 2);
     }
+    for (const auto& [child_fd, own_fd] : options.child_fds) posix_spawn_file_actions_adddup2(&actions, own_fd, child_fd);
   }
   ~SpawnSetup() {
     posix_spawn_file_actions_destroy(&actions);
@@ -419,6 +432,7 @@ std::string rlimit_cause(const ProcessResult& r, const ProcessLimits& l, const s
 }  // namespace
 
 ProcessResult run_process(const std::vector<std::string>& argv_in, const ProcessOptions& options) {
+  HandedFds handed{options.child_fds};  // closed in adsx on every way out
   if (argv_in.empty()) throw ExternalError("run_process: empty command");
   become_subreaper();
   if (access(argv_in[0].c_str(), X_OK) != 0) {  // the statuses a shell gives
@@ -461,6 +475,7 @@ ProcessResult run_process(const std::vector<std::string>& argv_in, const Process
   }
   if (spawn_error == 0) ++active_runs;
   if (pipe_fds[1] >= 0) close(pipe_fds[1]);
+  handed.close_now();
   if (spawn_error == ENOENT || spawn_error == EACCES || spawn_error == ENOEXEC || spawn_error == ENOTDIR) {
     // The child could not change directory or exec (glibc reports both here).
     if (log_fd >= 0) close(log_fd), close(pipe_fds[0]);

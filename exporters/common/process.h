@@ -67,6 +67,11 @@ struct ProcessOptions {
   ProcessLimits limits;
   std::size_t log_head_bytes = std::size_t{1} << 20;  // the log keeps this much of the start
   std::size_t log_tail_bytes = std::size_t{1} << 20;  // and this much of the end
+  // Descriptors handed to the child, {child's number, adsx's}: e.g. a DevTools pipe's
+  // {3, r} and {4, w}. adsx's are closed once the child has started (or failed to), so
+  // the other end sees end-of-file when the child ends; open them O_CLOEXEC, so no other
+  // child inherits them.
+  std::vector<std::pair<int, int>> child_fds;
 };
 
 struct ProcessResult {

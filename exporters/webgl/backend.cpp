@@ -66,6 +66,24 @@ std::string one_line(std::string s) {
   return s;
 }
 
+// "chromium ended (status 1, signal 0) before the page gave its results: <why>".
+std::string browser_end(const ChromiumRun& run) {
+  const ProcessResult& p = run.process;
+  const std::string why = !run.problem.empty() ? run.problem : last_log_line(run.log_path);
+  if (p.exit_status == 127) return "chromium could not be started: " + why;
+  return "chromium ended (status " + std::to_string(p.exit_status) + ", signal " + std::to_string(p.signal) +
+         ") before the page gave its results: " + why;
+}
+
+// The renderer line of a run's results, or "" without them.
+std::string renderer_line(const ChromiumRun& run) {
+  try {
+    return run.delivered ? read_page_results(run.results).renderer : "";
+  } catch (const ExternalError&) {
+    return "";
+  }
+}
+
 std::string joined(const std::vector<std::string>& argv) {
   std::string line;
   for (const std::string& a : argv) line += (line.empty() ? "" : " ") + a;
@@ -175,7 +193,7 @@ std::string WebglBackend::version() const {
     o.executable = exe;
     o.timeout_seconds = 60.0;
     const ChromiumRun run = run_chromium(dir + "/probe.html", dir, o);
-    renderer_ = page_renderer(run.dom);
+    renderer_ = renderer_line(run);
     std::error_code ec;
     fs::remove_all(dir, ec);
   }
@@ -220,53 +238,68 @@ std::vector<BackendRun> WebglBackend::render(const std::vector<Scene>& scenes, c
   const ChromiumRun run = run_chromium(page, work_dir, o);
   {
     std::lock_guard<std::mutex> lock(version_mutex_);
-    if (renderer_.empty()) renderer_ = page_renderer(run.dom);
+    if (renderer_.empty()) renderer_ = renderer_line(run);
   }
   read_results(run, rendered, scenes, runs);
   return runs;
 }
 
-// Each scene's result on the page; a scene the page did not get to takes the browser's end.
+// Each scene's result on the page; without results, every scene takes the browser's end.
 void WebglBackend::read_results(const ChromiumRun& run, const std::vector<std::size_t>& rendered,
                                 const std::vector<Scene>& scenes, std::vector<BackendRun>& runs) const {
-  const ProcessResult& p = run.process;
-  const std::string note = " (log " + run.log_path + ")" + p.strays_note();
+  PageResults page;
+  std::string failure;  // why there are no results
+  RunOutcome failed = RunOutcome::crash;
+  try {
+    if (run.delivered) page = read_page_results(run.results);
+  } catch (const ExternalError& e) {
+    failure = e.what();
+    failed = RunOutcome::bad_output;
+  }
+  if (failure.empty() && page.results.size() != rendered.size()) {
+    failed = run.delivered ? RunOutcome::bad_output : run.timed_out ? RunOutcome::timeout : RunOutcome::crash;
+    failure = run.delivered ? "bad output: the page gave " + std::to_string(page.results.size()) + " results for " +
+                                  std::to_string(rendered.size()) + " scenes"
+              : run.timed_out ? "chromium timed out after " + std::to_string(std::lround(run.process.seconds)) +
+                                    " s: the page gave no results"
+                              : browser_end(run);
+    if (!run.page_errors.empty()) failure += "; the page: " + run.page_errors.front();
+  }
+  const std::string note = " (log " + run.log_path + ")" + run.process.strays_note();
   for (std::size_t k = 0; k < rendered.size(); ++k) {
     BackendRun& r = runs[rendered[k]];
     const Scene& scene = scenes[rendered[k]];
     r.log_paths = {run.log_path};
     r.command_lines = {joined(run.command_line)};
-    PageResult page;
+    if (!failure.empty()) {
+      r.outcome = failed;
+      r.message = one_line(failure) + note;
+      continue;
+    }
+    const PageResult& result = page.results[k];
+    r.outcome = outcome_from_name(result.outcome);
+    r.message = one_line(result.message);
+    if (r.outcome != RunOutcome::ok && !run.page_errors.empty()) r.message += "; the page: " + one_line(run.page_errors.front());
+    r.phases = result.seconds;
+    r.phases.emplace_back("launch", run.process.seconds / static_cast<double>(rendered.size()));
+    for (const auto& [phase, s] : r.phases) r.seconds += s;
+    if (r.outcome != RunOutcome::ok) continue;
+    std::vector<float> targets;
     try {
-      page = page_result(run.dom, k, scene.image.width, scene.image.height);
+      targets = unpack_targets(result.packed, scene.image.width, scene.image.height);
     } catch (const ExternalError& e) {
       r.outcome = RunOutcome::bad_output;
       r.message = e.what();
       continue;
     }
-    if (!page.found) {
-      r.outcome = p.timed_out ? RunOutcome::timeout : p.succeeded() ? RunOutcome::no_output : RunOutcome::crash;
-      r.message = p.timed_out ? "chromium timed out after " + std::to_string(static_cast<int>(std::lround(p.seconds))) + " s"
-                  : "chromium ended (status " + std::to_string(p.exit_status) + ", signal " + std::to_string(p.signal) +
-                        ") before the page drew this scene: " + last_log_line(run.log_path);
-      r.message += note;
-      continue;
-    }
-    r.outcome = outcome_from_name(page.outcome);
-    r.message = one_line(page.message);
-    r.phases = page.seconds;
-    r.phases.emplace_back("launch", p.seconds / static_cast<double>(rendered.size()));
-    for (const auto& [phase, s] : r.phases) r.seconds += s;
-    if (r.outcome != RunOutcome::ok) continue;
-    const std::size_t plane = static_cast<std::size_t>(scene.image.width) * scene.image.height * 4;
-    bool finite = page.targets.size() == 4 * plane;
-    for (std::size_t i = 0; finite && i < page.targets.size(); ++i) finite = std::isfinite(page.targets[i]);
+    bool finite = true;
+    for (std::size_t i = 0; finite && i < targets.size(); ++i) finite = std::isfinite(targets[i]);
     if (!finite) {
       r.outcome = RunOutcome::bad_output;
       r.message = "bad output: the page's pixels are not 4 targets of finite floats";
       continue;
     }
-    r.image = gl_targets_image(page.targets.data(), scene.image.width, scene.image.height);
+    r.image = gl_targets_image(targets.data(), scene.image.width, scene.image.height);
     keep_rendered_terms(r.image, r.terms);
   }
 }
@@ -280,8 +313,7 @@ std::string WebglBackend::user_page_of(const std::vector<Scene>& scenes) const {
     const Scene tessellated = reference_scene(scene);
     for (int k = 0; k < 4; ++k) {
       const Scene s = k == 0 ? tessellated : isolated_term_scene(tessellated, isolated_terms[k - 1]);
-      calls.push_back("{\"scene\":" + write_scene_json(s) + ",\"obj\":" +
-                      nlohmann::json(write_mesh_obj(s).text).dump() + "}");
+      calls.push_back("{\"scene\":" + write_scene_json(s) + ",\"mesh\":" + mesh_json(write_mesh_obj(s).text).dump() + "}");
     }
   }
   return user_page(read_text_file(settings().page), fs::path(settings().page).parent_path().string(), calls);

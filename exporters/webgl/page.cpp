@@ -7,6 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include <cctype>
+#include <cstdlib>
+#include <map>
+#include <sstream>
+#include <cstdint>
 #include <cstring>
 
 namespace adsx {
@@ -17,41 +21,85 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-std::string base64_decode(const std::string& text) {
-  static const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+// The reader of page.js's results: each read checks that the bytes are there.
+class ResultReader {
+ public:
+  explicit ResultReader(const std::string& bytes) : bytes_(bytes) {}
+  std::uint32_t u32() {
+    const std::string b = take(4);
+    return static_cast<std::uint32_t>(static_cast<unsigned char>(b[0])) |
+           static_cast<std::uint32_t>(static_cast<unsigned char>(b[1])) << 8 |
+           static_cast<std::uint32_t>(static_cast<unsigned char>(b[2])) << 16 |
+           static_cast<std::uint32_t>(static_cast<unsigned char>(b[3])) << 24;
+  }
+  std::string block() { return take(u32()); }
+  std::string take(std::size_t n) {
+    if (bytes_.size() - at_ < n) throw ExternalError("bad output: the page's results are truncated");
+    at_ += n;
+    return bytes_.substr(at_ - n, n);
+  }
+  bool at_end() const { return at_ == bytes_.size(); }
+
+ private:
+  const std::string& bytes_;
+  std::size_t at_ = 0;
+};
+
+std::string base64(const std::string& bytes) {
+  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
-  out.reserve(text.size() / 4 * 3);
-  unsigned bits = 0;
-  int count = 0;
-  for (char c : text) {
-    if (c == '=') break;
-    const std::size_t v = alphabet.find(c);
-    if (v == std::string::npos) throw ExternalError("bad output: the page's result is not base64");
-    bits = (bits << 6) | static_cast<unsigned>(v);
-    count += 6;
-    if (count >= 8) {
-      count -= 8;
-      out.push_back(static_cast<char>((bits >> count) & 0xFF));
-    }
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = bytes.size() - i;
+    std::uint32_t v = static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i])) << 16;
+    if (n > 1) v |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i + 1])) << 8;
+    if (n > 2) v |= static_cast<unsigned char>(bytes[i + 2]);
+    out += alphabet[(v >> 18) & 63];
+    out += alphabet[(v >> 12) & 63];
+    out += n > 1 ? alphabet[(v >> 6) & 63] : '=';
+    out += n > 2 ? alphabet[v & 63] : '=';
   }
   return out;
 }
 
-// The text of the element with `id` in the DOM dump, or "" with found = false.
-std::string element_text(const std::string& dom, const std::string& id, bool& found) {
-  const std::size_t at = dom.find("id=\"" + id + "\"");
-  found = at != std::string::npos;
-  if (!found) return "";
-  const std::size_t open = dom.find('>', at), close = dom.find("</pre>", at);
-  if (open == std::string::npos || close == std::string::npos || close < open) {
-    found = false;
-    return "";
+template <typename T>
+void append_raw(std::string& bytes, T value) {
+  bytes.append(reinterpret_cast<const char*>(&value), sizeof value);  // little-endian, as typed arrays on x86 and ARM
+}
+
+}  // namespace
+
+json mesh_json(const std::string& obj) {
+  std::string positions, normals;
+  std::map<std::string, std::string> groups;  // name → u32 vertex indices, 0-based
+  std::string* group = nullptr;
+  std::istringstream in(obj);
+  for (std::string line; std::getline(in, line);) {
+    const char* c = line.c_str();
+    char* end = nullptr;
+    if (line.rfind("v ", 0) == 0 || line.rfind("vn ", 0) == 0) {
+      std::string& out = line[1] == 'n' ? normals : positions;
+      c += line[1] == 'n' ? 3 : 2;
+      for (int k = 0; k < 3; ++k, c = end) append_raw(out, std::strtof(c, &end));  // exact: the OBJ's floats
+    } else if (line.rfind("g ", 0) == 0) {
+      group = &groups[line.substr(2)];
+    } else if (line.rfind("f ", 0) == 0) {
+      if (!group) throw InputError("webgl: the mesh has a face before its first group");
+      c += 2;
+      for (int k = 0; k < 3; ++k) {  // "a//a": the position's index is the normal's
+        append_raw(*group, static_cast<std::uint32_t>(std::strtoul(c, &end, 10) - 1));
+        c = std::strchr(end, ' ');
+        if (!c && k < 2) throw InputError("webgl: a face of the mesh has fewer than three corners");
+      }
+    }
   }
-  return dom.substr(open + 1, close - open - 1);
+  json mesh = {{"positions", base64(positions)}, {"normals", base64(normals)}, {"groups", json::object()}};
+  for (const auto& [name, indices] : groups) mesh["groups"][name] = base64(indices);
+  return mesh;
 }
 
 // page.js's packing: a bit mask of the pixels with any value, then their 16 floats each.
-std::vector<float> unpack(const std::string& bytes, int width, int height) {
+std::vector<float> unpack_targets(const std::string& bytes, int width, int height) {
   const std::size_t pixels = static_cast<std::size_t>(width) * height, plane = pixels * 4;
   const std::size_t mask = (pixels + 7) / 8;
   if (bytes.size() < mask) throw ExternalError("bad output: the page's pixels are truncated");
@@ -67,8 +115,6 @@ std::vector<float> unpack(const std::string& bytes, int width, int height) {
   return targets;
 }
 
-}  // namespace
-
 std::string glsl_es(const std::string& source) {
   const std::string desktop = "#version 450 core\n";
   if (source.compare(0, desktop.size(), desktop) != 0) return source;  // not one of adsx's own
@@ -77,7 +123,7 @@ std::string glsl_es(const std::string& source) {
 
 std::string page_job(const GlJobFiles& files, const std::string& vertex_source, const std::string& fragment_source) {
   json job = json::parse(files.job);
-  job["obj"] = files.mesh;
+  job["mesh"] = mesh_json(files.mesh);
   job["vertex"] = vertex_source;
   job["fragment"] = fragment_source;
   return job.dump();
@@ -115,29 +161,26 @@ std::string user_page(const std::string& html, const std::string& folder, const 
   return page;
 }
 
-PageResult page_result(const std::string& dom, std::size_t index, int width, int height) {
-  PageResult r;
-  const std::string text = element_text(dom, "adsx-out-" + std::to_string(index), r.found);
-  if (!r.found) return r;
-  const std::size_t space = text.find(' ');
-  if (space == std::string::npos) throw ExternalError("bad output: the page's result has no status");
-  try {
-    const json status = json::parse(base64_decode(text.substr(0, space)));
-    r.outcome = status.at("outcome").get<std::string>();
-    r.message = status.at("message").get<std::string>();
-    if (status.contains("seconds"))
-      for (const auto& [phase, s] : status["seconds"].items()) r.seconds.emplace_back(phase, s.get<double>());
-  } catch (const json::exception& e) {
-    throw ExternalError(std::string("bad output: the page's status is unreadable: ") + e.what());
+PageResults read_page_results(const std::string& bytes) {
+  ResultReader in(bytes);
+  if (in.take(4) != "ADSX") throw ExternalError("bad output: the page's results do not start with ADSX");
+  PageResults out;
+  out.results.resize(in.u32());
+  out.renderer = in.block();
+  for (PageResult& r : out.results) {
+    try {
+      const json status = json::parse(in.block());
+      r.outcome = status.at("outcome").get<std::string>();
+      r.message = status.at("message").get<std::string>();
+      if (status.contains("seconds"))
+        for (const auto& [phase, s] : status["seconds"].items()) r.seconds.emplace_back(phase, s.get<double>());
+    } catch (const json::exception& e) {
+      throw ExternalError(std::string("bad output: the page's status is unreadable: ") + e.what());
+    }
+    r.packed = in.block();
   }
-  if (r.outcome != "ok") return r;
-  r.targets = unpack(base64_decode(text.substr(space + 1)), width, height);
-  return r;
-}
-
-std::string page_renderer(const std::string& dom) {
-  bool found = false;
-  return element_text(dom, "adsx-renderer", found);
+  if (!in.at_end()) throw ExternalError("bad output: bytes after the page's last result");
+  return out;
 }
 
 }  // namespace adsx

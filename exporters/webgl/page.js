@@ -1,24 +1,32 @@
 // adsx webgl page (docs/exporters.md, "WebGL"): draws each job of the JSON in
-// <script id="adsx-jobs"> with WebGL 2 and leaves per job one hidden <pre> (id adsx-out-N)
-// holding two base64 words: the status JSON ({"outcome", "message", "seconds"}) and,
-// when ok, the float32 average of its passes (4 targets × rows, bottom row first, ×
-// width × RGBA), packed (pack, below). Everything is drawn synchronously while the page loads, so
-// `chromium --headless --dump-dom` prints it (hidden: laying out megabytes of text
-// would cost the browser seconds).
+// <script id="adsx-jobs"> with WebGL 2, then hands every result back at once as one
+// download, "adsx-results.bin" (adsx's browser runs with downloads allowed into its work
+// folder, exporters/webgl/runner.h): the bytes of `results` below. Everything is drawn
+// synchronously while the page loads; a user's page is called once it has loaded.
 "use strict";
 (function () {
-  const toBase64 = (bytes) => {
-    let s = "";
-    for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
-    return btoa(s);
-  };
+  // "ADSX", the number of results (u32, little-endian), the renderer line, then per
+  // result its status JSON ({"outcome", "message", "seconds"}) and, when ok, the float32
+  // average of its passes (4 targets × rows, bottom row first, × width × RGBA), packed
+  // (pack, below); each string and block led by its length in bytes (u32).
+  const results = [];
   const write = (i, status, data) => {
-    const pre = document.createElement("pre");
-    pre.id = "adsx-out-" + i;
-    pre.hidden = true;
-    const json = new TextEncoder().encode(JSON.stringify(status));
-    pre.textContent = toBase64(json) + " " + (data ? toBase64(data) : "-");
-    document.body.appendChild(pre);
+    results[i] = { status: new TextEncoder().encode(JSON.stringify(status)), data: data || new Uint8Array(0) };
+  };
+  const deliver = (renderer) => {
+    const u32 = (n) => {
+      const b = new Uint8Array(4);
+      new DataView(b.buffer).setUint32(0, n, true);
+      return b;
+    };
+    const line = new TextEncoder().encode(renderer);
+    const parts = [new TextEncoder().encode("ADSX"), u32(results.length), u32(line.length), line];
+    for (const r of results) parts.push(u32(r.status.length), r.status, u32(r.data.length), r.data);
+    const a = document.createElement("a");
+    a.href = URL.createObjectURL(new Blob(parts, { type: "application/octet-stream" }));
+    a.download = "adsx-results.bin";
+    document.body.appendChild(a);
+    a.click();
   };
   class Failure extends Error {
     constructor(outcome, message) {
@@ -27,22 +35,22 @@
     }
   }
 
-  // The OBJ of exporters/common/mesh_obj.h: groups of triangles with per-vertex normals.
-  const readObj = (text) => {
-    const v = [], vn = [], groups = {};
-    let group = null;
-    for (const line of text.split("\n")) {
-      const w = line.trim().split(/\s+/);
-      if (w[0] === "v") v.push(+w[1], +w[2], +w[3]);
-      else if (w[0] === "vn") vn.push(+w[1], +w[2], +w[3]);
-      else if (w[0] === "g") groups[w[1]] = group = { positions: [], normals: [] };
-      else if (w[0] === "f") {
-        for (let k = 1; k <= 3; ++k) {
-          const [p, , n] = w[k].split("/").map((x) => +x - 1);
-          group.positions.push(v[3 * p], v[3 * p + 1], v[3 * p + 2]);
-          group.normals.push(vn[3 * n], vn[3 * n + 1], vn[3 * n + 2]);
+  // The mesh (page.h, mesh_json): per group, its triangles' corners in order, each
+  // corner's position and normal (x, y, z).
+  const bytesOf = (b64) => Uint8Array.from(atob(b64), (c) => c.charCodeAt(0)).buffer;
+  const readMesh = (mesh) => {
+    const v = new Float32Array(bytesOf(mesh.positions)), vn = new Float32Array(bytesOf(mesh.normals));
+    const groups = {};
+    for (const [name, b64] of Object.entries(mesh.groups)) {
+      const corners = new Uint32Array(bytesOf(b64));
+      const positions = new Float32Array(3 * corners.length), normals = new Float32Array(3 * corners.length);
+      corners.forEach((at, k) => {
+        for (let c = 0; c < 3; ++c) {
+          positions[3 * k + c] = v[3 * at + c];
+          normals[3 * k + c] = vn[3 * at + c];
         }
-      }
+      });
+      groups[name] = { positions, normals };
     }
     return groups;
   };
@@ -50,7 +58,7 @@
   // The four targets of `pixels` pixels, packed without loss: a mask of one bit per pixel
   // (row by row, bit k of byte k/8 for pixel k), set where any of its 16 values is not
   // 0, then for each set pixel its 16 floats (combined, ambient, diffuse, specular RGBA).
-  // The background is most of an image, and the browser's DOM dump costs ~1 s per 10 MB.
+  // The background is most of an image.
   const pack = (targets, pixels) => {
     const plane = pixels * 4, mask = new Uint8Array(Math.ceil(pixels / 8));
     let count = 0;
@@ -93,6 +101,47 @@
     gl.linkProgram(p);
     if (!gl.getProgramParameter(p, gl.LINK_STATUS))
       throw new Failure("invalid input", "the program does not link: " + (gl.getProgramInfoLog(p) || "").trim());
+    return p;
+  };
+  // One program per pair of sources for the whole page: SwiftShader's JIT compiles a
+  // program at its first draw (~0.1 s), and scenes of one effect set share their
+  // shaders. A program used before has every uniform set back to 0 first, the value a
+  // new one starts with, so no job sees another's.
+  const cache = new Map();
+  const zeroUniforms = (gl, p) => {
+    // Per type: the setter and the values per element. Samplers and ints take uniform1iv.
+    const setters = {
+      [gl.FLOAT]: ["uniform1fv", 1], [gl.FLOAT_VEC2]: ["uniform2fv", 2], [gl.FLOAT_VEC3]: ["uniform3fv", 3],
+      [gl.FLOAT_VEC4]: ["uniform4fv", 4], [gl.INT_VEC2]: ["uniform2iv", 2], [gl.BOOL_VEC2]: ["uniform2iv", 2],
+      [gl.INT_VEC3]: ["uniform3iv", 3], [gl.BOOL_VEC3]: ["uniform3iv", 3], [gl.INT_VEC4]: ["uniform4iv", 4],
+      [gl.BOOL_VEC4]: ["uniform4iv", 4], [gl.UNSIGNED_INT]: ["uniform1uiv", 1], [gl.UNSIGNED_INT_VEC2]: ["uniform2uiv", 2],
+      [gl.UNSIGNED_INT_VEC3]: ["uniform3uiv", 3], [gl.UNSIGNED_INT_VEC4]: ["uniform4uiv", 4],
+      [gl.FLOAT_MAT2]: ["uniformMatrix2fv", 4], [gl.FLOAT_MAT3]: ["uniformMatrix3fv", 9], [gl.FLOAT_MAT4]: ["uniformMatrix4fv", 16],
+      [gl.FLOAT_MAT2x3]: ["uniformMatrix2x3fv", 6], [gl.FLOAT_MAT2x4]: ["uniformMatrix2x4fv", 8],
+      [gl.FLOAT_MAT3x2]: ["uniformMatrix3x2fv", 6], [gl.FLOAT_MAT3x4]: ["uniformMatrix3x4fv", 12],
+      [gl.FLOAT_MAT4x2]: ["uniformMatrix4x2fv", 8], [gl.FLOAT_MAT4x3]: ["uniformMatrix4x3fv", 12],
+    };
+    for (let i = 0; i < gl.getProgramParameter(p, gl.ACTIVE_UNIFORMS); ++i) {
+      const u = gl.getActiveUniform(p, i);
+      const at = gl.getUniformLocation(p, u.name);
+      if (at === null) continue;  // in a uniform block: adsx sets none
+      const [setter, n] = setters[u.type] || ["uniform1iv", 1];
+      const values = setter.includes("uiv") ? new Uint32Array(n * u.size)
+                   : setter.endsWith("iv") ? new Int32Array(n * u.size) : new Float32Array(n * u.size);
+      if (setter.startsWith("uniformMatrix")) gl[setter](at, false, values);
+      else gl[setter](at, values);
+    }
+  };
+  const linked = (gl, vertex, fragment) => {
+    const key = vertex + "\u0000" + fragment;
+    let p = cache.get(key);
+    if (p) {
+      gl.useProgram(p);
+      zeroUniforms(gl, p);
+    } else {
+      p = link(gl, vertex, fragment);
+      cache.set(key, p);
+    }
     return p;
   };
   // A uniform the program does not use is skipped, as glUniform* on location -1 does.
@@ -170,16 +219,19 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
   // Attributes: 0 position, 1 normal (the textbook's), and for adsx's own programs
   // (shaders.h) 2–4 the positions and 5–7 the normals of the vertex's whole triangle.
   const upload = (gl, job) => {
-    const groups = readObj(job.obj);
-    const positions = [], normals = [], ranges = [];
-    for (const o of job.objects) {
-      const g = groups[o.group];
-      if (!g) throw new Failure("bad output", "the mesh has no group " + o.group);
-      ranges.push([positions.length / 3, g.positions.length / 3]);
-      for (let i = 0; i < g.positions.length; ++i) {
-        positions.push(g.positions[i]);
-        normals.push(g.normals[i]);
-      }
+    const groups = readMesh(job.mesh);
+    const chosen = job.objects.map((o) => {
+      if (!groups[o.group]) throw new Failure("bad output", "the mesh has no group " + o.group);
+      return groups[o.group];
+    });
+    const total = chosen.reduce((n, g) => n + g.positions.length, 0);
+    const positions = new Float32Array(total), normals = new Float32Array(total), ranges = [];
+    let at = 0;
+    for (const g of chosen) {
+      ranges.push([at / 3, g.positions.length / 3]);
+      positions.set(g.positions, at);
+      normals.set(g.normals, at);
+      at += g.positions.length;
     }
     const count = positions.length / 3;
     const triangle = (data, corner) => {
@@ -193,7 +245,7 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
     // Normals as (x, y, z, 0): a vec4 aNormal gets w = 0, a vec3 ignores it.
     const normals4 = new Float32Array(4 * count);
     for (let v = 0; v < count; ++v) for (let c = 0; c < 3; ++c) normals4[4 * v + c] = normals[3 * v + c];
-    const attributes = [new Float32Array(positions), normals4];
+    const attributes = [positions, normals4];
     if (job.triangle_attributes) {
       for (let corner = 0; corner < 3; ++corner) attributes.push(triangle(positions, corner));
       for (let corner = 0; corner < 3; ++corner) attributes.push(triangle(normals, corner));
@@ -263,8 +315,8 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
     let t = performance.now();
     const fbs = framebuffer(gl, job);
     const ranges = upload(gl, job);
-    const programs = { program: link(gl, job.vertex, job.fragment) };
-    if (job.coverage_pass) programs.coverage = link(gl, coverageVertex, coverageFragment);
+    const programs = { program: linked(gl, job.vertex, job.fragment) };
+    if (job.coverage_pass) programs.coverage = linked(gl, coverageVertex, coverageFragment);
     gl.useProgram(programs.program);
     job.uniforms.push({ name: "viewport", type: "vec2", value: [job.width, job.height] });
     for (const u of job.uniforms) setUniform(gl, programs.program, u);
@@ -307,14 +359,14 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
                          : { outcome: "crash", message: "page exception: " + (e && e.message ? e.message : String(e)) };
   const runUserPage = async (calls) => {
     for (let i = 0; i < calls.length; ++i) {
-      const { scene, obj } = calls[i];
+      const { scene, mesh } = calls[i];
       try {
         if (typeof window.adsxRender !== "function")
           throw new Failure("invalid input", "the page defines no window.adsxRender(scene, mesh)");
-        const groups = readObj(obj);
+        const groups = readMesh(mesh);
         const objects = scene.objects.map((o, k) => ({
-          positions: new Float32Array(groups["object" + k].positions),
-          normals: new Float32Array(groups["object" + k].normals),
+          positions: groups["object" + k].positions,
+          normals: groups["object" + k].normals,
         }));
         const t = performance.now();
         const pixels = await window.adsxRender(scene, { objects });
@@ -328,33 +380,24 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
         write(i, failed(e));
       }
     }
-    const done = document.createElement("pre");
-    done.id = "adsx-done";
-    done.hidden = true;
-    document.body.appendChild(done);
   };
 
   const data = JSON.parse(document.getElementById("adsx-jobs").textContent);
-  document.getElementById("adsx-jobs").remove();  // the DOM dump need not carry the meshes back
+  document.getElementById("adsx-jobs").remove();
+  let gl = null, refused = null, renderer = "";
   if (data.user_page) {
-    window.addEventListener("load", () => runUserPage(data.calls));
+    window.addEventListener("load", () => runUserPage(data.calls).then(() => deliver(navigator.userAgent)));
     return;
   }
-  const jobs = data;
-  let gl = null, refused = null;
   try {
     gl = context();
     const info = gl.getExtension("WEBGL_debug_renderer_info");
-    const p = document.createElement("pre");
-    p.id = "adsx-renderer";
-    p.hidden = true;
-    p.textContent = (info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER)) + "; " +
-                    gl.getParameter(gl.VERSION) + "; " + navigator.userAgent;
-    document.body.appendChild(p);
+    renderer = (info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER)) + "; " +
+               gl.getParameter(gl.VERSION) + "; " + navigator.userAgent;
   } catch (e) {
     refused = e;
   }
-  jobs.forEach((job, i) => {
+  data.forEach((job, i) => {
     if (refused) return write(i, { outcome: refused.outcome, message: refused.message });
     try {
       const { packed, seconds } = render(gl, job);
@@ -363,4 +406,5 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
       write(i, failed(e));
     }
   });
+  deliver(renderer);
 })();

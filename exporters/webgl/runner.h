@@ -1,13 +1,20 @@
 #pragma once
 // Running headless Chromium on a page (docs/exporters.md, "WebGL"). Conventions:
-// - One launch per page (a batch of scenes): `chromium --headless --dump-dom file://…`,
-//   its stdout (the DOM after load) into dom.html and its stderr into the log, in its
-//   own process group with a time limit; a fresh profile in the work directory, never
-//   the user's.
+// - One launch per page (a batch of scenes): `chromium --headless
+//   --remote-debugging-pipe about:blank`, in its own process group with a time limit
+//   (exporters/common/process.h), stdout and stderr into the log; a fresh profile in the
+//   work directory, never the user's.
+// - adsx drives it over the pipe (devtools.h): downloads allowed into WORK/downloads,
+//   the page loaded, then a wait for the page's one download ("adsx-results.bin", page.js),
+//   then Browser.close. Megabytes of floats come back as a file the browser writes
+//   (0.2 s for 35 MB), never through the protocol or a DOM dump (both ~1.5–2.5 MB/s).
+// - The page's uncaught exceptions, failed loads and console errors are kept, the first
+//   few of each, to explain a page that gave nothing back.
 // - WebGL runs on SwiftShader (ANGLE's Vulkan on the CPU): --use-angle=swiftshader
 //   --enable-unsafe-swiftshader (the opt-in Chromium asks for software WebGL).
 // - `disable_webgl` launches with --disable-webgl, the browser a locked-down install
 //   gives (a test's refused context).
+// - Nothing throws for a failing browser: the run says what happened.
 
 #include "exporters/common/process.h"
 
@@ -18,8 +25,12 @@ namespace adsx {
 
 struct ChromiumRun {
   ProcessResult process;
-  std::string dom;       // "" when the browser printed nothing
-  std::string log_path;  // its stderr
+  bool timed_out = false;   // the page gave nothing back within the time limit
+  std::string results;      // the bytes of the page's "adsx-results.bin"; "" when it gave none
+  bool delivered = false;   // it did
+  std::string problem;      // why it did not: the DevTools session's failure, or ""
+  std::vector<std::string> page_errors;  // "uncaught TypeError: …", "failed to load file:///…/x.js"
+  std::string log_path;  // the browser's stdout and stderr
   std::vector<std::string> command_line;
 };
 
@@ -27,13 +38,13 @@ struct ChromiumOptions {
   std::string executable;  // absolute (find_executable)
   double timeout_seconds = 60.0;
   bool disable_webgl = false;
-  // A user's page: its scripts may load files beside it and finish after the load event
-  // (--allow-file-access-from-files, --virtual-time-budget: the DOM is dumped once the
-  // page's promises and timers are done).
+  // A user's page: its scripts may load files beside it (--allow-file-access-from-files;
+  // ES modules from file:// need it).
   bool user_page = false;
 };
 
-// Loads `page` (an absolute path) in a fresh headless browser inside `work_dir`.
+// Loads `page` (an absolute path) in a fresh headless browser inside `work_dir`, and
+// waits for its results.
 ChromiumRun run_chromium(const std::string& page, const std::string& work_dir, const ChromiumOptions& options);
 
 // "Chromium 156.0.8078.159 built on Debian …" (`--version`), or "" when it cannot run.

@@ -1,5 +1,5 @@
 // The webgl page without a browser: the GLSL ES programs, the page's text, the results
-// read from a DOM dump, and the backend's expressibility and refusals.
+// read from the page's download, and the backend's expressibility and refusals.
 
 #include "backends/registry.h"
 #include "core/error.h"
@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstring>
 #include <map>
 
@@ -33,29 +34,21 @@ TEST(WebglPage, ThePageCarriesItsJobsInsideOneScriptElement) {
   const std::size_t data = page.find("<script id=\"adsx-jobs\"");
   ASSERT_NE(data, std::string::npos);
   EXPECT_NE(page.find(R"({"name":"a<\/script><b>"})"), std::string::npos) << "\"</\" cannot end the element";
-  EXPECT_NE(page.find("adsx-out-"), std::string::npos) << "page.js is in it";
+  EXPECT_NE(page.find("adsx-results"), std::string::npos) << "page.js is in it";
 }
 
-// A DOM as the page leaves it: base64 status, a space, base64 packed floats.
-std::string dom_with(const std::string& status_b64, const std::string& data_b64) {
-  return "<html><body><pre id=\"adsx-renderer\" hidden=\"\">ANGLE (SwiftShader); WebGL 2.0; Mozilla/5.0</pre>"
-         "<pre id=\"adsx-out-0\" hidden=\"\">" + status_b64 + " " + data_b64 + "</pre></body></html>";
+std::string u32(std::uint32_t n) {
+  std::string b(4, '\0');
+  for (int k = 0; k < 4; ++k) b[k] = static_cast<char>((n >> (8 * k)) & 0xFF);
+  return b;
 }
+std::string block(const std::string& bytes) { return u32(static_cast<std::uint32_t>(bytes.size())) + bytes; }
 
-std::string base64(const std::string& bytes) {
-  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
-    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
-    if (i + 2 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 2]);
-    const std::size_t n = bytes.size() - i;
-    out += alphabet[(v >> 18) & 63];
-    out += alphabet[(v >> 12) & 63];
-    out += n > 1 ? alphabet[(v >> 6) & 63] : '=';
-    out += n > 2 ? alphabet[v & 63] : '=';
-  }
-  return out;
+// Results as page.js delivers them: "ADSX", count, renderer, then status and pixels each.
+std::string results_with(const std::vector<std::pair<std::string, std::string>>& jobs) {
+  std::string bytes = "ADSX" + u32(static_cast<std::uint32_t>(jobs.size())) + block("ANGLE (SwiftShader); WebGL 2.0");
+  for (const auto& [status, pixels] : jobs) bytes += block(status) + block(pixels);
+  return bytes;
 }
 
 // A 3x1 image whose middle pixel alone is covered: mask 0b010, then its 16 floats.
@@ -68,26 +61,39 @@ std::string packed_middle_pixel() {
   return bytes;
 }
 
-TEST(WebglPage, ResultsAreReadFromTheDomAndUnpacked) {
-  const std::string status = base64(R"({"outcome":"ok","message":"","seconds":{"draw":0.5}})");
-  const PageResult r = page_result(dom_with(status, base64(packed_middle_pixel())), 0, 3, 1);
-  ASSERT_TRUE(r.found);
-  EXPECT_EQ(r.outcome, "ok");
-  ASSERT_EQ(r.targets.size(), 4u * 3 * 4);
-  EXPECT_EQ(r.targets[0], 0.0f) << "an unset pixel is 0";
-  EXPECT_EQ(r.targets[4], 1.5f) << "combined R of pixel 1";
-  EXPECT_EQ(r.targets[3 * 12 + 4 + 3], -2.0f) << "specular A of pixel 1";
-  EXPECT_EQ(r.targets[12 + 4 + 1], 0.25f * 5) << "ambient G of pixel 1";
-  ASSERT_EQ(r.seconds.size(), 1u);
-  EXPECT_EQ(r.seconds[0].first, "draw");
-  EXPECT_FALSE(page_result(dom_with(status, "-"), 1, 3, 1).found) << "a job the page did not reach";
-  EXPECT_EQ(page_renderer(dom_with(status, "-")), "ANGLE (SwiftShader); WebGL 2.0; Mozilla/5.0");
-  EXPECT_THROW(page_result(dom_with(status, "AA!A"), 0, 3, 1), ExternalError) << "not base64";
-  EXPECT_THROW(page_result(dom_with(status, base64(packed_middle_pixel().substr(0, 60))), 0, 3, 1), ExternalError)
-      << "truncated";
-  EXPECT_THROW(page_result(dom_with(status, base64(packed_middle_pixel())), 0, 9, 1), ExternalError)
-      << "a size whose mask takes two bytes";
-  EXPECT_THROW(page_result(dom_with(base64("{}"), "-"), 0, 3, 1), ExternalError) << "{} has no outcome";
+TEST(WebglPage, ResultsAreReadAndUnpacked) {
+  const std::string ok = R"({"outcome":"ok","message":"","seconds":{"draw":0.5}})";
+  const std::string refused = R"({"outcome":"renderer missing","message":"no WebGL 2"})";
+  const PageResults page = read_page_results(results_with({{ok, packed_middle_pixel()}, {refused, ""}}));
+  EXPECT_EQ(page.renderer, "ANGLE (SwiftShader); WebGL 2.0");
+  ASSERT_EQ(page.results.size(), 2u);
+  EXPECT_EQ(page.results[0].outcome, "ok");
+  ASSERT_EQ(page.results[0].seconds.size(), 1u);
+  EXPECT_EQ(page.results[0].seconds[0].first, "draw");
+  EXPECT_EQ(page.results[1].outcome, "renderer missing");
+  EXPECT_EQ(page.results[1].message, "no WebGL 2");
+  const std::vector<float> t = unpack_targets(page.results[0].packed, 3, 1);
+  ASSERT_EQ(t.size(), 4u * 3 * 4);
+  EXPECT_EQ(t[0], 0.0f) << "an unset pixel is 0";
+  EXPECT_EQ(t[4], 1.5f) << "combined R of pixel 1";
+  EXPECT_EQ(t[3 * 12 + 4 + 3], -2.0f) << "specular A of pixel 1";
+  EXPECT_EQ(t[12 + 4 + 1], 0.25f * 5) << "ambient G of pixel 1";
+  EXPECT_THROW(unpack_targets(packed_middle_pixel().substr(0, 60), 3, 1), ExternalError) << "truncated";
+  EXPECT_THROW(unpack_targets(packed_middle_pixel(), 9, 1), ExternalError) << "a size whose mask takes two bytes";
+}
+
+TEST(WebglPage, ResultsThatAreNotThePagesAreRefused) {
+  const std::string ok = R"({"outcome":"ok","message":""})";
+  const std::string whole = results_with({{ok, packed_middle_pixel()}});
+  EXPECT_NO_THROW(read_page_results(whole));
+  EXPECT_THROW(read_page_results("XDSX" + whole.substr(4)), ExternalError) << "not page.js's";
+  EXPECT_THROW(read_page_results(whole.substr(0, whole.size() - 1)), ExternalError) << "truncated";
+  EXPECT_THROW(read_page_results(whole + "x"), ExternalError) << "bytes after the last result";
+  EXPECT_THROW(read_page_results(results_with({{"{}", ""}})), ExternalError) << "{} has no outcome";
+  EXPECT_THROW(read_page_results(results_with({{"not json", ""}})), ExternalError);
+  std::string huge = whole;
+  huge.replace(8, 4, u32(0xFFFFFFF0u));  // a renderer line longer than the bytes
+  EXPECT_THROW(read_page_results(huge), ExternalError);
 }
 
 TEST(WebglBackend, ExpressibilityMatchesTheRasteriser) {
