@@ -29,7 +29,10 @@ std::vector<std::string> browser_command(const ChromiumOptions& options, const s
                                 "--enable-unsafe-swiftshader", "--user-data-dir=" + work_dir + "/profile",
                                 "--no-first-run", "--disable-extensions", "--disable-background-networking",
                                 "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage",
-                                "--remote-debugging-pipe"};
+                                "--remote-debugging-pipe",
+                                // The page shows nothing: compositing it on SwiftShader cost ~1.3 s of
+                                // CPU in the 25 golden scenes' launch.
+                                "--disable-gpu-compositing"};
   if (options.disable_webgl) c.push_back("--disable-webgl");
   if (options.user_page) c.push_back("--allow-file-access-from-files");
   c.push_back("about:blank");
