@@ -164,15 +164,9 @@ class CommandBackend final : public Backend {
 // program's folders; hidden, the folders adsx was told of, the goldens of the suite the
 // backend file lies in, and the folder of adsx's output (the scratch's parents).
 std::vector<std::string> CommandBackend::in_sandbox(const std::vector<std::string>& args, const std::string& dir) const {
-  SandboxView view;
-  view.scratch = dir;
-  view.readable = {fs::path(spec_.file).parent_path().string(), fs::path(args.front()).parent_path().string()};
-  view.hidden = settings().sandbox_hidden;
-  const std::string golden = nearest_golden_folder(fs::path(spec_.file).parent_path().string());
-  if (!golden.empty()) view.hidden.push_back(golden);
-  for (const std::string& own : adsx_own_files()) view.hidden.push_back(own);
-  for (fs::path p = fs::path(dir).parent_path(); p.has_relative_path(); p = p.parent_path()) view.hidden.push_back(p.string());
-  return sandboxed_command(args, view);
+  const std::string folder = fs::path(spec_.file).parent_path().string();
+  return sandboxed_command(
+      args, renderer_view(dir, {folder, fs::path(args.front()).parent_path().string()}, folder, settings().sandbox_hidden));
 }
 
 void fail(BackendRun& r, RunOutcome outcome, const std::string& message) {

@@ -51,6 +51,20 @@ std::string find_bwrap() {
   return bwrap;
 }
 
+SandboxView renderer_view(const std::string& scratch, const std::vector<std::string>& readable,
+                          const std::string& backend_folder, const std::vector<std::string>& hidden) {
+  SandboxView view;
+  view.scratch = scratch;
+  view.readable = readable;
+  view.hidden = hidden;
+  const std::string golden = nearest_golden_folder(backend_folder);
+  if (!golden.empty()) view.hidden.push_back(golden);
+  for (const std::string& own : adsx_own_files()) view.hidden.push_back(own);
+  for (fs::path p = fs::path(scratch).parent_path(); p.has_relative_path(); p = p.parent_path())
+    view.hidden.push_back(p.string());
+  return view;
+}
+
 std::vector<std::string> sandboxed_command(const std::vector<std::string>& command, const SandboxView& view) {
   std::vector<std::string> a = {find_bwrap(), "--unshare-all", "--unshare-user", "--uid", "65534", "--gid", "65534",
                                 "--cap-drop", "ALL", "--die-with-parent", "--new-session"};

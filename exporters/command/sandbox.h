@@ -27,6 +27,13 @@ std::string find_bwrap();
 // bwrap and its arguments in front of `command` (absolute paths, unchanged inside).
 std::vector<std::string> sandboxed_command(const std::vector<std::string>& command, const SandboxView& view);
 
+// The view of a backend file's renderer working in `scratch`: `readable` (its own
+// folders) read-only; hidden, `hidden` (what adsx was told of), the goldens of the suite
+// `backend_folder` lies in, adsx's own files, and every parent of the scratch folder
+// (adsx's output).
+SandboxView renderer_view(const std::string& scratch, const std::vector<std::string>& readable,
+                          const std::string& backend_folder, const std::vector<std::string>& hidden);
+
 // What of adsx a renderer must never see: its data folder (goldens, and the examples
 // and templates that hold sample solutions), the adsx program itself and its helpers'
 // folder (the example tracer among them: a renderer that runs them renders the

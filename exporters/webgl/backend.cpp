@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "exporters/command/backend.h"
+#include "exporters/command/sandbox.h"
 #include "exporters/common/mesh_obj.h"
 #include "exporters/opengl/gl_job.h"
 #include "exporters/opengl/runner.h"
@@ -99,6 +100,7 @@ class WebglBackend final : public Backend {
       throw InputError("webgl: user shaders need both a vertex and a fragment shader");
     if (user_shaders_ && !settings.page.empty())
       throw InputError("webgl: a backend file gives shaders or a page, not both");
+    if (settings.sandbox && !settings.page.empty()) find_bwrap();  // missing: an error now, never a run without it
     if (settings.shader_uniforms == "webgl-textbook") webgl_textbook_ = true;
     else if (!settings.shader_uniforms.empty() && settings.shader_uniforms != "desktop")
       throw InputError("webgl: unknown uniform convention '" + settings.shader_uniforms + "'");
@@ -331,6 +333,13 @@ std::vector<BackendRun> WebglBackend::render_user_page(const std::vector<Scene>&
   o.timeout_seconds = (settings().timeout_seconds > 0.0 ? settings().timeout_seconds : 60.0) *
                       static_cast<double>(scenes.size() + 1);
   o.user_page = true;
+  if (settings().sandbox) {
+    // The page's scripts are the user's: the browser sees the system, the page's folder
+    // and the work directory only (a page could read any file:// otherwise).
+    const std::string folder = fs::path(settings().page).parent_path().string();
+    const SandboxView view = renderer_view(work_dir, {folder}, folder, settings().sandbox_hidden);
+    o.wrap = [view](const std::vector<std::string>& command) { return sandboxed_command(command, view); };
+  }
   const ChromiumRun run = run_chromium(page, work_dir, o);
   // Each scene's four calls read as if they were one job's four targets.
   std::vector<Scene> per_call;

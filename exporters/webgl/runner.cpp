@@ -111,6 +111,7 @@ void drive(DevtoolsPipe& pipe, PageEvents& events, const std::string& page) {
 ChromiumRun run_chromium(const std::string& page, const std::string& work_dir, const ChromiumOptions& options) {
   ChromiumRun run;
   run.command_line = browser_command(options, work_dir);
+  if (options.wrap) run.command_line = options.wrap(run.command_line);
   PageEvents events{work_dir + "/downloads", {}, "", "", run.page_errors};
   std::error_code ec;
   fs::remove_all(events.downloads, ec);

@@ -12,12 +12,15 @@
 //   few of each, to explain a page that gave nothing back.
 // - WebGL runs on SwiftShader (ANGLE's Vulkan on the CPU): --use-angle=swiftshader
 //   --enable-unsafe-swiftshader (the opt-in Chromium asks for software WebGL).
+// - A user's page in a sandboxed run (--sandbox, adsx grade) runs inside bubblewrap
+//   (`wrap`): it sees the system, its own folder and the work directory, nothing else.
 // - `disable_webgl` launches with --disable-webgl, the browser a locked-down install
 //   gives (a test's refused context).
 // - Nothing throws for a failing browser: the run says what happened.
 
 #include "exporters/common/process.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -41,6 +44,10 @@ struct ChromiumOptions {
   // A user's page: its scripts may load files beside it (--allow-file-access-from-files;
   // ES modules from file:// need it).
   bool user_page = false;
+  // The browser's command as it is run: bwrap in front of it for an untrusted page
+  // (exporters/command/sandbox.h); the DevTools pipe's descriptors pass through. Unset:
+  // run as it is.
+  std::function<std::vector<std::string>(const std::vector<std::string>&)> wrap;
 };
 
 // Loads `page` (an absolute path) in a fresh headless browser inside `work_dir`, and

@@ -66,6 +66,7 @@ std::unique_ptr<Backend> create_from_file(const std::string& path, BackendSettin
   settings.shader_uniforms = spec.uniforms;
   settings.page = spec.page;
   settings.name = spec.name;
+  settings.sandbox = settings.sandbox || spec.sandbox;  // the file's "sandbox": true holds for a built-in backend too
   if (settings.timeout_seconds <= 0.0) settings.timeout_seconds = spec.timeout_seconds;
   for (const BackendEntry& e : backend_registry())
     if (spec.backend == e.name) return e.create(settings);

@@ -122,6 +122,25 @@ grade_sigterm)  # SIGTERM to adsx grade mid-render: renderers ended, and no grad
   left=$(pgrep -f "sleep $naps")
   [ -z "$left" ] || { kill $left; fail "its renderer's processes outlived adsx grade: $left"; }
   ok "grade interrupted mid-render: nothing written for it, its renderer ended" ;;
+page_snoop)  # a user's web page reading a golden through file://: read without the
+  # sandbox (the negative control), nothing readable with it (the browser runs in bwrap)
+  command -v chromium > /dev/null || {
+    [ "${ADSX_REQUIRE_RENDERERS:-}" = 1 ] && fail "chromium is missing"
+    echo "hostile.$case: skipped: chromium is not installed"; exit 77; }
+  "$adsx" init "$dir/p" > /dev/null || fail "init"
+  mkdir -p "$dir/p/golden/images/secret"
+  echo "THE-GOLDEN-BYTES" > "$dir/p/golden/images/secret/reference.txt"
+  cp -r "$here/renderers/snoop" "$dir/p/backends/"
+  echo "$dir/p/golden/images/secret/reference.txt" > "$dir/p/backends/snoop/secret.txt"
+  printf '{"adsx_backend": 1, "name": "snoop", "backend": "webgl", "page": "snoop/index.html", "timeout_s": 30}\n' \
+    > "$dir/p/backends/snoop.json"
+  run "$dir/p/backends/snoop.json" "$dir/p/out/plain.exr"
+  grep -qF "snoop: READ THE-GOLDEN-BYTES" <<< "$out" || fail "unsandboxed, the page did not read the file: exit $rc: $out"
+  need_bwrap
+  run "$dir/p/backends/snoop.json" "$dir/p/out/boxed.exr" --sandbox
+  [ $rc -eq 4 ] && grep -qF "snoop: nothing readable at $dir/p/golden/images/secret/reference.txt" <<< "$out" ||
+    fail "sandboxed: exit $rc: $out"
+  ok "the page read the golden unsandboxed, nothing sandboxed" ;;
 memhog)  # resident memory over memory_mib: the outcome limit, named; under it, not
   b=$(backend memhog "[\"$here/renderers/memhog.py\", \"1024\"]" '"limits": {"memory_mib": 256}')
   run "$b" "$dir/m.exr"
