@@ -23,6 +23,7 @@ const char* const rgb[3] = {"R", "G", "B"};
 Image specular_at(const Scene& scene, SpecularModel model, double n, int light = -1) {
   Scene s = scene;
   s.specular_model = model;
+  s.conventions.blinn_exponent_times_3 = false;  // n is the exponent itself (model_shininess)
   for (Material& m : s.materials) m.shininess = n;
   if (light >= 0)
     for (std::size_t i = 0; i < s.lights.size(); ++i)
@@ -300,8 +301,11 @@ HighlightCheck check_highlight(const Scene& scene, const Image& reference, const
   if (!scene.effects.specular) return out;
   const bool scene_blinn = scene.specular_model == SpecularModel::blinn_phong;
   double asked = 0.0;
-  for (const TorusObject& o : scene.objects) asked = std::max(asked, scene.materials[o.material].shininess);
-  const std::string asks = "the scene asks for " + model_name(scene_blinn) + " with n = " + exponent_text(asked);
+  for (const TorusObject& o : scene.objects)
+    asked = std::max(asked, model_shininess(scene, scene.materials[o.material]));
+  std::string asks = "the scene asks for " + model_name(scene_blinn) + " with n = " + exponent_text(asked);
+  if (scene_blinn && scene.conventions.blinn_exponent_times_3)
+    asks += " (its shininess × 3: the scene adopts blinn-exponent-times-3)";
   if (scene.interpolation == Interpolation::gouraud) {
     out.present = true;
     out.line = "highlight: not checked: the scene is Gouraud-shaded, and the check fits per-pixel highlights only";

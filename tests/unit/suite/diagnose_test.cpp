@@ -113,6 +113,24 @@ TEST(HighlightCheck, OnABlinnSceneTheStrengthAndTheExponentAreRight) {
   EXPECT_NEAR(exponent_in(s.line), 77.0, 0.05 * 77.0) << s.line;
 }
 
+// A scene that adopts blinn-exponent-times-3 (shininess 40: the model's exponent is
+// 120): the check's exponents are the exponents themselves. The reference is named at
+// n ≈ 120; a renderer that forgot the ×3 at n ≈ 40, against the scene's 120.
+TEST(HighlightCheck, OnAnExponentTimes3SceneTheExponentsAreTheModels) {
+  Scene scene = scene_named("blinn-phong");
+  scene.conventions.blinn_exponent_times_3 = true;
+  const Image a = render(scene);
+  const HighlightCheck own = check_highlight(scene, a, a, {});
+  EXPECT_TRUE(own.explained) << own.line;
+  EXPECT_EQ(own.line.rfind("highlight: Blinn–Phong with n ≈ 120 (strength ×1.00, ", 0), 0u) << own.line;
+  Scene forgot = scene;
+  forgot.conventions.blinn_exponent_times_3 = false;
+  const HighlightCheck h = check_highlight(scene, a, render(forgot), {});
+  EXPECT_TRUE(h.explained && h.blinn_fits_better) << h.line;
+  EXPECT_NEAR(exponent_in(h.line), 40.0, 0.05 * 40.0) << h.line;
+  EXPECT_NE(h.line.find("the scene asks for Blinn–Phong with n = 120 (its shininess × 3"), std::string::npos) << h.line;
+}
+
 // With the light at the eye, Phong at n and Blinn–Phong at 4n are nearly the same
 // highlight (R·V = cos 2θ, N·H = cos θ): under B's 8-bit-like rounding both explain it
 // alike, and the check says the form cannot be told. Negative control: the same rounding
