@@ -144,6 +144,21 @@ Terms shade(vec3 P, vec3 N, vec3 V) {
   }
   return t;
 }
+
+// The model at eye-space point P with the interpolated normal N, the scene's
+// conventions applied (scene/conventions.h): N turned to face the eye unless the scene
+// is one-sided; the highlight's V towards the eye, or the camera's backward axis for a
+// viewer at infinity.
+Terms shade_seen(vec3 P, vec3 N) {
+  vec3 V = normalize(-P);
+#ifndef ADSX_ONE_SIDED
+  if (dot(N, V) < 0.0) N = -N;
+#endif
+#ifdef ADSX_VIEWER_AT_INFINITY
+  V = vec3(0.0, 0.0, 1.0);
+#endif
+  return shade(P, N, V);
+}
 )";
 
 const char* vertex_source = R"(
@@ -163,15 +178,7 @@ void main() {
   vec4 p = mv_matrix * vec4(vertPos, 1.0);
   vec3 n = (norm_matrix * vec4(vertNormal, 0.0)).xyz;
 #ifdef ADSX_GOURAUD
-  vec3 V = normalize(-p.xyz);  // from this vertex to the eye
-  vec3 N = normalize(n);
-#ifndef ADSX_ONE_SIDED
-  if (dot(N, V) < 0.0) N = -N;
-#endif
-#ifdef ADSX_VIEWER_AT_INFINITY
-  V = vec3(0.0, 0.0, 1.0);  // the highlight's V: the camera's backward axis
-#endif
-  Terms t = shade(p.xyz, N, V);
+  Terms t = shade_seen(p.xyz, normalize(n));
   varyingAmbient = t.ambient;
   varyingDiffuse = t.diffuse;
   varyingSpecular = t.specular;
@@ -199,19 +206,12 @@ void main() {
 #ifdef ADSX_GOURAUD
   Terms t = Terms(varyingAmbient, varyingDiffuse, varyingSpecular);
 #else
-  vec3 V = normalize(-varyingPos);
 #ifdef ADSX_FAULT_NO_RENORMALISE
   vec3 N = varyingNormal;
 #else
   vec3 N = normalize(varyingNormal);
 #endif
-#ifndef ADSX_ONE_SIDED
-  if (dot(N, V) < 0.0) N = -N;
-#endif
-#ifdef ADSX_VIEWER_AT_INFINITY
-  V = vec3(0.0, 0.0, 1.0);  // the highlight's V: the camera's backward axis
-#endif
-  Terms t = shade(varyingPos, N, V);
+  Terms t = shade_seen(varyingPos, N);
 #endif
   ambient = vec4(t.ambient, 1.0);
   diffuse = vec4(t.diffuse, 1.0);

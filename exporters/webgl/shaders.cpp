@@ -21,17 +21,6 @@ flat out vec3 p0, p1, p2;
 #ifdef ADSX_GOURAUD
 flat out vec3 ambient0, ambient1, ambient2, diffuse0, diffuse1, diffuse2, specular0, specular1, specular2;
 
-Terms vertex_terms(vec3 p, vec3 n) {
-  vec3 V = normalize(-p);
-  vec3 N = normalize(n);
-#ifndef ADSX_ONE_SIDED
-  if (dot(N, V) < 0.0) N = -N;
-#endif
-#ifdef ADSX_VIEWER_AT_INFINITY
-  V = vec3(0.0, 0.0, 1.0);  // the highlight's V: the camera's backward axis
-#endif
-  return shade(p, N, V);
-}
 #else
 flat out vec3 n0, n1, n2;
 #endif
@@ -41,8 +30,8 @@ void main() {
   p1 = triPos1;
   p2 = triPos2;
 #ifdef ADSX_GOURAUD
-  Terms t0 = vertex_terms(triPos0, triNormal0), t1 = vertex_terms(triPos1, triNormal1),
-        t2 = vertex_terms(triPos2, triNormal2);
+  Terms t0 = shade_seen(triPos0, normalize(triNormal0)), t1 = shade_seen(triPos1, normalize(triNormal1)),
+        t2 = shade_seen(triPos2, normalize(triNormal2));
   ambient0 = t0.ambient; ambient1 = t1.ambient; ambient2 = t2.ambient;
   diffuse0 = t0.diffuse; diffuse1 = t1.diffuse; diffuse2 = t2.diffuse;
   specular0 = t0.specular; specular1 = t1.specular; specular2 = t2.specular;
@@ -86,19 +75,12 @@ void main() {
                   w * specular0 + u * specular1 + v * specular2);
 #else
   vec3 P = (dot(e2, qv) * inv) * d;
-  vec3 V = normalize(-P);
 #ifdef ADSX_FAULT_NO_RENORMALISE
   vec3 N = w * n0 + u * n1 + v * n2;
 #else
   vec3 N = normalize(w * n0 + u * n1 + v * n2);
 #endif
-#ifndef ADSX_ONE_SIDED
-  if (dot(N, V) < 0.0) N = -N;
-#endif
-#ifdef ADSX_VIEWER_AT_INFINITY
-  V = vec3(0.0, 0.0, 1.0);  // the highlight's V: the camera's backward axis
-#endif
-  Terms t = shade(P, N, V);
+  Terms t = shade_seen(P, N);
 #endif
   ambient = vec4(t.ambient, 1.0);
   diffuse = vec4(t.diffuse, 1.0);
