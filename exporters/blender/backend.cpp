@@ -51,11 +51,7 @@ class BlenderBackend final : public Backend {
   Batching batching() const override { return Batching::whole_batch; }
   std::string version() const override { return blender_version(executable()); }
 
-  std::string compared_with() const override {
-    const Tessellation t = options_.default_tessellation;
-    return "reference render of the tessellated scene (objects without a tessellation get " +
-           std::to_string(t.rings) + "x" + std::to_string(t.sides) + ")";
-  }
+  std::string compared_with() const override { return tessellated_comparison(options_.default_tessellation); }
 
   TermSupport expressibility(const Scene& scene) const override {
     TermSupport support = TermSupport::all(blender_expressibility(scene, options_));

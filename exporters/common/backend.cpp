@@ -79,6 +79,12 @@ Scene tessellated_scene(const Scene& scene, const Tessellation& for_analytic) {
   return out;
 }
 
+std::string tessellated_comparison(const Tessellation& for_analytic, const std::string& why) {
+  return "reference render of the tessellated scene (objects without a tessellation get " +
+         std::to_string(for_analytic.rings) + "x" + std::to_string(for_analytic.sides) + ")" +
+         (why.empty() ? "" : ", under the tolerance: " + why);
+}
+
 void lit_terms_not_expressible(TermSupport& terms, const Scene& scene, const std::string& reason) {
   const Expressibility x = Expressibility::not_expressible(reason);
   if (scene.effects.diffuse && terms.renders(Component::diffuse)) terms[Component::diffuse] = x;

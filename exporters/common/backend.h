@@ -207,6 +207,10 @@ inline constexpr Tessellation default_mesh_tessellation{96, 48};
 // The scene with every analytic torus replaced by the mesh torus of `for_analytic`;
 // objects that have a tessellation keep it. What a mesh-only backend draws.
 Scene tessellated_scene(const Scene& scene, const Tessellation& for_analytic);
+// A mesh-only backend's compared_with: "reference render of the tessellated scene
+// (objects without a tessellation get 96x48)", then ", under the tolerance: <why>" when
+// `why` is given.
+std::string tessellated_comparison(const Tessellation& for_analytic, const std::string& why = "");
 
 // Removes the channels of every component `terms` cannot render (A is kept): what
 // render() does to an image made with all channels.

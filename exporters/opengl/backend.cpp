@@ -76,9 +76,7 @@ class OpenglBackend final : public Backend {
     return tessellated_scene(scene, default_mesh_tessellation);
   }
   std::string compared_with() const override {
-    return "reference render of the tessellated scene (objects without a tessellation get " +
-           std::to_string(default_mesh_tessellation.rings) + "x" + std::to_string(default_mesh_tessellation.sides) +
-           "), under the tolerance: llvmpipe's bits depend on the CPU";
+    return tessellated_comparison(default_mesh_tessellation, "llvmpipe's bits depend on the CPU");
   }
   Batching batching() const override { return Batching::whole_batch; }
   bool reproducible_across_machines() const override { return false; }
