@@ -2,6 +2,7 @@
 // same mesh, the negative controls, determinism, and broken GL environments as named
 // outcomes. Skipped when adsx-gl cannot get a context, unless ADSX_REQUIRE_RENDERERS=1.
 
+#include "common/renderers.h"
 #include "backends/registry.h"
 #include "compare/compare.h"
 #include "gl_test_util.h"
@@ -19,35 +20,15 @@ namespace {
 
 using gltest::control_json;
 
-bool require_renderers() {
-  const char* v = std::getenv("ADSX_REQUIRE_RENDERERS");
-  return v && std::string(v) == "1";
-}
-
 bool gl_available() {
   static const bool available = !create_backend("opengl")->version().empty();
   return available;
 }
 
-#define ADSX_NEED_GL()                                                                    \
-  do {                                                                                    \
-    if (!gl_available()) {                                                                \
-      if (require_renderers()) FAIL() << "adsx-gl cannot get an OpenGL 4.5 context";      \
-      GTEST_SKIP() << "adsx-gl cannot get an OpenGL 4.5 context (libegl-mesa0, libgl1-mesa-dri?)"; \
-    }                                                                                     \
-  } while (0)
+#define ADSX_NEED_GL() \
+  ADSX_NEED_RENDERER(gl_available(), "adsx-gl cannot get an OpenGL 4.5 context", "libegl-mesa0, libgl1-mesa-dri?")
 
-// The suite's opengl-float set (golden/suite.json, which gives every number's reason).
-ToleranceSet opengl_float() {
-  ToleranceSet t = tolerance_preset("mesh");
-  t.name = "opengl-float";
-  for (Component c : all_components()) {
-    t[c].fail_percent = 0.05;
-    t[c].edge = EdgePolicy::ignore;
-  }
-  t.geometry.max_pixels = 16;
-  return t;
-}
+ToleranceSet opengl_float() { return gltest::raster_float_set("opengl-float", 0.05); }
 
 BackendRun render_one(const Scene& scene, const std::string& spec, const BackendSettings& settings = {}) {
   const std::unique_ptr<Backend> b = create_backend(spec, settings);

@@ -54,4 +54,15 @@ ObjData read_obj(const std::string& path) {
   return d;
 }
 
+ToleranceSet raster_float_set(const std::string& name, double fail_percent) {
+  ToleranceSet t = tolerance_preset("mesh");
+  t.name = name;
+  for (Component c : all_components()) {
+    t[c].fail_percent = fail_percent;
+    t[c].edge = EdgePolicy::ignore;
+  }
+  t.geometry.max_pixels = 16;
+  return t;
+}
+
 }  // namespace adsx::gltest

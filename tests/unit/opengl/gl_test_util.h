@@ -2,6 +2,7 @@
 // Helpers shared by the OpenGL backend's tests: scenes from JSON text, the job files
 // parsed back, the helper found or the test skipped.
 
+#include "compare/tolerances.h"
 #include "exporters/common/backend.h"
 #include "scene/scene.h"
 
@@ -24,6 +25,11 @@ std::string control_json(const std::string& shading = R"({ "specular": "phong" }
 // fresh directory `name`; returns the job JSON.
 nlohmann::json exported_job(const Scene& scene, const std::string& spec, const std::string& name,
                             const BackendSettings& settings = {});
+
+// The suite's float set of a rasteriser (golden/suite.json's opengl-float, webgl-float,
+// which give every number's reason): mesh tolerances, edge pixels not judged, at most
+// `fail_percent` % of a term's pixels beyond them, 16 pixels of coverage apart.
+ToleranceSet raster_float_set(const std::string& name, double fail_percent);
 
 // "v"/"vn" lines of an OBJ, as numbers.
 struct ObjData {

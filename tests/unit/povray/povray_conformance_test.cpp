@@ -6,6 +6,7 @@
 // where POV-Ray's quartic tolerances decide). Negative controls: deliberately wrong
 // mappings must fail the same comparison.
 
+#include "common/renderers.h"
 #include "exporters/common/process.h"
 #include "exporters/povray/runner.h"
 #include "povray_test_util.h"
@@ -32,11 +33,6 @@ constexpr long max_interior_half_ulp = 1;
 constexpr double max_coverage_mismatch = 0.01;
 // Size cap for the test renders: each side at most this many pixels, aspect kept.
 constexpr int max_side = 64;
-
-bool require_renderers() {
-  const char* v = std::getenv("ADSX_REQUIRE_RENDERERS");
-  return v && std::string(v) == "1";
-}
 
 // The binary16 bits of v rounded to nearest even, as a cast to _Float16 gives them
 // (which clang 14 lacks on x86): checked against GCC's cast for every non-NaN float.
@@ -144,13 +140,7 @@ Diff reference_vs_povray(const Scene& scene, const std::string& tag, PovrayFault
 
 bool povray_available() { return !find_executable("povray").empty(); }
 
-#define ADSX_NEED_POVRAY()                                                       \
-  do {                                                                           \
-    if (!povray_available()) {                                                   \
-      if (require_renderers()) FAIL() << "povray not found on PATH";             \
-      GTEST_SKIP() << "povray not found on PATH";                                \
-    }                                                                            \
-  } while (0)
+#define ADSX_NEED_POVRAY() ADSX_NEED_RENDERER(povray_available(), "povray not found on PATH", "")
 
 TEST(PovrayConformance, GoldenScenesPerTerm) {
   ADSX_NEED_POVRAY();

@@ -1,6 +1,7 @@
 // Running POV-Ray: the outcome classes of the runner and the canonical image it makes.
 // Skipped when povray is not on PATH, unless ADSX_REQUIRE_RENDERERS=1 (then they fail).
 
+#include "common/renderers.h"
 #include "common/scratch.h"
 #include "exporters/common/process.h"
 #include "exporters/povray/runner.h"
@@ -21,18 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool require_renderers() {
-  const char* v = std::getenv("ADSX_REQUIRE_RENDERERS");
-  return v && std::string(v) == "1";
-}
-
-#define ADSX_NEED_POVRAY()                                                       \
-  do {                                                                           \
-    if (find_executable("povray").empty()) {                                     \
-      if (require_renderers()) FAIL() << "povray not found on PATH";             \
-      GTEST_SKIP() << "povray not found on PATH";                                \
-    }                                                                            \
-  } while (0)
+#define ADSX_NEED_POVRAY() ADSX_NEED_RENDERER(!find_executable("povray").empty(), "povray not found on PATH", "")
 
 std::string scratch(const std::string& name) {
   const std::string p = adsx::testing::scratch_path(name);

@@ -5,7 +5,7 @@
 # ADSX_REQUIRE_RENDERERS=1). The opengl tests' scene helpers are shared.
 adsx_add_unit_test(adsx_webgl_tests
   SOURCES page_test.cpp runner_test.cpp ../opengl/gl_test_util.cpp
-  LIBS adsx_backends adsx_webgl adsx_opengl adsx_scene nlohmann_json::nlohmann_json
+  LIBS adsx_backends adsx_webgl adsx_opengl adsx_compare adsx_scene nlohmann_json::nlohmann_json
   LABEL exporters)
 
 adsx_add_unit_test(adsx_webgl_render_tests

@@ -3,6 +3,7 @@
 // as named outcomes. Skipped without a browser whose WebGL 2 works, unless
 // ADSX_REQUIRE_RENDERERS=1.
 
+#include "common/renderers.h"
 #include "backends/registry.h"
 #include "compare/compare.h"
 #include "common/scratch.h"
@@ -20,35 +21,15 @@ namespace {
 
 using gltest::control_json;
 
-bool require_renderers() {
-  const char* v = std::getenv("ADSX_REQUIRE_RENDERERS");
-  return v && std::string(v) == "1";
-}
-
 bool webgl_available() {
   static const bool available = create_backend("webgl")->version().find("SwiftShader") != std::string::npos;
   return available;
 }
 
-#define ADSX_NEED_WEBGL()                                                                          \
-  do {                                                                                             \
-    if (!webgl_available()) {                                                                      \
-      if (require_renderers()) FAIL() << "no headless Chromium with WebGL 2 on SwiftShader";       \
-      GTEST_SKIP() << "no headless Chromium with WebGL 2 on SwiftShader (apt-get install chromium)"; \
-    }                                                                                              \
-  } while (0)
+#define ADSX_NEED_WEBGL() \
+  ADSX_NEED_RENDERER(webgl_available(), "no headless Chromium with WebGL 2 on SwiftShader", "apt-get install chromium")
 
-// The suite's webgl-float set (golden/suite.json, which gives every number's reason).
-ToleranceSet webgl_float() {
-  ToleranceSet t = tolerance_preset("mesh");
-  t.name = "webgl-float";
-  for (Component c : all_components()) {
-    t[c].fail_percent = 0.3;
-    t[c].edge = EdgePolicy::ignore;
-  }
-  t.geometry.max_pixels = 16;
-  return t;
-}
+ToleranceSet webgl_float() { return gltest::raster_float_set("webgl-float", 0.3); }
 
 std::vector<BackendRun> render_batch(const std::vector<Scene>& scenes, const BackendSettings& settings = {}) {
   const std::unique_ptr<Backend> b = create_backend("webgl", settings);
