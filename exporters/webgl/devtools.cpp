@@ -62,7 +62,8 @@ void DevtoolsPipe::send(const std::string& method, const json& params) { send_me
 
 json DevtoolsPipe::next_message(const std::string& what) {
   for (;;) {
-    const std::size_t end = buffer_.find('\0');
+    const std::size_t end = buffer_.find('\0', scanned_);
+    scanned_ = end == std::string::npos ? buffer_.size() : 0;  // a long message is scanned once
     if (end != std::string::npos) {
       const std::string text = buffer_.substr(0, end);
       buffer_.erase(0, end + 1);

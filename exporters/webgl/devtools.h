@@ -48,6 +48,7 @@ class DevtoolsPipe {
   EventHandler on_event_;
   int next_id_ = 1;
   std::string buffer_;
+  std::size_t scanned_ = 0;  // buffer_ holds no NUL before this
   bool timed_out_ = false;
 };
 
