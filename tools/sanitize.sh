@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # tools/sanitize.sh [CTEST ARGS...]: configures and builds the `asan` preset
-# (CMakePresets.json: build-asan/, RelWithDebInfo, ASan + UBSan, tests only) and runs
+# (CMakePresets.json: build-asan/, clang, RelWithDebInfo, ASan + UBSan, tests only) and runs
 # the unit tests there (`ctest -L unit`; the long stability corpus is not labelled
 # unit, so it is left out). Any ASan or UBSan report fails its test, because
 # ADSX_SANITIZE builds with -fno-sanitize-recover=undefined and ASan aborts by default.
+# clang rather than g++: g++ spent ~16 min of CPU-bound wall on this build on 2 cores
+# (174 s on render/renderer.cpp alone, its 384 kernel instantiations), clang ~7.5 min.
 # Environment: ADSX_SANITIZE_JOBS (-j for build and ctest, default 2).
 set -u
 root=$(cd "$(dirname "$0")/.." && pwd)

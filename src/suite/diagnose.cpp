@@ -120,7 +120,7 @@ template <class Model>
 HighlightFit fit(const Samples& s, const Model& model) {
   // Unknowns in order: ambient, diffuse, highlight; `on` says which are fitted.
   const bool on[3] = {s.fit_ambient, s.fit_diffuse, true};
-  double m[3][3] = {}, r[3] = {}, vv = 0.0;
+  double m[3][3] = {}, r[3] = {};
   for (std::size_t i = 0; i < s.list.size(); ++i) {
     const Sample& x = s.list[i];
     const double t[3] = {x.amb, x.dif, model(i)};
@@ -130,7 +130,6 @@ HighlightFit fit(const Samples& s, const Model& model) {
         if (on[b]) m[a][b] += t[a] * t[b];
       r[a] += t[a] * x.v;
     }
-    vv += x.v * x.v;
   }
   // Gaussian elimination over the fitted unknowns.
   int index[3], n = 0;
