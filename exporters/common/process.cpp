@@ -509,6 +509,10 @@ ProcessResult run_process(const std::vector<std::string>& argv_in, const Process
       result.timed_out = true;
       break;
     }
+    if (options.stop && options.stop->load()) {
+      result.stopped = true;
+      break;
+    }
     if (std::chrono::steady_clock::now() >= next_watch) {  // /proc costs: every 10 ms
       next_watch = std::chrono::steady_clock::now() + std::chrono::milliseconds(10);
       result.limit = watched_limit(pid, options.limits);
@@ -516,7 +520,8 @@ ProcessResult run_process(const std::vector<std::string>& argv_in, const Process
     }
   }
   // The child has exited (not reaped: its pid still names the group) or is to be ended.
-  if (!result.timed_out && result.limit.empty()) let_strays_settle(marker, pid);
+  const bool ended_by_adsx = result.timed_out || result.stopped || !result.limit.empty();
+  if (!ended_by_adsx) let_strays_settle(marker, pid);
   result.strays_killed = end_strays(marker, pid);  // escaped or left behind: the run is over
   kill(-pid, SIGKILL);
   int status = 0;
@@ -536,8 +541,8 @@ ProcessResult run_process(const std::vector<std::string>& argv_in, const Process
     result.log_bytes_dropped = log.finish();
     close(log_fd);
   }
-  if (result.timed_out || !result.limit.empty()) {
-    if (result.timed_out) result.limit.clear();
+  if (ended_by_adsx) {
+    if (result.timed_out || result.stopped) result.limit.clear();
     return result;
   }
   if (WIFEXITED(status)) result.exit_status = WEXITSTATUS(status);

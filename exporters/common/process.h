@@ -18,6 +18,7 @@
 //   impossible set-up (cannot create the log file, no process can be started) throws ExternalError.
 // Shared by the POV-Ray and Blender runners: extend, do not change.
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -72,17 +73,21 @@ struct ProcessOptions {
   // the other end sees end-of-file when the child ends; open them O_CLOEXEC, so no other
   // child inherits them.
   std::vector<std::pair<int, int>> child_fds;
+  // Set by another thread to end the child now, as at a timeout (a browser that outlives
+  // one page: exporters/webgl/runner.h). nullptr: only the child or its limits end it.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct ProcessResult {
   bool timed_out = false;
+  bool stopped = false;   // ended through ProcessOptions::stop
   int exit_status = -1;   // when it exited normally
   int signal = 0;         // the signal that ended it, 0 if none
   double seconds = 0.0;   // wall clock
   std::string limit;      // the limit it exceeded, "exceeded 2 GiB of memory"; "" if none
   int strays_killed = 0;  // processes still running after it ended, killed
   std::uint64_t log_bytes_dropped = 0;
-  bool succeeded() const { return !timed_out && limit.empty() && signal == 0 && exit_status == 0; }
+  bool succeeded() const { return !timed_out && !stopped && limit.empty() && signal == 0 && exit_status == 0; }
   // " (3 stray processes killed after it)" or "".
   std::string strays_note() const;
 };

@@ -4,7 +4,8 @@
 // (docs/exporters.md, "WebGL"). It is the opengl backend's sibling: the same job (mesh,
 // uniforms, one single-sample pass per sample offset, gl_job.h), the same programs as
 // GLSL ES 3.00 (page.h), drawn by a page (page.js), averaged in double, read back as
-// float32 into the canonical image. One browser launch per batch of scenes.
+// float32 into the canonical image. One page per batch of scenes, one browser per
+// process (runner.h).
 // Faults (negative controls): half_pixel, fov_horizontal, no_renormalise,
 // phong_blinn_vector, shader_syntax_error, context_refused, page_exception, hang.
 // Settings: executable (default chromium on PATH), timeout_seconds (per scene, default

@@ -3,7 +3,7 @@
 // it (runner.h). Conventions:
 // - The browser reads commands on its descriptor 3 and writes answers and events on its
 //   descriptor 4; every message is one JSON object followed by a NUL byte.
-// - A DevtoolsPipe owns adsx's two ends. call() sends {id, method, params[, sessionId]}
+// - A DevtoolsPipe owns adsx's two ends; one thread uses it at a time. call() sends {id, method, params[, sessionId]}
 //   and returns the "result" of the answer with that id; every event read meanwhile goes
 //   to the handler. No read waits past the deadline.
 // - Errors are ExternalError naming the method and what happened: the browser closed
@@ -38,6 +38,12 @@ class DevtoolsPipe {
   // Reads events until done() holds (checked after each); `what` names the wait in errors.
   void wait_until(const std::function<bool()>& done, const std::string& what);
   bool timed_out() const { return timed_out_; }
+  // A browser that serves one page after another: each page's own limit and events.
+  void set_deadline(Clock::time_point deadline) {
+    deadline_ = deadline;
+    timed_out_ = false;
+  }
+  void set_handler(EventHandler on_event) { on_event_ = std::move(on_event); }
 
  private:
   int send_message(const std::string& method, const nlohmann::json& params, const std::string& session);

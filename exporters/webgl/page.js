@@ -37,19 +37,25 @@
 
   // The mesh (page.h, mesh_json): per group, its triangles' corners in order, each
   // corner's position and normal (x, y, z).
-  const bytesOf = (b64) => Uint8Array.from(atob(b64), (c) => c.charCodeAt(0)).buffer;
+  // A plain loop: Uint8Array.from(text, callback) calls back once per byte, ~10x slower.
+  const bytesOf = (b64) => {
+    const text = atob(b64), bytes = new Uint8Array(text.length);
+    for (let i = 0; i < text.length; ++i) bytes[i] = text.charCodeAt(i);
+    return bytes.buffer;
+  };
   const readMesh = (mesh) => {
     const v = new Float32Array(bytesOf(mesh.positions)), vn = new Float32Array(bytesOf(mesh.normals));
     const groups = {};
     for (const [name, b64] of Object.entries(mesh.groups)) {
       const corners = new Uint32Array(bytesOf(b64));
       const positions = new Float32Array(3 * corners.length), normals = new Float32Array(3 * corners.length);
-      corners.forEach((at, k) => {
+      for (let k = 0; k < corners.length; ++k) {
+        const at = corners[k];
         for (let c = 0; c < 3; ++c) {
           positions[3 * k + c] = v[3 * at + c];
           normals[3 * k + c] = vn[3 * at + c];
         }
-      });
+      }
       groups[name] = { positions, normals };
     }
     return groups;

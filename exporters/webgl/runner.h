@@ -1,13 +1,20 @@
 #pragma once
 // Running headless Chromium on a page (docs/exporters.md, "WebGL"). Conventions:
-// - One launch per page (a batch of scenes): `chromium --headless
-//   --remote-debugging-pipe about:blank`, in its own process group with a time limit
-//   (exporters/common/process.h), stdout and stderr into the log; a fresh profile in the
-//   work directory, never the user's.
-// - adsx drives it over the pipe (devtools.h): downloads allowed into WORK/downloads,
-//   the page loaded, then a wait for the page's one download ("adsx-results.bin", page.js),
-//   then Browser.close. Megabytes of floats come back as a file the browser writes
-//   (0.2 s for 35 MB), never through the protocol or a DOM dump (both ~1.5–2.5 MB/s).
+// - One browser per adsx process (and command line) serves every page (a batch of
+//   scenes) that is not sandboxed, one page at a time: a launch costs ~2.5 s of CPU
+//   before it draws anything. `chromium --headless --remote-debugging-pipe about:blank`
+//   in its own process group (exporters/common/process.h), stdout and stderr into a log,
+//   a fresh profile in a temporary directory, never the user's; ended at exit, or as
+//   soon as a page fails (a browser in an unknown state serves no other page), and
+//   launched anew for the next. A page's log (WORK/chromium.log) is a copy of the
+//   browser's so far. A sandboxed page, or `own_browser`, gets a launch of its own with
+//   its profile in the work directory and a process time limit.
+// - adsx drives it over the pipe (devtools.h): each page in a browser context of its
+//   own (nothing of one page's storage seen by the next), downloads allowed into
+//   WORK/downloads, the page loaded, a wait for the page's one download
+//   ("adsx-results.bin", page.js) within the page's time limit, the context disposed.
+//   Megabytes of floats come back as a file the browser writes (0.2 s for 35 MB), never
+//   through the protocol or a DOM dump (both ~1.5–2.5 MB/s).
 // - The page's uncaught exceptions, failed loads and console errors are kept, the first
 //   few of each, to explain a page that gave nothing back.
 // - WebGL runs on SwiftShader (ANGLE's Vulkan on the CPU): --use-angle=swiftshader
@@ -48,10 +55,13 @@ struct ChromiumOptions {
   // (exporters/command/sandbox.h); the DevTools pipe's descriptors pass through. Unset:
   // run as it is.
   std::function<std::vector<std::string>(const std::vector<std::string>&)> wrap;
+  // A launch of its own rather than the process's shared browser (a test of launches).
+  bool own_browser = false;
 };
 
-// Loads `page` (an absolute path) in a fresh headless browser inside `work_dir`, and
-// waits for its results.
+// Loads `page` (an absolute path) in a headless browser, with `work_dir` for its
+// downloads and log, and waits for its results. `process` says how a browser that
+// failed the page ended; `process.seconds` is the page's wall time, a launch included.
 ChromiumRun run_chromium(const std::string& page, const std::string& work_dir, const ChromiumOptions& options);
 
 // "Chromium 156.0.8078.159 built on Debian …" (`--version`), or "" when it cannot run.

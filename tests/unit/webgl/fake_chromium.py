@@ -9,6 +9,8 @@ descriptor 3 and answers on descriptor 4 as Chromium does, then, per MODE:
   silent    reads commands and never answers
   garbage   answers the first command with bytes that are not JSON
   error     answers Page.navigate with a protocol error
+  error-first  as error in its first launch, as deliver in every later one
+Each launch appends a line to the file $FAKE_LAUNCHES names, when it is set.
 """
 import json
 import os
@@ -16,6 +18,15 @@ import sys
 import time
 
 mode = sys.argv[1]
+launches = os.environ.get("FAKE_LAUNCHES")
+launch = 1
+if launches:
+    with open(launches, "a+") as f:
+        f.seek(0)
+        launch = len(f.readlines()) + 1
+        f.write("launch\n")
+if mode == "error-first":
+    mode = "error" if launch == 1 else "deliver"
 if mode == "exit":
     print("fake chromium: cannot open display", file=sys.stderr)
     sys.exit(3)
@@ -44,6 +55,10 @@ while True:
             continue
         if method == "Target.getTargets":
             send({"id": cid, "result": {"targetInfos": [{"type": "page", "targetId": "T1"}]}})
+        elif method == "Target.createBrowserContext":
+            send({"id": cid, "result": {"browserContextId": "C1"}})
+        elif method == "Target.createTarget":
+            send({"id": cid, "result": {"targetId": "T2"}})
         elif method == "Target.attachToTarget":
             send({"id": cid, "result": {"sessionId": "S1"}})
         elif method == "Browser.setDownloadBehavior":

@@ -2,7 +2,8 @@
 // (fake_chromium.py), so that each way a browser can fail is met without Chromium: the
 // results come back as the file the page "downloaded"; a browser that exits, never
 // answers, answers garbage or a protocol error ends as a problem named in one line,
-// within the time limit, and leaves no process behind.
+// within the time limit, and leaves no process behind; pages share one launch until one
+// fails.
 
 #include "exporters/webgl/runner.h"
 
@@ -12,9 +13,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <thread>
+#include <vector>
 
 namespace adsx {
 namespace {
@@ -26,12 +31,20 @@ std::string fake_browser(const std::string& dir, const std::string& mode) {
   return path;
 }
 
-ChromiumRun run_fake(const std::string& mode, double timeout_seconds = 5.0) {
+ChromiumRun run_fake(const std::string& mode, double timeout_seconds = 5.0, bool own_browser = false) {
   const std::string dir = testing::fresh_dir("fake-" + mode);
   ChromiumOptions o;
   o.executable = fake_browser(dir, mode);
   o.timeout_seconds = timeout_seconds;
+  o.own_browser = own_browser;
   return run_chromium(dir + "/page.html", dir, o);
+}
+
+std::size_t lines_of(const std::string& path) {
+  std::ifstream in(path);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
 }
 
 TEST(WebglRunner, ResultsComeBackAsThePagesDownload) {
@@ -42,8 +55,33 @@ TEST(WebglRunner, ResultsComeBackAsThePagesDownload) {
   EXPECT_EQ(run.problem, "");
   ASSERT_EQ(run.page_errors.size(), 1u);
   EXPECT_EQ(run.page_errors[0], "uncaught TypeError: x is not a function") << "the first line, not the stack";
-  EXPECT_EQ(run.process.exit_status, 0) << "Browser.close ended it";
   EXPECT_NE(std::find(run.command_line.begin(), run.command_line.end(), "--remote-debugging-pipe"), run.command_line.end());
+  const ChromiumRun own = run_fake("deliver", 5.0, true);
+  EXPECT_EQ(own.results, "ADSX the results") << own.problem;
+  EXPECT_EQ(own.process.exit_status, 0) << "a launch of its own: Browser.close ended it";
+}
+
+// Pages share a launch; a page that fails ends its browser, and the next page gets a new one.
+TEST(WebglRunner, PagesShareALaunchUntilOneFails) {
+  ::setenv("RESULTS_BYTES", "ADSX shared", 1);
+  const std::string dir = testing::fresh_dir("fake-shared");
+  const std::string launches = dir + "/launches";
+  ::setenv("FAKE_LAUNCHES", launches.c_str(), 1);
+  ChromiumOptions o;
+  o.executable = fake_browser(dir, "error-first");
+  o.timeout_seconds = 5.0;
+  std::vector<ChromiumRun> runs;
+  for (int k = 0; k < 4; ++k) {
+    const std::string work = dir + "/page" + std::to_string(k);
+    std::filesystem::create_directories(work);
+    runs.push_back(run_chromium(work + "/page.html", work, o));
+  }
+  ::unsetenv("FAKE_LAUNCHES");
+  EXPECT_NE(runs[0].problem.find("Cannot navigate"), std::string::npos) << runs[0].problem;
+  EXPECT_EQ(runs[0].process.exit_status, 0) << "the failed page's browser was ended (Browser.close)";
+  for (int k = 1; k < 4; ++k) EXPECT_EQ(runs[k].results, "ADSX shared") << k << ": " << runs[k].problem;
+  EXPECT_EQ(lines_of(launches), 2u) << "one launch for the failed page, one for the three after it";
+  EXPECT_EQ(runs[3].log_path, dir + "/page3/chromium.log");
 }
 
 TEST(WebglRunner, ABrowserThatFailsIsAProblemInOneLine) {
@@ -71,6 +109,25 @@ TEST(WebglRunner, ABrowserThatNeverAnswersTimesOutOnTime) {
   EXPECT_NE(run.problem.find("no answer before the time limit"), std::string::npos) << run.problem;
   // The session gives up at 1 s; the closed pipe then ends the stand-in (it reads EOF).
   EXPECT_LT(seconds, 5.0);
+}
+
+// The shared browser's end (runner.h): ProcessOptions::stop, set by another thread,
+// ends the child at once, named as stopped, not as a timeout or a success.
+TEST(ProcessStop, AnotherThreadEndsTheChildAtOnce) {
+  std::atomic<bool> stop{false};
+  ProcessOptions o;
+  o.stop = &stop;
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    stop = true;
+  });
+  const auto start = std::chrono::steady_clock::now();
+  const ProcessResult r = run_process({find_executable("sleep"), "30"}, o);
+  stopper.join();
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  EXPECT_TRUE(r.stopped);
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_FALSE(r.succeeded());
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 
 namespace adsx {
 namespace {
@@ -119,7 +120,8 @@ bool same_bits(const Image& a, const Image& b) {
          std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)) == 0;
 }
 
-// Two launches give the same bits, and a scene's bits do not depend on its place in a batch.
+// Two launches give the same bits, and so do two pages of one launch; a scene's bits do
+// not depend on its place in a batch.
 TEST(WebglRender, BitIdenticalAcrossLaunchesAndBatchPositions) {
   ADSX_NEED_WEBGL();
   Scene scene = gltest::scene(control_json());
@@ -127,9 +129,19 @@ TEST(WebglRender, BitIdenticalAcrossLaunchesAndBatchPositions) {
   const Scene other = gltest::scene(control_json(R"({ "specular": "blinn-phong", "interpolation": "gouraud" })"));
   const std::vector<BackendRun> first = render_batch({scene});
   const std::vector<BackendRun> second = render_batch({other, scene});
+  // The same browser under another path is another command line: a launch of its own.
+  const std::string dir = adsx::testing::fresh_dir("webgl-another-launch");
+  std::filesystem::create_symlink(find_executable("chromium"), dir + "/chromium");
+  BackendSettings another;
+  another.executable = dir + "/chromium";
+  const std::vector<BackendRun> third = render_batch({other, scene}, another);
   ASSERT_EQ(first.at(0).outcome, RunOutcome::ok) << first[0].message;
   ASSERT_EQ(second.at(1).outcome, RunOutcome::ok) << second[1].message;
-  EXPECT_TRUE(same_bits(first[0].image, second[1].image));
+  ASSERT_EQ(third.at(1).outcome, RunOutcome::ok) << third[1].message;
+  EXPECT_NE(first[0].command_lines, third[0].command_lines);
+  EXPECT_TRUE(same_bits(first[0].image, second[1].image)) << "two pages of one browser";
+  EXPECT_TRUE(same_bits(first[0].image, third[1].image)) << "two launches";
+  EXPECT_TRUE(same_bits(second[0].image, third[0].image)) << "two launches";
 }
 
 TEST(WebglRender, BrokenPagesAndBrowsersAreNamedOutcomes) {
