@@ -15,7 +15,7 @@ if(TARGET adsx-gl)
   install(TARGETS adsx-gl RUNTIME DESTINATION ${adsx_helper_dir})
 endif()
 
-install(FILES golden/suite.json DESTINATION share/adsx/golden)
+install(FILES golden/suite.json golden/examples.json DESTINATION share/adsx/golden)
 install(DIRECTORY golden/scenes golden/images DESTINATION share/adsx/golden)
 install(DIRECTORY examples/ DESTINATION share/adsx/examples PATTERN CMakeLists.txt EXCLUDE)
 # Source permissions: the course template's autograder scripts stay executable.

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # What the webgl backends add to `adsx suite` on the golden suite: alternating rounds of
 #   base   every backend the suite names but the webgl ones (the peer),
-#   webgl  base + the webgl backend (adsx's programs on the 25 golden scenes, 1 launch),
-#   all    every backend (base + the 8 webgl launches: adsx's programs, the WebGL
-#          textbook's shaders, the raw-WebGL page, three.js),
+#   webgl  base + the webgl backend (adsx's programs on the 25 golden scenes),
+#   all    every backend the suite names (base + every webgl backend: they share one
+#          browser, exporters/webgl/runner.h),
 # each a whole `adsx suite` process. Prints per variant the median wall and CPU seconds
 # and what it adds to base. Usage: tools/bench_webgl.sh [path/to/adsx] [rounds=5]
 set -euo pipefail

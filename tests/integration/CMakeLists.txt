@@ -68,42 +68,47 @@ adsx_cli_test(export_opengl_fixed_function_partial 0 "gouraud-phong: specular no
 adsx_cli_test(export_blender_nothing_expressible 3 "aa-grid-centre: not expressible for blender"
               ${adsx} export --to blender ${src}/golden/scenes/aa-grid-centre.json -o ${export_out}/blender)
 
-# Conformance suite (docs/suite.md): one test per case x backend of golden/suite.json.
+# Conformance suite (docs/suite.md): one test per case x backend of a suite file,
+# named PREFIX.<scene>.<backend>: golden/suite.json (the main job's) as suite.*, and
+# golden/examples.json (the examples as a user runs them) as examples.*.
 # `adsx suite` exits 77 when every selected unit was skipped for a missing renderer;
 # with ADSX_REQUIRE_RENDERERS=1 in the environment it exits 1 instead, and the test fails.
-set(suite_file ${src}/golden/suite.json)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${suite_file})
-file(READ ${suite_file} suite_json)
-string(JSON suite_case_count LENGTH "${suite_json}" cases)
-math(EXPR suite_last "${suite_case_count} - 1")
-foreach(i RANGE ${suite_last})
-  string(JSON suite_scene GET "${suite_json}" cases ${i} scene)
-  get_filename_component(suite_name ${suite_scene} NAME_WE)
-  # Every backend the case names (a registry spec, "name" or "name:mode"): no backend
-  # is named here.
-  string(JSON backend_count LENGTH "${suite_json}" cases ${i} backends)
-  math(EXPR backend_last "${backend_count} - 1")
-  foreach(k RANGE ${backend_last})
-    string(JSON backend MEMBER "${suite_json}" cases ${i} backends ${k})
-    string(REGEX REPLACE ":.*" "" backend_name "${backend}")
-    set(backend_arg ${backend})
-    if(backend MATCHES "\\.json$")  # a backend file, relative to the suite file
-      get_filename_component(suite_dir ${suite_file} DIRECTORY)
-      set(backend_arg ${suite_dir}/${backend})
-      string(REGEX REPLACE "^(\\.\\./)+" "" backend "${backend}")
-      string(REGEX REPLACE "\\.json$" "" backend "${backend}")
-      string(REPLACE "/" "-" backend "${backend}")
-      set(backend_name command)
-    endif()
-    add_test(NAME suite.${suite_name}.${backend}
-             COMMAND ${adsx} suite --suite ${suite_file} --filter ${suite_name} --backends ${backend_arg}
-                     --out ${CMAKE_CURRENT_BINARY_DIR}/suite/${suite_name}.${backend})
-    # Blender's start-up is ~1.3 s and POV-Ray's term renders a few seconds: 300 s is
-    # a hung renderer, not a slow one.
-    set_tests_properties(suite.${suite_name}.${backend} PROPERTIES
-                         LABELS "suite;${backend_name}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+function(adsx_suite_tests suite_file prefix)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${suite_file})
+  file(READ ${suite_file} suite_json)
+  get_filename_component(suite_dir ${suite_file} DIRECTORY)
+  string(JSON suite_case_count LENGTH "${suite_json}" cases)
+  math(EXPR suite_last "${suite_case_count} - 1")
+  foreach(i RANGE ${suite_last})
+    string(JSON suite_scene GET "${suite_json}" cases ${i} scene)
+    get_filename_component(suite_name ${suite_scene} NAME_WE)
+    # Every backend the case names (a registry spec, "name" or "name:mode"): no backend
+    # is named here.
+    string(JSON backend_count LENGTH "${suite_json}" cases ${i} backends)
+    math(EXPR backend_last "${backend_count} - 1")
+    foreach(k RANGE ${backend_last})
+      string(JSON backend MEMBER "${suite_json}" cases ${i} backends ${k})
+      string(REGEX REPLACE ":.*" "" backend_name "${backend}")
+      set(backend_arg ${backend})
+      if(backend MATCHES "\\.json$")  # a backend file, relative to the suite file
+        set(backend_arg ${suite_dir}/${backend})
+        string(REGEX REPLACE "^(\\.\\./)+" "" backend "${backend}")
+        string(REGEX REPLACE "\\.json$" "" backend "${backend}")
+        string(REPLACE "/" "-" backend "${backend}")
+        set(backend_name command)
+      endif()
+      add_test(NAME ${prefix}.${suite_name}.${backend}
+               COMMAND ${adsx} suite --suite ${suite_file} --filter ${suite_name} --backends ${backend_arg}
+                       --out ${CMAKE_CURRENT_BINARY_DIR}/${prefix}/${suite_name}.${backend})
+      # Blender's start-up is ~1.3 s and POV-Ray's term renders a few seconds: 300 s is
+      # a hung renderer, not a slow one.
+      set_tests_properties(${prefix}.${suite_name}.${backend} PROPERTIES
+                           LABELS "suite;${backend_name}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+    endforeach()
   endforeach()
-endforeach()
+endfunction()
+adsx_suite_tests(${src}/golden/suite.json suite)
+adsx_suite_tests(${src}/golden/examples.json examples)
 
 # `adsx suite` input errors exit 3 and name what is wrong (docs/suite.md, "Exit codes").
 set(suite_out ${CMAKE_CURRENT_BINARY_DIR}/suite-cli)
@@ -146,6 +151,10 @@ set_tests_properties(cli.trace_povray_agrees cli.trace_povray_sturm_agrees PROPE
 add_test(NAME cli.golden_check_without_renderers
          COMMAND env PATH=/nonexistent $<TARGET_FILE:adsx> golden check --suite builtin)
 set_tests_properties(cli.golden_check_without_renderers PROPERTIES LABELS "integration;cli;golden" TIMEOUT 300)
+add_test(NAME cli.golden_check_examples_without_renderers
+         COMMAND env PATH=/nonexistent $<TARGET_FILE:adsx> golden check --suite ${src}/golden/examples.json)
+set_tests_properties(cli.golden_check_examples_without_renderers PROPERTIES LABELS "integration;cli;golden"
+                     PASS_REGULAR_EXPRESSION "golden check: pass \\(21 goldens" TIMEOUT 300)
 # The suite's HTML report in headless chromium: not blank, matrix and images present.
 add_test(NAME cli.report_screenshot
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_screenshot.sh $<TARGET_FILE:adsx>)
