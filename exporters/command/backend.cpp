@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -25,6 +26,21 @@
 namespace adsx {
 
 namespace {
+
+// How a program that failed ended, in words its author knows: "killed by signal 11
+// (SIGSEGV, Segmentation fault)". Inside bubblewrap the program's signal reaches adsx as
+// bwrap's exit status 128 + the signal, so there such a status is read as the signal too.
+std::string how_it_ended(const ProcessResult& p, bool sandboxed) {
+  const bool via_bwrap = p.signal == 0 && sandboxed && p.exit_status > 128 && p.exit_status <= 128 + 64;
+  const int sig = via_bwrap ? p.exit_status - 128 : p.signal;
+  if (sig == 0) return "exited with status " + std::to_string(p.exit_status);
+  std::string s = "killed by signal " + std::to_string(sig);
+  const char* abbrev = sigabbrev_np(sig);
+  const char* description = sigdescr_np(sig);
+  if (abbrev && description) s += std::string(" (SIG") + abbrev + ", " + description;
+  if (via_bwrap) s += std::string(abbrev && description ? "; " : " (") + "the sandbox exited 128 + " + std::to_string(sig);
+  return via_bwrap || (abbrev && description) ? s + ")" : s;
+}
 
 namespace fs = std::filesystem;
 
@@ -219,9 +235,7 @@ CommandBackend::Ran CommandBackend::run_once(const TermRun& run, const std::stri
   // said it cannot draw this scene, so its image, if any, is not looked at.
   if (refusal(log, refused_because)) return Ran::refused;
   if (p.signal != 0 || p.exit_status != 0) {
-    fail(result, RunOutcome::crash,
-         what + (p.signal != 0 ? " killed by signal " + std::to_string(p.signal)
-                               : " exited with status " + std::to_string(p.exit_status)) + where);
+    fail(result, RunOutcome::crash, what + " " + how_it_ended(p, sandboxed()) + where);
     return Ran::failed;
   }
   std::error_code ec;

@@ -51,6 +51,16 @@ print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
   grep -qF "crash: chatty exited with status 1" "$dir/c.log" || fail "message: $(cat "$dir/c.log")"
   [ "$rss_kb" -lt 204800 ] || fail "adsx peaked at $rss_kb KB"
   ok "log $size bytes, adsx peak RSS $rss_kb KB" ;;
+segfault)  # a crash inside the sandbox is named as the signal, not as bwrap's 128 + 11
+  need_bwrap
+  b=$(backend segfault '["sh", "-c", "kill -SEGV $$"]')
+  run "$b" "$dir/s.exr"
+  grep -qF "crash: segfault killed by signal 11 (SIGSEGV, Segmentation fault) (log" <<< "$out" ||
+    fail "unsandboxed, adsx sees the signal itself: $out"
+  run "$b" "$dir/s.exr" --sandbox
+  grep -qF "segfault killed by signal 11 (SIGSEGV, Segmentation fault; the sandbox exited 128 + 11)" <<< "$out" ||
+    fail "sandboxed: $out"
+  ok "named as SIGSEGV inside the sandbox" ;;
 daemon)  # background and setsid'd children are gone when adsx returns
   b=$(backend daemon "[\"$here/renderers/daemon.sh\", \"$dir/pid\"]")
   run "$b" "$dir/d.exr"

@@ -233,7 +233,7 @@ TEST(CommandBackend, EveryFailureIsANamedOutcomeInOneLine) {
   };
   const std::vector<Case> cases = {
       {"exits", "echo 'cannot open scene' >&2; exit 3", RunOutcome::crash, "exited with status 3"},
-      {"signal", "kill -SEGV $$", RunOutcome::crash, "killed by signal 11"},
+      {"signal", "kill -SEGV $$", RunOutcome::crash, "killed by signal 11 (SIGSEGV, Segmentation fault)"},
       {"hangs", "sleep 30", RunOutcome::timeout, "timed out after 2 s"},
       {"silent", "exit 0", RunOutcome::no_output, "wrote no"},
       {"empty", ": > \"$2\"", RunOutcome::bad_output, "wrote an empty"},
