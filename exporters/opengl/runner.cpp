@@ -218,15 +218,19 @@ std::string gl_renderer_version(const std::string& helper) {
 
 std::string gl_cpu_features() {
   std::istringstream in(read_text_file("/proc/cpuinfo"));
-  std::string model, flags;
+  std::string model, flags, family, number;
   for (std::string line; std::getline(in, line);) {
     if (model.empty() && line.rfind("model name", 0) == 0) model = line.substr(line.find(':') + 2);
+    // "AMD EPYC" alone does not tell Zen 3 from Zen 5: its family and model do.
+    if (family.empty() && line.rfind("cpu family", 0) == 0) family = line.substr(line.find(':') + 2);
+    if (number.empty() && line.rfind("model\t", 0) == 0) number = line.substr(line.find(':') + 2);
     if (flags.empty() && line.rfind("flags", 0) == 0) flags = " " + line.substr(line.find(':') + 1) + " ";
   }
   std::string features;
   for (const char* f : {"sse2", "sse4_1", "sse4_2", "avx", "avx2", "fma", "f16c", "avx512f", "avx512bw", "avx512dq",
                         "avx512vl"})
     if (flags.find(std::string(" ") + f + " ") != std::string::npos) features += (features.empty() ? "" : " ") + std::string(f);
+  if (!model.empty() && !family.empty() && !number.empty()) model += " (family " + family + " model " + number + ")";
   return (model.empty() ? "unknown CPU" : model) + "; " + features;
 }
 

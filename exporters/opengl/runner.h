@@ -55,7 +55,7 @@ Image gl_targets_image(const float* targets, int width, int height);
 std::string gl_renderer_version(const std::string& helper);
 
 // The instruction-set features of this CPU that llvmpipe's code depends on, e.g.
-// "AMD EPYC; sse4_2 avx avx2 fma f16c avx512f avx512bw avx512dq avx512vl".
+// "AMD EPYC (family 26 model 2); sse4_2 avx avx2 fma f16c avx512f avx512bw avx512dq avx512vl".
 std::string gl_cpu_features();
 
 }  // namespace adsx

@@ -155,6 +155,11 @@ add_test(NAME cli.golden_check_examples_without_renderers
          COMMAND env PATH=/nonexistent $<TARGET_FILE:adsx> golden check --suite ${src}/golden/examples.json)
 set_tests_properties(cli.golden_check_examples_without_renderers PROPERTIES LABELS "integration;cli;golden"
                      PASS_REGULAR_EXPRESSION "golden check: pass \\(21 goldens" TIMEOUT 300)
+# golden check --rerender: the same bits, other bits within the tolerance, a wrong golden.
+add_test(NAME cli.golden_rerender
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden_rerender.sh $<TARGET_FILE:adsx> ${src})
+set_tests_properties(cli.golden_rerender PROPERTIES LABELS "integration;cli;golden;opengl" TIMEOUT 300
+                     SKIP_RETURN_CODE 77)
 # The suite's HTML report in headless chromium: not blank, matrix and images present.
 add_test(NAME cli.report_screenshot
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_screenshot.sh $<TARGET_FILE:adsx>)
