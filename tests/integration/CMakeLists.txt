@@ -73,15 +73,30 @@ adsx_cli_test(export_blender_nothing_expressible 3 "aa-grid-centre: not expressi
 # golden/examples.json (the examples as a user runs them) as examples.*.
 # `adsx suite` exits 77 when every selected unit was skipped for a missing renderer;
 # with ADSX_REQUIRE_RENDERERS=1 in the environment it exits 1 instead, and the test fails.
-function(adsx_suite_tests suite_file prefix)
+# adsx_suite_cases(FILE JSON_VAR NAMES_VAR): a suite file's text, and its cases' scene
+# names in case order (a re-configure follows every edit of the file).
+function(adsx_suite_cases suite_file json_var names_var)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${suite_file})
   file(READ ${suite_file} suite_json)
+  string(JSON case_count LENGTH "${suite_json}" cases)
+  math(EXPR last_case "${case_count} - 1")
+  set(names "")
+  foreach(i RANGE ${last_case})
+    string(JSON scene GET "${suite_json}" cases ${i} scene)
+    get_filename_component(scene ${scene} NAME_WE)
+    list(APPEND names ${scene})
+  endforeach()
+  set(${json_var} "${suite_json}" PARENT_SCOPE)
+  set(${names_var} "${names}" PARENT_SCOPE)
+endfunction()
+
+function(adsx_suite_tests suite_file prefix)
+  adsx_suite_cases(${suite_file} suite_json suite_names)
   get_filename_component(suite_dir ${suite_file} DIRECTORY)
-  string(JSON suite_case_count LENGTH "${suite_json}" cases)
+  list(LENGTH suite_names suite_case_count)
   math(EXPR suite_last "${suite_case_count} - 1")
   foreach(i RANGE ${suite_last})
-    string(JSON suite_scene GET "${suite_json}" cases ${i} scene)
-    get_filename_component(suite_name ${suite_scene} NAME_WE)
+    list(GET suite_names ${i} suite_name)
     # Every backend the case names (a registry spec, "name" or "name:mode"): no backend
     # is named here.
     string(JSON backend_count LENGTH "${suite_json}" cases ${i} backends)
@@ -218,13 +233,9 @@ set_tests_properties(cli.diagnose_names_mistakes PROPERTIES LABELS "integration;
 # (planted.py). Shader units are skipped without OpenGL unless ADSX_REQUIRE_RENDERERS=1.
 set(planted_manifest ${src}/examples/planted.json)
 set(planted_suite ${src}/golden/planted.json)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${planted_manifest} ${planted_suite})
-file(READ ${planted_suite} planted_suite_json)
-string(JSON planted_cases LENGTH "${planted_suite_json}" cases)
-math(EXPR planted_last_case "${planted_cases} - 1")
-foreach(i RANGE ${planted_last_case})
-  string(JSON planted_scene GET "${planted_suite_json}" cases ${i} scene)
-  get_filename_component(planted_scene ${planted_scene} NAME_WE)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${planted_manifest})
+adsx_suite_cases(${planted_suite} planted_suite_json planted_scenes)
+foreach(planted_scene ${planted_scenes})
   add_test(NAME planted.diagnosed.${planted_scene}
            COMMAND ${adsx} suite --suite ${planted_suite} --filter ${planted_scene}
                    --out ${CMAKE_CURRENT_BINARY_DIR}/planted/${planted_scene})
