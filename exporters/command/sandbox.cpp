@@ -118,6 +118,15 @@ std::vector<std::string> sandboxed_command(const std::vector<std::string>& comma
 std::vector<std::string> adsx_own_files() {
   std::vector<std::string> own;
   if (const std::string data = own_data_dir(); !data.empty()) own.insert(own.end(), {data + "/golden", data});
+  // Another adsx installed beside this one holds the same goldens and sample solution,
+  // and renders the reference (a build tree's adsx grading on a machine with the Debian
+  // package installed).
+  for (const char* prefix : {"/usr", "/usr/local"})
+    for (const char* part : {"share/adsx", "bin/adsx", "lib/adsx"}) {
+      const fs::path installed = fs::path(prefix) / part;
+      std::error_code ec;
+      if (fs::exists(installed, ec)) own.push_back(fs::weakly_canonical(installed, ec).string());
+    }
   if (const std::string dir = program_dir(); !dir.empty()) {
     std::error_code ec;
     own.push_back(fs::read_symlink("/proc/self/exe", ec).string());

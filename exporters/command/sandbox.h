@@ -37,7 +37,8 @@ SandboxView renderer_view(const std::string& scratch, const std::vector<std::str
 // What of adsx a renderer must never see: its data folder (goldens, and the examples
 // and templates that hold sample solutions), the adsx program itself and its helpers'
 // folder (the example tracer among them: a renderer that runs them renders the
-// reference, not its own image).
+// reference, not its own image), and the same of any adsx installed in /usr or
+// /usr/local.
 std::vector<std::string> adsx_own_files();
 
 // The folder of the nearest golden/suite.json at or above `folder`, with its images

@@ -129,7 +129,7 @@ adsx_suite_tests(${src}/golden/examples.json examples)
 set(suite_out ${CMAKE_CURRENT_BINARY_DIR}/suite-cli)
 adsx_cli_test(suite_bad_shard 3 "--shard" ${adsx} suite --suite builtin --shard 3/2 --out ${suite_out})
 adsx_cli_test(suite_bad_backend 3 "unknown backend" ${adsx} suite --suite builtin --backends reference,mitsuba --out ${suite_out})
-adsx_cli_test(suite_no_match 3 "no case" ${adsx} suite --suite ${suite_file} --filter no-such-scene --out ${suite_out})
+adsx_cli_test(suite_no_match 3 "no case" ${adsx} suite --suite ${src}/golden/suite.json --filter no-such-scene --out ${suite_out})
 adsx_cli_test(suite_builtin_named 0 "suite: ${src}/golden/suite.json (builtin)"
               ${adsx} suite --suite builtin --backends reference --filter blinn-phong --out ${suite_out})
 adsx_cli_test(init_into_file 3 "exists and is not a folder" ${adsx} init ${src}/README.md)
