@@ -234,27 +234,29 @@ ChromiumRun run_chromium(const std::string& page, const std::string& work_dir, c
   std::error_code ec;
   fs::remove_all(events.downloads, ec);
   fs::create_directories(events.downloads);
-  const auto start = Clock::now();
-  const auto deadline = start + std::chrono::milliseconds(static_cast<long long>(options.timeout_seconds * 1000.0));
+  // The page's time limit runs from when a browser is its own, not while it waits for one.
+  auto start = Clock::now();
+  const auto limit = std::chrono::milliseconds(static_cast<long long>(options.timeout_seconds * 1000.0));
   if (options.wrap || options.own_browser) {
     run.command_line = browser_command(options, work_dir + "/profile");
     if (options.wrap) run.command_line = options.wrap(run.command_line);
     // The session's own limit comes first; the process's is for a browser that ignores Browser.close.
     Browser browser(run.command_line, work_dir, options.timeout_seconds + 10.0);
-    serve(browser, events, page, deadline, run);
+    serve(browser, events, page, start + limit, run);
     run.process = browser.end();
     run.log_path = browser.log_path;
     if (!browser.spawn_error().empty()) run.problem = browser.spawn_error();
   } else {
     SharedBrowser& shared = shared_browser(joined_command(browser_command(options, "")));
     const std::lock_guard<std::mutex> lock(shared.serving);
+    start = Clock::now();
     if (!shared.browser) {
       shared.dir = (fs::temp_directory_path() / "adsx-chromium-XXXXXX").string();
       if (!mkdtemp(shared.dir.data())) throw ExternalError("cannot create a directory for the browser's profile");
       shared.browser = std::make_unique<Browser>(browser_command(options, shared.dir + "/profile"), shared.dir, 0.0);
     }
     run.command_line = shared.browser->command_line;
-    serve(*shared.browser, events, page, deadline, run);
+    serve(*shared.browser, events, page, start + limit, run);
     if (!run.problem.empty()) {
       // A browser in a state adsx does not know serves no other page.
       run.process = shared.browser->end();

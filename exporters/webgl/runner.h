@@ -12,7 +12,8 @@
 // - adsx drives it over the pipe (devtools.h): each page in a browser context of its
 //   own (nothing of one page's storage seen by the next), downloads allowed into
 //   WORK/downloads, the page loaded, a wait for the page's one download
-//   ("adsx-results.bin", page.js) within the page's time limit, the context disposed.
+//   ("adsx-results.bin", page.js) within the page's time limit (counted from when the
+//   browser is the page's, not while it serves another), the context disposed.
 //   Megabytes of floats come back as a file the browser writes (0.2 s for 35 MB), never
 //   through the protocol or a DOM dump (both ~1.5–2.5 MB/s).
 // - The page's uncaught exceptions, failed loads and console errors are kept, the first

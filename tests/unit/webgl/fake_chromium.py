@@ -10,6 +10,7 @@ descriptor 3 and answers on descriptor 4 as Chromium does, then, per MODE:
   garbage   answers the first command with bytes that are not JSON
   error     answers Page.navigate with a protocol error
   error-first  as error in its first launch, as deliver in every later one
+  slow-first   as deliver, but its first page takes 1.5 s
 Each launch appends a line to the file $FAKE_LAUNCHES names, when it is set.
 """
 import json
@@ -39,6 +40,7 @@ def send(message):
 
 downloads = None
 buffer = b""
+pages = 0
 while True:
     chunk = commands.read(65536)
     if not chunk:
@@ -67,6 +69,9 @@ while True:
         elif method == "Page.navigate" and mode == "error":
             send({"id": cid, "error": {"code": -32000, "message": "Cannot navigate to invalid URL"}})
         elif method == "Page.navigate":
+            pages += 1
+            if mode == "slow-first" and pages == 1:
+                time.sleep(1.5)
             send({"id": cid, "sessionId": "S1", "result": {"frameId": "T1"}})
             send({"method": "Runtime.exceptionThrown", "sessionId": "S1",
                   "params": {"exceptionDetails": {"text": "Uncaught", "exception": {"description": "TypeError: x is not a function\n    at page.js:1"}}}})

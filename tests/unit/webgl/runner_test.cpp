@@ -111,6 +111,30 @@ TEST(WebglRunner, ABrowserThatNeverAnswersTimesOutOnTime) {
   EXPECT_LT(seconds, 5.0);
 }
 
+// A page's time limit runs from when the shared browser is its own: one that waits for
+// another page longer than its own limit still gets its whole limit.
+TEST(WebglRunner, APageWaitingForTheBrowserKeepsItsWholeLimit) {
+  ::setenv("RESULTS_BYTES", "ADSX waited", 1);
+  const std::string dir = testing::fresh_dir("fake-waiting");
+  ChromiumOptions o;
+  o.executable = fake_browser(dir, "slow-first");
+  std::vector<ChromiumRun> runs(2);
+  std::vector<std::thread> pages;
+  for (int k = 0; k < 2; ++k) {
+    const std::string work = dir + "/page" + std::to_string(k);
+    std::filesystem::create_directories(work);
+    pages.emplace_back([&, k, work] {
+      if (k == 1) std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the first has the browser
+      ChromiumOptions mine = o;
+      mine.timeout_seconds = k == 0 ? 10.0 : 1.0;
+      runs[k] = run_chromium(work + "/page.html", work, mine);
+    });
+  }
+  for (std::thread& t : pages) t.join();
+  EXPECT_EQ(runs[0].results, "ADSX waited") << runs[0].problem;
+  EXPECT_EQ(runs[1].results, "ADSX waited") << "waited ~1.2 s for the browser with a 1 s limit: " << runs[1].problem;
+}
+
 // The shared browser's end (runner.h): ProcessOptions::stop, set by another thread,
 // ends the child at once, named as stopped, not as a timeout or a success.
 TEST(ProcessStop, AnotherThreadEndsTheChildAtOnce) {
