@@ -73,16 +73,27 @@ adsx_cli_test(export_blender_nothing_expressible 3 "aa-grid-centre: not expressi
 # golden/examples.json (the examples as a user runs them) as examples.*.
 # `adsx suite` exits 77 when every selected unit was skipped for a missing renderer;
 # with ADSX_REQUIRE_RENDERERS=1 in the environment it exits 1 instead, and the test fails.
+# adsx_json_strings(JSON ARRAY KEY OUT_VAR): the string KEY of every element of the
+# top-level array ARRAY of the JSON text, in order.
+function(adsx_json_strings json array key out_var)
+  string(JSON count LENGTH "${json}" ${array})
+  math(EXPR last "${count} - 1")
+  set(values "")
+  foreach(i RANGE ${last})
+    string(JSON value GET "${json}" ${array} ${i} ${key})
+    list(APPEND values ${value})
+  endforeach()
+  set(${out_var} "${values}" PARENT_SCOPE)
+endfunction()
+
 # adsx_suite_cases(FILE JSON_VAR NAMES_VAR): a suite file's text, and its cases' scene
 # names in case order (a re-configure follows every edit of the file).
 function(adsx_suite_cases suite_file json_var names_var)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${suite_file})
   file(READ ${suite_file} suite_json)
-  string(JSON case_count LENGTH "${suite_json}" cases)
-  math(EXPR last_case "${case_count} - 1")
+  adsx_json_strings("${suite_json}" cases scene scenes)
   set(names "")
-  foreach(i RANGE ${last_case})
-    string(JSON scene GET "${suite_json}" cases ${i} scene)
+  foreach(scene ${scenes})
     get_filename_component(scene ${scene} NAME_WE)
     list(APPEND names ${scene})
   endforeach()
@@ -245,13 +256,7 @@ endforeach()
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)
   file(READ ${planted_manifest} planted_json)
-  string(JSON planted_count LENGTH "${planted_json}" entries)
-  math(EXPR planted_last "${planted_count} - 1")
-  set(planted_correct "")
-  foreach(i RANGE ${planted_last})
-    string(JSON planted_example GET "${planted_json}" entries ${i} correct)
-    list(APPEND planted_correct ${planted_example})
-  endforeach()
+  adsx_json_strings("${planted_json}" entries correct planted_correct)
   # The other half: each correct example passes on every scene its planted copies fail.
   list(REMOVE_DUPLICATES planted_correct)
   foreach(planted_example IN LISTS planted_correct)
