@@ -34,12 +34,11 @@ std::string how_it_ended(const ProcessResult& p, bool sandboxed) {
   const bool via_bwrap = p.signal == 0 && sandboxed && p.exit_status > 128 && p.exit_status <= 128 + 64;
   const int sig = via_bwrap ? p.exit_status - 128 : p.signal;
   if (sig == 0) return "exited with status " + std::to_string(p.exit_status);
-  std::string s = "killed by signal " + std::to_string(sig);
-  const char* abbrev = sigabbrev_np(sig);
-  const char* description = sigdescr_np(sig);
-  if (abbrev && description) s += std::string(" (SIG") + abbrev + ", " + description;
-  if (via_bwrap) s += std::string(abbrev && description ? "; " : " (") + "the sandbox exited 128 + " + std::to_string(sig);
-  return via_bwrap || (abbrev && description) ? s + ")" : s;
+  std::string why;  // what the parenthesis says
+  if (const char *abbrev = sigabbrev_np(sig), *description = sigdescr_np(sig); abbrev && description)
+    why = std::string("SIG") + abbrev + ", " + description;
+  if (via_bwrap) why += (why.empty() ? "" : "; ") + std::string("the sandbox exited 128 + ") + std::to_string(sig);
+  return "killed by signal " + std::to_string(sig) + (why.empty() ? "" : " (" + why + ")");
 }
 
 namespace fs = std::filesystem;

@@ -52,7 +52,10 @@ void high_pipe(int fds[2]) {
     fds[k] = fcntl(raw[k], F_DUPFD_CLOEXEC, 10);
     close(raw[k]);
   }
-  if (fds[0] < 0 || fds[1] < 0) throw ExternalError("cannot create a pipe for the browser");
+  if (fds[0] >= 0 && fds[1] >= 0) return;
+  for (int k = 0; k < 2; ++k)
+    if (fds[k] >= 0) close(fds[k]);
+  throw ExternalError("cannot create a pipe for the browser");
 }
 
 // A launched browser: its process, waited for on a thread of its own, and adsx's end of
@@ -64,7 +67,13 @@ class Browser {
       : command_line(std::move(command)), log_path(dir + "/chromium.log") {
     int to_browser[2], from_browser[2];
     high_pipe(to_browser);
-    high_pipe(from_browser);
+    try {
+      high_pipe(from_browser);
+    } catch (const ExternalError&) {
+      close(to_browser[0]);
+      close(to_browser[1]);
+      throw;
+    }
     ProcessOptions process;
     process.working_directory = dir;
     process.log_path = log_path;

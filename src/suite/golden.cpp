@@ -253,35 +253,35 @@ GoldenCheckEntry check_one(const SuiteCase& c, const BackendCase& b, const Backe
   return entry;
 }
 
-// Whether a fresh render of a backend is the golden: the same bits, or for a backend
-// whose bits depend on the CPU, within the case's tolerance. "" when it is; `note` then
-// says, for such a backend, whether the bits were the same and on which CPUs (the
-// golden's renderer_details and this machine's): how "do its bits depend on the CPU"
-// gets answered when a golden made on one machine is checked on another.
-std::string rerender_differs(const UnitResult& unit, const Backend& backend, const BackendCase& b,
-                             const std::string& golden_path, const GoldenProvenance* provenance,
-                             std::string& note) {
+// What a fresh render of a backend says of its golden. `stale` is "" when the render is
+// the golden: the same bits, or for a backend whose bits depend on the CPU, within the
+// case's tolerance. `note` says, for such a backend, whether the bits were the same and
+// on which CPUs (the golden's renderer_details and this machine's): how "do its bits
+// depend on the CPU" gets answered when a golden made on one machine is checked on another.
+struct RerenderFinding {
+  std::string stale;
+  std::string note;
+};
+
+RerenderFinding rerender_finding(const UnitResult& unit, const Backend& backend, const BackendCase& b,
+                                 const std::string& golden_path, const GoldenProvenance* provenance) {
   const Image image = read_image(unit.record->path_b);
   const Image golden = read_image(golden_path);
   const std::size_t n = differing_pixels(image, golden);
+  if (backend.reproducible_across_machines())
+    return {n == 0 ? "" : "re-render differs from the golden in " + std::to_string(n) + " pixels (exporter changed?)", ""};
   const std::string machines = provenance && !provenance->renderer_details.empty()
                                    ? " (golden made on " + provenance->renderer_details + "; here " +
                                          backend.machine_details() + ")"
                                    : "";
-  if (n == 0) {
-    if (!backend.reproducible_across_machines()) note = "re-render: the same bits" + machines;
-    return "";
-  }
-  if (backend.reproducible_across_machines())
-    return "re-render differs from the golden in " + std::to_string(n) + " pixels (exporter changed?)";
+  if (n == 0) return {"", "re-render: the same bits" + machines};
   // Within the case's tolerance of the golden: a pass, whatever the case expects of
   // the backend against the reference (a known disagreement is between those two).
   BackendCase same = b;
   same.expected = Expectation{};
   const UnitResult judged = judge_image(same, Scene{}, golden, image, b.backend);
-  if (!judged.meets) return "re-render does not meet the tolerance against the golden: " + judged.judgement;
-  note = "re-render: " + std::to_string(n) + " pixels differ, within the tolerance" + machines;
-  return "";
+  if (!judged.meets) return {"re-render does not meet the tolerance against the golden: " + judged.judgement, ""};
+  return {"", "re-render: " + std::to_string(n) + " pixels differ, within the tolerance" + machines};
 }
 
 // Re-renders the selected backends and marks goldens whose renderer version or image
@@ -322,15 +322,14 @@ void rerender_check(const std::vector<SuiteCase>& cases, const GoldenCheckOption
       const auto backend = std::find_if(run.backends.begin(), run.backends.end(),
                                         [&](const auto& x) { return x->spec() == entry.backend; });
       const SuiteCase& c = *std::find_if(cases.begin(), cases.end(), [&](const SuiteCase& x) { return x.name == entry.case_name; });
-      std::string note;
-      const std::string why = rerender_differs(unit, **backend, *c.find(entry.backend),
-                                               golden_image_path(options.images_dir, entry.case_name, entry.backend),
-                                               p, note);
-      if (!why.empty()) {
+      const RerenderFinding found =
+          rerender_finding(unit, **backend, *c.find(entry.backend),
+                           golden_image_path(options.images_dir, entry.case_name, entry.backend), p);
+      if (!found.stale.empty()) {
         entry.status = GoldenStatus::stale;
-        entry.message = why;
-      } else if (!note.empty()) {
-        entry.message += "; " + note;
+        entry.message = found.stale;
+      } else if (!found.note.empty()) {
+        entry.message += "; " + found.note;
       }
       break;
     }
