@@ -19,3 +19,7 @@ foreach(src IN ITEMS torus_bench.cpp)
     target_link_libraries(adsx_${name} PRIVATE adsx_geometry benchmark::benchmark adsx_config)
   endif()
 endforeach()
+# The comparison and its report images link the compare module.
+add_executable(adsx_report_bench report_bench.cpp)
+target_link_libraries(adsx_report_bench PRIVATE adsx_compare benchmark::benchmark adsx_config)
+target_compile_definitions(adsx_report_bench PRIVATE ADSX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,6 +16,7 @@
 //     limit) is written as null.
 
 #include "compare/compare.h"
+#include "core/files.h"
 #include "image/image.h"
 
 #include <string>
@@ -62,9 +63,11 @@ std::string report_html(const std::vector<ComparisonRecord>& records, const std:
 
 // Writes, for every component of record.result, A and B thumbnails and the heat map into
 // `dir` (created if missing) as <prefix><component>.{a,b,diff}.png, and fills
-// record.images.
+// record.images. With `shared_a` (the files of one A, core/files.h), A's thumbnails
+// are made through it: written once, linked into every other folder.
 void write_report_images(const Image& a, const Image& b, ComparisonRecord& record,
-                         const std::string& dir, const std::string& prefix);
+                         const std::string& dir, const std::string& prefix,
+                         SharedFiles* shared_a = nullptr);
 
 // Writes <dir>/<component>.diff.exr (signed a - b, the component's channel names) and
 // <dir>/<component>.heat.png for every component of `result`; returns the files written.
@@ -72,8 +75,8 @@ std::vector<std::string> write_difference_images(const Image& a, const Image& b,
                                                  const ComparisonResult& result,
                                                  const std::string& dir);
 
-// Largest |a - b| over the component's channels per pixel (row-major), computed with
-// OpenImageIO's absdiff/maxchan; exposed for tests of the heat map.
+// Largest |a - b| over the component's channels per pixel (row-major): the heat map's
+// values before scaling; exposed for its tests.
 std::vector<float> max_abs_difference(const Image& a, const Image& b, Component component);
 
 }  // namespace adsx

@@ -1,7 +1,6 @@
-// Images of a report: thumbnails, heat maps and difference EXRs. The per-pixel
-// differences come from OpenImageIO (absdiff, maxchan, computePixelStats, color_map,
-// through the plugin of image/oiio_plugin.h); files are written through image/image.h so
-// every write is atomic.
+// Images of a report: thumbnails, heat maps and difference EXRs. The heat maps' colours
+// come from OpenImageIO (color_map, through the plugin of image/oiio_plugin.h); files
+// are written through image/image.h so every write is atomic.
 
 #include "compare/report.h"
 
@@ -11,6 +10,7 @@
 
 #include "image/oiio_plugin.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -33,27 +33,68 @@ std::vector<float> component_pixels(const Image& image, Component component) {
 }
 
 // Per pixel, the largest |a - b| over the component's channels; `largest` its maximum.
+// A picture's values, read in place: the judged numbers come from compare_images and
+// its OpenImageIO cross-check, and copying both images per component into OpenImageIO
+// buffers cost most of a unit's report.
 std::vector<float> max_abs(const Image& a, const Image& b, Component component, double& largest) {
-  const int n = static_cast<int>(component_channels(component).size());
+  const std::vector<std::string>& names = component_channels(component);
+  std::vector<std::size_t> in_a, in_b;
+  for (const std::string& ch : names) {
+    in_a.push_back(static_cast<std::size_t>(a.channel_index(ch)));
+    in_b.push_back(static_cast<std::size_t>(b.channel_index(ch)));
+  }
+  const std::size_t na = a.channels.size(), nb = b.channels.size();
   std::vector<float> out(static_cast<std::size_t>(a.width) * a.height);
-  if (const char* error = oiio_plugin().max_abs_difference(
-          component_pixels(a, component).data(), component_pixels(b, component).data(), a.width,
-          a.height, n, out.data(), &largest))
-    throw InputError(std::string("difference of ") + component_name(component) + ": " + error);
+  largest = 0.0;
+  for (std::size_t p = 0; p < out.size(); ++p) {
+    float m = 0.0f;
+    for (std::size_t c = 0; c < names.size(); ++c)
+      m = std::max(m, std::fabs(a.pixels[p * na + in_a[c]] - b.pixels[p * nb + in_b[c]]));
+    out[p] = m;
+    largest = std::max(largest, static_cast<double>(m));
+  }
   return out;
 }
+
+// OpenImageIO's "inferno" at 1025 evenly spaced values, asked once; between them a heat
+// map interpolates linearly, as OpenImageIO does between its own knots: measured within
+// 1.2e-7 of its mapping over 2^20 + 1 values (OIIO 2.4.7), at a fraction of the cost of
+// a pass through an ImageBuf per map.
+class HeatColours {
+ public:
+  static const HeatColours& get() {
+    static const HeatColours colours;
+    return colours;
+  }
+  // The colour of `v` in [0, 1] (clamped) into rgb[0..2].
+  void colour(float v, float* rgb) const {
+    const float t = std::clamp(v, 0.0f, 1.0f) * static_cast<float>(steps);
+    const int k = std::min(static_cast<int>(t), steps - 1);
+    const float f = t - static_cast<float>(k);
+    for (int c = 0; c < 3; ++c) rgb[c] = table_[3 * k + c] + f * (table_[3 * (k + 1) + c] - table_[3 * k + c]);
+  }
+
+ private:
+  static constexpr int steps = 1024;
+  HeatColours() : table_(3 * (steps + 1)) {
+    std::vector<float> values(steps + 1);
+    for (int k = 0; k <= steps; ++k) values[static_cast<std::size_t>(k)] = static_cast<float>(k) / steps;
+    if (const char* error = oiio_plugin().colour_map(values.data(), steps + 1, 1, "inferno", table_.data()))
+      throw InputError(std::string("colour map failed: ") + error);
+  }
+  std::vector<float> table_;
+};
 
 // Writes the heat map of `component`; returns its scale (the error mapped to 1).
 double write_heat_map(const Image& a, const Image& b, Component component,
                       const std::string& path) {
   double largest = 0.0;
-  std::vector<float> normalised = max_abs(a, b, component, largest);
+  const std::vector<float> difference = max_abs(a, b, component, largest);
   const double scale = largest > 0.0 ? largest : 1.0;  // equal images: all black
-  for (float& v : normalised) v *= static_cast<float>(1.0 / scale);
+  const HeatColours& colours = HeatColours::get();
   Image heat(a.width, a.height, {"R", "G", "B"});
-  if (const char* error =
-          oiio_plugin().colour_map(normalised.data(), a.width, a.height, "inferno", heat.pixels.data()))
-    throw InputError(path + ": colour map failed: " + error);
+  for (std::size_t p = 0; p < difference.size(); ++p)
+    colours.colour(static_cast<float>(difference[p] / scale), &heat.pixels[3 * p]);
   write_png_encoded(heat, path);  // the colour map's values are sRGB already
   return scale;
 }
@@ -75,7 +116,6 @@ void make_directory(const std::string& dir) {
 // judges it in code values), which shown as linear would be sRGB-encoded twice, and
 // whose difference from A would mix encodings.
 Image linear_for_pictures(const Image& image) {
-  if (image.quantisation != "srgb8") return image;
   Image linear = image;
   const std::size_t n = image.channels.size();
   for (std::size_t c = 0; c < n; ++c) {
@@ -94,18 +134,23 @@ std::vector<float> max_abs_difference(const Image& a, const Image& b, Component 
 }
 
 void write_report_images(const Image& a, const Image& b_as_read, ComparisonRecord& record,
-                         const std::string& dir, const std::string& prefix) {
+                         const std::string& dir, const std::string& prefix, SharedFiles* shared_a) {
   make_directory(dir);
-  const Image b = linear_for_pictures(b_as_read);
+  const bool srgb8 = b_as_read.quantisation == "srgb8";
+  const Image linear = srgb8 ? linear_for_pictures(b_as_read) : Image{};
+  const Image& b = srgb8 ? linear : b_as_read;
   record.images.clear();
   for (const ComponentResult& cr : record.result.components) {
-    const std::string base = (fs::path(dir) / (prefix + component_name(cr.component))).string();
+    const std::string name = prefix + component_name(cr.component);
+    const std::string base = (fs::path(dir) / name).string();
     ComponentImages img;
     img.component = cr.component;
     img.a_png = base + ".a.png";
     img.b_png = base + ".b.png";
     img.diff_png = base + ".diff.png";
-    write_thumbnail(a, cr.component, img.a_png);
+    const auto write_a = [&](const std::string& path) { write_thumbnail(a, cr.component, path); };
+    if (shared_a) shared_a->make(name + ".a.png", img.a_png, write_a);
+    else write_a(img.a_png);
     write_thumbnail(b, cr.component, img.b_png);
     img.diff_scale = write_heat_map(a, b, cr.component, img.diff_png);
     record.images.push_back(img);

@@ -67,4 +67,28 @@ void write_atomically(const std::string& final_path,
   }
 }
 
+void SharedFiles::make(const std::string& name, const std::string& path, const Write& write) {
+  Entry* entry = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::unique_ptr<Entry>& slot = entries_[name];
+    if (!slot) slot = std::make_unique<Entry>();
+    entry = slot.get();
+  }
+  std::call_once(entry->once, [&] {
+    write(path);
+    entry->path = path;
+  });
+  if (entry->path == path) return;
+  if (interrupted()) throw InputError(path + ": not written: adsx was interrupted");
+  const std::string temporary = temporary_name(path);
+  std::error_code ec;
+  fs::remove(temporary, ec);
+  fs::create_hard_link(entry->path, temporary, ec);
+  if (!ec) fs::rename(temporary, path, ec);
+  if (!ec) return;
+  fs::remove(temporary, ec);
+  write(path);  // another file system, or links refused: a copy of its own
+}
+
 }  // namespace adsx

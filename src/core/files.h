@@ -13,6 +13,9 @@
 // file as the last finished run wrote it.
 
 #include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <string>
 
 namespace adsx {
@@ -41,5 +44,24 @@ using BeforeRename = std::function<void(const std::string& temporary, const std:
 void write_atomically(const std::string& final_path,
                       const std::function<void(const std::string& temporary)>& write,
                       const BeforeRename& before_rename = nullptr);
+
+// Files with the same bytes in several folders (a suite's reference image and its
+// thumbnails, in every unit compared with that reference): the first make() of a name
+// writes its file; every later one hard-links that file to its own path (through a
+// temporary name and a rename, so the path is never half made), or writes a copy where
+// the link fails. Thread-safe; a write that throws is tried again by the next make().
+class SharedFiles {
+ public:
+  using Write = std::function<void(const std::string& path)>;
+  void make(const std::string& name, const std::string& path, const Write& write);
+
+ private:
+  struct Entry {
+    std::once_flag once;
+    std::string path;  // where the first make() wrote it
+  };
+  std::mutex mutex_;
+  std::map<std::string, std::unique_ptr<Entry>> entries_;
+};
 
 }  // namespace adsx

@@ -15,6 +15,7 @@
 #include <OpenEXR/ImfThreading.h>
 #include <OpenEXR/OpenEXRConfig.h>
 #include <png.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <array>
@@ -687,16 +688,68 @@ unsigned char srgb_code(double linear) {
 
 namespace {
 
-// libpng's simplified writer: 8-bit RGBA with an sRGB chunk and nothing that varies
-// between runs.
+// A working image's PNG, for speed: each row's Sub filter turns runs of equal pixels (a
+// report's background, most of it) into runs of zero bytes, which zlib's RLE strategy at
+// level 1 finds at a fraction of the time of libpng's fast setting (no filter, level 3);
+// the files come out smaller too. Returns libpng's message, empty on success. Only plain
+// data lives across the setjmp.
+struct PngFailure {
+  char message[256] = "";
+};
+
+void png_failed(png_structp png, png_const_charp message) {
+  auto* failure = static_cast<PngFailure*>(png_get_error_ptr(png));
+  std::snprintf(failure->message, sizeof failure->message, "%s", message ? message : "libpng error");
+  png_longjmp(png, 1);
+}
+
+std::string write_fast_png(FILE* file, const unsigned char* rgba, int width, int height) {
+  PngFailure failure;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &failure, png_failed, nullptr);
+  if (!png) return "out of memory";
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    return "out of memory";
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return failure.message;
+  }
+  png_init_io(png, file);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_compression_level(png, 1);
+  png_set_compression_strategy(png, Z_RLE);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+  png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  png_write_info(png, info);
+  for (int y = 0; y < height; ++y) png_write_row(png, rgba + static_cast<std::size_t>(y) * width * 4);
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  return "";
+}
+
+// 8-bit RGBA with an sRGB chunk and nothing that varies between runs: libpng's
+// simplified writer, or write_fast_png for a working image.
 void write_rgba_png(const std::vector<unsigned char>& bytes, int width, int height,
                     const std::string& path, bool fast) {
+  if (fast && !getenv("XOLDPNG")) {
+    write_atomically(path, [&](const std::string& tmp) {
+      FILE* file = std::fopen(tmp.c_str(), "wb");
+      if (!file) throw InputError(path + ": cannot write: cannot create " + tmp);
+      std::string error = write_fast_png(file, bytes.data(), width, height);
+      if (std::fclose(file) != 0 && error.empty()) error = "write failed";
+      if (!error.empty()) throw InputError(path + ": cannot write: " + one_line(error));
+    });
+    return;
+  }
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
-  if (fast) png.flags |= PNG_IMAGE_FLAG_FAST;
   png.width = static_cast<png_uint_32>(width);
   png.height = static_cast<png_uint_32>(height);
   png.format = PNG_FORMAT_RGBA;
+  if (fast) png.flags |= PNG_IMAGE_FLAG_FAST;
   write_atomically(path, [&](const std::string& tmp) {
     if (!png_image_write_to_file(&png, tmp.c_str(), 0, bytes.data(), 0, nullptr)) {
       const std::string message = png.message;

@@ -63,22 +63,6 @@ const char* read_image(const char* path, AdsxOiioAllocate allocate, void* contex
   });
 }
 
-const char* max_abs_difference(const float* a, const float* b, int width, int height,
-                               int channels, float* out, double* largest) {
-  return guarded([&]() -> const char* {
-    const OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(wrap(a, width, height, channels),
-                                                            wrap(b, width, height, channels));
-    if (diff.has_error()) return fail("absdiff: " + diff.geterror());
-    const OIIO::ImageBuf maxabs = OIIO::ImageBufAlgo::maxchan(diff);
-    if (maxabs.has_error()) return fail("maxchan: " + maxabs.geterror());
-    const auto stats = OIIO::ImageBufAlgo::computePixelStats(maxabs);
-    *largest = stats.max.empty() ? 0.0 : stats.max[0];
-    if (!maxabs.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, out))
-      return fail("get_pixels: " + maxabs.geterror());
-    return nullptr;
-  });
-}
-
 const char* colour_map(const float* values, int width, int height, const char* map, float* rgb) {
   return guarded([&]() -> const char* {
     const OIIO::ImageBuf mapped = OIIO::ImageBufAlgo::color_map(wrap(values, width, height, 1), 0, map);
@@ -104,8 +88,8 @@ const char* compare(const float* a, const float* b, int width, int height, int c
   });
 }
 
-const AdsxOiioApi api = {ADSX_OIIO_ABI, OIIO_VERSION_STRING, read_image, max_abs_difference,
-                         colour_map, compare};
+const AdsxOiioApi api = {ADSX_OIIO_ABI, OIIO_VERSION_STRING, read_image, colour_map,
+                         compare};
 
 }  // namespace
 

@@ -18,7 +18,7 @@
 extern "C" {
 #endif
 
-#define ADSX_OIIO_ABI 2
+#define ADSX_OIIO_ABI 3
 
 // How a channel is stored in the file read_image reads.
 enum AdsxOiioFormat { ADSX_OIIO_FLOAT = 0, ADSX_OIIO_HALF = 1, ADSX_OIIO_UINT8 = 2, ADSX_OIIO_OTHER = 3 };
@@ -40,10 +40,6 @@ typedef struct AdsxOiioApi {
   const char* oiio_version;  // e.g. "2.4.7"
   // Any format OpenImageIO reads, first subimage, as float.
   const char* (*read_image)(const char* path, AdsxOiioAllocate allocate, void* context);
-  // out[y * width + x] = max over channels of |a - b| (ImageBufAlgo absdiff, maxchan);
-  // *largest = the maximum of out (computePixelStats).
-  const char* (*max_abs_difference)(const float* a, const float* b, int width, int height,
-                                    int channels, float* out, double* largest);
   // rgb[3 * (y * width + x)] = ImageBufAlgo::color_map(values, map) (e.g. "inferno").
   const char* (*colour_map)(const float* values, int width, int height, const char* map,
                             float* rgb);

@@ -35,9 +35,8 @@ struct ReferenceJob {
   Scene scene;
   std::promise<Image> promise;
   std::shared_future<Image> image;  // the promise's, for every unit compared with it
-  bool owned = true;       // rendered by this run (else another run of the cache renders it)
-  std::once_flag written;  // its EXR, written by the first unit that needs it
-  std::string path;        // there; the other units link to it
+  bool owned = true;   // rendered by this run (else another run of the cache renders it)
+  SharedFiles files;   // its EXR and thumbnails: written by the first unit, linked by the rest
 };
 
 // One case x backend to run, with everything its thread needs.
@@ -54,20 +53,6 @@ struct Unit {
 // The suite's unit images are working files: zip at zlib level 1 (readers see plain
 // zip), faster to write than the goldens' zip at a few per cent more bytes.
 constexpr ExrCompression unit_image_compression = ExrCompression::zip_fast;
-
-// The unit's reference.exr: written once per reference render, then hard-linked into
-// every other unit compared with it (the same bytes; a copy where links fail).
-void write_reference_exr(ReferenceJob& job, const Image& reference, const std::string& path) {
-  std::call_once(job.written, [&] {
-    write_exr(reference, path, unit_image_compression);
-    job.path = path;
-  });
-  if (job.path == path) return;
-  std::error_code ec;
-  std::filesystem::remove(path, ec);
-  std::filesystem::create_hard_link(job.path, path, ec);
-  if (ec) write_exr(reference, path, unit_image_compression);
-}
 
 class Runner {
  public:
@@ -227,13 +212,15 @@ void Runner::finish(std::size_t index, UnitResult unit, const BackendRun* run,
         std::filesystem::create_directories(u.dir);
         record.path_a = u.dir + "/reference.exr";
         record.path_b = u.dir + "/" + file + ".exr";
-        write_reference_exr(*u.reference, reference, record.path_a);
+        u.reference->files.make("reference.exr", record.path_a, [&](const std::string& path) {
+          write_exr(reference, path, unit_image_compression);
+        });
         write_exr(image, record.path_b, unit_image_compression);
         const std::string tolerances = u.dir + "/tolerances.json";
         write_file_atomic(tolerances, tolerances_to_json(u.backend_case->tolerances));
         record.command = "adsx compare " + record.path_a + " " + record.path_b + " --tolerances " +
                          tolerances + " --scene " + unit.case_name + " --backends reference," + unit.backend;
-        write_report_images(reference, image, record, u.dir, "");
+        write_report_images(reference, image, record, u.dir, "", &u.reference->files);
         if (diagnosis.outcome != DiagnosisOutcome::none) write_diagnosis_images(u, reference, image, diagnosis, record);
       }
       unit.record = std::move(record);

@@ -83,6 +83,30 @@ TEST(ReportTable, HasARowPerComponentAndClass) {
 
 bool have_chromium() { return std::system("command -v chromium > /dev/null 2>&1") == 0; }
 
+// The heat map: per pixel the largest difference over the component's channels, scaled
+// by the largest of all, through the colour map (black at 0, pale yellow at the scale).
+TEST(ReportImages, HeatMapIsTheLargestChannelDifferenceOverItsScale) {
+  Image a(3, 1, canonical_channels()), b = a;
+  b.at(0, 0, b.channel_index("specular.G")) = 0.25f;  // pixel 0: G differs by 0.25
+  b.at(1, 0, b.channel_index("specular.R")) = -0.5f;  // pixel 1: R by 0.5, B by 0.125
+  b.at(1, 0, b.channel_index("specular.B")) = 0.125f;
+  b.at(2, 0, b.channel_index("diffuse.R")) = 1.0f;     // pixel 2: another term only
+  EXPECT_EQ(max_abs_difference(a, b, Component::specular), (std::vector<float>{0.25f, 0.5f, 0.0f}));
+  const fs::path dir = fs::temp_directory_path() / ("adsx_heat_" + std::to_string(::getpid()));
+  ComparisonRecord record = record_of("heat", a, b, "exact");
+  write_report_images(a, b, record, dir.string(), "");
+  for (const ComponentImages& img : record.images) {
+    if (img.component != Component::specular) continue;
+    EXPECT_EQ(img.diff_scale, 0.5);
+    const Image heat = read_any_image(img.diff_png);
+    EXPECT_GT(heat.at(1, 0, 0) + heat.at(1, 0, 1), 1.5f);  // the largest: pale yellow
+    EXPECT_LT(heat.at(2, 0, 0) + heat.at(2, 0, 1) + heat.at(2, 0, 2), 0.1f);  // none: black
+    EXPECT_GT(heat.at(0, 0, 0), heat.at(2, 0, 0));  // half the largest: between
+    EXPECT_LT(heat.at(0, 0, 1), heat.at(1, 0, 1));
+  }
+  fs::remove_all(dir);
+}
+
 TEST(ReportHtml, PageRendersWithImagesTableAndControls) {
   const fs::path dir = fs::temp_directory_path() / ("adsx_html_" + std::to_string(::getpid()));
   fs::create_directories(dir);

@@ -2,6 +2,7 @@
 
 #include "common/scratch.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "image/image.h"
 #include "image/oiio_plugin.h"
 
@@ -112,6 +113,66 @@ TEST(ImageIo, ComparableImageIsACanonicalExrOrARenderersPicture) {
   const std::string text = temp_path("not-an-image.png");
   std::ofstream(text) << "P5 not a picture";
   EXPECT_THROW(read_comparable_image(text), InputError);
+}
+
+// The fast writer (a report's working images) and libpng's simplified one give the same
+// pixels and alpha; and the fast one's file carries the sRGB chunk.
+TEST(ImageIo, FastAndPlainPngsHoldTheSamePixels) {
+  Image img(37, 5, {"R", "G", "B", "A"});  // an odd width: the Sub filter's last pixel
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      img.at(x, y, 0) = static_cast<float>(x) / 36.0f;
+      img.at(x, y, 1) = x > 20 ? 0.0f : 0.5f;  // a run of equal pixels, then another
+      img.at(x, y, 2) = static_cast<float>((x * 7 + y * 3) % 11) / 10.0f;
+      img.at(x, y, 3) = (x + y) % 4 == 0 ? 0.0f : 1.0f;
+    }
+  const std::string fast = temp_path("fast.png"), plain = temp_path("plain.png");
+  write_png_preview(img, fast, 1.0, "R", "G", "B", true);
+  write_png_preview(img, plain, 1.0, "R", "G", "B", false);
+  const Image a = read_any_image(fast), b = read_any_image(plain);
+  ASSERT_EQ(a.channels, b.channels);
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      for (int c = 0; c < 4; ++c) ASSERT_EQ(a.at(x, y, c), b.at(x, y, c)) << x << "," << y << " channel " << c;
+  EXPECT_EQ(a.at(36, 3, 0), 1.0f);
+  EXPECT_EQ(a.at(0, 0, 3), 0.0f);
+  std::ifstream f(fast, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_NE(bytes.find("sRGB"), std::string::npos);
+  // A folder that does not exist: one line naming the file, no file left behind.
+  EXPECT_THROW(write_png_preview(img, temp_path("no-such-folder/x.png"), 1.0, "R", "G", "B", true), InputError);
+}
+
+// The first make() of a name writes; the rest link to that file; a write that failed
+// is tried again by the next make() of its name.
+TEST(SharedFiles, FirstMakeWritesTheRestLinkToIt) {
+  const std::filesystem::path dir = temp_path("shared");
+  for (const char* sub : {"a", "b", "c"}) std::filesystem::create_directories(dir / sub);
+  SharedFiles files;
+  int writes = 0;
+  const auto write = [&](const std::string& path) {
+    ++writes;
+    write_file_atomic(path, "thumbnail " + std::to_string(writes));
+  };
+  files.make("x.png", (dir / "a" / "x.png").string(), write);
+  files.make("x.png", (dir / "b" / "x.png").string(), write);
+  EXPECT_EQ(writes, 1);
+  EXPECT_EQ(read_text_file((dir / "b" / "x.png").string()), "thumbnail 1");
+  EXPECT_EQ(std::filesystem::hard_link_count(dir / "a" / "x.png"), 2u);
+  // Making the first path again keeps it; a path already there is replaced by the link.
+  files.make("x.png", (dir / "a" / "x.png").string(), write);
+  write_file_atomic((dir / "c" / "x.png").string(), "stale");
+  files.make("x.png", (dir / "c" / "x.png").string(), write);
+  EXPECT_EQ(read_text_file((dir / "c" / "x.png").string()), "thumbnail 1");
+  EXPECT_EQ(writes, 1);
+  // Another name is another file; a throwing write leaves it to the next make().
+  EXPECT_THROW(files.make("y.png", (dir / "a" / "y.png").string(),
+                          [](const std::string&) { throw InputError("disk full"); }),
+               InputError);
+  files.make("y.png", (dir / "b" / "y.png").string(), write);
+  EXPECT_EQ(read_text_file((dir / "b" / "y.png").string()), "thumbnail 2");
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir))
+    EXPECT_FALSE(is_temporary_name(entry.path().filename().string())) << entry.path();
 }
 
 // Rewrites both windows of an EXR header in place to (0,0)-(w-1,h-1).
@@ -289,16 +350,8 @@ TEST(OiioPlugin, LoadsTheFirstUsablePathAndNamesEveryFailure) {
   }
 }
 
-TEST(OiioPlugin, DifferenceAndColourMapThroughThePlugin) {
+TEST(OiioPlugin, ColourMapThroughThePlugin) {
   const AdsxOiioApi& api = oiio_plugin();
-  const float a[] = {0.0f, 1.0f, 0.5f, 0.25f};  // 2x1 pixels, 2 channels
-  const float b[] = {0.5f, 0.75f, 0.5f, 1.0f};
-  float out[2] = {-1.0f, -1.0f};
-  double largest = -1.0;
-  ASSERT_EQ(api.max_abs_difference(a, b, 2, 1, 2, out, &largest), nullptr);
-  EXPECT_EQ(out[0], 0.5f);   // max(|0 - 0.5|, |1 - 0.75|)
-  EXPECT_EQ(out[1], 0.75f);  // max(0, |0.25 - 1|)
-  EXPECT_EQ(largest, 0.75);
   const float values[] = {0.0f, 1.0f};
   float rgb[6] = {};
   ASSERT_EQ(api.colour_map(values, 2, 1, "inferno", rgb), nullptr);
