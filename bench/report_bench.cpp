@@ -42,6 +42,20 @@ void BM_ReportImages(benchmark::State& state) {
 }
 BENCHMARK(BM_ReportImages)->Unit(benchmark::kMillisecond);
 
+// B's EXR as the suite writes it (zlib level 1) and as `adsx render` does (RLE).
+void BM_WriteExr(benchmark::State& state) {
+  const auto compression = static_cast<adsx::ExrCompression>(state.range(0));
+  const std::string path = (std::filesystem::temp_directory_path() / "adsx_report_bench.exr").string();
+  for (auto _ : state) adsx::write_exr(pair().b, path, compression);
+  state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_WriteExr)
+    ->Arg(static_cast<int>(adsx::ExrCompression::zip_fast))
+    ->Arg(static_cast<int>(adsx::ExrCompression::rle))
+    ->Arg(static_cast<int>(adsx::ExrCompression::none))
+    ->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -327,8 +327,11 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
     job.uniforms.push({ name: "viewport", type: "vec2", value: [job.width, job.height] });
     for (const u of job.uniforms) setUniform(gl, programs.program, u);
     seconds.compile = (performance.now() - t) / 1000;
-    const plane = job.width * job.height * 4;
-    const sum = new Float64Array(4 * plane), scratch = new Float32Array(plane);
+    // One pass is read straight into the result; more are summed in double, the
+    // average rounded to float once (the same bits either way for one pass).
+    const plane = job.width * job.height * 4, passes = job.passes.length;
+    const average = new Float32Array(4 * plane);
+    const sum = passes > 1 ? new Float64Array(4 * plane) : null, scratch = sum ? new Float32Array(plane) : null;
     let draw = 0, readback = 0;
     for (const pass of job.passes) {
       t = performance.now();
@@ -339,6 +342,10 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
       t = performance.now();
       for (let k = 0; k < 4; ++k) {
         gl.readBuffer(gl.COLOR_ATTACHMENT0 + k);
+        if (!sum) {
+          gl.readPixels(0, 0, job.width, job.height, gl.RGBA, gl.FLOAT, average, k * plane);
+          continue;
+        }
         gl.readPixels(0, 0, job.width, job.height, gl.RGBA, gl.FLOAT, scratch);
         for (let i = 0; i < plane; ++i) sum[k * plane + i] += scratch[i];
       }
@@ -348,9 +355,7 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
     if (error !== gl.NO_ERROR) throw new Failure("crash", "WebGL error 0x" + error.toString(16));
     seconds.draw = draw / 1000;
     seconds.readback = readback / 1000;
-    // The average in double, rounded to float once, packed (pack).
-    const average = new Float32Array(sum.length);
-    for (let i = 0; i < sum.length; ++i) average[i] = sum[i] / job.passes.length;
+    if (sum) for (let i = 0; i < sum.length; ++i) average[i] = sum[i] / passes;
     t = performance.now();
     const packed = pack(average, job.width * job.height);
     seconds.pack = (performance.now() - t) / 1000;

@@ -143,6 +143,17 @@ TEST(ImageIo, FastAndPlainPngsHoldTheSamePixels) {
   EXPECT_THROW(write_png_preview(img, temp_path("no-such-folder/x.png"), 1.0, "R", "G", "B", true), InputError);
 }
 
+// A file's bytes whole, a file whose size says 0 (procfs) too, and "" for none.
+TEST(Files, ReadTextFileReadsEveryByte) {
+  std::string bytes(300000, '\0');
+  for (std::size_t k = 0; k < bytes.size(); ++k) bytes[k] = static_cast<char>(k * 7 % 251);
+  const std::string path = temp_path("bytes.bin");
+  write_file_atomic(path, bytes);
+  EXPECT_EQ(read_text_file(path), bytes);
+  EXPECT_NE(read_text_file("/proc/self/status").find("Pid:"), std::string::npos);
+  EXPECT_EQ(read_text_file(temp_path("no-such-file")), "");
+}
+
 // The first make() of a name writes; the rest link to that file; a write that failed
 // is tried again by the next make() of its name.
 TEST(SharedFiles, FirstMakeWritesTheRestLinkToIt) {
