@@ -423,3 +423,26 @@ def main(embedded=None):
         except Exception:
             write_status(job["status"], False, traceback.format_exc())
         print("adsx: job done:", job["status"], flush=True)
+    keep_bytecode()
+
+
+def keep_bytecode():
+    """Blender compiles its Python modules at every start and writes no bytecode. When
+    adsx names a cache (PYTHONPYCACHEPREFIX, exporters/blender/runner.h), every module
+    this run loaded from a source newer than its bytecode there is compiled into it, for
+    the next start. A cache is only a cache: nothing here fails a run."""
+    if not sys.pycache_prefix:
+        return
+    import importlib.util
+    import os
+    import py_compile
+    for module in list(sys.modules.values()):
+        source = getattr(module, "__file__", None)
+        if not isinstance(source, str) or not source.endswith(".py"):
+            continue
+        try:
+            cached = importlib.util.cache_from_source(source)
+            if not os.path.exists(cached) or os.path.getmtime(cached) < os.path.getmtime(source):
+                py_compile.compile(source, cfile=cached, doraise=True)
+        except Exception:
+            pass

@@ -6,6 +6,7 @@
 #include "core/files.h"
 #include "exporters/blender/normalise.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -28,6 +29,35 @@ struct Job {
   std::optional<std::pair<RunOutcome, std::string>> failure;
   int process_index = -1;
 };
+
+// Whether `dir` is (or, absent, is now made) a directory only this user can write into:
+// Blender would run the bytecode it finds there.
+bool private_directory(const std::string& dir) {
+  if (dir.empty()) return false;
+  ::mkdir(dir.c_str(), 0700);
+  struct stat st {};
+  return ::lstat(dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode) && st.st_uid == ::geteuid() &&
+         (st.st_mode & 077) == 0;
+}
+
+// The command line and environment of a Blender batch process (runner.h, "Bytecode").
+std::vector<std::string> blender_command(const std::string& exe, const std::string& driver,
+                                         const std::string& manifest, const std::string& bytecode_cache,
+                                         ProcessOptions& po) {
+  std::vector<std::string> argv = {exe, "-b", "--factory-startup", "-noaudio", "--python-exit-code", "1"};
+  if (private_directory(bytecode_cache)) {
+    argv.push_back("--python-use-system-env");
+    for (char** e = environ; *e; ++e) {
+      const std::string entry = *e;
+      if (entry.rfind("PYTHON", 0) == 0) po.unset_env.push_back(entry.substr(0, entry.find('=')));
+    }
+    po.set_env.emplace_back("PYTHONPYCACHEPREFIX", fs::absolute(bytecode_cache).string());
+    po.set_env.emplace_back("PYTHONNOUSERSITE", "1");
+  }
+  for (const std::string& a : {std::string("-P"), driver, std::string("--"), std::string("--manifest"), manifest})
+    argv.push_back(a);
+  return argv;
+}
 
 // The last non-empty line of a Python traceback: "RuntimeError: ...".
 std::string last_line(const std::string& text) {
@@ -69,9 +99,7 @@ void run_batches(std::vector<Job>& jobs, const std::string& exe, const std::stri
     po.timeout_seconds = run.timeout_seconds * static_cast<double>(remaining.size());
     if (!temp_ec)
       for (const char* name : {"TMPDIR", "TMP", "TEMP"}) po.set_env.emplace_back(name, temp.string());
-    const ProcessResult r = run_process({exe, "-b", "--factory-startup", "-noaudio", "--python-exit-code",
-                                         "1", "-P", driver, "--", "--manifest", manifest},
-                                        po);
+    const ProcessResult r = run_process(blender_command(exe, driver, manifest, run.bytecode_cache, po), po);
     fs::remove_all(temp, temp_ec);
     std::vector<std::size_t> next;
     bool interrupted = false;
@@ -151,6 +179,13 @@ void finish_scene(BlenderResult& result, std::vector<Job*> jobs, const BlenderOp
 std::string absolute(const std::string& path) { return fs::absolute(fs::path(path)).lexically_normal().string(); }
 
 }  // namespace
+
+std::string default_blender_bytecode_cache() {
+  std::error_code ec;
+  const fs::path temp = fs::temp_directory_path(ec);
+  if (ec) return "";
+  return (temp / ("adsx-blender-bytecode-" + std::to_string(::geteuid()))).string();
+}
 
 std::string blender_version(const std::string& executable) {
   const std::string exe = executable.find('/') == std::string::npos ? find_executable(executable) : executable;

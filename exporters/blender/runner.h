@@ -9,6 +9,11 @@
 // before they reach Blender. Each Blender process has its own TMPDIR (TMP, TEMP) in
 // work_dir, removed when the process ends, however it ends. The timeout is per job: a
 // batch of k jobs may run for k·timeout_seconds plus one start-up.
+// Bytecode: Blender writes none for its Python modules and compiles them at every start
+// (~0.4 s of its ~1.1 s). With a bytecode_cache, Blender runs with
+// --python-use-system-env and PYTHONPYCACHEPREFIX set to it (every other PYTHON*
+// variable unset, the user site off), and the driver compiles what it loaded into it for
+// the next start. The cache is used only when it is a directory of this user's alone.
 
 #include "exporters/blender/blender.h"
 #include "exporters/common/process.h"
@@ -20,10 +25,15 @@
 
 namespace adsx {
 
+// <temporary directory>/adsx-blender-bytecode-<uid>: a folder of this user's, kept
+// between runs, never under $HOME.
+std::string default_blender_bytecode_cache();
+
 struct BlenderRunOptions {
   std::string executable = "blender";  // a name looked up on PATH, or a path
   double timeout_seconds = 120.0;      // per job
   std::string work_dir;                // required; created if absent
+  std::string bytecode_cache = default_blender_bytecode_cache();  // "" for none
 };
 
 struct BlenderResult {

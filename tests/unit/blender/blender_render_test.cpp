@@ -361,5 +361,71 @@ TEST(BlenderRunner, KilledBlenderLeavesNoTemporaryDirectory) {
   EXPECT_FALSE(fs::exists(seen)) << seen << " is left behind";
 }
 
+// Bytecode (runner.h): with a private cache, Blender gets --python-use-system-env, the
+// cache as PYTHONPYCACHEPREFIX, the user site off, and none of the caller's PYTHON*
+// variables; a cache another user could write into is not used at all. A stand-in
+// records what it was given; it needs no Blender.
+TEST(BlenderRunner, BytecodeCacheOnlyWhenPrivate) {
+  namespace fs = std::filesystem;
+  const std::string dir = fresh_dir("bytecode");
+  const std::string record = dir + "/seen.txt", stand_in = dir + "/stand-in-blender";
+  {
+    std::ofstream script(stand_in);
+    script << "#!/bin/sh\n"
+              "if [ \"$1\" = --version ]; then echo 'Blender 3.4.1'; exit 0; fi\n"
+              "{ echo \"$*\"; echo \"prefix=$PYTHONPYCACHEPREFIX\"; echo \"nousersite=$PYTHONNOUSERSITE\";"
+              " echo \"path=$PYTHONPATH\"; } > '" << record << "'\n"
+              "exit 3\n";
+  }
+  fs::permissions(stand_in, fs::perms::owner_all);
+  ::setenv("PYTHONPATH", "/somewhere/else", 1);
+  const auto seen = [&](const std::string& cache) {
+    BlenderRunOptions run;
+    run.executable = stand_in;
+    run.work_dir = dir + "/work";
+    run.bytecode_cache = cache;
+    render_with_blender({make_torus_scene(8, 8, 8, 4)}, BlenderOptions{}, run);
+    std::ifstream in(record);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string cache = dir + "/cache";
+  const std::string used = seen(cache);
+  EXPECT_NE(used.find("--python-use-system-env"), std::string::npos) << used;
+  EXPECT_NE(used.find("prefix=" + fs::absolute(cache).string() + "\n"), std::string::npos) << used;
+  EXPECT_NE(used.find("nousersite=1\n"), std::string::npos) << used;
+  EXPECT_NE(used.find("path=\n"), std::string::npos) << used;
+  EXPECT_EQ(fs::status(cache).permissions() & fs::perms::all, fs::perms::owner_all);  // made 0700
+  fs::permissions(cache, fs::perms::all);  // 0777: anyone could plant bytecode there
+  const std::string refused = seen(cache);
+  EXPECT_EQ(refused.find("--python-use-system-env"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("prefix=\n"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("path=/somewhere/else\n"), std::string::npos) << refused;  // left as it was
+  const std::string none = seen("");
+  EXPECT_EQ(none.find("--python-use-system-env"), std::string::npos) << none;
+  ::unsetenv("PYTHONPATH");
+}
+
+// With real Blender: the first run leaves bpy's modules compiled in the cache, and a
+// second run with that cache renders the same bits.
+TEST(BlenderRunner, BytecodeCacheFillsAndKeepsTheImage) {
+  ADSX_NEED_BLENDER();
+  namespace fs = std::filesystem;
+  const std::string dir = fresh_dir("bytecode-real");
+  BlenderRunOptions run;
+  run.bytecode_cache = dir + "/cache";
+  run.work_dir = dir + "/first";
+  const auto first = render_with_blender({make_torus_scene(16, 16, 8, 4)}, BlenderOptions{}, run);
+  ASSERT_EQ(first[0].outcome, RunOutcome::ok) << first[0].message;
+  int bpy_modules = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(run.bytecode_cache))
+    if (entry.path().extension() == ".pyc" && entry.path().string().find("/bpy/") != std::string::npos) ++bpy_modules;
+  EXPECT_GT(bpy_modules, 0);
+  run.work_dir = dir + "/second";
+  const auto second = render_with_blender({make_torus_scene(16, 16, 8, 4)}, BlenderOptions{}, run);
+  ASSERT_EQ(second[0].outcome, RunOutcome::ok) << second[0].message;
+  for (std::size_t k = 0; k < first[0].image.pixels.size(); ++k)
+    ASSERT_EQ(first[0].image.pixels[k], second[0].image.pixels[k]) << "value " << k;
+}
+
 }  // namespace
 }  // namespace adsx
