@@ -152,7 +152,7 @@ class WebglBackend final : public Backend {
   std::string browser() const {
     return find_executable(settings().executable.empty() ? "chromium" : settings().executable, settings().path_list);
   }
-  std::string job(const Scene& tessellated) const;
+  PageJob job(const Scene& tessellated) const;
   void read_results(const ChromiumRun& run, const std::vector<std::size_t>& rendered,
                     const std::vector<Scene>& scenes, std::vector<BackendRun>& runs) const;
 
@@ -163,18 +163,19 @@ class WebglBackend final : public Backend {
   mutable std::string renderer_;  // the page's renderer line, from the last launch
 };
 
-std::string WebglBackend::job(const Scene& tessellated) const {
+PageJob WebglBackend::job(const Scene& tessellated) const {
   if (user_shaders_) {
     const std::string vertex = settings().vertex_shader, fragment = settings().fragment_shader;
     const GlJobFiles files = gl_user_job_files(tessellated, vertex, fragment, fault_.gl, "scene");
-    const std::string j = page_job(files, read_text_file(vertex), read_text_file(fragment));
-    return webgl_textbook_ ? webgl_textbook_job(j) : j;
+    PageJob j = page_job(files, read_text_file(vertex), read_text_file(fragment));
+    if (webgl_textbook_) j.job = webgl_textbook_job(j.job);
+    return j;
   }
   const GlJobFiles files = gl_job_files(tessellated, GlMode::glsl, fault_.gl, "scene");
   const GlslOptions options = gl_glsl_options(tessellated, fault_.gl);
-  std::string j = page_job(files, webgl_vertex_shader(options), webgl_fragment_shader(options));
-  j.insert(j.size() - 1, ",\"triangle_attributes\":true");
-  if (!fault_.page.empty()) j.insert(j.size() - 1, ",\"fault\":\"" + fault_.page + "\"");
+  PageJob j = page_job(files, webgl_vertex_shader(options), webgl_fragment_shader(options));
+  j.job.insert(j.job.size() - 1, ",\"triangle_attributes\":true");
+  if (!fault_.page.empty()) j.job.insert(j.job.size() - 1, ",\"fault\":\"" + fault_.page + "\"");
   return j;
 }
 
@@ -207,7 +208,7 @@ std::string WebglBackend::version() const {
 std::vector<BackendRun> WebglBackend::render(const std::vector<Scene>& scenes, const std::string& work_dir_arg) const {
   const std::string work_dir = fs::absolute(work_dir_arg).string();
   std::vector<BackendRun> runs(scenes.size());
-  std::vector<std::string> jobs;
+  std::vector<PageJob> jobs;
   std::vector<std::size_t> rendered;  // indices of the scenes on the page
   const std::string exe = browser();
   fs::create_directories(work_dir);

@@ -121,20 +121,37 @@ std::string glsl_es(const std::string& source) {
   return "#version 300 es\nprecision highp float;\nprecision highp int;\n" + source.substr(desktop.size());
 }
 
-std::string page_job(const GlJobFiles& files, const std::string& vertex_source, const std::string& fragment_source) {
+PageJob page_job(const GlJobFiles& files, const std::string& vertex_source, const std::string& fragment_source) {
   json job = json::parse(files.job);
-  job["mesh"] = mesh_json(files.mesh);
+  job.erase("mesh");  // the OBJ's file name: webgl_page gives the index of its mesh
   job["vertex"] = vertex_source;
   job["fragment"] = fragment_source;
-  return job.dump();
+  return {job.dump(), mesh_json(files.mesh).dump()};
 }
 
-std::string webgl_page(const std::vector<std::string>& jobs) {
-  std::string data = "[";
-  for (std::size_t i = 0; i < jobs.size(); ++i) data += (i ? "," : "") + jobs[i];
-  data += "]";
-  // "</" would end the script element; JSON reads "<\/" as the same two characters.
+namespace {
+
+// "</" would end the script element; JSON reads "<\/" as the same two characters.
+void escape_script_end(std::string& data) {
   for (std::size_t at = 0; (at = data.find("</", at)) != std::string::npos; at += 3) data.replace(at, 2, "<\\/");
+}
+
+}  // namespace
+
+std::string webgl_page(const std::vector<PageJob>& jobs) {
+  std::map<std::string, std::size_t> mesh_index;
+  std::string meshes, data;
+  for (const PageJob& j : jobs) {
+    const auto [it, added] = mesh_index.try_emplace(j.mesh, mesh_index.size());
+    if (added) meshes += (meshes.empty() ? "" : ",") + j.mesh;
+    std::string job = j.job;
+    const std::size_t end = job.find_last_of('}');
+    if (end == std::string::npos) throw InputError("webgl: a page job is not a JSON object");
+    job.insert(end, std::string(job.size() > 2 ? "," : "") + "\"mesh\":" + std::to_string(it->second));
+    data += (data.empty() ? "" : ",") + job;
+  }
+  data = "{\"meshes\":[" + meshes + "],\"jobs\":[" + data + "]}";
+  escape_script_end(data);
   return "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>adsx webgl</title></head><body>\n"
          "<script id=\"adsx-jobs\" type=\"application/json\">" + data + "</script>\n<script>\n" +
          webgl_page_script + "</script>\n</body></html>\n";
@@ -144,7 +161,7 @@ std::string user_page(const std::string& html, const std::string& folder, const 
   std::string data = "{\"user_page\":true,\"calls\":[";
   for (std::size_t i = 0; i < calls.size(); ++i) data += (i ? "," : "") + calls[i];
   data += "]}";
-  for (std::size_t at = 0; (at = data.find("</", at)) != std::string::npos; at += 3) data.replace(at, 2, "<\\/");
+  escape_script_end(data);
   std::string page = html;
   const std::string base = "<base href=\"file://" + folder + "/\">";
   std::string lower = page;

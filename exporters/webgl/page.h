@@ -7,8 +7,8 @@
 //   (mesh_json): a fifth of the text, and no parsing in the page.
 // - adsx's GLSL 4.50 programs become GLSL ES 3.00 by their first line alone (glsl_es):
 //   the code is the same text, with highp floats and ints (IEEE float: 23-bit mantissa).
-// - The page (webgl_page) is one self-contained HTML file: the jobs as JSON in
-//   <script id="adsx-jobs">, then page.js, which draws them all while the page loads and
+// - The page (webgl_page) is one self-contained HTML file: the meshes and the jobs as
+//   JSON in <script id="adsx-jobs">, then page.js, which draws them all while the page loads and
 //   hands back, as one download, per job a status and the float average of its passes
 //   (page.js, at its top).
 
@@ -30,12 +30,19 @@ std::string glsl_es(const std::string& source);
 // floats exactly the OBJ's. Throws InputError for a face outside a group.
 nlohmann::ordered_json mesh_json(const std::string& obj);
 
-// The page job (JSON text) of a GL job's files, the shaders' sources given whole.
-std::string page_job(const GlJobFiles& files, const std::string& vertex_source,
-                                const std::string& fragment_source);
+// A page job: the job's JSON text without its mesh, and the mesh's (mesh_json).
+struct PageJob {
+  std::string job;
+  std::string mesh;
+};
 
-// The HTML page drawing `jobs` in order.
-std::string webgl_page(const std::vector<std::string>& jobs);
+// The page job of a GL job's files, the shaders' sources given whole.
+PageJob page_job(const GlJobFiles& files, const std::string& vertex_source, const std::string& fragment_source);
+
+// The HTML page drawing `jobs` in order. Each distinct mesh is in it once: the data is
+// {"meshes": [mesh_json…], "jobs": [job…]}, each job's "mesh" the index of its own (the
+// golden scenes' 25 jobs have 17 meshes; one of them is 9 jobs').
+std::string webgl_page(const std::vector<PageJob>& jobs);
 
 // A user's page (docs/own-renderer.md, "Your own page") made adsx's: `html` with
 // <base href="file://FOLDER/"> first in its head (its relative URLs still find its own

@@ -224,8 +224,8 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
 
   // Attributes: 0 position, 1 normal (the textbook's), and for adsx's own programs
   // (shaders.h) 2–4 the positions and 5–7 the normals of the vertex's whole triangle.
-  const upload = (gl, job) => {
-    const groups = readMesh(job.mesh);
+  const upload = (gl, job, meshes) => {
+    const groups = meshes(job.mesh);
     const chosen = job.objects.map((o) => {
       if (!groups[o.group]) throw new Failure("bad output", "the mesh has no group " + o.group);
       return groups[o.group];
@@ -313,14 +313,14 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
     gl.bindFramebuffer(gl.FRAMEBUFFER, fbs.all);
   };
 
-  const render = (gl, job) => {
+  const render = (gl, job, meshes) => {
     // Negative controls (tests only): a script error, a page that never finishes.
     if (job.fault === "page_exception") adsxNoSuchFunction();
     if (job.fault === "hang") for (;;);
     const seconds = {};
     let t = performance.now();
     const fbs = framebuffer(gl, job);
-    const ranges = upload(gl, job);
+    const ranges = upload(gl, job, meshes);
     const programs = { program: linked(gl, job.vertex, job.fragment) };
     if (job.coverage_pass) programs.coverage = linked(gl, coverageVertex, coverageFragment);
     gl.useProgram(programs.program);
@@ -408,10 +408,16 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
   } catch (e) {
     refused = e;
   }
-  data.forEach((job, i) => {
+  // Each mesh decoded once, when a job first needs it (page.h: jobs share meshes).
+  const decoded = [];
+  const meshes = (k) => {
+    if (!data.meshes[k]) throw new Failure("bad output", "the page has no mesh " + k);
+    return decoded[k] || (decoded[k] = readMesh(data.meshes[k]));
+  };
+  data.jobs.forEach((job, i) => {
     if (refused) return write(i, { outcome: refused.outcome, message: refused.message });
     try {
-      const { packed, seconds } = render(gl, job);
+      const { packed, seconds } = render(gl, job, meshes);
       write(i, { outcome: "ok", message: "", seconds }, packed);
     } catch (e) {
       write(i, failed(e));

@@ -30,11 +30,22 @@ TEST(WebglPage, AdsxProgramsBecomeGlslEsByTheirFirstLine) {
 }
 
 TEST(WebglPage, ThePageCarriesItsJobsInsideOneScriptElement) {
-  const std::string page = webgl_page({R"({"name":"a</script><b>"})"});
+  const std::string page = webgl_page({{R"({"name":"a</script><b>"})", R"({"m":1})"}});
   const std::size_t data = page.find("<script id=\"adsx-jobs\"");
   ASSERT_NE(data, std::string::npos);
-  EXPECT_NE(page.find(R"({"name":"a<\/script><b>"})"), std::string::npos) << "\"</\" cannot end the element";
+  EXPECT_NE(page.find(R"({"name":"a<\/script><b>","mesh":0})"), std::string::npos) << "\"</\" cannot end the element";
   EXPECT_NE(page.find("adsx-results"), std::string::npos) << "page.js is in it";
+}
+
+// Each distinct mesh once, each job with the index of its own.
+TEST(WebglPage, EachMeshIsInThePageOnce) {
+  const std::string page = webgl_page({{R"({"a":1})", R"({"m":"first"})"},
+                                       {R"({"b":2})", R"({"m":"second"})"},
+                                       {"{}", R"({"m":"first"})"}});
+  const std::size_t start = page.find('>', page.find("<script id=\"adsx-jobs\"")) + 1;
+  const nlohmann::json data = nlohmann::json::parse(page.substr(start, page.find("</script>", start) - start));
+  EXPECT_EQ(data.at("meshes"), nlohmann::json::parse(R"([{"m":"first"},{"m":"second"}])"));
+  EXPECT_EQ(data.at("jobs"), nlohmann::json::parse(R"([{"a":1,"mesh":0},{"b":2,"mesh":1},{"mesh":0}])"));
 }
 
 std::string u32(std::uint32_t n) {
