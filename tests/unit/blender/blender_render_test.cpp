@@ -328,6 +328,18 @@ TEST(BlenderRunner, MissingExecutableAndTimeout) {
   EXPECT_EQ(late[0].outcome, RunOutcome::timeout) << late[0].message;
 }
 
+// A shell script at `path` standing in for Blender: it answers --version as 3.4.1 and
+// runs `body` for a batch.
+void write_stand_in_blender(const std::string& path, const std::string& body) {
+  {
+    std::ofstream script(path);
+    script << "#!/bin/sh\n"
+              "if [ \"$1\" = --version ]; then echo 'Blender 3.4.1'; exit 0; fi\n"
+           << body;
+  }
+  std::filesystem::permissions(path, std::filesystem::perms::owner_all);
+}
+
 // Blender removes its session directory (blender_XXXXXX in its temporary directory)
 // only when it exits normally. The runner gives each process a temporary directory of
 // its own in work_dir and removes it after the process, so a Blender killed mid-batch
@@ -337,15 +349,9 @@ TEST(BlenderRunner, KilledBlenderLeavesNoTemporaryDirectory) {
   namespace fs = std::filesystem;
   const std::string dir = fresh_dir("killed");
   const std::string record = dir + "/tmpdir.txt", stand_in = dir + "/stand-in-blender";
-  {
-    std::ofstream script(stand_in);
-    script << "#!/bin/sh\n"
-              "if [ \"$1\" = --version ]; then echo 'Blender 3.4.1'; exit 0; fi\n"
-              "printf '%s' \"$TMPDIR\" > '" << record << "'\n"
-              "mkdir \"$TMPDIR/blender_stand_in\" || exit 3\n"
-              "kill -9 $$\n";
-  }
-  fs::permissions(stand_in, fs::perms::owner_all);
+  write_stand_in_blender(stand_in, "printf '%s' \"$TMPDIR\" > '" + record + "'\n"
+                                   "mkdir \"$TMPDIR/blender_stand_in\" || exit 3\n"
+                                   "kill -9 $$\n");
   BlenderRunOptions run;
   run.executable = stand_in;
   run.work_dir = dir + "/work";
@@ -369,15 +375,9 @@ TEST(BlenderRunner, BytecodeCacheOnlyWhenPrivate) {
   namespace fs = std::filesystem;
   const std::string dir = fresh_dir("bytecode");
   const std::string record = dir + "/seen.txt", stand_in = dir + "/stand-in-blender";
-  {
-    std::ofstream script(stand_in);
-    script << "#!/bin/sh\n"
-              "if [ \"$1\" = --version ]; then echo 'Blender 3.4.1'; exit 0; fi\n"
-              "{ echo \"$*\"; echo \"prefix=$PYTHONPYCACHEPREFIX\"; echo \"nousersite=$PYTHONNOUSERSITE\";"
-              " echo \"path=$PYTHONPATH\"; } > '" << record << "'\n"
-              "exit 3\n";
-  }
-  fs::permissions(stand_in, fs::perms::owner_all);
+  write_stand_in_blender(stand_in, "{ echo \"$*\"; echo \"prefix=$PYTHONPYCACHEPREFIX\";"
+                                   " echo \"nousersite=$PYTHONNOUSERSITE\"; echo \"path=$PYTHONPATH\"; } > '" +
+                                       record + "'\nexit 3\n");
   ::setenv("PYTHONPATH", "/somewhere/else", 1);
   const auto seen = [&](const std::string& cache) {
     BlenderRunOptions run;
