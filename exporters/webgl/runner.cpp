@@ -36,7 +36,10 @@ std::vector<std::string> browser_command(const ChromiumOptions& options, const s
                                 "--remote-debugging-pipe",
                                 // The page shows nothing: compositing it on SwiftShader cost ~1.3 s of
                                 // CPU in the 25 golden scenes' launch.
-                                "--disable-gpu-compositing"};
+                                "--disable-gpu-compositing",
+                                // Headless Chromium still builds its omnibox popups, two WebUI
+                                // renderers that cost ~2.5 s of CPU in the 25 golden scenes' launch.
+                                "--disable-features=WebUIOmniboxPopup,WebUIOmniboxAimPopup"};
   if (options.disable_webgl) c.push_back("--disable-webgl");
   if (options.user_page) c.push_back("--allow-file-access-from-files");
   c.push_back("about:blank");
