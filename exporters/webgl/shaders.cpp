@@ -30,11 +30,16 @@ void main() {
   p1 = triPos1;
   p2 = triPos2;
 #ifdef ADSX_GOURAUD
-  Terms t0 = shade_seen(triPos0, normalize(triNormal0)), t1 = shade_seen(triPos1, normalize(triNormal1)),
-        t2 = shade_seen(triPos2, normalize(triNormal2));
-  ambient0 = t0.ambient; ambient1 = t1.ambient; ambient2 = t2.ambient;
-  diffuse0 = t0.diffuse; diffuse1 = t1.diffuse; diffuse2 = t2.diffuse;
-  specular0 = t0.specular; specular1 = t1.specular; specular2 = t2.specular;
+  // The corners shaded in a loop: each call of shade_seen is a copy of the model in the
+  // compiled program (SwiftShader inlines calls), and three copies cost ~0.1 s more of
+  // its JIT per program.
+  vec3 corner_position[3] = vec3[3](triPos0, triPos1, triPos2);
+  vec3 corner_normal[3] = vec3[3](triNormal0, triNormal1, triNormal2);
+  Terms t[3];
+  for (int c = 0; c < 3; ++c) t[c] = shade_seen(corner_position[c], normalize(corner_normal[c]));
+  ambient0 = t[0].ambient; ambient1 = t[1].ambient; ambient2 = t[2].ambient;
+  diffuse0 = t[0].diffuse; diffuse1 = t[1].diffuse; diffuse2 = t[2].diffuse;
+  specular0 = t[0].specular; specular1 = t[1].specular; specular2 = t[2].specular;
 #else
   n0 = triNormal0;
   n1 = triNormal1;

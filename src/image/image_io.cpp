@@ -734,7 +734,7 @@ std::string write_fast_png(FILE* file, const unsigned char* rgba, int width, int
 // simplified writer, or write_fast_png for a working image.
 void write_rgba_png(const std::vector<unsigned char>& bytes, int width, int height,
                     const std::string& path, bool fast) {
-  if (fast && !getenv("XOLDPNG")) {
+  if (fast) {
     write_atomically(path, [&](const std::string& tmp) {
       FILE* file = std::fopen(tmp.c_str(), "wb");
       if (!file) throw InputError(path + ": cannot write: cannot create " + tmp);
@@ -759,19 +759,27 @@ void write_rgba_png(const std::vector<unsigned char>& bytes, int width, int heig
   });
 }
 
+// round(255 v) for v in [0, 1], 0 for NaN. v is a float's value (an image's sample,
+// clamped), so 255 v and 255 v + 0.5 are exact in double (24 bits times 8) and the
+// truncation is std::lround's rounding, at a fraction of its cost.
+unsigned char unit_byte(double v) {
+  if (!(v > 0.0)) return 0;
+  if (v >= 1.0) return 255;
+  return static_cast<unsigned char>(255.0 * v + 0.5);
+}
+
 // The RGBA bytes of three channels and A (opaque without one); `code` turns a value
 // into its byte.
 template <class Code>
 std::vector<unsigned char> rgba_bytes(const Image& image, const int src[3], Code code) {
   const int ca = image.channel_index("A");
-  std::vector<unsigned char> bytes(static_cast<std::size_t>(image.width) * image.height * 4);
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      unsigned char* px = &bytes[(static_cast<std::size_t>(y) * image.width + x) * 4];
-      for (int k = 0; k < 3; ++k) px[k] = code(image.at(x, y, src[k]));
-      const double a = ca >= 0 ? std::clamp(static_cast<double>(image.at(x, y, ca)), 0.0, 1.0) : 1.0;
-      px[3] = static_cast<unsigned char>(std::lround(255.0 * a));
-    }
+  const std::size_t n = image.channels.size(), count = static_cast<std::size_t>(image.width) * image.height;
+  std::vector<unsigned char> bytes(count * 4);
+  const float* px = image.pixels.data();
+  for (std::size_t i = 0; i < count; ++i, px += n) {
+    unsigned char* out = &bytes[4 * i];
+    for (int k = 0; k < 3; ++k) out[k] = code(px[src[k]]);
+    out[3] = ca >= 0 ? unit_byte(px[ca]) : 255;
   }
   return bytes;
 }
@@ -793,10 +801,8 @@ void write_png_encoded(const Image& image, const std::string& path) {
   check_output_directory(path);
   const int src[3] = {image.channel_index("R"), image.channel_index("G"), image.channel_index("B")};
   if (src[0] < 0 || src[1] < 0 || src[2] < 0) throw InputError(path + ": image lacks R, G or B");
-  auto code = [](float v) {
-    return static_cast<unsigned char>(std::lround(255.0 * std::clamp(static_cast<double>(v), 0.0, 1.0)));
-  };
-  write_rgba_png(rgba_bytes(image, src, code), image.width, image.height, path, true);
+  write_rgba_png(rgba_bytes(image, src, [](float v) { return unit_byte(v); }), image.width, image.height, path,
+                 true);
 }
 
 void write_file_atomic(const std::string& path, const std::string& bytes, const BeforeRename& before_rename) {

@@ -143,6 +143,34 @@ TEST(ImageIo, FastAndPlainPngsHoldTheSamePixels) {
   EXPECT_THROW(write_png_preview(img, temp_path("no-such-folder/x.png"), 1.0, "R", "G", "B", true), InputError);
 }
 
+// write_png_encoded's bytes and a preview's alpha are std::lround(255 v) of v clamped to
+// [0, 1] (NaN 0), at every half-way point and the floats on either side of it.
+TEST(ImageIo, PngBytesRoundLikeLround) {
+  std::vector<float> values = {std::nanf(""), -1.0f, -0.0f, 2.0f, INFINITY, 1e-30f};
+  for (int k = 0; k < 255; ++k) {
+    const float half = static_cast<float>((k + 0.5) / 255.0);
+    values.insert(values.end(), {std::nextafterf(half, 0.0f), half, std::nextafterf(half, 1.0f)});
+  }
+  // Opaque colours, then black with these alphas (a reader premultiplies: black stays).
+  const int n = static_cast<int>(values.size());
+  Image colours(n, 1, {"R", "G", "B", "A"}), alphas(n, 1, {"R", "G", "B", "A"});
+  for (int x = 0; x < n; ++x)
+    for (int c = 0; c < 4; ++c) {
+      colours.at(x, 0, c) = c == 3 ? 1.0f : values[static_cast<std::size_t>(x)];
+      alphas.at(x, 0, c) = c == 3 ? values[static_cast<std::size_t>(x)] : 0.0f;
+    }
+  const std::string encoded = temp_path("encoded.png"), preview = temp_path("preview.png");
+  write_png_encoded(colours, encoded);
+  write_png_preview(alphas, preview, 1.0, "R", "G", "B", true);
+  const Image e = read_any_image(encoded), p = read_any_image(preview);
+  for (int x = 0; x < n; ++x) {
+    const double v = values[static_cast<std::size_t>(x)];
+    const long want = std::isnan(v) ? 0 : std::lround(255.0 * std::clamp(v, 0.0, 1.0));
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(std::lround(255.0 * e.at(x, 0, c)), want) << "value " << v;
+    ASSERT_EQ(std::lround(255.0 * p.at(x, 0, 3)), want) << "alpha " << v;
+  }
+}
+
 // A file's bytes whole, a file whose size says 0 (procfs) too, and "" for none.
 TEST(Files, ReadTextFileReadsEveryByte) {
   std::string bytes(300000, '\0');
