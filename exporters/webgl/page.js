@@ -192,7 +192,22 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
   // clip): one framebuffer with all four, and one per target holding it alone at
   // attachment 0, where a user's single output (location 0) can reach it (WebGL's
   // drawBuffers maps location i to attachment i only).
+  // Kept per size for the whole page: every pass clears what it draws into, and new
+  // float targets per job cost the GPU process their memory's page faults again.
+  const framebuffers = new Map();
   const framebuffer = (gl, job) => {
+    const key = job.width + "x" + job.height;
+    if (!framebuffers.has(key)) framebuffers.set(key, makeFramebuffers(gl, job));
+    const clip = gl.getExtension("EXT_clip_control");
+    clip.clipControlEXT(clip.LOWER_LEFT_EXT, clip.ZERO_TO_ONE_EXT);
+    gl.viewport(0, 0, job.width, job.height);
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthFunc(gl.GREATER);
+    gl.disable(gl.CULL_FACE);
+    gl.disable(gl.DITHER);
+    return framebuffers.get(key);
+  };
+  const makeFramebuffers = (gl, job) => {
     const storage = (format) => {
       const r = gl.createRenderbuffer();
       gl.bindRenderbuffer(gl.RENDERBUFFER, r);
@@ -212,13 +227,6 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
     const single = colours.map((r) => make([r]));
     const all = make(colours);
     const buffers = [0, 1, 2, 3].map((k) => gl.COLOR_ATTACHMENT0 + k);
-    const clip = gl.getExtension("EXT_clip_control");
-    clip.clipControlEXT(clip.LOWER_LEFT_EXT, clip.ZERO_TO_ONE_EXT);
-    gl.viewport(0, 0, job.width, job.height);
-    gl.enable(gl.DEPTH_TEST);
-    gl.depthFunc(gl.GREATER);
-    gl.disable(gl.CULL_FACE);
-    gl.disable(gl.DITHER);
     return { all, single, buffers };
   };
 
@@ -256,14 +264,22 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
       for (let corner = 0; corner < 3; ++corner) attributes.push(triangle(positions, corner));
       for (let corner = 0; corner < 3; ++corner) attributes.push(triangle(normals, corner));
     }
-    gl.bindVertexArray(gl.createVertexArray());
+    const vao = gl.createVertexArray(), buffers = [];
+    gl.bindVertexArray(vao);
     attributes.forEach((data, k) => {
-      gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer());
+      buffers.push(gl.createBuffer());
+      gl.bindBuffer(gl.ARRAY_BUFFER, buffers[k]);
       gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
       gl.vertexAttribPointer(k, k === 1 ? 4 : 3, gl.FLOAT, false, 0, 0);
       gl.enableVertexAttribArray(k);
     });
-    return ranges;
+    // The job's vertex data, deleted when it is done: the next job's reuses its memory.
+    const release = () => {
+      gl.bindVertexArray(null);
+      gl.deleteVertexArray(vao);
+      buffers.forEach((b) => gl.deleteBuffer(b));
+    };
+    return { ranges, release };
   };
 
   // Each object's uniforms, then `extra` (an output's zeroed terms) over them.
@@ -313,6 +329,18 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
     gl.bindFramebuffer(gl.FRAMEBUFFER, fbs.all);
   };
 
+  // The read-back arrays, kept per name and length (pack copies what it keeps): fresh
+  // ones per job cost their pages' faults again. `zeroed` ones are cleared for reuse;
+  // the others are overwritten whole (readPixels, the average).
+  const scratchArrays = new Map();
+  const scratchArray = (Type, name, length, zeroed = false) => {
+    const key = name + length;
+    let a = scratchArrays.get(key);
+    if (!a) scratchArrays.set(key, (a = new Type(length)));
+    else if (zeroed) a.fill(0);
+    return a;
+  };
+
   const render = (gl, job, meshes) => {
     // Negative controls (tests only): a script error, a page that never finishes.
     if (job.fault === "page_exception") adsxNoSuchFunction();
@@ -320,7 +348,7 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
     const seconds = {};
     let t = performance.now();
     const fbs = framebuffer(gl, job);
-    const ranges = upload(gl, job, meshes);
+    const { ranges, release } = upload(gl, job, meshes);
     const programs = { program: linked(gl, job.vertex, job.fragment) };
     if (job.coverage_pass) programs.coverage = linked(gl, coverageVertex, coverageFragment);
     gl.useProgram(programs.program);
@@ -330,8 +358,9 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
     // One pass is read straight into the result; more are summed in double, the
     // average rounded to float once (the same bits either way for one pass).
     const plane = job.width * job.height * 4, passes = job.passes.length;
-    const average = new Float32Array(4 * plane);
-    const sum = passes > 1 ? new Float64Array(4 * plane) : null, scratch = sum ? new Float32Array(plane) : null;
+    const average = scratchArray(Float32Array, "average", 4 * plane);
+    const sum = passes > 1 ? scratchArray(Float64Array, "sum", 4 * plane, true) : null;
+    const scratch = sum ? scratchArray(Float32Array, "scratch", plane) : null;
     let draw = 0, readback = 0;
     for (const pass of job.passes) {
       t = performance.now();
@@ -351,6 +380,7 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
       }
       readback += performance.now() - t;
     }
+    release();
     const error = gl.getError();
     if (error !== gl.NO_ERROR) throw new Failure("crash", "WebGL error 0x" + error.toString(16));
     seconds.draw = draw / 1000;
