@@ -232,7 +232,27 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
 
   // Attributes: 0 position, 1 normal (the textbook's), and for adsx's own programs
   // (shaders.h) 2–4 the positions and 5–7 the normals of the vertex's whole triangle.
+  // A job's vertex data is uploaded once for every job that draws the same groups of the
+  // same mesh (vertexKey), and deleted after the last of them (vertexUses, counted
+  // before the first job).
+  const vertexKey = (job) => job.mesh + "|" + job.objects.map((o) => o.group).join(",") + "|" + !!job.triangle_attributes;
+  const vertexData = new Map(), vertexUses = new Map();
   const upload = (gl, job, meshes) => {
+    const key = vertexKey(job);
+    let vertices = vertexData.get(key);
+    if (!vertices) vertexData.set(key, (vertices = uploadVertices(gl, job, meshes)));
+    gl.bindVertexArray(vertices.vao);
+    const release = () => {
+      vertexUses.set(key, (vertexUses.get(key) || 1) - 1);
+      if (vertexUses.get(key) > 0) return;
+      gl.bindVertexArray(null);
+      gl.deleteVertexArray(vertices.vao);
+      vertices.buffers.forEach((b) => gl.deleteBuffer(b));
+      vertexData.delete(key);
+    };
+    return { ranges: vertices.ranges, release };
+  };
+  const uploadVertices = (gl, job, meshes) => {
     const groups = meshes(job.mesh);
     const chosen = job.objects.map((o) => {
       if (!groups[o.group]) throw new Failure("bad output", "the mesh has no group " + o.group);
@@ -273,13 +293,7 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
       gl.vertexAttribPointer(k, k === 1 ? 4 : 3, gl.FLOAT, false, 0, 0);
       gl.enableVertexAttribArray(k);
     });
-    // The job's vertex data, deleted when it is done: the next job's reuses its memory.
-    const release = () => {
-      gl.bindVertexArray(null);
-      gl.deleteVertexArray(vao);
-      buffers.forEach((b) => gl.deleteBuffer(b));
-    };
-    return { ranges, release };
+    return { vao, buffers, ranges };
   };
 
   // Each object's uniforms, then `extra` (an output's zeroed terms) over them.
@@ -444,6 +458,7 @@ void main() { coverage = vec4(0.0, 0.0, 0.0, 1.0); }
     if (!data.meshes[k]) throw new Failure("bad output", "the page has no mesh " + k);
     return decoded[k] || (decoded[k] = readMesh(data.meshes[k]));
   };
+  for (const job of data.jobs) vertexUses.set(vertexKey(job), (vertexUses.get(vertexKey(job)) || 0) + 1);
   data.jobs.forEach((job, i) => {
     if (refused) return write(i, { outcome: refused.outcome, message: refused.message });
     try {
