@@ -30,16 +30,6 @@ struct Job {
   int process_index = -1;
 };
 
-// Whether `dir` is (or, absent, is now made) a directory only this user can write into:
-// Blender would run the bytecode it finds there.
-bool private_directory(const std::string& dir) {
-  if (dir.empty()) return false;
-  ::mkdir(dir.c_str(), 0700);
-  struct stat st {};
-  return ::lstat(dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode) && st.st_uid == ::geteuid() &&
-         (st.st_mode & 077) == 0;
-}
-
 // The command line and environment of a Blender batch process (runner.h, "Bytecode").
 std::vector<std::string> blender_command(const std::string& exe, const std::string& driver,
                                          const std::string& manifest, const std::string& bytecode_cache,
@@ -180,12 +170,7 @@ std::string absolute(const std::string& path) { return fs::absolute(fs::path(pat
 
 }  // namespace
 
-std::string default_blender_bytecode_cache() {
-  std::error_code ec;
-  const fs::path temp = fs::temp_directory_path(ec);
-  if (ec) return "";
-  return (temp / ("adsx-blender-bytecode-" + std::to_string(::geteuid()))).string();
-}
+std::string default_blender_bytecode_cache() { return user_cache_directory("blender-bytecode"); }
 
 std::string blender_version(const std::string& executable) {
   const std::string exe = executable.find('/') == std::string::npos ? find_executable(executable) : executable;

@@ -49,6 +49,21 @@ const char* to_string(RunOutcome outcome) {
   return "?";
 }
 
+std::string user_cache_directory(const std::string& what) {
+  std::error_code ec;
+  const std::filesystem::path temp = std::filesystem::temp_directory_path(ec);
+  if (ec) return "";
+  return (temp / ("adsx-" + what + "-" + std::to_string(::geteuid()))).string();
+}
+
+bool private_directory(const std::string& dir) {
+  if (dir.empty()) return false;
+  ::mkdir(dir.c_str(), 0700);
+  struct stat st {};
+  return ::lstat(dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode) && st.st_uid == ::geteuid() &&
+         (st.st_mode & 077) == 0;
+}
+
 std::string find_executable(const std::string& name, const std::string& path_list) {
   if (name.find('/') != std::string::npos) return access(name.c_str(), X_OK) == 0 ? name : "";
   std::string paths = path_list;

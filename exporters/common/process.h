@@ -46,6 +46,16 @@ const char* to_string(RunOutcome outcome);
 // PATH of this process), or "" when it is not there or not executable.
 std::string find_executable(const std::string& name, const std::string& path_list = "");
 
+// A renderer's cache kept between runs (Blender's bytecode, Mesa's compiled shaders):
+// <temporary directory>/adsx-<what>-<uid>, never under $HOME; "" without a temporary
+// directory.
+std::string user_cache_directory(const std::string& what);
+
+// Whether `dir` is (or, absent, is now made) a directory only this user can write into.
+// A renderer runs the code it finds in its cache: one that someone else can write is
+// not to be used.
+bool private_directory(const std::string& dir);
+
 // What one run may use; 0 leaves a resource unlimited.
 struct ProcessLimits {
   std::uint64_t memory_bytes = 0;  // resident memory of the process tree (polled)

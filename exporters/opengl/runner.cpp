@@ -130,9 +130,13 @@ std::vector<GlJobRun> run_gl_jobs(const std::vector<std::string>& job_paths, con
     process.timeout_seconds = options.timeout_seconds * static_cast<double>(pending.size() + 1);
     process.set_env = options.set_env;
     if (options.threads > 0) process.set_env.emplace_back("LP_NUM_THREADS", std::to_string(options.threads));
-    // Mesa's shader cache in the work directory, never under $HOME: jobs of a batch that
-    // share a program skip llvmpipe's JIT (docs/performance-log.md).
-    process.set_env.emplace_back("MESA_SHADER_CACHE_DIR", fs::absolute(work_dir).string() + "/mesa-shader-cache");
+    // Mesa's shader cache, never under $HOME: a program seen before, in this batch or an
+    // earlier run, skips llvmpipe's JIT (docs/performance.md). Kept between runs only in
+    // a folder of this user's alone: Mesa runs the code it finds there.
+    const std::string cache = private_directory(options.shader_cache)
+                                  ? fs::absolute(options.shader_cache).string()
+                                  : fs::absolute(work_dir).string() + "/mesa-shader-cache";
+    process.set_env.emplace_back("MESA_SHADER_CACHE_DIR", cache);
     const ProcessResult p = run_process({options.helper, manifest}, process);
     std::vector<Entry> left;
     bool lost = false;

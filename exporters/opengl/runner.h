@@ -14,6 +14,7 @@
 //   target "combined" with A its alpha (coverage), the terms from theirs.
 
 #include "exporters/common/backend.h"
+#include "exporters/common/process.h"
 
 #include <string>
 #include <utility>
@@ -28,6 +29,9 @@ struct GlRunOptions {
   bool fixed_function = false;    // the manifest's profile: compatibility instead of core
   std::vector<std::pair<std::string, std::string>> set_env;  // more environment (tests)
   int gl_major = 4, gl_minor = 5;  // the context asked for (a test asks for one that is refused)
+  // Mesa's shader cache, llvmpipe's compiled programs: a folder kept between runs, used
+  // when it is this user's alone (private_directory), else the work directory's.
+  std::string shader_cache = user_cache_directory("mesa-shader-cache");
 };
 
 struct GlJobRun {

@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <iterator>
+#include <unistd.h>
 #include <fstream>
 
 namespace adsx {
@@ -301,6 +303,33 @@ TEST(GlRunner, ExitingWithoutFinishingIsNamed) {
   const std::vector<BackendRun> runs = render_three(fake_helper("quit", "    if name == '2': sys.exit(0)\n"));
   EXPECT_EQ(runs[0].outcome, RunOutcome::ok);
   EXPECT_EQ(runs[2].outcome, RunOutcome::no_output) << runs[2].message;
+}
+
+// Mesa's shader cache (runner.h): this user's private folder under the temporary
+// directory, kept between runs; a folder another user could write into is not used (Mesa
+// runs the code it finds there), and the work directory's own cache is used instead.
+TEST(GlRunner, ShaderCacheKeptBetweenRunsOnlyWhenPrivate) {
+  const std::string temp = adsx::testing::fresh_dir("cache-tmpdir"), record = temp + "/seen.txt";
+  const std::string helper = fake_helper(
+      "cache", "    open('" + record + "', 'w').write(os.environ.get('MESA_SHADER_CACHE_DIR', ''))\n");
+  const char* old = std::getenv("TMPDIR");
+  const std::string saved = old ? old : "";
+  ::setenv("TMPDIR", temp.c_str(), 1);
+  const auto seen = [&] {
+    for (const BackendRun& r : render_three(helper)) EXPECT_EQ(r.outcome, RunOutcome::ok) << r.message;
+    std::ifstream in(record);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string cache = fs::absolute(temp + "/adsx-mesa-shader-cache-" + std::to_string(::geteuid())).string();
+  EXPECT_EQ(seen(), cache);
+  EXPECT_EQ(fs::status(cache).permissions() & fs::perms::all, fs::perms::owner_all);  // made 0700
+  fs::permissions(cache, fs::perms::all);  // 0777: anyone could plant code there
+  const std::string refused = seen();
+  EXPECT_NE(refused, cache);
+  EXPECT_EQ(fs::path(refused).filename(), "mesa-shader-cache") << refused;
+  EXPECT_EQ(refused.find(temp + "/adsx-mesa"), std::string::npos) << refused;
+  if (old) ::setenv("TMPDIR", saved.c_str(), 1);
+  else ::unsetenv("TMPDIR");
 }
 
 // The accuracy study's settings of the rasteriser: passes, meshes, the other

@@ -14,6 +14,9 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+
+#include <unistd.h>
 
 namespace adsx {
 namespace {
@@ -180,6 +183,29 @@ TEST(GlRender, BitIdenticalAcrossRunsAndThreadCounts) {
     ASSERT_EQ(run.outcome, RunOutcome::ok) << run.message;
     EXPECT_TRUE(same_bits(first.image, run.image)) << "LP_NUM_THREADS=" << threads;
   }
+}
+
+// With llvmpipe: a run leaves its compiled programs in the shader cache (runner.h), and
+// a second run, whose programs come from there, draws the same bits.
+TEST(GlRender, ShaderCacheFillsAndKeepsTheBits) {
+  ADSX_NEED_GL();
+  namespace fs = std::filesystem;
+  const std::string temp = adsx::testing::fresh_dir("cache-tmpdir");
+  const char* old = std::getenv("TMPDIR");
+  const std::string saved = old ? old : "";
+  ::setenv("TMPDIR", temp.c_str(), 1);
+  const Scene scene = gltest::scene(control_json());
+  const BackendRun cold = render_one(scene, "opengl");
+  ASSERT_EQ(cold.outcome, RunOutcome::ok) << cold.message;
+  int files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(temp + "/adsx-mesa-shader-cache-" + std::to_string(::geteuid())))
+    files += entry.is_regular_file();
+  EXPECT_GT(files, 0);
+  const BackendRun warm = render_one(scene, "opengl");
+  ASSERT_EQ(warm.outcome, RunOutcome::ok) << warm.message;
+  EXPECT_TRUE(same_bits(cold.image, warm.image));
+  if (old) ::setenv("TMPDIR", saved.c_str(), 1);
+  else ::unsetenv("TMPDIR");
 }
 
 TEST(GlRender, BrokenEnvironmentsAreNamedOutcomes) {
