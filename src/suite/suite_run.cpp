@@ -189,7 +189,7 @@ void Runner::finish(std::size_t index, UnitResult unit, const BackendRun* run,
   }
   if (run && unit.status == UnitStatus::compared) {
     try {
-      const Image reference = u.reference->image.get();
+      const Image& reference = u.reference->image.get();  // the shared render, not a copy
       const Image& image = run->image;
       const std::string file = backend_file_stem(unit.backend);
       CompareOptions compare;
