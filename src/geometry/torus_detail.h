@@ -361,6 +361,13 @@ inline Mask quartic_changes_sign(T p, T q, T c0, T a, T b, Mask need) {
 // every lane, and the split runs while any lane still needs it, so the answer per lane
 // is the scalar one.
 
+// Mask is bool for the scalar code and a lane mask for packets: one source, so `&` and
+// `|` are meant on bools too (both halves are decided in a packet, so in scalar too).
+#ifdef __clang__
+#pragma clang diagnostic push
+#pragma clang diagnostic ignored "-Wbitwise-instead-of-logical"
+#endif
+
 // True where the quartic with Bernstein coefficients beta (degree 4) on an interval
 // exceeds margin on all of it: the ends are values, the hull bounds the rest; else both
 // halves (de Casteljau at w = 1/2), up to `splits` times.
@@ -398,6 +405,10 @@ inline Mask bernstein_below(const T beta[4], T gamma, int splits) {
   return ends & (hull | (bernstein_below<T, Mask, Lanes>(left, gamma, splits - 1) &
                          bernstein_below<T, Mask, Lanes>(right, gamma, splits - 1)));
 }
+
+#ifdef __clang__
+#pragma clang diagnostic pop
+#endif
 
 // The three certificates on a frame's quartic s⁴ + p s² + q s + c0 and its search
 // interval [lo, hi] (scaled units), for the scalar Frame and the packets' FrameW alike.
