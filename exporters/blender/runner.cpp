@@ -6,7 +6,6 @@
 #include "core/files.h"
 #include "exporters/blender/normalise.h"
 
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>

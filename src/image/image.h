@@ -146,8 +146,9 @@ void write_exr(const Image& image, const std::string& path,
 // An 8-bit sRGB PNG of three channels (default R,G,B), multiplied by `exposure`,
 // clamped to [0,1], encoded with the exact sRGB transfer function. Pixels with zero
 // coverage (A) are written transparent when the image has an A channel.
-// `fast` trades size for speed (libpng's PNG_IMAGE_FLAG_FAST: ~25% larger files, a
-// fraction of the compression time), for working images such as a report's.
+// `fast` is for working images such as a report's: each row Sub-filtered and zlib's RLE
+// strategy at level 1, a fraction of the default's compression time (files about as
+// large); otherwise libpng's simplified writer at its defaults.
 void write_png_preview(const Image& image, const std::string& path, double exposure = 1.0,
                        const std::string& red = "R", const std::string& green = "G",
                        const std::string& blue = "B", bool fast = false);

@@ -749,7 +749,6 @@ void write_rgba_png(const std::vector<unsigned char>& bytes, int width, int heig
   png.width = static_cast<png_uint_32>(width);
   png.height = static_cast<png_uint_32>(height);
   png.format = PNG_FORMAT_RGBA;
-  if (fast) png.flags |= PNG_IMAGE_FLAG_FAST;
   write_atomically(path, [&](const std::string& tmp) {
     if (!png_image_write_to_file(&png, tmp.c_str(), 0, bytes.data(), 0, nullptr)) {
       const std::string message = png.message;

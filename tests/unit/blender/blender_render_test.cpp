@@ -378,7 +378,7 @@ TEST(BlenderRunner, BytecodeCacheOnlyWhenPrivate) {
   write_stand_in_blender(stand_in, "{ echo \"$*\"; echo \"prefix=$PYTHONPYCACHEPREFIX\";"
                                    " echo \"nousersite=$PYTHONNOUSERSITE\"; echo \"path=$PYTHONPATH\"; } > '" +
                                        record + "'\nexit 3\n");
-  ::setenv("PYTHONPATH", "/somewhere/else", 1);
+  const adsx::testing::ScopedEnv python_path("PYTHONPATH", "/somewhere/else");
   const auto seen = [&](const std::string& cache) {
     BlenderRunOptions run;
     run.executable = stand_in;
@@ -402,7 +402,6 @@ TEST(BlenderRunner, BytecodeCacheOnlyWhenPrivate) {
   EXPECT_NE(refused.find("path=/somewhere/else\n"), std::string::npos) << refused;  // left as it was
   const std::string none = seen("");
   EXPECT_EQ(none.find("--python-use-system-env"), std::string::npos) << none;
-  ::unsetenv("PYTHONPATH");
 }
 
 // With real Blender: the first run leaves bpy's modules compiled in the cache, and a

@@ -14,4 +14,18 @@ std::string scratch_path(const std::string& name);
 // scratch_path(name) as a fresh, empty directory.
 std::string fresh_dir(const std::string& name);
 
+// An environment variable set (or, with nullptr, unset) for the object's lifetime, then
+// put back as it was, however the test ends.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value);
+  ~ScopedEnv();
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  std::string name_, old_;
+  bool had_;
+};
+
 }  // namespace adsx::testing

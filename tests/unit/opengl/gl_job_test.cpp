@@ -312,9 +312,7 @@ TEST(GlRunner, ShaderCacheKeptBetweenRunsOnlyWhenPrivate) {
   const std::string temp = adsx::testing::fresh_dir("cache-tmpdir"), record = temp + "/seen.txt";
   const std::string helper = fake_helper(
       "cache", "    open('" + record + "', 'w').write(os.environ.get('MESA_SHADER_CACHE_DIR', ''))\n");
-  const char* old = std::getenv("TMPDIR");
-  const std::string saved = old ? old : "";
-  ::setenv("TMPDIR", temp.c_str(), 1);
+  const adsx::testing::ScopedEnv tmpdir("TMPDIR", temp.c_str());
   const auto seen = [&] {
     for (const BackendRun& r : render_three(helper)) EXPECT_EQ(r.outcome, RunOutcome::ok) << r.message;
     std::ifstream in(record);
@@ -328,8 +326,6 @@ TEST(GlRunner, ShaderCacheKeptBetweenRunsOnlyWhenPrivate) {
   EXPECT_NE(refused, cache);
   EXPECT_EQ(fs::path(refused).filename(), "mesa-shader-cache") << refused;
   EXPECT_EQ(refused.find(temp + "/adsx-mesa"), std::string::npos) << refused;
-  if (old) ::setenv("TMPDIR", saved.c_str(), 1);
-  else ::unsetenv("TMPDIR");
 }
 
 // The accuracy study's settings of the rasteriser: passes, meshes, the other

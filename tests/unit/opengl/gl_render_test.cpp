@@ -191,9 +191,7 @@ TEST(GlRender, ShaderCacheFillsAndKeepsTheBits) {
   ADSX_NEED_GL();
   namespace fs = std::filesystem;
   const std::string temp = adsx::testing::fresh_dir("cache-tmpdir");
-  const char* old = std::getenv("TMPDIR");
-  const std::string saved = old ? old : "";
-  ::setenv("TMPDIR", temp.c_str(), 1);
+  const adsx::testing::ScopedEnv tmpdir("TMPDIR", temp.c_str());
   const Scene scene = gltest::scene(control_json());
   const BackendRun cold = render_one(scene, "opengl");
   ASSERT_EQ(cold.outcome, RunOutcome::ok) << cold.message;
@@ -204,8 +202,6 @@ TEST(GlRender, ShaderCacheFillsAndKeepsTheBits) {
   const BackendRun warm = render_one(scene, "opengl");
   ASSERT_EQ(warm.outcome, RunOutcome::ok) << warm.message;
   EXPECT_TRUE(same_bits(cold.image, warm.image));
-  if (old) ::setenv("TMPDIR", saved.c_str(), 1);
-  else ::unsetenv("TMPDIR");
 }
 
 TEST(GlRender, BrokenEnvironmentsAreNamedOutcomes) {
